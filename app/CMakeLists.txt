@@ -1,0 +1,13 @@
+# Thin mains: swarmstation-cli (headless) and, with the GUI, swarmstation.
+add_executable(swarmstation-cli cli/main.cpp cli/HeadlessFlight.h cli/HeadlessFlight.cpp)
+target_compile_definitions(swarmstation-cli PRIVATE SWARM_VERSION="${PROJECT_VERSION}")
+target_link_libraries(swarmstation-cli PRIVATE swarm::sim swarm::engine Qt6::Core swarm::compile_options)
+install(TARGETS swarmstation-cli RUNTIME DESTINATION bin)
+
+if(SWARM_BUILD_TESTS)
+    # The headless flight lands every drone (exit code 0 only then).
+    add_test(NAME cli_simulate COMMAND swarmstation-cli simulate --seconds 2 --json)
+    set_tests_properties(cli_simulate PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "\"all_landed\":true")
+    add_test(NAME cli_rejects_bad_option COMMAND swarmstation-cli simulate --drones 0)
+    set_tests_properties(cli_rejects_bad_option PROPERTIES LABELS integration WILL_FAIL TRUE)
+endif()

@@ -1,0 +1,36 @@
+# One INTERFACE target carries every flag and define the project shares, so no target edits
+# CMAKE_CXX_FLAGS and every library and executable gets the same warnings.
+add_library(swarm_compile_options INTERFACE)
+add_library(swarm::compile_options ALIAS swarm_compile_options)
+
+target_compile_options(swarm_compile_options INTERFACE
+    -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+    -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual -Wnull-dereference
+    -Wimplicit-fallthrough)
+target_compile_definitions(swarm_compile_options INTERFACE
+    QT_DISABLE_DEPRECATED_BEFORE=0x060400
+    QT_NO_CAST_FROM_ASCII
+    QT_NO_URL_CAST_FROM_STRING
+    QT_NO_NARROWING_CONVERSIONS_IN_CONNECT
+    EIGEN_MPL2_ONLY)
+
+if(SWARM_SANITIZE)
+    target_compile_options(swarm_compile_options INTERFACE
+        -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    target_link_options(swarm_compile_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Adds one Qt Test executable per unit and registers it with ctest under the given labels.
+#   swarm_add_test(NAME tst_x SOURCES a.cpp LIBRARIES lib... LABELS unit)
+function(swarm_add_test)
+    cmake_parse_arguments(ARG "" "NAME;TIMEOUT" "SOURCES;LIBRARIES;LABELS" ${ARGN})
+    add_executable(${ARG_NAME} ${ARG_SOURCES})
+    target_link_libraries(${ARG_NAME} PRIVATE Qt6::Test swarm::compile_options ${ARG_LIBRARIES})
+    add_test(NAME ${ARG_NAME} COMMAND ${ARG_NAME})
+    if(NOT ARG_TIMEOUT)
+        set(ARG_TIMEOUT 300)
+    endif()
+    set_tests_properties(${ARG_NAME} PROPERTIES
+        LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;SWARM_RESOURCE_DIR=${PROJECT_SOURCE_DIR}/resources")
+endfunction()

@@ -1,0 +1,9 @@
+# One static library per folder; the order below is the dependency order (see docs/architecture.md).
+add_subdirectory(util)
+add_subdirectory(vehicle)
+add_subdirectory(formation)
+add_subdirectory(control)
+add_subdirectory(radio)
+add_subdirectory(mocap)
+add_subdirectory(sim)
+add_subdirectory(engine)

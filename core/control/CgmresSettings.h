@@ -1,0 +1,45 @@
+#pragma once
+
+#include "util/Result.h"
+
+namespace swarm::control {
+
+/**
+ * Initial guess for the GMRES solve of U-dot in each update (the continuation's own warm start;
+ * U itself is never shifted, see CgmresSolver.h). Measured on the 4-drone benchmark problem,
+ * closed loop, kmax = 5 (numbers in CgmresSolver.h): Previous is the default.
+ */
+enum class WarmStart {
+    Zero,            ///< U-dot guess = 0
+    Previous,        ///< U-dot guess = the previous U-dot (as in the reference implementation)
+    ShiftedOneBlock, ///< previous U-dot moved one grid block earlier, last block zero (thesis §4.4)
+    ShiftedBySample, ///< previous U-dot moved by dt_s / dtau blocks (linear interpolation),
+                     ///< last block held: the profile as seen one sample later
+};
+
+/// Parameters of CgmresSolver; defaults follow reference/cgmres-mpc.md §1.7 and §7 for 100 Hz.
+struct CgmresSettings
+{
+    int horizonSteps = 20;            ///< N, grid points of the horizon
+    double finalHorizon = 1.0;        ///< Tf [s]
+    double horizonGrowthRate = 1.0;   ///< alpha [1/s] in T(t) = Tf (1 - exp(-alpha t)); <= 0: fixed Tf
+    double samplingTime = 0.01;       ///< dt_s [s], the Euler step of U (the control period)
+    double zeta = 100.0;              ///< continuation gain, dF/dt = -zeta F; needs 0 < zeta dt_s < 2
+    double finiteDifferenceStep = 1e-6; ///< h of the forward differences; 1e-6 beat the 1e-8 default
+                                        ///< by 100x on this problem shape (reference §6.7)
+    int kmax = 5;                     ///< GMRES iterations per update
+    WarmStart warmStart = WarmStart::Previous;
+
+    double maxResidual = 1e6;         ///< ||F|| above this rejects the update (divergence)
+    double trustedResidual = 1.0;     ///< ||F|| above this marks an accepted update Untrusted
+
+    int initMaxIterations = 50;       ///< Newton iterations of the initialisations (0: keep the guess)
+    double initTolerance = 1e-6;      ///< Newton stops when ||F|| <= this
+    int zeroHorizonKmax = 0;          ///< GMRES iterations per zero-horizon Newton step; 0: nu
+    int newtonKmax = 0;               ///< GMRES iterations per full-horizon Newton step; 0: kmax
+};
+
+/// Checks the settings; the Error names the field and the expected range.
+Status validate(const CgmresSettings &settings);
+
+} // namespace swarm::control

@@ -1,0 +1,27 @@
+#pragma once
+
+#include "formation/InteractionGraph.h"
+#include "formation/Shape.h"
+#include "formation/Taxonomy.h"
+#include "formation/UnitCentred.h"
+
+#include <vector>
+
+namespace swarm::formation {
+
+/// Everything that defines a formation, as a formation file describes it (drones by index; the
+/// mission layer resolves names with FormationValidator::resolveDrone).
+struct FormationSpec
+{
+    Shape shape;
+    Taxonomy taxonomy = Taxonomy::VirtualStructure;
+    int leader = 0;           ///< LeaderReferenced and FormationLeader
+    InteractionGraph graph;   ///< NeighbourReferenced and FormationLeader
+    std::vector<int> anchors; ///< NeighbourReferenced: the drones that also track the mission
+    /// [m] smallest centre-to-centre distance two slots may have; 0.25 m is twice the 0.125 m
+    /// horizontal radius of the Crazyswarm collision ellipsoid (crazyflie-simulation.md).
+    double collisionRadius = 0.25;
+    double maxLead = UnitCentred::kDefaultMaxLead; ///< [m] UnitCentred
+};
+
+} // namespace swarm::formation

@@ -1,0 +1,16 @@
+# The simulated world: drones that speak CRTP, simulated mocap and radio, faults, clocks.
+find_package(ZLIB REQUIRED)
+add_library(swarm_sim STATIC
+    Clock.h SimulationSettings.h Fault.h BoundedQueue.h
+    DownlinkQueue.h DownlinkQueue.cpp
+    OnboardParameters.h OnboardParameters.cpp
+    OnboardLogging.h OnboardLogging.cpp
+    SimulatedCrazyflie.h SimulatedCrazyflie.cpp
+    SimulatedRadio.h SimulatedRadio.cpp
+    SimulatedMocap.h SimulatedMocap.cpp
+    SimulatedWorld.h SimulatedWorld.cpp)
+add_library(swarm::sim ALIAS swarm_sim)
+target_include_directories(swarm_sim PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(swarm_sim
+    PUBLIC swarm::vehicle swarm::radio swarm::mocap swarm::util
+    PRIVATE swarm::compile_options ZLIB::ZLIB)

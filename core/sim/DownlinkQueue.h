@@ -1,0 +1,30 @@
+#pragma once
+
+#include "radio/CrtpPacket.h"
+#include "sim/BoundedQueue.h"
+
+#include <cstdint>
+
+namespace swarm::sim {
+
+/// The Crazyflie's outgoing CRTP queue: what the nRF puts into the next acks. Bounded like the
+/// firmware's CRTP TX queue; a full queue drops the newest packet and counts it.
+class DownlinkQueue
+{
+public:
+    static constexpr std::size_t kCapacity = 32;
+
+    bool push(const crtp::Packet &packet);
+    /// The next ack payload: the oldest queued packet, or the nRF's empty ack 0xF3 (a null-port
+    /// header, nrf esb.c) when there is nothing to send.
+    crtp::Packet popForAck();
+
+    std::size_t size() const { return m_queue.size(); }
+    std::uint64_t dropped() const { return m_dropped; }
+
+private:
+    BoundedQueue<crtp::Packet> m_queue{kCapacity};
+    std::uint64_t m_dropped = 0;
+};
+
+} // namespace swarm::sim

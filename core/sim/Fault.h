@@ -1,0 +1,22 @@
+#pragma once
+
+namespace swarm::sim {
+
+/// A scheduled failure (thesis-era faults a ground station must survive).
+struct Fault
+{
+    enum class Kind {
+        MocapLoss,     ///< the mocap system loses drone's body from start to end
+        RadioBlackout, ///< every attempt through dongle (-1: all) is lost from start to end
+        MotorFailure,  ///< drone's motor keeps only 'value' of its thrust from start on
+        BatteryDrop,   ///< drone's battery loses the fraction 'value' of its charge at start
+    };
+    Kind kind = Kind::MocapLoss;
+    double start = 0.0; ///< s
+    double end = 0.0;   ///< s; ignored by MotorFailure and BatteryDrop (permanent)
+    int target = -1;    ///< drone index, or dongle index for RadioBlackout
+    int motor = 0;      ///< MotorFailure: 0..3 for M1..M4
+    double value = 0.0; ///< MotorFailure: remaining thrust share; BatteryDrop: charge fraction lost
+};
+
+} // namespace swarm::sim

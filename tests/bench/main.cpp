@@ -1,0 +1,75 @@
+// swarmstation-bench: timing goals live here, never in pass/fail tests (machines are noisy).
+//   swarmstation-bench sim --drones N --seconds S [--seed N] [--json]
+
+#include "BenchSim.h"
+
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QJsonDocument>
+#include <QTextStream>
+
+#include <cstdio>
+
+namespace {
+
+int fail(const QString &reason)
+{
+    QTextStream(stderr) << "swarmstation-bench: " << reason << '\n';
+    return 2;
+}
+
+void print(const QJsonObject &result, bool json)
+{
+    QTextStream out(stdout);
+    if (json) {
+        out << QJsonDocument(result).toJson(QJsonDocument::Compact) << '\n';
+        return;
+    }
+    for (auto it = result.begin(); it != result.end(); ++it)
+        out << it.key() << ": " << it.value().toVariant().toString() << '\n';
+}
+
+int runSim(const QStringList &arguments)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Simulates N hovering drones (firmware 500 Hz, physics 1 kHz, mocap, radio) and reports the real-time factor."));
+    parser.addHelpOption();
+    const QCommandLineOption drones(QStringLiteral("drones"), QStringLiteral("Number of drones (1-256)."), QStringLiteral("N"), QStringLiteral("4"));
+    const QCommandLineOption seconds(QStringLiteral("seconds"), QStringLiteral("Simulated seconds (> 0)."), QStringLiteral("S"), QStringLiteral("60"));
+    const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Random seed."), QStringLiteral("N"), QStringLiteral("1"));
+    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print one JSON object."));
+    parser.addOptions({drones, seconds, seed, json});
+    parser.process(arguments);
+
+    bool okDrones = false, okSeconds = false, okSeed = false;
+    const int n = parser.value(drones).toInt(&okDrones);
+    const double s = parser.value(seconds).toDouble(&okSeconds);
+    const qulonglong sd = parser.value(seed).toULongLong(&okSeed);
+    if (!okDrones || n < 1 || n > 256)
+        return fail(QStringLiteral("--drones: expected a whole number 1-256, got \"%1\"").arg(parser.value(drones)));
+    if (!okSeconds || !(s > 0.0))
+        return fail(QStringLiteral("--seconds: expected a number > 0, got \"%1\"").arg(parser.value(seconds)));
+    if (!okSeed)
+        return fail(QStringLiteral("--seed: expected a whole number, got \"%1\"").arg(parser.value(seed)));
+    print(swarm::bench::runSimBenchmark(n, s, sd), parser.isSet(json));
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char *argv[])
+{
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("swarmstation-bench"));
+    QStringList arguments = QCoreApplication::arguments();
+    const QString usage = QStringLiteral("usage: swarmstation-bench sim [--help] [options]");
+    if (arguments.size() < 2 || arguments.at(1) == QStringLiteral("--help") || arguments.at(1) == QStringLiteral("-h")) {
+        QTextStream(stdout) << usage << "\n  sim    real-time factor of the simulated swarm\n";
+        return arguments.size() < 2 ? 2 : 0;
+    }
+    const QString command = arguments.takeAt(1);
+    if (command == QStringLiteral("sim"))
+        return runSim(arguments);
+    return fail(QStringLiteral("unknown benchmark \"%1\"; %2").arg(command, usage));
+}

@@ -1,0 +1,221 @@
+// No heap allocation in CgmresSolver::update() (nor in the initialisations and the residual
+// query), including the rejection paths. Every malloc-family call of this executable is counted
+// while the counter is armed: glibc lets a program interpose malloc, and both operator new and
+// Eigen's aligned_malloc end in it, so this sees every heap allocation the solver could make.
+
+#include "control/CgmresSolver.h"
+
+#include "TestProblems.h"
+
+#include <QTest>
+
+#include <atomic>
+#include <cstddef>
+#include <cstdlib>
+
+#if defined(__SANITIZE_ADDRESS__)
+#define SWARM_COUNT_MALLOC 0 // ASan owns malloc; the counting test is skipped
+#else
+#define SWARM_COUNT_MALLOC 1
+#endif
+
+namespace {
+std::atomic<bool> g_armed{false};
+int *volatile g_escape = nullptr; // keeps the probe allocation from being elided
+std::atomic<long> g_allocations{0};
+} // namespace
+
+#if SWARM_COUNT_MALLOC
+namespace {
+void countAllocation()
+{
+    if (g_armed.load(std::memory_order_relaxed))
+        g_allocations.fetch_add(1, std::memory_order_relaxed);
+}
+} // namespace
+
+extern "C" {
+void *__libc_malloc(std::size_t size);
+void *__libc_calloc(std::size_t count, std::size_t size);
+void *__libc_realloc(void *pointer, std::size_t size);
+void *__libc_memalign(std::size_t alignment, std::size_t size);
+
+void *malloc(std::size_t size) noexcept
+{
+    countAllocation();
+    return __libc_malloc(size);
+}
+void *calloc(std::size_t count, std::size_t size) noexcept
+{
+    countAllocation();
+    return __libc_calloc(count, size);
+}
+void *realloc(void *pointer, std::size_t size) noexcept
+{
+    countAllocation();
+    return __libc_realloc(pointer, size);
+}
+void *aligned_alloc(std::size_t alignment, std::size_t size) noexcept
+{
+    countAllocation();
+    return __libc_memalign(alignment, size);
+}
+void *memalign(std::size_t alignment, std::size_t size) noexcept
+{
+    countAllocation();
+    return __libc_memalign(alignment, size);
+}
+int posix_memalign(void **pointer, std::size_t alignment, std::size_t size) noexcept
+{
+    countAllocation();
+    *pointer = __libc_memalign(alignment, size);
+    return *pointer != nullptr ? 0 : 12; // ENOMEM
+}
+}
+#endif
+
+using namespace swarm;
+using namespace swarm::control;
+using namespace swarm::control::test;
+
+namespace {
+
+/// Counts the heap allocations made while it lives.
+class AllocationCounter
+{
+public:
+    AllocationCounter()
+    {
+        g_allocations.store(0);
+        g_armed.store(true);
+    }
+    ~AllocationCounter() { g_armed.store(false); }
+    AllocationCounter(const AllocationCounter &) = delete;
+    AllocationCounter &operator=(const AllocationCounter &) = delete;
+    long count() const { return g_allocations.load(); }
+};
+
+CgmresSolver makeSolver(const OptimalControlProblem &problem, const CgmresSettings &settings)
+{
+    Result<CgmresSolver> created = CgmresSolver::create(problem, settings);
+    if (!created)
+        qFatal("CgmresSolver::create failed: %s", qPrintable(created.error().toString()));
+    return std::move(created).value();
+}
+
+} // namespace
+
+Q_DECLARE_METATYPE(swarm::control::WarmStart)
+
+class TestCgmresAllocation : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void init();
+    void counterSeesEigenAndNew();
+    void updateDoesNotAllocate_data();
+    void updateDoesNotAllocate();
+    void rejectionPathsDoNotAllocate();
+};
+
+void TestCgmresAllocation::init()
+{
+    if (!SWARM_COUNT_MALLOC)
+        QSKIP("malloc is owned by the sanitizer in this build");
+}
+
+void TestCgmresAllocation::counterSeesEigenAndNew()
+{
+    // Guards against a vacuous pass: the hook must see both kinds of allocation.
+    long eigen = 0, plain = 0;
+    {
+        AllocationCounter counter;
+        Eigen::VectorXd v(1000);
+        v.setZero();
+        eigen = counter.count();
+    }
+    {
+        AllocationCounter counter;
+        g_escape = new int[100];
+        plain = counter.count();
+        delete[] g_escape;
+    }
+    QVERIFY(eigen >= 1);
+    QVERIFY(plain >= 1);
+}
+
+void TestCgmresAllocation::updateDoesNotAllocate_data()
+{
+    QTest::addColumn<QString>("problemName");
+    QTest::addColumn<int>("kmax");
+    QTest::addColumn<WarmStart>("warmStart");
+
+    QTest::newRow("pendulum") << QStringLiteral("pendulum") << 5 << WarmStart::Previous;
+    QTest::newRow("double integrator (Eigen gemv)") << QStringLiteral("doubleIntegrator") << 5 << WarmStart::Previous;
+    QTest::newRow("4 drones, shifted by sample") << QStringLiteral("swarm4") << 5 << WarmStart::ShiftedBySample;
+    QTest::newRow("4 drones, shifted one block") << QStringLiteral("swarm4") << 5 << WarmStart::ShiftedOneBlock;
+    QTest::newRow("16 drones kmax 10") << QStringLiteral("swarm16") << 10 << WarmStart::Zero;
+}
+
+void TestCgmresAllocation::updateDoesNotAllocate()
+{
+    QFETCH(QString, problemName);
+    QFETCH(int, kmax);
+    QFETCH(WarmStart, warmStart);
+    const ProblemCase c = makeProblemCase(problemName);
+    CgmresSettings s;
+    s.kmax = kmax;
+    s.warmStart = warmStart;
+    s.newtonKmax = 2 * kmax;
+    CgmresSolver solver = makeSolver(*c.problem, s);
+    Eigen::VectorXd x = c.x0;
+    Eigen::VectorXd dx(c.problem->nx());
+    const Eigen::VectorXd zeroRate = Eigen::VectorXd::Zero(c.problem->nx());
+
+    long allocations = 0;
+    int trusted = 0;
+    {
+        AllocationCounter counter;
+        trusted += solver.initializeZeroHorizon(0.0, x, c.inputGuess).trusted() ? 1 : 0;
+        double t = 0.0;
+        for (int k = 0; k < 200; ++k) {
+            trusted += solver.update(t, x).trusted() ? 1 : 0;
+            c.problem->dynamics(t, x, solver.input(), dx);
+            x += s.samplingTime * dx;
+            t += s.samplingTime;
+        }
+        trusted += solver.update(t, x, zeroRate).trusted() ? 1 : 0;
+        (void)solver.initializeNewton(t, x);
+        (void)solver.optimalityResidual(t, x);
+        allocations = counter.count();
+    }
+    QCOMPARE(allocations, 0L);
+    QCOMPARE(trusted, 202);
+}
+
+void TestCgmresAllocation::rejectionPathsDoNotAllocate()
+{
+    PendulumProblem pendulum;
+    const PoisonedProblem poisoned(pendulum, Poison::HamiltonianUNaN, 0.5);
+    CgmresSolver solver = makeSolver(poisoned, CgmresSettings{});
+    const Eigen::Vector2d x0(0.3, -0.2);
+    Eigen::Vector2d bad = x0;
+    bad(1) = std::numeric_limits<double>::infinity();
+    const Eigen::VectorXd guess = Eigen::VectorXd::Zero(1); // an expression would be copied
+    int rejected = 0;
+    long allocations = 0;
+    {
+        AllocationCounter counter;
+        (void)solver.initializeZeroHorizon(0.0, x0, guess);
+        rejected += solver.update(0.0, bad).accepted() ? 0 : 1;
+        for (int k = 0; k < 100; ++k)
+            rejected += solver.update(0.01 * k, x0).accepted() ? 0 : 1;
+        allocations = counter.count();
+    }
+    QCOMPARE(allocations, 0L);
+    QVERIFY(rejected >= 2);
+}
+
+QTEST_GUILESS_MAIN(TestCgmresAllocation)
+#include "tst_cgmresallocation.moc"

@@ -1,0 +1,62 @@
+#pragma once
+
+#include "engine/HoverLoop.h"
+#include "sim/SimulatedWorld.h"
+
+#include <functional>
+#include <memory>
+
+namespace swarm::testsupport {
+
+/// n drones 0.5 m apart on the x axis, on the floor, on one dongle per 4 drones.
+inline std::vector<sim::DroneSetup> lineOfDrones(int n)
+{
+    std::vector<sim::DroneSetup> setups;
+    for (int i = 0; i < n; ++i) {
+        sim::DroneSetup s;
+        s.name = QStringLiteral("cf%1").arg(i + 1);
+        s.radioId = static_cast<std::uint8_t>(i + 1);
+        s.dongle = i / 4;
+        s.rigidBodyId = i + 1;
+        s.initialPosition = Eigen::Vector3d(0.5 * i, 0.0, 0.0);
+        setups.push_back(s);
+    }
+    return setups;
+}
+
+/// A world plus the hover loop closing the loop at 100 Hz through mocap and radio.
+struct ClosedLoop
+{
+    explicit ClosedLoop(std::vector<sim::DroneSetup> setups, const sim::SimulationSettings &settings = {})
+        : world(setups, settings), controller(rigidBodies(setups), setups.front().vehicle, setups.front().firmware.version)
+    {
+        for (std::size_t i = 0; i < setups.size(); ++i)
+            controller.setTarget(i, {setups[i].initialPosition + Eigen::Vector3d(0, 0, 1.0), true});
+    }
+
+    /// Runs control ticks every 10 ms until time t; onTick is called after each world advance.
+    void runUntil(double t, const std::function<void(double)> &onTick = {})
+    {
+        while (world.time() + 1e-9 < t) {
+            world.advanceBy(0.01);
+            if (onTick)
+                onTick(world.time());
+            if (controlling)
+                controller.tick(world.time(), world.mocap(), world.radio());
+        }
+    }
+
+    static std::vector<int> rigidBodies(const std::vector<sim::DroneSetup> &setups)
+    {
+        std::vector<int> ids;
+        for (const sim::DroneSetup &s : setups)
+            ids.push_back(s.rigidBodyId);
+        return ids;
+    }
+
+    sim::SimulatedWorld world;
+    engine::HoverLoop controller;
+    bool controlling = true;
+};
+
+} // namespace swarm::testsupport
