@@ -13,18 +13,23 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(SWARM_BUILD_TESTS "Build the Qt Test executables and benchmarks" ON)
 option(SWARM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(SWARM_BUILD_GUI "Build the Qt Widgets GUI" ON)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Network Test)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 qt_standard_project_setup()
 
 include(cmake/SwarmCompileOptions.cmake)
+if(SWARM_BUILD_TESTS)
+    enable_testing()
+endif()
 
 add_subdirectory(core)
 add_subdirectory(app)
 
+install(DIRECTORY resources/vehicles DESTINATION share/swarmstation)
+
 if(SWARM_BUILD_TESTS)
-    enable_testing()
     add_subdirectory(tests)
 endif()
+
+add_subdirectory(installer)

@@ -1,4 +1,6 @@
-# One static library per folder; the order below is the dependency order (see docs/architecture.md).
+# One static library per folder; the order below is the dependency order (docs/architecture.md).
+# core has no QObject classes: skip moc scanning.
+set(CMAKE_AUTOMOC OFF)
 add_subdirectory(util)
 add_subdirectory(vehicle)
 add_subdirectory(formation)

@@ -11,9 +11,25 @@ add_library(swarm_control STATIC
     DerivativeChecker.h DerivativeChecker.cpp
     UpdateBenchmark.h UpdateBenchmark.cpp
     ForceToAttitude.h ForceToAttitude.cpp
-    HoverPidController.h HoverPidController.cpp)
+    HoverPidController.h HoverPidController.cpp
+    FormationProblemSettings.h FormationProblemSettings.cpp
+    FormationProblem.h FormationProblem.cpp)
 add_library(swarm::control ALIAS swarm_control)
 target_include_directories(swarm_control PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(swarm_control
     PUBLIC swarm::util swarm::vehicle Eigen3::Eigen Qt6::Core
     PRIVATE swarm::compile_options)
+
+# Ipopt (Debian coinor-libipopt-dev) as the peer NLP solver of the formation OCP: the reference
+# solution of tst_formationproblem and the baseline of `swarmstation-bench mpc --solver ipopt`.
+option(SWARM_WITH_IPOPT "Build the Ipopt solver of the formation OCP (test reference, benchmark peer)" ON)
+if(SWARM_WITH_IPOPT)
+    find_package(PkgConfig REQUIRED)
+    pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+    target_sources(swarm_control PRIVATE IpoptFormationSolver.h IpoptFormationSolver.cpp)
+    # Ipopt's headers are not clean under the project's warnings: include them as system headers.
+    get_target_property(_ipopt_includes PkgConfig::IPOPT INTERFACE_INCLUDE_DIRECTORIES)
+    target_include_directories(swarm_control SYSTEM PRIVATE ${_ipopt_includes})
+    target_link_libraries(swarm_control PRIVATE PkgConfig::IPOPT)
+    target_compile_definitions(swarm_control PUBLIC SWARM_WITH_IPOPT=1)
+endif()

@@ -48,7 +48,7 @@ Status validate(const CgmresSettings &s)
     if (!positiveFinite(s.initTolerance))
         return settingError("initTolerance", "expected a positive, finite tolerance");
     if (s.zeroHorizonKmax < 0 || s.zeroHorizonKmax > 1000)
-        return settingError("zeroHorizonKmax", "expected an integer in [0, 1000] (0: nu)");
+        return settingError("zeroHorizonKmax", "expected an integer in [0, 1000] (0: min(nu, 32))");
     if (s.newtonKmax < 0 || s.newtonKmax > 100000)
         return settingError("newtonKmax", "expected an integer in [0, 100000] (0: kmax)");
     return Done{};

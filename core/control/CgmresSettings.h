@@ -6,8 +6,8 @@ namespace swarm::control {
 
 /**
  * Initial guess for the GMRES solve of U-dot in each update (the continuation's own warm start;
- * U itself is never shifted, see CgmresSolver.h). Measured on the 4-drone benchmark problem,
- * closed loop, kmax = 5 (numbers in CgmresSolver.h): Previous is the default.
+ * U itself is never shifted, see CgmresSolver.h). Measured on the toy formation problem with
+ * 4-16 drones and kmax 2-5 (table in CgmresSolver.h): Previous is the default.
  */
 enum class WarmStart {
     Zero,            ///< U-dot guess = 0
@@ -35,7 +35,7 @@ struct CgmresSettings
 
     int initMaxIterations = 50;       ///< Newton iterations of the initialisations (0: keep the guess)
     double initTolerance = 1e-6;      ///< Newton stops when ||F|| <= this
-    int zeroHorizonKmax = 0;          ///< GMRES iterations per zero-horizon Newton step; 0: nu
+    int zeroHorizonKmax = 0;          ///< GMRES iterations per zero-horizon Newton step; 0: min(nu, 32)
     int newtonKmax = 0;               ///< GMRES iterations per full-horizon Newton step; 0: kmax
 };
 

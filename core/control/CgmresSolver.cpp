@@ -9,9 +9,11 @@ namespace swarm::control {
 
 namespace {
 
+// The zero-horizon problem has only nu unknowns and its own, nu-row Krylov basis; 32 vectors
+// are plenty for its block-diagonal Hessian and keep the basis small at 64 drones (nu = 256).
 int zeroHorizonIterations(const CgmresSettings &settings, Eigen::Index nu)
 {
-    const Eigen::Index wanted = settings.zeroHorizonKmax > 0 ? settings.zeroHorizonKmax : nu;
+    const Eigen::Index wanted = settings.zeroHorizonKmax > 0 ? settings.zeroHorizonKmax : 32;
     return static_cast<int>(std::min(wanted, nu));
 }
 
@@ -21,11 +23,10 @@ int newtonIterations(const CgmresSettings &settings, Eigen::Index dimension)
     return static_cast<int>(std::min(wanted, dimension));
 }
 
-int krylovBudget(const CgmresSettings &settings, Eigen::Index nu, Eigen::Index dimension)
+int krylovBudget(const CgmresSettings &settings, Eigen::Index dimension)
 {
-    const Eigen::Index wanted = std::max({static_cast<Eigen::Index>(settings.kmax),
-                                          static_cast<Eigen::Index>(newtonIterations(settings, dimension)),
-                                          static_cast<Eigen::Index>(zeroHorizonIterations(settings, nu))});
+    const Eigen::Index wanted = std::max(static_cast<Eigen::Index>(settings.kmax),
+                                         static_cast<Eigen::Index>(newtonIterations(settings, dimension)));
     return static_cast<int>(std::min(wanted, dimension));
 }
 
@@ -52,7 +53,8 @@ CgmresSolver::CgmresSolver(const OptimalControlProblem &problem, const CgmresSet
       m_horizon(settings.finalHorizon, settings.horizonGrowthRate, 0.0),
       m_residual(problem, settings.horizonSteps),
       m_gmres(problem.nu() * settings.horizonSteps,
-              krylovBudget(settings, problem.nu(), problem.nu() * settings.horizonSteps)),
+              krylovBudget(settings, problem.nu() * settings.horizonSteps)),
+      m_zeroGmres(problem.nu(), zeroHorizonIterations(settings, problem.nu())),
       m_solution(Eigen::VectorXd::Zero(m_dimension)),
       m_solutionRate(Eigen::VectorXd::Zero(m_dimension)),
       m_trialSolution(Eigen::VectorXd::Zero(m_dimension)),
@@ -321,7 +323,7 @@ CgmresReport CgmresSolver::initializeZeroHorizon(double t0, const ConstVectorRef
             break;
         m_zeroRhs = -m_zeroResidual;
         m_zeroStep.setZero();
-        const GmresResult gmres = m_gmres.solve(m_nu, kmax, jacobianTimes, m_zeroRhs, m_zeroStep);
+        const GmresResult gmres = m_zeroGmres.solve(m_nu, kmax, jacobianTimes, m_zeroRhs, m_zeroStep);
         report.gmresInitialResidual = gmres.initialResidual;
         report.gmresResidual = gmres.finalResidual;
         report.gmresIterations += gmres.iterations;

@@ -60,7 +60,9 @@ namespace swarm::control {
  * the GMRES vectors or in the new solution, a GMRES breakdown (0/0) and ||F|| above
  * maxResidual reject the step: U and U-dot stay as they were and the status says why, so the
  * caller can fall back. An exactly zero GMRES residual (e.g. an exactly optimal guess) is not a
- * breakdown: the guess is kept.
+ * breakdown: the guess is kept. A rejection caused by U itself (RejectedResidualBound,
+ * RejectedGmresBreakdown) repeats on every later call until U changes: re-initialise with
+ * initializeNewton() (keeps the horizon) or initializeZeroHorizon() (restarts its growth).
  *
  * Memory. Every buffer is sized in create(); update(), the initialisations and
  * optimalityResidual() never allocate (tests/control/tst_cgmresallocation), provided the
@@ -68,11 +70,12 @@ namespace swarm::control {
  * ConstVectorRef is evaluated into a heap temporary). The problem is referenced, not owned,
  * and must outlive the solver. Not thread-safe: one owner thread.
  *
- * Cost (rough, tests/control/bench_cgmres, toy formation problem, N = 20, kmax = 5, median of
- * 1000 closed-loop updates on the shared 2-vCPU VM under load): 4 drones (nx 28, nu 16)
- * about 16 us at -O2 (RelWithDebInfo), 12.5 us at -O3 -march=native; about 8 F evaluations
- * make up ~70 % of it. 64 drones (nx 448, nu 256) about 1.4 ms, dominated by the toy
- * problem's O(n^2) pair loop.
+ * Cost (rough: tests/control/bench_cgmres, toy formation problem, N = 20, kmax = 5, median of
+ * 1000-2000 closed-loop updates on the shared 2-vCPU VM under a load of 4-5, so +-30 %):
+ * 4 drones (nx 28, nu 16) 16-24 us at -O2 (RelWithDebInfo), 12-17 us at -O3 -march=native;
+ * 16 drones 125 / 70 us; 64 drones (nx 448, nu 256) 0.75-1.3 / 0.7 ms, there dominated by the
+ * toy problem's O(n^2) pair loop. perf: the kmax + 3 F evaluations take ~60-65 % of an
+ * update at 4 drones, the GMRES vector work (MGS, axpys) most of the rest.
  */
 class CgmresSolver
 {
@@ -85,9 +88,11 @@ public:
     /// Restarts the horizon at t0 and solves the zero-horizon problem
     /// dH/du(t0, x0, u, phi_x(t0, x0)) = 0 by Newton-GMRES from `inputGuess` (nu values), then
     /// sets every u_i to the result and U-dot to 0. With a growing horizon (alpha > 0) this
-    /// makes F(U, x0, t0) = 0 exactly; with a fixed horizon it is only a guess (follow with
-    /// initializeNewton()). Avoid a guess that is exactly optimal for the *full* problem only
-    /// in the sense of reference §6.1: the zero-residual case is handled, not an error.
+    /// makes F(U, x0, t0) = 0 to the Newton tolerance; with a fixed horizon it is only a guess
+    /// (follow with initializeNewton()). An exactly optimal guess (the 0/0 of reference §6.1)
+    /// is fine: no Newton step, status Ok. Scale phi against L: the zero-horizon input answers
+    /// phi_x alone, and a large terminal weight gives a large u(t0) that the growing horizon
+    /// then changes fast (large ||F|| in the first updates).
     CgmresReport initializeZeroHorizon(double t0, const ConstVectorRef &x0,
                                        const ConstVectorRef &inputGuess);
 
@@ -151,7 +156,8 @@ private:
     Eigen::Index m_dimension;
     HorizonSchedule m_horizon;
     SingleShootingResidual m_residual;
-    MatrixFreeGmres m_gmres;
+    MatrixFreeGmres m_gmres;     ///< N nu rows, max(kmax, newtonKmax) + 1 vectors
+    MatrixFreeGmres m_zeroGmres; ///< nu rows, for the zero-horizon Newton steps
 
     Eigen::VectorXd m_solution;      ///< U
     Eigen::VectorXd m_solutionRate;  ///< U-dot

@@ -1,9 +1,11 @@
 # The controller engine: state estimation from mocap, control loops, safety (issue "engine").
 add_library(swarm_engine STATIC
     DroneStateEstimator.h DroneStateEstimator.cpp
+    SwarmTracker.h SwarmTracker.cpp
+    RpytOutput.h RpytOutput.cpp
     HoverLoop.h HoverLoop.cpp)
 add_library(swarm::engine ALIAS swarm_engine)
 target_include_directories(swarm_engine PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(swarm_engine
-    PUBLIC swarm::control swarm::radio swarm::mocap swarm::vehicle
+    PUBLIC swarm::control swarm::formation swarm::radio swarm::mocap swarm::vehicle
     PRIVATE swarm::compile_options)

@@ -1,8 +1,7 @@
 #pragma once
 
 #include "control/HoverPidController.h"
-#include "engine/DroneStateEstimator.h"
-#include "mocap/MocapFrame.h"
+#include "engine/SwarmTracker.h"
 #include "radio/CrtpMessages.h"
 #include "radio/RadioLink.h"
 #include "vehicle/ThrustMap.h"
@@ -36,21 +35,19 @@ public:
     void tick(double t, mocap::MocapSource &mocap, radio::RadioLink &link);
 
     const crtp::RpytSetpoint &lastSetpoint(std::size_t drone) const { return m_last.at(drone); }
-    const DroneEstimate &estimate(std::size_t drone) const { return m_estimators.at(drone).estimate(); }
-    std::size_t droneCount() const { return m_rigidBodyIds.size(); }
+    const DroneEstimate &estimate(std::size_t drone) const { return m_tracker.estimate(drone); }
+    std::size_t droneCount() const { return m_tracker.droneCount(); }
 
     static constexpr double kMaxTilt = 20.0 * 3.14159265358979323846 / 180.0; ///< firmware velocity-loop limit
 
 private:
-    std::vector<int> m_rigidBodyIds;
+    SwarmTracker m_tracker;
     vehicle::ThrustMap m_thrustMap;
     std::vector<Target> m_targets;
     std::vector<double> m_rollOverride;
-    std::vector<DroneStateEstimator> m_estimators;
     std::vector<control::HoverPidController> m_controllers;
     std::vector<crtp::RpytSetpoint> m_last;
     std::vector<bool> m_unlocked;
-    mocap::MocapFrame m_frame;
     double m_lastTick = -1.0;
 };
 

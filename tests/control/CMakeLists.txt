@@ -16,3 +16,4 @@ swarm_add_test(NAME bench_cgmres
     SOURCES bench_cgmres.cpp ToySwarmProblem.h
     LIBRARIES swarm::control
     LABELS bench)
+swarm_add_test(NAME tst_forcetoattitude SOURCES tst_forcetoattitude.cpp LIBRARIES swarm::control LABELS unit)

@@ -2,6 +2,7 @@
 // problem, horizon growth and zero-horizon initialisation, breakdown detection, settings.
 
 #include "control/CgmresSolver.h"
+#include "control/UpdateBenchmark.h"
 
 #include "TestProblems.h"
 
@@ -78,6 +79,7 @@ private slots:
     void exactlyOptimalGuessIsNotABreakdown();
     void wrongSizeIsRejected();
     void swarmClosedLoopReachesFormation();
+    void benchmarkHookRuns();
 };
 
 void TestCgmresSolver::settingsValidation_data()
@@ -526,6 +528,33 @@ void TestCgmresSolver::swarmClosedLoopReachesFormation()
     QCOMPARE(untrusted, 0);
     QVERIFY(lastResidual < 1e-3);
     QVERIFY(worstSlotError < 0.05);
+}
+
+void TestCgmresSolver::benchmarkHookRuns()
+{
+    // The hook the benchmarks call: only its bookkeeping is checked, never the times.
+    ToySwarmProblem problem(4);
+    problem.setLineToGrid();
+    CgmresSolver solver = makeSolver(problem, CgmresSettings{});
+    const Eigen::VectorXd x0 = problem.lineStart();
+    QVERIFY(solver.initializeZeroHorizon(0.0, x0, problem.hoverInput()).trusted());
+    int plantCalls = 0;
+    const UpdateTiming timing = benchmarkClosedLoop(
+        solver, x0, 0.0, 50, [&](double, const ConstVectorRef &u, Eigen::VectorXd &x) {
+            ++plantCalls;
+            Eigen::VectorXd dx(problem.nx());
+            problem.dynamics(0.0, x, u, dx);
+            x += 0.01 * dx;
+        });
+    QCOMPARE(timing.updates, 50);
+    QCOMPARE(plantCalls, 50);
+    QCOMPARE(timing.rejected, 0);
+    QCOMPARE(timing.untrusted, 0);
+    QVERIFY(timing.medianMicroseconds > 0.0);
+    QVERIFY(timing.medianMicroseconds <= timing.p99Microseconds);
+    QVERIFY(timing.p99Microseconds <= timing.maxMicroseconds);
+    QVERIFY(timing.finalState.allFinite());
+    QVERIFY(timing.maxResidual >= timing.meanResidual);
 }
 
 QTEST_GUILESS_MAIN(TestCgmresSolver)

@@ -40,27 +40,37 @@ void TestDerivativeChecker::correctGradientsPass_data()
 {
     QTest::addColumn<QString>("problemName");
     QTest::addColumn<double>("stateSpread");
+    QTest::addColumn<bool>("packed"); // drones 0.1 m apart: every collision pair active
 
-    QTest::newRow("pendulum") << QStringLiteral("pendulum") << 1.5;
-    QTest::newRow("unicycle") << QStringLiteral("unicycle") << 1.0;
-    QTest::newRow("double integrator") << QStringLiteral("doubleIntegrator") << 1.0;
-    // 3 drones packed within 0.1 m: every collision pair is active; tilt is active when the
-    // random horizontal force exceeds tan(20 deg) a_z.
-    QTest::newRow("3 drones, collision active") << QStringLiteral("swarm3") << 0.1;
-    QTest::newRow("4 drones, spread out") << QStringLiteral("swarm4") << 1.0;
+    QTest::newRow("pendulum") << QStringLiteral("pendulum") << 1.5 << false;
+    QTest::newRow("unicycle") << QStringLiteral("unicycle") << 1.0 << false;
+    QTest::newRow("double integrator") << QStringLiteral("doubleIntegrator") << 1.0 << false;
+    // Tilt is active whenever the random horizontal force exceeds tan(20 deg) a_z.
+    QTest::newRow("3 drones, collision active") << QStringLiteral("swarm3") << 0.03 << true;
+    QTest::newRow("4 drones, spread out") << QStringLiteral("swarm4") << 1.0 << false;
 }
 
 void TestDerivativeChecker::correctGradientsPass()
 {
     QFETCH(QString, problemName);
     QFETCH(double, stateSpread);
-    const ProblemCase c = makeProblemCase(problemName);
+    QFETCH(bool, packed);
+    ProblemCase c = makeProblemCase(problemName);
+    const Eigen::Index drones = c.problem->nx() / ToySwarmProblem::stateSize;
+    if (packed)
+        for (Eigen::Index i = 0; i < drones; ++i)
+            c.x0.segment(ToySwarmProblem::stateSize * i, 3) = Eigen::Vector3d(0.1 * static_cast<double>(i), 0.0, 1.0);
     const DerivativeChecker checker(*c.problem);
     std::mt19937 rng(42);
     double worst = 0.0;
     for (int point = 0; point < 8; ++point) {
         const double t = 0.37 * point;
         const Eigen::VectorXd x = c.x0 + randomVector(rng, c.problem->nx(), stateSpread);
+        if (packed) {
+            for (Eigen::Index i = 0; i < drones; ++i)
+                for (Eigen::Index j = i + 1; j < drones; ++j)
+                    QVERIFY((x.segment(7 * i, 3) - x.segment(7 * j, 3)).norm() < 0.3);
+        }
         const Eigen::VectorXd u = c.inputGuess + randomVector(rng, c.problem->nu(), 3.0);
         const Eigen::VectorXd lambda = randomVector(rng, c.problem->nx(), 2.0);
         const DerivativeCheckReport report = checker.check(t, x, u, lambda);
