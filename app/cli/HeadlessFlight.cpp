@@ -2,6 +2,7 @@
 
 #include "engine/HoverLoop.h"
 #include "sim/SimulatedWorld.h"
+#include "sim/SwarmLayout.h"
 
 #include <QJsonArray>
 
@@ -19,28 +20,12 @@ constexpr double kLandSeconds = 3.0;
 // hysteresis, so stopping the stream afterwards does not lock the Crazyflies (firmware#1297).
 constexpr double kDisarmSeconds = 2.5;
 
-std::vector<sim::DroneSetup> defaultSwarm(int drones)
-{
-    // The thesis set-up (§2): drones 0.5 m apart, four per Crazyradio, addresses E7E7E7E7xx.
-    std::vector<sim::DroneSetup> setups;
-    const int perRow = 4;
-    for (int i = 0; i < drones; ++i) {
-        sim::DroneSetup s;
-        s.name = QStringLiteral("cf%1").arg(i + 1);
-        s.radioId = static_cast<std::uint8_t>(i + 1);
-        s.dongle = i / 4;
-        s.rigidBodyId = i + 1;
-        s.initialPosition = Eigen::Vector3d(0.5 * (i % perRow), 0.5 * (i / perRow), 0.0);
-        setups.push_back(s);
-    }
-    return setups;
-}
-
 } // namespace
 
 QJsonObject flyHeadless(const HeadlessFlightOptions &options, const std::function<void(double)> &progress)
 {
-    const std::vector<sim::DroneSetup> setups = defaultSwarm(options.drones);
+    // The thesis set-up (§2): drones 0.5 m apart, four per Crazyradio.
+    const std::vector<sim::DroneSetup> setups = sim::droneGrid({options.drones, 4, 0.5, 4});
     sim::SimulationSettings settings;
     settings.seed = options.seed;
     sim::SimulatedWorld world(setups, settings);

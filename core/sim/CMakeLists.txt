@@ -8,7 +8,8 @@ add_library(swarm_sim STATIC
     SimulatedCrazyflie.h SimulatedCrazyflie.cpp
     SimulatedRadio.h SimulatedRadio.cpp
     SimulatedMocap.h SimulatedMocap.cpp
-    SimulatedWorld.h SimulatedWorld.cpp)
+    SimulatedWorld.h SimulatedWorld.cpp
+    SwarmLayout.h SwarmLayout.cpp)
 add_library(swarm::sim ALIAS swarm_sim)
 target_include_directories(swarm_sim PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(swarm_sim

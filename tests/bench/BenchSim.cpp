@@ -2,6 +2,7 @@
 
 #include "engine/HoverLoop.h"
 #include "sim/SimulatedWorld.h"
+#include "sim/SwarmLayout.h"
 
 #include <QJsonObject>
 
@@ -11,20 +12,11 @@ namespace swarm::bench {
 
 QJsonObject runSimBenchmark(int drones, double seconds, std::uint64_t seed)
 {
-    std::vector<sim::DroneSetup> setups;
+    // 100 Hz unicast RPYT per drone within a 1000 packets/s dongle budget: 8 per dongle.
+    const std::vector<sim::DroneSetup> setups = sim::droneGrid({drones, 8, 0.5, 8});
     std::vector<int> rigidBodies;
-    const int perRow = 8;
-    for (int i = 0; i < drones; ++i) {
-        sim::DroneSetup s;
-        s.name = QStringLiteral("cf%1").arg(i + 1);
-        s.radioId = static_cast<std::uint8_t>(i + 1);
-        // 100 Hz unicast RPYT per drone within a 1000 packets/s dongle budget: 8 per dongle.
-        s.dongle = i / 8;
-        s.rigidBodyId = i + 1;
-        s.initialPosition = Eigen::Vector3d(0.5 * (i % perRow), 0.5 * (i / perRow), 0.0);
-        setups.push_back(s);
+    for (const sim::DroneSetup &s : setups)
         rigidBodies.push_back(s.rigidBodyId);
-    }
     sim::SimulationSettings settings;
     settings.seed = seed;
     sim::SimulatedWorld world(setups, settings);

@@ -1,6 +1,9 @@
 // swarmstation-bench: timing goals live here, never in pass/fail tests (machines are noisy).
 //   swarmstation-bench sim --drones N --seconds S [--seed N] [--json]
+//   swarmstation-bench mpc --drones N --horizon N_grid --kmax k [--solver cgmres|ipopt] [--updates U]
+//                          [--speed-reference] [--json]
 
+#include "BenchMpc.h"
 #include "BenchSim.h"
 
 #include <QCommandLineParser>
@@ -56,6 +59,48 @@ int runSim(const QStringList &arguments)
     return 0;
 }
 
+int runMpc(const QStringList &arguments)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Closed loop of the formation MPC (line -> grid, 100 Hz) on its own model; times each solver call."));
+    parser.addHelpOption();
+    const QCommandLineOption drones(QStringLiteral("drones"), QStringLiteral("Number of drones (1-256)."), QStringLiteral("N"), QStringLiteral("4"));
+    const QCommandLineOption horizon(QStringLiteral("horizon"), QStringLiteral("Grid points N of the horizon (1-1000)."), QStringLiteral("N_grid"), QStringLiteral("20"));
+    const QCommandLineOption kmax(QStringLiteral("kmax"), QStringLiteral("GMRES iterations per update (1-100)."), QStringLiteral("k"), QStringLiteral("5"));
+    const QCommandLineOption solver(QStringLiteral("solver"), QStringLiteral("cgmres or ipopt."), QStringLiteral("name"), QStringLiteral("cgmres"));
+    const QCommandLineOption updates(QStringLiteral("updates"), QStringLiteral("Control ticks (>= 1)."), QStringLiteral("U"), QStringLiteral("1000"));
+    const QCommandLineOption speed(QStringLiteral("speed-reference"), QStringLiteral("Track a drifting grid (thesis 6.9 variant)."));
+    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print one JSON object."));
+    parser.addOptions({drones, horizon, kmax, solver, updates, speed, json});
+    parser.process(arguments);
+
+    swarm::bench::MpcBenchmarkOptions o;
+    bool ok = false;
+    o.drones = parser.value(drones).toInt(&ok);
+    if (!ok || o.drones < 1 || o.drones > 256)
+        return fail(QStringLiteral("--drones: expected a whole number 1-256, got \"%1\"").arg(parser.value(drones)));
+    o.horizonSteps = parser.value(horizon).toInt(&ok);
+    if (!ok || o.horizonSteps < 1 || o.horizonSteps > 1000)
+        return fail(QStringLiteral("--horizon: expected a whole number 1-1000, got \"%1\"").arg(parser.value(horizon)));
+    o.kmax = parser.value(kmax).toInt(&ok);
+    if (!ok || o.kmax < 1 || o.kmax > 100)
+        return fail(QStringLiteral("--kmax: expected a whole number 1-100, got \"%1\"").arg(parser.value(kmax)));
+    o.updates = parser.value(updates).toInt(&ok);
+    if (!ok || o.updates < 1)
+        return fail(QStringLiteral("--updates: expected a whole number >= 1, got \"%1\"").arg(parser.value(updates)));
+    o.solver = parser.value(solver);
+    if (o.solver != QLatin1String("cgmres") && o.solver != QLatin1String("ipopt"))
+        return fail(QStringLiteral("--solver: expected cgmres or ipopt, got \"%1\"").arg(o.solver));
+    o.speedReference = parser.isSet(speed);
+    QString error;
+    const QJsonObject result = swarm::bench::runMpcBenchmark(o, &error);
+    if (!error.isEmpty())
+        return fail(error);
+    print(result, parser.isSet(json));
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char *argv[])
@@ -63,13 +108,16 @@ int main(int argc, char *argv[])
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("swarmstation-bench"));
     QStringList arguments = QCoreApplication::arguments();
-    const QString usage = QStringLiteral("usage: swarmstation-bench sim [--help] [options]");
+    const QString usage = QStringLiteral("usage: swarmstation-bench sim|mpc [--help] [options]");
     if (arguments.size() < 2 || arguments.at(1) == QStringLiteral("--help") || arguments.at(1) == QStringLiteral("-h")) {
-        QTextStream(stdout) << usage << "\n  sim    real-time factor of the simulated swarm\n";
+        QTextStream(stdout) << usage << "\n  sim    real-time factor of the simulated swarm"
+                                 "\n  mpc    update time of the formation MPC (C/GMRES or Ipopt)\n";
         return arguments.size() < 2 ? 2 : 0;
     }
     const QString command = arguments.takeAt(1);
     if (command == QStringLiteral("sim"))
         return runSim(arguments);
+    if (command == QStringLiteral("mpc"))
+        return runMpc(arguments);
     return fail(QStringLiteral("unknown benchmark \"%1\"; %2").arg(command, usage));
 }

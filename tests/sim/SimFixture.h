@@ -2,26 +2,17 @@
 
 #include "engine/HoverLoop.h"
 #include "sim/SimulatedWorld.h"
+#include "sim/SwarmLayout.h"
 
 #include <functional>
 #include <memory>
 
 namespace swarm::testsupport {
 
-/// n drones 0.5 m apart on the x axis, on the floor, on one dongle per 4 drones.
+/// n drones 0.5 m apart on the x axis, on the floor, four per dongle.
 inline std::vector<sim::DroneSetup> lineOfDrones(int n)
 {
-    std::vector<sim::DroneSetup> setups;
-    for (int i = 0; i < n; ++i) {
-        sim::DroneSetup s;
-        s.name = QStringLiteral("cf%1").arg(i + 1);
-        s.radioId = static_cast<std::uint8_t>(i + 1);
-        s.dongle = i / 4;
-        s.rigidBodyId = i + 1;
-        s.initialPosition = Eigen::Vector3d(0.5 * i, 0.0, 0.0);
-        setups.push_back(s);
-    }
-    return setups;
+    return sim::droneGrid({n, n, 0.5, 4});
 }
 
 /// A world plus the hover loop closing the loop at 100 Hz through mocap and radio.
