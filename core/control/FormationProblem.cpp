@@ -226,13 +226,14 @@ void FormationProblem::trackingGradientX(double t, const double *x, const double
 {
     const FormationProblemSettings &s = m_settings;
     const double qp = 2.0 * s.positionWeight, qv = 2.0 * s.velocityWeight, qpsi = 2.0 * s.yawWeight;
+    // referenceState() inlined by hand: this loop runs (kmax + 3) N times per update.
+    const double *refs = m_reference.data();
     for (int i = 0; i < m_drones; ++i) {
-        const double *xi = x + kNx * i, *li = lambda + kNx * i;
+        const double *xi = x + kNx * i, *li = lambda + kNx * i, *ref = refs + kReferenceStride * i;
         double *hi = hx + kNx * i;
-        double ref[kNx];
-        referenceState(i, t, ref);
+        const double elapsed = t - ref[7];
         for (int k = 0; k < 3; ++k) {
-            hi[k] = qp * (xi[k] - ref[k]);
+            hi[k] = qp * (xi[k] - ref[k] - ref[3 + k] * elapsed);
             hi[3 + k] = qv * (xi[3 + k] - ref[3 + k]) + li[k];
         }
         hi[6] = qpsi * (xi[6] - ref[6]);

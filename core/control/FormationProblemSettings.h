@@ -26,13 +26,13 @@ struct FormationProblemSettings
     double gravity = 9.81;           ///< g [m/s^2]
 
     // Stage weights Q (on x - x_ref) and R (on u - u_hover).
-    double positionWeight = 1.0;     ///< Q_p [1/m^2 per s]
+    double positionWeight = 3.0;     ///< Q_p [1/m^2 per s]
     double velocityWeight = 1.0;     ///< Q_v
     double yawWeight = 1.0;          ///< Q_psi
     double accelerationWeight = 0.1; ///< R_a, on the specific force deviation a - g e_z (see above)
     double yawRateWeight = 0.1;      ///< R_r
     // Terminal weights S.
-    double terminalPositionWeight = 1.0; ///< S_p
+    double terminalPositionWeight = 3.0; ///< S_p
     double terminalVelocityWeight = 1.0; ///< S_v
     double terminalYawWeight = 1.0;      ///< S_psi
 

@@ -3,7 +3,9 @@ add_library(swarm_engine STATIC
     DroneStateEstimator.h DroneStateEstimator.cpp
     SwarmTracker.h SwarmTracker.cpp
     RpytOutput.h RpytOutput.cpp
-    HoverLoop.h HoverLoop.cpp)
+    ForceBiasEstimator.h ForceBiasEstimator.cpp
+    HoverLoop.h HoverLoop.cpp
+    FormationLoop.h FormationLoop.cpp)
 add_library(swarm::engine ALIAS swarm_engine)
 target_include_directories(swarm_engine PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(swarm_engine

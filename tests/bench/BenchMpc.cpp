@@ -20,6 +20,7 @@ namespace {
 using control::FormationProblem;
 constexpr int kNx = FormationProblem::kStatesPerDrone;
 constexpr int kNu = FormationProblem::kInputsPerDrone;
+constexpr double kRampSpeed = 0.5; ///< [m/s] speed of the slot references from line to grid
 
 /// Exact zero-order-hold step of p' = v, v' = a - g e_z, psi' = r.
 void plantStep(const FormationProblem &problem, const Eigen::VectorXd &u, double dt, Eigen::VectorXd &x)
@@ -69,14 +70,29 @@ QJsonObject runMpcBenchmark(const MpcBenchmarkOptions &options, QString *error)
     }
     FormationProblem problem = std::move(createdProblem).value();
 
-    // Line -> grid. With the speed reference the grid also drifts at 0.2 m/s along x.
+    // Line -> grid, both centred on the origin. Each slot reference moves from the drone's start
+    // to its grid slot in a straight line at kRampSpeed (what a mission trajectory does), so the
+    // predicted speeds stay below FormationProblemSettings::maxSpeed, the bound that pair culling
+    // relies on. A step reference across the 29 m line of 50 drones gave 11 m/s.
     const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
-    const Eigen::Vector3d drift = options.speedReference ? Eigen::Vector3d(0.2, 0.0, 0.0) : Eigen::Vector3d::Zero();
+    std::vector<Eigen::Vector3d> starts, goals;
     Eigen::VectorXd x = Eigen::VectorXd::Zero(problem.nx());
     for (int i = 0; i < n; ++i) {
-        problem.setReference(i, Eigen::Vector3d(i % side, i / side, 1.0), drift, 0.0, 0.0);
-        FormationProblem::packState(i, Eigen::Vector3d(0.6 * i, -0.5, 0.5), Eigen::Vector3d::Zero(), 0.0, x);
+        starts.emplace_back(0.6 * (i - 0.5 * (n - 1)), -0.5, 0.5);
+        goals.emplace_back((i % side) - 0.5 * (side - 1), (i / side) - 0.5 * ((n - 1) / side), 1.0);
+        FormationProblem::packState(i, starts.back(), Eigen::Vector3d::Zero(), 0.0, x);
     }
+    const auto setReferences = [&](double time) {
+        for (int i = 0; i < n; ++i) {
+            const Eigen::Vector3d path = goals[i] - starts[i];
+            const double length = path.norm(), travelled = kRampSpeed * time;
+            if (travelled >= length)
+                problem.setReference(i, goals[i], Eigen::Vector3d::Zero(), 0.0, time);
+            else
+                problem.setReference(i, starts[i] + travelled / length * path, kRampSpeed / length * path, 0.0, time);
+        }
+    };
+    setReferences(0.0);
 
     control::CgmresSettings cgmresSettings;
     cgmresSettings.horizonSteps = options.horizonSteps;
@@ -123,6 +139,7 @@ QJsonObject runMpcBenchmark(const MpcBenchmarkOptions &options, QString *error)
     long long ipoptIterations = 0;
     for (int k = 0; k < options.updates; ++k) {
         const auto start = std::chrono::steady_clock::now();
+        setReferences(t);
         problem.updateNeighbours(x);
         if (!useIpopt) {
             const control::CgmresReport report = cgmres.update(t, x);
@@ -154,11 +171,11 @@ QJsonObject runMpcBenchmark(const MpcBenchmarkOptions &options, QString *error)
 
     double slotError = 0.0;
     for (int i = 0; i < n; ++i)
-        slotError = std::max(slotError, (x.segment<3>(kNx * i) - problem.referencePosition(i, t)).norm());
+        slotError = std::max(slotError, (x.segment<3>(kNx * i) - goals[i]).norm());
     double mean = 0.0;
     for (double m : micros)
         mean += m;
-    mean /= std::max<std::size_t>(1, micros.size());
+    mean /= static_cast<double>(std::max<std::size_t>(1, micros.size()));
 
     QJsonObject result;
     result[QStringLiteral("benchmark")] = QStringLiteral("mpc");

@@ -13,13 +13,14 @@ struct MpcBenchmarkOptions
     int kmax = 5;                   ///< GMRES iterations per update (C/GMRES only)
     int updates = 1000;             ///< control ticks at 100 Hz
     QString solver = QStringLiteral("cgmres"); ///< "cgmres" or "ipopt"
-    bool speedReference = false;    ///< thesis §6.9 variant
+    bool speedReference = false;    ///< thesis §6.9 variant: the ramp's velocity is tracked too
 };
 
 /**
  * Closed loop of the formation OCP (control::FormationProblem) on its own model: drones start at
  * rest on a line 0.6 m apart at z = 0.5 and fly to a 1 m grid at z = 1 (reference/cgmres-mpc.md
- * §5), 100 Hz, the plant integrated exactly (zero-order hold). Each tick times the neighbour-list
+ * §5) along slot references ramping at 0.5 m/s, 100 Hz, the plant integrated exactly
+ * (zero-order hold). Each tick times the neighbour-list
  * rebuild plus the solver call: C/GMRES update(), or Ipopt solving the same discretised OCP
  * (same N and horizon schedule T(t)) from the previous solution. Returns median_us, p99_us,
  * mean_residual, rejected, closed_loop_cost (sum over ticks of dt_s L(t, x, u) with the problem's

@@ -17,3 +17,7 @@ swarm_add_test(NAME bench_cgmres
     LIBRARIES swarm::control
     LABELS bench)
 swarm_add_test(NAME tst_forcetoattitude SOURCES tst_forcetoattitude.cpp LIBRARIES swarm::control LABELS unit)
+swarm_add_test(NAME tst_formationproblem
+    SOURCES tst_formationproblem.cpp
+    LIBRARIES swarm::control
+    LABELS unit)

@@ -4,6 +4,7 @@
 // Eigen's aligned_malloc end in it, so this sees every heap allocation the solver could make.
 
 #include "control/CgmresSolver.h"
+#include "control/FormationProblem.h"
 
 #include "TestProblems.h"
 
@@ -117,6 +118,8 @@ private slots:
     void updateDoesNotAllocate_data();
     void updateDoesNotAllocate();
     void rejectionPathsDoNotAllocate();
+    void formationProblemDoesNotAllocate_data();
+    void formationProblemDoesNotAllocate();
 };
 
 void TestCgmresAllocation::init()
@@ -215,6 +218,53 @@ void TestCgmresAllocation::rejectionPathsDoNotAllocate()
     }
     QCOMPARE(allocations, 0L);
     QVERIFY(rejected >= 2);
+}
+
+void TestCgmresAllocation::formationProblemDoesNotAllocate_data()
+{
+    QTest::addColumn<bool>("speedReference");
+    QTest::newRow("no speed reference") << false;
+    QTest::newRow("speed reference") << true;
+}
+
+// The per-tick calls of the closed loop on the real formation problem: references, neighbour
+// list rebuild (culling on, pairs entering and leaving), solver update.
+void TestCgmresAllocation::formationProblemDoesNotAllocate()
+{
+    QFETCH(bool, speedReference);
+    FormationProblemSettings ps;
+    ps.speedReference = speedReference;
+    ps.maxSpeed = 0.2; // small radius, so the list changes as the drones move
+    Result<FormationProblem> created = FormationProblem::create(9, ps);
+    QVERIFY(created.ok());
+    FormationProblem problem = std::move(created).value();
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(problem.nx());
+    for (int i = 0; i < 9; ++i)
+        FormationProblem::packState(i, Eigen::Vector3d(0.6 * i, -0.5, 0.5), Eigen::Vector3d::Zero(), 0.0, x);
+    CgmresSolver solver = makeSolver(problem, CgmresSettings{});
+    const Eigen::VectorXd hover = problem.hoverInput();
+    Eigen::VectorXd dx(problem.nx());
+    long allocations = 0;
+    int accepted = 0;
+    {
+        AllocationCounter counter;
+        double t = 0.0;
+        for (int i = 0; i < 9; ++i)
+            problem.setReference(i, Eigen::Vector3d(i % 3, i / 3, 1.0), Eigen::Vector3d(0.1, 0.0, 0.0), 0.2, t);
+        problem.updateNeighbours(x);
+        accepted += solver.initializeZeroHorizon(t, x, hover).accepted() ? 1 : 0;
+        for (int k = 0; k < 200; ++k) {
+            problem.updateNeighbours(x);
+            accepted += solver.update(t, x).accepted() ? 1 : 0;
+            problem.dynamics(t, x, solver.input(), dx);
+            x += CgmresSettings{}.samplingTime * dx;
+            t += CgmresSettings{}.samplingTime;
+        }
+        allocations = counter.count();
+    }
+    QCOMPARE(allocations, 0L);
+    QCOMPARE(accepted, 201);
+    QVERIFY(problem.neighbourPairCount() < problem.totalPairCount());
 }
 
 QTEST_GUILESS_MAIN(TestCgmresAllocation)

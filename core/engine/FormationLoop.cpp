@@ -1,0 +1,108 @@
+#include "engine/FormationLoop.h"
+
+#include "engine/RpytOutput.h"
+
+#include <chrono>
+#include <limits>
+
+namespace swarm::engine {
+
+namespace {
+constexpr double kDefaultPeriod = 0.01;
+}
+
+Result<std::unique_ptr<FormationLoop>> FormationLoop::create(std::vector<int> rigidBodyIds,
+    const vehicle::VehicleParameters &vehicle, vehicle::FirmwareVersion firmware, const Settings &settings,
+    std::unique_ptr<formation::ReferenceGenerator> formation)
+{
+    const int drones = static_cast<int>(rigidBodyIds.size());
+    if (!formation || formation->droneCount() != drones)
+        return makeError(QStringLiteral("formation"),
+            QStringLiteral("expected a formation for %1 drones").arg(drones));
+    Result<control::FormationProblem> problem = control::FormationProblem::create(drones, settings.problem);
+    if (!problem)
+        return problem.error();
+    std::unique_ptr<FormationLoop> loop(
+        new FormationLoop(std::move(rigidBodyIds), vehicle, firmware, settings, std::move(problem).value(), std::move(formation)));
+    Result<control::CgmresSolver> solver = control::CgmresSolver::create(loop->m_problem, settings.solver);
+    if (!solver)
+        return solver.error();
+    loop->m_solver = std::make_unique<control::CgmresSolver>(std::move(solver).value());
+    return loop;
+}
+
+FormationLoop::FormationLoop(std::vector<int> rigidBodyIds, const vehicle::VehicleParameters &vehicle,
+    vehicle::FirmwareVersion firmware, const Settings &settings, control::FormationProblem problem,
+    std::unique_ptr<formation::ReferenceGenerator> formation)
+    : m_tracker(std::move(rigidBodyIds)), m_thrustMap(vehicle, firmware), m_problem(std::move(problem)),
+      m_formation(std::move(formation)), m_swarm(m_tracker.droneCount()), m_references(m_tracker.droneCount()),
+      m_fallback(m_tracker.droneCount(), control::HoverPidController(vehicle.mass)),
+      m_bias(m_tracker.droneCount(), ForceBiasEstimator(vehicle.mass, settings.biasGain, 1.0, settings.biasRadius)), m_last(m_tracker.droneCount()),
+      m_state(m_problem.nx())
+{
+}
+
+void FormationLoop::measure()
+{
+    m_tick.maxSlotError = 0.0;
+    m_tick.minPairDistance = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < m_swarm.size(); ++i) {
+        const DroneEstimate &e = m_tracker.estimate(i);
+        m_swarm[i] = {e.position, e.velocity, e.yaw};
+        control::FormationProblem::packState(static_cast<int>(i), e.position, e.velocity, e.yaw, m_state);
+    }
+    m_formation->references(m_swarm, m_mission, m_references);
+    for (std::size_t i = 0; i < m_swarm.size(); ++i) {
+        m_tick.maxSlotError = std::max(m_tick.maxSlotError, (m_swarm[i].position - m_references[i].position).norm());
+        for (std::size_t j = i + 1; j < m_swarm.size(); ++j)
+            m_tick.minPairDistance = std::min(m_tick.minPairDistance, (m_swarm[i].position - m_swarm[j].position).norm());
+    }
+}
+
+const FormationTick &FormationLoop::tick(double t, mocap::MocapSource &mocap, radio::RadioLink &link)
+{
+    const double dt = m_lastTick < 0.0 ? kDefaultPeriod : t - m_lastTick;
+    m_lastTick = t;
+    m_tracker.refresh(mocap);
+    measure();
+    for (std::size_t i = 0; i < m_references.size(); ++i)
+        m_problem.setReference(static_cast<int>(i), m_references[i].position, m_references[i].velocity, m_mission.yaw, t);
+    m_problem.updateNeighbours(m_state);
+
+    const auto start = std::chrono::steady_clock::now();
+    if (!m_initialised) {
+        m_tick.report = m_solver->initializeZeroHorizon(t, m_state, m_problem.hoverInput());
+        m_initialised = m_tick.report.accepted();
+    }
+    if (m_initialised)
+        m_tick.report = m_solver->update(t, m_state);
+    m_tick.solveMicroseconds = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+
+    m_tick.fallback = !m_tick.report.accepted();
+    if (m_tick.fallback) {
+        ++m_rejected;
+        m_initialised = false; // start again from the measured state on the next tick
+    } else if (!m_tick.report.trusted()) {
+        ++m_untrusted;
+    }
+
+    const control::ConstVectorRef u = m_solver->input();
+    for (std::size_t i = 0; i < m_references.size(); ++i) {
+        const DroneEstimate &e = m_tracker.estimate(i);
+        const int drone = static_cast<int>(i);
+        Eigen::Vector3d force;
+        double yawRate = 0.0;
+        if (m_tick.fallback) {
+            force = m_fallback[i].update(e.position, e.velocity, m_references[i].position, m_references[i].velocity, dt);
+        } else {
+            m_fallback[i].reset();
+            force = m_problem.force(u, drone) + m_bias[i].update(m_references[i].position - e.position, dt);
+            yawRate = m_problem.yawRate(u, drone);
+        }
+        m_last[i] = rpytForForce(force, e.yaw, yawRate, m_problem.settings().maxTilt, m_thrustMap);
+        link.send(drone, crtp::encode(crtp::UplinkMessage{m_last[i]}));
+    }
+    return m_tick;
+}
+
+} // namespace swarm::engine

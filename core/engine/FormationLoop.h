@@ -1,0 +1,92 @@
+#pragma once
+
+#include "control/CgmresSolver.h"
+#include "control/FormationProblem.h"
+#include "control/HoverPidController.h"
+#include "engine/ForceBiasEstimator.h"
+#include "engine/SwarmTracker.h"
+#include "formation/ReferenceGenerator.h"
+#include "radio/CrtpMessages.h"
+#include "radio/RadioLink.h"
+#include "vehicle/ThrustMap.h"
+
+#include <memory>
+#include <vector>
+
+namespace swarm::engine {
+
+/// What one tick of the formation loop did, for logging and tests.
+struct FormationTick
+{
+    control::CgmresReport report;
+    bool fallback = false;       ///< the solver's step was rejected: per-drone PID this tick
+    double maxSlotError = 0.0;   ///< m, largest distance of a drone from its reference
+    double minPairDistance = 0.0; ///< m, smallest distance between two drones (measured)
+    double solveMicroseconds = 0.0;
+};
+
+/// The centralized formation controller in the loop (thesis §4.2, §4.4, §5.2): newest mocap
+/// frame -> per-drone estimates -> formation references (taxonomy) -> one C/GMRES update for the
+/// whole swarm -> forces -> RPYT per drone over the RadioLink. The drones must already fly (take
+/// off happens with the hover loop). A slow per-drone integral (ForceBiasEstimator) makes the
+/// tracking offset-free. When the solver rejects a step, that tick falls back to a
+/// per-drone PID towards each reference and the solver is re-initialised from the measured state.
+class FormationLoop
+{
+public:
+    struct Settings
+    {
+        control::FormationProblemSettings problem;
+        control::CgmresSettings solver;
+        /// ForceBiasEstimator gains [1/s^3] per axis and radius [m]; zero gains turn it off.
+        Eigen::Vector3d biasGain = Eigen::Vector3d(0.0, 0.0, 6.0);
+        double biasRadius = 0.05;
+        // z only by default: the simulated drones hover 1 cm low under the MPC (thrust-map
+        // quantisation and battery-compensation lag); an x-y integral winds up on the approach and
+        // overshoots (measured: 1.8 cm). Real drones with roll/pitch trim may want 0.2-0.5 there.
+
+    };
+
+    /// The loop keeps references into itself (the solver into the problem), hence a unique_ptr.
+    static Result<std::unique_ptr<FormationLoop>> create(std::vector<int> rigidBodyIds,
+        const vehicle::VehicleParameters &vehicle, vehicle::FirmwareVersion firmware, const Settings &settings,
+        std::unique_ptr<formation::ReferenceGenerator> formation);
+
+    /// Changes the formation in flight; the collision penalty keeps the drones apart on the way.
+    void setFormation(std::unique_ptr<formation::ReferenceGenerator> formation) { m_formation = std::move(formation); }
+    void setMission(const formation::MissionReference &mission) { m_mission = mission; }
+
+    const FormationTick &tick(double t, mocap::MocapSource &mocap, radio::RadioLink &link);
+
+    const formation::SlotReference &reference(std::size_t drone) const { return m_references.at(drone); }
+    const DroneEstimate &estimate(std::size_t drone) const { return m_tracker.estimate(drone); }
+    const crtp::RpytSetpoint &lastSetpoint(std::size_t drone) const { return m_last.at(drone); }
+    std::uint64_t rejectedSteps() const { return m_rejected; }
+    std::uint64_t untrustedSteps() const { return m_untrusted; }
+
+private:
+    FormationLoop(std::vector<int> rigidBodyIds, const vehicle::VehicleParameters &vehicle,
+        vehicle::FirmwareVersion firmware, const Settings &settings, control::FormationProblem problem,
+        std::unique_ptr<formation::ReferenceGenerator> formation);
+
+    void measure();
+
+    SwarmTracker m_tracker;
+    vehicle::ThrustMap m_thrustMap;
+    control::FormationProblem m_problem;
+    std::unique_ptr<control::CgmresSolver> m_solver;
+    std::unique_ptr<formation::ReferenceGenerator> m_formation;
+    formation::MissionReference m_mission;
+    std::vector<formation::DroneState> m_swarm;
+    std::vector<formation::SlotReference> m_references;
+    std::vector<control::HoverPidController> m_fallback;
+    std::vector<ForceBiasEstimator> m_bias;
+    std::vector<crtp::RpytSetpoint> m_last;
+    Eigen::VectorXd m_state;
+    FormationTick m_tick;
+    bool m_initialised = false;
+    double m_lastTick = -1.0;
+    std::uint64_t m_rejected = 0, m_untrusted = 0;
+};
+
+} // namespace swarm::engine
