@@ -108,6 +108,19 @@ private slots:
         QVERIFY(loop.world.drone(0).batteryVoltage() < loop.world.drone(1).batteryVoltage() - 0.1);
     }
 
+    void realTimePacerKeepsToTheWallClock()
+    {
+        // At ten times real time, 0.5 s of flight may not finish before 50 ms of wall time: the
+        // pacer waits for the wall clock (a lower bound only; an upper one would be a timing test).
+        sim::SimulatedWorld world(lineOfDrones(2), {});
+        sim::RealTimePacer pacer(world, 10.0);
+        const sim::SteadyClock wall;
+        for (int i = 1; i <= 50; ++i)
+            pacer.advanceTo(0.01 * i);
+        QVERIFY(std::abs(world.time() - 0.5) < 1e-9);
+        QVERIFY(wall.now() >= 0.05 - 1e-3);
+    }
+
     void faultValidation_data()
     {
         QTest::addColumn<int>("kind");
