@@ -37,6 +37,7 @@ SimulatedCrazyflie::SimulatedCrazyflie(const DroneSetup &setup, const OnboardSen
       m_dynamics(setup.vehicle, m_thrustMap), m_firmware(setup.vehicle, setup.firmware),
       m_battery(setup.vehicle, setup.initialCharge), m_random(seed), m_gyroNoise(0.0, sensors.gyroNoise)
 {
+    m_lowVoltageParameter = m_parameters.idOf("pm", "lowVoltage");
     m_state.body.position = setup.initialPosition;
     m_state.body.euler.z() = setup.initialYaw;
     m_batteryVoltage = m_battery.terminalVoltage(setup.vehicle.batteryIdleCurrent);
@@ -138,7 +139,7 @@ void SimulatedCrazyflie::stepFirmware(double t)
     }
     m_actuators.duty = m_firmware.step(estimate, m_batteryVoltage, t);
 
-    const float lowVoltage = readFloat(m_parameters.find("pm", "lowVoltage")->value);
+    const float lowVoltage = readFloat(m_parameters.entry(m_lowVoltageParameter).value);
     if (m_firmware.filteredBatteryVoltage() < lowVoltage) {
         if (m_lowVoltageSince < 0.0)
             m_lowVoltageSince = t;

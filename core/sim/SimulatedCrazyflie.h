@@ -82,6 +82,7 @@ private:
     vehicle::ActuatorInput m_actuators;
     double m_batteryVoltage = 0.0;
     double m_lowVoltageSince = -1.0;
+    int m_lowVoltageParameter = -1; ///< id of pm.lowVoltage, looked up once
 
     OnboardParameters m_parameters;
     OnboardLogging m_logging;

@@ -1,0 +1,27 @@
+#pragma once
+
+#include "control/CgmresSettings.h"
+#include "control/FormationProblemSettings.h"
+
+#include <Eigen/Core>
+
+namespace swarm::mission {
+
+enum class ControllerKind {
+    CentralizedMpc, ///< one C/GMRES formation MPC for the whole swarm (thesis §4.4), the default
+    HoverPid,       ///< per-drone position PID towards each slot, no coupling (fallback, tests)
+};
+
+/// The formation controller of a mission and its parameters ("controller" in docs/missions.md).
+/// The fields mirror engine::FormationLoop::Settings; the mission layer does not depend on the
+/// engine, so the engine copies them over.
+struct ControllerSettings
+{
+    ControllerKind kind = ControllerKind::CentralizedMpc;
+    control::CgmresSettings cgmres;
+    control::FormationProblemSettings problem;
+    Eigen::Vector3d biasGain = Eigen::Vector3d(0.0, 0.0, 6.0); ///< [1/s^3] ForceBiasEstimator per axis
+    double biasRadius = 0.05;                                   ///< [m]
+};
+
+} // namespace swarm::mission

@@ -1,0 +1,37 @@
+#pragma once
+
+#include "mission/ControllerSettings.h"
+#include "mission/Phase.h"
+#include "sim/Fault.h"
+
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+
+namespace swarm::mission {
+
+// The names used in mission files for the enumerations (docs/missions.md). Parsing is exact
+// (case-sensitive): a file has one spelling per value, so the written file round-trips.
+
+QString phaseKindName(Phase::Kind kind);
+std::optional<Phase::Kind> phaseKindFromName(const QString &name);
+QStringList phaseKindNames();
+
+QString trajectoryKindName(TrajectoryKind kind);
+std::optional<TrajectoryKind> trajectoryKindFromName(const QString &name);
+QStringList trajectoryKindNames();
+
+QString controllerKindName(ControllerKind kind);
+std::optional<ControllerKind> controllerKindFromName(const QString &name);
+QStringList controllerKindNames();
+
+QString faultKindName(sim::Fault::Kind kind);
+std::optional<sim::Fault::Kind> faultKindFromName(const QString &name);
+QStringList faultKindNames();
+
+QString warmStartName(control::WarmStart warmStart);
+std::optional<control::WarmStart> warmStartFromName(const QString &name);
+QStringList warmStartNames();
+
+} // namespace swarm::mission
