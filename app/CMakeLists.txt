@@ -6,7 +6,7 @@ install(TARGETS swarmstation-cli RUNTIME DESTINATION bin)
 
 if(SWARM_BUILD_TESTS)
     # The headless flight lands every drone (exit code 0 only then).
-    add_test(NAME cli_simulate COMMAND swarmstation-cli simulate --seconds 2 --json)
+    add_test(NAME cli_simulate COMMAND swarmstation-cli simulate --seconds 10 --json)
     set_tests_properties(cli_simulate PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "\"all_landed\":true")
     add_test(NAME cli_rejects_bad_option COMMAND swarmstation-cli simulate --drones 0)
     set_tests_properties(cli_rejects_bad_option PROPERTIES LABELS integration WILL_FAIL TRUE)

@@ -9,6 +9,7 @@ namespace swarm::engine {
 
 namespace {
 constexpr double kDefaultPeriod = 0.01;
+constexpr double kMaxGap = 0.1; // s between ticks before the loop counts as resumed
 }
 
 HoverLoop::HoverLoop(std::vector<int> rigidBodyIds, const vehicle::VehicleParameters &vehicle,
@@ -22,8 +23,14 @@ HoverLoop::HoverLoop(std::vector<int> rigidBodyIds, const vehicle::VehicleParame
 
 void HoverLoop::tick(double t, mocap::MocapSource &mocap, radio::RadioLink &link)
 {
-    const double dt = m_lastTick < 0.0 ? kDefaultPeriod : t - m_lastTick;
+    // After a pause (another loop flew the drones) the integrals restart from zero.
+    const bool resumed = m_lastTick >= 0.0 && t - m_lastTick > kMaxGap;
+    const double dt = m_lastTick < 0.0 || resumed ? kDefaultPeriod : t - m_lastTick;
     m_lastTick = t;
+    if (resumed) {
+        for (control::HoverPidController &controller : m_controllers)
+            controller.reset();
+    }
     m_tracker.refresh(mocap);
     for (std::size_t i = 0; i < m_tracker.droneCount(); ++i) {
         crtp::RpytSetpoint sp; // zero thrust: the first packet unlocks the RPYT thrust lock

@@ -1,0 +1,56 @@
+#include "log/RunRecords.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace swarm::log {
+
+const char *flightStateName(FlightState state)
+{
+    switch (state) {
+    case FlightState::Idle: return "idle";
+    case FlightState::Armed: return "armed";
+    case FlightState::TakingOff: return "taking_off";
+    case FlightState::Hovering: return "hovering";
+    case FlightState::Formation: return "formation";
+    case FlightState::Landing: return "landing";
+    case FlightState::Landed: return "landed";
+    case FlightState::Emergency: return "emergency";
+    }
+    return "unknown";
+}
+
+const char *runStatusName(RunStatus status)
+{
+    switch (status) {
+    case RunStatus::Running: return "running";
+    case RunStatus::Finished: return "finished";
+    case RunStatus::Aborted: return "aborted";
+    }
+    return "unknown";
+}
+
+std::optional<RunStatus> runStatusFromName(const QString &name)
+{
+    for (RunStatus status : {RunStatus::Running, RunStatus::Finished, RunStatus::Aborted}) {
+        if (name == QLatin1String(runStatusName(status)))
+            return status;
+    }
+    return std::nullopt;
+}
+
+RadioPacketRecord RadioPacketRecord::make(double t, int drone, PacketDirection direction, const void *data,
+                                          std::size_t size)
+{
+    RadioPacketRecord packet;
+    packet.t = t;
+    packet.drone = drone;
+    packet.direction = direction;
+    const std::size_t kept = std::min(size, maxBytes);
+    packet.size = static_cast<std::uint8_t>(kept);
+    if (kept > 0)
+        std::memcpy(packet.bytes.data(), data, kept);
+    return packet;
+}
+
+} // namespace swarm::log
