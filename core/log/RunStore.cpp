@@ -31,7 +31,6 @@ Status RunStore::open(const QString &path)
     if (!status) {
         m_thread.join();
         noteError(status.error());
-        qCWarning(lcLog).noquote() << status.error().toString();
     }
     return status;
 }
@@ -247,7 +246,7 @@ Result<qint64> RunStore::startRun(const RunInfo &info, const std::vector<DroneIn
         m_options.busyTimeout * 4 + std::chrono::milliseconds(1000));
     if (id)
         m_currentRun.store(id.value(), std::memory_order_release);
-    else
+    else if (isOpen())
         noteError(id.error());
     return id;
 }

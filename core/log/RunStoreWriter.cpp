@@ -54,6 +54,13 @@ Status RunStoreWriter::configure(std::chrono::milliseconds busyTimeout)
     // lose the last transactions, never corrupt the file.
     if (auto sync = m_db.exec("PRAGMA synchronous = NORMAL", QStringLiteral("setting synchronous")); !sync)
         return sync;
+    // 16 MiB page cache and a checkpoint every ~16 MiB of WAL: fewer, larger checkpoints keep the
+    // writer above 200k rows/s (docs/run-store.md, Performance).
+    if (auto cache = m_db.exec("PRAGMA cache_size = -16384", QStringLiteral("setting the page cache")); !cache)
+        return cache;
+    if (auto checkpoint = m_db.exec("PRAGMA wal_autocheckpoint = 4096", QStringLiteral("setting the checkpoint interval"));
+        !checkpoint)
+        return checkpoint;
     return m_db.exec("PRAGMA foreign_keys = ON", QStringLiteral("enabling foreign keys"));
 }
 

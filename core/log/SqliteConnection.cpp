@@ -60,8 +60,8 @@ int SqliteStatement::step() { return sqlite3_step(m_stmt); }
 
 void SqliteStatement::reset()
 {
+    // No sqlite3_clear_bindings: every caller binds every parameter, and the hot path is ~200k rows/s.
     sqlite3_reset(m_stmt);
-    sqlite3_clear_bindings(m_stmt);
 }
 
 double SqliteStatement::columnDouble(int column) const { return sqlite3_column_double(m_stmt, column); }

@@ -56,7 +56,7 @@ JsonObjectReader::JsonObjectReader(JsonContext &context, const QJsonValue &value
         m_context.fail(m_path, QStringLiteral("expected an object, got %1").arg(jsonTypeName(value)));
 }
 
-void JsonObjectReader::allowOnly(const QStringList &keys)
+void JsonObjectReader::allowOnly(const QStringList &keys, const QString &note)
 {
     for (auto it = m_object.constBegin(); it != m_object.constEnd(); ++it) {
         if (it.key() == QStringLiteral("comment")) {
@@ -65,8 +65,9 @@ void JsonObjectReader::allowOnly(const QStringList &keys)
             continue;
         }
         if (!keys.contains(it.key())) {
-            m_context.fail(path(it.key()), QStringLiteral("unknown field; expected one of: %1")
-                                               .arg(keys.join(QStringLiteral(", "))));
+            m_context.fail(path(it.key()), QStringLiteral("unknown field; expected one of: %1%2")
+                                               .arg(keys.join(QStringLiteral(", ")),
+                                                   note.isEmpty() ? QString() : QStringLiteral(" (") + note + QLatin1Char(')')));
             return;
         }
     }

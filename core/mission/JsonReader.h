@@ -46,8 +46,9 @@ public:
     /// `value` must be an object, else the context fails and the reader reads an empty object.
     JsonObjectReader(JsonContext &context, const QJsonValue &value, QString path);
 
-    /// Fails on the first key not in `keys`, listing the expected ones.
-    void allowOnly(const QStringList &keys);
+    /// Fails on the first key not in `keys`, listing the expected ones; `note` says why the list
+    /// is what it is ("for taxonomy 'virtual-structure'").
+    void allowOnly(const QStringList &keys, const QString &note = {});
 
     bool has(const QString &key) const { return m_object.contains(key); }
     /// The path of a field of this object: "<path>.<key>".

@@ -95,7 +95,7 @@ DroneEntry readDrone(JsonContext &ctx, const QJsonValue &value, const QString &p
     }
     if (!r.has(QStringLiteral("rigidBodyId")))
         ctx.fail(r.path(QStringLiteral("rigidBodyId")), QStringLiteral("missing required field; expected an integer >= 1"));
-    drone.rigidBodyId = static_cast<int>(r.integer(QStringLiteral("rigidBodyId"), 1, std::numeric_limits<int>::min(), kMaxInt));
+    drone.rigidBodyId = static_cast<int>(r.integer(QStringLiteral("rigidBodyId"), 1, 1, kMaxInt));
     drone.initialPosition = r.vector3(QStringLiteral("initialPosition"), Eigen::Vector3d::Zero(), true);
     drone.initialYaw = r.number(QStringLiteral("initialYaw"), 0.0);
     readVehicle(r, drone);
@@ -190,7 +190,7 @@ formation::FormationSpec readFormation(JsonContext &ctx, const QJsonValue &value
         allowed << QStringLiteral("anchors");
     if (spec.taxonomy == Taxonomy::UnitCentred)
         allowed << QStringLiteral("maxLead");
-    r.allowOnly(allowed);
+    r.allowOnly(allowed, QStringLiteral("for shape '%1' and taxonomy '%2'").arg(shapeName, taxonomyName));
 
     spec.shape.spacing = r.number(QStringLiteral("spacing"), spec.shape.spacing);
     spec.shape.rotation = r.number(QStringLiteral("rotation"), 0.0);
@@ -199,11 +199,11 @@ formation::FormationSpec readFormation(JsonContext &ctx, const QJsonValue &value
     spec.collisionRadius = r.number(QStringLiteral("collisionRadius"), spec.collisionRadius);
     spec.maxLead = r.number(QStringLiteral("maxLead"), spec.maxLead);
     if (*kind == formation::ShapeKind::Custom) {
-        const QJsonArray slots = r.array(QStringLiteral("slots"), true);
-        for (qsizetype i = 0; i < slots.size() && !ctx.failed(); ++i) {
+        const QJsonArray slotArray = r.array(QStringLiteral("slots"), true);
+        for (qsizetype i = 0; i < slotArray.size() && !ctx.failed(); ++i) {
             const QString slotPath = elementPath(r.path(QStringLiteral("slots")), i);
-            const QJsonArray xyz = slots.at(i).toArray();
-            if (!slots.at(i).isArray() || xyz.size() != 3) {
+            const QJsonArray xyz = slotArray.at(i).toArray();
+            if (!slotArray.at(i).isArray() || xyz.size() != 3) {
                 ctx.fail(slotPath, QStringLiteral("expected an array of 3 numbers [x, y, z] in metres"));
                 break;
             }
@@ -329,17 +329,17 @@ Trajectory readTrajectory(JsonContext &ctx, const QJsonValue &value, const QStri
     t.kind = *parsed;
     switch (t.kind) {
     case TrajectoryKind::Line:
-        r.allowOnly({QStringLiteral("kind"), QStringLiteral("end")});
+        r.allowOnly({QStringLiteral("kind"), QStringLiteral("end")}, QStringLiteral("for a line"));
         t.end = r.vector3(QStringLiteral("end"), t.end, true);
         break;
     case TrajectoryKind::Circle:
-        r.allowOnly({QStringLiteral("kind"), QStringLiteral("centre"), QStringLiteral("radius"), QStringLiteral("turns")});
+        r.allowOnly({QStringLiteral("kind"), QStringLiteral("centre"), QStringLiteral("radius"), QStringLiteral("turns")}, QStringLiteral("for a circle"));
         t.centre = r.vector2(QStringLiteral("centre"), t.centre);
         t.radius = r.requiredNumber(QStringLiteral("radius"));
         t.turns = r.number(QStringLiteral("turns"), t.turns);
         break;
     case TrajectoryKind::FigureEight:
-        r.allowOnly({QStringLiteral("kind"), QStringLiteral("centre"), QStringLiteral("width"), QStringLiteral("depth"), QStringLiteral("loops")});
+        r.allowOnly({QStringLiteral("kind"), QStringLiteral("centre"), QStringLiteral("width"), QStringLiteral("depth"), QStringLiteral("loops")}, QStringLiteral("for a figure_eight"));
         t.centre = r.vector2(QStringLiteral("centre"), t.centre);
         t.width = r.number(QStringLiteral("width"), t.width);
         t.depth = r.number(QStringLiteral("depth"), t.depth);
@@ -362,30 +362,31 @@ Phase readPhase(JsonContext &ctx, const QJsonValue &value, const QString &path, 
         return phase;
     }
     phase.kind = *parsed;
+    const QString note = QStringLiteral("for a %1 phase").arg(kind);
     const QString duration = QStringLiteral("duration");
     switch (phase.kind) {
     case Phase::Kind::TakeOff:
-        r.allowOnly({QStringLiteral("kind"), QStringLiteral("height"), duration});
+        r.allowOnly({QStringLiteral("kind"), QStringLiteral("height"), duration}, note);
         phase.height = r.requiredNumber(QStringLiteral("height"));
         phase.duration = r.requiredNumber(duration);
         break;
     case Phase::Kind::GoToFormation:
-        r.allowOnly({QStringLiteral("kind"), duration});
+        r.allowOnly({QStringLiteral("kind"), duration}, note);
         phase.duration = r.number(duration, 5.0);
         break;
     case Phase::Kind::Trajectory:
-        r.allowOnly({QStringLiteral("kind"), QStringLiteral("trajectory"), duration});
+        r.allowOnly({QStringLiteral("kind"), QStringLiteral("trajectory"), duration}, note);
         phase.trajectory = readTrajectory(ctx, r.requiredValue(QStringLiteral("trajectory"), QStringLiteral("an object with \"kind\"")), r.path(QStringLiteral("trajectory")));
         phase.duration = r.requiredNumber(duration);
         break;
     case Phase::Kind::ChangeFormation:
-        r.allowOnly({QStringLiteral("kind"), QStringLiteral("formation"), duration});
+        r.allowOnly({QStringLiteral("kind"), QStringLiteral("formation"), duration}, note);
         phase.formation = readFormation(ctx, value.toObject().value(QStringLiteral("formation")), r.path(QStringLiteral("formation")), names);
         phase.duration = r.number(duration, 5.0);
         break;
     case Phase::Kind::Hold:
     case Phase::Kind::Land:
-        r.allowOnly({QStringLiteral("kind"), duration});
+        r.allowOnly({QStringLiteral("kind"), duration}, note);
         phase.duration = r.requiredNumber(duration);
         break;
     }
@@ -442,22 +443,23 @@ sim::Fault readFault(JsonContext &ctx, const QJsonValue &value, const QString &p
         return f;
     }
     f.kind = *parsed;
+    const QString note = QStringLiteral("for a %1 fault").arg(kind);
     const QString start = QStringLiteral("start");
     const QString end = QStringLiteral("end");
     const QString drone = QStringLiteral("drone");
     const QString value_ = QStringLiteral("value");
     switch (f.kind) {
     case sim::Fault::Kind::MocapLoss:
-        r.allowOnly({QStringLiteral("kind"), start, end, drone});
+        r.allowOnly({QStringLiteral("kind"), start, end, drone}, note);
         break;
     case sim::Fault::Kind::RadioBlackout:
-        r.allowOnly({QStringLiteral("kind"), start, end, QStringLiteral("dongle")});
+        r.allowOnly({QStringLiteral("kind"), start, end, QStringLiteral("dongle")}, note);
         break;
     case sim::Fault::Kind::MotorFailure:
-        r.allowOnly({QStringLiteral("kind"), start, drone, QStringLiteral("motor"), value_});
+        r.allowOnly({QStringLiteral("kind"), start, drone, QStringLiteral("motor"), value_}, note);
         break;
     case sim::Fault::Kind::BatteryDrop:
-        r.allowOnly({QStringLiteral("kind"), start, drone, value_});
+        r.allowOnly({QStringLiteral("kind"), start, drone, value_}, note);
         break;
     }
     f.start = r.requiredNumber(start);

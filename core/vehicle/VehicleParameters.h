@@ -46,13 +46,14 @@ struct VehicleParameters
     double dragXY = 9.1785e-7;
     double dragZ = 10.311e-7;
 
-    /// 1S LiPo: capacity [Ah], internal resistance [ohm], idle current [A], and the coefficient of
-    /// the momentum-theory load model I = idle + k sum(F_i^1.5) [A/N^1.5], fitted to the Bitcraze
-    /// 2015 table (4.44 A at 57.9 g total).
+    /// 1S LiPo: capacity [Ah], internal resistance [ohm], electronics current [A], and the
+    /// coefficient of the momentum-theory load model I = idle + k sum(F_i^1.5) [A/N^1.5], fitted
+    /// so a 29 g Crazyflie hovers about 7 minutes (reference §6); it puts the 2015 full-power point
+    /// at 5.6 A against 4.4 A measured on a sagging bench supply.
     double batteryCapacity = 0.250;
     double batteryResistance = 0.20;
-    double batteryIdleCurrent = 0.05;
-    double batteryLoadCoefficient = 20.5;
+    double batteryIdleCurrent = 0.10;
+    double batteryLoadCoefficient = 25.5;
 
     /// Loads a parameter set from JSON (docs/simulation.md lists the fields). Every field is
     /// optional and falls back to the default above; a present field with the wrong type or an

@@ -72,15 +72,16 @@ private slots:
         // Hover current of a 29 g vehicle: four rotors at m g / 4 each.
         const double perMotor = p.mass * 9.81 / 4.0;
         const double current = battery.loadCurrent(4.0 * std::pow(perMotor, 1.5));
-        QVERIFY(current > 1.2 && current < 2.2);
+        QVERIFY(current > 1.5 && current < 2.5);
         QVERIFY(battery.terminalVoltage(current) < battery.openCircuitVoltage() - 0.2); // sag
         // Hover until the loaded voltage reaches the 3.0 V critical level: the Crazyflie's
-        // "up to 7 minutes" flight time, within a minute.
+        // "about 7 minutes" flight time (reference §6), within a minute.
         double t = 0.0;
         while (battery.terminalVoltage(current) > 3.0 && t < 1200.0) {
             battery.discharge(current, 1.0);
             t += 1.0;
         }
+        qInfo("hover endurance to 3.0 V under load: %.0f s", t);
         QVERIFY2(t > 360.0 && t < 540.0, qPrintable(QStringLiteral("endurance %1 s").arg(t)));
     }
 };

@@ -1,0 +1,17 @@
+# The SQLite run store (docs/run-store.md): schema and migrations, the writer thread, the reader.
+find_package(SQLite3 REQUIRED)
+
+add_library(swarm_log STATIC
+    RunRecords.h RunRecords.cpp
+    SqliteConnection.h SqliteConnection.cpp
+    Schema.h Schema.cpp
+    RecordQueue.h
+    RunStoreWriter.h RunStoreWriter.cpp
+    RunStore.h RunStore.cpp
+    RunReader.h RunReader.cpp
+    IngestBenchmark.h IngestBenchmark.cpp)
+add_library(swarm::log ALIAS swarm_log)
+target_include_directories(swarm_log PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(swarm_log
+    PUBLIC swarm::util Qt6::Core
+    PRIVATE swarm::compile_options SQLite::SQLite3)

@@ -1,0 +1,52 @@
+#pragma once
+
+#include "log/RunRecords.h"
+#include "log/SqliteConnection.h"
+#include "util/Result.h"
+
+#include <optional>
+#include <vector>
+
+namespace swarm::log {
+
+/// A radio packet as read back (variable length).
+struct StoredPacket
+{
+    double t = 0.0;
+    int drone = 0;
+    PacketDirection direction = PacketDirection::Up;
+    QByteArray bytes;
+};
+
+/// Read-only access to a run store for metrics, reports and the run browser. Safe while a
+/// RunStore writes the same file (WAL readers do not block the writer). Errors name the file
+/// and what failed.
+class RunReader
+{
+public:
+    static Result<RunReader> open(const QString &path);
+
+    const QString &path() const { return m_db.path(); }
+
+    Result<int> schemaVersion();
+    /// "ok" when PRAGMA integrity_check finds nothing, else its first message.
+    Result<QString> integrityCheck();
+
+    Result<std::vector<RunSummary>> listRuns();
+    Result<RunSummary> run(qint64 runId);
+    Result<std::vector<DroneInfo>> drones(qint64 runId);
+    /// Ordered by t, then drone; all drones unless `drone` is given.
+    Result<std::vector<SampleRecord>> samples(qint64 runId, std::optional<int> drone = std::nullopt);
+    Result<qint64> sampleCount(qint64 runId);
+    Result<std::vector<TimingRecord>> timing(qint64 runId);
+    Result<std::vector<EventRecord>> events(qint64 runId);
+    Result<std::vector<StoredPacket>> radioPackets(qint64 runId);
+
+private:
+    explicit RunReader(SqliteConnection db) : m_db(std::move(db)) {}
+    Result<std::vector<RunSummary>> queryRuns(const char *sql, qint64 runId, const QString &what);
+
+    SqliteConnection m_db;
+};
+
+} // namespace swarm::log

@@ -1,0 +1,15 @@
+# Mission files: the JSON schema of docs/missions.md, parsing with errors that name the file and
+# field, validation (core/formation's validators for the formations), canonical writing.
+add_library(swarm_mission STATIC
+    JsonReader.h JsonReader.cpp
+    DroneEntry.h ControllerSettings.h Phase.h
+    MissionNames.h MissionNames.cpp
+    MissionReader.h MissionReader.cpp
+    MissionValidator.h MissionValidator.cpp
+    MissionWriter.h MissionWriter.cpp
+    Mission.h Mission.cpp)
+add_library(swarm::mission ALIAS swarm_mission)
+target_include_directories(swarm_mission PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(swarm_mission
+    PUBLIC swarm::util swarm::vehicle swarm::formation swarm::control swarm::radio swarm::sim Qt6::Core
+    PRIVATE swarm::compile_options)

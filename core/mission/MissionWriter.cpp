@@ -1,0 +1,203 @@
+#include "mission/MissionWriter.h"
+
+#include "formation/ShapeKind.h"
+#include "formation/Taxonomy.h"
+#include "mission/MissionNames.h"
+
+#include <QJsonArray>
+
+namespace swarm::mission {
+
+namespace {
+
+using formation::Taxonomy;
+
+QJsonArray array3(const Eigen::Vector3d &v) { return {v.x(), v.y(), v.z()}; }
+QJsonArray array2(const Eigen::Vector2d &v) { return {v.x(), v.y()}; }
+
+/// An index from a Mission built in code may be out of range; write it as a number then, so the
+/// reader reports it rather than the writer crashing.
+QJsonValue droneName(const std::vector<QString> &names, int index)
+{
+    if (index >= 0 && index < static_cast<int>(names.size()))
+        return names[static_cast<std::size_t>(index)];
+    return index;
+}
+
+QJsonObject writeDrone(const DroneEntry &d)
+{
+    QJsonObject o{{QStringLiteral("name"), d.name}, {QStringLiteral("uri"), d.uri.toString()},
+        {QStringLiteral("rigidBodyId"), d.rigidBodyId},
+        {QStringLiteral("initialPosition"), array3(d.initialPosition)},
+        {QStringLiteral("initialYaw"), d.initialYaw},
+        {QStringLiteral("firmware"), vehicle::toString(d.firmware)}};
+    if (!d.vehicle.isEmpty())
+        o.insert(QStringLiteral("vehicle"), d.vehicle);
+    return o;
+}
+
+QJsonObject writeFormation(const formation::FormationSpec &f, const std::vector<QString> &names)
+{
+    QJsonObject o{{QStringLiteral("shape"), formation::shapeKindName(f.shape.kind)},
+        {QStringLiteral("rotation"), f.shape.rotation}, {QStringLiteral("altitude"), f.shape.altitude},
+        {QStringLiteral("centre"), array2(f.shape.centre)},
+        {QStringLiteral("taxonomy"), formation::taxonomyName(f.taxonomy)},
+        {QStringLiteral("collisionRadius"), f.collisionRadius}};
+    if (f.shape.kind == formation::ShapeKind::Custom) {
+        QJsonArray slotArray;
+        for (const Eigen::Vector3d &slot : f.shape.customSlots)
+            slotArray.append(array3(slot));
+        o.insert(QStringLiteral("slots"), slotArray);
+    } else {
+        o.insert(QStringLiteral("spacing"), f.shape.spacing);
+    }
+    if (f.taxonomy == Taxonomy::LeaderReferenced || f.taxonomy == Taxonomy::FormationLeader)
+        o.insert(QStringLiteral("leader"), droneName(names, f.leader));
+    if (f.taxonomy == Taxonomy::NeighbourReferenced || f.taxonomy == Taxonomy::FormationLeader) {
+        QJsonArray edges;
+        for (const formation::GraphEdge &e : f.graph.edges())
+            edges.append(QJsonObject{{QStringLiteral("from"), droneName(names, e.from)},
+                {QStringLiteral("to"), droneName(names, e.to)}, {QStringLiteral("weight"), e.weight}});
+        o.insert(QStringLiteral("graph"), QJsonObject{{QStringLiteral("directed"), f.graph.isDirected()},
+                                              {QStringLiteral("edges"), edges}});
+    }
+    if (f.taxonomy == Taxonomy::NeighbourReferenced) {
+        QJsonArray anchors;
+        for (int a : f.anchors)
+            anchors.append(droneName(names, a));
+        o.insert(QStringLiteral("anchors"), anchors);
+    }
+    if (f.taxonomy == Taxonomy::UnitCentred)
+        o.insert(QStringLiteral("maxLead"), f.maxLead);
+    return o;
+}
+
+QJsonObject writeController(const ControllerSettings &c)
+{
+    const control::CgmresSettings &s = c.cgmres;
+    const QJsonObject cgmres{{QStringLiteral("horizonSteps"), s.horizonSteps},
+        {QStringLiteral("finalHorizon"), s.finalHorizon}, {QStringLiteral("horizonGrowthRate"), s.horizonGrowthRate},
+        {QStringLiteral("samplingTime"), s.samplingTime}, {QStringLiteral("zeta"), s.zeta},
+        {QStringLiteral("finiteDifferenceStep"), s.finiteDifferenceStep}, {QStringLiteral("kmax"), s.kmax},
+        {QStringLiteral("warmStart"), warmStartName(s.warmStart)}, {QStringLiteral("maxResidual"), s.maxResidual},
+        {QStringLiteral("trustedResidual"), s.trustedResidual}, {QStringLiteral("initMaxIterations"), s.initMaxIterations},
+        {QStringLiteral("initTolerance"), s.initTolerance}, {QStringLiteral("zeroHorizonKmax"), s.zeroHorizonKmax},
+        {QStringLiteral("newtonKmax"), s.newtonKmax}};
+    const control::FormationProblemSettings &p = c.problem;
+    const QJsonObject problem{{QStringLiteral("mass"), p.mass}, {QStringLiteral("gravity"), p.gravity},
+        {QStringLiteral("positionWeight"), p.positionWeight}, {QStringLiteral("velocityWeight"), p.velocityWeight},
+        {QStringLiteral("yawWeight"), p.yawWeight}, {QStringLiteral("accelerationWeight"), p.accelerationWeight},
+        {QStringLiteral("yawRateWeight"), p.yawRateWeight},
+        {QStringLiteral("terminalPositionWeight"), p.terminalPositionWeight},
+        {QStringLiteral("terminalVelocityWeight"), p.terminalVelocityWeight},
+        {QStringLiteral("terminalYawWeight"), p.terminalYawWeight},
+        {QStringLiteral("collisionRadius"), p.collisionRadius}, {QStringLiteral("collisionWeight"), p.collisionWeight},
+        {QStringLiteral("maxTilt"), p.maxTilt}, {QStringLiteral("tiltWeight"), p.tiltWeight},
+        {QStringLiteral("speedReference"), p.speedReference}, {QStringLiteral("neighbourCulling"), p.neighbourCulling},
+        {QStringLiteral("maxSpeed"), p.maxSpeed}, {QStringLiteral("cullingHorizon"), p.cullingHorizon},
+        {QStringLiteral("neighbourSlack"), p.neighbourSlack}};
+    return {{QStringLiteral("kind"), controllerKindName(c.kind)}, {QStringLiteral("cgmres"), cgmres},
+        {QStringLiteral("problem"), problem}, {QStringLiteral("biasGain"), array3(c.biasGain)},
+        {QStringLiteral("biasRadius"), c.biasRadius}};
+}
+
+QJsonObject writeTrajectory(const Trajectory &t)
+{
+    QJsonObject o{{QStringLiteral("kind"), trajectoryKindName(t.kind)}};
+    switch (t.kind) {
+    case TrajectoryKind::Line:
+        o.insert(QStringLiteral("end"), array3(t.end));
+        break;
+    case TrajectoryKind::Circle:
+        o.insert(QStringLiteral("centre"), array2(t.centre));
+        o.insert(QStringLiteral("radius"), t.radius);
+        o.insert(QStringLiteral("turns"), t.turns);
+        break;
+    case TrajectoryKind::FigureEight:
+        o.insert(QStringLiteral("centre"), array2(t.centre));
+        o.insert(QStringLiteral("width"), t.width);
+        o.insert(QStringLiteral("depth"), t.depth);
+        o.insert(QStringLiteral("loops"), t.loops);
+        break;
+    }
+    return o;
+}
+
+QJsonObject writePhase(const Phase &p, const std::vector<QString> &names)
+{
+    QJsonObject o{{QStringLiteral("kind"), phaseKindName(p.kind)}, {QStringLiteral("duration"), p.duration}};
+    if (p.kind == Phase::Kind::TakeOff)
+        o.insert(QStringLiteral("height"), p.height);
+    if (p.kind == Phase::Kind::Trajectory)
+        o.insert(QStringLiteral("trajectory"), writeTrajectory(p.trajectory));
+    if (p.kind == Phase::Kind::ChangeFormation)
+        o.insert(QStringLiteral("formation"), writeFormation(p.formation, names));
+    return o;
+}
+
+QJsonObject writeSimulation(const sim::SimulationSettings &s)
+{
+    const QJsonObject mocap{{QStringLiteral("rate"), s.mocap.rate}, {QStringLiteral("latency"), s.mocap.latency},
+        {QStringLiteral("positionNoise"), s.mocap.positionNoise}, {QStringLiteral("attitudeNoise"), s.mocap.attitudeNoise},
+        {QStringLiteral("dropoutProbability"), s.mocap.dropoutProbability}};
+    const QJsonObject radio{{QStringLiteral("uplinkLatency"), s.radio.uplinkLatency},
+        {QStringLiteral("downlinkLatency"), s.radio.downlinkLatency},
+        {QStringLiteral("lossProbability"), s.radio.lossProbability},
+        {QStringLiteral("retransmissions"), s.radio.retransmissions},
+        {QStringLiteral("retransmitDelay"), s.radio.retransmitDelay},
+        {QStringLiteral("packetBudget"), s.radio.packetBudget}, {QStringLiteral("queueCapacity"), s.radio.queueCapacity}};
+    return {{QStringLiteral("seed"), static_cast<double>(s.seed)}, {QStringLiteral("physicsRate"), s.physicsRate},
+        {QStringLiteral("mocap"), mocap}, {QStringLiteral("radio"), radio},
+        {QStringLiteral("sensors"), QJsonObject{{QStringLiteral("gyroNoise"), s.sensors.gyroNoise}}}};
+}
+
+QJsonObject writeFault(const sim::Fault &f, const std::vector<QString> &names)
+{
+    QJsonObject o{{QStringLiteral("kind"), faultKindName(f.kind)}, {QStringLiteral("start"), f.start}};
+    switch (f.kind) {
+    case sim::Fault::Kind::MocapLoss:
+        o.insert(QStringLiteral("end"), f.end);
+        o.insert(QStringLiteral("drone"), droneName(names, f.target));
+        break;
+    case sim::Fault::Kind::RadioBlackout:
+        o.insert(QStringLiteral("end"), f.end);
+        if (f.target >= 0)
+            o.insert(QStringLiteral("dongle"), f.target);
+        break;
+    case sim::Fault::Kind::MotorFailure:
+        o.insert(QStringLiteral("drone"), droneName(names, f.target));
+        o.insert(QStringLiteral("motor"), f.motor + 1); // M1..M4 in files
+        o.insert(QStringLiteral("value"), f.value);
+        break;
+    case sim::Fault::Kind::BatteryDrop:
+        o.insert(QStringLiteral("drone"), droneName(names, f.target));
+        o.insert(QStringLiteral("value"), f.value);
+        break;
+    }
+    return o;
+}
+
+} // namespace
+
+QJsonObject MissionWriter::write(const Mission &m)
+{
+    const std::vector<QString> names = m.droneNames();
+    QJsonArray drones;
+    for (const DroneEntry &d : m.drones)
+        drones.append(writeDrone(d));
+    QJsonArray phases;
+    for (const Phase &p : m.phases)
+        phases.append(writePhase(p, names));
+    QJsonArray faults;
+    for (const sim::Fault &f : m.faults)
+        faults.append(writeFault(f, names));
+    QJsonObject o{{QStringLiteral("name"), m.name}, {QStringLiteral("swarm"), QJsonObject{{QStringLiteral("drones"), drones}}},
+        {QStringLiteral("formation"), writeFormation(m.formation, names)},
+        {QStringLiteral("controller"), writeController(m.controller)}, {QStringLiteral("phases"), phases},
+        {QStringLiteral("simulation"), writeSimulation(m.simulation)}, {QStringLiteral("faults"), faults}};
+    if (!m.description.isEmpty())
+        o.insert(QStringLiteral("description"), m.description);
+    return o;
+}
+
+} // namespace swarm::mission

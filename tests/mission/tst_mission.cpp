@@ -1,0 +1,290 @@
+// Mission files (core/mission, docs/missions.md): every kind of mistake gets one error naming the
+// file and the JSON path of the field; the examples load; the canonical JSON round-trips; the
+// built-in default equals resources/missions/default.json.
+#include "mission/Mission.h"
+
+#include <QDir>
+#include <QFile>
+#include <QTest>
+
+#include <cmath>
+#include <limits>
+
+using swarm::mission::Mission;
+using swarm::mission::Phase;
+
+namespace {
+
+QString resourceDir()
+{
+    const QByteArray dir = qgetenv("SWARM_RESOURCE_DIR");
+    return dir.isEmpty() ? QStringLiteral(SWARM_TEST_RESOURCE_DIR) : QString::fromLocal8Bit(dir);
+}
+
+QString defaultPath()
+{
+    return QDir(resourceDir()).filePath(QStringLiteral("missions/default.json"));
+}
+
+QByteArray defaultJson()
+{
+    QFile file(defaultPath());
+    if (!file.open(QIODevice::ReadOnly))
+        qFatal("cannot open %s", qPrintable(defaultPath()));
+    return file.readAll();
+}
+
+/// default.json with one textual edit; `from` must occur in it, so a row cannot test nothing.
+QByteArray edited(const char *from, const char *to)
+{
+    QByteArray json = defaultJson();
+    if (!json.contains(from))
+        qFatal("test fixture: '%s' not in default.json", from);
+    json.replace(json.indexOf(from), qstrlen(from), to);
+    return json;
+}
+
+} // namespace
+
+class TstMission : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void rejectsMistakes_data();
+    void rejectsMistakes();
+    void rejectsNonFiniteValuesBuiltInCode_data();
+    void rejectsNonFiniteValuesBuiltInCode();
+    void examplesLoad_data();
+    void examplesLoad();
+    void roundTrips_data();
+    void roundTrips();
+    void builtInDefaultEqualsDefaultFile();
+    void builtInDefaultIsValid();
+    void droneSetupsCarryTheSwarm();
+    void missingFileNamesTheFile();
+};
+
+void TstMission::rejectsMistakes_data()
+{
+    QTest::addColumn<QByteArray>("json");
+    QTest::addColumn<QString>("where");
+
+    QTest::newRow("malformed JSON: byte offset") << edited("\"swarm\": {", "\"swarm\" {") << QStringLiteral("default.json at byte");
+    QTest::newRow("NaN literal is malformed JSON") << edited("\"spacing\": 0.5", "\"spacing\": NaN") << QStringLiteral("default.json at byte");
+    QTest::newRow("top level not an object") << QByteArray("[1, 2]") << QStringLiteral("default.json");
+    QTest::newRow("wrong type") << edited("\"rigidBodyId\": 3", "\"rigidBodyId\": \"3\"") << QStringLiteral("swarm.drones[2].rigidBodyId");
+    QTest::newRow("wrong type: object expected") << edited("\"controller\": { \"kind\": \"centralized_mpc\" }", "\"controller\": 5") << QStringLiteral("default.json: controller");
+    QTest::newRow("missing required field") << edited("\"uri\": \"radio://0/80/2M/E7E7E7E703\", ", "") << QStringLiteral("swarm.drones[2].uri");
+    QTest::newRow("missing take_off height") << edited("\"height\": 1.0, ", "") << QStringLiteral("phases[0].height");
+    QTest::newRow("unknown field (typo)") << edited("\"spacing\": 0.5", "\"spacng\": 0.5") << QStringLiteral("formation.spacng");
+    QTest::newRow("unknown field in a phase") << edited("\"height\": 1.0", "\"hieght\": 1.0") << QStringLiteral("phases[0].hieght");
+    QTest::newRow("unknown top-level field") << edited("\"phases\": [", "\"phase\": [], \"phases\": [") << QStringLiteral("default.json: phase");
+    QTest::newRow("field of another taxonomy") << edited("\"taxonomy\": \"virtual-structure\"", "\"taxonomy\": \"virtual-structure\", \"leader\": \"cf1\"") << QStringLiteral("formation.leader");
+    QTest::newRow("integer expected") << edited("\"rigidBodyId\": 3", "\"rigidBodyId\": 3.5") << QStringLiteral("swarm.drones[2].rigidBodyId");
+    QTest::newRow("out of range: take-off height") << edited("\"height\": 1.0", "\"height\": 50.0") << QStringLiteral("phases[0].height");
+    QTest::newRow("out of range: negative duration") << edited("\"duration\": 20.0", "\"duration\": -1") << QStringLiteral("phases[2].duration");
+    QTest::newRow("number overflow is malformed JSON") << edited("\"spacing\": 0.5", "\"spacing\": 1e999") << QStringLiteral("default.json at byte");
+    QTest::newRow("out of range: probability") << edited("\"phases\": [", "\"simulation\": {\"mocap\": {\"dropoutProbability\": 1.5}}, \"phases\": [") << QStringLiteral("simulation.mocap.dropoutProbability");
+    QTest::newRow("out of range: radio retransmissions") << edited("\"phases\": [", "\"simulation\": {\"radio\": {\"retransmissions\": 16}}, \"phases\": [") << QStringLiteral("simulation.radio.retransmissions");
+    QTest::newRow("out of range: initial z") << edited("[0.25, 0.0, 0.0]", "[0.25, 0.0, -1.0]") << QStringLiteral("swarm.drones[2].initialPosition[2]");
+    QTest::newRow("controller setting rejected by CgmresSettings") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"centralized_mpc\", \"cgmres\": { \"zeta\": 300 } }") << QStringLiteral("controller.cgmres.zeta");
+    QTest::newRow("controller setting rejected by FormationProblemSettings") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"centralized_mpc\", \"problem\": { \"maxTilt\": 2.0 } }") << QStringLiteral("controller.problem.maxTilt");
+    QTest::newRow("unknown controller") << edited("\"centralized_mpc\"", "\"decentralized\"") << QStringLiteral("controller.kind");
+    QTest::newRow("unknown warm start") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"centralized_mpc\", \"cgmres\": { \"warmStart\": \"hot\" } }") << QStringLiteral("controller.cgmres.warmStart");
+    QTest::newRow("bad URI: data rate") << edited("radio://0/80/2M/E7E7E7E703", "radio://0/80/3M/E7E7E7E703") << QStringLiteral("swarm.drones[2].uri");
+    QTest::newRow("bad URI: scheme") << edited("radio://0/80/2M/E7E7E7E703", "usb://0") << QStringLiteral("swarm.drones[2].uri");
+    QTest::newRow("bad firmware version") << edited("\"rigidBodyId\": 1,", "\"rigidBodyId\": 1, \"firmware\": \"1999\",") << QStringLiteral("swarm.drones[0].firmware");
+    QTest::newRow("unknown vehicle preset") << edited("\"rigidBodyId\": 1,", "\"rigidBodyId\": 1, \"vehicle\": \"no-such-vehicle\",") << QStringLiteral("swarm.drones[0].vehicle");
+    QTest::newRow("duplicate name") << edited("\"name\": \"cf3\"", "\"name\": \"cf1\"") << QStringLiteral("swarm.drones[2].name");
+    QTest::newRow("bad name") << edited("\"name\": \"cf3\"", "\"name\": \"cf 3\"") << QStringLiteral("swarm.drones[2].name");
+    QTest::newRow("duplicate address byte") << edited("E7E7E7E703", "E7E7E7AA01") << QStringLiteral("swarm.drones[2].uri");
+    QTest::newRow("duplicate rigid body") << edited("\"rigidBodyId\": 3", "\"rigidBodyId\": 1") << QStringLiteral("swarm.drones[2].rigidBodyId");
+    QTest::newRow("drones start on top of each other") << edited("[0.25, 0.0, 0.0]", "[-0.25, 0.0, 0.0]") << QStringLiteral("swarm.drones[2].initialPosition");
+    QTest::newRow("no drones") << QByteArray(R"({"name": "x", "swarm": {"drones": []}, "phases": []})") << QStringLiteral("swarm.drones");
+    QTest::newRow("unknown shape") << edited("\"shape\": \"diamond\"", "\"shape\": \"hexagon\"") << QStringLiteral("formation.shape");
+    QTest::newRow("shape does not admit the count")
+        << edited(",\n      { \"name\": \"cf4\", \"uri\": \"radio://0/80/2M/E7E7E7E704\", \"rigidBodyId\": 4, \"initialPosition\": [0.75, 0.0, 0.0] }", "")
+        << QStringLiteral("default.json: formation");
+    QTest::newRow("custom slots do not match the count") << edited("\"shape\": \"diamond\",\n    \"spacing\": 0.5,", "\"shape\": \"custom\", \"slots\": [[0, 0, 0], [1, 0, 0]],") << QStringLiteral("formation.slots");
+    QTest::newRow("slots too close") << edited("\"spacing\": 0.5", "\"spacing\": 0.1") << QStringLiteral("default.json: formation.slots");
+    QTest::newRow("unknown taxonomy") << edited("\"virtual-structure\"", "\"swarm-intelligence\"") << QStringLiteral("formation.taxonomy");
+    QTest::newRow("unknown leader") << edited("\"taxonomy\": \"virtual-structure\"", "\"taxonomy\": \"leader-referenced\", \"leader\": \"cf9\"") << QStringLiteral("formation.leader");
+    QTest::newRow("missing leader") << edited("\"taxonomy\": \"virtual-structure\"", "\"taxonomy\": \"leader-referenced\"") << QStringLiteral("formation.leader");
+    QTest::newRow("disconnected neighbour graph")
+        << edited("\"taxonomy\": \"virtual-structure\"", R"("taxonomy": "neighbour-referenced", "anchors": ["cf1"], "graph": {"directed": true, "edges": [{"from": "cf2", "to": "cf1"}, {"from": "cf4", "to": "cf3"}, {"from": "cf3", "to": "cf4"}]})")
+        << QStringLiteral("formation.graph");
+    QTest::newRow("graph edge names an unknown drone")
+        << edited("\"taxonomy\": \"virtual-structure\"", R"("taxonomy": "neighbour-referenced", "anchors": ["cf1"], "graph": {"edges": [{"from": "cf2", "to": "cf7"}]})")
+        << QStringLiteral("formation.graph.edges[0].to");
+    QTest::newRow("graph self-loop")
+        << edited("\"taxonomy\": \"virtual-structure\"", R"("taxonomy": "neighbour-referenced", "anchors": ["cf1"], "graph": {"edges": [{"from": "cf2", "to": "cf2"}]})")
+        << QStringLiteral("formation.graph.edges[0]");
+    QTest::newRow("unknown anchor")
+        << edited("\"taxonomy\": \"virtual-structure\"", R"("taxonomy": "neighbour-referenced", "anchors": ["cf0"], "graph": {"edges": [{"from": "cf2", "to": "cf1"}]})")
+        << QStringLiteral("formation.anchors[0]");
+    QTest::newRow("bad phase order: no take_off first") << edited("\"kind\": \"take_off\", \"height\": 1.0, ", "\"kind\": \"hold\", ") << QStringLiteral("phases[0].kind");
+    QTest::newRow("bad phase order: land not last") << edited("{ \"kind\": \"land\", \"duration\": 3.0 }", "{ \"kind\": \"land\", \"duration\": 3.0 }, { \"kind\": \"hold\", \"duration\": 1.0 }") << QStringLiteral("phases[3].kind");
+    QTest::newRow("bad phase order: trajectory before formation") << edited("{ \"kind\": \"go_to_formation\", \"duration\": 5.0 }", "{ \"kind\": \"hold\", \"duration\": 5.0 }") << QStringLiteral("phases[2].kind");
+    QTest::newRow("unknown phase kind") << edited("\"go_to_formation\"", "\"goto\"") << QStringLiteral("phases[1].kind");
+    QTest::newRow("unknown trajectory kind") << edited("\"figure_eight\"", "\"spiral\"") << QStringLiteral("phases[2].trajectory.kind");
+    QTest::newRow("field of another trajectory kind") << edited("\"loops\": 1.0", "\"loops\": 1.0, \"radius\": 2.0") << QStringLiteral("phases[2].trajectory.radius");
+    QTest::newRow("change_formation with a bad formation")
+        << edited("{ \"kind\": \"land\"", "{ \"kind\": \"change_formation\", \"formation\": { \"shape\": \"wedge\", \"spacing\": -1 } }, { \"kind\": \"land\"")
+        << QStringLiteral("phases[3].formation.spacing");
+    QTest::newRow("bad fault target: unknown drone") << edited("\"phases\": [", R"("faults": [{"kind": "mocap_loss", "drone": "cf9", "start": 1, "end": 2}], "phases": [)") << QStringLiteral("faults[0].drone");
+    QTest::newRow("bad fault target: unused dongle") << edited("\"phases\": [", R"("faults": [{"kind": "radio_blackout", "dongle": 3, "start": 1, "end": 2}], "phases": [)") << QStringLiteral("faults[0].dongle");
+    QTest::newRow("bad fault motor") << edited("\"phases\": [", R"("faults": [{"kind": "motor_failure", "drone": "cf1", "motor": 5, "start": 1, "value": 0.5}], "phases": [)") << QStringLiteral("faults[0].motor");
+    QTest::newRow("fault ends before it starts") << edited("\"phases\": [", R"("faults": [{"kind": "mocap_loss", "drone": "cf1", "start": 3, "end": 2}], "phases": [)") << QStringLiteral("faults[0].end");
+    QTest::newRow("field of another fault kind") << edited("\"phases\": [", R"("faults": [{"kind": "battery_drop", "drone": "cf1", "start": 3, "end": 4, "value": 0.1}], "phases": [)") << QStringLiteral("faults[0].end");
+}
+
+void TstMission::rejectsMistakes()
+{
+    QFETCH(QByteArray, json);
+    QFETCH(QString, where);
+    const auto mission = Mission::fromJson(json, QStringLiteral("default.json"));
+    QVERIFY2(!mission.ok(), "the mistake was accepted");
+    const QString message = mission.error().toString();
+    if (qEnvironmentVariableIsSet("SWARM_PRINT_ERRORS")) // to review the wording
+        qInfo().noquote() << message;
+    QVERIFY2(message.startsWith(QStringLiteral("default.json")), qPrintable(message));
+    QVERIFY2(message.contains(where), qPrintable(message));
+    QVERIFY2(!mission.error().what.isEmpty(), qPrintable(message));
+}
+
+void TstMission::rejectsNonFiniteValuesBuiltInCode_data()
+{
+    QTest::addColumn<int>("field");
+    QTest::addColumn<QString>("where");
+    QTest::newRow("take-off height") << 0 << QStringLiteral("phases[0].height");
+    QTest::newRow("initial position") << 1 << QStringLiteral("swarm.drones[1].initialPosition");
+    QTest::newRow("formation altitude") << 2 << QStringLiteral("formation.altitude");
+    QTest::newRow("mocap latency") << 3 << QStringLiteral("simulation.mocap.latency");
+    QTest::newRow("controller problem mass") << 4 << QStringLiteral("controller.problem.mass");
+    QTest::newRow("trajectory width") << 5 << QStringLiteral("phases[2].trajectory.width");
+    QTest::newRow("fault target out of range") << 6 << QStringLiteral("faults[0].drone");
+}
+
+void TstMission::rejectsNonFiniteValuesBuiltInCode()
+{
+    QFETCH(int, field);
+    QFETCH(QString, where);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    Mission m = Mission::builtInDefault();
+    switch (field) {
+    case 0: m.phases[0].height = nan; break;
+    case 1: m.drones[1].initialPosition.x() = std::numeric_limits<double>::infinity(); break;
+    case 2: m.formation.shape.altitude = nan; break;
+    case 3: m.simulation.mocap.latency = nan; break;
+    case 4: m.controller.problem.mass = nan; break;
+    case 5: m.phases[2].trajectory.width = nan; break;
+    case 6: {
+        swarm::sim::Fault fault;
+        fault.kind = swarm::sim::Fault::Kind::BatteryDrop;
+        fault.target = 4;
+        fault.value = 0.5;
+        m.faults.push_back(fault);
+        break;
+    }
+    default: QFAIL("unknown row");
+    }
+    const swarm::Status status = m.validate(QStringLiteral("edited"));
+    QVERIFY2(!status.ok(), "accepted");
+    QVERIFY2(status.error().toString().startsWith(QStringLiteral("edited: ") + where), qPrintable(status.error().toString()));
+}
+
+void TstMission::examplesLoad_data()
+{
+    QTest::addColumn<QString>("path");
+    const QDir dir(QDir(resourceDir()).filePath(QStringLiteral("missions")));
+    const QStringList files = dir.entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name);
+    QVERIFY(files.size() >= 3);
+    for (const QString &file : files)
+        QTest::newRow(qPrintable(file)) << dir.filePath(file);
+}
+
+void TstMission::examplesLoad()
+{
+    QFETCH(QString, path);
+    const auto mission = Mission::fromJsonFile(path);
+    QVERIFY2(mission.ok(), mission.ok() ? "" : qPrintable(mission.error().toString()));
+    QVERIFY(!mission->drones.empty());
+    QCOMPARE(mission->phases.front().kind, Phase::Kind::TakeOff);
+    QCOMPARE(mission->phases.back().kind, Phase::Kind::Land);
+}
+
+void TstMission::roundTrips_data()
+{
+    examplesLoad_data();
+}
+
+void TstMission::roundTrips()
+{
+    QFETCH(QString, path);
+    const auto original = Mission::fromJsonFile(path);
+    QVERIFY2(original.ok(), original.ok() ? "" : qPrintable(original.error().toString()));
+    const QByteArray written = original->toJson();
+    // Same source, so relative vehicle references resolve the same way.
+    const auto reread = Mission::fromJson(written, path);
+    QVERIFY2(reread.ok(), reread.ok() ? "" : qPrintable(reread.error().toString()));
+    QVERIFY(reread.value() == original.value());
+    QCOMPARE(reread->toJson(), written);
+    QCOMPARE(reread->drones.size(), original->drones.size());
+    for (std::size_t i = 0; i < original->drones.size(); ++i) {
+        QCOMPARE(reread->drones[i].uri, original->drones[i].uri);
+        QCOMPARE(reread->drones[i].vehicleParameters.mass, original->drones[i].vehicleParameters.mass);
+        QVERIFY(reread->drones[i].firmware == original->drones[i].firmware);
+    }
+    QCOMPARE(reread->faults.size(), original->faults.size());
+}
+
+void TstMission::builtInDefaultEqualsDefaultFile()
+{
+    const auto file = Mission::fromJsonFile(defaultPath());
+    QVERIFY2(file.ok(), file.ok() ? "" : qPrintable(file.error().toString()));
+    const Mission builtIn = Mission::builtInDefault();
+    if (!(file.value() == builtIn))
+        qWarning().noquote() << "file:\n" << file->toJson() << "\nbuilt-in:\n" << builtIn.toJson();
+    QVERIFY(file.value() == builtIn);
+}
+
+void TstMission::builtInDefaultIsValid()
+{
+    const Mission m = Mission::builtInDefault();
+    const swarm::Status status = m.validate();
+    QVERIFY2(status.ok(), status.ok() ? "" : qPrintable(status.error().toString()));
+    QCOMPARE(m.drones.size(), std::size_t{4});
+    QCOMPARE(m.formation.shape.kind, swarm::formation::ShapeKind::Diamond);
+    QCOMPARE(m.controller.kind, swarm::mission::ControllerKind::CentralizedMpc);
+    QCOMPARE(m.phases.size(), std::size_t{4});
+    QCOMPARE(m.phases[0].height, 1.0);
+    QCOMPARE(m.phases[2].trajectory.kind, swarm::mission::TrajectoryKind::FigureEight);
+}
+
+void TstMission::droneSetupsCarryTheSwarm()
+{
+    const auto mission = Mission::fromJsonFile(QDir(resourceDir()).filePath(QStringLiteral("missions/thesis-two-dongles-faults.json")));
+    QVERIFY2(mission.ok(), mission.ok() ? "" : qPrintable(mission.error().toString()));
+    const auto setups = mission->droneSetups();
+    QCOMPARE(setups.size(), std::size_t{4});
+    QCOMPARE(setups[2].name, QStringLiteral("cf3"));
+    QCOMPARE(setups[2].dongle, 1);
+    QCOMPARE(int{setups[2].radioId}, 1);
+    QCOMPARE(setups[2].rigidBodyId, 3);
+    QCOMPARE(setups[2].vehicle.mass, 0.027); // crazyflie-2.0-thesis preset
+    QVERIFY(setups[2].firmware.version == swarm::vehicle::FirmwareVersion::Fw2017);
+    QCOMPARE(mission->faults.size(), std::size_t{3});
+    QCOMPARE(mission->faults[0].target, 2);
+    QCOMPARE(mission->faults[1].target, 1);
+}
+
+void TstMission::missingFileNamesTheFile()
+{
+    const auto mission = Mission::fromJsonFile(QStringLiteral("/nonexistent/mission.json"));
+    QVERIFY(!mission.ok());
+    QVERIFY(mission.error().toString().startsWith(QStringLiteral("/nonexistent/mission.json")));
+}
+
+QTEST_GUILESS_MAIN(TstMission)
+#include "tst_mission.moc"
