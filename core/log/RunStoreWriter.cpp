@@ -4,6 +4,8 @@
 
 #include <sqlite3.h>
 
+#include <mutex>
+
 namespace swarm::log {
 
 namespace {
@@ -24,6 +26,11 @@ struct Overloaded : Ts...
 
 Result<std::unique_ptr<RunStoreWriter>> RunStoreWriter::open(const QString &path, std::chrono::milliseconds busyTimeout)
 {
+    // Memory statistics take a global mutex on every sqlite malloc (~6 % of the ingest profile).
+    // Only possible before sqlite initialises; if someone else initialised it first, the call
+    // fails harmlessly and we run a little slower.
+    static std::once_flag sqliteConfigured;
+    std::call_once(sqliteConfigured, [] { (void)sqlite3_config(SQLITE_CONFIG_MEMSTATUS, 0); });
     auto db = SqliteConnection::open(path, SqliteConnection::Mode::ReadWriteCreate);
     if (!db)
         return db.error();

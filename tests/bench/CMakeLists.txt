@@ -1,9 +1,11 @@
 # swarmstation-bench: benchmarks with JSON output (docs/benchmarks.md). Not a ctest test.
 add_executable(swarmstation-bench main.cpp BenchSim.h BenchSim.cpp BenchMpc.h BenchMpc.cpp)
-target_link_libraries(swarmstation-bench PRIVATE swarm::sim swarm::engine swarm::control Qt6::Core swarm::compile_options)
+target_link_libraries(swarmstation-bench PRIVATE swarm::sim swarm::engine swarm::control swarm::log Qt6::Core swarm::compile_options)
 
 # A smoke run keeps the tool working; it asserts the JSON is produced, not a timing.
 add_test(NAME bench_sim_smoke COMMAND swarmstation-bench sim --drones 2 --seconds 1 --json)
 set_tests_properties(bench_sim_smoke PROPERTIES LABELS bench PASS_REGULAR_EXPRESSION "\"realtime_factor\":")
 add_test(NAME bench_mpc_smoke COMMAND swarmstation-bench mpc --drones 4 --horizon 10 --kmax 3 --updates 50 --json)
 set_tests_properties(bench_mpc_smoke PROPERTIES LABELS bench PASS_REGULAR_EXPRESSION "\"median_us\":")
+add_test(NAME bench_log_smoke COMMAND swarmstation-bench log --rows 20000 --db ${CMAKE_CURRENT_BINARY_DIR}/bench-log.db --json)
+set_tests_properties(bench_log_smoke PROPERTIES LABELS bench PASS_REGULAR_EXPRESSION "\"rows_per_second\":")

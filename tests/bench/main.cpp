@@ -5,6 +5,7 @@
 
 #include "BenchMpc.h"
 #include "BenchSim.h"
+#include "log/IngestBenchmark.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -101,6 +102,34 @@ int runMpc(const QStringList &arguments)
     return 0;
 }
 
+int runLog(const QStringList &arguments)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Writes sample rows through the run store (logger thread, batched WAL transactions) and reports rows/s."));
+    parser.addHelpOption();
+    const QCommandLineOption rows(QStringLiteral("rows"), QStringLiteral("Sample rows to write (>= 1000)."), QStringLiteral("N"), QStringLiteral("1000000"));
+    const QCommandLineOption file(QStringLiteral("db"), QStringLiteral("Database file (replaced)."), QStringLiteral("FILE"), QStringLiteral("/tmp/swarmstation-bench-log.db"));
+    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print one JSON object."));
+    parser.addOptions({rows, file, json});
+    parser.process(arguments);
+    bool ok = false;
+    const qint64 n = parser.value(rows).toLongLong(&ok);
+    if (!ok || n < 1000)
+        return fail(QStringLiteral("--rows: expected a whole number >= 1000, got \"%1\"").arg(parser.value(rows)));
+    const auto figure = swarm::log::measureIngest(parser.value(file), n);
+    if (!figure)
+        return fail(figure.error().toString());
+    QJsonObject result;
+    result[QStringLiteral("benchmark")] = QStringLiteral("log");
+    result[QStringLiteral("rows")] = static_cast<double>(figure->rows);
+    result[QStringLiteral("seconds")] = figure->seconds;
+    result[QStringLiteral("rows_per_second")] = figure->rowsPerSecond;
+    result[QStringLiteral("dropped")] = static_cast<double>(figure->dropped);
+    print(result, parser.isSet(json));
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char *argv[])
@@ -108,15 +137,18 @@ int main(int argc, char *argv[])
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("swarmstation-bench"));
     QStringList arguments = QCoreApplication::arguments();
-    const QString usage = QStringLiteral("usage: swarmstation-bench sim|mpc [--help] [options]");
+    const QString usage = QStringLiteral("usage: swarmstation-bench sim|mpc|log [--help] [options]");
     if (arguments.size() < 2 || arguments.at(1) == QStringLiteral("--help") || arguments.at(1) == QStringLiteral("-h")) {
         QTextStream(stdout) << usage << "\n  sim    real-time factor of the simulated swarm"
-                                 "\n  mpc    update time of the formation MPC (C/GMRES or Ipopt)\n";
+                                 "\n  mpc    update time of the formation MPC (C/GMRES or Ipopt)"
+                                 "\n  log    sample rows per second into the SQLite run store\n";
         return arguments.size() < 2 ? 2 : 0;
     }
     const QString command = arguments.takeAt(1);
     if (command == QStringLiteral("sim"))
         return runSim(arguments);
+    if (command == QStringLiteral("log"))
+        return runLog(arguments);
     if (command == QStringLiteral("mpc"))
         return runMpc(arguments);
     return fail(QStringLiteral("unknown benchmark \"%1\"; %2").arg(command, usage));
