@@ -314,18 +314,29 @@ ControllerSettings readController(JsonContext &ctx, const QJsonValue &value, con
     return c;
 }
 
+/// Maps a kind name through fromName; an unknown name fails at "<path>.kind" listing the known
+/// ones. Nothing when the context has already failed (reading the name itself may have).
+template <typename FromName>
+auto parseKind(JsonContext &ctx, const JsonObjectReader &r, const QString &kind, FromName fromName,
+    const QStringList &names, const char *what) -> decltype(fromName(kind))
+{
+    if (ctx.failed())
+        return std::nullopt;
+    auto parsed = fromName(kind);
+    if (!parsed)
+        ctx.fail(r.path(QStringLiteral("kind")), QStringLiteral("unknown %1 '%2'; expected one of %3")
+                                                     .arg(QLatin1String(what), kind, quotedList(names)));
+    return parsed;
+}
+
 Trajectory readTrajectory(JsonContext &ctx, const QJsonValue &value, const QString &path)
 {
     Trajectory t;
     JsonObjectReader r(ctx, value, path);
     const QString kind = r.requiredString(QStringLiteral("kind"));
-    const std::optional<TrajectoryKind> parsed = trajectoryKindFromName(kind);
-    if (ctx.failed())
+    const std::optional<TrajectoryKind> parsed = parseKind(ctx, r, kind, trajectoryKindFromName, trajectoryKindNames(), "trajectory");
+    if (!parsed)
         return t;
-    if (!parsed) {
-        ctx.fail(r.path(QStringLiteral("kind")), QStringLiteral("unknown trajectory '%1'; expected one of %2").arg(kind, quotedList(trajectoryKindNames())));
-        return t;
-    }
     t.kind = *parsed;
     switch (t.kind) {
     case TrajectoryKind::Line:
@@ -354,13 +365,9 @@ Phase readPhase(JsonContext &ctx, const QJsonValue &value, const QString &path, 
     Phase phase;
     JsonObjectReader r(ctx, value, path);
     const QString kind = r.requiredString(QStringLiteral("kind"));
-    const std::optional<Phase::Kind> parsed = phaseKindFromName(kind);
-    if (ctx.failed())
+    const std::optional<Phase::Kind> parsed = parseKind(ctx, r, kind, phaseKindFromName, phaseKindNames(), "phase");
+    if (!parsed)
         return phase;
-    if (!parsed) {
-        ctx.fail(r.path(QStringLiteral("kind")), QStringLiteral("unknown phase '%1'; expected one of %2").arg(kind, quotedList(phaseKindNames())));
-        return phase;
-    }
     phase.kind = *parsed;
     const QString note = QStringLiteral("for a %1 phase").arg(kind);
     const QString duration = QStringLiteral("duration");
@@ -435,13 +442,9 @@ sim::Fault readFault(JsonContext &ctx, const QJsonValue &value, const QString &p
     sim::Fault f;
     JsonObjectReader r(ctx, value, path);
     const QString kind = r.requiredString(QStringLiteral("kind"));
-    const std::optional<sim::Fault::Kind> parsed = faultKindFromName(kind);
-    if (ctx.failed())
+    const std::optional<sim::Fault::Kind> parsed = parseKind(ctx, r, kind, faultKindFromName, faultKindNames(), "fault");
+    if (!parsed)
         return f;
-    if (!parsed) {
-        ctx.fail(r.path(QStringLiteral("kind")), QStringLiteral("unknown fault '%1'; expected one of %2").arg(kind, quotedList(faultKindNames())));
-        return f;
-    }
     f.kind = *parsed;
     const QString note = QStringLiteral("for a %1 fault").arg(kind);
     const QString start = QStringLiteral("start");
