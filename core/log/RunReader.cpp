@@ -6,6 +6,8 @@
 
 #include <sqlite3.h>
 
+#include <limits>
+
 namespace swarm::log {
 
 namespace {
@@ -248,6 +250,32 @@ Result<std::vector<StoredPacket>> RunReader::radioPackets(qint64 runId)
         p.direction = st.columnText(2) == QStringLiteral("down") ? PacketDirection::Down : PacketDirection::Up;
         p.bytes = st.columnBlob(3);
         out.push_back(std::move(p));
+    }
+    if (rc != SQLITE_DONE)
+        return m_db.lastError(what);
+    return out;
+}
+
+Result<std::vector<TelemetryRecord>> RunReader::telemetry(qint64 runId)
+{
+    const QString what = QStringLiteral("reading the telemetry of run %1").arg(runId);
+    auto query = m_db.prepare("SELECT drone, t, battery_v, link_quality_pct, supervisor_state FROM telemetry "
+                              "WHERE run_id = ?1 ORDER BY t, drone",
+                              what);
+    if (!query)
+        return query.error();
+    SqliteStatement &st = query.value();
+    st.bind(1, static_cast<std::int64_t>(runId));
+    std::vector<TelemetryRecord> out;
+    int rc = SQLITE_ROW;
+    while ((rc = st.step()) == SQLITE_ROW) {
+        TelemetryRecord r;
+        r.drone = static_cast<int>(st.columnInt(0));
+        r.t = st.columnDouble(1);
+        r.batteryVoltage = st.columnIsNull(2) ? std::numeric_limits<double>::quiet_NaN() : st.columnDouble(2);
+        r.linkQuality = st.columnDouble(3);
+        r.supervisorState = st.columnIsNull(4) ? -1 : static_cast<int>(st.columnInt(4));
+        out.push_back(r);
     }
     if (rc != SQLITE_DONE)
         return m_db.lastError(what);

@@ -41,6 +41,8 @@ public:
     Result<std::vector<TimingRecord>> timing(qint64 runId);
     Result<std::vector<EventRecord>> events(qint64 runId);
     Result<std::vector<StoredPacket>> radioPackets(qint64 runId);
+    /// Ordered by t, then drone; a NULL battery reads as NaN, a NULL supervisor state as -1.
+    Result<std::vector<TelemetryRecord>> telemetry(qint64 runId);
 
 private:
     explicit RunReader(SqliteConnection db) : m_db(std::move(db)) {}

@@ -9,13 +9,15 @@ const char *flightStateName(FlightState state)
 {
     switch (state) {
     case FlightState::Idle: return "idle";
-    case FlightState::Armed: return "armed";
+    case FlightState::Ready: return "ready";
     case FlightState::TakingOff: return "taking_off";
     case FlightState::Hovering: return "hovering";
     case FlightState::Formation: return "formation";
     case FlightState::Landing: return "landing";
     case FlightState::Landed: return "landed";
     case FlightState::Emergency: return "emergency";
+    case FlightState::Connecting: return "connecting";
+    case FlightState::Lost: return "lost";
     }
     return "unknown";
 }

@@ -14,13 +14,15 @@ namespace swarm::log {
 /// name, so the codes below are part of the file format (docs/run-store.md). Never renumber.
 enum class FlightState : int {
     Idle = 0,
-    Armed = 1,
+    Ready = 1, ///< connected, telemetry streaming, on the ground (was "armed" in schema v1)
     TakingOff = 2,
     Hovering = 3,
     Formation = 4,
     Landing = 5,
     Landed = 6,
     Emergency = 7,
+    Connecting = 8, ///< schema v2
+    Lost = 9,       ///< schema v2: no mocap or no radio beyond the supervisor's timeout
 };
 
 /// Name written to flight_states.name for a code.
@@ -94,6 +96,16 @@ struct EventRecord
     std::optional<int> drone;     ///< none for swarm-wide events
     QString kind;                 ///< dotted category, e.g. "safety.geofence", "log.dropped"
     QString message;
+};
+
+/// Onboard telemetry of one drone, as the log subsystem and the radio report it (schema v2).
+struct TelemetryRecord
+{
+    int drone = 0;
+    double t = 0.0;              ///< s since run start
+    double batteryVoltage = 0.0; ///< V, pm.vbat; NaN when not known yet
+    double linkQuality = 0.0;    ///< %, acked share of recent packets (LinkStatistics)
+    int supervisorState = -1;    ///< supervisor.info code; -1 when not known
 };
 
 enum class PacketDirection { Up, Down }; ///< up = PC to drone, down = drone to PC (acks)

@@ -282,6 +282,7 @@ bool RunStore::record(const SampleRecord &sample) { return push(QueuedRecord{0, 
 bool RunStore::record(const TimingRecord &timing) { return push(QueuedRecord{0, timing}); }
 bool RunStore::record(const EventRecord &event) { return push(QueuedRecord{0, event}); }
 bool RunStore::record(const RadioPacketRecord &packet) { return push(QueuedRecord{0, packet}); }
+bool RunStore::record(const TelemetryRecord &telemetry) { return push(QueuedRecord{0, telemetry}); }
 
 Status RunStore::flush(std::chrono::milliseconds timeout)
 {

@@ -70,6 +70,7 @@ public:
     bool record(const TimingRecord &timing);
     bool record(const EventRecord &event);
     bool record(const RadioPacketRecord &packet);
+    bool record(const TelemetryRecord &telemetry);
 
     /// Waits until everything accepted before the call is committed (or lost), at most timeout.
     Status flush(std::chrono::milliseconds timeout = std::chrono::milliseconds(5000));

@@ -4,6 +4,8 @@
 
 #include <sqlite3.h>
 
+#include <cmath>
+
 #include <mutex>
 
 namespace swarm::log {
@@ -90,6 +92,8 @@ Status RunStoreWriter::prepareStatements()
                     "status) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)"},
         {&m_event, "INSERT INTO events (run_id, t, drone, kind, message) VALUES (?1, ?2, ?3, ?4, ?5)"},
         {&m_packet, "INSERT INTO radio_packets (run_id, t, drone, direction, bytes) VALUES (?1, ?2, ?3, ?4, ?5)"},
+        {&m_telemetry, "INSERT INTO telemetry (run_id, drone, t, battery_v, link_quality_pct, supervisor_state) "
+                       "VALUES (?1, ?2, ?3, ?4, ?5, ?6)"},
         {&m_run, "INSERT INTO runs (started_at, mission_name, mission_json, controller, parameters_json, "
                  "software_version, status) VALUES (?1, ?2, ?3, ?4, ?5, ?6, 'running')"},
         {&m_drone, "INSERT INTO drones (run_id, drone, name, uri, rigid_body_id) VALUES (?1, ?2, ?3, ?4, ?5)"},
@@ -194,6 +198,22 @@ Status RunStoreWriter::insert(const QueuedRecord &record)
                 st.bindText(4, p.direction == PacketDirection::Up ? "up" : "down");
                 st.bindBlob(5, p.bytes.data(), p.size);
                 return stepDone(st, QStringLiteral("writing a radio packet"));
+            },
+            [&](const TelemetryRecord &r) {
+                SqliteStatement &st = m_telemetry;
+                st.bind(1, run);
+                st.bind(2, r.drone);
+                st.bind(3, r.t);
+                if (std::isnan(r.batteryVoltage))
+                    st.bindNull(4);
+                else
+                    st.bind(4, r.batteryVoltage);
+                st.bind(5, r.linkQuality);
+                if (r.supervisorState < 0)
+                    st.bindNull(6);
+                else
+                    st.bind(6, r.supervisorState);
+                return stepDone(st, QStringLiteral("writing a telemetry row"));
             },
         },
         record.payload);

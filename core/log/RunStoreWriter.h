@@ -15,7 +15,7 @@ namespace swarm::log {
 struct QueuedRecord
 {
     qint64 runId = 0;
-    std::variant<SampleRecord, TimingRecord, EventRecord, RadioPacketRecord> payload;
+    std::variant<SampleRecord, TimingRecord, EventRecord, RadioPacketRecord, TelemetryRecord> payload;
 };
 
 /// The SQL side of RunStore, used only on the logger thread: the connection, its pragmas, the
@@ -51,7 +51,7 @@ private:
 
     SqliteConnection m_db;
     SqliteStatement m_begin, m_commit, m_rollback;
-    SqliteStatement m_sample, m_timing, m_event, m_packet, m_run, m_drone, m_endRun;
+    SqliteStatement m_sample, m_timing, m_event, m_packet, m_telemetry, m_run, m_drone, m_endRun;
     int m_abortedOnOpen = 0;
 };
 

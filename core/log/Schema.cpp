@@ -92,8 +92,26 @@ CREATE TABLE radio_packets (
 CREATE INDEX radio_packets_run_t ON radio_packets (run_id, t);
 )sql";
 
-constexpr std::array<Migration, 1> migrations{{
+// v2: the engine's flight states (connecting, ready instead of armed, lost) and per-drone
+// onboard telemetry.
+constexpr const char *schemaV2 = R"sql(
+UPDATE flight_states SET name = 'ready' WHERE id = 1;
+INSERT INTO flight_states (id, name) VALUES (8, 'connecting'), (9, 'lost');
+
+CREATE TABLE telemetry (
+    run_id           INTEGER NOT NULL REFERENCES runs(id),
+    drone            INTEGER NOT NULL,
+    t                REAL NOT NULL,          -- s since run start
+    battery_v        REAL,                   -- pm.vbat, V; NULL until the log block streams
+    link_quality_pct REAL,                   -- acked share of recent packets, %
+    supervisor_state INTEGER                 -- supervisor.info code; NULL when unknown
+);
+CREATE INDEX telemetry_run_t ON telemetry (run_id, t);
+)sql";
+
+constexpr std::array<Migration, 2> migrations{{
     {1, "initial run store schema", schemaV1},
+    {2, "engine flight states and onboard telemetry", schemaV2},
 }};
 
 constexpr const char *createVersionTable =

@@ -10,6 +10,9 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cmath>
+#include <limits>
+
 #include <thread>
 
 using namespace swarm;
@@ -65,9 +68,11 @@ void TestRunStore::roundTripEveryTable()
         QVERIFY(store.record(RadioPacketRecord::make(0.01, 0, PacketDirection::Up, setpoint, sizeof setpoint)));
         const std::uint8_t ack[] = {0xff};
         QVERIFY(store.record(RadioPacketRecord::make(0.011, 0, PacketDirection::Down, ack, sizeof ack)));
+        QVERIFY(store.record(TelemetryRecord{1, 0.1, std::numeric_limits<double>::quiet_NaN(), 100.0, -1}));
+        QVERIFY(store.record(TelemetryRecord{1, 0.2, 4.05, 96.5, 3}));
         QVERIFY(store.finishRun());
         const RunStoreStats stats = store.stats();
-        QCOMPARE(stats.accepted, quint64{100 + 50 + 2 + 2});
+        QCOMPARE(stats.accepted, quint64{100 + 50 + 2 + 2 + 2});
         QCOMPARE(stats.written, stats.accepted);
         QCOMPARE(stats.dropped, quint64{0});
         QCOMPARE(stats.writeErrors, quint64{0});
@@ -148,6 +153,15 @@ void TestRunStore::roundTripEveryTable()
     QCOMPARE(static_cast<std::uint8_t>(packets.value()[0].bytes[0]), std::uint8_t{0x30});
     QCOMPARE(packets.value()[1].direction, PacketDirection::Down);
     QCOMPARE(packets.value()[1].bytes, QByteArray("\xff", 1));
+
+    auto telemetry = r.telemetry(runId);
+    QVERIFY(telemetry);
+    QCOMPARE(telemetry.value().size(), std::size_t{2});
+    QVERIFY(std::isnan(telemetry.value()[0].batteryVoltage)); // NULL until the log block streams
+    QCOMPARE(telemetry.value()[0].supervisorState, -1);
+    QCOMPARE(telemetry.value()[1].batteryVoltage, 4.05);
+    QCOMPARE(telemetry.value()[1].linkQuality, 96.5);
+    QCOMPARE(telemetry.value()[1].supervisorState, 3);
 
     // The file speaks for itself: the flight state lookup joins without our code.
     RawDb raw(path);
