@@ -1,5 +1,7 @@
 # Thin mains: swarmstation-cli (headless) and, with the GUI, swarmstation.
-add_executable(swarmstation-cli cli/main.cpp cli/HeadlessFlight.h cli/HeadlessFlight.cpp)
+add_executable(swarmstation-cli cli/main.cpp cli/CliSupport.h
+    cli/SimulateCommand.h cli/SimulateCommand.cpp
+    cli/HeadlessFlight.h cli/HeadlessFlight.cpp)
 target_compile_definitions(swarmstation-cli PRIVATE SWARM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(swarmstation-cli PRIVATE swarm::sim swarm::engine Qt6::Core swarm::compile_options)
 install(TARGETS swarmstation-cli RUNTIME DESTINATION bin)
