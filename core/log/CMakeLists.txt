@@ -1,4 +1,5 @@
-# The SQLite run store (docs/run-store.md): schema and migrations, the writer thread, the reader.
+# The SQLite run store (docs/run-store.md): schema and migrations, the writer thread, the reader;
+# the formation metrics computed from it (docs/metrics.md).
 find_package(SQLite3 REQUIRED)
 
 add_library(swarm_log STATIC
@@ -9,7 +10,11 @@ add_library(swarm_log STATIC
     RunStoreWriter.h RunStoreWriter.cpp
     RunStore.h RunStore.cpp
     RunReader.h RunReader.cpp
-    IngestBenchmark.h IngestBenchmark.cpp)
+    IngestBenchmark.h IngestBenchmark.cpp
+    MetricsTicks.h MetricsTicks.cpp
+    FormationEpisodes.h FormationEpisodes.cpp
+    TimingSummary.h TimingSummary.cpp
+    FormationMetrics.h FormationMetrics.cpp FormationMetricsJson.cpp)
 add_library(swarm::log ALIAS swarm_log)
 target_include_directories(swarm_log PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(swarm_log

@@ -14,3 +14,5 @@ swarm_add_test(NAME tst_runstorecrash SOURCES tst_runstorecrash.cpp RunStoreTest
     LIBRARIES swarm::log SQLite::SQLite3 LABELS integration)
 target_compile_definitions(tst_runstorecrash PRIVATE SWARM_CRASH_WRITER="$<TARGET_FILE:log_crash_writer>")
 add_dependencies(tst_runstorecrash log_crash_writer)
+swarm_add_test(NAME tst_formationmetrics SOURCES tst_formationmetrics.cpp RunStoreTestSupport.h
+    LIBRARIES swarm::log SQLite::SQLite3 LABELS unit)
