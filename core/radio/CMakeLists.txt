@@ -7,7 +7,10 @@ add_library(swarm_radio STATIC
     CrazyradioProtocol.h CrazyradioProtocol.cpp
     RadioUri.h RadioUri.cpp
     LinkStatistics.h LinkStatistics.cpp
-    RadioLink.h)
+    RadioLink.h
+    LogVariableType.h LogVariableType.cpp
+    TelemetryBlock.h TelemetryBlock.cpp
+    TelemetryClient.h TelemetryClient.cpp TelemetryClientReplies.cpp)
 add_library(swarm::radio ALIAS swarm_radio)
 target_include_directories(swarm_radio PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(swarm_radio PUBLIC swarm::util Qt6::Core PRIVATE swarm::compile_options)
