@@ -5,7 +5,17 @@ add_library(swarm_engine STATIC
     RpytOutput.h RpytOutput.cpp
     ForceBiasEstimator.h ForceBiasEstimator.cpp
     HoverLoop.h HoverLoop.cpp
-    FormationLoop.h FormationLoop.cpp)
+    FormationLoop.h FormationLoop.cpp
+    FlightState.h FlightState.cpp
+    EngineCommand.h CommandQueue.h CommandQueue.cpp
+    EngineObserver.h
+    EngineSettings.h EngineSettings.cpp
+    SafetySettings.h SafetySupervisor.h SafetySupervisor.cpp
+    DronePilot.h DronePilot.cpp
+    FormationMotion.h FormationMotion.cpp
+    FormationManager.h FormationManager.cpp
+    SwarmEngine.h SwarmEngine.cpp SwarmEngineCommands.cpp
+    EngineRunner.h EngineRunner.cpp)
 add_library(swarm::engine ALIAS swarm_engine)
 target_include_directories(swarm_engine PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(swarm_engine

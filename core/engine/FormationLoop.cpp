@@ -38,7 +38,7 @@ FormationLoop::FormationLoop(std::vector<int> rigidBodyIds, const vehicle::Vehic
       m_formation(std::move(formation)), m_swarm(m_tracker.droneCount()), m_references(m_tracker.droneCount()),
       m_fallback(m_tracker.droneCount(), control::HoverPidController(vehicle.mass)),
       m_bias(m_tracker.droneCount(), ForceBiasEstimator(vehicle.mass, settings.biasGain, 1.0, settings.biasRadius)), m_last(m_tracker.droneCount()),
-      m_state(m_problem.nx())
+      m_state(m_problem.nx()), m_useMpc(settings.useMpc)
 {
 }
 
@@ -47,7 +47,7 @@ void FormationLoop::measure()
     m_tick.maxSlotError = 0.0;
     m_tick.minPairDistance = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < m_swarm.size(); ++i) {
-        const DroneEstimate &e = m_tracker.estimate(i);
+        const DroneEstimate &e = m_estimates[i];
         m_swarm[i] = {e.position, e.velocity, e.yaw};
         control::FormationProblem::packState(static_cast<int>(i), e.position, e.velocity, e.yaw, m_state);
     }
@@ -61,15 +61,41 @@ void FormationLoop::measure()
 
 const FormationTick &FormationLoop::tick(double t, mocap::MocapSource &mocap, radio::RadioLink &link)
 {
+    m_tracker.refresh(mocap);
+    const FormationTick &result = step(t, m_tracker.estimates());
+    for (std::size_t i = 0; i < m_last.size(); ++i)
+        link.send(static_cast<int>(i), crtp::encode(crtp::UplinkMessage{m_last[i]}));
+    return result;
+}
+
+const FormationTick &FormationLoop::step(double t, std::span<const DroneEstimate> estimates)
+{
+    Q_ASSERT(estimates.size() == m_last.size());
+    m_estimates = estimates;
+    compute(t);
+    return m_tick;
+}
+
+void FormationLoop::compute(double t)
+{
     const double dt = m_lastTick < 0.0 ? kDefaultPeriod : t - m_lastTick;
     m_lastTick = t;
-    m_tracker.refresh(mocap);
     measure();
     for (std::size_t i = 0; i < m_references.size(); ++i)
         m_problem.setReference(static_cast<int>(i), m_references[i].position, m_references[i].velocity, m_mission.yaw, t);
     m_problem.updateNeighbours(m_state);
 
     const auto start = std::chrono::steady_clock::now();
+    if (!m_useMpc) {
+        for (std::size_t i = 0; i < m_references.size(); ++i) {
+            const DroneEstimate &e = m_estimates[i];
+            const Eigen::Vector3d force = m_fallback[i].update(e.position, e.velocity, m_references[i].position, m_references[i].velocity, dt);
+            m_last[i] = rpytForForce(force, e.yaw, 0.0, m_problem.settings().maxTilt, m_thrustMap);
+        }
+        m_tick.fallback = false;
+        m_tick.solveMicroseconds = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+        return;
+    }
     if (!m_initialised) {
         m_tick.report = m_solver->initializeZeroHorizon(t, m_state, m_problem.hoverInput());
         m_initialised = m_tick.report.accepted();
@@ -78,17 +104,22 @@ const FormationTick &FormationLoop::tick(double t, mocap::MocapSource &mocap, ra
         m_tick.report = m_solver->update(t, m_state);
     m_tick.solveMicroseconds = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
 
-    m_tick.fallback = !m_tick.report.accepted();
+    m_tick.fallback = !m_tick.report.accepted() || m_injectedRejections > 0;
+    if (m_injectedRejections > 0)
+        --m_injectedRejections;
     if (m_tick.fallback) {
         ++m_rejected;
+        ++m_consecutiveRejections;
         m_initialised = false; // start again from the measured state on the next tick
-    } else if (!m_tick.report.trusted()) {
-        ++m_untrusted;
+    } else {
+        m_consecutiveRejections = 0;
+        if (!m_tick.report.trusted())
+            ++m_untrusted;
     }
 
     const control::ConstVectorRef u = m_solver->input();
     for (std::size_t i = 0; i < m_references.size(); ++i) {
-        const DroneEstimate &e = m_tracker.estimate(i);
+        const DroneEstimate &e = m_estimates[i];
         const int drone = static_cast<int>(i);
         Eigen::Vector3d force;
         double yawRate = 0.0;
@@ -100,9 +131,7 @@ const FormationTick &FormationLoop::tick(double t, mocap::MocapSource &mocap, ra
             yawRate = m_problem.yawRate(u, drone);
         }
         m_last[i] = rpytForForce(force, e.yaw, yawRate, m_problem.settings().maxTilt, m_thrustMap);
-        link.send(drone, crtp::encode(crtp::UplinkMessage{m_last[i]}));
     }
-    return m_tick;
 }
 
 } // namespace swarm::engine

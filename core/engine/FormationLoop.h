@@ -11,6 +11,7 @@
 #include "vehicle/ThrustMap.h"
 
 #include <memory>
+#include <span>
 #include <vector>
 
 namespace swarm::engine {
@@ -41,6 +42,9 @@ public:
         /// ForceBiasEstimator gains [1/s^3] per axis and radius [m]; zero gains turn it off.
         Eigen::Vector3d biasGain = Eigen::Vector3d(0.0, 0.0, 6.0);
         double biasRadius = 0.05;
+        /// false: every drone flies its slot reference with its own PID (no coupling, no solver),
+        /// the mission's "hover_pid" controller and a baseline for comparisons.
+        bool useMpc = true;
         // z only by default: the simulated drones hover 1 cm low under the MPC (thrust-map
         // quantisation and battery-compensation lag); an x-y integral winds up on the approach and
         // overshoots (measured: 1.8 cm). Real drones with roll/pitch trim may want 0.2-0.5 there.
@@ -56,10 +60,20 @@ public:
     void setFormation(std::unique_ptr<formation::ReferenceGenerator> formation) { m_formation = std::move(formation); }
     void setMission(const formation::MissionReference &mission) { m_mission = mission; }
 
+    /// Reads the newest mocap frame, steps, and sends one RPYT packet per drone over `link`.
     const FormationTick &tick(double t, mocap::MocapSource &mocap, radio::RadioLink &link);
+    /// One control step on estimates made elsewhere (the engine tracks every drone once and flies
+    /// a subset in formation); estimates[i] is drone i of this loop. The setpoints are in
+    /// lastSetpoint(); nothing is sent.
+    const FormationTick &step(double t, std::span<const DroneEstimate> estimates);
+    std::size_t droneCount() const { return m_last.size(); }
+    /// Consecutive rejected steps up to the last one (0 after an accepted step).
+    int consecutiveRejections() const { return m_consecutiveRejections; }
+    /// Forces the next `count` steps to be rejected (tests and fault drills of the supervisor).
+    void injectRejections(int count) { m_injectedRejections = count; }
 
     const formation::SlotReference &reference(std::size_t drone) const { return m_references.at(drone); }
-    const DroneEstimate &estimate(std::size_t drone) const { return m_tracker.estimate(drone); }
+    const DroneEstimate &estimate(std::size_t drone) const { return m_estimates[drone]; }
     const crtp::RpytSetpoint &lastSetpoint(std::size_t drone) const { return m_last.at(drone); }
     std::uint64_t rejectedSteps() const { return m_rejected; }
     std::uint64_t untrustedSteps() const { return m_untrusted; }
@@ -70,6 +84,7 @@ private:
         std::unique_ptr<formation::ReferenceGenerator> formation);
 
     void measure();
+    void compute(double t);
 
     SwarmTracker m_tracker;
     vehicle::ThrustMap m_thrustMap;
@@ -82,11 +97,15 @@ private:
     std::vector<control::HoverPidController> m_fallback;
     std::vector<ForceBiasEstimator> m_bias;
     std::vector<crtp::RpytSetpoint> m_last;
+    std::span<const DroneEstimate> m_estimates;
     Eigen::VectorXd m_state;
     FormationTick m_tick;
     bool m_initialised = false;
+    bool m_useMpc = true;
     double m_lastTick = -1.0;
     std::uint64_t m_rejected = 0, m_untrusted = 0;
+    int m_consecutiveRejections = 0;
+    int m_injectedRejections = 0;
 };
 
 } // namespace swarm::engine

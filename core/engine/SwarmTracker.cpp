@@ -5,7 +5,8 @@
 namespace swarm::engine {
 
 SwarmTracker::SwarmTracker(std::vector<int> rigidBodyIds)
-    : m_rigidBodyIds(std::move(rigidBodyIds)), m_estimators(m_rigidBodyIds.size())
+    : m_rigidBodyIds(std::move(rigidBodyIds)), m_estimators(m_rigidBodyIds.size()),
+      m_estimates(m_rigidBodyIds.size())
 {
     m_frame.bodies.reserve(m_rigidBodyIds.size());
 }
@@ -17,7 +18,9 @@ bool SwarmTracker::refresh(mocap::MocapSource &mocap)
     for (std::size_t i = 0; i < m_rigidBodyIds.size(); ++i) {
         if (const mocap::RigidBodyPose *body = m_frame.body(m_rigidBodyIds[i]))
             m_estimators[i].update(*body, m_frame.captureTime);
+        m_estimates[i] = m_estimators[i].estimate();
     }
+    m_haveFrame = true;
     return true;
 }
 

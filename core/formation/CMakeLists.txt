@@ -7,6 +7,7 @@ add_library(swarm_formation STATIC
     Yaw.h
     SwarmState.h
     MissionReference.h
+    Trajectory.h Trajectory.cpp
     SlotReference.h
     Taxonomy.h Taxonomy.cpp
     ReferenceGenerator.h

@@ -17,9 +17,18 @@ enum class ControllerKind {
 /// engine, so the engine copies them over.
 struct ControllerSettings
 {
+    static control::FormationProblemSettings withSpeedReference()
+    {
+        control::FormationProblemSettings p;
+        p.speedReference = true;
+        return p;
+    }
+
     ControllerKind kind = ControllerKind::CentralizedMpc;
     control::CgmresSettings cgmres;
-    control::FormationProblemSettings problem;
+    /// Missions fly with the speed reference on (thesis §6.9: the trajectory's velocity is part
+    /// of the reference); the problem's own default stays off, the §6.8 variant.
+    control::FormationProblemSettings problem = withSpeedReference();
     Eigen::Vector3d biasGain = Eigen::Vector3d(0.0, 0.0, 6.0); ///< [1/s^3] ForceBiasEstimator per axis
     double biasRadius = 0.05;                                   ///< [m]
 };

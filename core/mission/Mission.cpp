@@ -69,18 +69,21 @@ Mission Mission::builtInDefault()
     takeOff.duration = 3.0;
     Phase toFormation;
     toFormation.kind = Phase::Kind::GoToFormation;
-    toFormation.duration = 5.0;
+    toFormation.duration = 8.0;
     Phase eight;
     eight.kind = Phase::Kind::Trajectory;
     eight.trajectory.kind = TrajectoryKind::FigureEight;
     eight.trajectory.width = 2.0;
     eight.trajectory.depth = 1.0;
     eight.trajectory.loops = 1.0;
-    eight.duration = 20.0;
+    eight.duration = 30.0;
+    Phase hold;
+    hold.kind = Phase::Kind::Hold;
+    hold.duration = 5.0;
     Phase land;
     land.kind = Phase::Kind::Land;
-    land.duration = 3.0;
-    m.phases = {takeOff, toFormation, eight, land};
+    land.duration = 5.0;
+    m.phases = {takeOff, toFormation, eight, hold, land};
     return m;
 }
 

@@ -329,9 +329,9 @@ auto parseKind(JsonContext &ctx, const JsonObjectReader &r, const QString &kind,
     return parsed;
 }
 
-Trajectory readTrajectory(JsonContext &ctx, const QJsonValue &value, const QString &path)
+formation::Trajectory readTrajectory(JsonContext &ctx, const QJsonValue &value, const QString &path)
 {
-    Trajectory t;
+    formation::Trajectory t;
     JsonObjectReader r(ctx, value, path);
     const QString kind = r.requiredString(QStringLiteral("kind"));
     const std::optional<TrajectoryKind> parsed = parseKind(ctx, r, kind, trajectoryKindFromName, trajectoryKindNames(), "trajectory");

@@ -158,7 +158,7 @@ void checkController(Checker &c, const ControllerSettings &s)
     c.range(QStringLiteral("controller.biasRadius"), s.biasRadius, 0.0, 1.0, QStringLiteral("m"), true);
 }
 
-void checkTrajectory(Checker &c, const Trajectory &t, const QString &path)
+void checkTrajectory(Checker &c, const formation::Trajectory &t, const QString &path)
 {
     switch (t.kind) {
     case TrajectoryKind::Line:

@@ -101,7 +101,7 @@ QJsonObject writeController(const ControllerSettings &c)
         {QStringLiteral("biasRadius"), c.biasRadius}};
 }
 
-QJsonObject writeTrajectory(const Trajectory &t)
+QJsonObject writeTrajectory(const formation::Trajectory &t)
 {
     QJsonObject o{{QStringLiteral("kind"), trajectoryKindName(t.kind)}};
     switch (t.kind) {

@@ -83,7 +83,7 @@ void TstMission::rejectsMistakes_data()
     QTest::newRow("field of another taxonomy") << edited("\"taxonomy\": \"virtual-structure\"", "\"taxonomy\": \"virtual-structure\", \"leader\": \"cf1\"") << QStringLiteral("formation.leader");
     QTest::newRow("integer expected") << edited("\"rigidBodyId\": 3", "\"rigidBodyId\": 3.5") << QStringLiteral("swarm.drones[2].rigidBodyId");
     QTest::newRow("out of range: take-off height") << edited("\"height\": 1.0", "\"height\": 50.0") << QStringLiteral("phases[0].height");
-    QTest::newRow("out of range: negative duration") << edited("\"duration\": 20.0", "\"duration\": -1") << QStringLiteral("phases[2].duration");
+    QTest::newRow("out of range: negative duration") << edited("\"duration\": 30.0", "\"duration\": -1") << QStringLiteral("phases[2].duration");
     QTest::newRow("number overflow is malformed JSON") << edited("\"spacing\": 0.5", "\"spacing\": 1e999") << QStringLiteral("default.json at byte");
     QTest::newRow("out of range: probability") << edited("\"phases\": [", "\"simulation\": {\"mocap\": {\"dropoutProbability\": 1.5}}, \"phases\": [") << QStringLiteral("simulation.mocap.dropoutProbability");
     QTest::newRow("out of range: radio retransmissions") << edited("\"phases\": [", "\"simulation\": {\"radio\": {\"retransmissions\": 16}}, \"phases\": [") << QStringLiteral("simulation.radio.retransmissions");
@@ -124,14 +124,14 @@ void TstMission::rejectsMistakes_data()
         << edited("\"taxonomy\": \"virtual-structure\"", R"("taxonomy": "neighbour-referenced", "anchors": ["cf0"], "graph": {"edges": [{"from": "cf2", "to": "cf1"}]})")
         << QStringLiteral("formation.anchors[0]");
     QTest::newRow("bad phase order: no take_off first") << edited("\"kind\": \"take_off\", \"height\": 1.0, ", "\"kind\": \"hold\", ") << QStringLiteral("phases[0].kind");
-    QTest::newRow("bad phase order: land not last") << edited("{ \"kind\": \"land\", \"duration\": 3.0 }", "{ \"kind\": \"land\", \"duration\": 3.0 }, { \"kind\": \"hold\", \"duration\": 1.0 }") << QStringLiteral("phases[3].kind");
-    QTest::newRow("bad phase order: trajectory before formation") << edited("{ \"kind\": \"go_to_formation\", \"duration\": 5.0 }", "{ \"kind\": \"hold\", \"duration\": 5.0 }") << QStringLiteral("phases[2].kind");
+    QTest::newRow("bad phase order: land not last") << edited("{ \"kind\": \"land\", \"duration\": 5.0 }", "{ \"kind\": \"land\", \"duration\": 5.0 }, { \"kind\": \"hold\", \"duration\": 1.0 }") << QStringLiteral("phases[4].kind");
+    QTest::newRow("bad phase order: trajectory before formation") << edited("{ \"kind\": \"go_to_formation\", \"duration\": 8.0 }", "{ \"kind\": \"hold\", \"duration\": 8.0 }") << QStringLiteral("phases[2].kind");
     QTest::newRow("unknown phase kind") << edited("\"go_to_formation\"", "\"goto\"") << QStringLiteral("phases[1].kind");
     QTest::newRow("unknown trajectory kind") << edited("\"figure_eight\"", "\"spiral\"") << QStringLiteral("phases[2].trajectory.kind");
     QTest::newRow("field of another trajectory kind") << edited("\"loops\": 1.0", "\"loops\": 1.0, \"radius\": 2.0") << QStringLiteral("phases[2].trajectory.radius");
     QTest::newRow("change_formation with a bad formation")
         << edited("{ \"kind\": \"land\"", "{ \"kind\": \"change_formation\", \"formation\": { \"shape\": \"wedge\", \"spacing\": -1 } }, { \"kind\": \"land\"")
-        << QStringLiteral("phases[3].formation.spacing");
+        << QStringLiteral("phases[4].formation.spacing");
     QTest::newRow("bad fault target: unknown drone") << edited("\"phases\": [", R"("faults": [{"kind": "mocap_loss", "drone": "cf9", "start": 1, "end": 2}], "phases": [)") << QStringLiteral("faults[0].drone");
     QTest::newRow("bad fault target: unused dongle") << edited("\"phases\": [", R"("faults": [{"kind": "radio_blackout", "dongle": 3, "start": 1, "end": 2}], "phases": [)") << QStringLiteral("faults[0].dongle");
     QTest::newRow("bad fault motor") << edited("\"phases\": [", R"("faults": [{"kind": "motor_failure", "drone": "cf1", "motor": 5, "start": 1, "value": 0.5}], "phases": [)") << QStringLiteral("faults[0].motor");
@@ -257,9 +257,11 @@ void TstMission::builtInDefaultIsValid()
     QCOMPARE(m.drones.size(), std::size_t{4});
     QCOMPARE(m.formation.shape.kind, swarm::formation::ShapeKind::Diamond);
     QCOMPARE(m.controller.kind, swarm::mission::ControllerKind::CentralizedMpc);
-    QCOMPARE(m.phases.size(), std::size_t{4});
+    QVERIFY(m.controller.problem.speedReference); // missions default to the §6.9 variant
+    QCOMPARE(m.phases.size(), std::size_t{5});
     QCOMPARE(m.phases[0].height, 1.0);
     QCOMPARE(m.phases[2].trajectory.kind, swarm::mission::TrajectoryKind::FigureEight);
+    QCOMPARE(m.phases[3].kind, swarm::mission::Phase::Kind::Hold);
 }
 
 void TstMission::droneSetupsCarryTheSwarm()

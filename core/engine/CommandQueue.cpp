@@ -1,0 +1,40 @@
+#include "engine/CommandQueue.h"
+
+namespace swarm::engine {
+
+const char *commandName(const EngineCommand &command)
+{
+    struct Name
+    {
+        const char *operator()(const ConnectCommand &) const { return "connect"; }
+        const char *operator()(const TakeOffCommand &) const { return "take_off"; }
+        const char *operator()(const GoToFormationCommand &) const { return "go_to_formation"; }
+        const char *operator()(const MoveFormationCommand &) const { return "move_formation"; }
+        const char *operator()(const ChangeFormationCommand &) const { return "change_formation"; }
+        const char *operator()(const HoldCommand &) const { return "hold"; }
+        const char *operator()(const LandCommand &) const { return "land"; }
+        const char *operator()(const EmergencyStopCommand &) const { return "emergency_stop"; }
+    };
+    return std::visit(Name{}, command);
+}
+
+void CommandQueue::push(EngineCommand command)
+{
+    const std::lock_guard lock(m_mutex);
+    m_commands.push_back(std::move(command));
+}
+
+void CommandQueue::drain(std::deque<EngineCommand> &out)
+{
+    out.clear();
+    const std::lock_guard lock(m_mutex);
+    out.swap(m_commands);
+}
+
+bool CommandQueue::empty() const
+{
+    const std::lock_guard lock(m_mutex);
+    return m_commands.empty();
+}
+
+} // namespace swarm::engine

@@ -1,0 +1,68 @@
+#pragma once
+
+#include "engine/DroneStateEstimator.h"
+#include "engine/FlightState.h"
+#include "radio/CrtpMessages.h"
+
+#include <QString>
+
+#include <span>
+
+namespace swarm::engine {
+
+/// Something that happened: a state transition, a command, a safety rule firing, a phase.
+/// kind is dotted ("state.hovering", "command.take_off", "safety.geofence", "mission.phase").
+struct EngineEvent
+{
+    double t = 0.0;
+    int drone = -1; ///< -1 for swarm-wide events
+    QString kind;
+    QString message;
+};
+
+/// One drone at one control tick, as it left for the radio.
+struct DroneSample
+{
+    int drone = 0;
+    DroneEstimate estimate;
+    Eigen::Vector3d referencePosition = Eigen::Vector3d::Zero();
+    Eigen::Vector3d referenceVelocity = Eigen::Vector3d::Zero();
+    crtp::RpytSetpoint setpoint; ///< what was sent (zero thrust when the motors are off)
+    FlightState state = FlightState::Idle;
+    bool tracked = false;        ///< a tracked pose within the mocap timeout
+};
+
+/// The engine's own timing at one tick (design.md: every tick is measured and logged).
+struct TickTiming
+{
+    std::int64_t tick = 0;
+    double t = 0.0;
+    double loopPeriod = 0.0;  ///< s since the previous tick started
+    double controllerTime = 0.0; ///< s of wall time in the formation controller (0 when not flying)
+    double latency = 0.0;     ///< s from the newest mocap frame's arrival to the setpoints' send
+    double residual = 0.0;    ///< C/GMRES optimality residual (0 when not flying)
+    const char *solverStatus = "idle"; ///< static string: "ok", "rejected", "idle", ...
+};
+
+/// Onboard telemetry of one drone (log subsystem + link statistics).
+struct DroneTelemetry
+{
+    double batteryVoltage = 0.0; ///< V, NaN until the log block streams
+    double linkQuality = 0.0;    ///< %, acked share of recent packets
+    int supervisorState = -1;    ///< supervisor.info, -1 when unknown
+};
+
+/// Receives everything the engine produces, on the engine thread: implementations must not
+/// block (the run store queues; the UI snapshot copies).
+class EngineObserver
+{
+public:
+    virtual ~EngineObserver() = default;
+    virtual void tickCompleted(const TickTiming &timing, std::span<const DroneSample> drones) = 0;
+    virtual void eventRaised(const EngineEvent &event) = 0;
+    virtual void telemetryReceived(double t, int drone, const DroneTelemetry &telemetry) = 0;
+    /// up: station to drone; down: the ack payload the drone returned.
+    virtual void packetExchanged(double t, int drone, bool up, const crtp::Packet &packet) = 0;
+};
+
+} // namespace swarm::engine

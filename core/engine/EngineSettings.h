@@ -1,0 +1,49 @@
+#pragma once
+
+#include "engine/FormationLoop.h"
+#include "engine/SafetySettings.h"
+#include "formation/FormationSpec.h"
+#include "util/Result.h"
+#include "vehicle/FirmwareVersion.h"
+#include "vehicle/VehicleParameters.h"
+
+#include <QString>
+
+#include <vector>
+
+namespace swarm::engine {
+
+/// One drone as the engine knows it; its index in EngineSettings::drones is its index on the
+/// RadioLink and in every record.
+struct EngineDrone
+{
+    QString name;
+    int rigidBodyId = 1;
+    vehicle::VehicleParameters vehicle;
+    vehicle::FirmwareVersion firmware = vehicle::kDefaultFirmwareVersion;
+};
+
+/// Everything the engine needs to fly; the session layer fills it from a mission.
+struct EngineSettings
+{
+    std::vector<EngineDrone> drones;
+    double controlPeriod = 0.01;           ///< s (100 Hz, thesis §2)
+    formation::FormationSpec formation;    ///< flown by go-to-formation
+    FormationLoop::Settings controller;    ///< the formation MPC (or per-drone PID)
+    SafetySettings safety;
+    double takeOffSpeed = 0.5;             ///< m/s of the climb ramp
+    double landingSpeed = 0.4;             ///< m/s of the descent ramp
+    double arrivalTolerance = 0.05;        ///< m: take-off is over within this of the height
+    double hoverMaxTilt = 20.0 * 3.14159265358979323846 / 180.0; ///< rad, hover controller limit
+    double connectTimeout = 5.0;           ///< s for the link and telemetry to come up
+    double telemetryPeriod = 0.1;          ///< s between telemetry records per drone
+    /// s of zero thrust after touchdown, longer than the firmware supervisor's 2 s "is flying"
+    /// hysteresis, so stopping the stream afterwards does not lock the drone (firmware#1297).
+    double disarmTime = 2.5;
+    bool recordPackets = true;             ///< report every radio packet to the observers
+
+    /// Ranges and consistency; Error.where names the field ("engine.controlPeriod").
+    Status validate() const;
+};
+
+} // namespace swarm::engine

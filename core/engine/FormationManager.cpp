@@ -1,0 +1,81 @@
+#include "engine/FormationManager.h"
+
+#include "formation/ReferenceGeneratorFactory.h"
+#include "formation/SlotAssigner.h"
+
+namespace swarm::engine {
+
+FormationManager::FormationManager(FormationLoop::Settings settings, const vehicle::VehicleParameters &vehicle,
+    vehicle::FirmwareVersion firmware, std::vector<int> rigidBodyIds)
+    : m_settings(std::move(settings)), m_vehicle(vehicle), m_firmware(firmware), m_rigidBodyIds(std::move(rigidBodyIds))
+{
+}
+
+Status FormationManager::assign(std::vector<int> members, std::span<const DroneEstimate> all, double t)
+{
+    if (members.empty()) {
+        clear();
+        return Done{};
+    }
+    const int n = static_cast<int>(members.size());
+    if (!m_loop)
+        m_motion.holdAt(formation::MissionReference::hover(m_spec.shape.referencePoint()));
+    const formation::MissionReference &point = m_motion.at(t);
+
+    // Slots where the formation is now (its reference point, this spec's offsets).
+    Result<std::vector<Eigen::Vector3d>> offsets = m_spec.shape.slotOffsets(n);
+    if (!offsets)
+        return offsets.error();
+    std::vector<Eigen::Vector3d> positions, slotPositions;
+    for (int drone : members)
+        positions.push_back(all[static_cast<std::size_t>(drone)].position);
+    for (const Eigen::Vector3d &o : offsets.value())
+        slotPositions.push_back(point.position + o);
+    Result<std::vector<int>> slotOfMember = formation::SlotAssigner::assign(positions, slotPositions);
+    if (!slotOfMember)
+        return slotOfMember.error();
+    Result<std::unique_ptr<formation::ReferenceGenerator>> generator =
+        formation::ReferenceGeneratorFactory::create(m_spec, n, slotOfMember.value());
+    if (!generator)
+        return generator.error();
+
+    std::vector<int> rigidBodies;
+    for (int drone : members)
+        rigidBodies.push_back(m_rigidBodyIds[static_cast<std::size_t>(drone)]);
+    Result<std::unique_ptr<FormationLoop>> loop =
+        FormationLoop::create(std::move(rigidBodies), m_vehicle, m_firmware, m_settings, std::move(generator).value());
+    if (!loop)
+        return loop.error();
+    m_loop = std::move(loop).value();
+    m_loop->injectRejections(m_pendingRejections);
+    m_pendingRejections = 0;
+    m_members = std::move(members);
+    m_slotOfMember = std::move(slotOfMember).value();
+    m_memberEstimates.assign(m_members.size(), DroneEstimate{});
+    return Done{};
+}
+
+void FormationManager::clear()
+{
+    m_loop.reset();
+    m_members.clear();
+    m_slotOfMember.clear();
+}
+
+void FormationManager::injectRejections(int count)
+{
+    m_pendingRejections = count;
+    if (m_loop)
+        m_loop->injectRejections(count);
+}
+
+const FormationTick &FormationManager::step(double t, std::span<const DroneEstimate> all)
+{
+    Q_ASSERT(m_loop);
+    for (std::size_t k = 0; k < m_members.size(); ++k)
+        m_memberEstimates[k] = all[static_cast<std::size_t>(m_members[k])];
+    m_loop->setMission(m_motion.at(t));
+    return m_loop->step(t, m_memberEstimates);
+}
+
+} // namespace swarm::engine

@@ -1,0 +1,62 @@
+#pragma once
+
+#include "engine/FormationLoop.h"
+#include "engine/FormationMotion.h"
+#include "formation/FormationSpec.h"
+
+#include <memory>
+#include <vector>
+
+namespace swarm::engine {
+
+/// The drones flying in formation and the controller that flies them. Membership changes (a
+/// drone joins, lands on low battery, is lost) re-assign the slots among the members by least
+/// total travel (formation::SlotAssigner) and rebuild the formation controller for that many
+/// drones; a change of formation in flight re-assigns the same way. Rebuilding allocates, so it
+/// happens on events, never on every tick.
+class FormationManager
+{
+public:
+    FormationManager(FormationLoop::Settings settings, const vehicle::VehicleParameters &vehicle,
+        vehicle::FirmwareVersion firmware, std::vector<int> rigidBodyIds);
+
+    /// Sets the formation flown from the next (re)assignment; the shape's reference point is
+    /// where go-to-formation takes the swarm.
+    void setSpec(const formation::FormationSpec &spec) { m_spec = spec; }
+    const formation::FormationSpec &spec() const { return m_spec; }
+
+    /// Flies `members` (drone indices) in formation from their current estimates; keeps the
+    /// reference point where it is if the formation already flies, else moves it to the shape's
+    /// reference point. Error when the shape cannot take that many drones.
+    Status assign(std::vector<int> members, std::span<const DroneEstimate> all, double t);
+    /// No drone in formation any more.
+    void clear();
+
+    /// One step for the members; setpoint(k)/reference(k) are then valid for members()[k].
+    const FormationTick &step(double t, std::span<const DroneEstimate> all);
+
+    const std::vector<int> &members() const { return m_members; }
+    bool flying() const { return static_cast<bool>(m_loop); }
+    /// k-th member's setpoint and reference, after step().
+    const crtp::RpytSetpoint &setpoint(std::size_t k) const { return m_loop->lastSetpoint(k); }
+    const formation::SlotReference &reference(std::size_t k) const { return m_loop->reference(k); }
+    int consecutiveRejections() const { return m_loop ? m_loop->consecutiveRejections() : 0; }
+    void injectRejections(int count);
+    FormationMotion &motion() { return m_motion; }
+    /// Where the members' slots are (reference point + offsets), for the UI.
+    const std::vector<int> &slotOfMember() const { return m_slotOfMember; }
+
+private:
+    FormationLoop::Settings m_settings;
+    vehicle::VehicleParameters m_vehicle;
+    vehicle::FirmwareVersion m_firmware;
+    std::vector<int> m_rigidBodyIds;
+    formation::FormationSpec m_spec;
+    std::vector<int> m_members, m_slotOfMember;
+    std::vector<DroneEstimate> m_memberEstimates;
+    std::unique_ptr<FormationLoop> m_loop;
+    FormationMotion m_motion;
+    int m_pendingRejections = 0;
+};
+
+} // namespace swarm::engine

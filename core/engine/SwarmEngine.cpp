@@ -1,0 +1,410 @@
+#include "engine/SwarmEngine.h"
+
+#include <QLoggingCategory>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace swarm::engine {
+
+Q_LOGGING_CATEGORY(lcEngine, "swarm.engine")
+
+namespace {
+
+std::vector<int> rigidBodiesOf(const EngineSettings &settings)
+{
+    std::vector<int> ids;
+    for (const EngineDrone &d : settings.drones)
+        ids.push_back(d.rigidBodyId);
+    return ids;
+}
+
+radio::TelemetrySettings telemetrySettingsOf(const EngineSettings &settings)
+{
+    radio::TelemetrySettings t;
+    t.periodMs = static_cast<std::uint16_t>(std::lround(settings.telemetryPeriod * 1000.0));
+    return t;
+}
+
+} // namespace
+
+Result<std::unique_ptr<SwarmEngine>> SwarmEngine::create(EngineSettings settings, radio::RadioLink &radio,
+    mocap::MocapSource &mocap)
+{
+    if (Status valid = settings.validate(); !valid)
+        return valid.error();
+    if (radio.droneCount() != settings.drones.size())
+        return makeError(QStringLiteral("engine.drones"),
+            QStringLiteral("the radio link serves %1 drones, the engine was given %2").arg(radio.droneCount()).arg(settings.drones.size()));
+    if (Status shape = settings.formation.shape.check(static_cast<int>(settings.drones.size())); !shape)
+        return shape.error();
+    return std::unique_ptr<SwarmEngine>(new SwarmEngine(std::move(settings), radio, mocap));
+}
+
+SwarmEngine::SwarmEngine(EngineSettings settings, radio::RadioLink &radio, mocap::MocapSource &mocap)
+    : m_settings(std::move(settings)), m_radio(radio), m_mocap(mocap), m_tracker(rigidBodiesOf(m_settings)),
+      m_formation(m_settings.controller, m_settings.drones.front().vehicle, m_settings.drones.front().firmware,
+          rigidBodiesOf(m_settings)),
+      m_supervisor(m_settings.safety, m_settings.drones.size()), m_samples(m_settings.drones.size()),
+      m_safetyInputs(m_settings.drones.size())
+{
+    m_formation.setSpec(m_settings.formation);
+    m_drones.reserve(m_settings.drones.size());
+    const radio::TelemetrySettings telemetry = telemetrySettingsOf(m_settings);
+    for (std::size_t i = 0; i < m_settings.drones.size(); ++i) {
+        m_drones.emplace_back(m_settings.drones[i], m_settings.hoverMaxTilt, static_cast<int>(i), telemetry);
+        m_drones.back().legacyEmergencyStop = !vehicle::traitsOf(m_settings.drones[i].firmware).hasSupervisorPort;
+        m_drones.back().telemetry.batteryVoltage = std::numeric_limits<double>::quiet_NaN();
+        m_samples[i].drone = static_cast<int>(i);
+    }
+    m_actions.reserve(4 * m_drones.size());
+}
+
+bool SwarmEngine::allDown() const
+{
+    for (const Drone &d : m_drones) {
+        if (isAirborne(d.state) || (d.state == FlightState::Lost && !d.pilot.motorsOff()))
+            return false;
+    }
+    return true;
+}
+
+void SwarmEngine::tick(double t)
+{
+    const auto wallStart = std::chrono::steady_clock::now();
+    const double dt = m_lastTick < 0.0 ? m_settings.controlPeriod : t - m_lastTick;
+    m_timing.loopPeriod = m_lastTick < 0.0 ? 0.0 : dt;
+    m_lastTick = t;
+
+    m_tracker.refresh(m_mocap);
+    pollRadio(t);
+    handleCommands(t);
+    applySafety(t);
+    advanceStates(t);
+    computeSetpoints(t, std::clamp(dt, 0.25 * m_settings.controlPeriod, 4.0 * m_settings.controlPeriod));
+    if (m_emergencyRequested.exchange(false, std::memory_order_acq_rel)) {
+        for (std::size_t i = 0; i < m_drones.size(); ++i)
+            emergencyStop(i, t, QStringLiteral("emergency stop requested"));
+    }
+    send(t);
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+    m_timing.latency = m_tracker.hasFrame() ? t + elapsed - m_tracker.lastFrame().arrivalTime : 0.0;
+    publish(t);
+}
+
+void SwarmEngine::pollRadio(double t)
+{
+    while (m_radio.poll(m_reply)) {
+        if (m_reply.drone < 0 || static_cast<std::size_t>(m_reply.drone) >= m_drones.size())
+            continue;
+        Drone &d = m_drones[static_cast<std::size_t>(m_reply.drone)];
+        if (!m_reply.acked)
+            continue;
+        d.lastAck = std::max(d.lastAck, m_reply.receivedAt);
+        if (!m_reply.hasPayload)
+            continue;
+        d.telemetryClient.handleReply(m_reply.payload, t);
+        if (m_settings.recordPackets && !m_reply.payload.isNull()) {
+            for (EngineObserver *o : m_observers)
+                o->packetExchanged(m_reply.receivedAt, m_reply.drone, false, m_reply.payload);
+        }
+    }
+    for (std::size_t i = 0; i < m_drones.size(); ++i) {
+        Drone &d = m_drones[i];
+        const radio::Telemetry &onboard = d.telemetryClient.telemetry();
+        if (onboard.valid) {
+            d.telemetry.batteryVoltage = onboard.batteryVoltage;
+            d.telemetry.supervisorState = onboard.supervisorState;
+        }
+        d.telemetry.linkQuality = m_radio.statistics(static_cast<int>(i)).linkQuality();
+        if (d.state != FlightState::Idle && t - d.lastTelemetryRecord >= m_settings.telemetryPeriod - 1e-9) {
+            d.lastTelemetryRecord = t;
+            for (EngineObserver *o : m_observers)
+                o->telemetryReceived(t, static_cast<int>(i), d.telemetry);
+        }
+    }
+}
+
+void SwarmEngine::handleCommands(double t)
+{
+    if (m_commands.empty())
+        return;
+    m_commands.drain(m_pending);
+    for (const EngineCommand &command : m_pending)
+        apply(command, t);
+}
+
+std::vector<std::size_t> SwarmEngine::selected(const DroneSelection &selection) const
+{
+    std::vector<std::size_t> out;
+    if (selection.empty()) {
+        for (std::size_t i = 0; i < m_drones.size(); ++i)
+            out.push_back(i);
+        return out;
+    }
+    for (int d : selection) {
+        if (d >= 0 && static_cast<std::size_t>(d) < m_drones.size())
+            out.push_back(static_cast<std::size_t>(d));
+    }
+    return out;
+}
+
+void SwarmEngine::raise(double t, int drone, const QString &kind, const QString &message)
+{
+    const EngineEvent event{t, drone, kind, message};
+    qCDebug(lcEngine) << t << drone << kind << message;
+    for (EngineObserver *o : m_observers)
+        o->eventRaised(event);
+}
+
+void SwarmEngine::transition(std::size_t drone, FlightState to, double t, const QString &reason)
+{
+    Drone &d = m_drones[drone];
+    if (d.state == to)
+        return;
+    const FlightState from = d.state;
+    if (from == FlightState::InFormation)
+        m_formationDirty = true;
+    d.state = to;
+    d.stateSince = t;
+    raise(t, static_cast<int>(drone), QStringLiteral("state.%1").arg(QLatin1String(toString(to))),
+        QStringLiteral("%1 -> %2: %3").arg(QLatin1String(toString(from)), QLatin1String(toString(to)), reason));
+}
+
+void SwarmEngine::emergencyStop(std::size_t drone, double t, const QString &reason)
+{
+    Drone &d = m_drones[drone];
+    d.pilot.off();
+    d.disarmUntil = -1.0;
+    transition(drone, FlightState::Emergency, t, reason);
+}
+
+void SwarmEngine::land(std::size_t drone, double t, const QString &reason)
+{
+    Drone &d = m_drones[drone];
+    if (!isAirborne(d.state) || d.state == FlightState::Landing)
+        return;
+    d.pilot.descend(m_tracker.estimate(drone), m_settings.landingSpeed, t);
+    d.disarmUntil = -1.0;
+    transition(drone, FlightState::Landing, t, reason);
+}
+
+void SwarmEngine::applySafety(double t)
+{
+    for (std::size_t i = 0; i < m_drones.size(); ++i) {
+        const Drone &d = m_drones[i];
+        DroneSafetyInput &in = m_safetyInputs[i];
+        in.state = d.state;
+        in.position = m_tracker.estimate(i).position;
+        in.mocapAge = m_tracker.age(i, t);
+        in.ackAge = t - d.lastAck;
+        in.batteryVoltage = d.telemetryClient.telemetry().valid ? d.telemetry.batteryVoltage : std::numeric_limits<double>::quiet_NaN();
+    }
+    m_actions.clear();
+    m_supervisor.evaluate(t, m_safetyInputs, m_formation.flying() ? m_formation.consecutiveRejections() : 0, m_actions);
+    for (const SafetyAction &a : m_actions) {
+        raise(t, a.drone, QLatin1String(eventKind(a.rule)), a.reason);
+        const auto drone = static_cast<std::size_t>(a.drone);
+        switch (a.rule) {
+        case SafetyRule::MocapLost:
+            m_drones[drone].pilot.blindDescent(m_tracker.estimate(drone).position.z(), m_settings.safety.blindDescentThrustRatio, t);
+            transition(drone, FlightState::Lost, t, a.reason);
+            continue;
+        case SafetyRule::RadioLost:
+            m_drones[drone].pilot.off();
+            transition(drone, FlightState::Lost, t, a.reason);
+            continue;
+        default:
+            break;
+        }
+        switch (a.response) {
+        case SafetyResponse::Land:
+            land(drone, t, a.reason);
+            break;
+        case SafetyResponse::LandAll:
+            for (std::size_t i = 0; i < m_drones.size(); ++i)
+                land(i, t, a.reason);
+            break;
+        case SafetyResponse::Stop:
+            emergencyStop(drone, t, a.reason);
+            break;
+        case SafetyResponse::StopAll:
+            for (std::size_t i = 0; i < m_drones.size(); ++i)
+                emergencyStop(i, t, a.reason);
+            break;
+        }
+    }
+}
+
+void SwarmEngine::advanceStates(double t)
+{
+    for (std::size_t i = 0; i < m_drones.size(); ++i) {
+        Drone &d = m_drones[i];
+        const DroneEstimate &e = m_tracker.estimate(i);
+        const bool tracked = m_tracker.age(i, t) <= m_settings.safety.mocapTimeout;
+        switch (d.state) {
+        case FlightState::Connecting:
+            if (d.telemetryClient.isStreaming() && tracked) {
+                transition(i, FlightState::Ready, t, QStringLiteral("link up, telemetry streaming, tracked by mocap"));
+            } else if (d.telemetryClient.isFailed()) {
+                transition(i, FlightState::Idle, t, QStringLiteral("connect failed: %1").arg(d.telemetryClient.lastError().toString()));
+            } else if (t - d.stateSince > m_settings.connectTimeout) {
+                transition(i, FlightState::Idle, t, QStringLiteral("connect timed out after %1 s (telemetry %2, %3)")
+                    .arg(m_settings.connectTimeout)
+                    .arg(QLatin1String(radio::toString(d.telemetryClient.state())),
+                        tracked ? QStringLiteral("tracked") : QStringLiteral("not tracked by mocap")));
+            }
+            break;
+        case FlightState::TakingOff:
+            if (d.pilot.climbFinished(e, m_settings.arrivalTolerance)) {
+                d.pilot.hold(Eigen::Vector3d(d.pilot.target().x(), d.pilot.target().y(), d.pilot.target().z()));
+                transition(i, FlightState::Hovering, t, QStringLiteral("reached %1 m").arg(d.pilot.target().z(), 0, 'f', 2));
+            }
+            break;
+        case FlightState::Landing:
+            if (d.pilot.motorsOff()) {
+                if (d.disarmUntil < 0.0)
+                    d.disarmUntil = t + m_settings.disarmTime;
+                else if (t >= d.disarmUntil)
+                    transition(i, FlightState::Landed, t, QStringLiteral("touched down, motors off"));
+            }
+            break;
+        default:
+            break;
+        }
+    }
+    if (m_formationDirty)
+        refreshFormation(t, QStringLiteral("a drone left the formation"));
+}
+
+void SwarmEngine::joinFormation(double t)
+{
+    std::vector<int> members;
+    for (std::size_t i = 0; i < m_drones.size(); ++i) {
+        if (m_drones[i].state == FlightState::Hovering || m_drones[i].state == FlightState::InFormation)
+            members.push_back(static_cast<int>(i));
+    }
+    if (members.empty()) {
+        raise(t, -1, QStringLiteral("command.refused"), QStringLiteral("go_to_formation: no drone is hovering"));
+        return;
+    }
+    if (Status assigned = m_formation.assign(members, m_tracker.estimates(), t); !assigned) {
+        raise(t, -1, QStringLiteral("command.refused"), QStringLiteral("go_to_formation: %1").arg(assigned.error().toString()));
+        return;
+    }
+    for (int drone : members)
+        transition(static_cast<std::size_t>(drone), FlightState::InFormation, t, QStringLiteral("go to formation"));
+    m_formationDirty = false;
+}
+
+void SwarmEngine::refreshFormation(double t, const QString &why)
+{
+    m_formationDirty = false;
+    std::vector<int> members;
+    for (std::size_t i = 0; i < m_drones.size(); ++i) {
+        if (m_drones[i].state == FlightState::InFormation)
+            members.push_back(static_cast<int>(i));
+    }
+    if (members == m_formation.members())
+        return;
+    if (members.empty()) {
+        m_formation.clear();
+        return;
+    }
+    if (Status assigned = m_formation.assign(members, m_tracker.estimates(), t); !assigned) {
+        // The remaining drones cannot fly this shape (too few for it): they hold, then the operator decides.
+        m_formation.clear();
+        for (int drone : members) {
+            m_drones[static_cast<std::size_t>(drone)].pilot.hold(m_tracker.estimate(static_cast<std::size_t>(drone)).position);
+            transition(static_cast<std::size_t>(drone), FlightState::Hovering, t,
+                QStringLiteral("%1; the formation cannot be re-assigned: %2").arg(why, assigned.error().toString()));
+        }
+        return;
+    }
+    raise(t, -1, QStringLiteral("formation.reassigned"), QStringLiteral("%1; %2 drones re-assigned to the slots").arg(why).arg(members.size()));
+}
+
+void SwarmEngine::computeSetpoints(double t, double dt)
+{
+    m_timing.controllerTime = 0.0;
+    m_timing.residual = 0.0;
+    m_timing.solverStatus = "idle";
+    if (m_formation.flying()) {
+        const FormationTick &tick = m_formation.step(t, m_tracker.estimates());
+        m_timing.controllerTime = tick.solveMicroseconds * 1e-6;
+        m_timing.residual = tick.report.optimalityResidual;
+        m_timing.solverStatus = tick.fallback ? "rejected" : control::toString(tick.report.status);
+        if (!m_settings.controller.useMpc)
+            m_timing.solverStatus = "pid";
+        const std::vector<int> &members = m_formation.members();
+        for (std::size_t k = 0; k < members.size(); ++k) {
+            DroneSample &s = m_samples[static_cast<std::size_t>(members[k])];
+            s.setpoint = m_formation.setpoint(k);
+            s.referencePosition = m_formation.reference(k).position;
+            s.referenceVelocity = m_formation.reference(k).velocity;
+        }
+    }
+    for (std::size_t i = 0; i < m_drones.size(); ++i) {
+        Drone &d = m_drones[i];
+        DroneSample &s = m_samples[i];
+        s.estimate = m_tracker.estimate(i);
+        s.state = d.state;
+        s.tracked = m_tracker.age(i, t) <= m_settings.safety.mocapTimeout;
+        if (d.state == FlightState::InFormation)
+            continue;
+        s.setpoint = d.pilot.update(t, dt, s.estimate);
+        const bool piloted = isAirborne(d.state) || d.state == FlightState::Lost;
+        s.referencePosition = piloted ? d.pilot.target() : s.estimate.position;
+        s.referenceVelocity = piloted ? d.pilot.targetVelocity() : Eigen::Vector3d::Zero();
+    }
+}
+
+void SwarmEngine::send(double t)
+{
+    for (std::size_t i = 0; i < m_drones.size(); ++i) {
+        Drone &d = m_drones[i];
+        const int index = static_cast<int>(i);
+        crtp::Packet packet;
+        switch (d.state) {
+        case FlightState::Idle:
+            continue;
+        case FlightState::Connecting:
+        case FlightState::Ready:
+        case FlightState::Landed:
+            // Something must go out every tick so the drone's replies can ride on the acks. On
+            // the ground that is a zero-thrust setpoint: it also releases the RPYT thrust lock
+            // before a take-off, and keeps old firmware from re-arming it after a gap.
+            if (std::optional<crtp::Packet> request = d.telemetryClient.nextRequest(t))
+                packet = *request;
+            else if (d.state != FlightState::Connecting)
+                packet = crtp::encode(crtp::UplinkMessage{crtp::RpytSetpoint{}});
+            break;
+        case FlightState::Emergency:
+            packet = crtp::encode(crtp::UplinkMessage{crtp::EmergencyStop{d.legacyEmergencyStop}});
+            break;
+        case FlightState::TakingOff:
+        case FlightState::Hovering:
+        case FlightState::InFormation:
+        case FlightState::Landing:
+        case FlightState::Lost:
+            packet = crtp::encode(crtp::UplinkMessage{m_samples[i].setpoint});
+            break;
+        }
+        m_radio.send(index, packet);
+        if (m_settings.recordPackets) {
+            for (EngineObserver *o : m_observers)
+                o->packetExchanged(t, index, true, packet);
+        }
+    }
+}
+
+void SwarmEngine::publish(double t)
+{
+    m_timing.tick = m_tickCount++;
+    m_timing.t = t;
+    for (EngineObserver *o : m_observers)
+        o->tickCompleted(m_timing, m_samples);
+}
+
+} // namespace swarm::engine

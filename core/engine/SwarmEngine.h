@@ -1,0 +1,130 @@
+#pragma once
+
+#include "engine/CommandQueue.h"
+#include "engine/DronePilot.h"
+#include "engine/EngineObserver.h"
+#include "engine/EngineSettings.h"
+#include "engine/FormationManager.h"
+#include "engine/SafetySupervisor.h"
+#include "engine/SwarmTracker.h"
+#include "radio/RadioLink.h"
+#include "radio/TelemetryClient.h"
+
+#include <atomic>
+#include <deque>
+#include <memory>
+#include <vector>
+
+namespace swarm::engine {
+
+/**
+ * The controller engine (design.md, "Data flow of one control tick"). One tick: newest mocap
+ * frame -> per-drone estimates -> replies from the radio (acks, telemetry) -> queued commands ->
+ * safety supervisor -> per-drone flight state machine -> setpoints (the formation controller for
+ * the drones in formation, a per-drone pilot for the others) -> one packet per drone on the
+ * RadioLink -> observers (run store, UI snapshot).
+ *
+ * The engine does not know whether the radio and the mocap are simulated; it does not own a
+ * clock either: EngineRunner calls tick() at the control rate, on real or virtual time.
+ * Everything here runs on the engine thread except commands() and requestEmergencyStop(),
+ * which any thread may call.
+ */
+class SwarmEngine
+{
+public:
+    static Result<std::unique_ptr<SwarmEngine>> create(EngineSettings settings, radio::RadioLink &radio,
+        mocap::MocapSource &mocap);
+
+    CommandQueue &commands() { return m_commands; }
+    /// Stops every drone's motors before the next output, whatever is queued (atomic flag).
+    void requestEmergencyStop() { m_emergencyRequested.store(true, std::memory_order_release); }
+    void addObserver(EngineObserver *observer) { m_observers.push_back(observer); }
+
+    /// One control tick at run time t [s]; t increases by about the control period each call.
+    void tick(double t);
+
+    const EngineSettings &settings() const { return m_settings; }
+    std::size_t droneCount() const { return m_drones.size(); }
+    FlightState state(std::size_t drone) const { return m_drones.at(drone).state; }
+    const DroneSample &sample(std::size_t drone) const { return m_samples.at(drone); }
+    const DroneTelemetry &telemetry(std::size_t drone) const { return m_drones.at(drone).telemetry; }
+    const TickTiming &timing() const { return m_timing; }
+    const FormationManager &formation() const { return m_formation; }
+    /// Every drone landed, stopped, lost or never flew: nothing is airborne.
+    bool allDown() const;
+    /// An event from outside the engine (the mission script), on the engine thread.
+    void recordEvent(double t, int drone, const QString &kind, const QString &message) { raise(t, drone, kind, message); }
+    /// Fault drill: the formation controller's next `count` steps count as rejected.
+    void injectControllerRejections(int count) { m_formation.injectRejections(count); }
+
+private:
+    struct Drone
+    {
+        Drone(const EngineDrone &d, double maxTilt, int index, const radio::TelemetrySettings &telemetrySettings)
+            : pilot(d.vehicle, d.firmware, maxTilt), telemetryClient(index, telemetrySettings)
+        {
+        }
+        FlightState state = FlightState::Idle;
+        double stateSince = 0.0;
+        DronePilot pilot;
+        radio::TelemetryClient telemetryClient;
+        DroneTelemetry telemetry;
+        double lastAck = 0.0;
+        double lastTelemetryRecord = -1.0;
+        double disarmUntil = -1.0; ///< s: stream zero thrust until then after touchdown
+        double takeOffHeight = 1.0;
+        bool legacyEmergencyStop = false;
+    };
+
+    SwarmEngine(EngineSettings settings, radio::RadioLink &radio, mocap::MocapSource &mocap);
+
+    void pollRadio(double t);
+    void handleCommands(double t);
+    void apply(const EngineCommand &command, double t);
+    void handle(const ConnectCommand &c, const EngineCommand &command, double t);
+    void handle(const TakeOffCommand &c, const EngineCommand &command, double t);
+    void handle(const GoToFormationCommand &, const EngineCommand &command, double t);
+    void handle(const MoveFormationCommand &c, const EngineCommand &command, double t);
+    void handle(const ChangeFormationCommand &c, const EngineCommand &command, double t);
+    void handle(const HoldCommand &, const EngineCommand &command, double t);
+    void handle(const LandCommand &c, const EngineCommand &command, double t);
+    void handle(const EmergencyStopCommand &c, const EngineCommand &command, double t);
+    void refuse(double t, int drone, const EngineCommand &command, const QString &why);
+    void applySafety(double t);
+    void advanceStates(double t);
+    void computeSetpoints(double t, double dt);
+    void send(double t);
+    void publish(double t);
+
+    void transition(std::size_t drone, FlightState to, double t, const QString &reason);
+    void emergencyStop(std::size_t drone, double t, const QString &reason);
+    void land(std::size_t drone, double t, const QString &reason);
+    void joinFormation(double t);
+    /// Rebuilds the formation without the drones that left it; lands the rest if it fails.
+    void refreshFormation(double t, const QString &why);
+    void raise(double t, int drone, const QString &kind, const QString &message);
+    std::vector<std::size_t> selected(const DroneSelection &selection) const;
+
+    EngineSettings m_settings;
+    radio::RadioLink &m_radio;
+    mocap::MocapSource &m_mocap;
+    SwarmTracker m_tracker;
+    FormationManager m_formation;
+    SafetySupervisor m_supervisor;
+    CommandQueue m_commands;
+    std::atomic<bool> m_emergencyRequested{false};
+    std::vector<EngineObserver *> m_observers;
+
+    std::vector<Drone> m_drones;
+    std::vector<DroneSample> m_samples;
+    std::vector<DroneSafetyInput> m_safetyInputs;
+    std::vector<SafetyAction> m_actions;
+    std::deque<EngineCommand> m_pending;
+    TickTiming m_timing;
+    radio::LinkReply m_reply;
+    double m_lastTick = -1.0;
+    std::int64_t m_tickCount = 0;
+    bool m_formationDirty = false;
+};
+
+} // namespace swarm::engine

@@ -1,0 +1,142 @@
+// SwarmEngine: what each operator command does (the command half of the flight state machine;
+// docs/engine.md has the diagram).
+
+#include "engine/SwarmEngine.h"
+
+#include <QStringList>
+
+namespace swarm::engine {
+
+namespace {
+
+QString selectionText(const DroneSelection &drones)
+{
+    if (drones.empty())
+        return QStringLiteral("all drones");
+    QStringList names;
+    for (int d : drones)
+        names << QString::number(d);
+    return QStringLiteral("drones %1").arg(names.join(QStringLiteral(", ")));
+}
+
+} // namespace
+
+void SwarmEngine::refuse(double t, int drone, const EngineCommand &command, const QString &why)
+{
+    raise(t, drone, QStringLiteral("command.refused"), QStringLiteral("%1: %2").arg(QLatin1String(commandName(command)), why));
+}
+
+void SwarmEngine::apply(const EngineCommand &command, double t)
+{
+    std::visit([&](const auto &c) { handle(c, command, t); }, command);
+}
+
+void SwarmEngine::handle(const ConnectCommand &c, const EngineCommand &command, double t)
+{
+    raise(t, -1, QStringLiteral("command.connect"), selectionText(c.drones));
+    for (std::size_t i : selected(c.drones)) {
+        Drone &d = m_drones[i];
+        if (!isCommandTransition(d.state, FlightState::Connecting)) {
+            if (d.state != FlightState::Ready)
+                refuse(t, static_cast<int>(i), command, QStringLiteral("drone is %1").arg(QLatin1String(toString(d.state))));
+            continue;
+        }
+        d.telemetryClient.restart();
+        d.lastAck = t; // the radio timeout counts from the first packet
+        transition(i, FlightState::Connecting, t, QStringLiteral("connect"));
+    }
+}
+
+void SwarmEngine::handle(const TakeOffCommand &c, const EngineCommand &command, double t)
+{
+    raise(t, -1, QStringLiteral("command.take_off"), QStringLiteral("%1 to %2 m").arg(selectionText(c.drones)).arg(c.height));
+    const double ceiling = m_settings.safety.geofence.max().z() - 0.1;
+    if (!(c.height >= 0.2 && c.height <= ceiling)) {
+        refuse(t, -1, command, QStringLiteral("height %1 m outside 0.2 m .. %2 m (geofence top - 0.1 m)").arg(c.height).arg(ceiling));
+        return;
+    }
+    for (std::size_t i : selected(c.drones)) {
+        Drone &d = m_drones[i];
+        if (!isCommandTransition(d.state, FlightState::TakingOff)) {
+            refuse(t, static_cast<int>(i), command,
+                QStringLiteral("drone is %1, expected ready or landed").arg(QLatin1String(toString(d.state))));
+            continue;
+        }
+        if (m_tracker.age(i, t) > m_settings.safety.mocapTimeout) {
+            refuse(t, static_cast<int>(i), command, QStringLiteral("not tracked by mocap"));
+            continue;
+        }
+        d.takeOffHeight = c.height;
+        d.pilot.climb(m_tracker.estimate(i), c.height, m_settings.takeOffSpeed, t);
+        transition(i, FlightState::TakingOff, t, QStringLiteral("take off to %1 m").arg(c.height));
+    }
+}
+
+void SwarmEngine::handle(const GoToFormationCommand &, const EngineCommand &, double t)
+{
+    raise(t, -1, QStringLiteral("command.go_to_formation"), QStringLiteral("every hovering drone"));
+    joinFormation(t);
+}
+
+void SwarmEngine::handle(const MoveFormationCommand &c, const EngineCommand &command, double t)
+{
+    if (!m_formation.flying()) {
+        refuse(t, -1, command, QStringLiteral("no formation is flying"));
+        return;
+    }
+    FormationMotion &motion = m_formation.motion();
+    switch (c.kind) {
+    case MoveFormationCommand::Kind::Waypoints:
+        raise(t, -1, QStringLiteral("command.move_formation"), QStringLiteral("%1 waypoints at %2 m/s").arg(c.waypoints.size()).arg(c.speed));
+        motion.throughWaypoints(c.waypoints, c.speed, t);
+        break;
+    case MoveFormationCommand::Kind::Velocity:
+        raise(t, -1, QStringLiteral("command.move_formation"),
+            QStringLiteral("velocity (%1, %2, %3) m/s for %4 s").arg(c.velocity.x()).arg(c.velocity.y()).arg(c.velocity.z()).arg(c.duration));
+        motion.atVelocity(c.velocity, c.duration, t);
+        break;
+    case MoveFormationCommand::Kind::Trajectory:
+        raise(t, -1, QStringLiteral("command.move_formation"), QStringLiteral("trajectory for %1 s").arg(c.duration));
+        motion.follow(c.trajectory, c.duration, t);
+        break;
+    }
+}
+
+void SwarmEngine::handle(const ChangeFormationCommand &c, const EngineCommand &command, double t)
+{
+    raise(t, -1, QStringLiteral("command.change_formation"),
+        QStringLiteral("%1 shape, spacing %2 m").arg(formation::shapeKindName(c.formation.shape.kind)).arg(c.formation.shape.spacing));
+    const formation::FormationSpec previous = m_formation.spec();
+    m_formation.setSpec(c.formation);
+    if (!m_formation.flying())
+        return;
+    if (Status assigned = m_formation.assign(m_formation.members(), m_tracker.estimates(), t); !assigned) {
+        m_formation.setSpec(previous);
+        refuse(t, -1, command, assigned.error().toString());
+    }
+}
+
+void SwarmEngine::handle(const HoldCommand &, const EngineCommand &, double t)
+{
+    raise(t, -1, QStringLiteral("command.hold"), QStringLiteral("the formation holds where it is"));
+    if (m_formation.flying())
+        m_formation.motion().hold(t);
+}
+
+void SwarmEngine::handle(const LandCommand &c, const EngineCommand &, double t)
+{
+    raise(t, -1, QStringLiteral("command.land"), selectionText(c.drones));
+    for (std::size_t i : selected(c.drones)) {
+        if (isCommandTransition(m_drones[i].state, FlightState::Landing))
+            land(i, t, QStringLiteral("land"));
+    }
+}
+
+void SwarmEngine::handle(const EmergencyStopCommand &c, const EngineCommand &, double t)
+{
+    raise(t, -1, QStringLiteral("command.emergency_stop"), selectionText(c.drones));
+    for (std::size_t i : selected(c.drones))
+        emergencyStop(i, t, QStringLiteral("emergency stop"));
+}
+
+} // namespace swarm::engine

@@ -1,0 +1,14 @@
+# A flight session: a mission flown by the engine on the simulated world (or hardware), its
+# script of phases, and the run store recording it. Uses engine, mission, log and sim; nothing
+# below depends on it.
+add_library(swarm_session STATIC
+    EngineConfiguration.h EngineConfiguration.cpp
+    RunRecorder.h RunRecorder.cpp
+    MissionScript.h MissionScript.cpp
+    SimulatedSession.h SimulatedSession.cpp)
+add_library(swarm::session ALIAS swarm_session)
+target_include_directories(swarm_session PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_compile_definitions(swarm_session PRIVATE SWARM_VERSION="${PROJECT_VERSION}")
+target_link_libraries(swarm_session
+    PUBLIC swarm::engine swarm::mission swarm::log swarm::sim
+    PRIVATE swarm::compile_options)

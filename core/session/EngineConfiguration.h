@@ -1,0 +1,12 @@
+#pragma once
+
+#include "engine/EngineSettings.h"
+#include "mission/Mission.h"
+
+namespace swarm::session {
+
+/// The engine settings a mission asks for: its drones in order, its formation and controller,
+/// and the engine defaults for everything a mission does not set.
+engine::EngineSettings engineSettingsFor(const mission::Mission &mission);
+
+} // namespace swarm::session

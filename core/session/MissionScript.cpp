@@ -1,0 +1,144 @@
+#include "session/MissionScript.h"
+
+#include "mission/MissionNames.h"
+
+namespace swarm::session {
+
+namespace {
+
+using engine::FlightState;
+using Kind = mission::Phase::Kind;
+
+bool every(const engine::SwarmEngine &engine, bool (*test)(FlightState))
+{
+    for (std::size_t i = 0; i < engine.droneCount(); ++i) {
+        if (!test(engine.state(i)))
+            return false;
+    }
+    return true;
+}
+
+bool readyOrGone(FlightState s) { return s == FlightState::Ready || s == FlightState::Emergency || s == FlightState::Lost; }
+bool upOrGone(FlightState s) { return s == FlightState::Hovering || s == FlightState::InFormation || !engine::isAirborne(s); }
+bool anyAirborne(const engine::SwarmEngine &engine) { return !every(engine, [](FlightState s) { return !engine::isAirborne(s); }); }
+
+} // namespace
+
+MissionScript::MissionScript(const mission::Mission &mission) : m_mission(mission) {}
+
+double MissionScript::plannedDuration() const
+{
+    double total = 0.0;
+    for (const mission::Phase &p : m_mission.phases)
+        total += p.duration;
+    return total;
+}
+
+void MissionScript::phaseEvent(double t, engine::SwarmEngine &engine, const QString &what)
+{
+    engine.recordEvent(t, -1, QStringLiteral("mission.phase"), what);
+}
+
+void MissionScript::fail(double t, engine::SwarmEngine &engine, const QString &why)
+{
+    m_failure = why;
+    engine.recordEvent(t, -1, QStringLiteral("mission.failed"), why);
+    engine.commands().push(engine::LandCommand{});
+    m_phase = static_cast<int>(m_mission.phases.size());
+}
+
+void MissionScript::start(int phase, double t, engine::SwarmEngine &engine)
+{
+    m_phase = phase;
+    m_phaseStart = t;
+    if (phase >= static_cast<int>(m_mission.phases.size())) {
+        phaseEvent(t, engine, QStringLiteral("done"));
+        return;
+    }
+    const mission::Phase &p = m_mission.phases[static_cast<std::size_t>(phase)];
+    phaseEvent(t, engine, QStringLiteral("%1 (phase %2, %3 s)").arg(mission::phaseKindName(p.kind)).arg(phase).arg(p.duration));
+    switch (p.kind) {
+    case Kind::TakeOff:
+        engine.commands().push(engine::TakeOffCommand{{}, p.height});
+        break;
+    case Kind::GoToFormation:
+        engine.commands().push(engine::GoToFormationCommand{});
+        break;
+    case Kind::Trajectory: {
+        engine::MoveFormationCommand move;
+        move.kind = engine::MoveFormationCommand::Kind::Trajectory;
+        move.trajectory = p.trajectory;
+        move.duration = p.duration;
+        engine.commands().push(move);
+        break;
+    }
+    case Kind::ChangeFormation:
+        engine.commands().push(engine::ChangeFormationCommand{p.formation});
+        break;
+    case Kind::Hold:
+        engine.commands().push(engine::HoldCommand{});
+        break;
+    case Kind::Land:
+        engine.commands().push(engine::LandCommand{});
+        break;
+    }
+}
+
+bool MissionScript::phaseDone(double t, const engine::SwarmEngine &engine) const
+{
+    const double elapsed = t - m_phaseStart;
+    if (m_phase == -1)
+        return every(engine, readyOrGone);
+    const mission::Phase &p = m_mission.phases[static_cast<std::size_t>(m_phase)];
+    switch (p.kind) {
+    case Kind::TakeOff:
+        return elapsed >= p.duration && every(engine, upOrGone);
+    case Kind::Land:
+        return engine.allDown() && every(engine, [](FlightState s) { return s != FlightState::Landing; });
+    default:
+        return elapsed >= p.duration;
+    }
+}
+
+void MissionScript::update(double t, engine::SwarmEngine &engine)
+{
+    if (m_finished)
+        return;
+    if (m_phase == -2) {
+        phaseEvent(t, engine, QStringLiteral("connect"));
+        engine.commands().push(engine::ConnectCommand{});
+        m_phase = -1;
+        m_phaseStart = t;
+        return;
+    }
+    const int phases = static_cast<int>(m_mission.phases.size());
+    if (m_phase >= phases) {
+        // Done (or failed): over once nothing flies and the landed drones are disarmed.
+        m_finished = engine.allDown() && every(engine, [](FlightState s) { return s != FlightState::Landing; });
+        return;
+    }
+    if (phaseDone(t, engine)) {
+        if (m_phase == -1 && every(engine, [](FlightState s) { return s != FlightState::Ready; })) {
+            fail(t, engine, QStringLiteral("no drone connected"));
+            return;
+        }
+        start(m_phase + 1, t, engine);
+        return;
+    }
+    const double allowed = m_phase == -1 ? m_mission.phases.empty() ? 0.0 : kGrace
+                                         : m_mission.phases[static_cast<std::size_t>(m_phase)].duration + kGrace;
+    if (t - m_phaseStart > allowed) {
+        fail(t, engine, QStringLiteral("%1 did not finish within %2 s")
+                            .arg(m_phase == -1 ? QStringLiteral("connect") : mission::phaseKindName(m_mission.phases[static_cast<std::size_t>(m_phase)].kind))
+                            .arg(allowed));
+        return;
+    }
+    // Everything came down before the script ended (safety rules): nothing left to fly.
+    if (m_phase >= 0 && m_mission.phases[static_cast<std::size_t>(m_phase)].kind != Kind::TakeOff && !anyAirborne(engine)
+        && engine.allDown()) {
+        engine.recordEvent(t, -1, QStringLiteral("mission.ended_early"), QStringLiteral("no drone is flying any more"));
+        m_phase = phases;
+    }
+}
+
+} // namespace swarm::session

@@ -1,0 +1,46 @@
+#pragma once
+
+#include "engine/SwarmEngine.h"
+#include "mission/Mission.h"
+
+#include <QString>
+
+namespace swarm::session {
+
+/// Plays a mission's phases (docs/missions.md) as engine commands, the way an operator would:
+/// connect every drone, take off once all are ready, then one phase after the other. A phase
+/// that waits for the swarm (connect, take off, land) ends when the swarm got there, or fails
+/// after its duration plus a grace period: then every airborne drone lands and the script ends.
+/// Each phase start is an event "mission.phase" with the phase name.
+class MissionScript
+{
+public:
+    explicit MissionScript(const mission::Mission &mission);
+
+    /// Called after each engine tick; issues the commands due at t.
+    void update(double t, engine::SwarmEngine &engine);
+
+    bool finished() const { return m_finished; }
+    bool failed() const { return !m_failure.isEmpty(); }
+    const QString &failure() const { return m_failure; }
+    /// Index of the current phase (-1: connecting; phases().size(): done).
+    int phaseIndex() const { return m_phase; }
+    /// Planned length of the mission [s], waiting phases counted at their duration.
+    double plannedDuration() const;
+
+    static constexpr double kGrace = 10.0; ///< s a waiting phase may overrun its duration
+
+private:
+    void start(int phase, double t, engine::SwarmEngine &engine);
+    bool phaseDone(double t, const engine::SwarmEngine &engine) const;
+    void fail(double t, engine::SwarmEngine &engine, const QString &why);
+    void phaseEvent(double t, engine::SwarmEngine &engine, const QString &what);
+
+    mission::Mission m_mission;
+    int m_phase = -2; ///< -2: not started
+    double m_phaseStart = 0.0;
+    bool m_finished = false;
+    QString m_failure;
+};
+
+} // namespace swarm::session

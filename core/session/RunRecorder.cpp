@@ -1,0 +1,84 @@
+#include "session/RunRecorder.h"
+
+namespace swarm::session {
+
+log::FlightState RunRecorder::storedState(engine::FlightState state)
+{
+    using E = engine::FlightState;
+    using L = log::FlightState;
+    switch (state) {
+    case E::Idle: return L::Idle;
+    case E::Connecting: return L::Connecting;
+    case E::Ready: return L::Ready;
+    case E::TakingOff: return L::TakingOff;
+    case E::Hovering: return L::Hovering;
+    case E::InFormation: return L::Formation;
+    case E::Landing: return L::Landing;
+    case E::Landed: return L::Landed;
+    case E::Emergency: return L::Emergency;
+    case E::Lost: return L::Lost;
+    }
+    return L::Idle;
+}
+
+void RunRecorder::tickCompleted(const engine::TickTiming &timing, std::span<const engine::DroneSample> drones)
+{
+    for (const engine::DroneSample &d : drones) {
+        log::SampleRecord &s = m_sample;
+        s.drone = d.drone;
+        s.t = timing.t;
+        for (int k = 0; k < 3; ++k) {
+            const auto i = static_cast<std::size_t>(k);
+            s.position[i] = d.estimate.position[k];
+            s.velocity[i] = d.estimate.velocity[k];
+            s.referencePosition[i] = d.referencePosition[k];
+            s.referenceVelocity[i] = d.referenceVelocity[k];
+        }
+        s.yaw = d.estimate.yaw;
+        s.rollDeg = d.setpoint.roll;
+        s.pitchDeg = d.setpoint.pitch;
+        s.yawRateDegPerS = d.setpoint.yawRate;
+        s.thrust = d.setpoint.thrust;
+        s.flightState = storedState(d.state);
+        m_store.record(s);
+    }
+    m_timing.tick = timing.tick;
+    m_timing.t = timing.t;
+    m_timing.loopPeriodS = timing.loopPeriod;
+    m_timing.controllerS = timing.controllerTime;
+    m_timing.latencyS = timing.latency;
+    m_timing.residual = timing.residual;
+    // The status is a string literal that rarely changes: convert it only when it does, the
+    // record then shares the QString (no allocation per tick).
+    if (timing.solverStatus != m_statusLiteral) {
+        m_statusLiteral = timing.solverStatus;
+        m_statusText = QString::fromLatin1(m_statusLiteral);
+    }
+    m_timing.status = m_statusText;
+    m_store.record(m_timing);
+}
+
+void RunRecorder::eventRaised(const engine::EngineEvent &event)
+{
+    log::EventRecord e;
+    e.t = event.t;
+    if (event.drone >= 0)
+        e.drone = event.drone;
+    e.kind = event.kind;
+    e.message = event.message;
+    m_store.record(e);
+}
+
+void RunRecorder::telemetryReceived(double t, int drone, const engine::DroneTelemetry &telemetry)
+{
+    m_store.record(log::TelemetryRecord{drone, t, telemetry.batteryVoltage, telemetry.linkQuality, telemetry.supervisorState});
+}
+
+void RunRecorder::packetExchanged(double t, int drone, bool up, const crtp::Packet &packet)
+{
+    const auto bytes = packet.bytes();
+    m_store.record(log::RadioPacketRecord::make(t, drone, up ? log::PacketDirection::Up : log::PacketDirection::Down,
+        bytes.data(), bytes.size()));
+}
+
+} // namespace swarm::session

@@ -1,0 +1,170 @@
+#include "session/SimulatedSession.h"
+
+#include "session/EngineConfiguration.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+
+#include <chrono>
+
+namespace swarm::session {
+
+namespace {
+
+QJsonObject safetyJson(const engine::SafetySettings &s)
+{
+    const auto box = [](const Eigen::Vector3d &v) { return QJsonArray{v.x(), v.y(), v.z()}; };
+    return QJsonObject{
+        {QStringLiteral("mocap_timeout_s"), s.mocapLossEnabled ? s.mocapTimeout : -1.0},
+        {QStringLiteral("geofence_min_m"), box(s.geofence.min())},
+        {QStringLiteral("geofence_max_m"), box(s.geofence.max())},
+        {QStringLiteral("geofence_enabled"), s.geofenceEnabled},
+        {QStringLiteral("low_battery_v"), s.lowBatteryEnabled ? s.lowBatteryVoltage : -1.0},
+        {QStringLiteral("max_consecutive_rejections"), s.controllerFailureEnabled ? s.maxConsecutiveRejections : -1},
+        {QStringLiteral("radio_timeout_s"), s.radioLossEnabled ? s.radioTimeout : -1.0},
+        {QStringLiteral("min_distance_m"), s.minDistanceEnabled ? s.minDistance : -1.0},
+    };
+}
+
+} // namespace
+
+QJsonObject SessionResult::toJson() const
+{
+    QJsonArray states;
+    for (engine::FlightState s : finalStates)
+        states.append(QString::fromLatin1(engine::toString(s)));
+    return QJsonObject{
+        {QStringLiteral("run_id"), runId},
+        {QStringLiteral("completed"), completed},
+        {QStringLiteral("all_landed"), allLanded},
+        {QStringLiteral("failure"), failure.isEmpty() ? QJsonValue() : QJsonValue(failure)},
+        {QStringLiteral("simulated_s"), simulatedSeconds},
+        {QStringLiteral("wall_s"), wallSeconds},
+        {QStringLiteral("final_states"), states},
+        {QStringLiteral("records_written"), static_cast<double>(storeStats.written)},
+        {QStringLiteral("records_dropped"), static_cast<double>(storeStats.dropped)},
+    };
+}
+
+SimulatedSession::SimulatedSession(const mission::Mission &mission, const SessionOptions &options)
+    : m_mission(mission), m_options(options), m_script(mission)
+{
+}
+
+SimulatedSession::~SimulatedSession()
+{
+    if (m_runner)
+        m_runner->stop();
+    m_store.close();
+}
+
+Result<std::unique_ptr<SimulatedSession>> SimulatedSession::create(const mission::Mission &mission, const SessionOptions &options)
+{
+    if (Status valid = mission.validate(mission.name); !valid)
+        return valid.error();
+    std::unique_ptr<SimulatedSession> s(new SimulatedSession(mission, options));
+    sim::SimulationSettings world = mission.simulation;
+    if (options.seed)
+        world.seed = *options.seed;
+    s->m_world = std::make_unique<sim::SimulatedWorld>(mission.droneSetups(), world);
+    for (std::size_t i = 0; i < mission.faults.size(); ++i) {
+        if (Status scheduled = s->m_world->schedule(mission.faults[i]); !scheduled)
+            return Error{QStringLiteral("%1: faults[%2]").arg(mission.name).arg(i), scheduled.error().toString()};
+    }
+    engine::EngineSettings settings = engineSettingsFor(mission);
+    settings.safety = options.safety;
+    settings.recordPackets = options.recordPackets;
+    Result<std::unique_ptr<engine::SwarmEngine>> engine =
+        engine::SwarmEngine::create(std::move(settings), s->m_world->radio(), s->m_world->mocap());
+    if (!engine)
+        return engine.error();
+    s->m_engine = std::move(engine).value();
+
+    if (!options.databasePath.isEmpty()) {
+        if (Status opened = s->m_store.open(options.databasePath); !opened)
+            return opened.error();
+        const QJsonObject missionJson = mission.toJsonObject();
+        QJsonObject parameters{
+            {QStringLiteral("controller"), missionJson.value(QStringLiteral("controller"))},
+            {QStringLiteral("safety"), safetyJson(options.safety)},
+            {QStringLiteral("seed"), static_cast<double>(world.seed)},
+            {QStringLiteral("control_period_s"), s->m_engine->settings().controlPeriod},
+            {QStringLiteral("real_time"), options.realTime},
+            {QStringLiteral("backend"), QStringLiteral("simulation")},
+        };
+        log::RunInfo info;
+        info.missionName = mission.name;
+        info.missionJson = QString::fromUtf8(mission.toJson());
+        info.controller = mission.controller.kind == mission::ControllerKind::CentralizedMpc ? QStringLiteral("cgmres-mpc")
+                                                                                             : QStringLiteral("hover-pid");
+        info.parametersJson = QString::fromUtf8(QJsonDocument(parameters).toJson(QJsonDocument::Compact));
+        info.softwareVersion = QStringLiteral(SWARM_VERSION);
+        std::vector<log::DroneInfo> drones;
+        for (std::size_t i = 0; i < mission.drones.size(); ++i) {
+            const mission::DroneEntry &d = mission.drones[i];
+            drones.push_back({static_cast<int>(i), d.name, d.uri.toString(), d.rigidBodyId});
+        }
+        Result<qint64> run = s->m_store.startRun(info, drones);
+        if (!run)
+            return run.error();
+        s->m_runId = run.value();
+        s->m_recorder = std::make_unique<RunRecorder>(s->m_store);
+        s->m_engine->addObserver(s->m_recorder.get());
+    }
+    sim::SimulatedWorld *w = s->m_world.get();
+    s->m_runner = std::make_unique<engine::EngineRunner>(*s->m_engine, [w](double t) { w->advanceTo(t); });
+    return s;
+}
+
+bool SimulatedSession::afterTick(double t, const std::function<void(double)> &progress)
+{
+    if (m_options.injectedRejections > 0 && !m_rejectionsInjected && t >= m_options.rejectAt) {
+        m_rejectionsInjected = true;
+        m_engine->injectControllerRejections(m_options.injectedRejections);
+        m_engine->recordEvent(t, -1, QStringLiteral("fault.controller"),
+            QStringLiteral("fault drill: the next %1 controller steps are rejected").arg(m_options.injectedRejections));
+    }
+    m_script.update(t, *m_engine);
+    if (progress && t - m_lastProgress >= 0.1) {
+        m_lastProgress = t;
+        progress(std::min(1.0, t / std::max(1.0, m_script.plannedDuration() + 2.0)));
+    }
+    return m_script.finished();
+}
+
+SessionResult SimulatedSession::run(const std::function<void(double)> &progress)
+{
+    const auto wallStart = std::chrono::steady_clock::now();
+    const double limit = m_script.plannedDuration() + 3.0 * MissionScript::kGrace + m_engine->settings().connectTimeout;
+    const auto after = [this, progress](double t) { return afterTick(t, progress); };
+    if (m_options.realTime) {
+        m_runner->startRealTime([this, after, limit](double t) { return after(t) || t > limit; });
+        while (!m_runner->waitFinished(std::chrono::milliseconds(200))) {
+        }
+        m_runner->stop();
+    } else {
+        m_runner->runVirtual(limit, after);
+    }
+    SessionResult result;
+    result.runId = m_runId;
+    result.completed = m_script.finished() && !m_script.failed();
+    result.failure = m_script.failed() ? m_script.failure()
+                                       : (m_script.finished() ? QString() : QStringLiteral("the mission did not end within %1 s").arg(limit));
+    result.simulatedSeconds = m_runner->time();
+    result.allLanded = true;
+    for (std::size_t i = 0; i < m_engine->droneCount(); ++i) {
+        const engine::FlightState s = m_engine->state(i);
+        result.finalStates.push_back(s);
+        result.allLanded = result.allLanded && !engine::isAirborne(s) && m_world->drone(i).state().body.position.z() < 0.05;
+    }
+    if (progress)
+        progress(1.0);
+    if (m_store.isOpen()) {
+        (void)m_store.finishRun(log::RunStatus::Finished);
+        result.storeStats = m_store.stats();
+    }
+    result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+    return result;
+}
+
+} // namespace swarm::session

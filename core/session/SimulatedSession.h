@@ -1,0 +1,80 @@
+#pragma once
+
+#include "engine/EngineRunner.h"
+#include "log/RunStore.h"
+#include "mission/Mission.h"
+#include "session/MissionScript.h"
+#include "session/RunRecorder.h"
+#include "sim/SimulatedWorld.h"
+
+#include <QJsonObject>
+
+#include <functional>
+#include <memory>
+
+namespace swarm::session {
+
+struct SessionOptions
+{
+    QString databasePath;         ///< run store file; empty: nothing is recorded
+    bool realTime = false;        ///< pace the simulation with the wall clock (engine thread)
+    std::optional<std::uint64_t> seed; ///< overrides the mission's simulation seed
+    engine::SafetySettings safety; ///< the supervisor's rules
+    /// Fault drill: the formation controller rejects this many steps from `rejectAt` on.
+    int injectedRejections = 0;
+    double rejectAt = 0.0;
+    bool recordPackets = true;
+};
+
+/// What a flown mission left behind.
+struct SessionResult
+{
+    qint64 runId = 0;              ///< 0 when nothing was recorded
+    bool completed = false;        ///< the script ran to its end (not failed, not timed out)
+    bool allLanded = false;        ///< every drone ended on the ground: landed, or stopped
+    QString failure;               ///< why the script failed, if it did
+    double simulatedSeconds = 0.0;
+    double wallSeconds = 0.0;
+    log::RunStoreStats storeStats;
+    std::vector<engine::FlightState> finalStates;
+    QJsonObject toJson() const;
+};
+
+/**
+ * A mission flown on the simulated world: the world of the mission's drones, simulation
+ * settings and scheduled faults; the engine on the world's radio and mocap; the mission script;
+ * and the run store recording it all. The same engine drives hardware when a real RadioLink
+ * and MocapSource are given (HardwareSession, later); nothing in it branches on simulation.
+ */
+class SimulatedSession
+{
+public:
+    static Result<std::unique_ptr<SimulatedSession>> create(const mission::Mission &mission, const SessionOptions &options);
+    ~SimulatedSession();
+
+    /// Flies the whole mission (blocking). progress(fraction) is called about every simulated
+    /// tenth of a second from the calling (virtual time) or engine (real time) thread.
+    SessionResult run(const std::function<void(double)> &progress = {});
+
+    engine::SwarmEngine &engine() { return *m_engine; }
+    sim::SimulatedWorld &world() { return *m_world; }
+    log::RunStore &store() { return m_store; }
+
+private:
+    SimulatedSession(const mission::Mission &mission, const SessionOptions &options);
+    bool afterTick(double t, const std::function<void(double)> &progress);
+
+    mission::Mission m_mission;
+    SessionOptions m_options;
+    std::unique_ptr<sim::SimulatedWorld> m_world;
+    std::unique_ptr<engine::SwarmEngine> m_engine;
+    std::unique_ptr<engine::EngineRunner> m_runner;
+    log::RunStore m_store;
+    std::unique_ptr<RunRecorder> m_recorder;
+    MissionScript m_script;
+    qint64 m_runId = 0;
+    bool m_rejectionsInjected = false;
+    double m_lastProgress = -1.0;
+};
+
+} // namespace swarm::session
