@@ -1,9 +1,15 @@
 # Thin mains: swarmstation-cli (headless) and, with the GUI, swarmstation.
 add_executable(swarmstation-cli cli/main.cpp cli/CliSupport.h
     cli/SimulateCommand.h cli/SimulateCommand.cpp
-    cli/HeadlessFlight.h cli/HeadlessFlight.cpp)
+    cli/HeadlessFlight.h cli/HeadlessFlight.cpp
+    cli/RunStoreArguments.h cli/RunStoreArguments.cpp
+    cli/RunsCommand.h cli/RunsCommand.cpp
+    cli/MetricsCommand.h cli/MetricsCommand.cpp
+    cli/ExportCommand.h cli/ExportCommand.cpp)
+find_package(SQLite3 REQUIRED)
 target_compile_definitions(swarmstation-cli PRIVATE SWARM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(swarmstation-cli PRIVATE swarm::sim swarm::engine Qt6::Core swarm::compile_options)
+target_link_libraries(swarmstation-cli PRIVATE swarm::sim swarm::engine swarm::log Qt6::Core SQLite::SQLite3
+    swarm::compile_options)
 install(TARGETS swarmstation-cli RUNTIME DESTINATION bin)
 
 if(SWARM_BUILD_TESTS)

@@ -2,6 +2,9 @@
 // lives in its own file; this main only dispatches.
 
 #include "CliSupport.h"
+#include "ExportCommand.h"
+#include "MetricsCommand.h"
+#include "RunsCommand.h"
 #include "SimulateCommand.h"
 
 #include <QCoreApplication>
@@ -20,6 +23,9 @@ struct Command
 
 const Command kCommands[] = {
     {"simulate", "fly the built-in simulated swarm headless", swarm::cli::runSimulate},
+    {"runs", "list the runs of a run store", swarm::cli::runRuns},
+    {"metrics", "formation metrics of one run (docs/metrics.md)", swarm::cli::runMetrics},
+    {"export", "export one run as CSV files, one per table", swarm::cli::runExport},
 };
 
 QString usage()

@@ -1,0 +1,85 @@
+#include "RunStoreArguments.h"
+
+#include "CliSupport.h"
+
+#include <QCoreApplication>
+#include <QFileInfo>
+#include <QStandardPaths>
+#include <QTextStream>
+
+namespace swarm::cli {
+
+QString defaultRunStorePath()
+{
+    return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/runs.db");
+}
+
+QCommandLineOption runStoreOption()
+{
+    const QString path = defaultRunStorePath();
+    return QCommandLineOption(QStringLiteral("db"),
+                              QStringLiteral("Run store file to read. Default: %1 (QStandardPaths::AppDataLocation "
+                                             "+ /runs.db), where `simulate` records its runs.")
+                                  .arg(path),
+                              QStringLiteral("FILE"), path);
+}
+
+QCommandLineOption runIdOption()
+{
+    return QCommandLineOption(QStringLiteral("run"), QStringLiteral("Run id, as `swarmstation-cli runs` lists them."),
+                              QStringLiteral("ID"));
+}
+
+std::optional<int> parseArguments(QCommandLineParser &parser, const QCommandLineOption &help,
+                                  const QStringList &arguments)
+{
+    if (!parser.parse(arguments))
+        return fail(parser.errorText());
+    if (parser.isSet(help) || parser.isSet(QStringLiteral("help-all"))) {
+        // helpText() names the bare executable; show the subcommand too.
+        QString text = parser.helpText();
+        const QString executable = QCoreApplication::arguments().value(0);
+        const qsizetype at = executable.isEmpty() ? -1 : text.indexOf(executable);
+        if (at >= 0)
+            text.replace(at, executable.size(), arguments.value(0));
+        QTextStream(stdout) << text;
+        return 0;
+    }
+    if (!parser.positionalArguments().isEmpty())
+        return fail(QStringLiteral("unexpected argument \"%1\"; try --help").arg(parser.positionalArguments().constFirst()));
+    return std::nullopt;
+}
+
+Result<log::RunReader> openRunStore(const QString &path)
+{
+    // RunReader::open refuses a missing file too; say here what the user can do about it.
+    if (!QFileInfo(path).isFile())
+        return makeError(path, QStringLiteral("no such run store file (give one with --db)"));
+    return log::RunReader::open(path);
+}
+
+Result<qint64> parseRunId(const QCommandLineParser &parser, const QCommandLineOption &run)
+{
+    if (!parser.isSet(run))
+        return makeError(QStringLiteral("--run"), QStringLiteral("missing; give a run id (see `swarmstation-cli runs`)"));
+    bool ok = false;
+    const QString text = parser.value(run);
+    const qint64 id = text.toLongLong(&ok);
+    if (!ok || id < 1)
+        return makeError(QStringLiteral("--run"), QStringLiteral("expected a run id (a whole number >= 1), got \"%1\"").arg(text));
+    return id;
+}
+
+Result<log::RunSummary> findRun(log::RunReader &reader, qint64 runId)
+{
+    auto runs = reader.listRuns();
+    if (!runs)
+        return runs.error();
+    for (const log::RunSummary &run : runs.value()) {
+        if (run.id == runId)
+            return run;
+    }
+    return makeError(reader.path(), QStringLiteral("no run %1 in this store").arg(runId));
+}
+
+} // namespace swarm::cli

@@ -1,0 +1,40 @@
+#pragma once
+
+// The command-line pieces the run-store commands (runs, metrics, export) share: --db with its
+// default, --run, parsing with one-line errors (design.md, Contracts).
+
+#include "log/RunReader.h"
+#include "util/Result.h"
+
+#include <QCommandLineOption>
+#include <QCommandLineParser>
+#include <QStringList>
+
+#include <optional>
+
+namespace swarm::cli {
+
+/// QStandardPaths::AppDataLocation + "/runs.db": where `simulate` records its runs.
+QString defaultRunStorePath();
+
+/// --db FILE, defaulting to defaultRunStorePath().
+QCommandLineOption runStoreOption();
+/// --run ID (required by the commands that take it).
+QCommandLineOption runIdOption();
+
+/// Parses `arguments` (arguments[0] is "swarmstation-cli <command>"). Returns an exit code when
+/// the command must stop: 0 after printing --help, kExitFailure after a one-line error (unknown
+/// option, missing value, stray argument); nothing when the command should go on.
+std::optional<int> parseArguments(QCommandLineParser &parser, const QCommandLineOption &help,
+                                  const QStringList &arguments);
+
+/// Opens the run store read-only. A missing file is an error; nothing is ever created.
+Result<log::RunReader> openRunStore(const QString &path);
+
+/// The value of --run: a whole number >= 1, else an error that quotes it.
+Result<qint64> parseRunId(const QCommandLineParser &parser, const QCommandLineOption &run);
+
+/// The run's row, or "<file>: no run 7 in this store".
+Result<log::RunSummary> findRun(log::RunReader &reader, qint64 runId);
+
+} // namespace swarm::cli

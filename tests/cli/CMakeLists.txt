@@ -1,0 +1,9 @@
+# swarmstation-cli's run-store commands (runs, metrics, export) run as a user would: the real
+# binary through QProcess, on a store written by the real RunStore.
+find_package(SQLite3 REQUIRED)
+
+swarm_add_test(NAME tst_cli_data SOURCES tst_cli_data.cpp ../log/RunStoreTestSupport.h
+    LIBRARIES swarm::log SQLite::SQLite3 LABELS integration)
+target_include_directories(tst_cli_data PRIVATE ${PROJECT_SOURCE_DIR}/tests/log)
+target_compile_definitions(tst_cli_data PRIVATE SWARM_CLI="$<TARGET_FILE:swarmstation-cli>")
+add_dependencies(tst_cli_data swarmstation-cli)
