@@ -2,6 +2,9 @@
 
 #include "formation/ReferenceGeneratorFactory.h"
 #include "formation/SlotAssigner.h"
+#include "formation/Taxonomy.h"
+
+#include <algorithm>
 
 namespace swarm::engine {
 
@@ -23,7 +26,13 @@ Status FormationManager::assign(std::vector<int> members, std::span<const DroneE
     const formation::MissionReference &point = m_motion.at(t);
 
     // Slots where the formation is now (its reference point, this spec's offsets).
-    Result<std::vector<Eigen::Vector3d>> offsets = m_spec.shape.slotOffsets(n);
+    const bool shrunk = m_formationSize > n;
+    if (shrunk && m_spec.taxonomy != formation::Taxonomy::VirtualStructure && m_spec.taxonomy != formation::Taxonomy::UnitCentred)
+        return makeError(QStringLiteral("formation.taxonomy"),
+            QStringLiteral("a %1 formation names its drones and cannot fly with %2 of its %3 drones")
+                .arg(formation::taxonomyName(m_spec.taxonomy)).arg(n).arg(m_formationSize));
+    m_formationSize = std::max(m_formationSize, n);
+    Result<std::vector<Eigen::Vector3d>> offsets = m_spec.shape.slotOffsets(m_formationSize);
     if (!offsets)
         return offsets.error();
     std::vector<Eigen::Vector3d> positions, slotPositions;
@@ -34,8 +43,16 @@ Status FormationManager::assign(std::vector<int> members, std::span<const DroneE
     Result<std::vector<int>> slotOfMember = formation::SlotAssigner::assign(positions, slotPositions);
     if (!slotOfMember)
         return slotOfMember.error();
-    Result<std::unique_ptr<formation::ReferenceGenerator>> generator =
-        formation::ReferenceGeneratorFactory::create(m_spec, n, slotOfMember.value());
+    // The members' slots as a custom shape of exactly n slots (already turned: rotation 0).
+    formation::FormationSpec flown = m_spec;
+    if (shrunk) {
+        flown.shape = formation::Shape::custom(formation::SlotAssigner::slotsForDrones(offsets.value(), slotOfMember.value()));
+        flown.shape.altitude = m_spec.shape.altitude;
+        flown.shape.centre = m_spec.shape.centre;
+    }
+    Result<std::unique_ptr<formation::ReferenceGenerator>> generator = shrunk
+        ? formation::ReferenceGeneratorFactory::create(flown, n)
+        : formation::ReferenceGeneratorFactory::create(flown, n, slotOfMember.value());
     if (!generator)
         return generator.error();
 
@@ -58,6 +75,7 @@ Status FormationManager::assign(std::vector<int> members, std::span<const DroneE
 void FormationManager::clear()
 {
     m_loop.reset();
+    m_formationSize = 0;
     m_members.clear();
     m_slotOfMember.clear();
 }

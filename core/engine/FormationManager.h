@@ -22,12 +22,19 @@ public:
 
     /// Sets the formation flown from the next (re)assignment; the shape's reference point is
     /// where go-to-formation takes the swarm.
-    void setSpec(const formation::FormationSpec &spec) { m_spec = spec; }
+    void setSpec(const formation::FormationSpec &spec)
+    {
+        m_spec = spec;
+        m_formationSize = 0;
+    }
     const formation::FormationSpec &spec() const { return m_spec; }
 
     /// Flies `members` (drone indices) in formation from their current estimates; keeps the
     /// reference point where it is if the formation already flies, else moves it to the shape's
-    /// reference point. Error when the shape cannot take that many drones.
+    /// reference point. The shape keeps the size it was first flown with: when drones leave,
+    /// the others take the nearest of its slots and the rest stay empty (virtual-structure and
+    /// unit-centred formations; the leader and graph taxonomies name drones, so they cannot lose
+    /// one). Error when the shape cannot take the drones.
     Status assign(std::vector<int> members, std::span<const DroneEstimate> all, double t);
     /// No drone in formation any more.
     void clear();
@@ -57,6 +64,7 @@ private:
     std::unique_ptr<FormationLoop> m_loop;
     FormationMotion m_motion;
     int m_pendingRejections = 0;
+    int m_formationSize = 0; ///< slots of the shape as flown; 0 until the first assignment
 };
 
 } // namespace swarm::engine

@@ -12,6 +12,9 @@ Q_LOGGING_CATEGORY(lcEngine, "swarm.engine")
 
 namespace {
 
+constexpr double kGravity = 9.81;
+constexpr double kFirmwareStopTimeout = 2.0; ///< s, commander.c COMMANDER_WDT_TIMEOUT_SHUTDOWN
+
 std::vector<int> rigidBodiesOf(const EngineSettings &settings)
 {
     std::vector<int> ids;
@@ -64,7 +67,7 @@ SwarmEngine::SwarmEngine(EngineSettings settings, radio::RadioLink &radio, mocap
 bool SwarmEngine::allDown() const
 {
     for (const Drone &d : m_drones) {
-        if (isAirborne(d.state) || (d.state == FlightState::Lost && !d.pilot.motorsOff()))
+        if (isAirborne(d.state) || (d.state == FlightState::Lost && (!d.pilot.motorsOff() || m_lastTick < d.downAfter)))
             return false;
     }
     return true;
@@ -211,10 +214,15 @@ void SwarmEngine::applySafety(double t)
             m_drones[drone].pilot.blindDescent(m_tracker.estimate(drone).position.z(), m_settings.safety.blindDescentThrustRatio, t);
             transition(drone, FlightState::Lost, t, a.reason);
             continue;
-        case SafetyRule::RadioLost:
+        case SafetyRule::RadioLost: {
+            // Nothing reaches it: its firmware levels it after 0.5 s and stops the motors after
+            // 2 s without setpoints (crazyflie-simulation.md, commander watchdog); then it falls.
+            const double height = std::max(0.0, m_tracker.estimate(drone).position.z());
+            m_drones[drone].downAfter = t + kFirmwareStopTimeout + std::sqrt(2.0 * height / kGravity) + 0.5;
             m_drones[drone].pilot.off();
             transition(drone, FlightState::Lost, t, a.reason);
             continue;
+        }
         default:
             break;
         }

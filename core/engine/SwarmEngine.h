@@ -73,6 +73,8 @@ private:
         double lastTelemetryRecord = -1.0;
         double disarmUntil = -1.0; ///< s: stream zero thrust until then after touchdown
         double takeOffHeight = 1.0;
+        /// Lost: when the drone must be on the floor (after the firmware watchdog and the fall).
+        double downAfter = -1.0;
         bool legacyEmergencyStop = false;
     };
 

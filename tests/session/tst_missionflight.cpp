@@ -25,7 +25,9 @@ private:
 void TestMissionFlight::defaultMissionLandsAndMeetsTheClosedLoopNumbers()
 {
     const QString db = m_dir.filePath(QStringLiteral("runs.db"));
-    auto session = session::SimulatedSession::create(mission::Mission::builtInDefault(), {db});
+    session::SessionOptions options;
+    options.databasePath = db;
+    auto session = session::SimulatedSession::create(mission::Mission::builtInDefault(), options);
     QVERIFY2(session, qPrintable(session ? QString() : session.error().toString()));
     const session::SessionResult result = session.value()->run();
     QVERIFY2(result.completed, qPrintable(result.failure));
