@@ -25,6 +25,20 @@ bool isEpisodeSplit(const EventRecord &event)
             event.message.startsWith(QLatin1String("change_formation")));
 }
 
+std::vector<double> episodeSplitTimes(const std::vector<EventRecord> &events, double nominalPeriod)
+{
+    std::vector<double> times;
+    for (const EventRecord &e : events) {
+        if (!isEpisodeSplit(e))
+            continue;
+        if (!times.empty() && e.t - times.back() <= kSplitCoalescePeriods * nominalPeriod + kTimeSlack)
+            times.back() = e.t;
+        else
+            times.push_back(e.t);
+    }
+    return times;
+}
+
 bool isFormationTick(const MetricsTick &tick)
 {
     bool any = false;

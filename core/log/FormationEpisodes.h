@@ -13,6 +13,13 @@ namespace swarm::log::metrics {
 /// A change of formation in flight: an episode ends before it and the next starts at it.
 bool isEpisodeSplit(const EventRecord &event);
 
+/// The times of the changes of formation among `events` (ordered by t), ascending. One change
+/// usually leaves two events a tick apart (the mission's phase event after tick k, the engine's
+/// command event at tick k + 1, when it applies the change): split events closer than
+/// kSplitCoalescePeriods nominal periods are one change, at the last of them.
+std::vector<double> episodeSplitTimes(const std::vector<EventRecord> &events, double nominalPeriod);
+constexpr double kSplitCoalescePeriods = 5.0;
+
 /// Every airborne drone is in the formation state and at least one is.
 bool isFormationTick(const MetricsTick &tick);
 

@@ -111,16 +111,13 @@ Result<RunMetrics> computeRunMetrics(RunReader &reader, qint64 runId, const Metr
     m.status = run->status;
     m.settings = settings;
 
-    std::vector<double> splitTimes;
     for (const EventRecord &e : events.value()) {
-        if (metrics::isEpisodeSplit(e))
-            splitTimes.push_back(e.t); // events are ordered by t
         if (e.kind.startsWith(QLatin1String("safety.")))
             ++m.safetyEvents;
     }
 
     DroneSlots droneSlots(std::move(drones).value());
-    metrics::EpisodeTracker episodes(settings, std::move(splitTimes));
+    metrics::EpisodeTracker episodes(settings, metrics::episodeSplitTimes(events.value(), settings.nominalPeriod));
     std::vector<LastSample> lastSample;
     auto rows = metrics::scanTicks(db.value(), runId, droneSlots, [&](const MetricsTick &tick) {
         episodes.addTick(tick, droneSlots);

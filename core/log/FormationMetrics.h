@@ -56,11 +56,11 @@ struct TimingStatistics
 struct ControlTimingMetrics
 {
     qint64 ticks = 0;
-    TimingStatistics controller;  ///< controller step time
+    TimingStatistics controller;  ///< controller step time, over the ticks a controller ran (not "idle")
     TimingStatistics loopPeriod;  ///< measured loop period
     TimingStatistics jitter;      ///< |loop period - nominal period|
     TimingStatistics latency;     ///< mocap frame arrival to setpoint send
-    qint64 solverNotOk = 0;       ///< ticks whose solver status is not "ok"
+    qint64 solverNotOk = 0;       ///< ticks whose solver status is a failure (not "ok", "idle" or "pid")
 };
 
 /// Everything docs/metrics.md defines for one run, computed from the run store alone, so it is

@@ -36,6 +36,12 @@ TimingStatistics summarize(std::vector<double> &values)
     return stats;
 }
 
+bool isSolverFailure(const QString &status)
+{
+    return !status.isEmpty() && status != QLatin1String("ok") && status != QLatin1String(kStatusIdle) &&
+           status != QLatin1String("pid");
+}
+
 Result<ControlTimingMetrics> readControlTiming(SqliteConnection &db, qint64 runId, double nominalPeriod)
 {
     const QString what = QStringLiteral("reading the timing of run %1").arg(runId);
@@ -57,15 +63,14 @@ Result<ControlTimingMetrics> readControlTiming(SqliteConnection &db, qint64 runI
             period.push_back(p);
             jitter.push_back(std::abs(p - nominalPeriod));
         }
-        if (!st.columnIsNull(2))
+        const QString status = st.columnText(4); // null QString for NULL
+        const bool controllerRan = status != QLatin1String(kStatusIdle);
+        if (!st.columnIsNull(2) && controllerRan)
             controller.push_back(st.columnDouble(2));
         if (!st.columnIsNull(3))
             latency.push_back(st.columnDouble(3));
-        if (!st.columnIsNull(4)) {
-            const QString status = st.columnText(4);
-            if (!status.isEmpty() && status != QLatin1String("ok"))
-                ++timing.solverNotOk;
-        }
+        if (isSolverFailure(status))
+            ++timing.solverNotOk;
     }
     if (rc != SQLITE_DONE)
         return db.lastError(what);

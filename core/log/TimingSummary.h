@@ -18,8 +18,16 @@ TimingStatistics summarize(std::vector<double> &values);
 /// ceil(p/100 * N), 1-based.
 double nearestRank(const std::vector<double> &sorted, int percent);
 
+/// The engine's timing.status when no formation controller ran this tick (hovering, taking off):
+/// its controller_s is 0 and says nothing about the controller (core/engine/SwarmEngine.cpp).
+constexpr const char *kStatusIdle = "idle";
+
+/// A status that says the solver failed: present and not "ok", "idle" (nothing ran) or "pid"
+/// (the MPC is switched off and the per-drone PID ran); e.g. "rejected", "max_iter".
+bool isSolverFailure(const QString &status);
+
 /// Reads the timing table of `runId`. NULL cells are skipped; tick 0's period is skipped (no
-/// previous tick); a present status other than "ok" counts as not ok (NULL or empty: no solver).
+/// previous tick); "idle" ticks are left out of the controller statistics.
 Result<ControlTimingMetrics> readControlTiming(SqliteConnection &db, qint64 runId, double nominalPeriod);
 
 } // namespace swarm::log::metrics

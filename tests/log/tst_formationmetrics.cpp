@@ -116,6 +116,7 @@ struct Excursion
 } // namespace
 
 Q_DECLARE_METATYPE(Excursion) // std::vector<T> of a metatype is one by itself in Qt 6
+Q_DECLARE_METATYPE(swarm::log::EventRecord)
 
 class TestFormationMetrics : public QObject
 {
@@ -380,9 +381,7 @@ void TestFormationMetrics::closestApproach()
 
 void TestFormationMetrics::episodes_data()
 {
-    QTest::addColumn<QString>("eventKind"); // empty: no event
-    QTest::addColumn<QString>("eventMessage");
-    QTest::addColumn<double>("eventTime");
+    QTest::addColumn<std::vector<EventRecord>>("events");
     QTest::addColumn<std::vector<int>>("missingTicks");
     QTest::addColumn<int>("hoveringDrone"); // this drone hovers for k = 600..649; -1: none
     QTest::addColumn<int>("lostDrone");     // this drone is lost for k = 600..649; -1: none
@@ -391,44 +390,49 @@ void TestFormationMetrics::episodes_data()
     QTest::addColumn<std::vector<double>>("timesToFormation");
 
     // From t = 6.00 every drone deviates 0.2 m for 0.5 s (the new formation), then 0.01 m.
-    const QString none;
-    const auto one = std::vector<double>{1.0};
-    QTest::newRow("no event: one episode") << none << none << 0.0 << std::vector<int>{} << -1 << -1 << one
-                                           << std::vector<double>{10.99} << std::vector<double>{1.73};
+    using Events = std::vector<EventRecord>;
+    using Times = std::vector<double>;
+    const auto event = [](double t, const char *kind, const char *message) {
+        return EventRecord{t, std::nullopt, QLatin1String(kind), QLatin1String(message)};
+    };
+    const Times one{1.0}, oneEnd{10.99}, oneTf{1.73};
+    const Times twoStarts{1.0, 6.0}, twoEnds{5.99, 10.99}, twoTf{1.73, 0.5};
+    QTest::newRow("no event: one episode") << Events{} << std::vector<int>{} << -1 << -1 << one << oneEnd << oneTf;
     QTest::newRow("command.change_formation splits")
-        << QStringLiteral("command.change_formation") << QStringLiteral("wedge") << 6.0 << std::vector<int>{} << -1 << -1
-        << std::vector<double>{1.0, 6.0} << std::vector<double>{5.99, 10.99} << std::vector<double>{1.73, 0.5};
+        << Events{event(6.0, "command.change_formation", "wedge shape, spacing 0.5 m")} << std::vector<int>{} << -1 << -1
+        << twoStarts << twoEnds << twoTf;
     QTest::newRow("mission.phase change_formation splits")
-        << QStringLiteral("mission.phase") << QStringLiteral("change_formation to wedge") << 6.0 << std::vector<int>{} << -1
-        << -1 << std::vector<double>{1.0, 6.0} << std::vector<double>{5.99, 10.99} << std::vector<double>{1.73, 0.5};
+        << Events{event(6.0, "mission.phase", "change_formation (phase 3, 5 s)")} << std::vector<int>{} << -1 << -1
+        << twoStarts << twoEnds << twoTf;
+    // The session writes the phase event after tick k, the engine applies the change (and says so)
+    // at tick k + 1: one change, split at the later.
+    QTest::newRow("phase event and command a tick apart: one split")
+        << Events{event(5.99, "mission.phase", "change_formation (phase 3, 5 s)"),
+                  event(6.0, "command.change_formation", "wedge shape, spacing 0.5 m")}
+        << std::vector<int>{} << -1 << -1 << twoStarts << twoEnds << twoTf;
+    QTest::newRow("two changes 2 s apart")
+        << Events{event(6.0, "command.change_formation", "wedge"), event(8.0, "command.change_formation", "line")}
+        << std::vector<int>{} << -1 << -1 << Times{1.0, 6.0, 8.0} << Times{5.99, 7.99, 10.99} << Times{1.73, 0.5, 0.0};
     QTest::newRow("mission.phase hold does not split")
-        << QStringLiteral("mission.phase") << QStringLiteral("hold 5 s") << 6.0 << std::vector<int>{} << -1 << -1 << one
-        << std::vector<double>{10.99} << std::vector<double>{1.73};
+        << Events{event(6.0, "mission.phase", "hold (phase 4, 5 s)")} << std::vector<int>{} << -1 << -1 << one << oneEnd << oneTf;
     QTest::newRow("change before the formation does not split")
-        << QStringLiteral("command.change_formation") << QStringLiteral("wedge") << 0.5 << std::vector<int>{} << -1 << -1
-        << one << std::vector<double>{10.99} << std::vector<double>{1.73};
+        << Events{event(0.5, "command.change_formation", "wedge")} << std::vector<int>{} << -1 << -1 << one << oneEnd << oneTf;
     QTest::newRow("change between two ticks splits at the next")
-        << QStringLiteral("command.change_formation") << QStringLiteral("wedge") << 6.005 << std::vector<int>{} << -1 << -1
-        << std::vector<double>{1.0, 6.01} << std::vector<double>{6.0, 10.99} << std::vector<double>{1.73, 0.49};
+        << Events{event(6.005, "command.change_formation", "wedge")} << std::vector<int>{} << -1 << -1 << Times{1.0, 6.01}
+        << Times{6.0, 10.99} << Times{1.73, 0.49};
     QTest::newRow("one missing tick (2 periods) is no gap")
-        << none << none << 0.0 << std::vector<int>{600} << -1 << -1 << one << std::vector<double>{10.99}
-        << std::vector<double>{1.73};
+        << Events{} << std::vector<int>{600} << -1 << -1 << one << oneEnd << oneTf;
     QTest::newRow("two missing ticks split")
-        << none << none << 0.0 << std::vector<int>{600, 601} << -1 << -1 << std::vector<double>{1.0, 6.02}
-        << std::vector<double>{5.99, 10.99} << std::vector<double>{1.73, 0.48};
+        << Events{} << std::vector<int>{600, 601} << -1 << -1 << Times{1.0, 6.02} << twoEnds << Times{1.73, 0.48};
     QTest::newRow("a hovering drone ends the episode")
-        << none << none << 0.0 << std::vector<int>{} << 3 << -1 << std::vector<double>{1.0, 6.5}
-        << std::vector<double>{5.99, 10.99} << std::vector<double>{1.73, 0.0};
+        << Events{} << std::vector<int>{} << 3 << -1 << Times{1.0, 6.5} << twoEnds << Times{1.73, 0.0};
     QTest::newRow("a lost drone is not airborne: no split")
-        << none << none << 0.0 << std::vector<int>{} << -1 << 3 << one << std::vector<double>{10.99}
-        << std::vector<double>{1.73};
+        << Events{} << std::vector<int>{} << -1 << 3 << one << oneEnd << oneTf;
 }
 
 void TestFormationMetrics::episodes()
 {
-    QFETCH(QString, eventKind);
-    QFETCH(QString, eventMessage);
-    QFETCH(double, eventTime);
+    QFETCH(std::vector<EventRecord>, events);
     QFETCH(std::vector<int>, missingTicks);
     QFETCH(int, hoveringDrone);
     QFETCH(int, lostDrone);
@@ -451,8 +455,7 @@ void TestFormationMetrics::episodes()
             return 0.2;
         return standardDeviation(drone, k);
     };
-    if (!eventKind.isEmpty())
-        flight.events.push_back(EventRecord{eventTime, std::nullopt, eventKind, eventMessage});
+    flight.events = events;
     const RunMetrics m = metricsOf("episodes.db", flight);
 
     QCOMPARE(m.episodes.size(), starts.size());
@@ -461,7 +464,7 @@ void TestFormationMetrics::episodes()
         QCOMPARE(e.start, starts[i]);
         QCOMPARE(e.end, ends[i]);
         QVERIFY(e.timeToFormation);
-        QCOMPARE(*e.timeToFormation + 1.0, timesToFormation[i] + 1.0); // +1: fuzzy compare near 0
+        QCOMPARE(*e.timeToFormation, timesToFormation[i]);
     }
 }
 
@@ -506,23 +509,33 @@ void TestFormationMetrics::controllerTimingPercentiles()
 void TestFormationMetrics::controllerTimingPeriodJitterLatencyStatus()
 {
     // 1000 ticks: tick 0 has no previous tick (period 0, skipped); every 10th later tick comes
-    // 2 ms late. Latency is 4 ms but once 20 ms. Every 100th tick's solver stopped at max_iter;
-    // one tick has no status (no solver ran) and one an empty one: neither is "not ok".
+    // 2 ms late. Latency is 4 ms but once 20 ms. Every 100th tick's solver stopped at max_iter.
+    // Not failures: no status, an empty one, "pid" (MPC off), and "idle" (no controller ran:
+    // the engine writes controller_s = 0 then, left out of the controller statistics).
     Flight flight;
     flight.ticks = 10;
     for (int k = 0; k < 1000; ++k) {
         const double period = k == 0 ? 0.0 : (k % 10 == 0 ? 0.012 : 0.01);
         QString status = k % 100 == 0 ? QStringLiteral("max_iter") : QStringLiteral("ok");
+        double controller = 0.002;
         if (k == 55)
             status = QString();
         if (k == 56)
             status = QStringLiteral("");
-        flight.timing.push_back(TimingRecord{k, kPeriod * k, period, 0.002, k == 500 ? 0.02 : 0.004, 0.0, status});
+        if (k == 57)
+            status = QStringLiteral("pid");
+        if (k > 900) {
+            status = QStringLiteral("idle");
+            controller = 0.0;
+        }
+        flight.timing.push_back(TimingRecord{k, kPeriod * k, period, controller, k == 500 ? 0.02 : 0.004, 0.0, status});
     }
     const RunMetrics m = metricsOf("timing.db", flight);
     const ControlTimingMetrics &t = m.timing;
     QCOMPARE(t.ticks, qint64{1000});
     QCOMPARE(t.solverNotOk, qint64{10});
+    QCOMPARE(t.controller.count, qint64{901});
+    QCOMPARE(t.controller.median, 0.002);
 
     // 999 periods: 900 of 10 ms, 99 of 12 ms; nearest rank 990 falls among the late ones.
     QCOMPARE(t.loopPeriod.count, qint64{999});
