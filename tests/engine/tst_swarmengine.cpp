@@ -1,0 +1,282 @@
+// The engine's flight state machine and commands, driven through the simulated world's radio
+// and mocap (the real boundaries): connect, take off, formation, moves, change of formation,
+// land; emergency stop from every flight state; refused commands say why.
+
+#include "engine/EngineRunner.h"
+#include "engine/SwarmEngine.h"
+#include "formation/Shape.h"
+#include "sim/SimulatedWorld.h"
+#include "sim/SwarmLayout.h"
+
+#include <QTest>
+
+using namespace swarm;
+using engine::FlightState;
+
+namespace {
+
+/// Collects the events for assertions.
+class EventLog : public engine::EngineObserver
+{
+public:
+    void tickCompleted(const engine::TickTiming &, std::span<const engine::DroneSample>) override { ++ticks; }
+    void eventRaised(const engine::EngineEvent &event) override { events.push_back(event); }
+    void telemetryReceived(double, int, const engine::DroneTelemetry &) override { ++telemetry; }
+    void packetExchanged(double, int, bool up, const crtp::Packet &) override { ++(up ? up_ : down); }
+
+    int count(const QString &kind) const
+    {
+        return static_cast<int>(std::count_if(events.begin(), events.end(), [&](const engine::EngineEvent &e) { return e.kind == kind; }));
+    }
+    const engine::EngineEvent *last(const QString &kind) const
+    {
+        for (auto it = events.rbegin(); it != events.rend(); ++it) {
+            if (it->kind == kind)
+                return &*it;
+        }
+        return nullptr;
+    }
+
+    std::vector<engine::EngineEvent> events;
+    int ticks = 0, telemetry = 0, up_ = 0, down = 0;
+};
+
+/// Four drones 0.5 m apart on one dongle, the engine ticking the world at 100 Hz.
+struct Rig
+{
+    Rig()
+        : setups(sim::droneGrid({4, 4, 0.5, 4})), world(setups, sim::SimulationSettings{})
+    {
+        engine::EngineSettings s;
+        for (const sim::DroneSetup &d : setups)
+            s.drones.push_back({d.name, d.rigidBodyId, d.vehicle, d.firmware.version});
+        s.formation.shape = formation::Shape::builtIn(formation::ShapeKind::Diamond, 0.5);
+        s.formation.shape.centre = Eigen::Vector2d(0.75, 0.0);
+        s.controller.problem.speedReference = true;
+        engine = engine::SwarmEngine::create(s, world.radio(), world.mocap()).value();
+        engine->addObserver(&log);
+        runner = std::make_unique<engine::EngineRunner>(*engine, [this](double t) { world.advanceTo(t); });
+    }
+
+    /// Runs until `done` or `seconds` more of simulated time; true if done.
+    bool runUntil(const std::function<bool()> &done, double seconds)
+    {
+        const double until = runner->time() + seconds;
+        bool reached = false;
+        runner->runVirtual(until, [&](double) { return reached = done(); });
+        return reached;
+    }
+    bool all(FlightState s) const
+    {
+        for (std::size_t i = 0; i < engine->droneCount(); ++i) {
+            if (engine->state(i) != s)
+                return false;
+        }
+        return true;
+    }
+    bool reach(FlightState s, double seconds = 10.0) { return runUntil([&] { return all(s); }, seconds); }
+
+    std::vector<sim::DroneSetup> setups;
+    sim::SimulatedWorld world;
+    std::unique_ptr<engine::SwarmEngine> engine;
+    std::unique_ptr<engine::EngineRunner> runner;
+    EventLog log;
+};
+
+} // namespace
+
+class TestSwarmEngine : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void connectsTakesOffFliesAndLands();
+    void emergencyStopFromEveryState_data();
+    void emergencyStopFromEveryState();
+    void refusedCommandsSayWhy();
+    void changeFormationInFlight();
+    void invalidSettingsAreRefused();
+};
+
+void TestSwarmEngine::connectsTakesOffFliesAndLands()
+{
+    Rig rig;
+    QVERIFY(rig.all(FlightState::Idle));
+    rig.engine->commands().push(engine::ConnectCommand{});
+    QVERIFY(rig.reach(FlightState::Ready, 2.0));
+    QVERIFY(rig.runner->time() < 1.0); // TOC, block and first sample over the radio
+    rig.runUntil([] { return false; }, 0.3); // a few log samples (100 ms period)
+    for (std::size_t i = 0; i < 4; ++i) { // battery over the log subsystem: the drone's pm.vbat
+        const double reported = rig.engine->telemetry(i).batteryVoltage, actual = rig.world.drone(i).batteryVoltage();
+        QVERIFY2(std::abs(reported - actual) < 0.05, qPrintable(QStringLiteral("%1 V reported, %2 V").arg(reported).arg(actual)));
+        QVERIFY(rig.engine->telemetry(i).linkQuality > 90.0);
+    }
+
+    rig.engine->commands().push(engine::TakeOffCommand{{}, 1.0});
+    QVERIFY(rig.reach(FlightState::Hovering, 6.0));
+    for (std::size_t i = 0; i < 4; ++i)
+        QVERIFY(std::abs(rig.world.drone(i).state().body.position.z() - 1.0) < 0.06);
+
+    rig.engine->commands().push(engine::GoToFormationCommand{});
+    QVERIFY(rig.reach(FlightState::InFormation, 0.1));
+    rig.runUntil([] { return false; }, 4.0);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < 4; ++i)
+        worst = std::max(worst, (rig.engine->sample(i).estimate.position - rig.engine->sample(i).referencePosition).norm());
+    QVERIFY2(worst < 0.05, qPrintable(QString::number(worst)));
+
+    // Waypoints: the reference point goes there and stops.
+    engine::MoveFormationCommand move;
+    move.waypoints = {Eigen::Vector3d(0.75, 0.5, 1.2)};
+    move.speed = 0.3;
+    rig.engine->commands().push(move);
+    rig.runUntil([] { return false; }, 6.0);
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < 4; ++i)
+        centroid += rig.world.drone(i).state().body.position / 4.0;
+    QVERIFY2((centroid - Eigen::Vector3d(0.75, 0.5, 1.2)).norm() < 0.05, qPrintable(QStringLiteral("%1 %2 %3").arg(centroid.x()).arg(centroid.y()).arg(centroid.z())));
+
+    rig.engine->commands().push(engine::LandCommand{});
+    QVERIFY(rig.reach(FlightState::Landed, 12.0));
+    for (std::size_t i = 0; i < 4; ++i) {
+        QVERIFY(rig.world.drone(i).state().body.position.z() < 0.02);
+        QCOMPARE(rig.engine->sample(i).setpoint.thrust, std::uint16_t{0});
+    }
+    QVERIFY(rig.engine->allDown());
+    QCOMPARE(rig.log.count(QStringLiteral("state.landed")), 4);
+    QVERIFY(rig.log.telemetry > 0);
+    QVERIFY(rig.log.down > 0);
+    QCOMPARE(rig.log.ticks, static_cast<int>(rig.engine->timing().tick) + 1);
+}
+
+void TestSwarmEngine::emergencyStopFromEveryState_data()
+{
+    QTest::addColumn<int>("state");
+    QTest::addColumn<bool>("byFlag"); // the atomic flag instead of the queued command
+    for (FlightState s : {FlightState::Idle, FlightState::Connecting, FlightState::Ready, FlightState::TakingOff,
+             FlightState::Hovering, FlightState::InFormation, FlightState::Landing, FlightState::Landed}) {
+        QTest::addRow("%s, command", engine::toString(s)) << static_cast<int>(s) << false;
+        QTest::addRow("%s, flag", engine::toString(s)) << static_cast<int>(s) << true;
+    }
+}
+
+void TestSwarmEngine::emergencyStopFromEveryState()
+{
+    QFETCH(int, state);
+    QFETCH(bool, byFlag);
+    const auto target = static_cast<FlightState>(state);
+    Rig rig;
+    rig.runUntil([] { return false; }, 0.05);
+    // Walk the state machine forward until every drone is in the state of the row.
+    const std::vector<std::pair<FlightState, std::function<void()>>> steps{
+        {FlightState::Connecting, [&] { rig.engine->commands().push(engine::ConnectCommand{}); }},
+        {FlightState::Ready, [] {}},
+        {FlightState::TakingOff, [&] { rig.engine->commands().push(engine::TakeOffCommand{{}, 1.0}); }},
+        {FlightState::Hovering, [] {}},
+        {FlightState::InFormation, [&] { rig.engine->commands().push(engine::GoToFormationCommand{}); }},
+        {FlightState::Landing, [&] { rig.engine->commands().push(engine::LandCommand{}); }},
+        {FlightState::Landed, [] {}},
+    };
+    for (const auto &[s, command] : steps) {
+        if (rig.all(target))
+            break;
+        command();
+        QVERIFY2(rig.reach(s, 12.0), engine::toString(s));
+    }
+    QVERIFY(rig.all(target));
+    if (byFlag)
+        rig.engine->requestEmergencyStop();
+    else
+        rig.engine->commands().push(engine::EmergencyStopCommand{});
+    rig.runUntil([] { return false; }, 0.011); // one tick
+    QVERIFY(rig.all(FlightState::Emergency));
+    rig.runUntil([] { return false; }, 3.0);
+    for (std::size_t i = 0; i < 4; ++i) {
+        // The motors stopped and the drone is on the floor (it falls at most 1 m in 3 s).
+        QVERIFY(rig.world.drone(i).state().body.position.z() < 0.02);
+        QCOMPARE(rig.engine->state(i), FlightState::Emergency);
+    }
+    QVERIFY(rig.engine->allDown());
+}
+
+void TestSwarmEngine::refusedCommandsSayWhy()
+{
+    Rig rig;
+    rig.engine->commands().push(engine::TakeOffCommand{{}, 1.0}); // not connected yet
+    rig.runUntil([] { return false; }, 0.02);
+    const engine::EngineEvent *refused = rig.log.last(QStringLiteral("command.refused"));
+    QVERIFY(refused);
+    QVERIFY2(refused->message.contains(QStringLiteral("take_off: drone is idle, expected ready or landed")), qPrintable(refused->message));
+    QVERIFY(rig.all(FlightState::Idle));
+
+    rig.engine->commands().push(engine::GoToFormationCommand{});
+    rig.runUntil([] { return false; }, 0.02);
+    QVERIFY(rig.log.last(QStringLiteral("command.refused"))->message.contains(QStringLiteral("no drone is hovering")));
+
+    rig.engine->commands().push(engine::MoveFormationCommand{});
+    rig.runUntil([] { return false; }, 0.02);
+    QVERIFY(rig.log.last(QStringLiteral("command.refused"))->message.contains(QStringLiteral("no formation is flying")));
+
+    rig.engine->commands().push(engine::ConnectCommand{});
+    QVERIFY(rig.reach(FlightState::Ready, 2.0));
+    rig.engine->commands().push(engine::TakeOffCommand{{}, 5.0}); // above the geofence
+    rig.runUntil([] { return false; }, 0.02);
+    QVERIFY(rig.log.last(QStringLiteral("command.refused"))->message.contains(QStringLiteral("height 5 m outside")));
+    QVERIFY(rig.all(FlightState::Ready));
+}
+
+void TestSwarmEngine::changeFormationInFlight()
+{
+    Rig rig;
+    rig.engine->commands().push(engine::ConnectCommand{});
+    QVERIFY(rig.reach(FlightState::Ready, 2.0));
+    rig.engine->commands().push(engine::TakeOffCommand{{}, 1.0});
+    QVERIFY(rig.reach(FlightState::Hovering, 6.0));
+    rig.engine->commands().push(engine::GoToFormationCommand{});
+    rig.runUntil([] { return false; }, 4.0);
+
+    formation::FormationSpec line = rig.engine->settings().formation;
+    line.shape = formation::Shape::builtIn(formation::ShapeKind::Line, 0.6);
+    line.shape.centre = Eigen::Vector2d(0.75, 0.0);
+    rig.engine->commands().push(engine::ChangeFormationCommand{line});
+    double closest = 10.0;
+    rig.runUntil([&] {
+        for (std::size_t i = 0; i < 4; ++i) {
+            for (std::size_t j = i + 1; j < 4; ++j)
+                closest = std::min(closest, (rig.world.drone(i).state().body.position - rig.world.drone(j).state().body.position).norm());
+        }
+        return false;
+    }, 5.0);
+    const std::vector<Eigen::Vector3d> lineSlots = line.shape.slotPositions(4).value();
+    for (std::size_t i = 0; i < 4; ++i) {
+        double nearest = 10.0;
+        for (const Eigen::Vector3d &s : lineSlots)
+            nearest = std::min(nearest, (rig.world.drone(i).state().body.position - s).norm());
+        QVERIFY2(nearest < 0.05, qPrintable(QString::number(nearest)));
+    }
+    QVERIFY2(closest > 0.9 * rig.engine->settings().controller.problem.collisionRadius, qPrintable(QString::number(closest)));
+    QCOMPARE(rig.log.count(QStringLiteral("command.refused")), 0);
+}
+
+void TestSwarmEngine::invalidSettingsAreRefused()
+{
+    sim::SimulatedWorld world(sim::droneGrid({2, 2, 0.5, 4}), sim::SimulationSettings{});
+    engine::EngineSettings s;
+    s.drones = {{QStringLiteral("a"), 1, {}, vehicle::kDefaultFirmwareVersion}, {QStringLiteral("b"), 1, {}, vehicle::kDefaultFirmwareVersion}};
+    auto dup = engine::SwarmEngine::create(s, world.radio(), world.mocap());
+    QVERIFY(!dup);
+    QCOMPARE(dup.error().where, QStringLiteral("engine.drones[1].rigidBodyId"));
+    s.drones[1].rigidBodyId = 2;
+    s.controlPeriod = 0.5;
+    auto slow = engine::SwarmEngine::create(s, world.radio(), world.mocap());
+    QVERIFY(!slow);
+    QCOMPARE(slow.error().where, QStringLiteral("engine.controlPeriod"));
+    s.controlPeriod = 0.01;
+    s.drones.pop_back();
+    auto mismatch = engine::SwarmEngine::create(s, world.radio(), world.mocap());
+    QVERIFY(!mismatch);
+    QVERIFY(mismatch.error().what.contains(QStringLiteral("serves 2 drones")));
+}
+
+QTEST_GUILESS_MAIN(TestSwarmEngine)
+#include "tst_swarmengine.moc"
