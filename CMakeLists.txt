@@ -14,7 +14,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(SWARM_BUILD_TESTS "Build the Qt Test executables and benchmarks" ON)
 option(SWARM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Network Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Network Test Widgets PrintSupport)
+find_package(QCustomPlotQt6 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 qt_standard_project_setup()
 
@@ -24,6 +25,7 @@ if(SWARM_BUILD_TESTS)
 endif()
 
 add_subdirectory(core)
+add_subdirectory(ui)
 add_subdirectory(app)
 
 install(DIRECTORY resources/vehicles DESTINATION share/swarmstation)

@@ -1,0 +1,2 @@
+# Qt Widgets code (design.md, Layers): reports now; the main window, panels and plots later.
+add_subdirectory(report)
