@@ -2,3 +2,4 @@ swarm_add_test(NAME tst_dronestateestimator SOURCES tst_dronestateestimator.cpp 
 swarm_add_test(NAME tst_formationflight SOURCES tst_formationflight.cpp FormationFlight.h
     LIBRARIES swarm::engine swarm::sim LABELS integration TIMEOUT 600)
 swarm_add_test(NAME tst_swarmengine SOURCES tst_swarmengine.cpp LIBRARIES swarm::engine swarm::sim LABELS integration TIMEOUT 300)
+swarm_add_test(NAME tst_safetysupervisor SOURCES tst_safetysupervisor.cpp LIBRARIES swarm::engine LABELS unit)
