@@ -18,7 +18,11 @@ void FormationMotion::hold(double t)
 void FormationMotion::enqueue(const formation::Trajectory &trajectory, double duration, double t)
 {
     (void)at(t); // settle the segments that ended before t
-    m_segments.push_back({trajectory, std::max(duration, 0.0), -1.0, {}});
+    // Starts now when nothing else is queued, else when the last queued one ends.
+    if (m_segments.empty())
+        m_segments.push_back({trajectory, std::max(duration, 0.0), t, formation::MissionReference::hover(m_current.position, m_current.yaw)});
+    else
+        m_segments.push_back({trajectory, std::max(duration, 0.0), -1.0, {}});
 }
 
 void FormationMotion::follow(const formation::Trajectory &trajectory, double duration, double t)

@@ -31,7 +31,7 @@ private:
     {
         formation::Trajectory trajectory;
         double duration = 0.0;
-        double start = -1.0; ///< s; -1 until it becomes the current segment
+        double start = -1.0; ///< s; -1 while queued behind another
         formation::MissionReference origin;
     };
     void enqueue(const formation::Trajectory &trajectory, double duration, double t);
