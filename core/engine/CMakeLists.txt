@@ -15,7 +15,8 @@ add_library(swarm_engine STATIC
     FormationMotion.h FormationMotion.cpp
     FormationManager.h FormationManager.cpp
     SwarmEngine.h SwarmEngine.cpp SwarmEngineCommands.cpp
-    EngineRunner.h EngineRunner.cpp)
+    EngineRunner.h EngineRunner.cpp
+    EngineSnapshot.h EngineSnapshot.cpp)
 add_library(swarm::engine ALIAS swarm_engine)
 target_include_directories(swarm_engine PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(swarm_engine

@@ -124,47 +124,64 @@ bool SimulatedSession::afterTick(double t, const std::function<void(double)> &pr
         m_engine->recordEvent(t, -1, QStringLiteral("fault.controller"),
             QStringLiteral("fault drill: the next %1 controller steps are rejected").arg(m_options.injectedRejections));
     }
-    m_script.update(t, *m_engine);
+    if (m_playScript)
+        m_script.update(t, *m_engine);
     if (progress && t - m_lastProgress >= 0.1) {
         m_lastProgress = t;
         progress(std::min(1.0, t / std::max(1.0, m_script.plannedDuration() + 2.0)));
     }
-    return m_script.finished();
+    return m_playScript && m_script.finished();
 }
 
 SessionResult SimulatedSession::run(const std::function<void(double)> &progress)
 {
-    const auto wallStart = std::chrono::steady_clock::now();
+    m_started = std::chrono::steady_clock::now();
     const double limit = m_script.plannedDuration() + 3.0 * MissionScript::kGrace + m_engine->settings().connectTimeout;
     const auto after = [this, progress](double t) { return afterTick(t, progress); };
     if (m_options.realTime) {
-        m_runner->startRealTime([this, after, limit](double t) { return after(t) || t > limit; });
+        m_runner->startRealTime([after, limit](double t) { return after(t) || t > limit; });
         while (!m_runner->waitFinished(std::chrono::milliseconds(200))) {
         }
         m_runner->stop();
     } else {
         m_runner->runVirtual(limit, after);
     }
-    SessionResult result;
-    result.runId = m_runId;
-    result.completed = m_script.finished() && !m_script.failed();
-    result.failure = m_script.failed() ? m_script.failure()
-                                       : (m_script.finished() ? QString() : QStringLiteral("the mission did not end within %1 s").arg(limit));
-    result.simulatedSeconds = m_runner->time();
-    result.allLanded = true;
-    for (std::size_t i = 0; i < m_engine->droneCount(); ++i) {
-        const engine::FlightState s = m_engine->state(i);
-        result.finalStates.push_back(s);
-        result.allLanded = result.allLanded && !engine::isAirborne(s) && m_world->drone(i).state().body.position.z() < 0.05;
-    }
     if (progress)
         progress(1.0);
-    if (m_store.isOpen()) {
-        (void)m_store.finishRun(log::RunStatus::Finished);
-        result.storeStats = m_store.stats();
+    SessionResult r = finish();
+    if (!m_script.finished())
+        r.failure = QStringLiteral("the mission did not end within %1 s").arg(limit);
+    return r;
+}
+
+void SimulatedSession::start(bool playScript)
+{
+    m_playScript = playScript;
+    m_started = std::chrono::steady_clock::now();
+    m_runner->startRealTime([this](double t) { return afterTick(t, {}); });
+}
+
+SessionResult SimulatedSession::finish()
+{
+    m_runner->stop();
+    SessionResult r;
+    r.runId = m_runId;
+    r.completed = m_script.finished() && !m_script.failed();
+    r.failure = m_script.failure();
+    r.simulatedSeconds = m_runner->time();
+    r.allLanded = true;
+    for (std::size_t i = 0; i < m_engine->droneCount(); ++i) {
+        const engine::FlightState s = m_engine->state(i);
+        r.finalStates.push_back(s);
+        r.allLanded = r.allLanded && !engine::isAirborne(s) && m_world->drone(i).state().body.position.z() < 0.05;
     }
-    result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-    return result;
+    if (m_store.isOpen() && !m_finished) {
+        m_finished = true;
+        (void)m_store.finishRun(log::RunStatus::Finished);
+        r.storeStats = m_store.stats();
+    }
+    r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_started).count();
+    return r;
 }
 
 } // namespace swarm::session

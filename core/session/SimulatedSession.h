@@ -9,6 +9,7 @@
 
 #include <QJsonObject>
 
+#include <chrono>
 #include <functional>
 #include <memory>
 
@@ -56,6 +57,14 @@ public:
     /// tenth of a second from the calling (virtual time) or engine (real time) thread.
     SessionResult run(const std::function<void(double)> &progress = {});
 
+    /// Interactive use (the GUI): starts the engine thread on real time and returns. With
+    /// `playScript` the mission's phases run as in run(); without, the swarm waits for commands
+    /// (engine().commands()). Add observers before starting.
+    void start(bool playScript);
+    bool running() const { return m_runner && m_runner->running(); }
+    /// Stops the engine thread (bounded), finishes the run in the store and reports.
+    SessionResult finish();
+
     engine::SwarmEngine &engine() { return *m_engine; }
     sim::SimulatedWorld &world() { return *m_world; }
     log::RunStore &store() { return m_store; }
@@ -75,6 +84,9 @@ private:
     qint64 m_runId = 0;
     bool m_rejectionsInjected = false;
     double m_lastProgress = -1.0;
+    bool m_playScript = true;
+    bool m_finished = false;
+    std::chrono::steady_clock::time_point m_started;
 };
 
 } // namespace swarm::session
