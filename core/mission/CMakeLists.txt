@@ -11,5 +11,5 @@ add_library(swarm_mission STATIC
 add_library(swarm::mission ALIAS swarm_mission)
 target_include_directories(swarm_mission PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(swarm_mission
-    PUBLIC swarm::util swarm::vehicle swarm::formation swarm::control swarm::radio swarm::sim Qt6::Core
+    PUBLIC swarm::util swarm::vehicle swarm::formation swarm::control swarm::radio swarm::sim swarm::engine Qt6::Core
     PRIVATE swarm::compile_options)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "engine/SafetySettings.h"
 #include "formation/FormationSpec.h"
 #include "mission/ControllerSettings.h"
 #include "mission/DroneEntry.h"
@@ -33,6 +34,7 @@ struct Mission
     std::vector<DroneEntry> drones;     ///< "swarm.drones"
     formation::FormationSpec formation; ///< the formation of go_to_formation and trajectories
     ControllerSettings controller;
+    engine::SafetySettings safety;      ///< the engine's safety rules ("safety")
     std::vector<Phase> phases;
     sim::SimulationSettings simulation;
     std::vector<sim::Fault> faults;     ///< targets are drone indices (dongle index for blackouts)

@@ -72,6 +72,13 @@ QString controllerKindName(ControllerKind kind) { return nameOf(kControllers, ki
 std::optional<ControllerKind> controllerKindFromName(const QString &name) { return valueOf(kControllers, name); }
 QStringList controllerKindNames() { return namesOf(kControllers); }
 
+using SR = engine::SafetyResponse;
+constexpr std::array<std::pair<SR, const char *>, 4> kResponses{{{SR::Land, "land"}, {SR::LandAll, "land_all"},
+    {SR::Stop, "stop"}, {SR::StopAll, "stop_all"}}};
+QString safetyResponseName(SR response) { return nameOf(kResponses, response); }
+std::optional<SR> safetyResponseFromName(const QString &name) { return valueOf(kResponses, name); }
+QStringList safetyResponseNames() { return namesOf(kResponses); }
+
 QString faultKindName(sim::Fault::Kind kind) { return nameOf(kFaults, kind); }
 std::optional<sim::Fault::Kind> faultKindFromName(const QString &name) { return valueOf(kFaults, name); }
 QStringList faultKindNames() { return namesOf(kFaults); }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "engine/SafetySettings.h"
 #include "mission/ControllerSettings.h"
 #include "mission/Phase.h"
 #include "sim/Fault.h"
@@ -29,6 +30,10 @@ QStringList controllerKindNames();
 QString faultKindName(sim::Fault::Kind kind);
 std::optional<sim::Fault::Kind> faultKindFromName(const QString &name);
 QStringList faultKindNames();
+
+QString safetyResponseName(engine::SafetyResponse response);
+std::optional<engine::SafetyResponse> safetyResponseFromName(const QString &name);
+QStringList safetyResponseNames();
 
 QString warmStartName(control::WarmStart warmStart);
 std::optional<control::WarmStart> warmStartFromName(const QString &name);

@@ -400,6 +400,47 @@ Phase readPhase(JsonContext &ctx, const QJsonValue &value, const QString &path, 
     return phase;
 }
 
+engine::SafetySettings readSafety(JsonContext &ctx, const QJsonValue &value, const QString &path)
+{
+    engine::SafetySettings s;
+    JsonObjectReader r(ctx, value, path);
+    r.allowOnly({QStringLiteral("rules"), QStringLiteral("mocapTimeout"), QStringLiteral("blindDescentThrustRatio"),
+        QStringLiteral("geofence"), QStringLiteral("geofenceHardMargin"), QStringLiteral("lowBatteryVoltage"),
+        QStringLiteral("lowBatteryHoldTime"), QStringLiteral("maxConsecutiveRejections"), QStringLiteral("radioTimeout"),
+        QStringLiteral("minDistance"), QStringLiteral("minDistanceResponse")});
+    const QJsonObject object = value.toObject();
+    JsonObjectReader rules(ctx, object.value(QStringLiteral("rules")), r.path(QStringLiteral("rules")));
+    rules.allowOnly({QStringLiteral("mocapLoss"), QStringLiteral("geofence"), QStringLiteral("lowBattery"),
+        QStringLiteral("controllerFailure"), QStringLiteral("radioLoss"), QStringLiteral("minDistance")});
+    s.mocapLossEnabled = rules.boolean(QStringLiteral("mocapLoss"), s.mocapLossEnabled);
+    s.geofenceEnabled = rules.boolean(QStringLiteral("geofence"), s.geofenceEnabled);
+    s.lowBatteryEnabled = rules.boolean(QStringLiteral("lowBattery"), s.lowBatteryEnabled);
+    s.controllerFailureEnabled = rules.boolean(QStringLiteral("controllerFailure"), s.controllerFailureEnabled);
+    s.radioLossEnabled = rules.boolean(QStringLiteral("radioLoss"), s.radioLossEnabled);
+    s.minDistanceEnabled = rules.boolean(QStringLiteral("minDistance"), s.minDistanceEnabled);
+    s.mocapTimeout = r.number(QStringLiteral("mocapTimeout"), s.mocapTimeout);
+    s.blindDescentThrustRatio = r.number(QStringLiteral("blindDescentThrustRatio"), s.blindDescentThrustRatio);
+    JsonObjectReader fence(ctx, object.value(QStringLiteral("geofence")), r.path(QStringLiteral("geofence")));
+    fence.allowOnly({QStringLiteral("min"), QStringLiteral("max")});
+    s.geofence.min() = fence.vector3(QStringLiteral("min"), s.geofence.min());
+    s.geofence.max() = fence.vector3(QStringLiteral("max"), s.geofence.max());
+    s.geofenceHardMargin = r.number(QStringLiteral("geofenceHardMargin"), s.geofenceHardMargin);
+    s.lowBatteryVoltage = r.number(QStringLiteral("lowBatteryVoltage"), s.lowBatteryVoltage);
+    s.lowBatteryHoldTime = r.number(QStringLiteral("lowBatteryHoldTime"), s.lowBatteryHoldTime);
+    s.maxConsecutiveRejections = static_cast<int>(r.integer(QStringLiteral("maxConsecutiveRejections"), s.maxConsecutiveRejections, 1, 100000));
+    s.radioTimeout = r.number(QStringLiteral("radioTimeout"), s.radioTimeout);
+    s.minDistance = r.number(QStringLiteral("minDistance"), s.minDistance);
+    if (r.has(QStringLiteral("minDistanceResponse"))) {
+        const QString name = r.string(QStringLiteral("minDistanceResponse"), {});
+        if (const auto response = safetyResponseFromName(name))
+            s.minDistanceResponse = *response;
+        else
+            ctx.fail(r.path(QStringLiteral("minDistanceResponse")),
+                QStringLiteral("unknown response '%1'; expected one of %2").arg(name, quotedList(safetyResponseNames())));
+    }
+    return s;
+}
+
 sim::SimulationSettings readSimulation(JsonContext &ctx, const QJsonValue &value, const QString &path)
 {
     sim::SimulationSettings s;
@@ -501,7 +542,7 @@ Result<Mission> MissionReader::read(const QByteArray &json, const QString &sourc
     JsonObjectReader r(ctx, root, QString());
     r.allowOnly({QStringLiteral("name"), QStringLiteral("description"), QStringLiteral("swarm"),
         QStringLiteral("formation"), QStringLiteral("controller"), QStringLiteral("phases"),
-        QStringLiteral("simulation"), QStringLiteral("faults")});
+        QStringLiteral("safety"), QStringLiteral("simulation"), QStringLiteral("faults")});
 
     Mission mission;
     mission.name = r.requiredString(QStringLiteral("name"));
@@ -522,6 +563,7 @@ Result<Mission> MissionReader::read(const QByteArray &json, const QString &sourc
 
     mission.formation = readFormation(ctx, root.value(QStringLiteral("formation")), QStringLiteral("formation"), names);
     mission.controller = readController(ctx, root.value(QStringLiteral("controller")), QStringLiteral("controller"));
+    mission.safety = readSafety(ctx, root.value(QStringLiteral("safety")), QStringLiteral("safety"));
 
     const QJsonArray phases = r.array(QStringLiteral("phases"), true);
     for (qsizetype i = 0; i < phases.size() && !ctx.failed(); ++i)

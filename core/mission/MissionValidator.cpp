@@ -158,6 +158,21 @@ void checkController(Checker &c, const ControllerSettings &s)
     c.range(QStringLiteral("controller.biasRadius"), s.biasRadius, 0.0, 1.0, QStringLiteral("m"), true);
 }
 
+void checkSafety(Checker &c, const engine::SafetySettings &s)
+{
+    c.range(QStringLiteral("safety.mocapTimeout"), s.mocapTimeout, 0.0, 5.0, QStringLiteral("s"), true);
+    c.range(QStringLiteral("safety.blindDescentThrustRatio"), s.blindDescentThrustRatio, 0.5, 1.0, QString(), false, true);
+    c.finite(QStringLiteral("safety.geofence.min"), s.geofence.min(), QStringLiteral("[x, y, z] in metres"));
+    c.finite(QStringLiteral("safety.geofence.max"), s.geofence.max(), QStringLiteral("[x, y, z] in metres"));
+    if (!c.failed() && !(s.geofence.min().array() < s.geofence.max().array()).all())
+        c.fail(QStringLiteral("safety.geofence"), QStringLiteral("expected min < max on every axis"));
+    c.range(QStringLiteral("safety.geofenceHardMargin"), s.geofenceHardMargin, 0.0, 5.0, QStringLiteral("m"));
+    c.range(QStringLiteral("safety.lowBatteryVoltage"), s.lowBatteryVoltage, 2.5, 4.2, QStringLiteral("V"));
+    c.range(QStringLiteral("safety.lowBatteryHoldTime"), s.lowBatteryHoldTime, 0.0, 60.0, QStringLiteral("s"));
+    c.range(QStringLiteral("safety.radioTimeout"), s.radioTimeout, 0.0, 5.0, QStringLiteral("s"), true);
+    c.range(QStringLiteral("safety.minDistance"), s.minDistance, 0.0, 5.0, QStringLiteral("m"));
+}
+
 void checkTrajectory(Checker &c, const formation::Trajectory &t, const QString &path)
 {
     switch (t.kind) {
@@ -292,6 +307,7 @@ Status MissionValidator::validate(const Mission &mission, const QString &source)
     if (!c.failed())
         checkFormation(c, mission.formation, static_cast<int>(mission.drones.size()), QStringLiteral("formation"));
     checkController(c, mission.controller);
+    checkSafety(c, mission.safety);
     if (!c.failed())
         checkPhases(c, mission);
     checkSimulation(c, mission.simulation);

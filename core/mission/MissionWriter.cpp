@@ -151,6 +151,20 @@ QJsonObject writeSimulation(const sim::SimulationSettings &s)
         {QStringLiteral("sensors"), QJsonObject{{QStringLiteral("gyroNoise"), s.sensors.gyroNoise}}}};
 }
 
+QJsonObject writeSafety(const engine::SafetySettings &s)
+{
+    const QJsonObject rules{{QStringLiteral("mocapLoss"), s.mocapLossEnabled}, {QStringLiteral("geofence"), s.geofenceEnabled},
+        {QStringLiteral("lowBattery"), s.lowBatteryEnabled}, {QStringLiteral("controllerFailure"), s.controllerFailureEnabled},
+        {QStringLiteral("radioLoss"), s.radioLossEnabled}, {QStringLiteral("minDistance"), s.minDistanceEnabled}};
+    return {{QStringLiteral("rules"), rules}, {QStringLiteral("mocapTimeout"), s.mocapTimeout},
+        {QStringLiteral("blindDescentThrustRatio"), s.blindDescentThrustRatio},
+        {QStringLiteral("geofence"), QJsonObject{{QStringLiteral("min"), array3(s.geofence.min())}, {QStringLiteral("max"), array3(s.geofence.max())}}},
+        {QStringLiteral("geofenceHardMargin"), s.geofenceHardMargin}, {QStringLiteral("lowBatteryVoltage"), s.lowBatteryVoltage},
+        {QStringLiteral("lowBatteryHoldTime"), s.lowBatteryHoldTime},
+        {QStringLiteral("maxConsecutiveRejections"), s.maxConsecutiveRejections}, {QStringLiteral("radioTimeout"), s.radioTimeout},
+        {QStringLiteral("minDistance"), s.minDistance}, {QStringLiteral("minDistanceResponse"), safetyResponseName(s.minDistanceResponse)}};
+}
+
 QJsonObject writeFault(const sim::Fault &f, const std::vector<QString> &names)
 {
     QJsonObject o{{QStringLiteral("kind"), faultKindName(f.kind)}, {QStringLiteral("start"), f.start}};
@@ -193,7 +207,8 @@ QJsonObject MissionWriter::write(const Mission &m)
         faults.append(writeFault(f, names));
     QJsonObject o{{QStringLiteral("name"), m.name}, {QStringLiteral("swarm"), QJsonObject{{QStringLiteral("drones"), drones}}},
         {QStringLiteral("formation"), writeFormation(m.formation, names)},
-        {QStringLiteral("controller"), writeController(m.controller)}, {QStringLiteral("phases"), phases},
+        {QStringLiteral("controller"), writeController(m.controller)},
+        {QStringLiteral("safety"), writeSafety(m.safety)}, {QStringLiteral("phases"), phases},
         {QStringLiteral("simulation"), writeSimulation(m.simulation)}, {QStringLiteral("faults"), faults}};
     if (!m.description.isEmpty())
         o.insert(QStringLiteral("description"), m.description);

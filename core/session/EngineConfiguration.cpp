@@ -8,6 +8,7 @@ engine::EngineSettings engineSettingsFor(const mission::Mission &mission)
     for (const mission::DroneEntry &d : mission.drones)
         s.drones.push_back({d.name, d.rigidBodyId, d.vehicleParameters, d.firmware});
     s.formation = mission.formation;
+    s.safety = mission.safety;
     const mission::ControllerSettings &c = mission.controller;
     s.controller.problem = c.problem;
     s.controller.solver = c.cgmres;

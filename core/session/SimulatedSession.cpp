@@ -9,25 +9,6 @@
 
 namespace swarm::session {
 
-namespace {
-
-QJsonObject safetyJson(const engine::SafetySettings &s)
-{
-    const auto box = [](const Eigen::Vector3d &v) { return QJsonArray{v.x(), v.y(), v.z()}; };
-    return QJsonObject{
-        {QStringLiteral("mocap_timeout_s"), s.mocapLossEnabled ? s.mocapTimeout : -1.0},
-        {QStringLiteral("geofence_min_m"), box(s.geofence.min())},
-        {QStringLiteral("geofence_max_m"), box(s.geofence.max())},
-        {QStringLiteral("geofence_enabled"), s.geofenceEnabled},
-        {QStringLiteral("low_battery_v"), s.lowBatteryEnabled ? s.lowBatteryVoltage : -1.0},
-        {QStringLiteral("max_consecutive_rejections"), s.controllerFailureEnabled ? s.maxConsecutiveRejections : -1},
-        {QStringLiteral("radio_timeout_s"), s.radioLossEnabled ? s.radioTimeout : -1.0},
-        {QStringLiteral("min_distance_m"), s.minDistanceEnabled ? s.minDistance : -1.0},
-    };
-}
-
-} // namespace
-
 QJsonObject SessionResult::toJson() const
 {
     QJsonArray states;
@@ -58,21 +39,24 @@ SimulatedSession::~SimulatedSession()
     m_store.close();
 }
 
-Result<std::unique_ptr<SimulatedSession>> SimulatedSession::create(const mission::Mission &mission, const SessionOptions &options)
+Result<std::unique_ptr<SimulatedSession>> SimulatedSession::create(const mission::Mission &asked, const SessionOptions &options)
 {
+    // The mission as flown: the options' overrides are part of what the run store records.
+    mission::Mission mission = asked;
+    if (options.seed)
+        mission.simulation.seed = *options.seed;
+    if (options.safety)
+        mission.safety = *options.safety;
     if (Status valid = mission.validate(mission.name); !valid)
         return valid.error();
     std::unique_ptr<SimulatedSession> s(new SimulatedSession(mission, options));
-    sim::SimulationSettings world = mission.simulation;
-    if (options.seed)
-        world.seed = *options.seed;
+    const sim::SimulationSettings &world = mission.simulation;
     s->m_world = std::make_unique<sim::SimulatedWorld>(mission.droneSetups(), world);
     for (std::size_t i = 0; i < mission.faults.size(); ++i) {
         if (Status scheduled = s->m_world->schedule(mission.faults[i]); !scheduled)
             return Error{QStringLiteral("%1: faults[%2]").arg(mission.name).arg(i), scheduled.error().toString()};
     }
     engine::EngineSettings settings = engineSettingsFor(mission);
-    settings.safety = options.safety;
     settings.recordPackets = options.recordPackets;
     Result<std::unique_ptr<engine::SwarmEngine>> engine =
         engine::SwarmEngine::create(std::move(settings), s->m_world->radio(), s->m_world->mocap());
@@ -86,7 +70,7 @@ Result<std::unique_ptr<SimulatedSession>> SimulatedSession::create(const mission
         const QJsonObject missionJson = mission.toJsonObject();
         QJsonObject parameters{
             {QStringLiteral("controller"), missionJson.value(QStringLiteral("controller"))},
-            {QStringLiteral("safety"), safetyJson(options.safety)},
+            {QStringLiteral("safety"), missionJson.value(QStringLiteral("safety"))},
             {QStringLiteral("seed"), static_cast<double>(world.seed)},
             {QStringLiteral("control_period_s"), s->m_engine->settings().controlPeriod},
             {QStringLiteral("real_time"), options.realTime},

@@ -20,7 +20,7 @@ struct SessionOptions
     QString databasePath;         ///< run store file; empty: nothing is recorded
     bool realTime = false;        ///< pace the simulation with the wall clock (engine thread)
     std::optional<std::uint64_t> seed; ///< overrides the mission's simulation seed
-    engine::SafetySettings safety; ///< the supervisor's rules
+    std::optional<engine::SafetySettings> safety; ///< overrides the mission's safety rules
     /// Fault drill: the formation controller rejects this many steps from `rejectAt` on.
     int injectedRejections = 0;
     double rejectAt = 0.0;

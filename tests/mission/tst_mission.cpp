@@ -132,6 +132,12 @@ void TstMission::rejectsMistakes_data()
     QTest::newRow("change_formation with a bad formation")
         << edited("{ \"kind\": \"land\"", "{ \"kind\": \"change_formation\", \"formation\": { \"shape\": \"wedge\", \"spacing\": -1 } }, { \"kind\": \"land\"")
         << QStringLiteral("phases[4].formation.spacing");
+    QTest::newRow("unknown safety rule") << edited("\"phases\": [", R"("safety": {"rules": {"collisions": false}}, "phases": [)") << QStringLiteral("safety.rules.collisions");
+    QTest::newRow("safety rule not a boolean") << edited("\"phases\": [", R"("safety": {"rules": {"geofence": "off"}}, "phases": [)") << QStringLiteral("safety.rules.geofence");
+    QTest::newRow("unknown safety response") << edited("\"phases\": [", R"("safety": {"minDistanceResponse": "panic"}, "phases": [)") << QStringLiteral("safety.minDistanceResponse");
+    QTest::newRow("geofence min above max") << edited("\"phases\": [", R"("safety": {"geofence": {"min": [0, 0, 0], "max": [1, -1, 2]}}, "phases": [)") << QStringLiteral("safety.geofence");
+    QTest::newRow("out of range: low battery voltage") << edited("\"phases\": [", R"("safety": {"lowBatteryVoltage": 12}, "phases": [)") << QStringLiteral("safety.lowBatteryVoltage");
+    QTest::newRow("out of range: zero mocap timeout") << edited("\"phases\": [", R"("safety": {"mocapTimeout": 0}, "phases": [)") << QStringLiteral("safety.mocapTimeout");
     QTest::newRow("bad fault target: unknown drone") << edited("\"phases\": [", R"("faults": [{"kind": "mocap_loss", "drone": "cf9", "start": 1, "end": 2}], "phases": [)") << QStringLiteral("faults[0].drone");
     QTest::newRow("bad fault target: unused dongle") << edited("\"phases\": [", R"("faults": [{"kind": "radio_blackout", "dongle": 3, "start": 1, "end": 2}], "phases": [)") << QStringLiteral("faults[0].dongle");
     QTest::newRow("bad fault motor") << edited("\"phases\": [", R"("faults": [{"kind": "motor_failure", "drone": "cf1", "motor": 5, "start": 1, "value": 0.5}], "phases": [)") << QStringLiteral("faults[0].motor");
