@@ -11,9 +11,10 @@
 namespace swarm::engine {
 
 /// A per-drone hover loop through the real boundaries: newest mocap frame in, one RPYT packet per
-/// drone out over a RadioLink, with a PID position controller per drone. It flies the headless
-/// demo and exercises the simulator until the centralized engine exists; that engine keeps it as
-/// its fallback. Not thread-safe: one caller ticks it.
+/// drone out over a RadioLink, with a PID position controller per drone. The simulator's tests and
+/// benchmarks fly with it where the engine's state machine would be in the way (attitude steps,
+/// telemetry, formation-loop experiments); the engine itself flies DronePilot. Not thread-safe:
+/// one caller ticks it.
 class HoverLoop
 {
 public:
