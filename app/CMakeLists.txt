@@ -5,11 +5,13 @@ add_executable(swarmstation-cli cli/main.cpp cli/CliSupport.h
     cli/RunStoreArguments.h cli/RunStoreArguments.cpp
     cli/RunsCommand.h cli/RunsCommand.cpp
     cli/MetricsCommand.h cli/MetricsCommand.cpp
-    cli/ExportCommand.h cli/ExportCommand.cpp)
+    cli/ExportCommand.h cli/ExportCommand.cpp
+    cli/ReportCommand.h cli/ReportCommand.cpp)
 find_package(SQLite3 REQUIRED)
 target_compile_definitions(swarmstation-cli PRIVATE SWARM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(swarmstation-cli PRIVATE swarm::sim swarm::engine swarm::log Qt6::Core SQLite::SQLite3
     swarm::compile_options)
+target_link_libraries(swarmstation-cli PRIVATE swarm::report Qt6::Widgets)
 install(TARGETS swarmstation-cli RUNTIME DESTINATION bin)
 
 if(SWARM_BUILD_TESTS)

@@ -4,6 +4,7 @@
 #include "CliSupport.h"
 #include "ExportCommand.h"
 #include "MetricsCommand.h"
+#include "ReportCommand.h"
 #include "RunsCommand.h"
 #include "SimulateCommand.h"
 
@@ -11,6 +12,7 @@
 #include <QTextStream>
 
 #include <functional>
+#include <memory>
 
 namespace {
 
@@ -26,6 +28,7 @@ const Command kCommands[] = {
     {"runs", "list the runs of a run store", swarm::cli::runRuns},
     {"metrics", "formation metrics of one run (docs/metrics.md)", swarm::cli::runMetrics},
     {"export", "export one run as CSV files, one per table", swarm::cli::runExport},
+    {"report", "HTML or PDF report of a run or a comparison of runs", swarm::cli::runReport},
 };
 
 QString usage()
@@ -40,7 +43,9 @@ QString usage()
 
 int main(int argc, char *argv[])
 {
-    QCoreApplication app(argc, argv);
+    // Only the report draws (QCustomPlot widgets, offscreen): only it gets a QApplication.
+    const auto app = argc > 1 && qstrcmp(argv[1], "report") == 0 ? swarm::cli::makeReportApplication(argc, argv)
+                                                                  : std::make_unique<QCoreApplication>(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("swarmstation-cli"));
     QCoreApplication::setApplicationVersion(QStringLiteral(SWARM_VERSION));
     QStringList arguments = QCoreApplication::arguments();

@@ -92,7 +92,8 @@ std::optional<Figure> telemetryFigure(const RunData &run)
     plot.fitToData(link);
     QCPAxis *linkAxis = link->axis(QCPAxis::atLeft);
     linkAxis->setRange(std::min(linkAxis->range().lower, 90.0), 102.0);
-    plot.shareKeyRange();
+    for (QCPAxisRect *rect : {battery, link}) // the run's time span, like the other time plots
+        rect->axis(QCPAxis::atBottom)->setRange(0.0, std::max(run.duration, 1e-3));
     return plot.render(QStringLiteral(
         "Top: battery voltage pm.vbat of each drone as its log block reports it (telemetry.battery_v; gaps "
         "until the block streams). Bottom: link quality, the acknowledged share of the recent packets to "

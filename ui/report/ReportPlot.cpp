@@ -274,16 +274,23 @@ void ReportPlot::fitToData(QCPAxisRect *rect, bool includeZero)
         keys = QCPRange(0.0, 1.0);
     if (!haveValues)
         values = QCPRange(0.0, 1.0);
+    if (!(keys.size() > 0.0))
+        keys = QCPRange(keys.lower - 0.5, keys.upper + 0.5);
+    // A (nearly) constant series, e.g. a period on a simulation's virtual clock, still gets a
+    // range whose ticks six significant digits tell apart.
+    const double magnitude = std::max(std::abs(values.lower), std::abs(values.upper));
+    if (values.size() <= 1e-6 * magnitude || !(values.size() > 0.0)) {
+        const double half = std::max(0.05 * magnitude, 1e-6);
+        values = QCPRange(values.center() - half, values.center() + half);
+    } else if (values.size() < 1e-4 * magnitude) {
+        const double half = 0.5e-4 * magnitude;
+        values = QCPRange(values.center() - half, values.center() + half);
+    }
     if (includeZero) {
         values.lower = std::min(values.lower, 0.0);
         values.upper = std::max(values.upper, 0.0);
     }
-    if (!(keys.size() > 0.0))
-        keys = QCPRange(keys.lower - 0.5, keys.upper + 0.5);
-    double span = values.size();
-    if (!(span > 0.0))
-        span = std::max(std::abs(values.lower) * 0.1, 1e-6);
-    const double margin = 0.05 * span;
+    const double margin = 0.05 * values.size();
     values = QCPRange(values.lower - (includeZero && values.lower >= 0.0 ? 0.0 : margin), values.upper + margin);
     rect->axis(QCPAxis::atBottom)->setRange(keys);
     rect->axis(QCPAxis::atLeft)->setRange(values);

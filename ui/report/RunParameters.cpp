@@ -121,6 +121,8 @@ QStringList RunParameters::rateKeys()
     return {QStringLiteral("control_rate_hz"), QStringLiteral("rate_hz"), QStringLiteral("loop_rate_hz")};
 }
 
+QStringList RunParameters::realTimeKeys() { return {QStringLiteral("real_time"), QStringLiteral("realtime")}; }
+
 RunParameters RunParameters::parse(const QString &text)
 {
     RunParameters p;
@@ -142,6 +144,7 @@ RunParameters RunParameters::parse(const QString &text)
     p.collisionRadius = find<double>(p.json, collisionRadiusKeys(), [](const QJsonValue &v) { return numberIn(v, 0.0, 10.0); });
     p.speedReference = find<bool>(p.json, speedReferenceKeys(), flag);
     p.nominalPeriod = find<double>(p.json, nominalPeriodKeys(), [](const QJsonValue &v) { return numberIn(v, 0.0, 1.0); });
+    p.realTime = find<bool>(p.json, realTimeKeys(), flag);
     if (!p.nominalPeriod) {
         if (auto rate = find<double>(p.json, rateKeys(), [](const QJsonValue &v) { return numberIn(v, 1.0, 10000.0); }))
             p.nominalPeriod = FoundParameter<double>{1.0 / rate->value, rate->path};

@@ -27,6 +27,8 @@ struct RunParameters
     std::optional<FoundParameter<double>> collisionRadius; ///< R_r [m], thesis §4.4
     std::optional<FoundParameter<bool>> speedReference;    ///< thesis §6.8 (false) / §6.9 (true)
     std::optional<FoundParameter<double>> nominalPeriod;   ///< control period [s]
+    /// false: a simulation run faster than real time, on a virtual clock (periods are exact)
+    std::optional<FoundParameter<bool>> realTime;
 
     static RunParameters parse(const QString &text);
 
@@ -35,6 +37,7 @@ struct RunParameters
     static QStringList speedReferenceKeys();
     static QStringList nominalPeriodKeys();
     static QStringList rateKeys();
+    static QStringList realTimeKeys();
 };
 
 /// "with speed reference (§6.9)" / "without speed reference (§6.8)" / "unknown".

@@ -89,13 +89,19 @@ HistogramRange histogramRange(const std::vector<std::vector<double>> &series)
     }
     if (!std::isfinite(lower))
         return {};
-    if (!(upper > lower)) {
-        // All values equal: a range around them, so the single bar is visible.
-        const double half = std::max(std::abs(lower) * 0.05, 1e-9);
-        return {lower - half, lower + half};
+    const double magnitude = std::max(std::abs(lower), std::abs(upper));
+    if (upper - lower <= 1e-6 * magnitude) {
+        // Equal up to rounding (a period on the virtual clock of a simulation): one bar with a
+        // readable range around it, not 60 bins of floating-point noise labelled alike.
+        const double half = std::max(magnitude * 0.05, 1e-9);
+        const double centre = 0.5 * (lower + upper);
+        return {centre - half, centre + half};
     }
-    const double margin = 0.02 * (upper - lower);
-    return {lower - margin, upper + margin};
+    // Below 1e-4 of the magnitude, six significant digits would label every tick alike.
+    const double span = std::max(upper - lower, 1e-4 * magnitude);
+    const double centre = 0.5 * (lower + upper);
+    const double margin = 0.02 * span;
+    return {centre - 0.5 * span - margin, centre + 0.5 * span + margin};
 }
 
 } // namespace swarm::report

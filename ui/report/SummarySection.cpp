@@ -72,14 +72,26 @@ QString runInfoTable(const RunData &run)
     return t.toHtml();
 }
 
+QString droneName(const RunData &run, int index)
+{
+    for (const DroneSeries &d : run.drones) {
+        if (d.info.index == index)
+            return d.info.name;
+    }
+    return QStringLiteral("drone %1").arg(index);
+}
+
 QString runMetricsTable(const RunData &run)
 {
     const log::RunMetrics &m = *run.metrics;
     html::Table t({QStringLiteral("metric"), QStringLiteral("value"), QStringLiteral("limit"), QStringLiteral("check")});
     t.addRow({QStringLiteral("formation episodes"), QString::number(m.episodes.size()), QString(), QString()});
     QString distance = html::quantity(m.minInterDroneDistance, 1.0, 3, QStringLiteral("m"));
-    if (m.minInterDroneDistance && m.closestPairA >= 0)
-        distance += QStringLiteral(" (drones %1 and %2 at t = %3 s)").arg(m.closestPairA).arg(m.closestPairB).arg(m.closestPairTime, 0, 'f', 2);
+    if (m.minInterDroneDistance && m.closestPairA >= 0) {
+        distance += escaped(QStringLiteral(" (%1 and %2 at t = %3 s)")
+                                .arg(droneName(run, m.closestPairA), droneName(run, m.closestPairB))
+                                .arg(m.closestPairTime, 0, 'f', 2));
+    }
     const QString distanceLimit = run.parameters.collisionRadius
         ? QStringLiteral("≥ %1 m (0.9 R<sub>r</sub>)").arg(kMinDistanceFactor * run.parameters.collisionRadius->value, 0, 'f', 3)
         : QStringLiteral("R<sub>r</sub> not in parameters_json");

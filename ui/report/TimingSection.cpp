@@ -69,6 +69,13 @@ ReportSection timingSection(const RunData &run)
                                            ? QStringLiteral("the formation metrics (computeRunMetrics)")
                                            : QStringLiteral("the timing table (the metrics were not available)"))));
 
+    if (run.parameters.realTime && !run.parameters.realTime->value) {
+        s.addHtml(html::paragraph(QStringLiteral(
+            "This run was simulated faster than real time (parameters_json %1 = false): loop periods and frame "
+            "ages are on the simulation's virtual clock, so they show the schedule, not the machine; the "
+            "controller step is measured on the wall clock.").arg(run.parameters.realTime->path)));
+    }
+
     HistogramSpec controller;
     controller.xLabel = QStringLiteral("controller step time [ms]");
     HistogramSpec period;
