@@ -104,17 +104,37 @@ std::optional<Figure> trajectoryFigure(const RunData &run, TrajectoryView view)
     int colour = 0;
     for (const DroneSeries &d : run.drones) {
         const QColor c = style::seriesColor(colour++);
+        // Airborne samples with the number of the airborne stretch they belong to: a drone that
+        // lands and takes off again gets a gap, not a line along the ground between the two.
         std::vector<const log::SampleRecord *> airborne;
+        std::vector<int> stretch;
+        int current = -1;
+        bool wasAirborne = false;
         for (const log::SampleRecord &s : d.samples) {
-            if (isAirborne(s.flightState))
+            const bool now = isAirborne(s.flightState);
+            if (now) {
+                current += wasAirborne ? 0 : 1;
                 airborne.push_back(&s);
+                stretch.push_back(current);
+            }
+            wasAirborne = now;
         }
         if (airborne.empty())
             continue;
         any = true;
         downsampled = downsampled || airborne.size() > kMaxPoints;
-        std::vector<double> x, y, refX, refY;
+        std::vector<double> x, y, refX, refY, startX, startY;
+        int previous = -1;
         for (std::size_t i : strideIndices(airborne.size(), kMaxPoints)) {
+            if (stretch[i] != previous) {
+                if (previous >= 0) {
+                    for (std::vector<double> *v : {&x, &y, &refX, &refY})
+                        v->push_back(kNaN);
+                }
+                startX.push_back(airborne[i]->position[0]);
+                startY.push_back(airborne[i]->position[vertical]);
+                previous = stretch[i];
+            }
             x.push_back(airborne[i]->position[0]);
             y.push_back(airborne[i]->position[vertical]);
             refX.push_back(airborne[i]->referencePosition[0]);
@@ -122,7 +142,7 @@ std::optional<Figure> trajectoryFigure(const RunData &run, TrajectoryView view)
         }
         plot.addCurve(rect, QString(), dashedPen(c, 1.2), refX, refY);
         plot.addCurve(rect, d.info.name, solidPen(c), x, y);
-        plot.addMarkers(rect, QString(), c, QCPScatterStyle::ssCircle, {x.front()}, {y.front()});
+        plot.addMarkers(rect, QString(), c, QCPScatterStyle::ssCircle, startX, startY);
     }
     if (!any)
         return std::nullopt;
@@ -137,7 +157,8 @@ std::optional<Figure> trajectoryFigure(const RunData &run, TrajectoryView view)
     const QString what = view == TrajectoryView::Top ? QStringLiteral("Top view (x–y)") : QStringLiteral("Side view (x–z)");
     QString caption = QStringLiteral(
         "%1 of the airborne part of the flight (taking off to landing): estimated position solid, reference "
-        "dashed, one colour per drone, a circle where each drone left the ground. Both axes have the same "
+        "dashed, one colour per drone, a circle where each drone took off (a drone that landed and took off "
+        "again has a gap between the two flights). Both axes have the same "
         "scale.").arg(what);
     if (downsampled)
         caption += QStringLiteral(" Drawn from every k-th sample so that no curve has more than %1 points.").arg(kMaxPoints);
