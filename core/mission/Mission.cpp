@@ -79,7 +79,7 @@ Mission Mission::builtInDefault()
     eight.duration = 30.0;
     Phase hold;
     hold.kind = Phase::Kind::Hold;
-    hold.duration = 5.0;
+    hold.duration = 10.0;
     Phase land;
     land.kind = Phase::Kind::Land;
     land.duration = 5.0;

@@ -84,11 +84,18 @@ void MissionScript::start(int phase, double t, engine::SwarmEngine &engine)
     }
 }
 
-bool MissionScript::phaseDone(double t, const engine::SwarmEngine &engine) const
+bool MissionScript::phaseDone(double t, const engine::SwarmEngine &engine)
 {
     const double elapsed = t - m_phaseStart;
-    if (m_phase == -1)
-        return every(engine, readyOrGone);
+    if (m_phase == -1) {
+        if (!every(engine, readyOrGone)) {
+            m_readySince = -1.0;
+            return false;
+        }
+        if (m_readySince < 0.0)
+            m_readySince = t;
+        return t - m_readySince >= kPreflight;
+    }
     const mission::Phase &p = m_mission.phases[static_cast<std::size_t>(m_phase)];
     switch (p.kind) {
     case Kind::TakeOff:

@@ -29,16 +29,21 @@ public:
     double plannedDuration() const;
 
     static constexpr double kGrace = 10.0; ///< s a waiting phase may overrun its duration
+    /// s the swarm rests on the ground once every drone is ready, before the first take-off: a
+    /// pre-flight look at the tracking, and the at-rest samples the report's mocap noise
+    /// characterisation (thesis §6.4) is computed from.
+    static constexpr double kPreflight = 1.0;
 
 private:
     void start(int phase, double t, engine::SwarmEngine &engine);
-    bool phaseDone(double t, const engine::SwarmEngine &engine) const;
+    bool phaseDone(double t, const engine::SwarmEngine &engine);
     void fail(double t, engine::SwarmEngine &engine, const QString &why);
     void phaseEvent(double t, engine::SwarmEngine &engine, const QString &what);
 
     mission::Mission m_mission;
     int m_phase = -2; ///< -2: not started
     double m_phaseStart = 0.0;
+    double m_readySince = -1.0; ///< s when every drone was ready (connect phase)
     bool m_finished = false;
     QString m_failure;
 };
