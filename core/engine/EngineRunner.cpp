@@ -19,16 +19,19 @@ void EngineRunner::runVirtual(double until, const AfterTick &afterTick)
     for (;;) {
         // Tick times from the tick count, not by summing periods: no drift over long runs.
         const double t = static_cast<double>(m_ticks) * period;
-        if (t > until + 1e-9)
-            break;
-        if (m_catchUp)
-            m_catchUp(t);
-        m_engine.tick(t);
-        ++m_ticks;
-        m_time.store(t, std::memory_order_release);
-        if (afterTick && afterTick(t))
+        if (t > until + 1e-9 || step(t, afterTick))
             break;
     }
+}
+
+bool EngineRunner::step(double t, const AfterTick &afterTick)
+{
+    if (m_catchUp)
+        m_catchUp(t);
+    m_engine.tick(t);
+    ++m_ticks;
+    m_time.store(t, std::memory_order_release);
+    return afterTick && afterTick(t);
 }
 
 void EngineRunner::startRealTime(AfterTick afterTick)
@@ -49,16 +52,14 @@ void EngineRunner::realTimeLoop(AfterTick afterTick)
         const Clock::time_point due = start + k * period;
         std::this_thread::sleep_until(due);
         const Clock::time_point now = Clock::now();
-        if (now - due > period)
+        if (now - due > period) {
+            // Late by more than a period (descheduled): count it and drop the missed ticks
+            // instead of firing them back to back; the next tick is due on the grid again.
             m_overruns.fetch_add(1, std::memory_order_relaxed);
+            k = (now - start) / period;
+        }
         // The run clock is the steady clock since the start: the tick carries when it really ran.
-        const double t = offset + std::chrono::duration<double>(now - start).count();
-        if (m_catchUp)
-            m_catchUp(t);
-        m_engine.tick(t);
-        ++m_ticks;
-        m_time.store(t, std::memory_order_release);
-        if (afterTick && afterTick(t))
+        if (step(offset + std::chrono::duration<double>(now - start).count(), afterTick))
             break;
     }
     {

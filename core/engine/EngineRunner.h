@@ -47,6 +47,8 @@ public:
 
 private:
     void realTimeLoop(AfterTick afterTick);
+    /// Catch up, tick, count; true when afterTick asks to stop.
+    bool step(double t, const AfterTick &afterTick);
 
     SwarmEngine &m_engine;
     CatchUp m_catchUp;
