@@ -1,2 +1,3 @@
 # Qt Widgets code (design.md, Layers): reports now; the main window, panels and plots later.
 add_subdirectory(report)
+add_subdirectory(editor)

@@ -1,0 +1,5 @@
+# GUI tests of the formation editor, the controller settings dialog and the runs browser: the
+# real widgets driven by objectName under the offscreen platform (swarm_add_test sets it).
+swarm_add_test(NAME tst_formationeditor SOURCES tst_formationeditor.cpp
+    LIBRARIES swarm::ui_editor Qt6::Widgets LABELS gui)
+target_compile_definitions(tst_formationeditor PRIVATE SWARM_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")

@@ -1,0 +1,436 @@
+#include "editor/FormationEditor.h"
+
+#include "editor/DraftCommand.h"
+#include "editor/EditorLogging.h"
+#include "editor/FormationCanvas.h"
+#include "editor/FormationFile.h"
+#include "editor/FormationForm.h"
+
+#include <QAction>
+#include <QButtonGroup>
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSplitter>
+#include <QStyle>
+#include <QToolButton>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+namespace swarm::ui {
+
+using formation::Taxonomy;
+
+namespace {
+
+/// engine::SafetySettings' default geofence; the main window passes the real one.
+const Eigen::AlignedBox3d kDefaultGeofence(Eigen::Vector3d(-3.0, -3.0, -0.1), Eigen::Vector3d(3.0, 3.0, 2.5));
+
+/// The editor's first document: the built-in mission's thesis diamond.
+FormationDraft defaultDraft()
+{
+    FormationDraft draft;
+    draft.spec.shape = formation::Shape::builtIn(formation::ShapeKind::Diamond, 0.5);
+    draft.droneCount = 4;
+    draft.spec.graph = formation::InteractionGraph(4, true, {});
+    return draft;
+}
+
+QToolButton *toolButton(const char *name, const QString &text, const QString &tip)
+{
+    auto *button = new QToolButton;
+    button->setObjectName(QLatin1String(name));
+    button->setText(text);
+    button->setToolTip(tip);
+    button->setCheckable(true);
+    button->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    return button;
+}
+
+} // namespace
+
+FormationEditor::FormationEditor(QWidget *parent)
+    : QWidget(parent), m_draft(defaultDraft()), m_geofence(kDefaultGeofence)
+{
+    m_undo = new QUndoStack(this);
+    m_form = new FormationForm;
+    m_form->setObjectName(QStringLiteral("formationForm"));
+    m_form->setFixedWidth(290);
+    m_top = new FormationCanvas(FormationCanvas::Projection::Top);
+    m_top->setObjectName(QStringLiteral("topView"));
+    m_side = new FormationCanvas(FormationCanvas::Projection::Side);
+    m_side->setObjectName(QStringLiteral("sideView"));
+
+    auto *views = new QSplitter(Qt::Vertical);
+    views->setObjectName(QStringLiteral("viewSplitter"));
+    views->addWidget(m_top);
+    views->addWidget(m_side);
+    views->setStretchFactor(0, 3);
+    views->setStretchFactor(1, 2);
+    views->setChildrenCollapsible(false);
+
+    m_hint = new QLabel(tr("Blue: slot · gold: leader · green ring: anchor · arrow A → B: A follows B · red: a problem "
+                           "listed below · discs touch at the collision radius · orange dashes: geofence"));
+    m_hint->setObjectName(QStringLiteral("legend"));
+    m_hint->setWordWrap(true);
+    m_messages = new QListWidget;
+    m_messages->setObjectName(QStringLiteral("messages"));
+    m_messages->setMaximumHeight(96);
+    m_messages->setWordWrap(true);
+    m_messages->setIconSize(QSize(16, 16));
+
+    auto *right = new QVBoxLayout;
+    right->addWidget(buildToolRow());
+    right->addWidget(views, 1);
+    right->addWidget(m_hint);
+    right->addWidget(m_messages);
+    right->addWidget(buildBottomRow());
+
+    auto *help = new QLabel(tr("<b>Editing</b><br>Move: drag a slot; it snaps to the grid.<br>Leader / anchor: click a "
+                               "slot.<br>Edges: click A, then B, to add or remove \"A follows B\".<br>Ctrl+Z undo, "
+                               "Ctrl+Shift+Z redo.<br>Apply is enabled once the list below the views is green."));
+    help->setObjectName(QStringLiteral("editingHelp"));
+    help->setWordWrap(true);
+    help->setFixedWidth(290);
+    auto *left = new QVBoxLayout;
+    left->addWidget(m_form);
+    left->addWidget(help);
+    left->addStretch(1);
+
+    auto *layout = new QHBoxLayout(this);
+    layout->addLayout(left);
+    layout->addLayout(right, 1);
+
+    connect(m_form, &FormationForm::edited, this,
+            [this](const FormationDraft &next, const QString &text, int field) { edit(next, text, field); });
+    for (FormationCanvas *canvas : {m_top, m_side}) {
+        connect(canvas, &FormationCanvas::slotDragged, this, &FormationEditor::onSlotDragged);
+        connect(canvas, &FormationCanvas::slotClicked, this, &FormationEditor::onSlotClicked);
+        connect(canvas, &FormationCanvas::backgroundClicked, this, [this] {
+            m_selected = -1;
+            refresh();
+        });
+    }
+
+    // Shortcuts that work wherever the editor sits (a tab or dock of the main window).
+    auto *undo = m_undo->createUndoAction(this, tr("Undo"));
+    undo->setShortcuts({QKeySequence(Qt::CTRL | Qt::Key_Z)});
+    undo->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    auto *redo = m_undo->createRedoAction(this, tr("Redo"));
+    redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+    redo->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    addAction(undo);
+    addAction(redo);
+
+    showDraft(m_draft);
+}
+
+QWidget *FormationEditor::buildToolRow()
+{
+    auto *row = new QWidget;
+    auto *layout = new QHBoxLayout(row);
+    layout->setContentsMargins(0, 0, 0, 0);
+
+    m_tools = new QButtonGroup(this);
+    m_tools->setExclusive(true);
+    QToolButton *move = toolButton("moveTool", tr("Move"), tr("Drag slots; a dragged preset becomes a custom shape."));
+    QToolButton *leader = toolButton("leaderTool", tr("Leader / anchor"),
+                                     tr("Click a slot: the leader (leader-referenced, formation leader) or an anchor "
+                                        "on/off (neighbour-referenced)."));
+    QToolButton *edges = toolButton("edgeTool", tr("Edges"),
+                                    tr("Click slot A, then slot B: adds or removes the edge \"A follows B\" "
+                                       "(neighbour-referenced, formation leader)."));
+    m_tools->addButton(move, static_cast<int>(Tool::Move));
+    m_tools->addButton(leader, static_cast<int>(Tool::Leader));
+    m_tools->addButton(edges, static_cast<int>(Tool::Edges));
+    move->setChecked(true);
+    connect(m_tools, &QButtonGroup::idClicked, this, [this](int id) { setTool(static_cast<Tool>(id)); });
+
+    m_snap = new QCheckBox(tr("Snap to grid"));
+    m_snap->setObjectName(QStringLiteral("snapToGrid"));
+    m_snap->setChecked(true);
+    m_gridSize = new QDoubleSpinBox;
+    m_gridSize->setObjectName(QStringLiteral("gridSize"));
+    m_gridSize->setRange(0.01, 1.0);
+    m_gridSize->setSingleStep(0.05);
+    m_gridSize->setValue(0.1);
+    m_gridSize->setSuffix(QStringLiteral(" m"));
+    m_gridSize->setToolTip(tr("Grid spacing; dragged slots land on it when snapping is on."));
+    m_wholeGeofence = new QCheckBox(tr("Whole geofence"));
+    m_wholeGeofence->setObjectName(QStringLiteral("wholeGeofence"));
+    m_wholeGeofence->setToolTip(tr("Zoom out to the whole geofence; otherwise the views fit the slots."));
+    connect(m_wholeGeofence, &QCheckBox::toggled, this, &FormationEditor::refresh);
+    connect(m_snap, &QCheckBox::toggled, this, &FormationEditor::refresh);
+    connect(m_gridSize, &QDoubleSpinBox::valueChanged, this, &FormationEditor::refresh);
+
+    auto *addSlot = new QPushButton(tr("Add slot"));
+    addSlot->setObjectName(QStringLiteral("addSlotButton"));
+    addSlot->setToolTip(tr("One more drone, in front of the formation (the shape becomes custom)."));
+    connect(addSlot, &QPushButton::clicked, this, [this] { edit(edits::withSlotAdded(m_draft), tr("Add slot")); });
+    auto *removeSlot = new QPushButton(tr("Remove slot"));
+    removeSlot->setObjectName(QStringLiteral("removeSlotButton"));
+    removeSlot->setToolTip(tr("Removes the selected slot (Edges tool), else the last one."));
+    connect(removeSlot, &QPushButton::clicked, this, [this] {
+        const int index = m_selected >= 0 ? m_selected : m_draft.droneCount - 1;
+        m_selected = -1;
+        edit(edits::withSlotRemoved(m_draft, index), tr("Remove slot %1").arg(index));
+    });
+
+    auto *undo = new QToolButton;
+    undo->setObjectName(QStringLiteral("undoButton"));
+    undo->setText(tr("Undo"));
+    undo->setToolTip(tr("Undo (Ctrl+Z)"));
+    connect(undo, &QToolButton::clicked, m_undo, &QUndoStack::undo);
+    connect(m_undo, &QUndoStack::canUndoChanged, undo, &QToolButton::setEnabled);
+    auto *redo = new QToolButton;
+    redo->setObjectName(QStringLiteral("redoButton"));
+    redo->setText(tr("Redo"));
+    redo->setToolTip(tr("Redo (Ctrl+Shift+Z)"));
+    connect(redo, &QToolButton::clicked, m_undo, &QUndoStack::redo);
+    connect(m_undo, &QUndoStack::canRedoChanged, redo, &QToolButton::setEnabled);
+    undo->setEnabled(false);
+    redo->setEnabled(false);
+
+    layout->addWidget(new QLabel(tr("Tool:")));
+    layout->addWidget(move);
+    layout->addWidget(leader);
+    layout->addWidget(edges);
+    layout->addSpacing(12);
+    layout->addWidget(m_snap);
+    layout->addWidget(m_gridSize);
+    layout->addWidget(m_wholeGeofence);
+    layout->addSpacing(12);
+    layout->addWidget(addSlot);
+    layout->addWidget(removeSlot);
+    layout->addStretch(1);
+    layout->addWidget(undo);
+    layout->addWidget(redo);
+    return row;
+}
+
+QWidget *FormationEditor::buildBottomRow()
+{
+    auto *row = new QWidget;
+    auto *layout = new QHBoxLayout(row);
+    layout->setContentsMargins(0, 0, 0, 0);
+    auto *load = new QPushButton(tr("Load…"));
+    load->setObjectName(QStringLiteral("loadButton"));
+    load->setToolTip(tr("Open a formation file, or the formation of a mission file."));
+    connect(load, &QPushButton::clicked, this, &FormationEditor::chooseAndLoad);
+    auto *save = new QPushButton(tr("Save…"));
+    save->setObjectName(QStringLiteral("saveButton"));
+    save->setToolTip(tr("Save as a formation object of the mission format (docs/missions.md)."));
+    connect(save, &QPushButton::clicked, this, &FormationEditor::chooseAndSave);
+    m_apply = new QPushButton(tr("Apply to swarm"));
+    m_apply->setObjectName(QStringLiteral("applyButton"));
+    m_apply->setDefault(true);
+    connect(m_apply, &QPushButton::clicked, this, &FormationEditor::onApply);
+    layout->addWidget(load);
+    layout->addWidget(save);
+    layout->addStretch(1);
+    layout->addWidget(m_apply);
+    return row;
+}
+
+void FormationEditor::setFormation(const formation::FormationSpec &spec)
+{
+    FormationDraft draft;
+    draft.spec = spec;
+    draft.droneCount = spec.shape.kind == formation::ShapeKind::Custom
+                           ? std::max(static_cast<int>(spec.shape.customSlots.size()), 1)
+                           : m_draft.droneCount;
+    if (draft.spec.graph.nodeCount() != draft.droneCount)
+        draft.spec.graph = formation::InteractionGraph(draft.droneCount, true, {});
+    m_undo->clear();
+    m_selected = -1;
+    showDraft(draft);
+}
+
+void FormationEditor::setDroneCount(int count)
+{
+    if (count != m_draft.droneCount)
+        edit(edits::withDroneCount(m_draft, count), tr("Swarm of %1 drones").arg(count));
+}
+
+void FormationEditor::setGeofence(const Eigen::AlignedBox3d &geofence)
+{
+    m_geofence = geofence;
+    refresh();
+}
+
+void FormationEditor::setApplyAllowed(bool allowed, const QString &reason)
+{
+    m_applyAllowed = allowed;
+    m_applyReason = reason;
+    refresh();
+}
+
+void FormationEditor::setTool(Tool tool)
+{
+    m_tool = tool;
+    m_selected = -1;
+    if (QAbstractButton *button = m_tools->button(static_cast<int>(tool)))
+        button->setChecked(true);
+    m_top->setDragEnabled(tool == Tool::Move);
+    m_side->setDragEnabled(tool == Tool::Move);
+    refresh();
+}
+
+void FormationEditor::edit(const FormationDraft &next, const QString &description, int mergeId)
+{
+    m_undo->push(new DraftCommand(description, m_draft, next, [this](const FormationDraft &d) { showDraft(d); }, mergeId));
+}
+
+void FormationEditor::showDraft(const FormationDraft &draft)
+{
+    m_draft = draft;
+    if (m_selected >= m_draft.droneCount)
+        m_selected = -1;
+    m_form->setDraft(m_draft);
+    refresh();
+}
+
+void FormationEditor::refresh()
+{
+    const bool wasValid = m_check.valid;
+    m_check = FormationCheck::of(m_draft, m_geofence);
+
+    FormationCanvas::Scene scene;
+    scene.positions = m_draft.slotPositions().value_or(std::vector<Eigen::Vector3d>{});
+    scene.taxonomy = m_draft.spec.taxonomy;
+    scene.leader = m_draft.spec.leader;
+    scene.anchors = m_draft.spec.anchors;
+    scene.edges = m_draft.spec.graph.edges();
+    scene.directed = m_draft.spec.graph.isDirected();
+    scene.badSlots = m_check.badSlots;
+    scene.badEdges = m_check.badEdges;
+    scene.geofence = m_geofence;
+    scene.collisionRadius = m_draft.spec.collisionRadius;
+    scene.gridSize = m_gridSize->value();
+    scene.snap = m_snap->isChecked();
+    scene.selected = m_selected;
+    scene.wholeGeofence = m_wholeGeofence->isChecked();
+    m_top->setScene(scene);
+    m_side->setScene(scene);
+
+    m_messages->clear();
+    const QIcon warning = style()->standardIcon(QStyle::SP_MessageBoxWarning);
+    for (const FormationIssue &issue : m_check.issues) {
+        auto *item = new QListWidgetItem(warning, issue.text, m_messages);
+        item->setForeground(QColor(155, 28, 28));
+    }
+    if (m_check.valid) {
+        auto *item = new QListWidgetItem(style()->standardIcon(QStyle::SP_DialogApplyButton), m_check.summary, m_messages);
+        item->setForeground(QColor(34, 110, 60));
+    }
+
+    const QString blocker = applyBlocker();
+    m_apply->setEnabled(blocker.isEmpty());
+    m_apply->setToolTip(blocker.isEmpty() ? tr("Send this formation to the flying swarm; the engine reassigns the "
+                                               "drones to the new slots")
+                                          : tr("Cannot apply: %1").arg(blocker));
+    if (wasValid != m_check.valid)
+        emit validityChanged(m_check.valid);
+}
+
+QString FormationEditor::applyBlocker() const
+{
+    if (!m_check.valid)
+        return m_check.summary;
+    if (!m_applyAllowed)
+        return m_applyReason.isEmpty() ? tr("the swarm cannot take a new formation now") : m_applyReason;
+    return {};
+}
+
+void FormationEditor::onSlotDragged(int index, const Eigen::Vector3d &world)
+{
+    edit(edits::withSlotMoved(m_draft, index, world), tr("Move slot %1").arg(index));
+}
+
+void FormationEditor::onSlotClicked(int index)
+{
+    const Taxonomy taxonomy = m_draft.spec.taxonomy;
+    switch (m_tool) {
+    case Tool::Move:
+        break;
+    case Tool::Leader:
+        if (usesLeader(taxonomy))
+            edit(edits::withLeader(m_draft, index), tr("Leader drone %1").arg(index));
+        else if (taxonomy == Taxonomy::NeighbourReferenced)
+            edit(edits::withAnchorToggled(m_draft, index), tr("Anchor drone %1").arg(index));
+        return;
+    case Tool::Edges:
+        if (!usesGraph(taxonomy))
+            return;
+        if (m_selected < 0 || m_selected == index) {
+            m_selected = m_selected == index ? -1 : index;
+            refresh();
+            return;
+        }
+        {
+            const int from = m_selected;
+            m_selected = -1;
+            edit(edits::withEdgeToggled(m_draft, from, index), tr("Edge %1 → %2").arg(from).arg(index));
+        }
+        return;
+    }
+}
+
+void FormationEditor::onApply()
+{
+    if (!applyBlocker().isEmpty())
+        return;
+    qCInfo(lcEditor) << "apply formation" << formation::shapeKindName(m_draft.spec.shape.kind) << "for"
+                     << m_draft.droneCount << "drones";
+    emit applyRequested(m_draft.spec);
+}
+
+Status FormationEditor::save(const QString &path)
+{
+    Status status = FormationFile::save(path, m_draft, m_names);
+    if (!status)
+        qCWarning(lcEditor) << status.error().toString();
+    else
+        m_undo->setClean();
+    return status;
+}
+
+Status FormationEditor::load(const QString &path)
+{
+    Result<FormationDraft> loaded = FormationFile::load(path, m_draft.droneCount, m_names);
+    if (!loaded) {
+        qCWarning(lcEditor) << loaded.error().toString();
+        return loaded.error();
+    }
+    m_selected = -1;
+    edit(loaded.value(), tr("Load %1").arg(QFileInfo(path).fileName()));
+    return Done{};
+}
+
+void FormationEditor::chooseAndSave()
+{
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save formation"), QString(),
+                                                      tr("Formation JSON (*.json)"));
+    if (path.isEmpty())
+        return;
+    if (Status status = save(path); !status)
+        QMessageBox::warning(this, tr("Save formation"), status.error().toString());
+}
+
+void FormationEditor::chooseAndLoad()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("Load formation"), QString(),
+                                                      tr("Formation or mission JSON (*.json)"));
+    if (path.isEmpty())
+        return;
+    if (Status status = load(path); !status)
+        QMessageBox::warning(this, tr("Load formation"), status.error().toString());
+}
+
+} // namespace swarm::ui

@@ -1,0 +1,111 @@
+#pragma once
+
+#include "editor/FormationCheck.h"
+#include "editor/FormationDraft.h"
+#include "formation/FormationSpec.h"
+#include "util/Result.h"
+
+#include <Eigen/Geometry>
+#include <QStringList>
+#include <QWidget>
+
+class QButtonGroup;
+class QCheckBox;
+class QDoubleSpinBox;
+class QLabel;
+class QListWidget;
+class QPushButton;
+class QToolButton;
+class QUndoStack;
+
+namespace swarm::ui {
+
+class FormationCanvas;
+class FormationForm;
+
+/**
+ * The formation editor (issue 5, "Formation editor"): top and side views where slots are
+ * dragged (snapped to a grid), presets of every shape, spacing, rotation, altitude, drone count,
+ * the taxonomy with its leader, anchors and neighbour graph, live validation on the canvas and
+ * as text, undo and redo of every edit, formation files in the mission format, and "Apply to
+ * swarm", enabled only for a formation the engine accepts.
+ *
+ * Canvas tools: Move drags slots; Leader / anchor picks the leader (leader-referenced,
+ * formation leader) or toggles an anchor (neighbour-referenced); Edges takes two clicks, A then
+ * B, and adds or removes "A follows B".
+ */
+class FormationEditor : public QWidget
+{
+    Q_OBJECT
+
+public:
+    enum class Tool { Move, Leader, Edges };
+
+    explicit FormationEditor(QWidget *parent = nullptr);
+
+    /// A new document: the undo history is cleared. A custom shape brings its own drone count.
+    void setFormation(const formation::FormationSpec &spec);
+    formation::FormationSpec formation() const { return m_draft.spec; }
+    /// The swarm size; an undoable edit when it changes the draft.
+    void setDroneCount(int count);
+    int droneCount() const { return m_draft.droneCount; }
+    /// Names used in formation files for drones 0..n-1 (default cf1..cfN, as the built-in mission).
+    void setDroneNames(const QStringList &names) { m_names = names; }
+    /// The engine's geofence (engine::SafetySettings::geofence); slots outside it are errors.
+    void setGeofence(const Eigen::AlignedBox3d &geofence);
+    /// The main window's own condition for applying (e.g. "the swarm is not flying"), on top of
+    /// validity; the reason is the Apply button's tooltip.
+    void setApplyAllowed(bool allowed, const QString &reason = {});
+
+    /// Writes the formation object of docs/missions.md; the error names the file.
+    Status save(const QString &path);
+    /// Reads a formation object or a mission file, as one undoable edit.
+    Status load(const QString &path);
+
+    const FormationCheck &check() const { return m_check; }
+    QUndoStack *undoStack() const { return m_undo; }
+    void setTool(Tool tool);
+
+signals:
+    /// "Apply to swarm": the main window sends it as engine::ChangeFormationCommand.
+    void applyRequested(const swarm::formation::FormationSpec &spec);
+    void validityChanged(bool valid);
+
+private:
+    QWidget *buildToolRow();
+    QWidget *buildBottomRow();
+    /// Pushes an edit onto the undo stack (which shows it).
+    void edit(const FormationDraft &next, const QString &description, int mergeId = -1);
+    /// Shows a draft: form, canvases, validation, buttons. Used by the undo commands.
+    void showDraft(const FormationDraft &draft);
+    void refresh();
+    void onSlotDragged(int index, const Eigen::Vector3d &world);
+    void onSlotClicked(int index);
+    void onApply();
+    void chooseAndSave();
+    void chooseAndLoad();
+    QString applyBlocker() const;
+
+    FormationDraft m_draft;
+    FormationCheck m_check;
+    Eigen::AlignedBox3d m_geofence;
+    QStringList m_names;
+    Tool m_tool = Tool::Move;
+    int m_selected = -1; ///< first click of the Edges tool
+    bool m_applyAllowed = true;
+    QString m_applyReason;
+
+    QUndoStack *m_undo = nullptr;
+    FormationForm *m_form = nullptr;
+    FormationCanvas *m_top = nullptr;
+    FormationCanvas *m_side = nullptr;
+    QButtonGroup *m_tools = nullptr;
+    QCheckBox *m_snap = nullptr;
+    QDoubleSpinBox *m_gridSize = nullptr;
+    QCheckBox *m_wholeGeofence = nullptr;
+    QListWidget *m_messages = nullptr;
+    QLabel *m_hint = nullptr;
+    QPushButton *m_apply = nullptr;
+};
+
+} // namespace swarm::ui
