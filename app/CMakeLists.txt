@@ -21,3 +21,9 @@ if(SWARM_BUILD_TESTS)
     add_test(NAME cli_rejects_bad_option COMMAND swarmstation-cli simulate --drones 0)
     set_tests_properties(cli_rejects_bad_option PROPERTIES LABELS integration WILL_FAIL TRUE)
 endif()
+
+# swarmstation: the operator's window (issue 5); the main window and its session are ui/main.
+qt_add_executable(swarmstation gui/main.cpp gui/Screenshot.h gui/Screenshot.cpp)
+target_compile_definitions(swarmstation PRIVATE SWARM_VERSION="${PROJECT_VERSION}")
+target_link_libraries(swarmstation PRIVATE swarm::ui_main Qt6::Widgets swarm::compile_options)
+install(TARGETS swarmstation RUNTIME DESTINATION bin)

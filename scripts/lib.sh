@@ -9,6 +9,7 @@ SWARM_PACKAGES=(
     qt6-base-dev qt6-base-dev-tools qt6-qpa-plugins qt6-svg-dev
     libqcustomplot-dev libeigen3-dev libusb-1.0-0-dev libsqlite3-dev sqlite3 zlib1g-dev
     coinor-libipopt-dev
+    xvfb xauth
 )
 
 swarm_log() { printf '\033[1m==> %s\033[0m\n' "$*"; }

@@ -1,3 +1,4 @@
 # Qt Widgets code (design.md, Layers): reports now; the main window, panels and plots later.
 add_subdirectory(report)
 add_subdirectory(editor)
+add_subdirectory(main)

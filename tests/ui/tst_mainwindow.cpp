@@ -1,0 +1,429 @@
+// The main window as an operator uses it: buttons by objectName, keys through the shortcut map,
+// on the simulated swarm in real time. A flight takes the time it takes (~25 s), so each test
+// goes only as far through the flight as it needs.
+
+#include "log/FormationMetrics.h"
+#include "log/RunReader.h"
+#include "main/MainWindow.h"
+#include "main/SessionController.h"
+#include "main/SwarmTableModel.h"
+
+#include <QAbstractButton>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QApplication>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStandardItemModel>
+#include <QStandardPaths>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+
+#include <memory>
+
+using namespace swarm;
+using engine::FlightState;
+
+namespace {
+
+/// A session recording into the test's store and the window on it, shown and active (keyboard
+/// shortcuts need an active window).
+struct Station
+{
+    explicit Station(const QString &db)
+    {
+        ui::SessionControllerOptions options;
+        options.databasePath = db;
+        controller = std::make_unique<ui::SessionController>(options);
+        started = controller->start(mission::Mission::builtInDefault()).ok();
+        window = std::make_unique<ui::MainWindow>(*controller);
+        window->resize(1600, 1000);
+        window->show();
+        window->activateWindow();
+    }
+    ~Station()
+    {
+        window.reset();
+        controller.reset();
+    }
+
+    template <typename T = QAbstractButton>
+    T *find(const char *name) const { return window->findChild<T *>(QLatin1String(name)); }
+
+    bool all(FlightState state) const
+    {
+        const engine::EngineSnapshot &s = controller->snapshot();
+        if (s.drones.empty())
+            return false;
+        for (const engine::DroneSample &d : s.drones) {
+            if (d.state != state)
+                return false;
+        }
+        return true;
+    }
+    int count(FlightState state) const
+    {
+        int n = 0;
+        for (const engine::DroneSample &d : controller->snapshot().drones)
+            n += d.state == state ? 1 : 0;
+        return n;
+    }
+    QString states() const
+    {
+        QStringList list;
+        for (const engine::DroneSample &d : controller->snapshot().drones)
+            list << QLatin1String(engine::toString(d.state));
+        return list.join(QStringLiteral(", "));
+    }
+    /// The table's text of one cell.
+    QString cell(int row, int column) const
+    {
+        auto *table = find<QTableView>("swarmTable");
+        return table->model()->index(row, column).data().toString();
+    }
+
+    std::unique_ptr<ui::SessionController> controller;
+    std::unique_ptr<ui::MainWindow> window;
+    bool started = false;
+};
+
+/// Clicks a button once it is enabled (the snapshot that enables it arrives at 30 Hz).
+#define CLICK(station, name)                                                                                           \
+    do {                                                                                                               \
+        QAbstractButton *button_ = (station).find(name);                                                               \
+        QVERIFY2(button_, name);                                                                                       \
+        QTRY_VERIFY2_WITH_TIMEOUT(button_->isEnabled(), qPrintable(button_->toolTip()), 2000);                         \
+        QTest::mouseClick(button_, Qt::LeftButton);                                                                    \
+    } while (false)
+
+#define WAIT_ALL(station, state, ms) QTRY_VERIFY2_WITH_TIMEOUT((station).all(state), qPrintable((station).states()), ms)
+
+} // namespace
+
+class TestMainWindow : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void init();
+    void buttonsSayWhyTheyAreOff();
+    void fitsTheScreen_data();
+    void fitsTheScreen();
+    void fliesTheDefaultMissionAndRecordsIt();
+    void emergencyStop_data();
+    void emergencyStop();
+    void survivesRestartInFlight();
+    void badMissionFileIsShown();
+    void remembersTheTakeOffHeight();
+
+private:
+    QTemporaryDir m_dir;
+    QString db() const { return m_dir.filePath(QStringLiteral("runs.db")); }
+};
+
+void TestMainWindow::initTestCase()
+{
+    QVERIFY(m_dir.isValid());
+    QStandardPaths::setTestModeEnabled(true);
+    // The user's saved layout must not shape the test's window, nor the test's the user's.
+    QSettings::setDefaultFormat(QSettings::IniFormat);
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, m_dir.filePath(QStringLiteral("settings")));
+}
+
+void TestMainWindow::init()
+{
+    QSettings().clear();
+}
+
+void TestMainWindow::buttonsSayWhyTheyAreOff()
+{
+    Station s(db());
+    QVERIFY(s.started);
+    QVERIFY(QTest::qWaitForWindowActive(s.window.get()));
+    QTRY_VERIFY(s.all(FlightState::Idle));
+
+    // Before connect: only connect (and the stop) can do anything; the others say why not.
+    QTRY_VERIFY(s.find("connectButton")->isEnabled());
+    QVERIFY(s.find("emergencyStopButton")->isEnabled());
+    const struct
+    {
+        const char *button;
+        const char *reason;
+    } off[] = {
+        {"takeOffButton", "Connect first"},
+        {"goToFormationButton", "take off first"},
+        {"holdButton", "go to formation first"},
+        {"landButton", "Nothing is flying"},
+        {"stepXPlusButton", "go to formation first"},
+        {"figureEightButton", "go to formation first"},
+    };
+    for (const auto &o : off) {
+        QAbstractButton *b = s.find(o.button);
+        QVERIFY2(b, o.button);
+        QVERIFY2(!b->isEnabled(), o.button);
+        QVERIFY2(b->toolTip().contains(QLatin1String(o.reason)), qPrintable(QStringLiteral("%1: %2").arg(QLatin1String(o.button), b->toolTip())));
+        QVERIFY2(b->toolTip().contains(QStringLiteral("4 idle")), qPrintable(b->toolTip()));
+    }
+    // The hardware backend is there, greyed, and says why.
+    auto *backend = s.find<QComboBox>("backendCombo");
+    QVERIFY(backend);
+    QCOMPARE(backend->currentText(), QStringLiteral("Simulation"));
+    const QStandardItem *hardware = qobject_cast<QStandardItemModel *>(backend->model())->item(1);
+    QVERIFY(!hardware->isEnabled());
+    QCOMPARE(hardware->toolTip(), QStringLiteral("no Crazyradio driver in this build"));
+
+    // Connected, but every drone left out: take off says so.
+    CLICK(s, "connectButton");
+    WAIT_ALL(s, FlightState::Ready, 5000);
+    QTRY_VERIFY(s.find("takeOffButton")->isEnabled());
+    auto *table = s.find<QTableView>("swarmTable");
+    for (int row = 0; row < 4; ++row)
+        QVERIFY(table->model()->setData(table->model()->index(row, ui::SwarmTableModel::Fly), Qt::Unchecked, Qt::CheckStateRole));
+    QAbstractButton *takeOff = s.find("takeOffButton");
+    QTRY_VERIFY(!takeOff->isEnabled());
+    QVERIFY2(takeOff->toolTip().contains(QStringLiteral("No drone is enabled")), qPrintable(takeOff->toolTip()));
+    QVERIFY2(s.find("connectButton")->toolTip().contains(QStringLiteral("Every drone is connected")), qPrintable(s.find("connectButton")->toolTip()));
+}
+
+void TestMainWindow::fitsTheScreen_data()
+{
+    QTest::addColumn<QSize>("size");
+    QTest::addRow("1600x1000") << QSize(1600, 1000);
+    QTest::addRow("1280x800") << QSize(1280, 800);
+}
+
+void TestMainWindow::fitsTheScreen()
+{
+    QFETCH(QSize, size);
+    Station s(db());
+    QVERIFY(QTest::qWaitForWindowExposed(s.window.get()));
+    const QSize minimum = s.window->minimumSizeHint();
+    QVERIFY2(minimum.width() <= 1280 && minimum.height() <= 800, qPrintable(QStringLiteral("%1x%2").arg(minimum.width()).arg(minimum.height())));
+    s.window->resize(size);
+    QTest::qWait(50);
+    QCOMPARE(s.window->size(), size);
+    // The stop is whole and inside the window; no flight button is squeezed below its text.
+    QAbstractButton *stop = s.find("emergencyStopButton");
+    const QRect stopRect(stop->mapTo(s.window.get(), QPoint(0, 0)), stop->size());
+    QVERIFY(s.window->rect().contains(stopRect));
+    QVERIFY(stop->width() >= stop->sizeHint().width());
+    for (const char *name : {"connectButton", "takeOffButton", "goToFormationButton", "holdButton", "landButton", "circleButton", "figureEightButton"}) {
+        QAbstractButton *b = s.find(name);
+        QVERIFY2(b->isVisible(), name);
+        QVERIFY2(b->width() >= b->sizeHint().width(), name);
+    }
+}
+
+void TestMainWindow::fliesTheDefaultMissionAndRecordsIt()
+{
+    Station s(db());
+    QVERIFY(s.started);
+    QVERIFY(QTest::qWaitForWindowActive(s.window.get()));
+    const qint64 run = s.controller->runId();
+    QVERIFY(run > 0);
+
+    CLICK(s, "connectButton");
+    WAIT_ALL(s, FlightState::Ready, 5000);
+    CLICK(s, "takeOffButton");
+    WAIT_ALL(s, FlightState::Hovering, 10000);
+    CLICK(s, "goToFormationButton");
+    WAIT_ALL(s, FlightState::InFormation, 2000);
+    // The metrics average the deviation over 10 s after T_f (<= 6 s): stay that long.
+    QTest::qWait(13000);
+    QVERIFY2(s.all(FlightState::InFormation), qPrintable(s.states()));
+    for (int row = 0; row < 4; ++row) {
+        const QString error = s.cell(row, ui::SwarmTableModel::FormationError);
+        QVERIFY2(error.endsWith(QStringLiteral(" cm")) && error.chopped(3).toDouble() < 5.0, qPrintable(error));
+        QCOMPARE(s.cell(row, ui::SwarmTableModel::State), QStringLiteral("in formation"));
+    }
+
+    // The move pad's key: the formation's reference point moves 0.1 m along +x.
+    const auto centroidX = [&] {
+        double x = 0.0;
+        for (const engine::DroneSample &d : s.controller->snapshot().drones)
+            x += d.referencePosition.x() / 4.0;
+        return x;
+    };
+    const double before = centroidX();
+    QTest::keyClick(s.window.get(), Qt::Key_Right);
+    QTRY_VERIFY2_WITH_TIMEOUT(std::abs(centroidX() - before - 0.1) < 0.005, qPrintable(QString::number(centroidX() - before)), 3000);
+
+    CLICK(s, "landButton");
+    WAIT_ALL(s, FlightState::Landed, 15000);
+    // Every transition reached the event log.
+    auto *events = s.find<QTableView>("eventTable");
+    QVERIFY(events);
+    int landed = 0;
+    for (int row = 0; row < events->model()->rowCount(); ++row)
+        landed += events->model()->index(row, 2).data().toString() == QStringLiteral("state.landed") ? 1 : 0;
+    QCOMPARE(landed, 4);
+
+    s.controller->stop();
+    Result<log::RunReader> reader = log::RunReader::open(db());
+    QVERIFY2(reader, qPrintable(reader ? QString() : reader.error().toString()));
+    Result<log::RunMetrics> metrics = log::computeRunMetrics(reader.value(), run);
+    QVERIFY2(metrics, qPrintable(metrics ? QString() : metrics.error().toString()));
+    QCOMPARE(metrics->status, log::RunStatus::Finished);
+    QVERIFY(metrics->allLanded);
+    QVERIFY(!metrics->episodes.empty());
+    const log::FormationEpisode &episode = metrics->episodes.front();
+    QVERIFY(episode.timeToFormation);
+    QVERIFY2(*episode.timeToFormation <= 6.0, qPrintable(QString::number(*episode.timeToFormation)));
+    QVERIFY2(episode.meanDeviation < 0.02, qPrintable(QString::number(episode.meanDeviation)));
+    QCOMPARE(metrics->safetyEvents, 0);
+}
+
+void TestMainWindow::emergencyStop_data()
+{
+    QTest::addColumn<int>("state");
+    QTest::addColumn<QString>("trigger"); // button, space, escape, space-in-text-field
+    QTest::addRow("ready, button") << static_cast<int>(FlightState::Ready) << QStringLiteral("button");
+    QTest::addRow("ready, Space in the filter field") << static_cast<int>(FlightState::Ready) << QStringLiteral("space-in-text-field");
+    QTest::addRow("ready, Esc") << static_cast<int>(FlightState::Ready) << QStringLiteral("escape");
+    QTest::addRow("hovering, Space") << static_cast<int>(FlightState::Hovering) << QStringLiteral("space");
+    QTest::addRow("in formation, Esc") << static_cast<int>(FlightState::InFormation) << QStringLiteral("escape");
+    QTest::addRow("landing, button") << static_cast<int>(FlightState::Landing) << QStringLiteral("button");
+}
+
+void TestMainWindow::emergencyStop()
+{
+    QFETCH(int, state);
+    QFETCH(QString, trigger);
+    const auto target = static_cast<FlightState>(state);
+    Station s(db());
+    QVERIFY(s.started);
+    QVERIFY(QTest::qWaitForWindowActive(s.window.get()));
+
+    CLICK(s, "connectButton");
+    WAIT_ALL(s, FlightState::Ready, 5000);
+    int flying = 4;
+    if (target != FlightState::Ready) {
+        if (target == FlightState::Hovering) {
+            // A drone left out of the flight stays on the ground, and is stopped all the same.
+            auto *table = s.find<QTableView>("swarmTable");
+            QVERIFY(table->model()->setData(table->model()->index(3, ui::SwarmTableModel::Fly), Qt::Unchecked, Qt::CheckStateRole));
+            flying = 3;
+        }
+        CLICK(s, "takeOffButton");
+        QTRY_VERIFY2_WITH_TIMEOUT(s.count(FlightState::Hovering) == flying, qPrintable(s.states()), 10000);
+        if (target == FlightState::Hovering)
+            QCOMPARE(s.count(FlightState::Ready), 1);
+    }
+    if (target == FlightState::InFormation || target == FlightState::Landing) {
+        CLICK(s, "goToFormationButton");
+        WAIT_ALL(s, FlightState::InFormation, 2000);
+        QTest::qWait(1000);
+    }
+    if (target == FlightState::Landing) {
+        CLICK(s, "landButton");
+        WAIT_ALL(s, FlightState::Landing, 1000);
+        QTest::qWait(300); // on the way down
+    }
+    QVERIFY2(s.count(target) == flying, qPrintable(s.states()));
+
+    if (trigger == QLatin1String("button")) {
+        QTest::mouseClick(s.find("emergencyStopButton"), Qt::LeftButton);
+    } else if (trigger == QLatin1String("space-in-text-field")) {
+        // A text field with focus would type the space; the stop key must win anyway.
+        auto *filter = s.find<QLineEdit>("eventFilterEdit");
+        filter->setFocus();
+        QTRY_VERIFY(filter->hasFocus());
+        QTest::keyClick(filter, Qt::Key_Space);
+        QVERIFY(filter->text().isEmpty());
+    } else {
+        QWidget *focus = QApplication::focusWidget() ? QApplication::focusWidget() : s.window.get();
+        QTest::keyClick(focus, trigger == QLatin1String("space") ? Qt::Key_Space : Qt::Key_Escape);
+    }
+    // "Immediately": the next tick after the next 30 Hz poll, well inside half a second.
+    QTRY_VERIFY2_WITH_TIMEOUT(s.all(FlightState::Emergency), qPrintable(s.states()), 500);
+    QTRY_COMPARE(s.cell(0, ui::SwarmTableModel::State), QStringLiteral("EMERGENCY STOP"));
+    // After a stop, connect is how the swarm comes back; take off must wait for it.
+    QTRY_VERIFY(s.find("connectButton")->isEnabled());
+    QVERIFY(!s.find("takeOffButton")->isEnabled());
+}
+
+void TestMainWindow::survivesRestartInFlight()
+{
+    Station s(db());
+    QVERIFY(s.started);
+    QVERIFY(QTest::qWaitForWindowActive(s.window.get()));
+    CLICK(s, "connectButton");
+    WAIT_ALL(s, FlightState::Ready, 5000);
+    CLICK(s, "takeOffButton");
+    QTRY_VERIFY2_WITH_TIMEOUT(s.count(FlightState::TakingOff) == 4, qPrintable(s.states()), 2000);
+    const qint64 firstRun = s.controller->runId();
+
+    QAction *restart = s.window->findChild<QAction *>(QStringLiteral("restartAction"));
+    QVERIFY(restart);
+    restart->trigger();
+    QVERIFY(s.controller->running());
+    QVERIFY(s.controller->runId() > firstRun);
+    // A fresh swarm: back on the ground, idle; snapshots keep coming; the old run's events are gone.
+    WAIT_ALL(s, FlightState::Idle, 1000);
+    const std::uint64_t sequence = s.controller->snapshot().sequence;
+    QTRY_VERIFY(s.controller->snapshot().sequence > sequence + 10);
+    QCOMPARE(s.cell(0, ui::SwarmTableModel::State), QStringLiteral("idle"));
+    QTRY_VERIFY(s.find("connectButton")->isEnabled());
+    CLICK(s, "connectButton");
+    WAIT_ALL(s, FlightState::Ready, 5000);
+
+    // The first run was finished in the store, not left running.
+    s.controller->stop();
+    QVERIFY(!s.controller->running());
+    QTRY_VERIFY(!s.find("connectButton")->isEnabled()); // stopped: nothing can be commanded
+    QVERIFY2(s.find("connectButton")->toolTip().contains(QStringLiteral("stopped")), qPrintable(s.find("connectButton")->toolTip()));
+    Result<log::RunReader> reader = log::RunReader::open(db());
+    QVERIFY(reader);
+    Result<log::RunSummary> first = reader.value().run(firstRun);
+    QVERIFY(first);
+    QCOMPARE(first->status, log::RunStatus::Finished);
+}
+
+void TestMainWindow::badMissionFileIsShown()
+{
+    Station s(db());
+    QVERIFY(s.started);
+    const QString path = m_dir.filePath(QStringLiteral("bad-mission.json"));
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    QJsonObject bad = mission::Mission::builtInDefault().toJsonObject();
+    bad.insert(QStringLiteral("formation"), QJsonObject{{QStringLiteral("shape"), QStringLiteral("hexagram")}});
+    file.write(QJsonDocument(bad).toJson());
+    file.close();
+
+    QString shown;
+    QTimer::singleShot(200, this, [&] {
+        if (auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget())) {
+            shown = box->text();
+            box->accept();
+        }
+    });
+    QVERIFY(!s.window->openMission(path));
+    QVERIFY2(shown.contains(path) && shown.contains(QStringLiteral("formation.shape")), qPrintable(shown));
+    QVERIFY(s.controller->running()); // the swarm the operator had goes on
+    QCOMPARE(s.controller->mission().name, QStringLiteral("default"));
+}
+
+void TestMainWindow::remembersTheTakeOffHeight()
+{
+    {
+        Station s(db());
+        auto *height = s.find<QDoubleSpinBox>("takeOffHeight");
+        QVERIFY(height);
+        QCOMPARE(height->value(), 1.0);
+        height->setValue(1.3);
+        s.window->close();
+    }
+    Station again(db());
+    QCOMPARE(again.find<QDoubleSpinBox>("takeOffHeight")->value(), 1.3);
+}
+
+QTEST_MAIN(TestMainWindow)
+#include "tst_mainwindow.moc"

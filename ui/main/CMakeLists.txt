@@ -1,0 +1,24 @@
+# The main window (issue 5): the session the GUI flies, and the widgets around it. The views of
+# the other ui/ parts (scene, plots, editor, settings, runs) are placed in its workspace.
+add_library(swarm_ui_main STATIC
+    UiLogging.h UiLogging.cpp
+    SessionController.h SessionController.cpp
+    FlightStateStyle.h FlightStateStyle.cpp
+    FlightPreconditions.h FlightPreconditions.cpp
+    FormationMoves.h FormationMoves.cpp
+    FlightActions.h FlightActions.cpp
+    FlightControls.h FlightControls.cpp
+    EmergencyStopButton.h EmergencyStopButton.cpp
+    SwarmTableModel.h SwarmTableModel.cpp
+    SwarmPanel.h SwarmPanel.cpp
+    EventLogModel.h EventLogModel.cpp
+    EventLogView.h EventLogView.cpp
+    ConnectionStrip.h ConnectionStrip.cpp
+    Workspace.h Workspace.cpp
+    WindowSettings.h WindowSettings.cpp
+    MainWindow.h MainWindow.cpp MainWindowMenus.cpp)
+add_library(swarm::ui_main ALIAS swarm_ui_main)
+target_include_directories(swarm_ui_main PUBLIC ${PROJECT_SOURCE_DIR}/ui)
+target_link_libraries(swarm_ui_main
+    PUBLIC swarm::session swarm::engine swarm::mission Qt6::Widgets
+    PRIVATE swarm::compile_options)

@@ -1,0 +1,161 @@
+#include "main/ConnectionStrip.h"
+
+#include <QComboBox>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QStandardItemModel>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace swarm::ui {
+
+namespace {
+
+/// Weight of the newest loop period in the displayed average: about a second of 30 Hz reads.
+constexpr double kPeriodSmoothing = 0.05;
+
+/// Small grey headings over the values, dark enough to read on a light or a dark theme's grey.
+const QString kHeadingStyle = QStringLiteral("color: #5f6368; font-size: 8pt;");
+
+QString coloured(const QString &text, bool bad)
+{
+    return bad ? QStringLiteral("<span style=\"color:#c62828; font-weight:bold\">%1</span>").arg(text) : text;
+}
+
+} // namespace
+
+ConnectionStrip::ConnectionStrip(QWidget *parent) : QWidget(parent)
+{
+    setObjectName(QStringLiteral("connectionStrip"));
+    auto *layout = new QHBoxLayout(this);
+    layout->setContentsMargins(6, 4, 6, 4);
+    layout->setSpacing(14);
+
+    auto *backendBox = new QVBoxLayout;
+    auto *backendTitle = new QLabel(QStringLiteral("Backend"), this);
+    backendTitle->setStyleSheet(kHeadingStyle);
+    m_backend = new QComboBox(this);
+    m_backend->setObjectName(QStringLiteral("backendCombo"));
+    m_backend->addItem(QStringLiteral("Simulation"));
+    m_backend->addItem(QStringLiteral("Hardware"));
+    // The hardware session needs the Crazyradio driver (core/radio, libusb), not in this build yet.
+    if (auto *items = qobject_cast<QStandardItemModel *>(m_backend->model())) {
+        QStandardItem *hardware = items->item(1);
+        hardware->setEnabled(false);
+        hardware->setToolTip(QStringLiteral("no Crazyradio driver in this build"));
+    }
+    m_backend->setToolTip(QStringLiteral("Simulation: the simulated swarm, radio and motion capture. "
+                                         "Hardware: no Crazyradio driver in this build."));
+    backendBox->addWidget(backendTitle);
+    backendBox->addWidget(m_backend);
+    layout->addLayout(backendBox);
+
+    m_mocap = addField(QStringLiteral("Motion capture"), QStringLiteral("mocapStatus"),
+        QStringLiteral("Frame rate of the mocap system, drones tracked, and the age of the newest pose at the last tick."));
+    m_loop = addField(QStringLiteral("Control loop"), QStringLiteral("loopStatus"),
+        QStringLiteral("Measured rate of the engine's control loop (nominal 100 Hz) and the formation controller's time per tick."));
+    m_links = addField(QStringLiteral("Radio links"), QStringLiteral("linkStatus"),
+        QStringLiteral("Share of radio packets acknowledged: worst drone and mean."));
+    m_battery = addField(QStringLiteral("Batteries"), QStringLiteral("batteryStatus"),
+        QStringLiteral("Battery voltage: lowest drone and mean. The engine lands a drone below 3.2 V."));
+    m_recording = addField(QStringLiteral("Recording"), QStringLiteral("recordingStatus"), QString());
+    layout->addStretch(1);
+}
+
+QLabel *ConnectionStrip::addField(const QString &title, const QString &objectName, const QString &toolTip)
+{
+    auto *box = new QVBoxLayout;
+    box->setSpacing(1);
+    auto *heading = new QLabel(title, this);
+    heading->setStyleSheet(kHeadingStyle);
+    auto *value = new QLabel(QStringLiteral("–"), this);
+    value->setObjectName(objectName);
+    value->setTextFormat(Qt::RichText);
+    value->setToolTip(toolTip);
+    heading->setToolTip(toolTip);
+    QFont bigger = value->font();
+    bigger.setPointSizeF(bigger.pointSizeF() * 1.1);
+    value->setFont(bigger);
+    box->addWidget(heading);
+    box->addWidget(value);
+    static_cast<QHBoxLayout *>(layout())->addLayout(box);
+    return value;
+}
+
+void ConnectionStrip::setSession(const mission::Mission &mission, const QString &databasePath, qint64 runId)
+{
+    m_mocapRate = mission.simulation.mocap.rate;
+    m_smoothedPeriod = 0.0;
+    m_databasePath = databasePath;
+    if (databasePath.isEmpty()) {
+        m_recording->setText(coloured(QStringLiteral("not recording"), true));
+        m_recording->setToolTip(QStringLiteral("This session writes no run store."));
+    } else {
+        m_recording->setText(QStringLiteral("● run %1 · %2").arg(runId).arg(QFileInfo(databasePath).fileName()));
+        m_recording->setToolTip(QStringLiteral("Recording run %1 of mission \"%2\" into %3").arg(runId).arg(mission.name, databasePath));
+    }
+}
+
+void ConnectionStrip::setStopped(qint64 runId)
+{
+    m_recording->setText(m_databasePath.isEmpty() ? QStringLiteral("stopped")
+                                                  : QStringLiteral("stopped · run %1 saved").arg(runId));
+    m_loop->setText(coloured(QStringLiteral("stopped"), true));
+}
+
+void ConnectionStrip::setSnapshot(const engine::EngineSnapshot &snapshot)
+{
+    const engine::TickTiming &timing = snapshot.timing;
+    int tracked = 0;
+    double newestPose = -1.0;
+    for (const engine::DroneSample &d : snapshot.drones) {
+        tracked += d.tracked ? 1 : 0;
+        newestPose = std::max(newestPose, d.estimate.captureTime);
+    }
+    const int count = static_cast<int>(snapshot.drones.size());
+    const QString age = newestPose >= 0.0 ? QStringLiteral(" · pose %1 ms old").arg((timing.t - newestPose) * 1000.0, 0, 'f', 0) : QString();
+    m_mocap->setText(QStringLiteral("%1 fps · %2 tracked%3")
+                         .arg(m_mocapRate, 0, 'f', 0)
+                         .arg(coloured(QStringLiteral("%1/%2").arg(tracked).arg(count), tracked < count))
+                         .arg(age));
+
+    if (timing.loopPeriod > 0.0)
+        m_smoothedPeriod = m_smoothedPeriod <= 0.0 ? timing.loopPeriod
+                                                   : (1.0 - kPeriodSmoothing) * m_smoothedPeriod + kPeriodSmoothing * timing.loopPeriod;
+    if (m_smoothedPeriod > 0.0) {
+        const double rate = 1.0 / m_smoothedPeriod;
+        // Nominal 100 Hz; more than 10 % slow means ticks are being missed.
+        m_loop->setText(QStringLiteral("%1 · MPC %2 ms")
+                            .arg(coloured(QStringLiteral("%1 Hz").arg(rate, 0, 'f', 0), rate < 90.0))
+                            .arg(timing.controllerTime * 1000.0, 0, 'f', 2));
+    }
+
+    double worstLink = 100.0, linkSum = 0.0, lowest = 1e9, voltSum = 0.0;
+    int linked = 0, powered = 0;
+    for (std::size_t i = 0; i < snapshot.telemetry.size() && i < snapshot.drones.size(); ++i) {
+        const engine::DroneTelemetry &t = snapshot.telemetry[i];
+        if (snapshot.drones[i].state != engine::FlightState::Idle) {
+            worstLink = std::min(worstLink, t.linkQuality);
+            linkSum += t.linkQuality;
+            ++linked;
+        }
+        if (std::isfinite(t.batteryVoltage) && t.batteryVoltage > 0.0) {
+            lowest = std::min(lowest, t.batteryVoltage);
+            voltSum += t.batteryVoltage;
+            ++powered;
+        }
+    }
+    m_links->setText(linked == 0 ? QStringLiteral("not connected")
+                                 : QStringLiteral("min %1 · mean %2 %")
+                                       .arg(coloured(QStringLiteral("%1 %").arg(worstLink, 0, 'f', 0), worstLink < 80.0))
+                                       .arg(linkSum / linked, 0, 'f', 0));
+    m_battery->setText(powered == 0 ? QStringLiteral("no telemetry yet")
+                                    : QStringLiteral("min %1 · mean %2 V")
+                                          .arg(coloured(QStringLiteral("%1 V").arg(lowest, 0, 'f', 2), lowest < 3.5))
+                                          .arg(voltSum / powered, 0, 'f', 2));
+}
+
+} // namespace swarm::ui

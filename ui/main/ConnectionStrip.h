@@ -1,0 +1,39 @@
+#pragma once
+
+#include "engine/EngineSnapshot.h"
+#include "mission/Mission.h"
+
+#include <QWidget>
+
+class QComboBox;
+class QLabel;
+
+namespace swarm::ui {
+
+/// The strip along the top of the window (cfclient's connection bar): which backend flies the
+/// swarm, and at a glance whether the inputs and outputs are healthy: motion capture, the
+/// control loop, the radio links and batteries, and where the flight is recorded.
+class ConnectionStrip : public QWidget
+{
+    Q_OBJECT
+
+public:
+    explicit ConnectionStrip(QWidget *parent = nullptr);
+
+    /// A new session: its mission (mocap rate, drone count), run store and run.
+    void setSession(const mission::Mission &mission, const QString &databasePath, qint64 runId);
+    /// The session ended: the recording closed, the engine stopped.
+    void setStopped(qint64 runId);
+    void setSnapshot(const engine::EngineSnapshot &snapshot);
+
+private:
+    QLabel *addField(const QString &title, const QString &objectName, const QString &toolTip);
+
+    QComboBox *m_backend;
+    QLabel *m_mocap, *m_loop, *m_links, *m_battery, *m_recording;
+    double m_mocapRate = 0.0;
+    double m_smoothedPeriod = 0.0; ///< s, exponential average of the loop period
+    QString m_databasePath;
+};
+
+} // namespace swarm::ui

@@ -1,0 +1,57 @@
+#pragma once
+
+#include "main/FlightPreconditions.h"
+
+#include <Eigen/Core>
+#include <QAction>
+#include <QObject>
+
+#include <vector>
+
+namespace swarm::ui {
+
+class SessionController;
+class SwarmTableModel;
+
+/// The swarm commands as QActions, shared by the flight-control buttons and the Run menu so they
+/// are enabled together and carry the same "why not" tooltip. Enabled state follows the latest
+/// snapshot (FlightPreconditions); triggering one sends the command to the session.
+class FlightActions : public QObject
+{
+    Q_OBJECT
+
+public:
+    FlightActions(SessionController &controller, SwarmTableModel &swarm, QObject *parent = nullptr);
+
+    QAction *connectAction() const { return m_connect; }
+    QAction *takeOffAction() const { return m_takeOff; }
+    QAction *goToFormationAction() const { return m_goToFormation; }
+    QAction *holdAction() const { return m_hold; }
+    QAction *landAction() const { return m_land; }
+    QAction *circleAction() const { return m_circle; }
+    QAction *figureEightAction() const { return m_figureEight; }
+    /// Move-pad steps: +x, -x, +y, -y, +z, -z (keys Right, Left, Up, Down, PageUp, PageDown).
+    const std::vector<QAction *> &stepActions() const { return m_steps; }
+    /// Every action that needs a keyboard shortcut to work while its menu is closed.
+    std::vector<QAction *> all() const;
+
+    double takeOffHeight() const { return m_takeOffHeight; }
+    void setTakeOffHeight(double metres) { m_takeOffHeight = metres; }
+
+    /// Re-evaluates every precondition (after a snapshot, a change of the enabled drones, or a
+    /// new or stopped session).
+    void update();
+
+private:
+    QAction *make(const QString &text, const QString &objectName, const QString &whatItDoes);
+    void apply(QAction *action, const Availability &availability);
+    void addStep(const QString &text, const QString &objectName, const Eigen::Vector3d &direction, const QKeySequence &key);
+
+    SessionController &m_controller;
+    SwarmTableModel &m_swarm;
+    QAction *m_connect, *m_takeOff, *m_goToFormation, *m_hold, *m_land, *m_circle, *m_figureEight;
+    std::vector<QAction *> m_steps;
+    double m_takeOffHeight = 1.0;
+};
+
+} // namespace swarm::ui

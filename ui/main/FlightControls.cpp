@@ -1,0 +1,95 @@
+#include "main/FlightControls.h"
+
+#include "main/FlightActions.h"
+#include "main/FormationMoves.h"
+
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+namespace swarm::ui {
+
+FlightControls::FlightControls(FlightActions &actions, QWidget *parent) : QWidget(parent), m_actions(actions)
+{
+    setObjectName(QStringLiteral("flightControls"));
+    auto *layout = new QVBoxLayout(this);
+    layout->addWidget(createSequence());
+    layout->addWidget(createMovePad());
+    layout->addWidget(createTrajectories());
+    layout->addStretch(1);
+}
+
+QToolButton *FlightControls::button(QAction *action, const QString &objectName)
+{
+    auto *b = new QToolButton(this);
+    b->setObjectName(objectName);
+    b->setDefaultAction(action);
+    b->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    b->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    b->setMinimumHeight(28);
+    return b;
+}
+
+QWidget *FlightControls::createSequence()
+{
+    auto *box = new QGroupBox(QStringLiteral("Flight"), this);
+    auto *layout = new QGridLayout(box);
+    layout->addWidget(button(m_actions.connectAction(), QStringLiteral("connectButton")), 0, 0, 1, 2);
+
+    m_height = new QDoubleSpinBox(box);
+    m_height->setObjectName(QStringLiteral("takeOffHeight"));
+    // 0.2 m .. 2.4 m: the engine refuses heights outside [0.2 m, geofence top - 0.1 m].
+    m_height->setRange(0.2, 2.4);
+    m_height->setSingleStep(0.1);
+    m_height->setDecimals(2);
+    m_height->setSuffix(QStringLiteral(" m"));
+    m_height->setValue(m_actions.takeOffHeight());
+    m_height->setToolTip(QStringLiteral("Height above the take-off spot the drones climb to."));
+    connect(m_height, &QDoubleSpinBox::valueChanged, this, [this](double h) { m_actions.setTakeOffHeight(h); });
+    layout->addWidget(button(m_actions.takeOffAction(), QStringLiteral("takeOffButton")), 1, 0);
+    layout->addWidget(m_height, 1, 1);
+
+    layout->addWidget(button(m_actions.goToFormationAction(), QStringLiteral("goToFormationButton")), 2, 0);
+    layout->addWidget(button(m_actions.holdAction(), QStringLiteral("holdButton")), 2, 1);
+    layout->addWidget(button(m_actions.landAction(), QStringLiteral("landButton")), 3, 0, 1, 2);
+    return box;
+}
+
+QWidget *FlightControls::createMovePad()
+{
+    auto *box = new QGroupBox(QStringLiteral("Move formation"), this);
+    auto *layout = new QGridLayout(box);
+    const std::vector<QAction *> &steps = m_actions.stepActions(); // +x, -x, +y, -y, +z, -z
+    const QStringList names{QStringLiteral("stepXPlusButton"), QStringLiteral("stepXMinusButton"),
+        QStringLiteral("stepYPlusButton"), QStringLiteral("stepYMinusButton"), QStringLiteral("stepZPlusButton"),
+        QStringLiteral("stepZMinusButton")};
+    // The pad is the top view (x right, y up), the altitude pair beside it.
+    const int row[] = {1, 1, 0, 2, 0, 2}, column[] = {2, 0, 1, 1, 4, 4};
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        QToolButton *b = button(steps[i], names.value(static_cast<qsizetype>(i)));
+        b->setMinimumWidth(40);
+        layout->addWidget(b, row[i], column[i]);
+    }
+    layout->setColumnMinimumWidth(3, 12);
+    auto *hint = new QLabel(QStringLiteral("%1 m per press · keys ← → ↑ ↓ PgUp PgDn").arg(formationMoves::kStep), box);
+    hint->setWordWrap(true);
+    hint->setStyleSheet(QStringLiteral("color: #5f6368;"));
+    layout->addWidget(hint, 3, 0, 1, 5);
+    return box;
+}
+
+QWidget *FlightControls::createTrajectories()
+{
+    auto *box = new QGroupBox(QStringLiteral("Trajectory"), this);
+    auto *layout = new QHBoxLayout(box);
+    layout->addWidget(button(m_actions.circleAction(), QStringLiteral("circleButton")));
+    layout->addWidget(button(m_actions.figureEightAction(), QStringLiteral("figureEightButton")));
+    return box;
+}
+
+} // namespace swarm::ui

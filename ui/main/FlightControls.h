@@ -1,0 +1,35 @@
+#pragma once
+
+#include <QWidget>
+
+class QDoubleSpinBox;
+class QToolButton;
+
+namespace swarm::ui {
+
+class FlightActions;
+
+/// The operator's flight buttons, in the order of a flight: connect, take off (with its height),
+/// go to formation, hold, land; the move pad and the trajectory primitives below. Every button
+/// shows one of FlightActions' actions, so its enabled state and tooltip are the action's.
+/// Emergency stop is not here: it has its own, always visible button (EmergencyStopButton).
+class FlightControls : public QWidget
+{
+    Q_OBJECT
+
+public:
+    explicit FlightControls(FlightActions &actions, QWidget *parent = nullptr);
+
+    QDoubleSpinBox *takeOffHeight() const { return m_height; }
+
+private:
+    QWidget *createSequence();
+    QWidget *createMovePad();
+    QWidget *createTrajectories();
+    QToolButton *button(QAction *action, const QString &objectName);
+
+    FlightActions &m_actions;
+    QDoubleSpinBox *m_height = nullptr;
+};
+
+} // namespace swarm::ui

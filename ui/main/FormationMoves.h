@@ -1,0 +1,51 @@
+#pragma once
+
+#include "engine/EngineCommand.h"
+#include "engine/EngineSnapshot.h"
+#include "mission/Mission.h"
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <vector>
+
+namespace swarm::ui {
+
+/// The move commands the flight controls send: the move pad's steps and the trajectory
+/// primitives, built so that the formation's reference point never jumps.
+namespace formationMoves {
+
+constexpr double kStep = 0.1;      ///< m per press of the move pad (issue 5)
+constexpr double kStepSpeed = 0.2; ///< m/s: a 0.1 m minimum-jerk leg of 0.5 s, peak 2.3 m/s^2
+
+/// One move-pad step of kStep along `direction` (a unit axis). Sent as a velocity move: the
+/// engine turns it into a waypoint kStep from its exact reference point, or from the end of the
+/// moves still queued (FormationMotion::atVelocity), so quick presses add up and the GUI never
+/// needs to know the reference point itself.
+engine::MoveFormationCommand step(const Eigen::Vector3d &direction);
+
+/// The trajectory of `kind` the mission flies (its first trajectory phase of that kind), else a
+/// default around the mission formation's centre: a circle of 1 m radius in 20 s, a 2 m x 1 m
+/// figure-eight in 30 s.
+struct TimedTrajectory
+{
+    formation::Trajectory trajectory;
+    double duration = 0.0; ///< s
+};
+TimedTrajectory missionTrajectory(const mission::Mission &mission, formation::TrajectoryKind kind);
+
+/// Where a trajectory starts at `altitude` (a circle at centre + (radius, 0), a figure-eight at
+/// its centre).
+Eigen::Vector3d trajectoryStart(const formation::Trajectory &trajectory, double altitude);
+
+/// A transit to the trajectory's start at the formation's altitude, then the trajectory: the
+/// primitives are fixed in the world, so flying one from elsewhere would make the reference jump.
+std::vector<engine::MoveFormationCommand> flyTrajectory(const TimedTrajectory &timed, double altitude);
+
+/// Mean reference altitude of the drones in formation (none when no formation flies): the
+/// built-in shapes are centred on the reference point, so it is the reference point's z.
+std::optional<double> formationAltitude(const engine::EngineSnapshot &snapshot);
+
+} // namespace formationMoves
+
+} // namespace swarm::ui

@@ -1,0 +1,195 @@
+#include "main/MainWindow.h"
+
+#include "main/ConnectionStrip.h"
+#include "main/EmergencyStopButton.h"
+#include "main/EventLogModel.h"
+#include "main/EventLogView.h"
+#include "main/FlightActions.h"
+#include "main/FlightControls.h"
+#include "main/SessionController.h"
+#include "main/SwarmPanel.h"
+#include "main/SwarmTableModel.h"
+#include "main/UiLogging.h"
+#include "main/WindowSettings.h"
+#include "main/Workspace.h"
+
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QHBoxLayout>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QScrollArea>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QVBoxLayout>
+
+namespace swarm::ui {
+
+MainWindow::MainWindow(SessionController &controller, QWidget *parent)
+    : QMainWindow(parent), m_controller(controller), m_swarmModel(new SwarmTableModel(this)),
+      m_eventModel(new EventLogModel(this)), m_actions(new FlightActions(controller, *m_swarmModel, this))
+{
+    setObjectName(QStringLiteral("mainWindow"));
+    setWindowTitle(QStringLiteral("SwarmStation"));
+    setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
+
+    // The menu bar and the top bar (connection strip, emergency stop) are the menu widget, so
+    // they span the whole width above the docks and no dock or toolbar menu can hide the stop.
+    auto *top = new QWidget(this);
+    auto *topLayout = new QVBoxLayout(top);
+    topLayout->setContentsMargins(0, 0, 0, 0);
+    topLayout->setSpacing(2);
+    m_menuBar = new QMenuBar(top);
+    topLayout->addWidget(m_menuBar);
+    topLayout->addWidget(createTopBar());
+    setMenuWidget(top);
+
+    auto *central = new QWidget(this);
+    auto *layout = new QVBoxLayout(central);
+    layout->setContentsMargins(6, 6, 6, 0);
+    m_workspace = new Workspace(m_controller, central);
+    m_swarmPanel = new SwarmPanel(*m_swarmModel, central);
+    m_splitter = new QSplitter(Qt::Vertical, central);
+    m_splitter->setObjectName(QStringLiteral("mainSplitter"));
+    m_splitter->setChildrenCollapsible(false);
+    m_splitter->addWidget(m_workspace);
+    m_splitter->addWidget(m_swarmPanel);
+    m_splitter->setStretchFactor(0, 3);
+    m_splitter->setStretchFactor(1, 1);
+    // No views built yet: the swarm table takes the whole middle rather than an empty tab bar.
+    m_workspace->setVisible(m_workspace->count() > 0);
+    layout->addWidget(m_splitter, 1);
+    setCentralWidget(central);
+
+    createDocks();
+    createMenus();
+    wireSession();
+    // Keyboard shortcuts of the actions work with the menus closed and from any dock.
+    for (QAction *action : m_actions->all())
+        addAction(action);
+
+    if (!windowSettings::restore(*this, *m_splitter))
+        windowSettings::applyFirstStartGeometry(*this);
+    m_flightControls->takeOffHeight()->setValue(windowSettings::takeOffHeight(m_actions->takeOffHeight()));
+    statusBar()->showMessage(QStringLiteral("Simulated swarm. Space or Esc: emergency stop."));
+    if (m_controller.running())
+        sessionStarted();
+}
+
+MainWindow::~MainWindow() = default;
+
+QWidget *MainWindow::createTopBar()
+{
+    auto *bar = new QWidget(this);
+    auto *layout = new QHBoxLayout(bar);
+    layout->setContentsMargins(6, 0, 6, 4);
+    m_strip = new ConnectionStrip(bar);
+    m_stop = new EmergencyStopButton(bar);
+    layout->addWidget(m_strip, 1);
+    layout->addWidget(m_stop);
+    return bar;
+}
+
+void MainWindow::createDocks()
+{
+    m_flightControls = new FlightControls(*m_actions, this);
+    auto *scroll = new QScrollArea(this);
+    scroll->setWidget(m_flightControls);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    m_flightDock = new QDockWidget(QStringLiteral("Flight controls"), this);
+    m_flightDock->setObjectName(QStringLiteral("flightControlsDock"));
+    m_flightDock->setWidget(scroll);
+    m_flightDock->setMinimumWidth(m_flightControls->sizeHint().width() + 24);
+    addDockWidget(Qt::RightDockWidgetArea, m_flightDock);
+
+    m_eventLog = new EventLogView(*m_eventModel, this);
+    m_eventDock = new QDockWidget(QStringLiteral("Event log"), this);
+    m_eventDock->setObjectName(QStringLiteral("eventLogDock"));
+    m_eventDock->setWidget(m_eventLog);
+    addDockWidget(Qt::BottomDockWidgetArea, m_eventDock);
+    resizeDocks({m_eventDock}, {190}, Qt::Vertical);
+}
+
+void MainWindow::wireSession()
+{
+    connect(&m_controller, &SessionController::sessionStarted, this, &MainWindow::sessionStarted);
+    connect(&m_controller, &SessionController::sessionStopped, this, &MainWindow::sessionStopped);
+    connect(&m_controller, &SessionController::snapshotUpdated, this, [this](const engine::EngineSnapshot &snapshot) {
+        m_swarmModel->setSnapshot(snapshot);
+        m_strip->setSnapshot(snapshot);
+        m_actions->update();
+    });
+    connect(&m_controller, &SessionController::eventsArrived, m_eventModel, &EventLogModel::append);
+    connect(m_swarmModel, &SwarmTableModel::enabledChanged, m_actions, &FlightActions::update);
+
+    connect(m_stop, &EmergencyStopButton::emergencyStopRequested, this, [this] {
+        m_controller.emergencyStop();
+        statusBar()->showMessage(QStringLiteral("EMERGENCY STOP sent to every drone. Connect brings them back to ready."));
+    });
+    connect(m_swarmPanel, &SwarmPanel::takeOffRequested, this,
+        [this](const std::vector<int> &drones) { m_controller.takeOff(drones, m_actions->takeOffHeight()); });
+    connect(m_swarmPanel, &SwarmPanel::landRequested, this, [this](const std::vector<int> &drones) { m_controller.land(drones); });
+    connect(m_swarmPanel, &SwarmPanel::emergencyStopRequested, this, [this](const std::vector<int> &drones) {
+        // An empty selection would mean "every drone" to the engine: never from a per-drone button.
+        if (!drones.empty())
+            m_controller.emergencyStop(drones);
+    });
+}
+
+void MainWindow::sessionStarted()
+{
+    const mission::Mission &mission = m_controller.mission();
+    m_swarmModel->setDrones(mission.drones);
+    m_eventModel->reset(m_swarmModel->names());
+    m_strip->setSession(mission, m_controller.databasePath(), m_controller.runId());
+    m_actions->update();
+    setWindowTitle(QStringLiteral("SwarmStation — %1 (simulation)").arg(mission.name));
+}
+
+void MainWindow::sessionStopped(const session::SessionResult &result)
+{
+    m_strip->setStopped(result.runId);
+    m_actions->update();
+}
+
+bool MainWindow::openMission(const QString &path)
+{
+    Result<mission::Mission> mission = mission::Mission::fromJsonFile(path);
+    if (!mission) {
+        showError(QStringLiteral("Cannot open the mission"), mission.error().toString());
+        return false;
+    }
+    if (Status started = m_controller.start(mission.value()); !started) {
+        showError(QStringLiteral("Cannot start the mission"), started.error().toString());
+        return false;
+    }
+    statusBar()->showMessage(QStringLiteral("Mission %1 loaded from %2").arg(mission->name, path));
+    return true;
+}
+
+void MainWindow::restartSimulation()
+{
+    if (Status started = m_controller.restart(); !started)
+        showError(QStringLiteral("Cannot restart the simulation"), started.error().toString());
+    else
+        statusBar()->showMessage(QStringLiteral("Simulation restarted: a fresh swarm, a new run."));
+}
+
+void MainWindow::showError(const QString &title, const QString &text)
+{
+    qCWarning(lcUi).noquote() << title << ":" << text;
+    QMessageBox box(QMessageBox::Warning, title, text, QMessageBox::Ok, this);
+    box.setObjectName(QStringLiteral("errorMessageBox"));
+    box.exec();
+}
+
+void MainWindow::closeEvent(QCloseEvent *event)
+{
+    windowSettings::save(*this, *m_splitter);
+    windowSettings::saveTakeOffHeight(m_actions->takeOffHeight());
+    QMainWindow::closeEvent(event);
+}
+
+} // namespace swarm::ui

@@ -1,0 +1,72 @@
+#pragma once
+
+#include <QMainWindow>
+
+class QDockWidget;
+class QMenuBar;
+class QSplitter;
+
+namespace swarm::session {
+struct SessionResult;
+}
+
+namespace swarm::ui {
+
+class ConnectionStrip;
+class EmergencyStopButton;
+class EventLogModel;
+class EventLogView;
+class FlightActions;
+class FlightControls;
+class SessionController;
+class SwarmPanel;
+class SwarmTableModel;
+class Workspace;
+
+/// The operator's window. It only assembles: the connection strip and the emergency stop on
+/// top, the workspace tabs (scene, plots, editor, runs) over the swarm table in the middle,
+/// flight controls and the event log in docks. Each piece is its own widget; the window wires
+/// them to the SessionController and keeps the layout in QSettings.
+class MainWindow : public QMainWindow
+{
+    Q_OBJECT
+
+public:
+    explicit MainWindow(SessionController &controller, QWidget *parent = nullptr);
+    ~MainWindow() override;
+
+    /// Reads a mission file and restarts the session on it; a bad file is shown in a message box
+    /// naming the file and the field, and the current session goes on. True when it started.
+    bool openMission(const QString &path);
+    /// Finishes the session and starts a fresh one of the same mission.
+    void restartSimulation();
+
+protected:
+    void closeEvent(QCloseEvent *event) override;
+
+private:
+    QWidget *createTopBar();
+    void createDocks();
+    void createMenus();
+    void wireSession();
+    void sessionStarted();
+    void sessionStopped(const session::SessionResult &result);
+    void showError(const QString &title, const QString &text);
+
+    SessionController &m_controller;
+    SwarmTableModel *m_swarmModel;
+    EventLogModel *m_eventModel;
+    FlightActions *m_actions;
+    QMenuBar *m_menuBar = nullptr;
+    ConnectionStrip *m_strip = nullptr;
+    EmergencyStopButton *m_stop = nullptr;
+    Workspace *m_workspace = nullptr;
+    SwarmPanel *m_swarmPanel = nullptr;
+    QSplitter *m_splitter = nullptr;
+    FlightControls *m_flightControls = nullptr;
+    EventLogView *m_eventLog = nullptr;
+    QDockWidget *m_flightDock = nullptr;
+    QDockWidget *m_eventDock = nullptr;
+};
+
+} // namespace swarm::ui

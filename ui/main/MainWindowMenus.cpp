@@ -1,0 +1,59 @@
+// MainWindow: the menu bar (File, Run, View). The Run menu shows the same actions as the flight
+// controls, so a command is enabled, and explained, the same way in both places.
+
+#include "main/EmergencyStopButton.h"
+#include "main/FlightActions.h"
+#include "main/MainWindow.h"
+
+#include <QApplication>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenuBar>
+
+namespace swarm::ui {
+
+void MainWindow::createMenus()
+{
+    QMenu *file = m_menuBar->addMenu(QStringLiteral("&File"));
+    QAction *open = file->addAction(QStringLiteral("&Open mission…"));
+    open->setObjectName(QStringLiteral("openMissionAction"));
+    open->setShortcut(QKeySequence::Open);
+    open->setStatusTip(QStringLiteral("Load a mission JSON file and restart the simulation on it."));
+    connect(open, &QAction::triggered, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, QStringLiteral("Open mission"), QString(),
+            QStringLiteral("Missions (*.json);;All files (*)"));
+        if (!path.isEmpty())
+            openMission(path);
+    });
+    file->addSeparator();
+    QAction *quit = file->addAction(QStringLiteral("&Quit"));
+    quit->setObjectName(QStringLiteral("quitAction"));
+    quit->setShortcut(QKeySequence::Quit);
+    connect(quit, &QAction::triggered, this, &QWidget::close);
+
+    QMenu *run = m_menuBar->addMenu(QStringLiteral("&Run"));
+    run->setToolTipsVisible(true); // the "why not" of a disabled command
+    run->addAction(m_actions->connectAction());
+    run->addAction(m_actions->takeOffAction());
+    run->addAction(m_actions->goToFormationAction());
+    run->addAction(m_actions->holdAction());
+    run->addAction(m_actions->landAction());
+    run->addSeparator();
+    QAction *stop = run->addAction(QStringLiteral("&Emergency stop (Space, Esc)"));
+    stop->setObjectName(QStringLiteral("emergencyStopAction"));
+    // No shortcut here: Space and Esc belong to the button's application-wide shortcuts.
+    connect(stop, &QAction::triggered, m_stop, &EmergencyStopButton::emergencyStopRequested);
+    run->addSeparator();
+    QAction *restart = run->addAction(QStringLiteral("&Restart simulation"));
+    restart->setObjectName(QStringLiteral("restartAction"));
+    restart->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+    restart->setStatusTip(QStringLiteral("Finish this run and start the mission again on a fresh simulated swarm."));
+    connect(restart, &QAction::triggered, this, &MainWindow::restartSimulation);
+
+    QMenu *view = m_menuBar->addMenu(QStringLiteral("&View"));
+    view->addAction(m_flightDock->toggleViewAction());
+    view->addAction(m_eventDock->toggleViewAction());
+}
+
+} // namespace swarm::ui

@@ -1,0 +1,177 @@
+#include "main/SessionController.h"
+
+#include "main/UiLogging.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QStandardPaths>
+
+namespace swarm::ui {
+
+namespace {
+
+/// 30 Hz: fast enough for a smooth table and strip, far below the engine's 100 Hz (design.md).
+constexpr int kPollIntervalMs = 33;
+
+} // namespace
+
+SessionController::SessionController(SessionControllerOptions options, QObject *parent)
+    : QObject(parent), m_options(std::move(options))
+{
+    m_pollTimer.setInterval(kPollIntervalMs);
+    connect(&m_pollTimer, &QTimer::timeout, this, &SessionController::poll);
+}
+
+SessionController::~SessionController()
+{
+    finishCurrent();
+}
+
+QString SessionController::defaultDatabasePath()
+{
+    return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/runs.db");
+}
+
+QString SessionController::databasePath() const
+{
+    if (!m_options.recording)
+        return {};
+    return m_options.databasePath.isEmpty() ? defaultDatabasePath() : m_options.databasePath;
+}
+
+bool SessionController::running() const
+{
+    return m_session && m_session->running();
+}
+
+Status SessionController::start(const mission::Mission &mission)
+{
+    session::SessionOptions options;
+    options.realTime = true;
+    options.seed = m_options.seed;
+    options.databasePath = databasePath();
+    if (!options.databasePath.isEmpty() && !QDir().mkpath(QFileInfo(options.databasePath).absolutePath()))
+        return makeError(options.databasePath, QStringLiteral("cannot create the run store's folder"));
+
+    // Validate and build the new session before the old one goes, so a bad mission leaves the
+    // operator with the swarm they had.
+    if (Status valid = mission.validate(mission.name); !valid)
+        return valid;
+    finishCurrent();
+    Result<std::unique_ptr<session::SimulatedSession>> created = session::SimulatedSession::create(mission, options);
+    if (!created)
+        return created.error();
+    m_mission = mission;
+    m_formation = mission.formation;
+    m_session = std::move(created).value();
+    m_publisher = std::make_unique<engine::SnapshotPublisher>(m_session->engine().droneCount());
+    m_session->engine().addObserver(m_publisher.get());
+    m_snapshot = engine::EngineSnapshot{};
+    m_events.clear();
+    m_session->start(m_options.playScript);
+    m_runId = m_session->store().currentRunId();
+    m_pollTimer.start();
+    qCInfo(lcUi) << "session started:" << mission.name << m_session->engine().droneCount() << "drones, recording to"
+                 << (options.databasePath.isEmpty() ? QStringLiteral("nothing") : options.databasePath);
+    emit sessionStarted();
+    poll();
+    return Done{};
+}
+
+Status SessionController::restart()
+{
+    return start(m_mission);
+}
+
+void SessionController::stop()
+{
+    finishCurrent();
+}
+
+void SessionController::finishCurrent()
+{
+    if (!m_session)
+        return;
+    m_pollTimer.stop();
+    session::SessionResult result = m_session->finish();
+    m_runId = result.runId;
+    poll(); // the events of the last ticks
+    if (m_session->running()) {
+        // EngineRunner::stop() timed out and detached the engine thread, which still uses the
+        // session and the publisher: keep both alive rather than free them under it.
+        qCWarning(lcUi) << "the engine thread did not stop in time; its session is left to the process";
+        (void)m_session.release();
+        (void)m_publisher.release();
+    }
+    m_session.reset();
+    m_publisher.reset();
+    emit sessionStopped(result);
+}
+
+void SessionController::poll()
+{
+    if (!m_publisher)
+        return;
+    if (m_publisher->read(m_snapshot))
+        emit snapshotUpdated(m_snapshot);
+    m_events.clear();
+    m_publisher->takeEvents(m_events);
+    if (!m_events.empty())
+        emit eventsArrived(m_events);
+}
+
+void SessionController::push(engine::EngineCommand command)
+{
+    if (!m_session) {
+        qCWarning(lcUi) << "no session: command" << engine::commandName(command) << "dropped";
+        return;
+    }
+    m_session->engine().commands().push(std::move(command));
+}
+
+void SessionController::connectSwarm(const engine::DroneSelection &drones)
+{
+    push(engine::ConnectCommand{drones});
+}
+
+void SessionController::takeOff(const engine::DroneSelection &drones, double height)
+{
+    push(engine::TakeOffCommand{drones, height});
+}
+
+void SessionController::goToFormation()
+{
+    push(engine::GoToFormationCommand{});
+}
+
+void SessionController::move(const engine::MoveFormationCommand &move)
+{
+    push(move);
+}
+
+void SessionController::changeFormation(const formation::FormationSpec &formation)
+{
+    m_formation = formation;
+    push(engine::ChangeFormationCommand{formation});
+}
+
+void SessionController::hold()
+{
+    push(engine::HoldCommand{});
+}
+
+void SessionController::land(const engine::DroneSelection &drones)
+{
+    push(engine::LandCommand{drones});
+}
+
+void SessionController::emergencyStop(const engine::DroneSelection &drones)
+{
+    if (!m_session)
+        return;
+    if (drones.empty())
+        m_session->engine().requestEmergencyStop();
+    push(engine::EmergencyStopCommand{drones});
+}
+
+} // namespace swarm::ui

@@ -1,0 +1,103 @@
+#pragma once
+
+#include "engine/EngineCommand.h"
+#include "engine/EngineSnapshot.h"
+#include "mission/Mission.h"
+#include "session/SimulatedSession.h"
+#include "util/Result.h"
+
+#include <QObject>
+#include <QString>
+#include <QTimer>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace swarm::ui {
+
+/// How the GUI's session is set up.
+struct SessionControllerOptions
+{
+    /// Run store file; defaultDatabasePath() when empty. recording = false records nothing.
+    QString databasePath;
+    bool recording = true;
+    /// Play the mission's script (connect, take off, ...) instead of waiting for the operator.
+    bool playScript = false;
+    std::optional<std::uint64_t> seed; ///< overrides the mission's simulation seed
+};
+
+/**
+ * The GUI's side of one flight session: a SimulatedSession of a mission on real time, read by a
+ * 30 Hz timer on the GUI thread (design.md, Threads). The engine never waits on the GUI: the
+ * snapshot is copied out of the SnapshotPublisher, commands go through the engine's queue, and
+ * the emergency stop additionally sets the engine's atomic flag. The only blocking call is the
+ * bounded finish() at restart() and stop().
+ */
+class SessionController : public QObject
+{
+    Q_OBJECT
+
+public:
+    explicit SessionController(SessionControllerOptions options = {}, QObject *parent = nullptr);
+    ~SessionController() override;
+
+    /// QStandardPaths::AppDataLocation + "/runs.db", the store the CLI's `simulate` writes too.
+    static QString defaultDatabasePath();
+
+    /// Finishes the current session (if any) and starts one of `mission`. On error the previous
+    /// session is kept running and the error names the file and field.
+    Status start(const mission::Mission &mission);
+    /// Finishes the session and starts a fresh one of the same mission (new world, new run).
+    Status restart();
+    /// Finishes the session (bounded); the window then shows the last snapshot, frozen.
+    void stop();
+
+    bool running() const;
+    const mission::Mission &mission() const { return m_mission; }
+    const SessionControllerOptions &options() const { return m_options; }
+    /// Where this session records, empty when not recording.
+    QString databasePath() const;
+    qint64 runId() const { return m_runId; }
+    /// The formation go-to-formation flies (the mission's, or the last change of formation).
+    const formation::FormationSpec &formation() const { return m_formation; }
+    const engine::EngineSnapshot &snapshot() const { return m_snapshot; }
+
+public slots:
+    void connectSwarm(const engine::DroneSelection &drones = {});
+    void takeOff(const engine::DroneSelection &drones, double height);
+    void goToFormation();
+    void move(const engine::MoveFormationCommand &move);
+    void changeFormation(const formation::FormationSpec &formation);
+    void hold();
+    void land(const engine::DroneSelection &drones = {});
+    /// Every drone (empty selection): the engine's atomic flag, then the queued command as well,
+    /// so the stop is in the run's event log even if the flag is seen first.
+    void emergencyStop(const engine::DroneSelection &drones = {});
+
+signals:
+    /// A new session runs (new mission, new run id, maybe another number of drones).
+    void sessionStarted();
+    /// The session finished; the engine no longer ticks.
+    void sessionStopped(const swarm::session::SessionResult &result);
+    void snapshotUpdated(const swarm::engine::EngineSnapshot &snapshot);
+    void eventsArrived(const std::vector<swarm::engine::EngineEvent> &events);
+
+private:
+    void poll();
+    void push(engine::EngineCommand command);
+    void finishCurrent();
+
+    SessionControllerOptions m_options;
+    mission::Mission m_mission;
+    formation::FormationSpec m_formation;
+    // Declared before the session: destroyed after it, since the engine thread writes into it.
+    std::unique_ptr<engine::SnapshotPublisher> m_publisher;
+    std::unique_ptr<session::SimulatedSession> m_session;
+    engine::EngineSnapshot m_snapshot;
+    std::vector<engine::EngineEvent> m_events;
+    QTimer m_pollTimer;
+    qint64 m_runId = 0;
+};
+
+} // namespace swarm::ui
