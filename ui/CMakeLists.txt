@@ -2,3 +2,4 @@
 add_subdirectory(report)
 add_subdirectory(editor)
 add_subdirectory(main)
+add_subdirectory(settings)

@@ -3,3 +3,5 @@
 swarm_add_test(NAME tst_formationeditor SOURCES tst_formationeditor.cpp
     LIBRARIES swarm::ui_editor Qt6::Widgets LABELS gui)
 target_compile_definitions(tst_formationeditor PRIVATE SWARM_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
+swarm_add_test(NAME tst_controllersettings SOURCES tst_controllersettings.cpp
+    LIBRARIES swarm::ui_settings swarm::mission Qt6::Widgets LABELS gui)
