@@ -1,7 +1,6 @@
 # Thin mains: swarmstation-cli (headless) and, with the GUI, swarmstation.
 add_executable(swarmstation-cli cli/main.cpp cli/CliSupport.h
     cli/SimulateCommand.h cli/SimulateCommand.cpp
-    cli/HeadlessFlight.h cli/HeadlessFlight.cpp
     cli/RunStoreArguments.h cli/RunStoreArguments.cpp
     cli/RunsCommand.h cli/RunsCommand.cpp
     cli/MetricsCommand.h cli/MetricsCommand.cpp
@@ -9,15 +8,21 @@ add_executable(swarmstation-cli cli/main.cpp cli/CliSupport.h
     cli/ReportCommand.h cli/ReportCommand.cpp)
 find_package(SQLite3 REQUIRED)
 target_compile_definitions(swarmstation-cli PRIVATE SWARM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(swarmstation-cli PRIVATE swarm::sim swarm::engine swarm::log Qt6::Core SQLite::SQLite3
+target_link_libraries(swarmstation-cli PRIVATE swarm::session swarm::sim swarm::engine swarm::log Qt6::Core SQLite::SQLite3
     swarm::compile_options)
 target_link_libraries(swarmstation-cli PRIVATE swarm::report Qt6::Widgets)
 install(TARGETS swarmstation-cli RUNTIME DESTINATION bin)
 
 if(SWARM_BUILD_TESTS)
-    # The headless flight lands every drone (exit code 0 only then).
-    add_test(NAME cli_simulate COMMAND swarmstation-cli simulate --seconds 10 --json)
-    set_tests_properties(cli_simulate PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "\"all_landed\":true")
+    # The default mission into a fresh store (the fixture deletes the last one): it completes and
+    # every drone lands. PASS_REGULAR_EXPRESSION ignores the exit code, so the expression asks for
+    # both (QJsonDocument writes the keys sorted). tests/session/tst_cli_simulate checks the rest.
+    set(cli_simulate_db ${CMAKE_CURRENT_BINARY_DIR}/cli_simulate.db)
+    add_test(NAME cli_simulate_clean COMMAND ${CMAKE_COMMAND} -E rm -f ${cli_simulate_db} ${cli_simulate_db}-wal ${cli_simulate_db}-shm)
+    set_tests_properties(cli_simulate_clean PROPERTIES LABELS integration FIXTURES_SETUP cli_simulate_db)
+    add_test(NAME cli_simulate COMMAND swarmstation-cli simulate --db ${cli_simulate_db} --json)
+    set_tests_properties(cli_simulate PROPERTIES LABELS integration FIXTURES_REQUIRED cli_simulate_db
+        PASS_REGULAR_EXPRESSION "\"session\":{\"all_landed\":true,\"completed\":true")
     add_test(NAME cli_rejects_bad_option COMMAND swarmstation-cli simulate --drones 0)
     set_tests_properties(cli_rejects_bad_option PROPERTIES LABELS integration WILL_FAIL TRUE)
 endif()

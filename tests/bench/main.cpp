@@ -2,7 +2,10 @@
 //   swarmstation-bench sim --drones N --seconds S [--seed N] [--json]
 //   swarmstation-bench mpc --drones N --horizon N_grid --kmax k [--solver cgmres|ipopt] [--updates U]
 //                          [--speed-reference] [--json]
+//   swarmstation-bench log [--rows N] [--db FILE] [--json]
+//   swarmstation-bench engine [--realtime] [--seconds S] [--seed N] [--json]
 
+#include "BenchEngine.h"
 #include "BenchMpc.h"
 #include "BenchSim.h"
 #include "log/IngestBenchmark.h"
@@ -10,6 +13,7 @@
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QJsonDocument>
+#include <QLoggingCategory>
 #include <QTextStream>
 
 #include <cstdio>
@@ -130,6 +134,46 @@ int runLog(const QStringList &arguments)
     return 0;
 }
 
+int runEngine(const QStringList &arguments)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Flies the default mission with the whole engine (session, world, run store into a temporary file): "
+        "on virtual time the real-time factor; with --realtime the loop period's deviation from 10 ms."));
+    parser.addHelpOption();
+    const QCommandLineOption realTime(QStringLiteral("realtime"), QStringLiteral("Pace the engine thread with the wall clock."));
+    const QCommandLineOption seconds(QStringLiteral("seconds"),
+        QStringLiteral("Figure-eight phase duration in seconds, (0, 600] (default: 20 with --realtime, else the mission's 30); "
+                       "the rest of the mission adds about 28 s."),
+        QStringLiteral("S"));
+    const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Random seed."), QStringLiteral("N"), QStringLiteral("1"));
+    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print one JSON object."));
+    parser.addOptions({realTime, seconds, seed, json});
+    parser.process(arguments);
+
+    swarm::bench::EngineBenchmarkOptions o;
+    o.realTime = parser.isSet(realTime);
+    bool ok = false;
+    if (parser.isSet(seconds)) {
+        const double s = parser.value(seconds).toDouble(&ok);
+        if (!ok || !(s > 0.0) || s > 600.0)
+            return fail(QStringLiteral("--seconds: expected a number in (0, 600], got \"%1\"").arg(parser.value(seconds)));
+        o.trajectorySeconds = s;
+    } else if (o.realTime) {
+        o.trajectorySeconds = 20.0;
+    }
+    o.seed = parser.value(seed).toULongLong(&ok);
+    if (!ok)
+        return fail(QStringLiteral("--seed: expected a whole number, got \"%1\"").arg(parser.value(seed)));
+    // The engine's events are debug lines; printing them would be timed with the flight.
+    QLoggingCategory::setFilterRules(QStringLiteral("swarm.*.debug=false\nswarm.*.info=false"));
+    const auto result = swarm::bench::runEngineBenchmark(o);
+    if (!result)
+        return fail(result.error().toString());
+    print(result.value(), parser.isSet(json));
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char *argv[])
@@ -137,11 +181,12 @@ int main(int argc, char *argv[])
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("swarmstation-bench"));
     QStringList arguments = QCoreApplication::arguments();
-    const QString usage = QStringLiteral("usage: swarmstation-bench sim|mpc|log [--help] [options]");
+    const QString usage = QStringLiteral("usage: swarmstation-bench sim|mpc|log|engine [--help] [options]");
     if (arguments.size() < 2 || arguments.at(1) == QStringLiteral("--help") || arguments.at(1) == QStringLiteral("-h")) {
         QTextStream(stdout) << usage << "\n  sim    real-time factor of the simulated swarm"
                                  "\n  mpc    update time of the formation MPC (C/GMRES or Ipopt)"
-                                 "\n  log    sample rows per second into the SQLite run store\n";
+                                 "\n  log    sample rows per second into the SQLite run store"
+                                 "\n  engine the default mission through the engine: real-time factor, loop jitter\n";
         return arguments.size() < 2 ? 2 : 0;
     }
     const QString command = arguments.takeAt(1);
@@ -151,5 +196,7 @@ int main(int argc, char *argv[])
         return runLog(arguments);
     if (command == QStringLiteral("mpc"))
         return runMpc(arguments);
+    if (command == QStringLiteral("engine"))
+        return runEngine(arguments);
     return fail(QStringLiteral("unknown benchmark \"%1\"; %2").arg(command, usage));
 }

@@ -1,3 +1,13 @@
 # Flight sessions: missions flown by the engine on the simulated world, recorded in the run store.
 swarm_add_test(NAME tst_missionflight SOURCES tst_missionflight.cpp LIBRARIES swarm::session LABELS integration TIMEOUT 300)
 swarm_add_test(NAME tst_safetyrules SOURCES tst_safetyrules.cpp LIBRARIES swarm::session LABELS integration TIMEOUT 300)
+
+# swarmstation-cli simulate as a user runs it (the real binary through QProcess): bad input, --json,
+# the default store, Ctrl-C; and a real-time run killed with SIGKILL, reopened.
+swarm_add_test(NAME tst_cli_simulate SOURCES tst_cli_simulate.cpp LIBRARIES swarm::log LABELS integration TIMEOUT 300)
+target_compile_definitions(tst_cli_simulate PRIVATE SWARM_CLI="$<TARGET_FILE:swarmstation-cli>"
+    SWARM_SESSION_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(tst_cli_simulate swarmstation-cli)
+swarm_add_test(NAME tst_realtimecrash SOURCES tst_realtimecrash.cpp LIBRARIES swarm::log LABELS integration TIMEOUT 120)
+target_compile_definitions(tst_realtimecrash PRIVATE SWARM_CLI="$<TARGET_FILE:swarmstation-cli>")
+add_dependencies(tst_realtimecrash swarmstation-cli)

@@ -1,0 +1,243 @@
+// swarmstation-cli simulate run as a user would: the real binary through QProcess (design.md,
+// Contracts: --help, --json, exit code 0 or non-zero with one line on stderr; a bad mission file
+// names the file, the field and what was expected, and nothing flies).
+
+#include "log/RunReader.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <csignal>
+
+using namespace swarm;
+
+namespace {
+
+struct CliResult
+{
+    int exitCode = -1;
+    QString out;
+    QString err;
+};
+
+QString dataFile(const char *name) { return QStringLiteral(SWARM_SESSION_DATA "/") + QLatin1String(name); }
+
+} // namespace
+
+class TestCliSimulate : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void rejectsBadInput_data();
+    void rejectsBadInput();
+    void helpListsTheOptions();
+    void jsonHasSessionMetricsAndStore();
+    void summaryIntoTheDefaultStore();
+    void interruptLandsEveryDrone();
+    void secondInterruptStopsTheMotors();
+
+private:
+    QProcessEnvironment environment() const;
+    CliResult cli(const QStringList &arguments) const;
+    /// Starts a real-time flight, sends `interrupts` SIGINTs from `after` ms on, 500 ms apart.
+    CliResult interrupted(int interrupts, int after, const QString &db) const;
+    QString path(const QString &name) const { return m_dir.filePath(name); }
+
+    QTemporaryDir m_dir;
+};
+
+QProcessEnvironment TestCliSimulate::environment() const
+{
+    // The default --db lives under XDG_DATA_HOME: keep it inside the test's directory.
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("XDG_DATA_HOME"), path(QStringLiteral("xdg")));
+    return env;
+}
+
+CliResult TestCliSimulate::cli(const QStringList &arguments) const
+{
+    QProcess process;
+    process.setProcessEnvironment(environment());
+    process.start(QStringLiteral(SWARM_CLI), QStringList{QStringLiteral("simulate")} + arguments);
+    CliResult result;
+    if (!process.waitForStarted(10000) || !process.waitForFinished(240000)) {
+        process.kill();
+        process.waitForFinished();
+        result.err = QStringLiteral("did not start or did not finish: ") + process.errorString();
+        return result;
+    }
+    result.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
+    result.out = QString::fromUtf8(process.readAllStandardOutput());
+    result.err = QString::fromUtf8(process.readAllStandardError());
+    return result;
+}
+
+CliResult TestCliSimulate::interrupted(int interrupts, int after, const QString &db) const
+{
+    QProcess process;
+    process.setProcessEnvironment(environment());
+    process.start(QStringLiteral(SWARM_CLI), {QStringLiteral("simulate"), QStringLiteral("--realtime"), QStringLiteral("--json"),
+                                              QStringLiteral("--db"), db});
+    CliResult result;
+    if (!process.waitForStarted(10000))
+        return result;
+    for (int i = 0; i < interrupts; ++i) {
+        QTest::qWait(i == 0 ? after : 500);
+        ::kill(static_cast<pid_t>(process.processId()), SIGINT);
+    }
+    // Landing from 1 m takes a few seconds; the mission itself would take another 45.
+    if (!process.waitForFinished(30000)) {
+        process.kill();
+        process.waitForFinished();
+        result.err = QStringLiteral("did not stop within 30 s of the interrupt");
+        return result;
+    }
+    result.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
+    result.out = QString::fromUtf8(process.readAllStandardOutput());
+    result.err = QString::fromUtf8(process.readAllStandardError());
+    return result;
+}
+
+void TestCliSimulate::rejectsBadInput_data()
+{
+    QTest::addColumn<QStringList>("arguments");
+    QTest::addColumn<QStringList>("expected"); // fragments of the one stderr line
+    QTest::newRow("malformed mission") << QStringList{QStringLiteral("--mission"), dataFile("bad-mission.json")}
+                                       << QStringList{QStringLiteral("bad-mission.json"), QStringLiteral("swarm.drones[2].uri"),
+                                                      QStringLiteral("3M"), QStringLiteral("expected")};
+    QTest::newRow("missing mission") << QStringList{QStringLiteral("--mission"), dataFile("no-such-mission.json")}
+                                     << QStringList{QStringLiteral("no-such-mission.json"), QStringLiteral("cannot open")};
+    QTest::newRow("bad seed") << QStringList{QStringLiteral("--seed"), QStringLiteral("minus-one")}
+                              << QStringList{QStringLiteral("--seed"), QStringLiteral("minus-one")};
+    QTest::newRow("unknown option") << QStringList{QStringLiteral("--drones"), QStringLiteral("4")}
+                                    << QStringList{QStringLiteral("drones")};
+    QTest::newRow("stray argument") << QStringList{QStringLiteral("default.json")}
+                                    << QStringList{QStringLiteral("unexpected argument"), QStringLiteral("default.json")};
+}
+
+void TestCliSimulate::rejectsBadInput()
+{
+    QFETCH(QStringList, arguments);
+    QFETCH(QStringList, expected);
+    const QString db = path(QStringLiteral("rejected.db"));
+    const CliResult r = cli(arguments + QStringList{QStringLiteral("--db"), db});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.out.isEmpty(), qPrintable(r.out));
+    QVERIFY2(r.err.startsWith(QStringLiteral("swarmstation-cli: ")), qPrintable(r.err));
+    QCOMPARE(r.err.count(QLatin1Char('\n')), 1); // one line
+    for (const QString &fragment : expected)
+        QVERIFY2(r.err.contains(fragment), qPrintable(QStringLiteral("\"%1\" not in: %2").arg(fragment, r.err)));
+    QVERIFY2(!QFileInfo::exists(db), "nothing flies, nothing is recorded");
+}
+
+void TestCliSimulate::helpListsTheOptions()
+{
+    const CliResult r = cli({QStringLiteral("--help")});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY(r.out.contains(QStringLiteral("swarmstation-cli simulate")));
+    for (const char *option : {"--mission", "--db", "--realtime", "--seed", "--json", "--no-packets"})
+        QVERIFY2(r.out.contains(QLatin1String(option)), option);
+}
+
+void TestCliSimulate::jsonHasSessionMetricsAndStore()
+{
+    const QString db = path(QStringLiteral("json.db"));
+    const CliResult r = cli({QStringLiteral("--db"), db, QStringLiteral("--seed"), QStringLiteral("3"), QStringLiteral("--json")});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.err.isEmpty(), qPrintable(r.err)); // no progress bar when stderr is not a terminal
+    QJsonParseError error;
+    const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8(), &error).object();
+    QVERIFY2(error.error == QJsonParseError::NoError, qPrintable(error.errorString()));
+    QCOMPARE(QStringList(o.keys()), (QStringList{QStringLiteral("db"), QStringLiteral("metrics"), QStringLiteral("session")}));
+    QCOMPARE(o[QStringLiteral("db")].toString(), QFileInfo(db).absoluteFilePath());
+
+    const QJsonObject session = o[QStringLiteral("session")].toObject();
+    const QJsonObject metrics = o[QStringLiteral("metrics")].toObject();
+    QVERIFY(session[QStringLiteral("completed")].toBool());
+    QVERIFY(session[QStringLiteral("all_landed")].toBool());
+    QVERIFY(session[QStringLiteral("failure")].isNull());
+    QCOMPARE(session[QStringLiteral("final_states")].toArray().size(), 4);
+    for (const QJsonValue &s : session[QStringLiteral("final_states")].toArray())
+        QCOMPARE(s.toString(), QStringLiteral("landed"));
+    QVERIFY(session[QStringLiteral("simulated_s")].toDouble() > 45.0);
+    QCOMPARE(session[QStringLiteral("records_dropped")].toDouble(), 0.0);
+    const qint64 runId = session[QStringLiteral("run_id")].toInteger();
+    QVERIFY(runId >= 1);
+    QCOMPARE(metrics[QStringLiteral("run_id")].toInteger(), runId);
+    QVERIFY(metrics[QStringLiteral("all_landed")].toBool());
+    QCOMPARE(metrics[QStringLiteral("safety_events")].toInt(), 0);
+    QVERIFY(!metrics[QStringLiteral("episodes")].toArray().isEmpty());
+    QVERIFY(metrics[QStringLiteral("episodes")].toArray().first()[QStringLiteral("time_to_formation_s")].isDouble());
+
+    auto reader = log::RunReader::open(db);
+    QVERIFY(reader);
+    auto run = reader.value().run(runId);
+    QVERIFY(run);
+    QCOMPARE(run.value().status, log::RunStatus::Finished);
+    QVERIFY(run.value().info.parametersJson.contains(QStringLiteral("\"seed\":3")));
+    auto packets = reader.value().radioPackets(runId);
+    QVERIFY(packets);
+    QVERIFY(!packets.value().empty());
+}
+
+void TestCliSimulate::summaryIntoTheDefaultStore()
+{
+    const CliResult r = cli({QStringLiteral("--no-packets")});
+    QCOMPARE(r.exitCode, 0);
+    const QRegularExpression recorded(QStringLiteral("^Recorded as run (\\d+) in (.+)$"), QRegularExpression::MultilineOption);
+    const QRegularExpressionMatch m = recorded.match(r.out);
+    QVERIFY2(m.hasMatch(), qPrintable(r.out));
+    const QString db = m.captured(2);
+    // QStandardPaths::AppDataLocation under the test's XDG_DATA_HOME, created by the first run.
+    QVERIFY2(db.startsWith(path(QStringLiteral("xdg")) + QLatin1Char('/')) && db.endsWith(QStringLiteral("/runs.db")), qPrintable(db));
+    QVERIFY(QFileInfo(db).isFile());
+    for (const char *line : {"Mission \"default\": 4 drones, virtual time, seed 1", "Final states: cf1 landed, cf2 landed, cf3 landed, cf4 landed",
+                             "T_f", "mean dev", "in formation", "Closest approach: 0.", "Controller step: median", "Loop period: p99 jitter",
+                             "Safety events: 0", "Every drone landed."})
+        QVERIFY2(r.out.contains(QLatin1String(line)), qPrintable(QStringLiteral("\"%1\" not in:\n%2").arg(QLatin1String(line), r.out)));
+
+    auto reader = log::RunReader::open(db);
+    QVERIFY(reader);
+    auto packets = reader.value().radioPackets(m.captured(1).toLongLong());
+    QVERIFY(packets);
+    QVERIFY(packets.value().empty()); // --no-packets
+}
+
+void TestCliSimulate::interruptLandsEveryDrone()
+{
+    // At 6 s the swarm is up (connect about 1 s, take-off 3 s) and going into formation.
+    const CliResult r = interrupted(1, 6000, path(QStringLiteral("interrupted.db")));
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.contains(QStringLiteral("interrupted: landing every drone")), qPrintable(r.err));
+    QVERIFY2(r.err.contains(QStringLiteral("swarmstation-cli: interrupted (SIGINT): every drone was told to land")), qPrintable(r.err));
+    const QJsonObject session = QJsonDocument::fromJson(r.out.toUtf8()).object()[QStringLiteral("session")].toObject();
+    QVERIFY2(session[QStringLiteral("all_landed")].toBool(), qPrintable(r.out));
+    for (const QJsonValue &s : session[QStringLiteral("final_states")].toArray())
+        QCOMPARE(s.toString(), QStringLiteral("landed"));
+    // Stopped long before the mission's 51 s.
+    QVERIFY2(session[QStringLiteral("simulated_s")].toDouble() < 20.0, qPrintable(r.out));
+}
+
+void TestCliSimulate::secondInterruptStopsTheMotors()
+{
+    const CliResult r = interrupted(2, 6000, path(QStringLiteral("stopped.db")));
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.contains(QStringLiteral("interrupted again: emergency stop")), qPrintable(r.err));
+    QVERIFY2(r.err.contains(QStringLiteral("interrupted twice (SIGINT): motors stopped")), qPrintable(r.err));
+    const QJsonObject session = QJsonDocument::fromJson(r.out.toUtf8()).object()[QStringLiteral("session")].toObject();
+    bool anyStopped = false;
+    for (const QJsonValue &s : session[QStringLiteral("final_states")].toArray())
+        anyStopped = anyStopped || s.toString() == QStringLiteral("emergency");
+    QVERIFY2(anyStopped, qPrintable(r.out));
+}
+
+QTEST_GUILESS_MAIN(TestCliSimulate)
+#include "tst_cli_simulate.moc"
