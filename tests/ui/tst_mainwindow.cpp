@@ -2,6 +2,8 @@
 // on the simulated swarm in real time. A flight takes the time it takes (~25 s), so each test
 // goes only as far through the flight as it needs.
 
+#include "editor/FormationEditor.h"
+#include "formation/Shape.h"
 #include "log/FormationMetrics.h"
 #include "log/RunReader.h"
 #include "main/MainWindow.h"
@@ -120,6 +122,7 @@ private slots:
     void emergencyStop_data();
     void emergencyStop();
     void survivesRestartInFlight();
+    void formationEditorAppliesInFlight();
     void badMissionFileIsShown();
     void remembersTheTakeOffHeight();
 
@@ -384,6 +387,56 @@ void TestMainWindow::survivesRestartInFlight()
     Result<log::RunSummary> first = reader.value().run(firstRun);
     QVERIFY(first);
     QCOMPARE(first->status, log::RunStatus::Finished);
+}
+
+void TestMainWindow::formationEditorAppliesInFlight()
+{
+    Station s(db());
+    QVERIFY(s.started);
+    QVERIFY(QTest::qWaitForWindowActive(s.window.get()));
+    CLICK(s, "connectButton");
+    WAIT_ALL(s, FlightState::Ready, 5000);
+    CLICK(s, "takeOffButton");
+    WAIT_ALL(s, FlightState::Hovering, 10000);
+    CLICK(s, "goToFormationButton");
+    WAIT_ALL(s, FlightState::InFormation, 2000);
+    QTest::qWait(2000);
+
+    // The editor opens on the session's formation; a line applied from it flies now.
+    auto *editor = s.window->findChild<ui::FormationEditor *>();
+    QVERIFY(editor);
+    QCOMPARE(editor->formation().shape.kind, formation::ShapeKind::Diamond);
+    formation::FormationSpec line = editor->formation();
+    line.shape = formation::Shape::builtIn(formation::ShapeKind::Line, 0.6);
+    editor->setFormation(line);
+    CLICK(s, "applyButton");
+    QCOMPARE(s.controller->formation().shape.kind, formation::ShapeKind::Line);
+    // The references form the line: 4 slots 0.6 m apart span 1.8 m, the closest pair 0.6 m.
+    const auto distances = [&] {
+        const std::vector<engine::DroneSample> &d = s.controller->snapshot().drones;
+        double widest = 0.0, closest = 1e9;
+        for (std::size_t i = 0; i < d.size(); ++i) {
+            for (std::size_t j = i + 1; j < d.size(); ++j) {
+                const double r = (d[i].referencePosition - d[j].referencePosition).norm();
+                widest = std::max(widest, r);
+                closest = std::min(closest, r);
+            }
+        }
+        return std::pair{widest, closest};
+    };
+    QTRY_VERIFY2_WITH_TIMEOUT(std::abs(distances().first - 1.8) < 0.01 && std::abs(distances().second - 0.6) < 0.01,
+        qPrintable(QStringLiteral("span %1 m, closest %2 m").arg(distances().first).arg(distances().second)), 1000);
+    QTRY_VERIFY_WITH_TIMEOUT(s.cell(0, ui::SwarmTableModel::FormationError).chopped(3).toDouble() < 5.0
+            && s.cell(3, ui::SwarmTableModel::FormationError).chopped(3).toDouble() < 5.0, 6000);
+    QVERIFY2(s.all(FlightState::InFormation), qPrintable(s.states()));
+    auto *events = s.find<QTableView>("eventTable");
+    bool changed = false;
+    for (int row = 0; row < events->model()->rowCount(); ++row) {
+        const QString kind = events->model()->index(row, 2).data().toString();
+        QVERIFY2(kind != QStringLiteral("command.refused"), qPrintable(events->model()->index(row, 3).data().toString()));
+        changed = changed || kind == QStringLiteral("command.change_formation");
+    }
+    QVERIFY(changed);
 }
 
 void TestMainWindow::badMissionFileIsShown()

@@ -74,6 +74,7 @@ Status SessionController::start(const mission::Mission &mission)
     qCInfo(lcUi) << "session started:" << mission.name << m_session->engine().droneCount() << "drones, recording to"
                  << (options.databasePath.isEmpty() ? QStringLiteral("nothing") : options.databasePath);
     emit sessionStarted();
+    emit formationChanged(m_formation);
     poll();
     return Done{};
 }
@@ -153,6 +154,7 @@ void SessionController::changeFormation(const formation::FormationSpec &formatio
 {
     m_formation = formation;
     push(engine::ChangeFormationCommand{formation});
+    emit formationChanged(m_formation);
 }
 
 void SessionController::hold()

@@ -80,6 +80,8 @@ signals:
     void sessionStarted();
     /// The session finished; the engine no longer ticks.
     void sessionStopped(const swarm::session::SessionResult &result);
+    /// The formation go-to-formation flies changed: a new session, or a change of formation.
+    void formationChanged(const swarm::formation::FormationSpec &formation);
     void snapshotUpdated(const swarm::engine::EngineSnapshot &snapshot);
     void eventsArrived(const std::vector<swarm::engine::EngineEvent> &events);
 

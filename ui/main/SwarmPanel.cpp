@@ -64,7 +64,9 @@ SwarmPanel::SwarmPanel(SwarmTableModel &model, QWidget *parent) : QWidget(parent
     connect(m_table->selectionModel(), &QItemSelectionModel::selectionChanged, this, &SwarmPanel::updateButtons);
     connect(&m_model, &QAbstractItemModel::dataChanged, this, &SwarmPanel::updateButtons);
     connect(&m_model, &QAbstractItemModel::modelReset, this, &SwarmPanel::updateButtons);
+    connect(&m_model, &QAbstractItemModel::modelReset, this, &SwarmPanel::fitRows);
     updateButtons();
+    fitRows();
 }
 
 std::vector<int> SwarmPanel::selectedDrones() const
@@ -96,6 +98,14 @@ void SwarmPanel::updateButtons()
         m_stop->setToolTip(none);
     else
         m_stop->setToolTip(QStringLiteral("Stops the motors of the selected drones now (they fall)."));
+}
+
+void SwarmPanel::fitRows()
+{
+    const int rows = std::clamp(m_model.rowCount(), 1, kRowsAlwaysShown);
+    const int height = m_table->horizontalHeader()->sizeHint().height() + rows * m_table->verticalHeader()->defaultSectionSize()
+        + 2 * m_table->frameWidth() + 2;
+    m_table->setMinimumHeight(height);
 }
 
 void SwarmPanel::showContextMenu(const QPoint &at)

@@ -34,6 +34,11 @@ private:
     void showContextMenu(const QPoint &at);
     /// Enables the selection buttons by the selected drones' states.
     void updateButtons();
+    /// The table is at least tall enough for every drone (up to kRowsAlwaysShown): a drone the
+    /// operator cannot see is a drone they cannot stop by name.
+    void fitRows();
+
+    static constexpr int kRowsAlwaysShown = 8;
 
     SwarmTableModel &m_model;
     QTableView *m_table;
