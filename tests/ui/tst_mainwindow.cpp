@@ -9,6 +9,7 @@
 #include "main/MainWindow.h"
 #include "main/SessionController.h"
 #include "main/SwarmTableModel.h"
+#include "settings/ControllerSettingsDialog.h"
 
 #include <QAbstractButton>
 #include <QComboBox>
@@ -123,6 +124,7 @@ private slots:
     void emergencyStop();
     void survivesRestartInFlight();
     void formationEditorAppliesInFlight();
+    void controllerSettingsStartANewRun();
     void badMissionFileIsShown();
     void remembersTheTakeOffHeight();
 
@@ -437,6 +439,46 @@ void TestMainWindow::formationEditorAppliesInFlight()
         changed = changed || kind == QStringLiteral("command.change_formation");
     }
     QVERIFY(changed);
+}
+
+void TestMainWindow::controllerSettingsStartANewRun()
+{
+    Station s(db());
+    QVERIFY(s.started);
+    QAction *settings = s.window->findChild<QAction *>(QStringLiteral("controllerSettingsAction"));
+    QVERIFY(settings);
+    QTRY_VERIFY(settings->isEnabled());
+    const qint64 firstRun = s.controller->runId();
+    const double zeta = s.controller->mission().controller.cgmres.zeta;
+
+    // Halve the continuation gain in the dialog and accept it.
+    bool edited = false;
+    QTimer::singleShot(200, this, [&] {
+        auto *dialog = qobject_cast<ui::ControllerSettingsDialog *>(QApplication::activeModalWidget());
+        if (!dialog)
+            return;
+        auto *field = dialog->findChild<QLineEdit *>(QStringLiteral("zeta"));
+        auto *ok = dialog->findChild<QAbstractButton *>(QStringLiteral("okButton"));
+        if (!field || !ok) {
+            dialog->reject();
+            return;
+        }
+        field->setText(QString::number(zeta / 2.0));
+        edited = ok->isEnabled();
+        QTest::mouseClick(ok, Qt::LeftButton);
+    });
+    settings->trigger();
+    QVERIFY(edited);
+    QCOMPARE(s.controller->mission().controller.cgmres.zeta, zeta / 2.0);
+    QVERIFY(s.controller->runId() > firstRun);
+    QVERIFY(s.controller->running());
+
+    // In flight the controller cannot change: the action says to land first.
+    CLICK(s, "connectButton");
+    WAIT_ALL(s, FlightState::Ready, 5000);
+    CLICK(s, "takeOffButton");
+    QTRY_VERIFY(!settings->isEnabled());
+    QVERIFY2(settings->toolTip().contains(QStringLiteral("land first")), qPrintable(settings->toolTip()));
 }
 
 void TestMainWindow::badMissionFileIsShown()

@@ -40,6 +40,9 @@ public:
     bool openMission(const QString &path);
     /// Finishes the session and starts a fresh one of the same mission.
     void restartSimulation();
+    /// Runs the controller settings dialog; accepted settings start a new run of the mission
+    /// with them (only while nothing flies: the engine's controller is built per session).
+    void editControllerSettings();
 
 protected:
     void closeEvent(QCloseEvent *event) override;
@@ -52,6 +55,8 @@ private:
     void sessionStarted();
     void sessionStopped(const session::SessionResult &result);
     void showError(const QString &title, const QString &text);
+    /// The controller settings action is on only while every drone is on the ground.
+    void updateSettingsAction();
 
     SessionController &m_controller;
     SwarmTableModel *m_swarmModel;
@@ -67,6 +72,7 @@ private:
     EventLogView *m_eventLog = nullptr;
     QDockWidget *m_flightDock = nullptr;
     QDockWidget *m_eventDock = nullptr;
+    QAction *m_settingsAction = nullptr;
 };
 
 } // namespace swarm::ui

@@ -1,7 +1,9 @@
-// MainWindow: the menu bar (File, Run, View). The Run menu shows the same actions as the flight
+// MainWindow: the menu bar (File, Run, View) and the controller settings it opens. The Run menu shows the same actions as the flight
 // controls, so a command is enabled, and explained, the same way in both places.
 
 #include "main/EmergencyStopButton.h"
+#include "main/SessionController.h"
+#include "settings/ControllerSettingsDialog.h"
 #include "main/FlightActions.h"
 #include "main/MainWindow.h"
 
@@ -10,8 +12,41 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMenuBar>
+#include <QStatusBar>
 
 namespace swarm::ui {
+
+void MainWindow::updateSettingsAction()
+{
+    bool flying = false;
+    for (const engine::DroneSample &d : m_controller.snapshot().drones)
+        flying = flying || engine::isAirborne(d.state);
+    const bool available = m_controller.running() && !flying;
+    m_settingsAction->setEnabled(available);
+    m_settingsAction->setToolTip(available
+            ? QStringLiteral("MPC parameters and formation taxonomy; accepted values start a new run on the ground.")
+            : flying ? QStringLiteral("Not now: land first; the controller changes with a new run.")
+                     : QStringLiteral("Not now: the simulation is stopped."));
+}
+
+void MainWindow::editControllerSettings()
+{
+    ControllerSettingsDialog dialog(this);
+    dialog.setSettings(m_controller.mission().controller);
+    dialog.setTaxonomy(m_controller.formation().taxonomy);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    mission::Mission next = m_controller.mission();
+    next.controller = dialog.settings();
+    next.formation = m_controller.formation();
+    next.formation.taxonomy = dialog.taxonomy();
+    if (Status started = m_controller.start(next); !started) {
+        showError(QStringLiteral("Cannot apply the controller settings"), started.error().toString());
+        return;
+    }
+    statusBar()->showMessage(QStringLiteral("Controller settings applied: run %1 starts on the ground; Connect to fly.")
+                                 .arg(m_controller.runId()));
+}
 
 void MainWindow::createMenus()
 {
@@ -45,6 +80,9 @@ void MainWindow::createMenus()
     // No shortcut here: Space and Esc belong to the button's application-wide shortcuts.
     connect(stop, &QAction::triggered, m_stop, &EmergencyStopButton::emergencyStopRequested);
     run->addSeparator();
+    m_settingsAction = run->addAction(QStringLiteral("Controller &settings…"));
+    m_settingsAction->setObjectName(QStringLiteral("controllerSettingsAction"));
+    connect(m_settingsAction, &QAction::triggered, this, &MainWindow::editControllerSettings);
     QAction *restart = run->addAction(QStringLiteral("&Restart simulation"));
     restart->setObjectName(QStringLiteral("restartAction"));
     restart->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
