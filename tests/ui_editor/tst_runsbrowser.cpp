@@ -1,0 +1,350 @@
+// The runs browser on a store of three synthetic flights written through the real RunStore:
+// the rows and their metrics (against computeRunMetrics), comparing two runs, CSV export, a
+// report, a run being recorded that cannot be deleted, and deleting exactly one run after the
+// confirmation.
+
+#include "SyntheticRun.h"
+
+#include "log/FormationMetrics.h"
+#include "log/RunReader.h"
+#include "log/RunStore.h"
+#include "log/SqliteConnection.h"
+#include "runs/RunDeleter.h"
+#include "runs/RunMetricsSummary.h"
+#include "runs/RunsBrowser.h"
+
+#include <QAbstractItemModel>
+#include <QApplication>
+#include <QFile>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTableView>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+
+#include <sqlite3.h>
+
+#include <functional>
+#include <map>
+#include <memory>
+
+using namespace swarm;
+using namespace swarm::ui;
+
+namespace {
+
+enum Column { RunId, Started, Mission, StatusColumn, Duration, Drones, TimeToFormation, MeanDeviation, MinDistance };
+
+qint64 count(const QString &db, const QString &sql)
+{
+    auto c = log::SqliteConnection::open(db, log::SqliteConnection::Mode::ReadOnly);
+    if (!c)
+        return -1;
+    const QByteArray utf8 = sql.toUtf8();
+    auto st = c.value().prepare(utf8.constData(), QString());
+    if (!st || st.value().step() != SQLITE_ROW)
+        return -1;
+    return st.value().columnInt(0);
+}
+
+QStringList lines(const QString &path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    QStringList result = QString::fromUtf8(f.readAll()).split(QLatin1Char('\n'));
+    if (!result.isEmpty() && result.back().isEmpty())
+        result.removeLast();
+    return result;
+}
+
+} // namespace
+
+class TestRunsBrowser : public QObject
+{
+    Q_OBJECT
+
+private:
+    QTemporaryDir m_dir;
+    QString m_db;
+    std::vector<qint64> m_ids;
+    std::unique_ptr<RunsBrowser> m_browser;
+
+    template <typename T>
+    T *child(const char *name)
+    {
+        T *widget = m_browser->findChild<T *>(QLatin1String(name));
+        if (!widget)
+            qFatal("no child %s", name);
+        return widget;
+    }
+    QTableView *table() { return child<QTableView>("runsTable"); }
+    int rowOf(qint64 id)
+    {
+        QAbstractItemModel *model = table()->model();
+        for (int row = 0; row < model->rowCount(); ++row) {
+            if (model->index(row, RunId).data().toLongLong() == id)
+                return row;
+        }
+        return -1;
+    }
+    QString text(qint64 id, int column) { return table()->model()->index(rowOf(id), column).data().toString(); }
+    void clickRun(qint64 id, Qt::KeyboardModifiers modifiers = {})
+    {
+        const QRect rect = table()->visualRect(table()->model()->index(rowOf(id), Mission));
+        QTest::mouseClick(table()->viewport(), Qt::LeftButton, modifiers, rect.center());
+    }
+    /// Once the modal message box `boxName` is up, lets `answer` click one of its buttons.
+    void answerNextMessageBox(const char *boxName, std::function<void(QMessageBox *)> answer)
+    {
+        auto *poll = new QTimer(this);
+        connect(poll, &QTimer::timeout, this, [poll, boxName, answer] {
+            auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
+            if (!box || box->objectName() != QLatin1String(boxName))
+                return;
+            poll->stop();
+            poll->deleteLater();
+            answer(box);
+        });
+        poll->start(10);
+    }
+    log::RunMetrics expectedMetrics(qint64 id)
+    {
+        auto reader = log::RunReader::open(m_db);
+        if (!reader)
+            qFatal("cannot open the store");
+        auto metrics = log::computeRunMetrics(reader.value(), id);
+        if (!metrics)
+            qFatal("no metrics: %s", qPrintable(metrics.error().toString()));
+        return metrics.value();
+    }
+
+private slots:
+    void initTestCase()
+    {
+        QLocale::setDefault(QLocale::c());
+        QVERIFY(m_dir.isValid());
+        m_db = m_dir.filePath(QStringLiteral("runs.db"));
+        log::RunStore store;
+        QVERIFY(store.open(m_db).ok());
+        report::test::SyntheticRunOptions a;
+        a.mission = QStringLiteral("square-a");
+        a.duration = 20.0;
+        report::test::SyntheticRunOptions b = a;
+        b.mission = QStringLiteral("square-slow");
+        b.drones = 3;
+        b.trackingLag = 0.35;
+        b.seed = 11;
+        report::test::SyntheticRunOptions c = a;
+        c.mission = QStringLiteral("aborted-flight");
+        c.stopAt = 12.0;
+        c.status = log::RunStatus::Aborted;
+        c.radio = false;
+        for (const auto &options : {a, b, c}) {
+            const qint64 id = report::test::writeSyntheticRun(store, options);
+            QVERIFY(id > 0);
+            m_ids.push_back(id);
+        }
+        store.close();
+    }
+
+    void init()
+    {
+        m_browser = std::make_unique<RunsBrowser>();
+        m_browser->resize(1100, 760);
+        m_browser->setOpenReports(false);
+        m_browser->setReportDirectory(m_dir.filePath(QStringLiteral("reports")));
+        m_browser->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_browser.get()));
+        m_browser->setDatabase(m_db);
+        QTRY_VERIFY(!m_browser->metricsPending());
+    }
+    void cleanup() { m_browser.reset(); }
+
+    void listsEveryRunWithItsMetrics()
+    {
+        QCOMPARE(table()->model()->rowCount(), 3);
+        QVERIFY(child<QLabel>("storeStatus")->text().startsWith(QStringLiteral("3 runs in")));
+        const QStringList missions{QStringLiteral("square-a"), QStringLiteral("square-slow"), QStringLiteral("aborted-flight")};
+        const QStringList statuses{QStringLiteral("finished"), QStringLiteral("finished"), QStringLiteral("aborted")};
+        for (std::size_t i = 0; i < m_ids.size(); ++i) {
+            const qint64 id = m_ids[i];
+            const log::RunMetrics m = expectedMetrics(id);
+            const RunMetricsSummary s = RunMetricsSummary::of(m);
+            QCOMPARE(text(id, Mission), missions[static_cast<int>(i)]);
+            QCOMPARE(text(id, StatusColumn), statuses[static_cast<int>(i)]);
+            QCOMPARE(text(id, Started), QStringLiteral("2026-12-14 18:00:00"));
+            QCOMPARE(text(id, Duration), QString::number(m.duration, 'f', 1));
+            QCOMPARE(text(id, Drones), QString::number(m.droneCount));
+            QCOMPARE(text(id, TimeToFormation), runtext::number(s.timeToFormation, 2));
+            QCOMPARE(text(id, MeanDeviation), runtext::number(*s.meanDeviation * 100.0, 2));
+            QCOMPARE(text(id, MinDistance), runtext::number(m.minInterDroneDistance, 3));
+            QVERIFY(m_browser->metrics(id).has_value());
+        }
+        // The synthetic flights form: every row has a T_f, a deviation of a few cm, a distance.
+        QCOMPARE(text(m_ids[1], Drones), QStringLiteral("3"));
+        QCOMPARE(text(m_ids[2], Duration), QStringLiteral("12.0"));
+        QVERIFY(text(m_ids[0], TimeToFormation) != QStringLiteral("–"));
+        QVERIFY(text(m_ids[1], MeanDeviation).toDouble() > text(m_ids[0], MeanDeviation).toDouble()); // the slow lag
+    }
+
+    void metricsAreCachedPerRun()
+    {
+        QSignalSpy computed(m_browser.get(), &RunsBrowser::metricsComputed);
+        QTest::mouseClick(child<QPushButton>("refreshButton"), Qt::LeftButton);
+        QCOMPARE(table()->model()->rowCount(), 3);
+        QTest::qWait(50);
+        QCOMPARE(computed.count(), 0); // finished runs are not recomputed
+        QVERIFY(!m_browser->metricsPending());
+    }
+
+    void comparesTheSelectedRunsSideBySide()
+    {
+        clickRun(m_ids[0]);
+        clickRun(m_ids[1], Qt::ControlModifier);
+        QCOMPARE(m_browser->selectedRuns(), (std::vector<qint64>{m_ids[0], m_ids[1]}));
+        auto *compare = child<QTableWidget>("compareTable");
+        QCOMPARE(compare->columnCount(), 2);
+        QCOMPARE(compare->horizontalHeaderItem(0)->text(), QStringLiteral("Run %1").arg(m_ids[0]));
+        QCOMPARE(compare->horizontalHeaderItem(1)->text(), QStringLiteral("Run %1").arg(m_ids[1]));
+        int meanRow = -1, missionRow = -1;
+        for (int row = 0; row < compare->rowCount(); ++row) {
+            if (compare->verticalHeaderItem(row)->text() == QStringLiteral("Mean deviation, worst episode [cm]"))
+                meanRow = row;
+            if (compare->verticalHeaderItem(row)->text() == QStringLiteral("Mission"))
+                missionRow = row;
+        }
+        QVERIFY(meanRow >= 0 && missionRow >= 0);
+        QCOMPARE(compare->item(missionRow, 1)->text(), QStringLiteral("square-slow"));
+        for (int c = 0; c < 2; ++c) {
+            const RunMetricsSummary s = RunMetricsSummary::of(expectedMetrics(m_ids[static_cast<std::size_t>(c)]));
+            QCOMPARE(compare->item(meanRow, c)->text(), runtext::number(*s.meanDeviation * 100.0, 2));
+        }
+        QVERIFY(compare->item(meanRow, 0)->font().bold()); // the better run
+        QVERIFY(!compare->item(meanRow, 1)->font().bold());
+        QVERIFY(child<QPushButton>("compareReportButton")->isEnabled());
+        QVERIFY(!child<QPushButton>("reportButton")->isEnabled());
+        QVERIFY(!child<QPushButton>("deleteButton")->isEnabled());
+    }
+
+    void exportWritesOneCsvPerTable()
+    {
+        const QString target = m_dir.filePath(QStringLiteral("export"));
+        m_browser->setExportDirectoryChooser([target] { return target; });
+        clickRun(m_ids[1]);
+        QTest::mouseClick(child<QPushButton>("exportButton"), Qt::LeftButton);
+        const QDir run(QDir(target).filePath(QStringLiteral("run-%1").arg(m_ids[1])));
+        for (const char *name : {"runs.csv", "drones.csv", "samples.csv", "timing.csv", "events.csv", "radio_packets.csv",
+                                 "telemetry.csv", "README.txt"})
+            QVERIFY2(QFileInfo::exists(run.filePath(QLatin1String(name))), name);
+        const QStringList runs = lines(run.filePath(QStringLiteral("runs.csv")));
+        QCOMPARE(runs.size(), 2);
+        QVERIFY(runs[0].startsWith(QStringLiteral("id,started_at,mission_name,mission_json,")));
+        QVERIFY(runs[1].contains(QStringLiteral("square-slow")));
+        QVERIFY(runs[1].contains(QStringLiteral("\"{\"\"formation\"\"")));  // RFC 4180 quoting of the JSON
+        QCOMPARE(lines(run.filePath(QStringLiteral("drones.csv"))).size(), 1 + 3);
+        const QStringList samples = lines(run.filePath(QStringLiteral("samples.csv")));
+        QVERIFY(samples[0].startsWith(QStringLiteral("run_id,drone,t,x,y,z,vx,vy,vz,yaw,ref_x")));
+        QCOMPARE(samples.size() - 1,
+                 count(m_db, QStringLiteral("SELECT COUNT(*) FROM samples WHERE run_id = %1").arg(m_ids[1])));
+        QCOMPARE(lines(run.filePath(QStringLiteral("radio_packets.csv"))).size() - 1,
+                 count(m_db, QStringLiteral("SELECT COUNT(*) FROM radio_packets WHERE run_id = %1").arg(m_ids[1])));
+        QVERIFY(samples[1].startsWith(QStringLiteral("%1,0,0,").arg(m_ids[1])));
+        QVERIFY(child<QLabel>("storeStatus")->text().startsWith(QStringLiteral("Exported run %1").arg(m_ids[1])));
+    }
+
+    void opensTheReportOfOneRun()
+    {
+        QSignalSpy written(m_browser.get(), &RunsBrowser::reportWritten);
+        clickRun(m_ids[0]);
+        QTest::mouseClick(child<QPushButton>("reportButton"), Qt::LeftButton);
+        QCOMPARE(written.count(), 1);
+        const QString path = written.at(0).at(0).toString();
+        QVERIFY(path.endsWith(QStringLiteral("run-%1.html").arg(m_ids[0])));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QVERIFY(file.readAll().contains("square-a"));
+    }
+
+    void aRunBeingRecordedCannotBeDeleted()
+    {
+        log::RunStore store;
+        QVERIFY(store.open(m_db).ok());
+        auto running = store.startRun(log::RunInfo{{}, QStringLiteral("in-flight"), {}, {}, {}, {}},
+                                      report::test::syntheticDrones(2));
+        QVERIFY(running.ok());
+        QVERIFY(store.flush().ok());
+        QTest::mouseClick(child<QPushButton>("refreshButton"), Qt::LeftButton);
+        QCOMPARE(table()->model()->rowCount(), 4);
+        QCOMPARE(text(running.value(), StatusColumn), QStringLiteral("running"));
+        clickRun(running.value());
+        QVERIFY(!child<QPushButton>("deleteButton")->isEnabled());
+        QVERIFY(child<QPushButton>("deleteButton")->toolTip().contains(QStringLiteral("still being recorded")));
+        Result<qint64> refused = RunDeleter::deleteRun(m_db, running.value());
+        QVERIFY(!refused.ok());
+        QVERIFY(refused.error().what.contains(QStringLiteral("still being recorded")));
+        QVERIFY(store.finishRun(log::RunStatus::Aborted).ok());
+        store.close();
+    }
+
+    void deleteRemovesExactlyThatRun()
+    {
+        QCOMPARE(table()->model()->rowCount(), 4);
+        const qint64 victim = m_ids[1];
+        std::map<qint64, qint64> samplesBefore;
+        for (const qint64 id : m_ids)
+            samplesBefore[id] = count(m_db, QStringLiteral("SELECT COUNT(*) FROM samples WHERE run_id = %1").arg(id));
+        QVERIFY(samplesBefore[victim] > 0);
+
+        QSignalSpy deleted(m_browser.get(), &RunsBrowser::runDeleted);
+        clickRun(victim);
+        QVERIFY(child<QPushButton>("deleteButton")->isEnabled());
+        // Cancel first: nothing happens.
+        QString question;
+        answerNextMessageBox("deleteConfirmation", [&question](QMessageBox *box) {
+            question = box->text();
+            box->button(QMessageBox::Cancel)->click();
+        });
+        QTest::mouseClick(child<QPushButton>("deleteButton"), Qt::LeftButton);
+        QVERIFY(question.contains(QStringLiteral("Delete run %1 (square-slow").arg(victim)));
+        QVERIFY(question.contains(QStringLiteral("cannot be undone")));
+        QCOMPARE(deleted.count(), 0);
+        QCOMPARE(table()->model()->rowCount(), 4);
+
+        answerNextMessageBox("deleteConfirmation", [](QMessageBox *box) {
+            box->findChild<QPushButton *>(QStringLiteral("confirmDeleteButton"))->click();
+        });
+        QTest::mouseClick(child<QPushButton>("deleteButton"), Qt::LeftButton);
+        QCOMPARE(deleted.count(), 1);
+        QCOMPARE(deleted.at(0).at(0).toLongLong(), victim);
+        QCOMPARE(table()->model()->rowCount(), 3);
+        QCOMPARE(rowOf(victim), -1);
+        for (const char *tableName : {"runs", "drones", "samples", "timing", "events", "radio_packets", "telemetry"}) {
+            const QString column = QLatin1String(tableName) == QLatin1String("runs") ? QStringLiteral("id") : QStringLiteral("run_id");
+            QCOMPARE(count(m_db, QStringLiteral("SELECT COUNT(*) FROM %1 WHERE %2 = %3").arg(QLatin1String(tableName), column).arg(victim)),
+                     qint64{0});
+        }
+        for (const qint64 id : m_ids) {
+            if (id != victim)
+                QCOMPARE(count(m_db, QStringLiteral("SELECT COUNT(*) FROM samples WHERE run_id = %1").arg(id)), samplesBefore[id]);
+        }
+        QVERIFY(child<QLabel>("storeStatus")->text().startsWith(QStringLiteral("Deleted run %1").arg(victim)));
+    }
+
+    void screenshot()
+    {
+        clickRun(m_ids[0]);
+        clickRun(m_ids[2], Qt::ControlModifier);
+        const QImage image = m_browser->grab().toImage();
+        QVERIFY(!image.isNull());
+        QVERIFY(image.save(QDir(qEnvironmentVariable("SWARM_SCREENSHOT_DIR", QDir::tempPath())).filePath(QStringLiteral("runs-browser.png"))));
+    }
+};
+
+QTEST_MAIN(TestRunsBrowser)
+#include "tst_runsbrowser.moc"

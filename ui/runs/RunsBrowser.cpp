@@ -1,0 +1,512 @@
+#include "runs/RunsBrowser.h"
+
+#include "report/Report.h"
+#include "runs/RunCsvExporter.h"
+#include "runs/RunDeleter.h"
+#include "runs/RunMetricsSummary.h"
+#include "runs/RunsLogging.h"
+
+#include <QApplication>
+#include <QDesktopServices>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSortFilterProxyModel>
+#include <QSplitter>
+#include <QStandardItemModel>
+#include <QStandardPaths>
+#include <QTableView>
+#include <QTableWidget>
+#include <QTimer>
+#include <QUrl>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace swarm::ui {
+
+namespace {
+
+enum Column { RunId, Started, Mission, Status, Duration, Drones, TimeToFormation, MeanDeviation, MinDistance, ColumnCount };
+constexpr int kRunIdRole = Qt::UserRole + 1;
+constexpr int kSortRole = Qt::UserRole + 2;
+
+QStandardItem *cell(const QString &text, const QVariant &sortValue)
+{
+    auto *item = new QStandardItem(text);
+    item->setEditable(false);
+    item->setData(sortValue, kSortRole);
+    return item;
+}
+
+QStandardItem *numberCell(std::optional<double> value, int decimals, double scale = 1.0)
+{
+    const std::optional<double> shown = value ? std::optional<double>(*value * scale) : std::nullopt;
+    auto *item = cell(runtext::number(shown, decimals), shown ? QVariant(*shown) : QVariant(-1.0));
+    item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    return item;
+}
+
+/// Sets the cursor to "busy" for the lifetime of the object (report rendering takes seconds).
+class BusyCursor
+{
+public:
+    BusyCursor() { QApplication::setOverrideCursor(Qt::WaitCursor); }
+    ~BusyCursor() { QApplication::restoreOverrideCursor(); }
+    BusyCursor(const BusyCursor &) = delete;
+    BusyCursor &operator=(const BusyCursor &) = delete;
+};
+
+} // namespace
+
+RunsBrowser::RunsBrowser(QWidget *parent) : QWidget(parent)
+{
+    m_reportDirectory = QDir(QStandardPaths::writableLocation(QStandardPaths::TempLocation))
+                            .filePath(QStringLiteral("swarmstation-reports"));
+    m_chooseExportDirectory = [this] {
+        return QFileDialog::getExistingDirectory(this, tr("Export the run as CSV into…"));
+    };
+
+    m_status = new QLabel(tr("No run store open."));
+    m_status->setObjectName(QStringLiteral("storeStatus"));
+    m_status->setWordWrap(true);
+
+    m_model = new QStandardItemModel(0, ColumnCount, this);
+    const QStringList headers{tr("Run"), tr("Started (UTC)"), tr("Mission"), tr("Status"), tr("Duration [s]"),
+                              tr("Drones"), tr("T_f [s]"), tr("Mean dev. [cm]"), tr("Min distance [m]")};
+    const QStringList tips{tr("Run id in the store"), tr("Wall-clock start, UTC"), tr("Mission name"),
+                           tr("running, finished or aborted"), tr("Time of the last sample (docs/metrics.md)"),
+                           tr("Drones of the run"),
+                           tr("Time to formation of the worst formation episode: every drone within 5 cm; – if never"),
+                           tr("Mean deviation from the slot over the 10 s after T_f, worst episode"),
+                           tr("Closest approach of two airborne drones")};
+    m_model->setHorizontalHeaderLabels(headers);
+    for (int c = 0; c < ColumnCount; ++c)
+        m_model->setHeaderData(c, Qt::Horizontal, tips[c], Qt::ToolTipRole);
+    m_sorted = new QSortFilterProxyModel(this);
+    m_sorted->setSourceModel(m_model);
+    m_sorted->setSortRole(kSortRole);
+
+    m_table = new QTableView;
+    m_table->setObjectName(QStringLiteral("runsTable"));
+    m_table->setModel(m_sorted);
+    m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_table->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    m_table->setSortingEnabled(true);
+    m_table->sortByColumn(RunId, Qt::DescendingOrder); // newest first
+    m_table->verticalHeader()->hide();
+    m_table->setAlternatingRowColors(true);
+    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_table->horizontalHeader()->setSectionResizeMode(Mission, QHeaderView::Stretch);
+    connect(m_table->selectionModel(), &QItemSelectionModel::selectionChanged, this, &RunsBrowser::updateSelection);
+    connect(m_table, &QTableView::doubleClicked, this, &RunsBrowser::onReport);
+
+    m_compareHint = new QLabel(tr("Select runs (Ctrl+click, Shift+click) to compare them side by side. With several "
+                                  "formation episodes the worst one is shown; the best value of a row is bold."));
+    m_compareHint->setObjectName(QStringLiteral("compareHint"));
+    m_compareHint->setWordWrap(true);
+    m_compare = new QTableWidget;
+    m_compare->setObjectName(QStringLiteral("compareTable"));
+    m_compare->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_compare->setSelectionMode(QAbstractItemView::NoSelection);
+    m_compare->verticalHeader()->setDefaultSectionSize(m_compare->fontMetrics().height() + 8);
+
+    auto *lower = new QWidget;
+    auto *lowerLayout = new QVBoxLayout(lower);
+    lowerLayout->setContentsMargins(0, 0, 0, 0);
+    lowerLayout->addWidget(m_compareHint);
+    lowerLayout->addWidget(m_compare, 1);
+    auto *split = new QSplitter(Qt::Vertical);
+    split->addWidget(m_table);
+    split->addWidget(lower);
+    split->setStretchFactor(0, 1);
+    split->setStretchFactor(1, 1);
+    split->setChildrenCollapsible(false);
+
+    auto *layout = new QVBoxLayout(this);
+    layout->addWidget(buildButtons());
+    layout->addWidget(m_status);
+    layout->addWidget(split, 1);
+
+    m_computeTimer = new QTimer(this);
+    m_computeTimer->setSingleShot(true);
+    m_computeTimer->setInterval(0); // one run per event-loop turn: the window stays responsive
+    connect(m_computeTimer, &QTimer::timeout, this, &RunsBrowser::computeNext);
+    updateSelection();
+}
+
+QWidget *RunsBrowser::buildButtons()
+{
+    auto *row = new QWidget;
+    auto *layout = new QHBoxLayout(row);
+    layout->setContentsMargins(0, 0, 0, 0);
+    auto *refreshButton = new QPushButton(tr("Refresh"));
+    refreshButton->setObjectName(QStringLiteral("refreshButton"));
+    connect(refreshButton, &QPushButton::clicked, this, &RunsBrowser::refresh);
+    m_report = new QPushButton(tr("Open report"));
+    m_report->setObjectName(QStringLiteral("reportButton"));
+    connect(m_report, &QPushButton::clicked, this, &RunsBrowser::onReport);
+    m_compareReport = new QPushButton(tr("Comparison report"));
+    m_compareReport->setObjectName(QStringLiteral("compareReportButton"));
+    connect(m_compareReport, &QPushButton::clicked, this, &RunsBrowser::onCompareReport);
+    m_export = new QPushButton(tr("Export CSV…"));
+    m_export->setObjectName(QStringLiteral("exportButton"));
+    connect(m_export, &QPushButton::clicked, this, &RunsBrowser::onExport);
+    m_delete = new QPushButton(tr("Delete…"));
+    m_delete->setObjectName(QStringLiteral("deleteButton"));
+    connect(m_delete, &QPushButton::clicked, this, &RunsBrowser::onDelete);
+    layout->addWidget(refreshButton);
+    layout->addSpacing(12);
+    layout->addWidget(m_report);
+    layout->addWidget(m_compareReport);
+    layout->addWidget(m_export);
+    layout->addStretch(1);
+    layout->addWidget(m_delete); // apart from the others: it cannot be undone
+    return row;
+}
+
+void RunsBrowser::setDatabase(const QString &path)
+{
+    m_path = path;
+    m_reader.reset();
+    m_cache.clear();
+    refresh();
+}
+
+void RunsBrowser::refresh()
+{
+    const std::vector<qint64> selected = selectedRuns();
+    m_model->removeRows(0, m_model->rowCount());
+    m_runs.clear();
+    m_pending.clear();
+    if (m_path.isEmpty()) {
+        m_status->setText(tr("No run store open."));
+        updateSelection();
+        return;
+    }
+    if (!m_reader) {
+        if (!QFileInfo::exists(m_path)) {
+            m_status->setText(tr("%1: no run store yet; flights are recorded here.").arg(m_path));
+            updateSelection();
+            return;
+        }
+        Result<log::RunReader> opened = log::RunReader::open(m_path);
+        if (!opened) {
+            m_status->setText(opened.error().toString());
+            qCWarning(lcRuns) << opened.error().toString();
+            updateSelection();
+            return;
+        }
+        m_reader.emplace(std::move(opened).value());
+    }
+    Result<std::vector<log::RunSummary>> runs = m_reader->listRuns();
+    if (!runs) {
+        m_status->setText(runs.error().toString());
+        qCWarning(lcRuns) << runs.error().toString();
+        updateSelection();
+        return;
+    }
+    m_runs = std::move(runs).value();
+
+    // A run being recorded changes: never serve its metrics from the cache. Deleted runs go.
+    std::erase_if(m_cache, [this](const auto &entry) {
+        const log::RunSummary *run = summary(entry.first);
+        return !run || run->status == log::RunStatus::Running;
+    });
+    m_table->setSortingEnabled(false); // rows keep their index while they are filled
+    for (const log::RunSummary &run : m_runs) {
+        const int row = m_model->rowCount();
+        m_model->insertRow(row);
+        fillRow(row, run);
+        if (m_cache.contains(run.id))
+            showMetrics(run.id);
+        else
+            m_pending.push_back(run.id);
+    }
+    m_table->setSortingEnabled(true);
+    m_status->setText((m_runs.size() == 1 ? tr("1 run in %1") : tr("%1 runs in %2").arg(m_runs.size()))
+                          .arg(QDir::toNativeSeparators(m_path)));
+    selectRuns(selected);
+    updateSelection();
+    if (!m_pending.empty())
+        m_computeTimer->start();
+}
+
+void RunsBrowser::fillRow(int row, const log::RunSummary &run)
+{
+    auto *id = cell(QString::number(run.id), run.id);
+    id->setData(run.id, kRunIdRole);
+    id->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    m_model->setItem(row, RunId, id);
+    const QDateTime started = run.info.startedAt.toUTC();
+    m_model->setItem(row, Started, cell(started.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")), started));
+    m_model->setItem(row, Mission, cell(run.info.missionName, run.info.missionName));
+    auto *status = cell(QString::fromLatin1(log::runStatusName(run.status)), static_cast<int>(run.status));
+    if (run.status == log::RunStatus::Running)
+        status->setForeground(QColor(43, 108, 176));
+    else if (run.status == log::RunStatus::Aborted)
+        status->setForeground(QColor(192, 86, 33));
+    m_model->setItem(row, Status, status);
+    for (int c = Duration; c < ColumnCount; ++c) {
+        auto *pending = cell(QStringLiteral("…"), -1.0);
+        pending->setToolTip(tr("Computing the metrics…"));
+        m_model->setItem(row, c, pending);
+    }
+}
+
+int RunsBrowser::rowOf(qint64 runId) const
+{
+    for (int row = 0; row < m_model->rowCount(); ++row) {
+        if (m_model->item(row, RunId)->data(kRunIdRole).toLongLong() == runId)
+            return row;
+    }
+    return -1;
+}
+
+void RunsBrowser::showMetrics(qint64 runId)
+{
+    const int row = rowOf(runId);
+    const auto found = m_cache.find(runId);
+    if (row < 0 || found == m_cache.end())
+        return;
+    const CachedMetrics &cached = found->second;
+    if (!cached.metrics) {
+        for (int c = Duration; c < ColumnCount; ++c) {
+            auto *none = cell(QStringLiteral("–"), -1.0);
+            none->setToolTip(cached.error);
+            m_model->setItem(row, c, none);
+        }
+        return;
+    }
+    const log::RunMetrics &m = *cached.metrics;
+    const RunMetricsSummary s = RunMetricsSummary::of(m);
+    auto *duration = numberCell(m.duration, 1);
+    duration->setToolTip(runtext::duration(m.duration));
+    m_model->setItem(row, Duration, duration);
+    m_model->setItem(row, Drones, numberCell(static_cast<double>(m.droneCount), 0));
+    auto *tf = numberCell(s.timeToFormation, 2);
+    if (s.episodes == 0)
+        tf->setToolTip(tr("No formation episode in this run"));
+    else if (s.neverFormed)
+        tf->setToolTip(tr("An episode never had every drone within %1 cm").arg(m.settings.formationThreshold * 100.0));
+    else
+        tf->setToolTip(s.episodes == 1 ? tr("1 formation episode") : tr("%1 formation episodes").arg(s.episodes));
+    m_model->setItem(row, TimeToFormation, tf);
+    m_model->setItem(row, MeanDeviation, numberCell(s.meanDeviation, 2, 100.0));
+    auto *closest = numberCell(s.minDistance, 3);
+    if (m.minInterDroneDistance)
+        closest->setToolTip(tr("Drones %1 and %2 at t = %3 s").arg(m.closestPairA).arg(m.closestPairB).arg(m.closestPairTime, 0, 'f', 2));
+    m_model->setItem(row, MinDistance, closest);
+}
+
+void RunsBrowser::computeNext()
+{
+    while (!m_pending.empty()) {
+        const qint64 runId = m_pending.front();
+        m_pending.erase(m_pending.begin());
+        if (m_cache.contains(runId) || !m_reader)
+            continue;
+        Result<log::RunMetrics> computed = log::computeRunMetrics(*m_reader, runId);
+        CachedMetrics entry;
+        if (computed)
+            entry.metrics = std::move(computed).value();
+        else
+            entry.error = computed.error().toString();
+        m_cache[runId] = std::move(entry);
+        showMetrics(runId);
+        const std::vector<qint64> selected = selectedRuns();
+        if (std::find(selected.begin(), selected.end(), runId) != selected.end())
+            updateSelection();
+        emit metricsComputed(runId);
+        break;
+    }
+    if (!m_pending.empty())
+        m_computeTimer->start();
+}
+
+bool RunsBrowser::metricsPending() const { return !m_pending.empty(); }
+
+std::optional<log::RunMetrics> RunsBrowser::metrics(qint64 runId) const
+{
+    const auto found = m_cache.find(runId);
+    return found == m_cache.end() ? std::nullopt : found->second.metrics;
+}
+
+const log::RunSummary *RunsBrowser::summary(qint64 runId) const
+{
+    const auto found = std::find_if(m_runs.begin(), m_runs.end(), [runId](const log::RunSummary &r) { return r.id == runId; });
+    return found == m_runs.end() ? nullptr : &*found;
+}
+
+std::vector<qint64> RunsBrowser::selectedRuns() const
+{
+    std::vector<qint64> ids;
+    for (const QModelIndex &index : m_table->selectionModel()->selectedRows(RunId))
+        ids.push_back(m_sorted->data(index, kRunIdRole).toLongLong());
+    std::sort(ids.begin(), ids.end());
+    return ids;
+}
+
+void RunsBrowser::selectRuns(const std::vector<qint64> &runIds)
+{
+    QItemSelection selection;
+    for (const qint64 id : runIds) {
+        const int row = rowOf(id);
+        if (row < 0)
+            continue;
+        const QModelIndex index = m_sorted->mapFromSource(m_model->index(row, RunId));
+        selection.select(index, index);
+    }
+    m_table->selectionModel()->select(selection, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+}
+
+void RunsBrowser::updateSelection()
+{
+    const std::vector<qint64> ids = selectedRuns();
+    std::vector<ComparedRun> compared;
+    for (const qint64 id : ids) {
+        const log::RunSummary *run = summary(id);
+        if (!run)
+            continue;
+        ComparedRun c{*run, std::nullopt, QString()};
+        if (const auto found = m_cache.find(id); found != m_cache.end()) {
+            c.metrics = found->second.metrics;
+            c.metricsError = found->second.metrics ? QString() : found->second.error;
+        }
+        compared.push_back(std::move(c));
+    }
+    showComparison(*m_compare, compared);
+
+    const bool one = ids.size() == 1;
+    m_report->setEnabled(one);
+    m_report->setToolTip(one ? tr("Write the run's report (HTML) and open it") : tr("Select one run"));
+    m_compareReport->setEnabled(ids.size() >= 2);
+    m_compareReport->setToolTip(ids.size() >= 2 ? tr("One report comparing the selected runs") : tr("Select two or more runs"));
+    m_export->setEnabled(one);
+    m_export->setToolTip(one ? tr("One CSV file per table of the run, as swarmstation-cli export writes them")
+                             : tr("Select one run"));
+    const log::RunSummary *run = one ? summary(ids.front()) : nullptr;
+    const bool running = run && run->status == log::RunStatus::Running;
+    m_delete->setEnabled(one && !running);
+    m_delete->setToolTip(running ? tr("Run %1 is still being recorded; it can be deleted once it has finished").arg(run->id)
+                                 : (one ? tr("Delete the run and all its rows from the store (asks first)") : tr("Select one run")));
+}
+
+Result<QStringList> RunsBrowser::exportRun(qint64 runId, const QString &directory)
+{
+    Result<QStringList> written = RunCsvExporter::exportRun(m_path, runId, directory);
+    if (written) {
+        m_status->setText(tr("Exported run %1 to %2 (%3 files)")
+                              .arg(runId)
+                              .arg(QDir::toNativeSeparators(directory))
+                              .arg(written.value().size()));
+        qCInfo(lcRuns) << "exported run" << runId << "to" << directory;
+    }
+    return written;
+}
+
+Result<QString> RunsBrowser::writeReport(qint64 runId, const std::vector<qint64> &compare)
+{
+    if (!QDir().mkpath(m_reportDirectory))
+        return makeError(m_reportDirectory, QStringLiteral("cannot create the report directory"));
+    QString name = QStringLiteral("run-%1").arg(runId);
+    if (!compare.empty()) {
+        name = QStringLiteral("compare-%1").arg(runId);
+        for (const qint64 other : compare)
+            name += QStringLiteral("-%1").arg(other);
+    }
+    const BusyCursor busy;
+    return report::writeReport(m_path, runId, compare, QDir(m_reportDirectory).filePath(name + QStringLiteral(".html")));
+}
+
+void RunsBrowser::openReport(const Result<QString> &written)
+{
+    if (!written) {
+        qCWarning(lcRuns) << written.error().toString();
+        QMessageBox::warning(this, tr("Report"), written.error().toString());
+        return;
+    }
+    m_status->setText(tr("Report written to %1").arg(QDir::toNativeSeparators(written.value())));
+    emit reportWritten(written.value());
+    if (m_openReports)
+        QDesktopServices::openUrl(QUrl::fromLocalFile(written.value()));
+}
+
+void RunsBrowser::onReport()
+{
+    const std::vector<qint64> ids = selectedRuns();
+    if (ids.size() == 1)
+        openReport(writeReport(ids.front(), {}));
+}
+
+void RunsBrowser::onCompareReport()
+{
+    const std::vector<qint64> ids = selectedRuns();
+    if (ids.size() >= 2)
+        openReport(writeReport(ids.front(), std::vector<qint64>(ids.begin() + 1, ids.end())));
+}
+
+void RunsBrowser::onExport()
+{
+    const std::vector<qint64> ids = selectedRuns();
+    if (ids.size() != 1)
+        return;
+    const QString chosen = m_chooseExportDirectory ? m_chooseExportDirectory() : QString();
+    if (chosen.isEmpty())
+        return;
+    // A folder per run, so exporting several runs into one place keeps them apart.
+    const QString directory = QDir(chosen).filePath(QStringLiteral("run-%1").arg(ids.front()));
+    const QStringList names = RunCsvExporter::fileNames();
+    const bool exists = std::any_of(names.begin(), names.end(),
+                                    [&](const QString &n) { return QFileInfo::exists(QDir(directory).filePath(n)); });
+    if (exists && QMessageBox::question(this, tr("Export CSV"), tr("%1 already holds an export. Replace its files?").arg(directory))
+                      != QMessageBox::Yes)
+        return;
+    if (Result<QStringList> written = exportRun(ids.front(), directory); !written)
+        QMessageBox::warning(this, tr("Export CSV"), written.error().toString());
+}
+
+void RunsBrowser::onDelete()
+{
+    const std::vector<qint64> ids = selectedRuns();
+    const log::RunSummary *run = ids.size() == 1 ? summary(ids.front()) : nullptr;
+    if (!run || run->status == log::RunStatus::Running)
+        return; // the button says why
+    const qint64 runId = run->id;
+    QMessageBox box(QMessageBox::Warning, tr("Delete run %1").arg(runId),
+                    tr("Delete run %1 (%2, started %3 UTC, %4) from %5?\n\nIts samples, timing, events, radio packets and "
+                       "telemetry are removed. This cannot be undone.")
+                        .arg(runId)
+                        .arg(run->info.missionName, run->info.startedAt.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm")),
+                             QString::fromLatin1(log::runStatusName(run->status)), QDir::toNativeSeparators(m_path)),
+                    QMessageBox::NoButton, this);
+    box.setObjectName(QStringLiteral("deleteConfirmation"));
+    QPushButton *confirm = box.addButton(tr("Delete run %1").arg(runId), QMessageBox::DestructiveRole);
+    confirm->setObjectName(QStringLiteral("confirmDeleteButton"));
+    QPushButton *cancel = box.addButton(QMessageBox::Cancel);
+    box.setDefaultButton(cancel);
+    box.exec();
+    if (box.clickedButton() != confirm)
+        return;
+
+    m_reader.reset(); // reopened by refresh(); no statement of ours spans the delete
+    Result<qint64> deleted = RunDeleter::deleteRun(m_path, runId);
+    if (!deleted) {
+        qCWarning(lcRuns) << deleted.error().toString();
+        QMessageBox::warning(this, tr("Delete run %1").arg(runId), deleted.error().toString());
+    } else {
+        qCInfo(lcRuns) << "deleted run" << runId << "(" << deleted.value() << "rows)";
+        m_cache.erase(runId);
+        emit runDeleted(runId);
+    }
+    refresh();
+    if (deleted)
+        m_status->setText(tr("Deleted run %1 (%2 rows).").arg(runId).arg(deleted.value()) + QLatin1Char(' ') + m_status->text());
+}
+
+} // namespace swarm::ui
