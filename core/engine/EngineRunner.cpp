@@ -2,9 +2,37 @@
 
 #include <QLoggingCategory>
 
+#include <pthread.h>
+#include <sched.h>
+#include <sys/prctl.h>
+
+#include <cstring>
+
 namespace swarm::engine {
 
 Q_DECLARE_LOGGING_CATEGORY(lcEngine)
+
+namespace {
+
+/// The last stretch before a tick is waited out by spinning: a sleeping thread wakes up late by
+/// the scheduler's latency (tens to hundreds of microseconds), a spinning one does not.
+constexpr auto kSpin = std::chrono::microseconds(300);
+
+/// Asks for what a 100 Hz loop needs from Linux: 1 ns timer slack (the default 50 us delays
+/// every wake-up) and, where the user may (CAP_SYS_NICE or an rtprio limit), SCHED_FIFO so a
+/// compiler or a browser on the same core cannot delay a tick. Without it the loop still runs;
+/// its jitter then depends on the machine's load.
+void prepareRealTimeThread()
+{
+    (void)prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
+    sched_param priority{};
+    priority.sched_priority = 10;
+    if (const int error = pthread_setschedparam(pthread_self(), SCHED_FIFO, &priority); error != 0)
+        qCInfo(lcEngine) << "engine thread runs without real-time priority (" << strerror(error)
+                         << "); loop jitter depends on the load";
+}
+
+} // namespace
 
 EngineRunner::EngineRunner(SwarmEngine &engine, CatchUp catchUp) : m_engine(engine), m_catchUp(std::move(catchUp)) {}
 
@@ -47,10 +75,13 @@ void EngineRunner::realTimeLoop(AfterTick afterTick)
     using Clock = std::chrono::steady_clock;
     const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(m_engine.settings().controlPeriod));
     const double offset = static_cast<double>(m_ticks) * m_engine.settings().controlPeriod; // resume after a virtual part
+    prepareRealTimeThread();
     const Clock::time_point start = Clock::now();
     for (std::int64_t k = 0; !m_stop.load(std::memory_order_acquire); ++k) {
         const Clock::time_point due = start + k * period;
-        std::this_thread::sleep_until(due);
+        std::this_thread::sleep_until(due - kSpin);
+        while (Clock::now() < due) {
+        }
         const Clock::time_point now = Clock::now();
         if (now - due > period) {
             // Late by more than a period (descheduled): count it and drop the missed ticks
