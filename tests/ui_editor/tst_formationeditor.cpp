@@ -129,6 +129,22 @@ private slots:
         QVERIFY(anyContains(messages(*m_editor), QStringLiteral("Valid: 4 slots")));
     }
 
+    void theSwarmSizeSetsUpAFreshDocument()
+    {
+        formation::FormationSpec line;
+        line.shape = formation::Shape::builtIn(ShapeKind::Line, 0.6);
+        m_editor->setFormation(line);
+        m_editor->setDroneCount(6);
+        QCOMPARE(m_editor->droneCount(), 6);
+        QCOMPARE(positions().size(), std::size_t{6});
+        QVERIFY(!m_editor->undoStack()->canUndo()); // set-up, not an edit
+        typeInto("spacing", QStringLiteral("0.7"));
+        m_editor->setDroneCount(5); // with a history it is an edit like any other
+        QCOMPARE(m_editor->undoStack()->count(), 2);
+        m_editor->undoStack()->undo();
+        QCOMPARE(m_editor->droneCount(), 6);
+    }
+
     void addSlotAppendsACustomSlotAndKeepsTheOthers()
     {
         const auto before = positions();

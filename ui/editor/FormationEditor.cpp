@@ -254,7 +254,13 @@ void FormationEditor::setFormation(const formation::FormationSpec &spec)
 
 void FormationEditor::setDroneCount(int count)
 {
-    if (count != m_draft.droneCount)
+    if (count == m_draft.droneCount)
+        return;
+    // Sizing a fresh document (setFormation, then the swarm's size) is part of setting it up,
+    // not an edit the operator could undo into a formation for the wrong swarm.
+    if (m_undo->count() == 0)
+        showDraft(edits::withDroneCount(m_draft, count));
+    else
         edit(edits::withDroneCount(m_draft, count), tr("Swarm of %1 drones").arg(count));
 }
 

@@ -46,7 +46,7 @@ public:
     /// A new document: the undo history is cleared. A custom shape brings its own drone count.
     void setFormation(const formation::FormationSpec &spec);
     formation::FormationSpec formation() const { return m_draft.spec; }
-    /// The swarm size; an undoable edit when it changes the draft.
+    /// The swarm size: part of a fresh document (no undo history yet), else an undoable edit.
     void setDroneCount(int count);
     int droneCount() const { return m_draft.droneCount; }
     /// Names used in formation files for drones 0..n-1 (default cf1..cfN, as the built-in mission).
