@@ -229,7 +229,11 @@ void FormationCanvas::paintGeofence(QPainter &painter) const
     painter.setBrush(Qt::NoBrush);
     painter.drawRect(box);
     painter.setFont(QFont(painter.font().family(), std::max(font().pointSize() - 1, 7)));
-    painter.drawText(box.topLeft() + QPointF(4.0, 13.0), tr("geofence"));
+    // Labelled along its left edge when that is in view, at the bottom (clear of the axis
+    // labels, which sit top left and bottom right).
+    const QRectF plot = plotRect();
+    if (box.left() >= plot.left() && box.left() < plot.right() - 60.0)
+        painter.drawText(QPointF(box.left() + 4.0, std::min(box.bottom(), plot.bottom()) - 16.0), tr("geofence"));
     painter.restore();
 }
 
