@@ -1,0 +1,16 @@
+# The live scene of the main window (issue 5, "Scene view"): top and side views of the swarm
+# drawn with QCustomPlot. DroneStyle (the drone palette and flight-state colours) is shared
+# with the live plots.
+add_library(swarm_ui_scene STATIC
+    DroneStyle.h DroneStyle.cpp
+    TrailBuffer.h TrailBuffer.cpp
+    SceneModel.h SceneModel.cpp
+    SceneProjection.h SceneProjection.cpp
+    SceneLegend.h SceneLegend.cpp
+    SceneLayout.h SceneLayout.cpp
+    SceneView.h SceneView.cpp)
+add_library(swarm::ui_scene ALIAS swarm_ui_scene)
+target_include_directories(swarm_ui_scene PUBLIC ${PROJECT_SOURCE_DIR}/ui)
+target_link_libraries(swarm_ui_scene
+    PUBLIC swarm::engine swarm::formation Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6
+    PRIVATE swarm::compile_options)

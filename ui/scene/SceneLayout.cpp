@@ -1,0 +1,176 @@
+#include "scene/SceneLayout.h"
+
+#include "scene/DroneStyle.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace swarm::ui {
+
+namespace {
+
+/// Pixels the layout spends outside the data in each direction (axis labels, tick labels,
+/// titles): enough to choose the arrangement, which is all this is used for.
+constexpr double kAxisPixels = 60.0;
+constexpr double kTitlePixels = 22.0;
+constexpr double kLegendPixels = 60.0;
+/// Grid lines at least this far apart.
+constexpr double kMinTickPixels = 45.0;
+
+bool sameRange(const QCPRange &a, const QCPRange &b)
+{
+    const double tolerance = 1e-9 * std::max(1.0, b.size());
+    return std::abs(a.lower - b.lower) <= tolerance && std::abs(a.upper - b.upper) <= tolerance;
+}
+
+QCPTextElement *title(QCustomPlot &plot, const QString &text)
+{
+    auto *t = new QCPTextElement(&plot, text, titleFont());
+    t->setTextColor(QColor(0x30, 0x30, 0x30));
+    t->setMargins(QMargins(0, 4, 0, 0));
+    return t;
+}
+
+} // namespace
+
+SceneLayout::SceneLayout(QCustomPlot &plot, QCPAxisRect *top, QCPAxisRect *side, QCPLegend *legend)
+    : m_plot(plot), m_top(top), m_side(side), m_legend(legend), m_left(new QCPLayoutGrid),
+      m_right(new QCPLayoutGrid), m_filler(new QCPLayoutElement(&plot)), m_ticker(new QCPAxisTickerFixed)
+{
+    m_topTitle = title(plot, QStringLiteral("Top view (x–y, from above)"));
+    m_sideTitle = title(plot, QStringLiteral("Side view (x–z, looking along +y)"));
+    m_legend->setMargins(QMargins(10, 2, 10, 6));
+    for (QCPLayoutGrid *grid : {plot.plotLayout(), m_left, m_right})
+        grid->setRowSpacing(0);
+
+    auto *margins = new QCPMarginGroup(&plot);
+    for (QCPAxisRect *rect : {m_top, m_side}) {
+        rect->setupFullAxesBox(true);
+        rect->setMarginGroup(QCP::msAll, margins);
+        for (QCPAxis *axis : rect->axes()) {
+            axis->setTicker(m_ticker);
+            axis->setTickLabelFont(tickFont());
+            axis->setLabelFont(labelFont());
+            axis->grid()->setPen(QPen(QColor(0xdd, 0xdd, 0xdd), 1.0));
+            axis->grid()->setZeroLinePen(QPen(QColor(0xb0, 0xb0, 0xb0), 1.0));
+        }
+        rect->axis(QCPAxis::atBottom)->setLabel(QStringLiteral("x [m]"));
+    }
+    m_top->axis(QCPAxis::atLeft)->setLabel(QStringLiteral("y [m]"));
+    m_side->axis(QCPAxis::atLeft)->setLabel(QStringLiteral("z [m]"));
+    place(Arrangement::Stacked);
+}
+
+void SceneLayout::arrange(QSize size, const Eigen::AlignedBox3d &view)
+{
+    const Eigen::Vector3d extent = view.sizes().cwiseMax(Eigen::Vector3d::Constant(0.1));
+    const double w = std::max(1.0, size.width() - kAxisPixels);
+    const double h = std::max(1.0, size.height() - kTitlePixels - kAxisPixels);
+    // Pixels per metre of each arrangement: stacked shares the height between y and z (and
+    // the legend), side by side shares the width between two x extents.
+    const double stacked = std::min(w / extent.x(), (h - kTitlePixels - kAxisPixels - kLegendPixels) / (extent.y() + extent.z()));
+    const double sideBySide = std::min((w - kAxisPixels) / (2.0 * extent.x()), h / extent.y());
+    const Arrangement wanted = sideBySide > stacked ? Arrangement::SideBySide : Arrangement::Stacked;
+    if (!m_placed || wanted != m_arrangement)
+        place(wanted);
+
+    // Heights in proportion to the extents shown, so equal aspect wastes little space; the
+    // titles and the legend are as tall as their text (tiny stretch, bounded by their size).
+    constexpr double kText = 0.001;
+    if (m_arrangement == Arrangement::Stacked) {
+        m_plot.plotLayout()->setRowStretchFactors({kText, extent.y(), kText, extent.z(), kText});
+        m_legend->setWrap(std::max(1, size.width() / 215));
+    } else {
+        m_right->setRowStretchFactors({kText, extent.z(), kText, std::max(0.05, extent.y() - extent.z())});
+        m_legend->setWrap(std::max(1, size.width() / 2 / 215));
+    }
+}
+
+void SceneLayout::place(Arrangement arrangement)
+{
+    const std::array<QCPLayoutElement *, 8> all = {m_topTitle, m_top, m_sideTitle, m_side, m_legend, m_filler, m_left, m_right};
+    for (QCPLayoutElement *e : all) {
+        if (e->layout())
+            e->layout()->take(e);
+    }
+    for (QCPLayoutGrid *grid : {m_plot.plotLayout(), m_left, m_right})
+        grid->simplify();
+    QCPLayoutGrid *root = m_plot.plotLayout();
+    if (arrangement == Arrangement::Stacked) {
+        root->addElement(0, 0, m_topTitle);
+        root->addElement(1, 0, m_top);
+        root->addElement(2, 0, m_sideTitle);
+        root->addElement(3, 0, m_side);
+        root->addElement(4, 0, m_legend);
+        root->setColumnStretchFactors({1.0});
+    } else {
+        // The columns join the plot first, so what they adopt learns its parent plot.
+        root->addElement(0, 0, m_left);
+        root->addElement(0, 1, m_right);
+        m_left->addElement(0, 0, m_topTitle);
+        m_left->addElement(1, 0, m_top);
+        m_left->setRowStretchFactors({0.001, 1.0});
+        m_right->addElement(0, 0, m_sideTitle);
+        m_right->addElement(1, 0, m_side);
+        m_right->addElement(2, 0, m_legend);
+        m_right->addElement(3, 0, m_filler);
+        root->setRowStretchFactors({1.0});
+        root->setColumnStretchFactors({1.0, 1.0});
+    }
+    m_arrangement = arrangement;
+    m_placed = true;
+}
+
+void SceneLayout::fitRanges(const Eigen::AlignedBox3d &view)
+{
+    const Eigen::Vector3d centre = view.center();
+    const Eigen::Vector3d extent = view.sizes().cwiseMax(Eigen::Vector3d::Constant(0.1));
+    const struct
+    {
+        QCPAxisRect *rect;
+        double vertical; ///< world extent on the rect's vertical axis
+        double middle;
+    } views[] = {{m_top, extent.y(), centre.y()}, {m_side, extent.z(), centre.z()}};
+
+    double scale = 0.0; // metres per pixel: the largest any view needs
+    for (const auto &v : views) {
+        const double w = std::max(1, v.rect->width());
+        const double h = std::max(1, v.rect->height());
+        scale = std::max({scale, extent.x() / w, v.vertical / h});
+    }
+    bool moved = false;
+    for (const auto &v : views) {
+        const double halfW = 0.5 * scale * v.rect->width();
+        const double halfH = 0.5 * scale * v.rect->height();
+        const QCPRange x(centre.x() - halfW, centre.x() + halfW);
+        const QCPRange y(v.middle - halfH, v.middle + halfH);
+        QCPAxis *bottom = v.rect->axis(QCPAxis::atBottom);
+        QCPAxis *left = v.rect->axis(QCPAxis::atLeft);
+        moved = moved || !sameRange(bottom->range(), x) || !sameRange(left->range(), y);
+        bottom->setRange(x);
+        left->setRange(y);
+    }
+    m_metresPerPixel = scale;
+
+    // One tick step for all four axes, so the grid is made of squares.
+    double step = 5.0;
+    for (double s : {0.1, 0.2, 0.25, 0.5, 1.0, 2.0, 5.0}) {
+        if (s / scale >= kMinTickPixels) {
+            step = s;
+            break;
+        }
+    }
+    moved = moved || step != m_ticker->tickStep();
+    m_ticker->setTickStep(step);
+    if (!moved)
+        return;
+    // The layout pass has already placed the ticks for the old ranges: place them again for
+    // this frame, and lay out once more next time round, since tick labels of another width
+    // change the margins. Steady ranges queue nothing.
+    for (QCPAxisRect *rect : {m_top, m_side})
+        rect->update(QCPLayoutElement::upPreparation);
+    m_plot.replot(QCustomPlot::rpQueuedReplot);
+}
+
+} // namespace swarm::ui
