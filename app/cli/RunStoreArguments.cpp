@@ -1,25 +1,25 @@
 #include "RunStoreArguments.h"
 
 #include "CliSupport.h"
+#include "session/RunStoreLocation.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>
-#include <QStandardPaths>
 #include <QTextStream>
 
 namespace swarm::cli {
 
 QString defaultRunStorePath()
 {
-    return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/runs.db");
+    return session::defaultRunStorePath();
 }
 
 QCommandLineOption runStoreOption()
 {
     const QString path = defaultRunStorePath();
     return QCommandLineOption(QStringLiteral("db"),
-                              QStringLiteral("Run store file to read. Default: %1 (QStandardPaths::AppDataLocation "
-                                             "+ /runs.db), where `simulate` records its runs.")
+                              QStringLiteral("Run store file to read. Default: %1 (shared with the GUI; "
+                                             "$XDG_DATA_HOME moves it), where `simulate` records its runs.")
                                   .arg(path),
                               QStringLiteral("FILE"), path);
 }

@@ -14,7 +14,7 @@
 
 namespace swarm::cli {
 
-/// QStandardPaths::AppDataLocation + "/runs.db": where `simulate` records its runs.
+/// session::defaultRunStorePath(): where `simulate` and the GUI record their runs.
 QString defaultRunStorePath();
 
 /// --db FILE, defaulting to defaultRunStorePath().

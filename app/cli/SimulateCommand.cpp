@@ -367,7 +367,7 @@ int runSimulate(const QStringList &arguments)
         QStringLiteral("Mission file (docs/missions.md). Default: the built-in default mission (resources/missions/default.json)."),
         QStringLiteral("FILE"));
     const QCommandLineOption dbOption(QStringLiteral("db"),
-        QStringLiteral("Run store file to record into, created (with its folder) if missing. Default: %1 (QStandardPaths::AppDataLocation + /runs.db).")
+        QStringLiteral("Run store file to record into, created (with its folder) if missing. Default: %1 (shared with the GUI; $XDG_DATA_HOME moves it).")
             .arg(defaultRunStorePath()),
         QStringLiteral("FILE"), defaultRunStorePath());
     const QCommandLineOption realTimeOption(QStringLiteral("realtime"), QStringLiteral("Pace the flight with the wall clock (the engine's own thread)."));

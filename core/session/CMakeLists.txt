@@ -5,7 +5,8 @@ add_library(swarm_session STATIC
     EngineConfiguration.h EngineConfiguration.cpp
     RunRecorder.h RunRecorder.cpp
     MissionScript.h MissionScript.cpp
-    SimulatedSession.h SimulatedSession.cpp)
+    SimulatedSession.h SimulatedSession.cpp
+    RunStoreLocation.h RunStoreLocation.cpp)
 add_library(swarm::session ALIAS swarm_session)
 target_include_directories(swarm_session PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_compile_definitions(swarm_session PRIVATE SWARM_VERSION="${PROJECT_VERSION}")

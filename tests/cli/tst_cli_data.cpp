@@ -334,8 +334,8 @@ void TestCliData::errors_data()
         << noFile << QStringLiteral("{dir}/out-missing");
     QTest::newRow("runs: default store missing")
         << QStringList{QStringLiteral("runs")}
-        << QStringLiteral("{dir}/xdg/swarmstation-cli/runs.db: no such run store file (give one with --db)")
-        << QStringLiteral("{dir}/xdg/swarmstation-cli/runs.db");
+        << QStringLiteral("{dir}/xdg/swarmstation/runs.db: no such run store file (give one with --db)")
+        << QStringLiteral("{dir}/xdg/swarmstation/runs.db");
     QTest::newRow("runs: not a run store")
         << QStringList{QStringLiteral("runs"), QStringLiteral("--db"), QStringLiteral("{dir}/not-a-store.txt")}
         << QStringLiteral("{dir}/not-a-store.txt: *") << QString();

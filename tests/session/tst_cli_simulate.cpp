@@ -196,8 +196,8 @@ void TestCliSimulate::summaryIntoTheDefaultStore()
     const QRegularExpressionMatch m = recorded.match(r.out);
     QVERIFY2(m.hasMatch(), qPrintable(r.out));
     const QString db = m.captured(2);
-    // QStandardPaths::AppDataLocation under the test's XDG_DATA_HOME, created by the first run.
-    QVERIFY2(db.startsWith(path(QStringLiteral("xdg")) + QLatin1Char('/')) && db.endsWith(QStringLiteral("/runs.db")), qPrintable(db));
+    // session::defaultRunStorePath() under the test's XDG_DATA_HOME, created by the first run.
+    QVERIFY2(db == path(QStringLiteral("xdg/swarmstation/runs.db")), qPrintable(db));
     QVERIFY(QFileInfo(db).isFile());
     for (const char *line : {"Mission \"default\": 4 drones, virtual time, seed 1", "Final states: cf1 landed, cf2 landed, cf3 landed, cf4 landed",
                              "T_f", "mean dev", "in formation", "Closest approach: 0.", "Controller step: median", "Loop period: p99 jitter",

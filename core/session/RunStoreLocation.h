@@ -1,0 +1,12 @@
+#pragma once
+
+#include <QString>
+
+namespace swarm::session {
+
+/// Where the run store lives unless a file is given: one per user, shared by the GUI and the CLI
+/// (QStandardPaths::GenericDataLocation + "/swarmstation/runs.db", e.g.
+/// ~/.local/share/swarmstation/runs.db; $XDG_DATA_HOME moves it).
+QString defaultRunStorePath();
+
+} // namespace swarm::session
