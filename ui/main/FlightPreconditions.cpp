@@ -43,7 +43,7 @@ QString FlightPreconditions::stateSummary() const
         ++counts[static_cast<int>(d.state)];
     QStringList parts;
     for (const auto &[state, count] : counts)
-        parts << QStringLiteral("%1 %2").arg(count).arg(flightStateLabel(static_cast<S>(state)).toLower());
+        parts << QStringLiteral("%1 %2").arg(count).arg(stateCellText(static_cast<S>(state)).toLower());
     return parts.isEmpty() ? QStringLiteral("no drones") : parts.join(QStringLiteral(", "));
 }
 

@@ -2,7 +2,7 @@
 
 namespace swarm::ui {
 
-QString flightStateLabel(engine::FlightState state)
+QString stateCellText(engine::FlightState state)
 {
     using S = engine::FlightState;
     switch (state) {
@@ -20,7 +20,7 @@ QString flightStateLabel(engine::FlightState state)
     return QStringLiteral("unknown");
 }
 
-QColor flightStateColour(engine::FlightState state)
+QColor stateCellColour(engine::FlightState state)
 {
     using S = engine::FlightState;
     switch (state) {

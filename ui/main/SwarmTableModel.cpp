@@ -98,7 +98,7 @@ QVariant SwarmTableModel::display(int row, int column) const
     const engine::DroneTelemetry &tm = m_snapshot.telemetry[r];
     switch (column) {
     case Name: return m_drones[r].name;
-    case State: return flightStateLabel(d.state);
+    case State: return stateCellText(d.state);
     case Battery: return knownVoltage(tm.batteryVoltage) ? QStringLiteral("%1 V").arg(tm.batteryVoltage, 0, 'f', 2) : QStringLiteral("–");
     case Link: return d.state == engine::FlightState::Idle ? QStringLiteral("–") : QStringLiteral("%1 %").arg(tm.linkQuality, 0, 'f', 0);
     case Tracked: return d.tracked ? QStringLiteral("yes") : QStringLiteral("NO");
@@ -118,7 +118,7 @@ QVariant SwarmTableModel::background(int row, int column) const
     const engine::DroneSample &d = m_snapshot.drones[r];
     const engine::DroneTelemetry &tm = m_snapshot.telemetry[r];
     switch (column) {
-    case State: return QBrush(flightStateColour(d.state));
+    case State: return QBrush(stateCellColour(d.state));
     case Battery:
         if (!knownVoltage(tm.batteryVoltage))
             return {};
