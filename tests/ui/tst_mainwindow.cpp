@@ -9,6 +9,10 @@
 #include "main/MainWindow.h"
 #include "main/SessionController.h"
 #include "main/SwarmTableModel.h"
+#include "main/Workspace.h"
+#include "plots/LivePlots.h"
+#include "runs/RunsBrowser.h"
+#include "scene/SceneView.h"
 #include "settings/ControllerSettingsDialog.h"
 
 #include <QAbstractButton>
@@ -27,6 +31,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+
+#include <qcustomplot.h>
 
 #include <memory>
 
@@ -249,6 +255,18 @@ void TestMainWindow::fliesTheDefaultMissionAndRecordsIt()
         QCOMPARE(s.cell(row, ui::SwarmTableModel::State), QStringLiteral("in formation"));
     }
 
+    // The workspace's views are fed: the scene shows the drones where the engine has them, the
+    // live plots have the flight so far.
+    auto *workspace = s.window->findChild<ui::Workspace *>();
+    QVERIFY(workspace);
+    QCOMPARE(workspace->scene()->model().droneCount(), 4);
+    for (int i = 0; i < 4; ++i) {
+        const ui::SceneDrone &drone = workspace->scene()->model().drone(i);
+        QCOMPARE(drone.state, FlightState::InFormation);
+        QVERIFY((drone.position - s.controller->snapshot().drones[static_cast<std::size_t>(i)].estimate.position).norm() < 0.05);
+    }
+    QVERIFY(workspace->plots()->graph(ui::PlotSeries::PositionZ, 0)->dataCount() > 100);
+
     // The move pad's key: the formation's reference point moves 0.1 m along +x.
     const auto centroidX = [&] {
         double x = 0.0;
@@ -283,6 +301,13 @@ void TestMainWindow::fliesTheDefaultMissionAndRecordsIt()
     QVERIFY2(*episode.timeToFormation <= 6.0, qPrintable(QString::number(*episode.timeToFormation)));
     QVERIFY2(episode.meanDeviation < 0.02, qPrintable(QString::number(episode.meanDeviation)));
     QCOMPARE(metrics->safetyEvents, 0);
+
+    // The runs browser lists the finished run with the same metrics.
+    ui::RunsBrowser *runs = workspace->runs();
+    QCOMPARE(runs->database(), db());
+    QTRY_VERIFY_WITH_TIMEOUT(runs->metrics(run).has_value(), 10000);
+    QCOMPARE(runs->metrics(run)->episodes.front().timeToFormation, episode.timeToFormation);
+    QCOMPARE(runs->metrics(run)->episodes.front().meanDeviation, episode.meanDeviation);
 }
 
 void TestMainWindow::emergencyStop_data()

@@ -21,5 +21,5 @@ add_library(swarm::ui_main ALIAS swarm_ui_main)
 target_include_directories(swarm_ui_main PUBLIC ${PROJECT_SOURCE_DIR}/ui)
 target_link_libraries(swarm_ui_main
     PUBLIC swarm::session swarm::engine swarm::mission Qt6::Widgets
-    PRIVATE swarm::ui_editor swarm::ui_settings
+    PRIVATE swarm::ui_scene swarm::ui_plots swarm::ui_editor swarm::ui_settings swarm::ui_runs
     PRIVATE swarm::compile_options)

@@ -1,5 +1,7 @@
 #include "main/FlightStateStyle.h"
 
+#include "scene/DroneStyle.h"
+
 namespace swarm::ui {
 
 QString stateCellText(engine::FlightState state)
@@ -22,20 +24,11 @@ QString stateCellText(engine::FlightState state)
 
 QColor stateCellColour(engine::FlightState state)
 {
-    using S = engine::FlightState;
-    switch (state) {
-    case S::Idle: return QColor(0xe0, 0xe0, 0xe0);
-    case S::Connecting: return QColor(0xff, 0xf1, 0xb8);
-    case S::Ready:
-    case S::Landed: return QColor(0xd6, 0xea, 0xf8);
-    case S::TakingOff:
-    case S::Landing: return QColor(0xae, 0xd6, 0xf1);
-    case S::Hovering: return QColor(0xc8, 0xe6, 0xc9);
-    case S::InFormation: return QColor(0x81, 0xc7, 0x84);
-    case S::Emergency:
-    case S::Lost: return QColor(0xef, 0x9a, 0x9a);
-    }
-    return QColor(Qt::white);
+    // The scene's marker colour of the state, lightened so black text stays readable on it: a
+    // drone's state has one colour in the table, the scene, the plots and the report.
+    const QColor marker = flightStateColor(state);
+    const auto lighten = [](int channel) { return static_cast<int>(0.55 * channel + 0.45 * 255.0); };
+    return QColor(lighten(marker.red()), lighten(marker.green()), lighten(marker.blue()));
 }
 
 } // namespace swarm::ui

@@ -7,9 +7,9 @@
 
 namespace swarm::ui {
 
-/// How a flight state reads on screen: words an operator uses ("in formation", not
-/// "in_formation") and one background colour per kind of state, so the swarm table shows the
-/// state at a glance: grey on the ground, blue climbing or landing, green flying, red stopped.
+/// How a flight state reads in the swarm table: words an operator uses ("in formation", not
+/// "in_formation"; the stops in capitals) on the state's colour from the scene (DroneStyle),
+/// lightened for text, so the table shows the state at a glance.
 QString stateCellText(engine::FlightState state);
 QColor stateCellColour(engine::FlightState state);
 

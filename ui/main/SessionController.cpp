@@ -1,10 +1,10 @@
 #include "main/SessionController.h"
 
 #include "main/UiLogging.h"
+#include "session/RunStoreLocation.h"
 
 #include <QDir>
 #include <QFileInfo>
-#include <QStandardPaths>
 
 namespace swarm::ui {
 
@@ -29,7 +29,7 @@ SessionController::~SessionController()
 
 QString SessionController::defaultDatabasePath()
 {
-    return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/runs.db");
+    return session::defaultRunStorePath();
 }
 
 QString SessionController::databasePath() const

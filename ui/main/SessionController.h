@@ -42,7 +42,8 @@ public:
     explicit SessionController(SessionControllerOptions options = {}, QObject *parent = nullptr);
     ~SessionController() override;
 
-    /// QStandardPaths::AppDataLocation + "/runs.db", the store the CLI's `simulate` writes too.
+    /// The run store shared with the CLI (session::defaultRunStorePath, e.g.
+    /// ~/.local/share/swarmstation/runs.db).
     static QString defaultDatabasePath();
 
     /// Finishes the current session (if any) and starts one of `mission`. On error the previous
