@@ -24,6 +24,8 @@
 #include <QStatusBar>
 #include <QVBoxLayout>
 
+#include <algorithm>
+
 namespace swarm::ui {
 
 MainWindow::MainWindow(SessionController &controller, QWidget *parent)
@@ -69,7 +71,8 @@ MainWindow::MainWindow(SessionController &controller, QWidget *parent)
     for (QAction *action : m_actions->all())
         addAction(action);
 
-    if (!windowSettings::restore(*this, *m_splitter))
+    m_firstStart = !windowSettings::restore(*this, *m_splitter);
+    if (m_firstStart)
         windowSettings::applyFirstStartGeometry(*this);
     m_flightControls->takeOffHeight()->setValue(windowSettings::takeOffHeight(m_actions->takeOffHeight()));
     statusBar()->showMessage(QStringLiteral("Simulated swarm. Space or Esc: emergency stop."));
@@ -109,7 +112,6 @@ void MainWindow::createDocks()
     m_eventDock->setObjectName(QStringLiteral("eventLogDock"));
     m_eventDock->setWidget(m_eventLog);
     addDockWidget(Qt::BottomDockWidgetArea, m_eventDock);
-    resizeDocks({m_eventDock}, {190}, Qt::Vertical);
 }
 
 void MainWindow::wireSession()
@@ -186,6 +188,19 @@ void MainWindow::showError(const QString &title, const QString &text)
     QMessageBox box(QMessageBox::Warning, title, text, QMessageBox::Ok, this);
     box.setObjectName(QStringLiteral("errorMessageBox"));
     box.exec();
+}
+
+void MainWindow::showEvent(QShowEvent *event)
+{
+    QMainWindow::showEvent(event);
+    if (!m_firstStart)
+        return;
+    m_firstStart = false;
+    // First start, at the size the window really got: the event log takes a fifth of the height
+    // (a 1280 x 800 screen keeps room for the scene), the swarm table what shows every drone,
+    // the workspace the rest.
+    resizeDocks({m_eventDock}, {std::clamp(height() / 5, 120, 220)}, Qt::Vertical);
+    m_splitter->setSizes({m_splitter->height(), 0});
 }
 
 void MainWindow::closeEvent(QCloseEvent *event)

@@ -46,6 +46,7 @@ public:
 
 protected:
     void closeEvent(QCloseEvent *event) override;
+    void showEvent(QShowEvent *event) override;
 
 private:
     QWidget *createTopBar();
@@ -73,6 +74,7 @@ private:
     QDockWidget *m_flightDock = nullptr;
     QDockWidget *m_eventDock = nullptr;
     QAction *m_settingsAction = nullptr;
+    bool m_firstStart = false; ///< nothing saved: size the docks for the screen when first shown
 };
 
 } // namespace swarm::ui
