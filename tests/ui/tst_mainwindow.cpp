@@ -17,6 +17,7 @@
 
 #include <QAbstractButton>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QApplication>
 #include <QFile>
@@ -194,6 +195,24 @@ void TestMainWindow::buttonsSayWhyTheyAreOff()
     CLICK(s, "connectButton");
     WAIT_ALL(s, FlightState::Ready, 5000);
     QTRY_VERIFY(s.find("takeOffButton")->isEnabled());
+
+    // The event log: every event, narrowed by kind and by text.
+    auto *events = s.find<QTableView>("eventTable");
+    auto *kind = s.find<QComboBox>("eventKindCombo");
+    auto *filter = s.find<QLineEdit>("eventFilterEdit");
+    QVERIFY(events && kind && filter);
+    const int all = events->model()->rowCount();
+    QVERIFY(all >= 9); // connect, then connecting and ready for each drone
+    kind->setCurrentIndex(kind->findData(QStringLiteral("state")));
+    QCOMPARE(events->model()->rowCount(), 8);
+    for (int row = 0; row < 8; ++row)
+        QVERIFY(events->model()->index(row, 2).data().toString().startsWith(QStringLiteral("state.")));
+    filter->setText(QStringLiteral("cf2"));
+    QCOMPARE(events->model()->rowCount(), 2);
+    kind->setCurrentIndex(0);
+    filter->clear();
+    QCOMPARE(events->model()->rowCount(), all);
+
     auto *table = s.find<QTableView>("swarmTable");
     for (int row = 0; row < 4; ++row)
         QVERIFY(table->model()->setData(table->model()->index(row, ui::SwarmTableModel::Fly), Qt::Unchecked, Qt::CheckStateRole));
@@ -267,17 +286,6 @@ void TestMainWindow::fliesTheDefaultMissionAndRecordsIt()
     }
     QVERIFY(workspace->plots()->graph(ui::PlotSeries::PositionZ, 0)->dataCount() > 100);
 
-    // The move pad's key: the formation's reference point moves 0.1 m along +x.
-    const auto centroidX = [&] {
-        double x = 0.0;
-        for (const engine::DroneSample &d : s.controller->snapshot().drones)
-            x += d.referencePosition.x() / 4.0;
-        return x;
-    };
-    const double before = centroidX();
-    QTest::keyClick(s.window.get(), Qt::Key_Right);
-    QTRY_VERIFY2_WITH_TIMEOUT(std::abs(centroidX() - before - 0.1) < 0.005, qPrintable(QString::number(centroidX() - before)), 3000);
-
     CLICK(s, "landButton");
     WAIT_ALL(s, FlightState::Landed, 15000);
     // Every transition reached the event log.
@@ -299,7 +307,8 @@ void TestMainWindow::fliesTheDefaultMissionAndRecordsIt()
     const log::FormationEpisode &episode = metrics->episodes.front();
     QVERIFY(episode.timeToFormation);
     QVERIFY2(*episode.timeToFormation <= 6.0, qPrintable(QString::number(*episode.timeToFormation)));
-    QVERIFY2(episode.meanDeviation < 0.02, qPrintable(QString::number(episode.meanDeviation)));
+    QVERIFY2(episode.meanDeviation < 0.02,
+        qPrintable(QStringLiteral("%1 m (T_f %2 s)").arg(episode.meanDeviation).arg(*episode.timeToFormation)));
     QCOMPARE(metrics->safetyEvents, 0);
 
     // The runs browser lists the finished run with the same metrics.
@@ -464,6 +473,36 @@ void TestMainWindow::formationEditorAppliesInFlight()
         changed = changed || kind == QStringLiteral("command.change_formation");
     }
     QVERIFY(changed);
+
+    // The move pad's key: the formation's reference point moves 0.1 m along +x.
+    const auto centroidX = [&] {
+        double x = 0.0;
+        for (const engine::DroneSample &d : s.controller->snapshot().drones)
+            x += d.referencePosition.x() / 4.0;
+        return x;
+    };
+    const double beforeX = centroidX();
+    QTest::keyClick(s.window.get(), Qt::Key_Right);
+    QTRY_VERIFY2_WITH_TIMEOUT(std::abs(centroidX() - beforeX - 0.1) < 0.005, qPrintable(QString::number(centroidX() - beforeX)), 3000);
+
+    // A trajectory primitive from the flight controls: the formation flies the mission's
+    // figure-eight (from its centre, where the formation is), without a refused command.
+    const auto centroid = [&] {
+        Eigen::Vector3d c = Eigen::Vector3d::Zero();
+        for (const engine::DroneSample &d : s.controller->snapshot().drones)
+            c += d.referencePosition / 4.0;
+        return c;
+    };
+    const Eigen::Vector3d before = centroid();
+    CLICK(s, "figureEightButton");
+    QTRY_VERIFY_WITH_TIMEOUT((centroid() - before).norm() > 0.1, 3000);
+    QCOMPARE(centroid().z(), before.z());
+    QVERIFY2(s.all(FlightState::InFormation), qPrintable(s.states()));
+    for (int row = 0; row < events->model()->rowCount(); ++row)
+        QVERIFY2(events->model()->index(row, 2).data().toString() != QStringLiteral("command.refused"),
+            qPrintable(events->model()->index(row, 3).data().toString()));
+    QAbstractButton *eight = s.find("figureEightButton");
+    QVERIFY(eight->isEnabled());
 }
 
 void TestMainWindow::controllerSettingsStartANewRun()
@@ -539,10 +578,16 @@ void TestMainWindow::remembersTheTakeOffHeight()
         QVERIFY(height);
         QCOMPARE(height->value(), 1.0);
         height->setValue(1.3);
+        QVERIFY(QTest::qWaitForWindowExposed(s.window.get()));
+        s.window->findChild<QDockWidget *>(QStringLiteral("eventLogDock"))->hide();
+        s.window->resize(1400, 900);
         s.window->close();
     }
     Station again(db());
     QCOMPARE(again.find<QDoubleSpinBox>("takeOffHeight")->value(), 1.3);
+    QVERIFY(again.window->findChild<QDockWidget *>(QStringLiteral("eventLogDock"))->isHidden());
+    // The layout comes back; the emergency stop is never part of what can be hidden.
+    QVERIFY(again.find("emergencyStopButton")->isVisible());
 }
 
 QTEST_MAIN(TestMainWindow)

@@ -46,8 +46,9 @@ public:
     /// ~/.local/share/swarmstation/runs.db).
     static QString defaultDatabasePath();
 
-    /// Finishes the current session (if any) and starts one of `mission`. On error the previous
-    /// session is kept running and the error names the file and field.
+    /// Finishes the current session (if any) and starts one of `mission`. A mission that does not
+    /// validate leaves the previous session running; the error names the file and field. If the
+    /// new session cannot be set up after that (the run store cannot be opened), none runs.
     Status start(const mission::Mission &mission);
     /// Finishes the session and starts a fresh one of the same mission (new world, new run).
     Status restart();
