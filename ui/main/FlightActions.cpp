@@ -106,14 +106,20 @@ void FlightActions::update()
     const FlightPreconditions pre(m_controller.snapshot(), m_swarm.enabledMask(), m_swarm.names(), m_controller.running());
     apply(m_connect, pre.connect());
     apply(m_takeOff, pre.takeOff());
+    if (m_takeOff->isEnabled()) {
+        // Say exactly who lifts: the enabled drones on the ground, not every drone.
+        QStringList names;
+        for (int drone : pre.takeOffCandidates())
+            names << m_swarm.names().value(drone);
+        m_takeOff->setToolTip(QStringLiteral("%1 climb to %2 m and hover.").arg(names.join(QStringLiteral(", "))).arg(m_takeOffHeight, 0, 'f', 2));
+    }
     apply(m_goToFormation, pre.goToFormation());
     apply(m_land, pre.land());
     const Availability moving = pre.moveFormation();
-    for (QAction *action : all()) {
-        if (action == m_hold || action == m_circle || action == m_figureEight
-            || std::find(m_steps.begin(), m_steps.end(), action) != m_steps.end())
-            apply(action, moving);
-    }
+    for (QAction *action : {m_hold, m_circle, m_figureEight})
+        apply(action, moving);
+    for (QAction *action : m_steps)
+        apply(action, moving);
 }
 
 } // namespace swarm::ui

@@ -36,7 +36,11 @@ public:
     std::vector<QAction *> all() const;
 
     double takeOffHeight() const { return m_takeOffHeight; }
-    void setTakeOffHeight(double metres) { m_takeOffHeight = metres; }
+    void setTakeOffHeight(double metres)
+    {
+        m_takeOffHeight = metres;
+        update(); // the take-off tooltip names the height
+    }
 
     /// Re-evaluates every precondition (after a snapshot, a change of the enabled drones, or a
     /// new or stopped session).
