@@ -543,6 +543,9 @@ void TestMainWindow::controllerSettingsStartANewRun()
     CLICK(s, "takeOffButton");
     QTRY_VERIFY(!settings->isEnabled());
     QVERIFY2(settings->toolTip().contains(QStringLiteral("land first")), qPrintable(settings->toolTip()));
+    // Nor does a mission open in flight: its modal file dialog would shadow the stop keys.
+    QAction *open = s.window->findChild<QAction *>(QStringLiteral("openMissionAction"));
+    QVERIFY(open && !open->isEnabled());
 }
 
 void TestMainWindow::badMissionFileIsShown()

@@ -122,7 +122,7 @@ void MainWindow::wireSession()
         m_swarmModel->setSnapshot(snapshot);
         m_strip->setSnapshot(snapshot);
         m_actions->update();
-        updateSettingsAction();
+        updateGroundOnlyActions();
     });
     connect(&m_controller, &SessionController::eventsArrived, m_eventModel, &EventLogModel::append);
     connect(m_swarmModel, &SwarmTableModel::enabledChanged, m_actions, &FlightActions::update);
@@ -148,7 +148,7 @@ void MainWindow::sessionStarted()
     m_eventModel->reset(m_swarmModel->names());
     m_strip->setSession(mission, m_controller.databasePath(), m_controller.runId());
     m_actions->update();
-    updateSettingsAction();
+    updateGroundOnlyActions();
     setWindowTitle(QStringLiteral("SwarmStation — %1 (simulation)").arg(mission.name));
 }
 
@@ -156,7 +156,7 @@ void MainWindow::sessionStopped(const session::SessionResult &result)
 {
     m_strip->setStopped(result.runId);
     m_actions->update();
-    updateSettingsAction();
+    updateGroundOnlyActions();
 }
 
 bool MainWindow::openMission(const QString &path)

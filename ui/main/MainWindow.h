@@ -56,8 +56,8 @@ private:
     void sessionStarted();
     void sessionStopped(const session::SessionResult &result);
     void showError(const QString &title, const QString &text);
-    /// The controller settings action is on only while every drone is on the ground.
-    void updateSettingsAction();
+    /// Open mission and controller settings are on only while every drone is on the ground.
+    void updateGroundOnlyActions();
 
     SessionController &m_controller;
     SwarmTableModel *m_swarmModel;
@@ -74,6 +74,7 @@ private:
     QDockWidget *m_flightDock = nullptr;
     QDockWidget *m_eventDock = nullptr;
     QAction *m_settingsAction = nullptr;
+    QAction *m_openAction = nullptr;
     bool m_firstStart = false; ///< nothing saved: size the docks for the screen when first shown
 };
 

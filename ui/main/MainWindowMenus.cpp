@@ -16,11 +16,16 @@
 
 namespace swarm::ui {
 
-void MainWindow::updateSettingsAction()
+void MainWindow::updateGroundOnlyActions()
 {
     bool flying = false;
     for (const engine::DroneSample &d : m_controller.snapshot().drones)
         flying = flying || engine::isAirborne(d.state);
+    // Their dialogs are modal, and a modal dialog shadows the emergency stop's shortcuts and
+    // button: never while something flies.
+    m_openAction->setEnabled(!flying);
+    m_openAction->setToolTip(flying ? QStringLiteral("Not now: land first; a new mission restarts the simulation.")
+                                    : QStringLiteral("Load a mission JSON file and restart the simulation on it."));
     const bool available = m_controller.running() && !flying;
     m_settingsAction->setEnabled(available);
     m_settingsAction->setToolTip(available
@@ -51,11 +56,12 @@ void MainWindow::editControllerSettings()
 void MainWindow::createMenus()
 {
     QMenu *file = m_menuBar->addMenu(QStringLiteral("&File"));
-    QAction *open = file->addAction(QStringLiteral("&Open mission…"));
-    open->setObjectName(QStringLiteral("openMissionAction"));
-    open->setShortcut(QKeySequence::Open);
-    open->setStatusTip(QStringLiteral("Load a mission JSON file and restart the simulation on it."));
-    connect(open, &QAction::triggered, this, [this] {
+    file->setToolTipsVisible(true);
+    m_openAction = file->addAction(QStringLiteral("&Open mission…"));
+    m_openAction->setObjectName(QStringLiteral("openMissionAction"));
+    m_openAction->setShortcut(QKeySequence::Open);
+    m_openAction->setStatusTip(QStringLiteral("Load a mission JSON file and restart the simulation on it."));
+    connect(m_openAction, &QAction::triggered, this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, QStringLiteral("Open mission"), QString(),
             QStringLiteral("Missions (*.json);;All files (*)"));
         if (!path.isEmpty())
