@@ -14,3 +14,19 @@ add_library(swarm_radio STATIC
 add_library(swarm::radio ALIAS swarm_radio)
 target_include_directories(swarm_radio PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(swarm_radio PUBLIC swarm::util Qt6::Core PRIVATE swarm::compile_options)
+
+# The Crazyradio PA driver on libusb-1.0 (docs/radio.md): scanner, dongle, the RadioLink over real
+# dongles. Its own library so that only what drives hardware links libusb.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
+add_library(swarm_crazyradio STATIC
+    RadioLogging.h RadioLogging.cpp
+    UsbTransport.h
+    LibusbContext.h LibusbContext.cpp
+    LibusbTransport.h LibusbTransport.cpp
+    CrazyradioFirmware.h CrazyradioFirmware.cpp
+    CrazyradioScanner.h CrazyradioScanner.cpp
+    CrazyradioDongle.h CrazyradioDongle.cpp)
+add_library(swarm::crazyradio ALIAS swarm_crazyradio)
+target_link_libraries(swarm_crazyradio PUBLIC swarm::radio PRIVATE PkgConfig::LIBUSB swarm::compile_options)
+install(FILES ${PROJECT_SOURCE_DIR}/resources/udev/99-crazyradio.rules DESTINATION share/swarmstation/udev)

@@ -1,0 +1,3 @@
+#include "radio/RadioLogging.h"
+
+Q_LOGGING_CATEGORY(lcRadio, "swarm.radio")

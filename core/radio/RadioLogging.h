@@ -1,0 +1,6 @@
+#pragma once
+
+#include <QLoggingCategory>
+
+// The one logging category of core/radio (design.md, Style).
+Q_DECLARE_LOGGING_CATEGORY(lcRadio)
