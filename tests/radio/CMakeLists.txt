@@ -4,3 +4,14 @@ swarm_add_test(NAME tst_crtpcodec SOURCES tst_crtpcodec.cpp LIBRARIES swarm::rad
 swarm_add_test(NAME tst_crazyradioprotocol SOURCES tst_crazyradioprotocol.cpp LIBRARIES swarm::radio LABELS unit)
 swarm_add_test(NAME tst_radiouri SOURCES tst_radiouri.cpp LIBRARIES swarm::radio LABELS unit)
 swarm_add_test(NAME tst_linkstatistics SOURCES tst_linkstatistics.cpp LIBRARIES swarm::radio LABELS unit)
+
+# The Crazyradio driver (swarm::crazyradio) against an emulated dongle, and the real scan.
+add_library(swarm_emulated_crazyradio STATIC EmulatedCrazyradio.h EmulatedCrazyradio.cpp)
+target_link_libraries(swarm_emulated_crazyradio PUBLIC swarm::radio PRIVATE swarm::compile_options)
+target_include_directories(swarm_emulated_crazyradio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+swarm_add_test(NAME tst_crazyradiodongle SOURCES tst_crazyradiodongle.cpp
+    LIBRARIES swarm::crazyradio swarm_emulated_crazyradio LABELS unit)
+swarm_add_test(NAME tst_crazyradiolink SOURCES tst_crazyradiolink.cpp
+    LIBRARIES swarm::crazyradio swarm_emulated_crazyradio LABELS integration TIMEOUT 60)
+swarm_add_test(NAME tst_crazyradioscanner SOURCES tst_crazyradioscanner.cpp LIBRARIES swarm::crazyradio LABELS unit)
+target_compile_definitions(tst_crazyradioscanner PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
