@@ -1,6 +1,16 @@
-# Motion-capture frame type and source interface (the NatNet client comes with the engine work).
-add_library(swarm_mocap INTERFACE)
+# Motion capture: the frame type and source interface, and the NatNet (OptiTrack Motive) client
+# (docs/mocap.md). POSIX UDP sockets from the client's own thread: no QObject, no event loop.
+add_library(swarm_mocap STATIC
+    MocapFrame.h
+    NatNetMessages.h
+    NatNetByteReader.h
+    NatNetPacket.h NatNetPacket.cpp
+    MotiveToWorld.h MotiveToWorld.cpp
+    NatNetSettings.h NatNetSettings.cpp
+    NatNetStatistics.h
+    UdpSocket.h UdpSocket.cpp
+    NatNetClient.h NatNetClient.cpp
+    NatNetProbe.h NatNetProbe.cpp)
 add_library(swarm::mocap ALIAS swarm_mocap)
-target_sources(swarm_mocap INTERFACE FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR}/core FILES MocapFrame.h)
-target_include_directories(swarm_mocap INTERFACE ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(swarm_mocap INTERFACE Eigen3::Eigen)
+target_include_directories(swarm_mocap PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(swarm_mocap PUBLIC swarm::util Qt6::Core Eigen3::Eigen PRIVATE swarm::compile_options)
