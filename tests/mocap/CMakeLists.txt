@@ -1,0 +1,11 @@
+# core/mocap: the NatNet decoder and frame conversion (unit), the client and the probe against an
+# emulated Motive server on loopback UDP (integration, ephemeral ports: safe under ctest -j).
+foreach(unit natnetpacket motivetoworld natnetsettings)
+    swarm_add_test(NAME tst_${unit} SOURCES tst_${unit}.cpp NatNetTestWriter.h LIBRARIES swarm::mocap LABELS unit)
+endforeach()
+
+add_library(swarm_mocap_fake_server STATIC FakeMotiveServer.h FakeMotiveServer.cpp NatNetTestWriter.h)
+target_link_libraries(swarm_mocap_fake_server PUBLIC Qt6::Core Qt6::Network PRIVATE swarm::compile_options)
+foreach(unit natnetclient natnetprobe)
+    swarm_add_test(NAME tst_${unit} SOURCES tst_${unit}.cpp LIBRARIES swarm::mocap swarm_mocap_fake_server LABELS integration)
+endforeach()
