@@ -3,6 +3,7 @@ add_executable(swarmstation-cli cli/main.cpp cli/CliSupport.h
     cli/SimulateCommand.h cli/SimulateCommand.cpp
     cli/RunStoreArguments.h cli/RunStoreArguments.cpp
     cli/RunsCommand.h cli/RunsCommand.cpp
+    cli/RadiosCommand.h cli/RadiosCommand.cpp
     cli/MetricsCommand.h cli/MetricsCommand.cpp
     cli/ExportCommand.h cli/ExportCommand.cpp
     cli/ReportCommand.h cli/ReportCommand.cpp)
@@ -11,6 +12,7 @@ target_compile_definitions(swarmstation-cli PRIVATE SWARM_VERSION="${PROJECT_VER
 target_link_libraries(swarmstation-cli PRIVATE swarm::session swarm::sim swarm::engine swarm::log Qt6::Core SQLite::SQLite3
     swarm::compile_options)
 target_link_libraries(swarmstation-cli PRIVATE swarm::report Qt6::Widgets)
+target_link_libraries(swarmstation-cli PRIVATE swarm::crazyradio) # radios: the libusb driver
 install(TARGETS swarmstation-cli RUNTIME DESTINATION bin)
 
 if(SWARM_BUILD_TESTS)
