@@ -11,6 +11,8 @@ namespace {
 // A reply is at most 33 bytes (§1.3); cflib reads 64, the endpoint's max packet, so that a
 // longer answer shows up as an error instead of an overflow.
 constexpr std::size_t kInBufferSize = 64;
+// The firmware's power-on ARC (§1.2), which stays in force below 0.4.
+constexpr int kFirmwareDefaultArc = 3;
 
 } // namespace
 
@@ -77,7 +79,12 @@ Status CrazyradioDongle::configure(const DongleSettings &settings)
     if (auto s = setAddress(settings.address); !s)
         return s;
     if (!m_firmware.configurable()) {
-        // cflib skips power, ARC, ARD and ack enable below 0.4: the dongle keeps its defaults.
+        // cflib skips power, ARC, ARD and ack enable below 0.4: the dongle keeps its defaults
+        // (ARC 3, acks on, §1.2), which is what the exchanges then assume.
+        m_known.arc = kFirmwareDefaultArc;
+        m_known.ack = true;
+        m_settings.arc = kFirmwareDefaultArc;
+        m_settings.ackEnabled = true;
         qCWarning(lcRadio) << name() << "firmware" << m_firmware.text << "predates 0.4: power, ARC, ARD and ack stay at their defaults";
         return Done{};
     }

@@ -10,6 +10,7 @@
 #include <libusb.h>
 
 #include <array>
+#include <atomic>
 
 namespace swarm::radio {
 
@@ -89,14 +90,14 @@ Result<CrazyradioScan> scanCrazyradiosWithNote()
         // then, which is the same answer as a machine without a dongle.
         if (!hasUsbBuses()) {
             scan.note = QStringLiteral("no USB bus visible (/dev/bus/usb is missing): %1").arg(context.error().toString());
-            qCInfo(lcRadio) << "Crazyradio scan:" << scan.note;
+            qCDebug(lcRadio) << "Crazyradio scan:" << scan.note;
             return scan;
         }
         return context.error();
     }
     if (!hasUsbBuses()) {
         scan.note = QStringLiteral("no USB bus visible (/dev/bus/usb is missing)");
-        qCInfo(lcRadio) << "Crazyradio scan:" << scan.note;
+        qCDebug(lcRadio) << "Crazyradio scan:" << scan.note;
     }
     auto list = LibusbDeviceList::get(*context.value());
     if (!list)
@@ -131,6 +132,10 @@ Result<std::vector<CrazyradioInfo>> scanCrazyradios()
     auto scan = scanCrazyradiosWithNote();
     if (!scan)
         return scan.error();
+    // The caller does not see the note, so it is logged, once per process: a GUI may scan often.
+    static std::atomic<bool> noted{false};
+    if (!scan.value().note.isEmpty() && !noted.exchange(true))
+        qCInfo(lcRadio).noquote() << "Crazyradio scan:" << scan.value().note;
     return std::move(scan).value().radios;
 }
 

@@ -1,3 +1,4 @@
 #include "radio/RadioLogging.h"
 
-Q_LOGGING_CATEGORY(lcRadio, "swarm.radio")
+// Info and above by default: the per-device scan details are debug (QT_LOGGING_RULES="swarm.radio.debug=true").
+Q_LOGGING_CATEGORY(lcRadio, "swarm.radio", QtInfoMsg)

@@ -282,6 +282,24 @@ private slots:
         QVERIFY2(sent.error().what.contains(QStringLiteral("99.54")), qPrintable(sent.error().toString()));
     }
 
+    void firmwareBelow04KeepsDefaults()
+    {
+        // cflib sets only rate, channel and address below 0.4 (§1.6); acks stay on, ARC at 3.
+        Fixture f(0x0003);
+        EmulatedCrazyradio::Drone d;
+        d.address = drone(0x01);
+        d.dropAcks = true;
+        f.radio->addDrone(d);
+        QVERIFY(f.dongle.configure(channel80()).ok());
+        QCOMPARE(controlLog(*f.radio), (QStringList{QStringLiteral("40 03 02 00 00 00 00 00"),
+                                                    QStringLiteral("40 01 50 00 00 00 00 00"),
+                                                    QStringLiteral("40 02 00 00 00 00 05 00|e7 e7 e7 e7 01")}));
+        auto ack = f.dongle.sendPacket(asBytes(hex("FF")));
+        QVERIFY(ack.ok());
+        QVERIFY(!ack->acked);
+        QCOMPARE(int(ack->retries), 3);
+    }
+
     void sendPacketNeedsAcks()
     {
         Fixture f;
