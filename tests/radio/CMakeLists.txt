@@ -15,3 +15,11 @@ swarm_add_test(NAME tst_crazyradiolink SOURCES tst_crazyradiolink.cpp
     LIBRARIES swarm::crazyradio swarm_emulated_crazyradio LABELS integration TIMEOUT 60)
 swarm_add_test(NAME tst_crazyradioscanner SOURCES tst_crazyradioscanner.cpp LIBRARIES swarm::crazyradio LABELS unit)
 target_compile_definitions(tst_crazyradioscanner PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# `swarmstation-cli radios` through the real binary.
+swarm_add_test(NAME tst_cli_radios SOURCES tst_cli_radios.cpp LABELS integration TIMEOUT 120)
+target_compile_definitions(tst_cli_radios PRIVATE SWARM_CLI="$<TARGET_FILE:swarmstation-cli>")
+add_dependencies(tst_cli_radios swarmstation-cli)
+
+# A real dongle and a real Crazyflie (SWARM_HARDWARE_URI): pings only, flies nothing. Never in CI.
+swarm_add_test(NAME tst_crazyradiohardware SOURCES tst_crazyradiohardware.cpp LIBRARIES swarm::crazyradio LABELS hardware)
