@@ -3,6 +3,8 @@
 #include <QString>
 #include <QTextStream>
 
+#include <cmath>
+
 namespace swarm::cli {
 
 /// Exit code of a command that could not do its job (design.md: non-zero, one line on stderr).
@@ -13,6 +15,12 @@ inline int fail(const QString &reason)
 {
     QTextStream(stderr) << "swarmstation-cli: " << reason << '\n';
     return kExitFailure;
+}
+
+/// A length in metres as the tables print it: "12.3 mm", "-" when not a number.
+inline QString millimetres(double m)
+{
+    return std::isfinite(m) ? QStringLiteral("%1 mm").arg(m * 1000.0, 0, 'f', 1) : QStringLiteral("-");
 }
 
 } // namespace swarm::cli

@@ -30,11 +30,6 @@ QString seconds(const std::optional<double> &s)
     return s ? QStringLiteral("%1 s").arg(*s, 0, 'f', 2) : QStringLiteral("never");
 }
 
-QString millimetres(double m)
-{
-    return std::isfinite(m) ? QStringLiteral("%1 mm").arg(m * 1000.0, 0, 'f', 1) : QStringLiteral("-");
-}
-
 QString percent(double p) { return QStringLiteral("%1 %").arg(p, 0, 'f', 1); }
 
 QString milliseconds(double s) { return QStringLiteral("%1 ms").arg(s * 1000.0, 0, 'f', 3); }

@@ -210,11 +210,6 @@ QString droneName(const mission::Mission &mission, std::size_t index)
     return index < mission.drones.size() ? mission.drones[index].name : QStringLiteral("drone %1").arg(index);
 }
 
-QString millimetres(double m)
-{
-    return std::isfinite(m) ? QStringLiteral("%1 mm").arg(m * 1000.0, 0, 'f', 1) : QStringLiteral("-");
-}
-
 QString milliseconds(const log::TimingStatistics &s, double value)
 {
     return s.count > 0 ? QStringLiteral("%1 ms").arg(value * 1000.0, 0, 'f', 3) : QStringLiteral("-");

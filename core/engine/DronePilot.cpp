@@ -1,6 +1,7 @@
 #include "engine/DronePilot.h"
 
 #include "engine/RpytOutput.h"
+#include "vehicle/StandardGravity.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +9,6 @@
 namespace swarm::engine {
 
 namespace {
-constexpr double kGravity = 9.81;
 constexpr double kTouchdownHeight = 0.03; ///< m above the floor: the legs are down
 constexpr double kTouchdownHold = 0.3;    ///< s on the floor before the motors stop
 } // namespace
@@ -58,7 +58,7 @@ void DronePilot::blindDescent(double height, double thrustRatio, double t)
 {
     // Level, with thrust * ratio: it accelerates down at (1 - ratio) g and must have reached the
     // floor after sqrt(2 h / a); half a second more for the touchdown.
-    const double a = (1.0 - thrustRatio) * kGravity;
+    const double a = (1.0 - thrustRatio) * vehicle::kStandardGravity;
     m_mode = Mode::BlindDescent;
     m_blindRatio = thrustRatio;
     m_blindUntil = t + std::sqrt(2.0 * std::max(height, 0.0) / std::max(a, 0.1)) + 0.5;
@@ -86,7 +86,7 @@ crtp::RpytSetpoint DronePilot::update(double t, double dt, const DroneEstimate &
             off();
             return {};
         }
-        return rpytForForce(Eigen::Vector3d(0.0, 0.0, m_blindRatio * m_mass * kGravity), estimate.yaw, 0.0, m_maxTilt, m_thrustMap);
+        return rpytForForce(Eigen::Vector3d(0.0, 0.0, m_blindRatio * m_mass * vehicle::kStandardGravity), estimate.yaw, 0.0, m_maxTilt, m_thrustMap);
     case Mode::Climb:
     case Mode::Descend: {
         const double z = rampPosition(t);

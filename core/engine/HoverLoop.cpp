@@ -8,7 +8,7 @@
 namespace swarm::engine {
 
 namespace {
-constexpr double kDefaultPeriod = 0.01;
+constexpr double kFirstTickPeriod = 0.01; // s, the control period, until two ticks give dt
 constexpr double kMaxGap = 0.1; // s between ticks before the loop counts as resumed
 }
 
@@ -25,7 +25,7 @@ void HoverLoop::tick(double t, mocap::MocapSource &mocap, radio::RadioLink &link
 {
     // After a pause (another loop flew the drones) the integrals restart from zero.
     const bool resumed = m_lastTick >= 0.0 && t - m_lastTick > kMaxGap;
-    const double dt = m_lastTick < 0.0 || resumed ? kDefaultPeriod : t - m_lastTick;
+    const double dt = m_lastTick < 0.0 || resumed ? kFirstTickPeriod : t - m_lastTick;
     m_lastTick = t;
     if (resumed) {
         for (control::HoverPidController &controller : m_controllers)

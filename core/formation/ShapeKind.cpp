@@ -7,7 +7,7 @@ namespace swarm::formation {
 
 namespace {
 
-constexpr std::array<std::pair<ShapeKind, const char *>, 9> kNames{{
+constexpr std::array<std::pair<ShapeKind, const char *>, 9> kShapeNames{{
     {ShapeKind::Line, "line"},
     {ShapeKind::Column, "column"},
     {ShapeKind::Diamond, "diamond"},
@@ -23,7 +23,7 @@ constexpr std::array<std::pair<ShapeKind, const char *>, 9> kNames{{
 
 QString shapeKindName(ShapeKind kind)
 {
-    for (const auto &[k, name] : kNames) {
+    for (const auto &[k, name] : kShapeNames) {
         if (k == kind)
             return QString::fromLatin1(name);
     }
@@ -33,7 +33,7 @@ QString shapeKindName(ShapeKind kind)
 std::optional<ShapeKind> shapeKindFromName(const QString &name)
 {
     const QString key = name.trimmed().toLower();
-    for (const auto &[k, n] : kNames) {
+    for (const auto &[k, n] : kShapeNames) {
         if (key == QLatin1String(n))
             return k;
     }

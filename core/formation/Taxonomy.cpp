@@ -7,7 +7,7 @@ namespace swarm::formation {
 
 namespace {
 
-constexpr std::array<std::pair<Taxonomy, const char *>, 5> kNames{{
+constexpr std::array<std::pair<Taxonomy, const char *>, 5> kTaxonomyNames{{
     {Taxonomy::LeaderReferenced, "leader-referenced"},
     {Taxonomy::NeighbourReferenced, "neighbour-referenced"},
     {Taxonomy::FormationLeader, "formation-leader"},
@@ -19,7 +19,7 @@ constexpr std::array<std::pair<Taxonomy, const char *>, 5> kNames{{
 
 QString taxonomyName(Taxonomy taxonomy)
 {
-    for (const auto &[t, name] : kNames) {
+    for (const auto &[t, name] : kTaxonomyNames) {
         if (t == taxonomy)
             return QString::fromLatin1(name);
     }
@@ -32,7 +32,7 @@ std::optional<Taxonomy> taxonomyFromName(const QString &name)
     key.replace(QLatin1Char('_'), QLatin1Char('-'));
     key.replace(QLatin1String("neighbor"), QLatin1String("neighbour"));
     key.replace(QLatin1String("centered"), QLatin1String("centred"));
-    for (const auto &[t, n] : kNames) {
+    for (const auto &[t, n] : kTaxonomyNames) {
         if (key == QLatin1String(n))
             return t;
     }

@@ -4,6 +4,7 @@ add_library(swarm_sim STATIC
     Clock.h SimulationSettings.h Fault.h BoundedQueue.h
     DownlinkQueue.h DownlinkQueue.cpp
     OnboardParameters.h OnboardParameters.cpp
+    FirmwareErrno.h
     OnboardLogging.h OnboardLogging.cpp
     SimulatedCrazyflie.h SimulatedCrazyflie.cpp
     SimulatedRadio.h SimulatedRadio.cpp

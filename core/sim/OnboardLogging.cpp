@@ -1,5 +1,7 @@
 #include "sim/OnboardLogging.h"
 
+#include "sim/FirmwareErrno.h"
+
 #include <zlib.h>
 
 #include <algorithm>
@@ -9,13 +11,6 @@
 namespace swarm::sim {
 
 namespace {
-
-// Reply error codes of log.c.
-constexpr std::uint8_t kNotFound = 2;  // ENOENT
-constexpr std::uint8_t kTooBig = 7;    // E2BIG
-constexpr std::uint8_t kNoMemory = 12; // ENOMEM
-constexpr std::uint8_t kExists = 17;   // EEXIST
-constexpr std::uint8_t kInvalid = 22;  // EINVAL
 
 // Log control command bytes (crtp_log.md).
 constexpr std::uint8_t kCreateBlockV2 = 0x06, kAppendBlockV2 = 0x07, kStart = 0x03, kStartV2 = 0x08,

@@ -1,5 +1,7 @@
 #include "sim/OnboardParameters.h"
 
+#include "sim/FirmwareErrno.h"
+
 #include <zlib.h>
 
 #include <algorithm>
@@ -7,11 +9,6 @@
 namespace swarm::sim {
 
 namespace {
-
-// errno values the firmware replies with (param_logic.c).
-constexpr std::uint8_t kNotFound = 2;     // ENOENT
-constexpr std::uint8_t kAccessDenied = 13; // EACCES
-constexpr std::uint8_t kInvalid = 22;     // EINVAL
 
 std::uint8_t valueSize(std::uint8_t type)
 {

@@ -1,5 +1,6 @@
 # Quadrotor dynamics, Crazyflie parameters and thrust maps, and the onboard firmware model.
 add_library(swarm_vehicle STATIC
+    StandardGravity.h
     VehicleParameters.h VehicleParameters.cpp
     FirmwareVersion.h FirmwareVersion.cpp
     ThrustMap.h ThrustMap.cpp

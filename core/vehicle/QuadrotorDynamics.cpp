@@ -1,15 +1,13 @@
 #include "vehicle/QuadrotorDynamics.h"
 
+#include "vehicle/StandardGravity.h"
+
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
 #include <cmath>
 
 namespace swarm::vehicle {
-
-namespace {
-constexpr double kGravity = 9.81;
-}
 
 QuadrotorDynamics::QuadrotorDynamics(const VehicleParameters &parameters, const ThrustMap &thrustMap)
     : m_p(parameters), m_thrustMap(thrustMap), m_inertiaInverse(parameters.inertia.inverse())
@@ -90,7 +88,7 @@ QuadrotorDynamics::Vector16 QuadrotorDynamics::derivative(const Vector16 &x, con
     Vector16 dx;
     dx.segment<3>(0) = velocity;
     dx.segment<3>(3) = (r * (Eigen::Vector3d(0, 0, wr.thrust) + drag)) / m_p.mass
-        - Eigen::Vector3d(0, 0, kGravity);
+        - Eigen::Vector3d(0, 0, kStandardGravity);
     dx.segment<3>(6) = w * omega;
     dx.segment<3>(9) = m_inertiaInverse * (wr.torque - omega.cross(m_p.inertia * omega));
     dx.segment<4>(12) = (targetRotorSpeed - rotorSpeed) / m_p.motorTimeConstant;
@@ -129,7 +127,7 @@ void QuadrotorDynamics::applyFloorContact(VehicleState &state, const ActuatorInp
     body.position.z() = 0.0;
     body.velocity.z() = std::max(0.0, body.velocity.z());
     const double lift = rotorThrusts(state.rotorSpeed, input.motorHealth).sum();
-    if (lift < m_p.mass * kGravity) {
+    if (lift < m_p.mass * kStandardGravity) {
         body.velocity.setZero();
         body.euler.x() = 0.0;
         body.euler.y() = 0.0;

@@ -1,5 +1,7 @@
 #include "vehicle/ThrustMap.h"
 
+#include "vehicle/StandardGravity.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -7,7 +9,6 @@ namespace swarm::vehicle {
 
 namespace {
 constexpr double kFullScale = 65535.0;
-constexpr double kGravity = 9.81;
 constexpr double kPwmSteps = 255.0; // 8-bit motor timer
 } // namespace
 
@@ -63,7 +64,7 @@ double ThrustMap::thrustForCommand(double command) const
     case ThrustMeaning::RawDuty:
         return command > 0.0 ? foersterThrust(command) : 0.0;
     case ThrustMeaning::TotalSixtyGrams:
-        return command / 65536.0 * 0.060 * kGravity / 4.0;
+        return command / 65536.0 * 0.060 * kStandardGravity / 4.0;
     case ThrustMeaning::PerMotorNewtons:
         return command / kFullScale * m_traits.thrustMax;
     }
@@ -78,7 +79,7 @@ double ThrustMap::commandForThrust(double thrustPerMotor) const
         command = foersterCommandForThrust(thrustPerMotor);
         break;
     case ThrustMeaning::TotalSixtyGrams:
-        command = thrustPerMotor * 4.0 / (0.060 * kGravity) * 65536.0;
+        command = thrustPerMotor * 4.0 / (0.060 * kStandardGravity) * 65536.0;
         break;
     case ThrustMeaning::PerMotorNewtons:
         command = thrustPerMotor / m_traits.thrustMax * kFullScale;
@@ -104,7 +105,7 @@ double ThrustMap::dutyForCommand(std::uint16_t command, double filteredBatteryVo
 double ThrustMap::bitcrazeThrust2015(double p)
 {
     const double totalGrams = 0.409e-3 * p * p + 0.1405 * p - 0.099;
-    return std::max(0.0, totalGrams) * kGravity / 1000.0 / 4.0;
+    return std::max(0.0, totalGrams) * kStandardGravity / 1000.0 / 4.0;
 }
 
 } // namespace swarm::vehicle

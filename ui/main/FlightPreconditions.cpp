@@ -11,10 +11,8 @@ namespace {
 using S = engine::FlightState;
 
 bool canConnect(S s) { return engine::isCommandTransition(s, S::Connecting); }
-bool onGroundConnected(S s) { return engine::isCommandTransition(s, S::TakingOff); }
 bool hovering(S s) { return s == S::Hovering; }
 bool inFormation(S s) { return s == S::InFormation; }
-bool canLand(S s) { return engine::isCommandTransition(s, S::Landing); }
 
 const QString kStopped = QStringLiteral("The simulation is stopped: Run > Restart simulation starts a new one.");
 
@@ -63,7 +61,7 @@ std::vector<int> FlightPreconditions::takeOffCandidates() const
     std::vector<int> drones;
     for (std::size_t i = 0; i < m_snapshot.drones.size(); ++i) {
         const engine::DroneSample &d = m_snapshot.drones[i];
-        if (i < m_enabled.size() && m_enabled[i] && onGroundConnected(d.state) && d.tracked)
+        if (i < m_enabled.size() && m_enabled[i] && canTakeOff(d.state) && d.tracked)
             drones.push_back(static_cast<int>(i));
     }
     return drones;
@@ -81,7 +79,7 @@ Availability FlightPreconditions::takeOff() const
         if (i >= m_enabled.size() || !m_enabled[i])
             continue;
         enabledNames << m_names.value(static_cast<qsizetype>(i));
-        if (onGroundConnected(m_snapshot.drones[i].state)) {
+        if (canTakeOff(m_snapshot.drones[i].state)) {
             enabledConnected = true;
             if (!m_snapshot.drones[i].tracked)
                 untracked << m_names.value(static_cast<qsizetype>(i));

@@ -20,6 +20,10 @@ struct Availability
     static Availability no(QString why) { return {false, std::move(why)}; }
 };
 
+/// Whether take-off / land applies to a drone in this state (the engine's own test).
+inline bool canTakeOff(engine::FlightState s) { return engine::isCommandTransition(s, engine::FlightState::TakingOff); }
+inline bool canLand(engine::FlightState s) { return engine::isCommandTransition(s, engine::FlightState::Landing); }
+
 /// The swarm-level commands' preconditions, from the flight states of the latest snapshot and
 /// the drones the operator enabled. They mirror the engine's own checks (SwarmEngineCommands.cpp,
 /// isCommandTransition), so a button is on exactly when its command would not be refused

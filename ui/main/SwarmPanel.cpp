@@ -1,5 +1,6 @@
 #include "main/SwarmPanel.h"
 
+#include "main/FlightPreconditions.h"
 #include "main/SwarmTableModel.h"
 
 #include <QHBoxLayout>
@@ -12,15 +13,6 @@
 #include <algorithm>
 
 namespace swarm::ui {
-
-namespace {
-
-using S = engine::FlightState;
-
-bool canTakeOff(S s) { return engine::isCommandTransition(s, S::TakingOff); }
-bool canLand(S s) { return engine::isCommandTransition(s, S::Landing); }
-
-} // namespace
 
 SwarmPanel::SwarmPanel(SwarmTableModel &model, QWidget *parent) : QWidget(parent), m_model(model)
 {
@@ -81,7 +73,7 @@ std::vector<int> SwarmPanel::selectedDrones() const
 void SwarmPanel::updateButtons()
 {
     const std::vector<int> drones = selectedDrones();
-    const auto anyIs = [&](bool (*test)(S)) {
+    const auto anyIs = [&](bool (*test)(engine::FlightState)) {
         return std::any_of(drones.begin(), drones.end(), [&](int d) { return test(m_model.state(d)); });
     };
     const QString none = QStringLiteral("Select drones in the table first.");
@@ -115,7 +107,7 @@ void SwarmPanel::showContextMenu(const QPoint &at)
         return;
     const int drone = index.row();
     const QString name = m_model.names().value(drone);
-    const S state = m_model.state(drone);
+    const engine::FlightState state = m_model.state(drone);
     QMenu menu(this);
     QAction *takeOff = menu.addAction(QStringLiteral("Take off %1").arg(name));
     takeOff->setEnabled(canTakeOff(state));

@@ -12,7 +12,6 @@ namespace swarm::report {
 
 namespace {
 
-constexpr double kMs = 1000.0;
 using html::escaped;
 
 /// Worst episode values: the largest T_f (none if any episode never formed), largest mean and

@@ -12,6 +12,9 @@
 
 namespace swarm::report {
 
+/// Seconds to milliseconds: the run store keeps s, the timing figures and tables show ms.
+inline constexpr double kMs = 1000.0;
+
 // One builder per figure family. Each returns the rendered figure with its caption, or nothing
 // when the run lacks the data (the section then says why).
 

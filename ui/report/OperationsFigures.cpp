@@ -10,10 +10,6 @@
 
 namespace swarm::report {
 
-namespace {
-constexpr double kMs = 1000.0;
-}
-
 std::optional<Figure> timingSeriesFigure(const RunData &run)
 {
     if (run.timing.empty())

@@ -11,7 +11,6 @@ namespace swarm::report {
 
 namespace {
 
-constexpr double kMs = 1000.0;
 constexpr double kMm = 1000.0;
 
 QString droneName(const RunData &run, int index, int *colour = nullptr)

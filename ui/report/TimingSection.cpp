@@ -11,8 +11,6 @@ namespace swarm::report {
 
 namespace {
 
-constexpr double kMs = 1000.0;
-
 log::TimingStatistics toTiming(const SampleStatistics &s) { return {s.mean, s.median, s.p99, s.max}; }
 
 } // namespace
