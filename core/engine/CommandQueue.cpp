@@ -11,6 +11,7 @@ const char *commandName(const EngineCommand &command)
         const char *operator()(const GoToFormationCommand &) const { return "go_to_formation"; }
         const char *operator()(const MoveFormationCommand &) const { return "move_formation"; }
         const char *operator()(const ChangeFormationCommand &) const { return "change_formation"; }
+        const char *operator()(const SetControllerCommand &) const { return "set_controller"; }
         const char *operator()(const HoldCommand &) const { return "hold"; }
         const char *operator()(const LandCommand &) const { return "land"; }
         const char *operator()(const EmergencyStopCommand &) const { return "emergency_stop"; }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "engine/FormationLoop.h"
 #include "formation/FormationSpec.h"
 #include "formation/Trajectory.h"
 
@@ -50,6 +51,15 @@ struct ChangeFormationCommand
     formation::FormationSpec formation;
 };
 
+/// New formation controller settings (MPC parameters, or per-drone PID). On the ground or while
+/// hovering they take effect at the next go-to-formation; while the formation flies the engine
+/// rebuilds its controller at once, from the drones' current states, exactly as it does when a
+/// drone leaves the formation (the solver restarts from a zero horizon, C/GMRES §3.4).
+struct SetControllerCommand
+{
+    FormationLoop::Settings settings;
+};
+
 /// Hold where the formation reference point is now (stops a move).
 struct HoldCommand
 {
@@ -68,7 +78,7 @@ struct EmergencyStopCommand
 };
 
 using EngineCommand = std::variant<ConnectCommand, TakeOffCommand, GoToFormationCommand, MoveFormationCommand,
-    ChangeFormationCommand, HoldCommand, LandCommand, EmergencyStopCommand>;
+    ChangeFormationCommand, SetControllerCommand, HoldCommand, LandCommand, EmergencyStopCommand>;
 
 const char *commandName(const EngineCommand &command);
 

@@ -28,6 +28,10 @@ public:
         m_formationSize = 0;
     }
     const formation::FormationSpec &spec() const { return m_spec; }
+    /// The controller of the next (re)assignment; assign() with the current members applies it
+    /// in flight.
+    void setSettings(FormationLoop::Settings settings) { m_settings = std::move(settings); }
+    const FormationLoop::Settings &settings() const { return m_settings; }
 
     /// Flies `members` (drone indices) in formation from their current estimates; keeps the
     /// reference point where it is if the formation already flies, else moves it to the shape's

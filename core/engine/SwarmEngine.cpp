@@ -1,5 +1,7 @@
 #include "engine/SwarmEngine.h"
 
+#include "vehicle/StandardGravity.h"
+
 #include <QLoggingCategory>
 
 #include <chrono>
@@ -12,7 +14,6 @@ Q_LOGGING_CATEGORY(lcEngine, "swarm.engine")
 
 namespace {
 
-constexpr double kGravity = 9.81;
 constexpr double kFirmwareStopTimeout = 2.0; ///< s, commander.c COMMANDER_WDT_TIMEOUT_SHUTDOWN
 
 std::vector<int> rigidBodiesOf(const EngineSettings &settings)
@@ -218,7 +219,7 @@ void SwarmEngine::applySafety(double t)
             // Nothing reaches it: its firmware levels it after 0.5 s and stops the motors after
             // 2 s without setpoints (crazyflie-simulation.md, commander watchdog); then it falls.
             const double height = std::max(0.0, m_tracker.estimate(drone).position.z());
-            m_drones[drone].downAfter = t + kFirmwareStopTimeout + std::sqrt(2.0 * height / kGravity) + 0.5;
+            m_drones[drone].downAfter = t + kFirmwareStopTimeout + std::sqrt(2.0 * height / vehicle::kStandardGravity) + 0.5;
             m_drones[drone].pilot.off();
             transition(drone, FlightState::Lost, t, a.reason);
             continue;
@@ -343,7 +344,7 @@ void SwarmEngine::computeSetpoints(double t, double dt)
         m_timing.controllerTime = tick.solveMicroseconds * 1e-6;
         m_timing.residual = tick.report.optimalityResidual;
         m_timing.solverStatus = tick.fallback ? "rejected" : control::toString(tick.report.status);
-        if (!m_settings.controller.useMpc)
+        if (!m_formation.settings().useMpc)
             m_timing.solverStatus = "pid";
         const std::vector<int> &members = m_formation.members();
         for (std::size_t k = 0; k < members.size(); ++k) {

@@ -88,6 +88,7 @@ private:
     void handle(const GoToFormationCommand &, const EngineCommand &command, double t);
     void handle(const MoveFormationCommand &c, const EngineCommand &command, double t);
     void handle(const ChangeFormationCommand &c, const EngineCommand &command, double t);
+    void handle(const SetControllerCommand &c, const EngineCommand &command, double t);
     void handle(const HoldCommand &, const EngineCommand &command, double t);
     void handle(const LandCommand &c, const EngineCommand &command, double t);
     void handle(const EmergencyStopCommand &c, const EngineCommand &command, double t);

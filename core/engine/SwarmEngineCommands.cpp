@@ -116,6 +116,29 @@ void SwarmEngine::handle(const ChangeFormationCommand &c, const EngineCommand &c
     }
 }
 
+void SwarmEngine::handle(const SetControllerCommand &c, const EngineCommand &command, double t)
+{
+    const control::FormationProblemSettings &p = c.settings.problem;
+    const QString summary = c.settings.useMpc
+        ? QStringLiteral("centralized MPC: N %1, T_f %2 s, alpha %3, zeta %4, R_r %5 m, speed reference %6")
+              .arg(c.settings.solver.horizonSteps).arg(c.settings.solver.finalHorizon).arg(c.settings.solver.horizonGrowthRate)
+              .arg(c.settings.solver.zeta).arg(p.collisionRadius).arg(p.speedReference ? QStringLiteral("on") : QStringLiteral("off"))
+        : QStringLiteral("per-drone PID to the slot references");
+    const FormationLoop::Settings previous = m_formation.settings();
+    m_formation.setSettings(c.settings);
+    if (!m_formation.flying()) {
+        raise(t, -1, QStringLiteral("command.set_controller"), summary + QStringLiteral("; from the next go-to-formation"));
+        return;
+    }
+    // Live: the same rebuild as a change of membership, from where the drones are now.
+    if (Status rebuilt = m_formation.assign(m_formation.members(), m_tracker.estimates(), t); !rebuilt) {
+        m_formation.setSettings(previous);
+        refuse(t, -1, command, rebuilt.error().toString());
+        return;
+    }
+    raise(t, -1, QStringLiteral("command.set_controller"), summary + QStringLiteral("; live, the formation controller restarted"));
+}
+
 void SwarmEngine::handle(const HoldCommand &, const EngineCommand &, double t)
 {
     raise(t, -1, QStringLiteral("command.hold"), QStringLiteral("the formation holds where it is"));

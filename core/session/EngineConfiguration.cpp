@@ -9,12 +9,18 @@ engine::EngineSettings engineSettingsFor(const mission::Mission &mission)
         s.drones.push_back({d.name, d.rigidBodyId, d.vehicleParameters, d.firmware});
     s.formation = mission.formation;
     s.safety = mission.safety;
-    const mission::ControllerSettings &c = mission.controller;
-    s.controller.problem = c.problem;
-    s.controller.solver = c.cgmres;
-    s.controller.biasGain = c.biasGain;
-    s.controller.biasRadius = c.biasRadius;
-    s.controller.useMpc = c.kind == mission::ControllerKind::CentralizedMpc;
+    s.controller = formationLoopSettingsFor(mission.controller);
+    return s;
+}
+
+engine::FormationLoop::Settings formationLoopSettingsFor(const mission::ControllerSettings &controller)
+{
+    engine::FormationLoop::Settings s;
+    s.problem = controller.problem;
+    s.solver = controller.cgmres;
+    s.biasGain = controller.biasGain;
+    s.biasRadius = controller.biasRadius;
+    s.useMpc = controller.kind == mission::ControllerKind::CentralizedMpc;
     return s;
 }
 

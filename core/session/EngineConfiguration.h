@@ -9,4 +9,8 @@ namespace swarm::session {
 /// and the engine defaults for everything a mission does not set.
 engine::EngineSettings engineSettingsFor(const mission::Mission &mission);
 
+/// The formation controller a mission's "controller" section asks for (also sent in flight, as
+/// engine::SetControllerCommand, when the operator changes the settings).
+engine::FormationLoop::Settings formationLoopSettingsFor(const mission::ControllerSettings &controller);
+
 } // namespace swarm::session

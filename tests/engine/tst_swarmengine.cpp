@@ -19,7 +19,11 @@ namespace {
 class EventLog : public engine::EngineObserver
 {
 public:
-    void tickCompleted(const engine::TickTiming &, std::span<const engine::DroneSample>) override { ++ticks; }
+    void tickCompleted(const engine::TickTiming &timing, std::span<const engine::DroneSample>) override
+    {
+        ++ticks;
+        solverStatus = QLatin1String(timing.solverStatus);
+    }
     void eventRaised(const engine::EngineEvent &event) override { events.push_back(event); }
     void telemetryReceived(double, int, const engine::DroneTelemetry &) override { ++telemetry; }
     void packetExchanged(double, int, bool up, const crtp::Packet &) override { ++(up ? up_ : down); }
@@ -38,6 +42,7 @@ public:
     }
 
     std::vector<engine::EngineEvent> events;
+    QString solverStatus; ///< of the last tick
     int ticks = 0, telemetry = 0, up_ = 0, down = 0;
 };
 
@@ -75,6 +80,19 @@ struct Rig
         return true;
     }
     bool reach(FlightState s, double seconds = 10.0) { return runUntil([&] { return all(s); }, seconds); }
+    /// The largest distance of a drone from its nearest slot of `spec`.
+    double worstSlotError(const formation::FormationSpec &spec) const
+    {
+        const std::vector<Eigen::Vector3d> slotList = spec.shape.slotPositions(static_cast<int>(setups.size())).value();
+        double worst = 0.0;
+        for (std::size_t i = 0; i < setups.size(); ++i) {
+            double nearest = 10.0;
+            for (const Eigen::Vector3d &slot : slotList)
+                nearest = std::min(nearest, (world.drone(i).state().body.position - slot).norm());
+            worst = std::max(worst, nearest);
+        }
+        return worst;
+    }
 
     std::vector<sim::DroneSetup> setups;
     sim::SimulatedWorld world;
@@ -95,6 +113,7 @@ private slots:
     void emergencyStopFromEveryState();
     void refusedCommandsSayWhy();
     void changeFormationInFlight();
+    void changeControllerOnTheGroundAndInFlight();
     void invalidSettingsAreRefused();
 };
 
@@ -256,6 +275,60 @@ void TestSwarmEngine::changeFormationInFlight()
     }
     QVERIFY2(closest > 0.9 * rig.engine->settings().controller.problem.collisionRadius, qPrintable(QString::number(closest)));
     QCOMPARE(rig.log.count(QStringLiteral("command.refused")), 0);
+}
+
+void TestSwarmEngine::changeControllerOnTheGroundAndInFlight()
+{
+    Rig rig;
+    rig.engine->commands().push(engine::ConnectCommand{});
+    QVERIFY(rig.reach(FlightState::Ready, 2.0));
+    rig.engine->commands().push(engine::TakeOffCommand{{}, 1.0});
+    QVERIFY(rig.reach(FlightState::Hovering, 6.0));
+
+    // Hovering: kept for the next go-to-formation, which then flies a shorter horizon.
+    engine::FormationLoop::Settings shorter = rig.engine->settings().controller;
+    shorter.solver.horizonSteps = 10;
+    shorter.problem.collisionRadius = 0.35;
+    rig.engine->commands().push(engine::SetControllerCommand{shorter});
+    rig.runUntil([] { return false; }, 0.1);
+    const engine::EngineEvent *queued = rig.log.last(QStringLiteral("command.set_controller"));
+    QVERIFY(queued);
+    QVERIFY2(queued->message.contains(QStringLiteral("N 10")) && queued->message.contains(QStringLiteral("next go-to-formation")),
+        qPrintable(queued->message));
+    QVERIFY(rig.all(FlightState::Hovering));
+    rig.engine->commands().push(engine::GoToFormationCommand{});
+    rig.runUntil([] { return false; }, 4.0);
+    QCOMPARE(rig.engine->formation().settings().solver.horizonSteps, 10);
+    QCOMPARE(rig.log.solverStatus, QStringLiteral("ok"));
+    const double mpcError = rig.worstSlotError(rig.engine->settings().formation);
+    QVERIFY2(mpcError < 0.05, qPrintable(QString::number(mpcError)));
+
+    // In formation: live, the drones stay in their slots while the controller changes under them.
+    engine::FormationLoop::Settings pid = shorter;
+    pid.useMpc = false;
+    rig.engine->commands().push(engine::SetControllerCommand{pid});
+    double worst = 0.0;
+    rig.runUntil([&] {
+        worst = std::max(worst, rig.worstSlotError(rig.engine->settings().formation));
+        return false;
+    }, 3.0);
+    const engine::EngineEvent *live = rig.log.last(QStringLiteral("command.set_controller"));
+    QVERIFY2(live->message.contains(QStringLiteral("PID")) && live->message.contains(QStringLiteral("live")), qPrintable(live->message));
+    QCOMPARE(rig.log.solverStatus, QStringLiteral("pid"));
+    QVERIFY(rig.all(FlightState::InFormation));
+    QVERIFY2(worst < 0.05, qPrintable(QString::number(worst)));
+
+    // A controller the formation cannot be built with is refused, and the one flying stays.
+    engine::FormationLoop::Settings broken = shorter;
+    broken.solver.horizonSteps = 0;
+    rig.engine->commands().push(engine::SetControllerCommand{broken});
+    rig.runUntil([] { return false; }, 0.5);
+    const engine::EngineEvent *refused = rig.log.last(QStringLiteral("command.refused"));
+    QVERIFY(refused);
+    QVERIFY2(refused->message.startsWith(QStringLiteral("set_controller: ")), qPrintable(refused->message));
+    QVERIFY(!rig.engine->formation().settings().useMpc);
+    QCOMPARE(rig.log.solverStatus, QStringLiteral("pid"));
+    QVERIFY(rig.all(FlightState::InFormation));
 }
 
 void TestSwarmEngine::invalidSettingsAreRefused()
