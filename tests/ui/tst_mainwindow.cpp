@@ -17,6 +17,7 @@
 
 #include <QAbstractButton>
 #include <QComboBox>
+#include <QDialog>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QApplication>
@@ -131,7 +132,8 @@ private slots:
     void emergencyStop();
     void survivesRestartInFlight();
     void formationEditorAppliesInFlight();
-    void controllerSettingsStartANewRun();
+    void controllerSettingsApplyLive();
+    void groundKeysKeepTheirMeaning();
     void badMissionFileIsShown();
     void remembersTheTakeOffHeight();
 
@@ -322,12 +324,14 @@ void TestMainWindow::fliesTheDefaultMissionAndRecordsIt()
 void TestMainWindow::emergencyStop_data()
 {
     QTest::addColumn<int>("state");
-    QTest::addColumn<QString>("trigger"); // button, space, escape, space-in-text-field
+    QTest::addColumn<QString>("trigger"); // button, space, escape, space-in-text-field, escape-in-dialog
     QTest::addRow("ready, button") << static_cast<int>(FlightState::Ready) << QStringLiteral("button");
-    QTest::addRow("ready, Space in the filter field") << static_cast<int>(FlightState::Ready) << QStringLiteral("space-in-text-field");
     QTest::addRow("ready, Esc") << static_cast<int>(FlightState::Ready) << QStringLiteral("escape");
-    QTest::addRow("hovering, Space") << static_cast<int>(FlightState::Hovering) << QStringLiteral("space");
+    QTest::addRow("taking off, Space") << static_cast<int>(FlightState::TakingOff) << QStringLiteral("space");
+    QTest::addRow("hovering, Space in the filter field") << static_cast<int>(FlightState::Hovering) << QStringLiteral("space-in-text-field");
     QTest::addRow("in formation, Esc") << static_cast<int>(FlightState::InFormation) << QStringLiteral("escape");
+    QTest::addRow("in formation, Esc in the settings dialog") << static_cast<int>(FlightState::InFormation)
+                                                              << QStringLiteral("escape-in-dialog");
     QTest::addRow("landing, button") << static_cast<int>(FlightState::Landing) << QStringLiteral("button");
 }
 
@@ -351,10 +355,13 @@ void TestMainWindow::emergencyStop()
             flying = 3;
         }
         CLICK(s, "takeOffButton");
-        QTRY_VERIFY2_WITH_TIMEOUT(s.count(FlightState::Hovering) == flying, qPrintable(s.states()), 10000);
+        const FlightState climbed = target == FlightState::TakingOff ? FlightState::TakingOff : FlightState::Hovering;
+        QTRY_VERIFY2_WITH_TIMEOUT(s.count(climbed) == flying, qPrintable(s.states()), 10000);
         if (target == FlightState::Hovering)
             QCOMPARE(s.count(FlightState::Ready), 1);
     }
+    if (target == FlightState::TakingOff)
+        QTest::qWait(300); // off the floor
     if (target == FlightState::InFormation || target == FlightState::Landing) {
         CLICK(s, "goToFormationButton");
         WAIT_ALL(s, FlightState::InFormation, 2000);
@@ -376,6 +383,23 @@ void TestMainWindow::emergencyStop()
         QTRY_VERIFY(filter->hasFocus());
         QTest::keyClick(filter, Qt::Key_Space);
         QVERIFY(filter->text().isEmpty());
+    } else if (trigger == QLatin1String("escape-in-dialog")) {
+        // A modal dialog is open in flight: Esc stops the swarm instead of closing the dialog.
+        bool dialogStayed = false;
+        // A timer of this scope: it cannot fire after the captured locals are gone.
+        QTimer inDialog;
+        inDialog.setSingleShot(true);
+        inDialog.callOnTimeout([&dialogStayed] {
+            auto *dialog = qobject_cast<QDialog *>(QApplication::activeModalWidget());
+            if (!dialog)
+                return;
+            QTest::keyClick(dialog->focusWidget() ? dialog->focusWidget() : dialog, Qt::Key_Escape);
+            dialogStayed = dialog->isVisible();
+            dialog->reject();
+        });
+        inDialog.start(300);
+        s.window->findChild<QAction *>(QStringLiteral("controllerSettingsAction"))->trigger();
+        QVERIFY(dialogStayed);
     } else {
         QWidget *focus = QApplication::focusWidget() ? QApplication::focusWidget() : s.window.get();
         QTest::keyClick(focus, trigger == QLatin1String("space") ? Qt::Key_Space : Qt::Key_Escape);
@@ -505,47 +529,115 @@ void TestMainWindow::formationEditorAppliesInFlight()
     QVERIFY(eight->isEnabled());
 }
 
-void TestMainWindow::controllerSettingsStartANewRun()
+/// Opens the controller settings from the menu action, sets one field and accepts; false when
+/// the dialog or the field was not found or OK was off.
+static bool editControllerSetting(QAction *settings, const char *field, const QString &value)
 {
-    Station s(db());
-    QVERIFY(s.started);
-    QAction *settings = s.window->findChild<QAction *>(QStringLiteral("controllerSettingsAction"));
-    QVERIFY(settings);
-    QTRY_VERIFY(settings->isEnabled());
-    const qint64 firstRun = s.controller->runId();
-    const double zeta = s.controller->mission().controller.cgmres.zeta;
-
-    // Halve the continuation gain in the dialog and accept it.
     bool edited = false;
-    QTimer::singleShot(200, this, [&] {
+    // A timer of this scope: it cannot fire after the captured locals are gone.
+    QTimer inDialog;
+    inDialog.setSingleShot(true);
+    inDialog.callOnTimeout([&] {
         auto *dialog = qobject_cast<ui::ControllerSettingsDialog *>(QApplication::activeModalWidget());
         if (!dialog)
             return;
-        auto *field = dialog->findChild<QLineEdit *>(QStringLiteral("zeta"));
+        auto *edit = dialog->findChild<QLineEdit *>(QLatin1String(field));
         auto *ok = dialog->findChild<QAbstractButton *>(QStringLiteral("okButton"));
-        if (!field || !ok) {
+        if (!edit || !ok) {
             dialog->reject();
             return;
         }
-        field->setText(QString::number(zeta / 2.0));
+        edit->setText(value);
         edited = ok->isEnabled();
         QTest::mouseClick(ok, Qt::LeftButton);
     });
+    inDialog.start(300);
     settings->trigger();
-    QVERIFY(edited);
-    QCOMPARE(s.controller->mission().controller.cgmres.zeta, zeta / 2.0);
-    QVERIFY(s.controller->runId() > firstRun);
-    QVERIFY(s.controller->running());
+    return edited;
+}
 
-    // In flight the controller cannot change: the action says to land first.
+void TestMainWindow::controllerSettingsApplyLive()
+{
+    Station s(db());
+    QVERIFY(s.started);
+    std::vector<engine::EngineEvent> events;
+    connect(s.controller.get(), &ui::SessionController::eventsArrived, this,
+        [&events](const std::vector<engine::EngineEvent> &arrived) { events.insert(events.end(), arrived.begin(), arrived.end()); });
+    const auto lastSetController = [&events]() -> QString {
+        for (auto it = events.rbegin(); it != events.rend(); ++it) {
+            if (it->kind == QLatin1String("command.set_controller"))
+                return it->message;
+        }
+        return {};
+    };
+    QAction *settings = s.window->findChild<QAction *>(QStringLiteral("controllerSettingsAction"));
+    QVERIFY(settings);
+    QTRY_VERIFY(settings->isEnabled());
+    const qint64 run = s.controller->runId();
+    const double zeta = s.controller->mission().controller.cgmres.zeta;
+
+    // On the ground: the same run, the engine keeps them for the next go-to-formation.
+    QVERIFY(editControllerSetting(settings, "zeta", QString::number(zeta / 2.0)));
+    QCOMPARE(s.controller->mission().controller.cgmres.zeta, zeta / 2.0);
+    QCOMPARE(s.controller->runId(), run);
+    QTRY_VERIFY2(lastSetController().contains(QStringLiteral("next go-to-formation")), qPrintable(lastSetController()));
+
+    // In formation: applied at once, and the formation flies on.
     CLICK(s, "connectButton");
     WAIT_ALL(s, FlightState::Ready, 5000);
     CLICK(s, "takeOffButton");
-    QTRY_VERIFY(!settings->isEnabled());
-    QVERIFY2(settings->toolTip().contains(QStringLiteral("land first")), qPrintable(settings->toolTip()));
-    // Nor does a mission open in flight: its modal file dialog would shadow the stop keys.
+    WAIT_ALL(s, FlightState::Hovering, 10000);
+    CLICK(s, "goToFormationButton");
+    WAIT_ALL(s, FlightState::InFormation, 2000);
+    QVERIFY(settings->isEnabled());
+    QVERIFY(editControllerSetting(settings, "horizonSteps", QStringLiteral("15")));
+    QTRY_VERIFY2(lastSetController().contains(QStringLiteral("live")), qPrintable(lastSetController()));
+    QVERIFY2(lastSetController().contains(QStringLiteral("N 15")), qPrintable(lastSetController()));
+    QTest::qWait(2000);
+    QVERIFY2(s.all(FlightState::InFormation), qPrintable(s.states()));
+    for (const engine::EngineEvent &e : events)
+        QVERIFY2(e.kind != QLatin1String("command.refused"), qPrintable(e.message));
+    QCOMPARE(s.controller->runId(), run);
+
+    // A new mission restarts the simulation: not in flight.
     QAction *open = s.window->findChild<QAction *>(QStringLiteral("openMissionAction"));
     QVERIFY(open && !open->isEnabled());
+}
+
+void TestMainWindow::groundKeysKeepTheirMeaning()
+{
+    Station s(db());
+    QVERIFY(s.started);
+    QVERIFY(QTest::qWaitForWindowActive(s.window.get()));
+    CLICK(s, "connectButton");
+    WAIT_ALL(s, FlightState::Ready, 5000);
+
+    // On the ground a text field types its space, and a dialog closes on Esc: nothing stops.
+    auto *filter = s.find<QLineEdit>("eventFilterEdit");
+    filter->setFocus();
+    QTRY_VERIFY(filter->hasFocus());
+    QTest::keyClick(filter, Qt::Key_A);
+    QTest::keyClick(filter, Qt::Key_Space);
+    QTest::keyClick(filter, Qt::Key_B);
+    QCOMPARE(filter->text(), QStringLiteral("a b"));
+    bool dialogClosed = false;
+    // A timer of this scope: it cannot fire after the captured locals are gone.
+    QTimer inDialog;
+    inDialog.setSingleShot(true);
+    inDialog.callOnTimeout([&dialogClosed] {
+        auto *dialog = qobject_cast<QDialog *>(QApplication::activeModalWidget());
+        if (!dialog)
+            return;
+        QTest::keyClick(dialog->focusWidget() ? dialog->focusWidget() : dialog, Qt::Key_Escape);
+        dialogClosed = !dialog->isVisible();
+        if (!dialogClosed)
+            dialog->reject();
+    });
+    inDialog.start(300);
+    s.window->findChild<QAction *>(QStringLiteral("controllerSettingsAction"))->trigger();
+    QVERIFY(dialogClosed);
+    QTest::qWait(300);
+    QVERIFY2(s.all(FlightState::Ready), qPrintable(s.states()));
 }
 
 void TestMainWindow::badMissionFileIsShown()

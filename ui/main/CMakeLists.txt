@@ -8,6 +8,7 @@ add_library(swarm_ui_main STATIC
     FormationMoves.h FormationMoves.cpp
     FlightActions.h FlightActions.cpp
     FlightControls.h FlightControls.cpp
+    StopKeys.h StopKeys.cpp
     EmergencyStopButton.h EmergencyStopButton.cpp
     SwarmTableModel.h SwarmTableModel.cpp
     SwarmPanel.h SwarmPanel.cpp

@@ -1,45 +1,16 @@
 #include "main/EmergencyStopButton.h"
 
-#include <QApplication>
-#include <QKeyEvent>
-#include <QShortcut>
+#include "main/StopKeys.h"
 
 namespace swarm::ui {
 
-namespace {
-
-bool isStopKey(const QKeyEvent *key)
-{
-    return (key->key() == Qt::Key_Space || key->key() == Qt::Key_Escape) && key->modifiers() == Qt::NoModifier;
-}
-
-/// Before a shortcut fires, Qt asks the focused widget whether it wants the key itself
-/// (QEvent::ShortcutOverride); a line edit claims Space, a combo box's popup Esc. For the stop
-/// keys the answer is always "no", so the shortcut fires wherever the focus is.
-class StopKeysWinOverFocus : public QObject
-{
-public:
-    using QObject::QObject;
-
-protected:
-    bool eventFilter(QObject *watched, QEvent *event) override
-    {
-        if (event->type() == QEvent::ShortcutOverride && isStopKey(static_cast<QKeyEvent *>(event))) {
-            event->ignore();
-            return true;
-        }
-        return QObject::eventFilter(watched, event);
-    }
-};
-
-} // namespace
-
-EmergencyStopButton::EmergencyStopButton(QWidget *parent) : QPushButton(parent)
+EmergencyStopButton::EmergencyStopButton(QWidget *parent) : QPushButton(parent), m_keys(new StopKeys(this))
 {
     setObjectName(QStringLiteral("emergencyStopButton"));
     setText(QStringLiteral("EMERGENCY STOP\nSpace / Esc"));
     setToolTip(QStringLiteral("Stops every drone's motors now; they fall. Space or Esc does the same from anywhere "
-                              "in the application. Afterwards, Connect brings them back to ready."));
+                              "in the application (on the ground, text fields and dialogs keep those keys). "
+                              "Afterwards, Connect brings the drones back to ready."));
     setFocusPolicy(Qt::NoFocus); // Space must stop, not "click the focused button" on release
     setSizePolicy(QSizePolicy::Minimum, QSizePolicy::Expanding);
     setMinimumHeight(64); // the width follows the text: never clipped
@@ -50,19 +21,12 @@ EmergencyStopButton::EmergencyStopButton(QWidget *parent) : QPushButton(parent)
         "QPushButton:hover { background-color: #e53935; }"
         "QPushButton:pressed { background-color: #8e0000; }"));
     connect(this, &QPushButton::clicked, this, &EmergencyStopButton::emergencyStopRequested);
-    installShortcuts();
+    connect(m_keys, &StopKeys::stopRequested, this, &EmergencyStopButton::emergencyStopRequested);
 }
 
-void EmergencyStopButton::installShortcuts()
+void EmergencyStopButton::setSwarmActive(bool active)
 {
-    for (const Qt::Key key : {Qt::Key_Space, Qt::Key_Escape}) {
-        auto *shortcut = new QShortcut(QKeySequence(key), this);
-        shortcut->setObjectName(key == Qt::Key_Space ? QStringLiteral("emergencyStopSpace") : QStringLiteral("emergencyStopEscape"));
-        shortcut->setContext(Qt::ApplicationShortcut);
-        connect(shortcut, &QShortcut::activated, this, &EmergencyStopButton::emergencyStopRequested);
-    }
-    if (qApp)
-        qApp->installEventFilter(new StopKeysWinOverFocus(this));
+    m_keys->setSwarmActive(active);
 }
 
 } // namespace swarm::ui

@@ -4,10 +4,12 @@
 
 namespace swarm::ui {
 
+class StopKeys;
+
 /// The big red stop: one click, Space or Esc stops every drone's motors at once (operator UX
-/// §4.2: one deliberate gesture, no dialog). The keys are application-wide shortcuts, and they win
-/// over the focused widget: a text field or button with focus must not swallow a panic key.
-/// It lives in the main window itself, never in a dock that could be closed.
+/// §4.2: one deliberate gesture, no dialog). The keys are caught application-wide before any
+/// widget or dialog (StopKeys). It lives in the main window itself, never in a dock that could
+/// be closed.
 class EmergencyStopButton : public QPushButton
 {
     Q_OBJECT
@@ -15,12 +17,16 @@ class EmergencyStopButton : public QPushButton
 public:
     explicit EmergencyStopButton(QWidget *parent = nullptr);
 
+    /// A drone is airborne: Space and Esc then stop even from text fields and
+    /// dialogs (StopKeys).
+    void setSwarmActive(bool active);
+
 signals:
-    /// Clicked, or Space / Esc pressed anywhere in the application.
+    /// Clicked, or Space / Esc pressed (StopKeys says where).
     void emergencyStopRequested();
 
 private:
-    void installShortcuts();
+    StopKeys *m_keys;
 };
 
 } // namespace swarm::ui

@@ -21,17 +21,18 @@ void MainWindow::updateGroundOnlyActions()
     bool flying = false;
     for (const engine::DroneSample &d : m_controller.snapshot().drones)
         flying = flying || engine::isAirborne(d.state);
-    // Their dialogs are modal, and a modal dialog shadows the emergency stop's shortcuts and
-    // button: never while something flies.
+    // In flight Space and Esc stop from any dialog too (StopKeys).
+    m_stop->setSwarmActive(flying);
+    // A new mission restarts the simulation: on the ground only.
     m_openAction->setEnabled(!flying);
     m_openAction->setToolTip(flying ? QStringLiteral("Not now: land first; a new mission restarts the simulation.")
                                     : QStringLiteral("Load a mission JSON file and restart the simulation on it."));
-    const bool available = m_controller.running() && !flying;
+    const bool available = m_controller.running();
     m_settingsAction->setEnabled(available);
     m_settingsAction->setToolTip(available
-            ? QStringLiteral("MPC parameters and formation taxonomy; accepted values start a new run on the ground.")
-            : flying ? QStringLiteral("Not now: land first; the controller changes with a new run.")
-                     : QStringLiteral("Not now: the simulation is stopped."));
+            ? QStringLiteral("MPC parameters and formation taxonomy: applied at the next go-to-formation, or at once "
+                             "while the formation flies.")
+            : QStringLiteral("Not now: the simulation is stopped."));
 }
 
 void MainWindow::editControllerSettings()
@@ -41,16 +42,13 @@ void MainWindow::editControllerSettings()
     dialog.setTaxonomy(m_controller.formation().taxonomy);
     if (dialog.exec() != QDialog::Accepted)
         return;
-    mission::Mission next = m_controller.mission();
-    next.controller = dialog.settings();
-    next.formation = m_controller.formation();
-    next.formation.taxonomy = dialog.taxonomy();
-    if (Status started = m_controller.start(next); !started) {
-        showError(QStringLiteral("Cannot apply the controller settings"), started.error().toString());
+    if (Status applied = m_controller.applyController(dialog.settings(), dialog.taxonomy()); !applied) {
+        showError(QStringLiteral("Cannot apply the controller settings"), applied.error().toString());
         return;
     }
-    statusBar()->showMessage(QStringLiteral("Controller settings applied: run %1 starts on the ground; Connect to fly.")
-                                 .arg(m_controller.runId()));
+    // The engine says in the event log whether they apply now or at the next go-to-formation
+    // (command.set_controller), or why not (command.refused).
+    statusBar()->showMessage(QStringLiteral("Controller settings sent to the engine: see the event log."));
 }
 
 void MainWindow::createMenus()

@@ -1,6 +1,7 @@
 #include "main/SessionController.h"
 
 #include "main/UiLogging.h"
+#include "session/EngineConfiguration.h"
 #include "session/RunStoreLocation.h"
 
 #include <QDir>
@@ -155,6 +156,22 @@ void SessionController::changeFormation(const formation::FormationSpec &formatio
     m_formation = formation;
     push(engine::ChangeFormationCommand{formation});
     emit formationChanged(m_formation);
+}
+
+Status SessionController::applyController(const mission::ControllerSettings &controller, formation::Taxonomy taxonomy)
+{
+    // The same checks as a mission file with these settings, before anything reaches the engine.
+    mission::Mission next = m_mission;
+    next.controller = controller;
+    next.formation = m_formation;
+    next.formation.taxonomy = taxonomy;
+    if (Status valid = next.validate(QStringLiteral("controller settings")); !valid)
+        return valid;
+    m_mission.controller = controller; // a restart flies them too
+    push(engine::SetControllerCommand{session::formationLoopSettingsFor(controller)});
+    if (taxonomy != m_formation.taxonomy)
+        changeFormation(next.formation);
+    return Done{};
 }
 
 void SessionController::hold()

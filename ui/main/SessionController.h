@@ -50,6 +50,10 @@ public:
     /// validate leaves the previous session running; the error names the file and field. If the
     /// new session cannot be set up after that (the run store cannot be opened), none runs.
     Status start(const mission::Mission &mission);
+    /// New controller settings and formation taxonomy, validated like a mission file: from the
+    /// next go-to-formation, or live while the formation flies (engine::SetControllerCommand; a
+    /// new taxonomy is a change of formation). The session's mission keeps them for a restart.
+    Status applyController(const mission::ControllerSettings &controller, formation::Taxonomy taxonomy);
     /// Finishes the session and starts a fresh one of the same mission (new world, new run).
     Status restart();
     /// Finishes the session (bounded); the window then shows the last snapshot, frozen.

@@ -67,9 +67,10 @@ ControllerSettingsDialog::ControllerSettingsDialog(QWidget *parent) : QDialog(pa
     setWindowTitle(tr("Controller settings"));
     setObjectName(QStringLiteral("controllerSettingsDialog"));
 
-    auto *note = new QLabel(tr("Every change here is <b>applied at the next take-off</b>: the running MPC keeps its "
-                               "horizon, weights and solver state until the swarm has landed. Values are checked as "
-                               "you type, with the rules of mission files (docs/missions.md, controller)."));
+    auto *note = new QLabel(tr("On the ground or hovering, the settings are <b>applied at the next go-to-formation</b>. "
+                               "While the formation flies they <b>apply at once</b>: the engine rebuilds the formation "
+                               "controller from where the drones are, as when a drone leaves the formation. Values are "
+                               "checked as you type, with the rules of mission files (docs/missions.md, controller)."));
     note->setObjectName(QStringLiteral("applyNote"));
     note->setWordWrap(true);
 
