@@ -6,11 +6,13 @@ add_executable(swarmstation-cli cli/main.cpp cli/CliSupport.h
     cli/RadiosCommand.h cli/RadiosCommand.cpp
     cli/MetricsCommand.h cli/MetricsCommand.cpp
     cli/ExportCommand.h cli/ExportCommand.cpp
+    cli/MocapCommand.h cli/MocapCommand.cpp
     cli/ReportCommand.h cli/ReportCommand.cpp)
 find_package(SQLite3 REQUIRED)
 target_compile_definitions(swarmstation-cli PRIVATE SWARM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(swarmstation-cli PRIVATE swarm::session swarm::sim swarm::engine swarm::log Qt6::Core SQLite::SQLite3
     swarm::compile_options)
+target_link_libraries(swarmstation-cli PRIVATE swarm::mocap) # mocap listen: the NatNet client
 target_link_libraries(swarmstation-cli PRIVATE swarm::report Qt6::Widgets)
 target_link_libraries(swarmstation-cli PRIVATE swarm::crazyradio) # radios: the libusb driver
 install(TARGETS swarmstation-cli RUNTIME DESTINATION bin)

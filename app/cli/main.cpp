@@ -4,6 +4,7 @@
 #include "CliSupport.h"
 #include "ExportCommand.h"
 #include "MetricsCommand.h"
+#include "MocapCommand.h"
 #include "RadiosCommand.h"
 #include "ReportCommand.h"
 #include "RunsCommand.h"
@@ -30,6 +31,7 @@ const Command kCommands[] = {
     {"metrics", "formation metrics of one run (docs/metrics.md)", swarm::cli::runMetrics},
     {"export", "export one run as CSV files, one per table", swarm::cli::runExport},
     {"report", "HTML or PDF report of a run or a comparison of runs", swarm::cli::runReport},
+    {"mocap", "listen to an OptiTrack Motive server (docs/mocap.md)", swarm::cli::runMocap},
     {"radios", "list the Crazyradio dongles on this machine (docs/radio.md)", swarm::cli::runRadios},
 };
 

@@ -9,3 +9,8 @@ target_link_libraries(swarm_mocap_fake_server PUBLIC Qt6::Core Qt6::Network PRIV
 foreach(unit natnetclient natnetprobe)
     swarm_add_test(NAME tst_${unit} SOURCES tst_${unit}.cpp LIBRARIES swarm::mocap swarm_mocap_fake_server LABELS integration)
 endforeach()
+
+# swarmstation-cli mocap listen, the real binary against the fake server.
+swarm_add_test(NAME tst_cli_mocap SOURCES tst_cli_mocap.cpp LIBRARIES swarm_mocap_fake_server LABELS integration)
+target_compile_definitions(tst_cli_mocap PRIVATE SWARM_CLI="$<TARGET_FILE:swarmstation-cli>")
+add_dependencies(tst_cli_mocap swarmstation-cli)
