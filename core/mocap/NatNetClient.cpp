@@ -298,8 +298,8 @@ Status NatNetClient::start()
     // The server's advertised transport wins over ours (§1.3, §10 item 1): otherwise nothing arrives.
     bool unicast = m_settings.transport == NatNetTransport::Unicast;
     if (info->hasConnectionInfo && info->multicast == unicast) {
-        qCWarning(lcMocap).noquote() << "Motive streams" << (info->multicast ? "multicast" : "unicast") << "but the settings ask for"
-                                     << (unicast ? "unicast" : "multicast") << "; following the server";
+        qCWarning(lcMocap).noquote() << QStringLiteral("Motive streams %1 but the settings ask for %2; following the server")
+                                            .arg(QLatin1String(info->multicast ? "multicast" : "unicast"), QLatin1String(unicast ? "unicast" : "multicast"));
         unicast = !info->multicast;
     }
     shared->unicast = unicast;
@@ -307,7 +307,7 @@ Status NatNetClient::start()
         const std::uint16_t port = info->hasConnectionInfo && info->dataPort != 0 ? info->dataPort : m_settings.dataPort;
         QString group = info->hasConnectionInfo ? info->multicastGroupString() : m_settings.multicastGroup;
         if (port != m_settings.dataPort || group != m_settings.multicastGroup)
-            qCInfo(lcMocap).noquote() << "server advertises data on" << group << "port" << port << "; using that";
+            qCInfo(lcMocap).noquote() << QStringLiteral("server advertises data on %1 port %2; using that").arg(group).arg(port);
         Result<in_addr> groupAddress = parseIpv4Literal(group, QStringLiteral("multicast group"));
         if (!groupAddress)
             return groupAddress.error();

@@ -1,6 +1,8 @@
 #include "FakeMotiveServer.h"
 
+#include <QNetworkInterface>
 #include <QUdpSocket>
+#include <QVariant>
 
 #include <cmath>
 
@@ -56,6 +58,16 @@ void FakeMotiveServer::run()
     QUdpSocket socket; // lives and dies on this thread
     socket.bind(QHostAddress::LocalHost, 0);
     m_port = socket.localPort();
+    QUdpSocket multicastOut;
+    const QHostAddress group(QStringLiteral("%1.%2.%3.%4").arg(m_options.info.group[0]).arg(m_options.info.group[1]).arg(m_options.info.group[2]).arg(m_options.info.group[3]));
+    if (m_options.multicastFrames) {
+        multicastOut.bind(QHostAddress::LocalHost, 0);
+        for (const QNetworkInterface &nic : QNetworkInterface::allInterfaces()) {
+            if (nic.flags().testFlag(QNetworkInterface::IsLoopBack))
+                multicastOut.setMulticastInterface(nic);
+        }
+        multicastOut.setSocketOption(QAbstractSocket::MulticastLoopbackOption, QVariant(1));
+    }
     m_ready.store(true);
 
     QHostAddress client;
@@ -109,7 +121,11 @@ void FakeMotiveServer::run()
         // Frames on a fixed schedule from the connect (no drift from late wake-ups).
         while (m_streaming.load() && (m_options.frameCount == 0 || nextFrame <= m_options.frameCount)
                && Clock::now() >= streamStart + std::chrono::duration_cast<Clock::duration>(period * (nextFrame - 1))) {
-            socket.writeDatagram(frameMessage(m_options.makeFrame(nextFrame), m_options.v41), client, clientPort);
+            const QByteArray frame = frameMessage(m_options.makeFrame(nextFrame), m_options.v41);
+            if (m_options.multicastFrames)
+                multicastOut.writeDatagram(frame, group, m_options.info.dataPort);
+            else
+                socket.writeDatagram(frame, client, clientPort);
             ++nextFrame;
             ++m_framesSent;
         }

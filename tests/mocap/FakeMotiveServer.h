@@ -31,6 +31,9 @@ public:
         /// Frames to stream after the connect; 0 = until stopStreaming()/the destructor.
         int frameCount = 0;
         std::function<TestFrame(std::int32_t frameNumber)> makeFrame = defaultFrame;
+        /// Frames to info.group:info.dataPort over the loopback interface instead of back to the
+        /// client (Motive's multicast mode, §1.1); set info.multicast to match.
+        bool multicastFrames = false;
     };
 
     static TestServerInfo unicastInfo()

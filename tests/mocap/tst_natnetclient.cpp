@@ -7,6 +7,8 @@
 #include "mocap/NatNetClient.h"
 
 #include <QElapsedTimer>
+#include <QRandomGenerator>
+#include <QUdpSocket>
 #include <QTest>
 
 #include <cmath>
@@ -216,6 +218,39 @@ private slots:
         QVERIFY(waitFor([&] { return client.statistics().keepAlivesSent >= 4; }, 200ms)); // counted after the send returns
         client.stop();
         QVERIFY(waitFor([&] { return server.disconnectsReceived() == 1; }, 500ms));
+    }
+
+    void multicastOnLoopback()
+    {
+        // Motive's default transport (§1.1): the server advertises group and data port in
+        // NAT_SERVERINFO, the client joins the group on its local interface. A free port and a
+        // group of its own per run keep parallel test runs apart.
+        quint16 port = 0;
+        {
+            QUdpSocket probe;
+            QVERIFY(probe.bind(QHostAddress::AnyIPv4, 0));
+            port = probe.localPort();
+        }
+        FakeMotiveServer::Options options;
+        options.info.multicast = true;
+        options.info.dataPort = port;
+        options.info.group = {239, 255, static_cast<std::uint8_t>(QRandomGenerator::global()->bounded(1, 255)), static_cast<std::uint8_t>(port % 251 + 1)};
+        options.multicastFrames = true;
+        FakeMotiveServer server(options);
+        NatNetSettings settings = settingsFor(server);
+        settings.transport = NatNetTransport::Multicast;
+        settings.dataPort = 1511; // the server's advertised port wins
+        NatNetClient client(settings);
+        const swarm::Status started = client.start();
+        if (!started.ok())
+            QSKIP(qPrintable(QStringLiteral("no multicast on this host's loopback: ") + started.error().toString()));
+        if (!waitFor([&] { return client.statistics().framesReceived >= 10; }, 1000ms))
+            QSKIP("joined, but multicast datagrams do not loop back on this host");
+        QVERIFY(client.statistics().multicast);
+        QCOMPARE(server.keepAlivesReceived(), 0); // multicast clients send none
+        MocapFrame frame;
+        QVERIFY(client.takeLatest(frame));
+        QCOMPARE(frame.bodies.size(), std::size_t{3});
     }
 
     void stopIsBounded()
