@@ -9,7 +9,7 @@ SWARM_PACKAGES=(
     qt6-base-dev qt6-base-dev-tools qt6-qpa-plugins qt6-svg-dev
     libqcustomplot-dev libeigen3-dev libusb-1.0-0-dev libsqlite3-dev sqlite3 zlib1g-dev
     coinor-libipopt-dev
-    xvfb xauth
+    xvfb xauth poppler-utils
 )
 
 swarm_log() { printf '\033[1m==> %s\033[0m\n' "$*"; }
@@ -27,13 +27,12 @@ swarm_install_packages() {
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
-# swarm_build DIR [cmake options...]: configure once, then build incrementally.
+# swarm_build DIR [cmake options...]: configures (a no-op when nothing changed), then builds
+# everything incrementally. SWARM_BUILD_TARGET=name builds only that target.
 swarm_build() {
     local dir="$1"; shift
-    if [ ! -f "$dir/build.ninja" ]; then
-        swarm_log "Configuring $dir"
-        cmake -S "$SWARM_ROOT" -B "$dir" -G Ninja "$@" >/dev/null
-    fi
-    swarm_log "Building $dir"
-    cmake --build "$dir" -j"$(nproc)"
+    swarm_log "Configuring $dir"
+    cmake -S "$SWARM_ROOT" -B "$dir" -G Ninja "$@" >/dev/null
+    swarm_log "Building $dir${SWARM_BUILD_TARGET:+ (target $SWARM_BUILD_TARGET)}"
+    cmake --build "$dir" -j"$(nproc)" ${SWARM_BUILD_TARGET:+--target "$SWARM_BUILD_TARGET"}
 }

@@ -10,6 +10,7 @@
 #include <QCommandLineParser>
 #include <QDir>
 #include <QSettings>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTextStream>
 
@@ -54,7 +55,8 @@ int main(int argc, char *argv[])
     const QCommandLineOption afterOption = hidden({QStringLiteral("after"), QStringLiteral("Seconds before the screenshot."), QStringLiteral("SECONDS"), QStringLiteral("12")});
     const QCommandLineOption scriptOption = hidden({QStringLiteral("script"), QStringLiteral("Play the mission's script instead of waiting for the operator.")});
     const QCommandLineOption sizeOption = hidden({QStringLiteral("size"), QStringLiteral("Window size WIDTHxHEIGHT."), QStringLiteral("SIZE")});
-    parser.addOptions({missionOption, dbOption, screenshotOption, afterOption, scriptOption, sizeOption});
+    const QCommandLineOption tabOption = hidden({QStringLiteral("tab"), QStringLiteral("Workspace tab to show, by its title."), QStringLiteral("TITLE")});
+    parser.addOptions({missionOption, dbOption, screenshotOption, afterOption, scriptOption, sizeOption, tabOption});
     parser.process(app);
     if (!parser.positionalArguments().isEmpty())
         return fail(QStringLiteral("unexpected argument \"%1\"; try --help").arg(parser.positionalArguments().constFirst()));
@@ -92,6 +94,17 @@ int main(int argc, char *argv[])
         if (wh.size() != 2 || w < 200 || h < 200)
             return fail(QStringLiteral("--size: expected WIDTHxHEIGHT, e.g. 1280x800, got \"%1\"").arg(parser.value(sizeOption)));
         window.resize(w, h);
+    }
+    if (parser.isSet(tabOption)) {
+        auto *workspace = window.findChild<QTabWidget *>(QStringLiteral("workspace"));
+        QStringList titles;
+        for (int i = 0; workspace && i < workspace->count(); ++i)
+            titles << workspace->tabText(i);
+        const auto index = static_cast<int>(titles.indexOf(parser.value(tabOption)));
+        if (index < 0)
+            return fail(QStringLiteral("--tab: no workspace tab \"%1\"; the tabs are: %2")
+                            .arg(parser.value(tabOption), titles.join(QStringLiteral(", "))));
+        workspace->setCurrentIndex(index);
     }
     window.show();
 

@@ -17,6 +17,7 @@
 #include <QListWidget>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QResizeEvent>
 #include <QSplitter>
 #include <QStyle>
 #include <QToolButton>
@@ -67,13 +68,13 @@ FormationEditor::FormationEditor(QWidget *parent)
     m_side = new FormationCanvas(FormationCanvas::Projection::Side);
     m_side->setObjectName(QStringLiteral("sideView"));
 
-    auto *views = new QSplitter(Qt::Vertical);
-    views->setObjectName(QStringLiteral("viewSplitter"));
-    views->addWidget(m_top);
-    views->addWidget(m_side);
-    views->setStretchFactor(0, 3);
-    views->setStretchFactor(1, 2);
-    views->setChildrenCollapsible(false);
+    m_views = new QSplitter(Qt::Vertical);
+    m_views->setObjectName(QStringLiteral("viewSplitter"));
+    m_views->addWidget(m_top);
+    m_views->addWidget(m_side);
+    m_views->setStretchFactor(0, 3);
+    m_views->setStretchFactor(1, 2);
+    m_views->setChildrenCollapsible(false);
 
     m_hint = new QLabel(tr("Blue: slot · gold: leader · green ring: anchor · arrow A → B: A follows B · red: a problem "
                            "listed below · discs touch at the collision radius · orange dashes: geofence"));
@@ -81,26 +82,28 @@ FormationEditor::FormationEditor(QWidget *parent)
     m_hint->setWordWrap(true);
     m_messages = new QListWidget;
     m_messages->setObjectName(QStringLiteral("messages"));
-    m_messages->setMaximumHeight(96);
+    m_messages->setMaximumHeight(72);
     m_messages->setWordWrap(true);
     m_messages->setIconSize(QSize(16, 16));
 
     auto *right = new QVBoxLayout;
     right->addWidget(buildToolRow());
-    right->addWidget(views, 1);
+    right->addWidget(m_views, 1);
     right->addWidget(m_hint);
     right->addWidget(m_messages);
     right->addWidget(buildBottomRow());
 
-    auto *help = new QLabel(tr("<b>Editing</b><br>Move: drag a slot; it snaps to the grid.<br>Leader / anchor: click a "
-                               "slot.<br>Edges: click A, then B, to add or remove \"A follows B\".<br>Ctrl+Z undo, "
-                               "Ctrl+Shift+Z redo.<br>Apply is enabled once the list below the views is green."));
-    help->setObjectName(QStringLiteral("editingHelp"));
-    help->setWordWrap(true);
-    help->setFixedWidth(290);
+    m_help = new QLabel(tr("<b>Editing</b><br>Move: drag a slot; it snaps to the grid.<br>Leader / anchor: click a "
+                           "slot.<br>Edges: click A, then B, to add or remove \"A follows B\".<br>Ctrl+Z undo, "
+                           "Ctrl+Shift+Z redo.<br>Apply is enabled once the list below the views is green."));
+    m_help->setObjectName(QStringLiteral("editingHelp"));
+    m_help->setWordWrap(true);
+    m_help->setFixedWidth(290);
+    for (FormationCanvas *canvas : {m_top, m_side})
+        canvas->setToolTip(m_help->text());
     auto *left = new QVBoxLayout;
     left->addWidget(m_form);
-    left->addWidget(help);
+    left->addWidget(m_help);
     left->addStretch(1);
 
     auto *layout = new QHBoxLayout(this);
@@ -236,6 +239,14 @@ QWidget *FormationEditor::buildBottomRow()
     layout->addStretch(1);
     layout->addWidget(m_apply);
     return row;
+}
+
+void FormationEditor::resizeEvent(QResizeEvent *event)
+{
+    QWidget::resizeEvent(event);
+    const bool wide = 5 * width() > 8 * height(); // wider than 1.6 : 1
+    m_views->setOrientation(wide ? Qt::Horizontal : Qt::Vertical);
+    m_help->setVisible(!wide);
 }
 
 void FormationEditor::setFormation(const formation::FormationSpec &spec)

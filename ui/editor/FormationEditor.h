@@ -10,6 +10,7 @@
 #include <QWidget>
 
 class QButtonGroup;
+class QSplitter;
 class QCheckBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -71,6 +72,11 @@ signals:
     void applyRequested(const swarm::formation::FormationSpec &spec);
     void validityChanged(bool valid);
 
+protected:
+    /// A wide, short editor (a tab of the main window above the swarm table) puts the two views
+    /// side by side and its help into the views' tooltips; a tall one stacks them with the help.
+    void resizeEvent(QResizeEvent *event) override;
+
 private:
     QWidget *buildToolRow();
     QWidget *buildBottomRow();
@@ -105,6 +111,8 @@ private:
     QCheckBox *m_wholeGeofence = nullptr;
     QListWidget *m_messages = nullptr;
     QLabel *m_hint = nullptr;
+    QLabel *m_help = nullptr;
+    QSplitter *m_views = nullptr;
     QPushButton *m_apply = nullptr;
 };
 

@@ -6,9 +6,33 @@
 #include "runs/RunsBrowser.h"
 #include "scene/SceneView.h"
 
+#include <QResizeEvent>
 #include <QScrollArea>
 
 namespace swarm::ui {
+
+namespace {
+
+/// A view's frame inside its scroll area. QScrollArea gives a height-for-width widget (a layout
+/// with a word-wrapped label is one) its preferred height for the width, not the viewport's: the
+/// formation editor then scrolled in a tab it fits. This frame has no layout and no
+/// height-for-width, so it gets the viewport's size, at least the view's minimum, and passes it on.
+class ViewFrame : public QWidget
+{
+public:
+    explicit ViewFrame(QWidget *view) : m_view(view) { view->setParent(this); }
+
+    QSize minimumSizeHint() const override { return m_view->minimumSizeHint(); }
+    QSize sizeHint() const override { return m_view->sizeHint(); }
+
+protected:
+    void resizeEvent(QResizeEvent *event) override { m_view->setGeometry(QRect(QPoint(0, 0), event->size())); }
+
+private:
+    QWidget *m_view;
+};
+
+} // namespace
 
 Workspace::Workspace(SessionController &controller, QWidget *parent)
     : QTabWidget(parent), m_controller(controller), m_scene(new SceneView(this)), m_plots(new LivePlots(this)),
@@ -39,7 +63,7 @@ void Workspace::addView(QWidget *view, const QString &title, const QString &tool
 {
     auto *scroll = new QScrollArea(this);
     scroll->setObjectName(view->objectName() + QStringLiteral("Scroll"));
-    scroll->setWidget(view);
+    scroll->setWidget(new ViewFrame(view));
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
     setTabToolTip(addTab(scroll, title), toolTip);
