@@ -29,6 +29,7 @@ if(SWARM_BUILD_TESTS)
         PASS_REGULAR_EXPRESSION "\"session\":{\"all_landed\":true,\"completed\":true")
     add_test(NAME cli_rejects_bad_option COMMAND swarmstation-cli simulate --drones 0)
     set_tests_properties(cli_rejects_bad_option PROPERTIES LABELS integration WILL_FAIL TRUE)
+    add_dependencies(swarm_sanitized_tests swarmstation-cli)
 endif()
 
 # swarmstation: the operator's window (issue 5); the main window and its session are ui/main.

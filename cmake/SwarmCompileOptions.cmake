@@ -20,6 +20,11 @@ if(SWARM_SANITIZE)
     target_link_options(swarm_compile_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+# Everything the sanitizer stage of scripts/test runs: the unit and integration tests that are not
+# GUI tests (ctest -L 'unit|integration' -LE gui). That stage builds only this target, so it does
+# not compile the widgets, the GUI tests and the benchmarks a second time.
+add_custom_target(swarm_sanitized_tests)
+
 # Adds one Qt Test executable per unit and registers it with ctest under the given labels.
 #   swarm_add_test(NAME tst_x SOURCES a.cpp LIBRARIES lib... LABELS unit)
 function(swarm_add_test)
@@ -29,6 +34,9 @@ function(swarm_add_test)
     add_test(NAME ${ARG_NAME} COMMAND ${ARG_NAME})
     if(NOT ARG_TIMEOUT)
         set(ARG_TIMEOUT 300)
+    endif()
+    if(("unit" IN_LIST ARG_LABELS OR "integration" IN_LIST ARG_LABELS) AND NOT "gui" IN_LIST ARG_LABELS)
+        add_dependencies(swarm_sanitized_tests ${ARG_NAME})
     endif()
     set_tests_properties(${ARG_NAME} PROPERTIES
         LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}

@@ -3,4 +3,4 @@
 swarm_add_test(NAME tst_mainwindow SOURCES tst_mainwindow.cpp
     LIBRARIES swarm::ui_main swarm::ui_scene swarm::ui_plots swarm::ui_editor swarm::ui_settings swarm::ui_runs swarm::log Qt6::Widgets LABELS gui TIMEOUT 300)
 swarm_add_test(NAME tst_flightpreconditions SOURCES tst_flightpreconditions.cpp
-    LIBRARIES swarm::ui_main LABELS unit)
+    LIBRARIES swarm::ui_main LABELS unit gui)
