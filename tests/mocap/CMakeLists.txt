@@ -6,6 +6,7 @@ endforeach()
 
 add_library(swarm_mocap_fake_server STATIC FakeMotiveServer.h FakeMotiveServer.cpp NatNetTestWriter.h)
 target_link_libraries(swarm_mocap_fake_server PUBLIC Qt6::Core Qt6::Network PRIVATE swarm::compile_options)
+target_include_directories(swarm_mocap_fake_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}) # also the GUI test's Motive
 foreach(unit natnetclient natnetprobe)
     swarm_add_test(NAME tst_${unit} SOURCES tst_${unit}.cpp LIBRARIES swarm::mocap swarm_mocap_fake_server LABELS integration)
 endforeach()

@@ -2,11 +2,15 @@
 // on the simulated swarm in real time. A flight takes the time it takes (~25 s), so each test
 // goes only as far through the flight as it needs.
 
+#include "FakeMotiveServer.h"
+
 #include "editor/FormationEditor.h"
 #include "formation/Shape.h"
 #include "log/FormationMetrics.h"
 #include "log/RunReader.h"
+#include "main/HardwareSetupDialog.h"
 #include "main/MainWindow.h"
+#include "main/MocapServerPanel.h"
 #include "main/SessionController.h"
 #include "main/SwarmTableModel.h"
 #include "main/Workspace.h"
@@ -32,6 +36,9 @@
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QLabel>
+#include <QTableWidget>
+#include <QSpinBox>
 #include <QTimer>
 
 #include <qcustomplot.h>
@@ -134,6 +141,7 @@ private slots:
     void formationEditorAppliesInFlight();
     void controllerSettingsApplyLive();
     void groundKeysKeepTheirMeaning();
+    void hardwareSetupScansAndTestsTheMocapServer();
     void badMissionFileIsShown();
     void remembersTheTakeOffHeight();
 
@@ -602,6 +610,56 @@ void TestMainWindow::controllerSettingsApplyLive()
     // A new mission restarts the simulation: not in flight.
     QAction *open = s.window->findChild<QAction *>(QStringLiteral("openMissionAction"));
     QVERIFY(open && !open->isEnabled());
+}
+
+void TestMainWindow::hardwareSetupScansAndTestsTheMocapServer()
+{
+    Station s(db());
+    QVERIFY(s.started);
+    CLICK(s, "hardwareSetupButton");
+    auto *dialog = s.window->findChild<ui::HardwareSetupDialog *>(QStringLiteral("hardwareSetupDialog"));
+    QVERIFY(dialog);
+    QTRY_VERIFY(dialog->isVisible());
+    QVERIFY(!dialog->isModal()); // the stop button stays clickable
+    const auto cell = [dialog](int row, int column) {
+        return dialog->findChild<QTableWidget *>(QStringLiteral("hardwareDroneTable"))->item(row, column)->text();
+    };
+
+    // The real libusb scan: this machine has no Crazyradio, so the mission's dongle 0 is missing.
+    QTest::mouseClick(dialog->findChild<QAbstractButton *>(QStringLiteral("radioScanButton")), Qt::LeftButton);
+    const QString scan = dialog->findChild<QLabel *>(QStringLiteral("radioScanResult"))->text();
+    QVERIFY2(scan.startsWith(QStringLiteral("No Crazyradio found")), qPrintable(scan));
+    QCOMPARE(cell(0, 2), QStringLiteral("no dongle 0"));
+
+    // A bad address is refused before any packet, naming the setting.
+    auto *server = dialog->findChild<QLineEdit *>(QStringLiteral("mocapServerEdit"));
+    auto *result = dialog->findChild<QLabel *>(QStringLiteral("mocapProbeResult"));
+    auto *test = dialog->findChild<QAbstractButton *>(QStringLiteral("mocapTestButton"));
+    server->setText(QString());
+    QTest::mouseClick(test, Qt::LeftButton);
+    QVERIFY2(result->text().contains(QStringLiteral("server address")), qPrintable(result->text()));
+
+    // An emulated Motive on loopback streaming rigid bodies 1-3 at 120 Hz, unicast.
+    mocap::test::FakeMotiveServer motive(mocap::test::FakeMotiveServer::Options{});
+    server->setText(QStringLiteral("127.0.0.1"));
+    dialog->findChild<QLineEdit *>(QStringLiteral("mocapLocalEdit"))->setText(QStringLiteral("127.0.0.1"));
+    dialog->findChild<QComboBox *>(QStringLiteral("mocapTransportCombo"))->setCurrentIndex(1);
+    dialog->findChild<QSpinBox *>(QStringLiteral("mocapCommandPort"))->setValue(motive.commandPort());
+    dialog->findChild<QSpinBox *>(QStringLiteral("mocapDataPort"))->setValue(0);
+    dialog->mocap()->setListenTime(std::chrono::milliseconds(500));
+    QTest::mouseClick(test, Qt::LeftButton);
+    QVERIFY(!test->isEnabled()); // the probe runs off the GUI thread
+    QTRY_VERIFY_WITH_TIMEOUT(test->isEnabled(), 5000);
+    QVERIFY2(result->text().contains(QStringLiteral("rigid bodies 1, 2, 3")), qPrintable(result->text()));
+    QVERIFY2(result->text().contains(QStringLiteral("unicast")), qPrintable(result->text()));
+    QCOMPARE(cell(0, 3), QStringLiteral("1 · streamed"));
+    QCOMPARE(cell(3, 3), QStringLiteral("4 · not streamed"));
+    dialog->close();
+
+    // The server settings are there at the next start.
+    QSettings settings;
+    QCOMPARE(settings.value(QStringLiteral("hardware/mocapCommandPort")).toInt(), static_cast<int>(motive.commandPort()));
+    QVERIFY(settings.value(QStringLiteral("hardware/mocapUnicast")).toBool());
 }
 
 void TestMainWindow::groundKeysKeepTheirMeaning()

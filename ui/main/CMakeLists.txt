@@ -15,12 +15,16 @@ add_library(swarm_ui_main STATIC
     EventLogModel.h EventLogModel.cpp
     EventLogView.h EventLogView.cpp
     ConnectionStrip.h ConnectionStrip.cpp
+    MocapServerPanel.h MocapServerPanel.cpp
+    RadioScanPanel.h RadioScanPanel.cpp
+    HardwareSetupDialog.h HardwareSetupDialog.cpp
     Workspace.h Workspace.cpp
     WindowSettings.h WindowSettings.cpp
     MainWindow.h MainWindow.cpp MainWindowMenus.cpp)
 add_library(swarm::ui_main ALIAS swarm_ui_main)
 target_include_directories(swarm_ui_main PUBLIC ${PROJECT_SOURCE_DIR}/ui)
 target_link_libraries(swarm_ui_main
-    PUBLIC swarm::session swarm::engine swarm::mission Qt6::Widgets
+    PUBLIC swarm::session swarm::engine swarm::mission swarm::mocap Qt6::Widgets
+    PRIVATE swarm::crazyradio
     PRIVATE swarm::ui_scene swarm::ui_plots swarm::ui_editor swarm::ui_settings swarm::ui_runs
     PRIVATE swarm::compile_options)

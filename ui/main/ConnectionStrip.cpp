@@ -4,6 +4,7 @@
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QPushButton>
 #include <QStandardItemModel>
 #include <QVBoxLayout>
 
@@ -41,16 +42,24 @@ ConnectionStrip::ConnectionStrip(QWidget *parent) : QWidget(parent)
     m_backend->setObjectName(QStringLiteral("backendCombo"));
     m_backend->addItem(QStringLiteral("Simulation"));
     m_backend->addItem(QStringLiteral("Hardware"));
-    // The hardware session needs the Crazyradio driver (core/radio, libusb), not in this build yet.
+    // The drivers are here (Hardware setup… checks them), the session that flies them is not.
     if (auto *items = qobject_cast<QStandardItemModel *>(m_backend->model())) {
         QStandardItem *hardware = items->item(1);
         hardware->setEnabled(false);
-        hardware->setToolTip(QStringLiteral("no Crazyradio driver in this build"));
+        hardware->setToolTip(QStringLiteral("Flying hardware is not in this build yet; Hardware setup… scans the radios "
+                                            "and tests the mocap server."));
     }
     m_backend->setToolTip(QStringLiteral("Simulation: the simulated swarm, radio and motion capture. "
-                                         "Hardware: no Crazyradio driver in this build."));
+                                         "Hardware: not in this build yet (Hardware setup… checks the radios and the mocap server)."));
+    auto *setup = new QPushButton(QStringLiteral("Hardware setup…"), this);
+    setup->setObjectName(QStringLiteral("hardwareSetupButton"));
+    setup->setToolTip(QStringLiteral("Mocap server address and test, Crazyradio scan, and which of the mission's drones they cover."));
+    connect(setup, &QPushButton::clicked, this, &ConnectionStrip::hardwareSetupRequested);
+    auto *backendRow = new QHBoxLayout;
+    backendRow->addWidget(m_backend);
+    backendRow->addWidget(setup);
     backendBox->addWidget(backendTitle);
-    backendBox->addWidget(m_backend);
+    backendBox->addLayout(backendRow);
     layout->addLayout(backendBox);
 
     m_mocap = addField(QStringLiteral("Motion capture"), QStringLiteral("mocapStatus"),

@@ -26,6 +26,10 @@ public:
     void setStopped(qint64 runId);
     void setSnapshot(const engine::EngineSnapshot &snapshot);
 
+signals:
+    /// "Hardware setup…": the mocap server, the radios, and the drones they cover.
+    void hardwareSetupRequested();
+
 private:
     QLabel *addField(const QString &title, const QString &objectName, const QString &toolTip);
 

@@ -6,6 +6,7 @@
 #include "main/EventLogView.h"
 #include "main/FlightActions.h"
 #include "main/FlightControls.h"
+#include "main/HardwareSetupDialog.h"
 #include "main/SessionController.h"
 #include "main/SwarmPanel.h"
 #include "main/SwarmTableModel.h"
@@ -125,6 +126,7 @@ void MainWindow::wireSession()
         updateGroundOnlyActions();
     });
     connect(&m_controller, &SessionController::eventsArrived, m_eventModel, &EventLogModel::append);
+    connect(m_strip, &ConnectionStrip::hardwareSetupRequested, this, &MainWindow::showHardwareSetup);
     connect(m_swarmModel, &SwarmTableModel::enabledChanged, m_actions, &FlightActions::update);
 
     connect(m_stop, &EmergencyStopButton::emergencyStopRequested, this, [this] {
@@ -180,6 +182,17 @@ void MainWindow::restartSimulation()
         showError(QStringLiteral("Cannot restart the simulation"), started.error().toString());
     else
         statusBar()->showMessage(QStringLiteral("Simulation restarted: a fresh swarm, a new run."));
+}
+
+void MainWindow::showHardwareSetup()
+{
+    if (!m_hardwareSetup) {
+        m_hardwareSetup = new HardwareSetupDialog(m_controller.mission(), this);
+        m_hardwareSetup->setAttribute(Qt::WA_DeleteOnClose);
+    }
+    m_hardwareSetup->show();
+    m_hardwareSetup->raise();
+    m_hardwareSetup->activateWindow();
 }
 
 void MainWindow::showError(const QString &title, const QString &text)

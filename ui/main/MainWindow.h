@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QMainWindow>
+#include <QPointer>
 
 class QDockWidget;
 class QMenuBar;
@@ -18,6 +19,7 @@ class EventLogModel;
 class EventLogView;
 class FlightActions;
 class FlightControls;
+class HardwareSetupDialog;
 class SessionController;
 class SwarmPanel;
 class SwarmTableModel;
@@ -40,9 +42,11 @@ public:
     bool openMission(const QString &path);
     /// Finishes the session and starts a fresh one of the same mission.
     void restartSimulation();
-    /// Runs the controller settings dialog; accepted settings start a new run of the mission
-    /// with them (only while nothing flies: the engine's controller is built per session).
+    /// Runs the controller settings dialog; accepted settings go to the engine, which applies
+    /// them at the next go-to-formation or at once while the formation flies.
     void editControllerSettings();
+    /// Shows the hardware setup (mocap server, radios), not modal; raises it when already open.
+    void showHardwareSetup();
 
 protected:
     void closeEvent(QCloseEvent *event) override;
@@ -56,7 +60,7 @@ private:
     void sessionStarted();
     void sessionStopped(const session::SessionResult &result);
     void showError(const QString &title, const QString &text);
-    /// Open mission and controller settings are on only while every drone is on the ground.
+    /// Open mission is on only while every drone is on the ground; the stop keys follow too.
     void updateGroundOnlyActions();
 
     SessionController &m_controller;
@@ -75,6 +79,7 @@ private:
     QDockWidget *m_eventDock = nullptr;
     QAction *m_settingsAction = nullptr;
     QAction *m_openAction = nullptr;
+    QPointer<HardwareSetupDialog> m_hardwareSetup;
     bool m_firstStart = false; ///< nothing saved: size the docks for the screen when first shown
 };
 

@@ -1,0 +1,133 @@
+#include "main/HardwareSetupDialog.h"
+
+#include "main/MocapServerPanel.h"
+#include "main/RadioScanPanel.h"
+
+#include <QDialogButtonBox>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QSettings>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace swarm::ui {
+
+namespace {
+
+enum Column { Drone, Uri, Dongle, Body, ColumnCount };
+
+mocap::NatNetSettings loadMocapSettings()
+{
+    QSettings settings;
+    settings.beginGroup(QStringLiteral("hardware"));
+    mocap::NatNetSettings s;
+    s.serverAddress = settings.value(QStringLiteral("mocapServer"), s.serverAddress).toString();
+    s.localAddress = settings.value(QStringLiteral("mocapLocalInterface"), s.localAddress).toString();
+    s.transport = settings.value(QStringLiteral("mocapUnicast"), false).toBool() ? mocap::NatNetTransport::Unicast
+                                                                                   : mocap::NatNetTransport::Multicast;
+    s.commandPort = static_cast<std::uint16_t>(settings.value(QStringLiteral("mocapCommandPort"), s.commandPort).toUInt());
+    s.dataPort = static_cast<std::uint16_t>(settings.value(QStringLiteral("mocapDataPort"), s.dataPort).toUInt());
+    return s;
+}
+
+QTableWidgetItem *item(const QString &text, bool bad = false)
+{
+    auto *cell = new QTableWidgetItem(text);
+    if (bad)
+        cell->setForeground(QColor(0xc6, 0x28, 0x28));
+    return cell;
+}
+
+} // namespace
+
+HardwareSetupDialog::HardwareSetupDialog(const mission::Mission &mission, QWidget *parent)
+    : QDialog(parent), m_drones(mission.drones), m_mocap(new MocapServerPanel(this)), m_radios(new RadioScanPanel(this))
+{
+    setObjectName(QStringLiteral("hardwareSetupDialog"));
+    setWindowTitle(QStringLiteral("Hardware setup"));
+    setModal(false);
+    m_mocap->setSettings(loadMocapSettings());
+
+    m_droneTable = new QTableWidget(static_cast<int>(m_drones.size()), ColumnCount, this);
+    m_droneTable->setObjectName(QStringLiteral("hardwareDroneTable"));
+    m_droneTable->setHorizontalHeaderLabels(
+        {QStringLiteral("Drone"), QStringLiteral("Radio URI"), QStringLiteral("Dongle"), QStringLiteral("Rigid body")});
+    m_droneTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_droneTable->horizontalHeader()->setStretchLastSection(true);
+    m_droneTable->verticalHeader()->hide();
+    m_droneTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
+
+    // Honest about what this build flies: the drivers are here and tested against emulated
+    // peers, the session that flies them is not.
+    auto *note = new QLabel(QStringLiteral(
+        "<b>Flying hardware is not in this build yet.</b> The Crazyradio driver and the NatNet client are here "
+        "(swarmstation-cli radios, swarmstation-cli mocap listen) and checked above; the session that flies the "
+        "engine on them comes next. Until then the swarm flies simulated, on the same radio bytes."));
+    note->setObjectName(QStringLiteral("hardwareFlyNote"));
+    note->setWordWrap(true);
+    auto *buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
+    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::close);
+
+    auto *layout = new QVBoxLayout(this);
+    layout->addWidget(m_mocap);
+    layout->addWidget(m_radios);
+    auto *dronesTitle = new QLabel(QStringLiteral("<b>The mission's drones</b>"), this);
+    layout->addWidget(dronesTitle);
+    layout->addWidget(m_droneTable, 1);
+    layout->addWidget(note);
+    layout->addWidget(buttons);
+
+    connect(m_mocap, &MocapServerPanel::testFinished, this, [this] {
+        saveSettings();
+        updateDrones();
+    });
+    connect(m_radios, &RadioScanPanel::scanFinished, this, &HardwareSetupDialog::updateDrones);
+    updateDrones();
+    resize(760, 640);
+}
+
+HardwareSetupDialog::~HardwareSetupDialog()
+{
+    saveSettings();
+}
+
+void HardwareSetupDialog::updateDrones()
+{
+    const std::vector<int> &seen = m_mocap->seenBodies();
+    for (std::size_t i = 0; i < m_drones.size(); ++i) {
+        const mission::DroneEntry &d = m_drones[i];
+        const int row = static_cast<int>(i);
+        m_droneTable->setItem(row, Drone, item(d.name));
+        m_droneTable->setItem(row, Uri, item(d.uri.toString()));
+        if (!m_radios->scanned())
+            m_droneTable->setItem(row, Dongle, item(QStringLiteral("not scanned")));
+        else if (d.uri.dongleIndex < m_radios->usableCount())
+            m_droneTable->setItem(row, Dongle, item(QStringLiteral("dongle %1 found").arg(d.uri.dongleIndex)));
+        else
+            m_droneTable->setItem(row, Dongle, item(QStringLiteral("no dongle %1").arg(d.uri.dongleIndex), true));
+        const bool streamed = std::find(seen.begin(), seen.end(), d.rigidBodyId) != seen.end();
+        if (!m_mocap->testPassed())
+            m_droneTable->setItem(row, Body, item(QStringLiteral("%1 · not tested").arg(d.rigidBodyId)));
+        else
+            m_droneTable->setItem(row, Body, item(QStringLiteral("%1 · %2").arg(d.rigidBodyId)
+                                                      .arg(streamed ? QStringLiteral("streamed") : QStringLiteral("not streamed")),
+                                                  !streamed));
+    }
+}
+
+void HardwareSetupDialog::saveSettings() const
+{
+    const mocap::NatNetSettings s = m_mocap->settings();
+    QSettings settings;
+    settings.beginGroup(QStringLiteral("hardware"));
+    settings.setValue(QStringLiteral("mocapServer"), s.serverAddress);
+    settings.setValue(QStringLiteral("mocapLocalInterface"), s.localAddress);
+    settings.setValue(QStringLiteral("mocapUnicast"), s.transport == mocap::NatNetTransport::Unicast);
+    settings.setValue(QStringLiteral("mocapCommandPort"), s.commandPort);
+    settings.setValue(QStringLiteral("mocapDataPort"), s.dataPort);
+}
+
+} // namespace swarm::ui
