@@ -199,7 +199,7 @@ void TestMainWindow::buttonsSayWhyTheyAreOff()
     QCOMPARE(backend->currentText(), QStringLiteral("Simulation"));
     const QStandardItem *hardware = qobject_cast<QStandardItemModel *>(backend->model())->item(1);
     QVERIFY(!hardware->isEnabled());
-    QCOMPARE(hardware->toolTip(), QStringLiteral("no Crazyradio driver in this build"));
+    QVERIFY2(hardware->toolTip().startsWith(QStringLiteral("Flying hardware is not in this build yet")), qPrintable(hardware->toolTip()));
 
     // Connected, but every drone left out: take off says so.
     CLICK(s, "connectButton");

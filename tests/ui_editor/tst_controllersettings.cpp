@@ -79,7 +79,8 @@ private slots:
         QCOMPARE(child<QLineEdit>(QStringLiteral("collisionRadius"))->text(), QStringLiteral("0.35"));
         // Tilt in degrees in the UI, radians inside.
         QVERIFY(std::abs(child<QLineEdit>(QStringLiteral("maxTilt"))->text().toDouble() - 0.35 * 180.0 / std::numbers::pi) < 1e-4); // 6 digits shown
-        QVERIFY(child<QLabel>(QStringLiteral("applyNote"))->text().contains(QStringLiteral("applied at the next take-off")));
+        QVERIFY(child<QLabel>(QStringLiteral("applyNote"))->text().contains(QStringLiteral("applied at the next go-to-formation")));
+        QVERIFY(child<QLabel>(QStringLiteral("applyNote"))->text().contains(QStringLiteral("apply at once")));
         QVERIFY(child<QLineEdit>(QStringLiteral("zeta"))->toolTip().contains(QStringLiteral("continuation gain")));
         QVERIFY(ok()->isEnabled());
         QVERIFY(m_dialog->errorText().isEmpty());
