@@ -27,7 +27,7 @@ add_library(swarm_crazyradio STATIC
     CrazyradioFirmware.h CrazyradioFirmware.cpp
     CrazyradioScanner.h CrazyradioScanner.cpp
     CrazyradioDongle.h CrazyradioDongle.cpp
-    BoundedRing.h CrazyradioLink.h CrazyradioLink.cpp)
+    CrazyradioLink.h CrazyradioLink.cpp)
 add_library(swarm::crazyradio ALIAS swarm_crazyradio)
 target_link_libraries(swarm_crazyradio PUBLIC swarm::radio PRIVATE PkgConfig::LIBUSB swarm::compile_options)
 install(FILES ${PROJECT_SOURCE_DIR}/resources/udev/99-crazyradio.rules DESTINATION share/swarmstation/udev)

@@ -1,6 +1,6 @@
 #include "radio/CrazyradioLink.h"
 
-#include "radio/BoundedRing.h"
+#include "util/BoundedQueue.h"
 #include "radio/CrazyradioScanner.h"
 #include "radio/LibusbTransport.h"
 #include "radio/RadioLogging.h"
@@ -32,7 +32,7 @@ struct CrazyradioLink::Replies
 {
     explicit Replies(std::size_t capacity) : ring(capacity) {}
     std::mutex mutex;
-    BoundedRing<LinkReply> ring;
+    BoundedQueue<LinkReply> ring;
     std::uint64_t dropped = 0; // under mutex
 };
 
@@ -53,11 +53,11 @@ struct CrazyradioLink::DongleThread
     std::unique_ptr<CrazyradioDongle> dongle;
     std::vector<int> drones;               // link drone index per slot
     std::vector<RadioAddress> addresses;   // per slot
-    std::vector<BoundedRing<Outgoing>> queues; // per slot, under mutex
+    std::vector<BoundedQueue<Outgoing>> queues; // per slot, under mutex
 
     std::mutex mutex;
     std::condition_variable wake;
-    BoundedRing<crtp::Packet> broadcasts; // under mutex
+    BoundedQueue<crtp::Packet> broadcasts; // under mutex
     std::size_t nextSlot = 0;             // round-robin cursor, radio thread only
     bool stopRequested = false;           // under mutex
 

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "radio/CrtpPacket.h"
-#include "sim/BoundedQueue.h"
+#include "util/BoundedQueue.h"
 
 #include <cstdint>
 

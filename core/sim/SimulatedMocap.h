@@ -1,7 +1,7 @@
 #pragma once
 
 #include "mocap/MocapFrame.h"
-#include "sim/BoundedQueue.h"
+#include "util/BoundedQueue.h"
 #include "sim/SimulationSettings.h"
 
 #include <random>

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "radio/RadioLink.h"
-#include "sim/BoundedQueue.h"
+#include "util/BoundedQueue.h"
 #include "sim/SimulatedCrazyflie.h"
 #include "sim/SimulationSettings.h"
 

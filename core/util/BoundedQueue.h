@@ -4,16 +4,16 @@
 #include <cstddef>
 #include <vector>
 
-namespace swarm::radio {
+namespace swarm {
 
-/// First-in first-out ring of fixed capacity: push never allocates and refuses when full (the
-/// caller counts it). Not synchronised; CrazyradioLink guards its rings with the dongle's mutex.
-/// (sim::BoundedQueue is the same idea, but core/radio cannot depend on core/sim.)
+/// First-in first-out ring with a capacity fixed at construction: pushing never allocates, and a
+/// full queue refuses the new element (the caller counts it). Not synchronised: the simulated
+/// radio and mocap own theirs, CrazyradioLink guards its queues with the dongle's mutex.
 template <typename T>
-class BoundedRing
+class BoundedQueue
 {
 public:
-    explicit BoundedRing(std::size_t capacity) : m_ring(capacity) { assert(capacity > 0); }
+    explicit BoundedQueue(std::size_t capacity) : m_ring(capacity) { assert(capacity > 0); }
 
     bool push(const T &value)
     {
@@ -22,6 +22,11 @@ public:
         m_ring[(m_head + m_size) % m_ring.size()] = value;
         ++m_size;
         return true;
+    }
+    const T &front() const
+    {
+        assert(m_size > 0);
+        return m_ring[m_head];
     }
     T pop()
     {
@@ -38,6 +43,7 @@ public:
     }
     bool empty() const { return m_size == 0; }
     std::size_t size() const { return m_size; }
+    std::size_t capacity() const { return m_ring.size(); }
 
 private:
     std::vector<T> m_ring;
@@ -45,4 +51,4 @@ private:
     std::size_t m_size = 0;
 };
 
-} // namespace swarm::radio
+} // namespace swarm
