@@ -401,9 +401,15 @@ int runSimulate(const QStringList &arguments)
         ProgressReporter reporter(!json && isatty(STDERR_FILENO), options.realTime);
         InterruptResponse response;
         engine::SwarmEngine &engine = session->engine();
+        int marked = 0; // interrupts already written into the run's fate
         result = session->run([&](double fraction) {
             reporter.set(fraction);
             response.poll(engine);
+            if (response.handled() > marked) {
+                marked = response.handled();
+                session->markAborted(marked == 1 ? QStringLiteral("interrupted (SIGINT): every drone was told to land")
+                                                 : QStringLiteral("interrupted twice (SIGINT): motors stopped"));
+            }
         });
         reporter.finish();
         interrupts = response.handled();

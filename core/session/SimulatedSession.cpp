@@ -161,7 +161,16 @@ SessionResult SimulatedSession::finish()
     }
     if (m_store.isOpen() && !m_finished) {
         m_finished = true;
-        (void)m_store.finishRun(log::RunStatus::Finished);
+        // A mission cut short (Ctrl-C) or whose script did not play to its end (a phase that
+        // overran) leaves an aborted run, with the reason as its last event; an interactive
+        // session ends when the operator ends it.
+        const bool cutShort = !m_abortReason.isEmpty() || (m_playScript && !r.completed);
+        if (cutShort)
+            m_engine->recordEvent(r.simulatedSeconds, -1, QStringLiteral("run.aborted"),
+                !m_abortReason.isEmpty() ? m_abortReason
+                : r.failure.isEmpty()    ? QStringLiteral("stopped before the mission's script ended")
+                                         : r.failure);
+        (void)m_store.finishRun(cutShort ? log::RunStatus::Aborted : log::RunStatus::Finished);
         r.storeStats = m_store.stats();
     }
     r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_started).count();

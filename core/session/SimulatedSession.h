@@ -64,6 +64,10 @@ public:
     bool running() const { return m_runner && m_runner->running(); }
     /// Stops the engine thread (bounded), finishes the run in the store and reports.
     SessionResult finish();
+    /// The operator cut the mission short (Ctrl-C): the run is stored aborted, with `reason` as
+    /// its last event, however the script ends. From the thread that ticks the engine (run()'s
+    /// progress callback) or before finish().
+    void markAborted(const QString &reason) { m_abortReason = reason; }
 
     engine::SwarmEngine &engine() { return *m_engine; }
     sim::SimulatedWorld &world() { return *m_world; }
@@ -86,6 +90,7 @@ private:
     double m_lastProgress = -1.0;
     bool m_playScript = true;
     bool m_finished = false;
+    QString m_abortReason; ///< set by markAborted()
     std::chrono::steady_clock::time_point m_started;
 };
 

@@ -224,6 +224,16 @@ void TestCliSimulate::interruptLandsEveryDrone()
         QCOMPARE(s.toString(), QStringLiteral("landed"));
     // Stopped long before the mission's 51 s.
     QVERIFY2(session[QStringLiteral("simulated_s")].toDouble() < 20.0, qPrintable(r.out));
+    // The store says the mission did not play to its end, and why.
+    auto reader = log::RunReader::open(path(QStringLiteral("interrupted.db")));
+    QVERIFY(reader);
+    auto run = reader.value().run(session[QStringLiteral("run_id")].toInteger());
+    QVERIFY(run);
+    QCOMPARE(run.value().status, log::RunStatus::Aborted);
+    auto events = reader.value().events(session[QStringLiteral("run_id")].toInteger());
+    QVERIFY(events);
+    QVERIFY(!events.value().empty());
+    QCOMPARE(events.value().back().kind, QStringLiteral("run.aborted"));
 }
 
 void TestCliSimulate::secondInterruptStopsTheMotors()
