@@ -15,6 +15,7 @@ Q_LOGGING_CATEGORY(lcEngine, "swarm.engine")
 namespace {
 
 constexpr double kFirmwareStopTimeout = 2.0; ///< s, commander.c COMMANDER_WDT_TIMEOUT_SHUTDOWN
+const crtp::Packet kEmptyAck; ///< the null packet 0xFF
 
 std::vector<int> rigidBodiesOf(const EngineSettings &settings)
 {
@@ -106,13 +107,17 @@ void SwarmEngine::pollRadio(double t)
         if (!m_reply.acked)
             continue;
         d.lastAck = std::max(d.lastAck, m_reply.receivedAt);
+        // Every acknowledgement is a 'down' packet: the report's radio delay (thesis §6.3) pairs
+        // each setpoint with the ack that answered it. An ack without payload is the drone's
+        // "nothing to say", the null packet (crtp.h).
+        if (m_settings.recordPackets) {
+            const crtp::Packet &down = m_reply.hasPayload ? m_reply.payload : kEmptyAck;
+            for (EngineObserver *o : m_observers)
+                o->packetExchanged(m_reply.receivedAt, m_reply.drone, false, down);
+        }
         if (!m_reply.hasPayload)
             continue;
         d.telemetryClient.handleReply(m_reply.payload, t);
-        if (m_settings.recordPackets && !m_reply.payload.isNull()) {
-            for (EngineObserver *o : m_observers)
-                o->packetExchanged(m_reply.receivedAt, m_reply.drone, false, m_reply.payload);
-        }
     }
     for (std::size_t i = 0; i < m_drones.size(); ++i) {
         Drone &d = m_drones[i];

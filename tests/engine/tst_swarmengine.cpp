@@ -164,7 +164,10 @@ void TestSwarmEngine::connectsTakesOffFliesAndLands()
     QVERIFY(rig.engine->allDown());
     QCOMPARE(rig.log.count(QStringLiteral("state.landed")), 4);
     QVERIFY(rig.log.telemetry > 0);
-    QVERIFY(rig.log.down > 0);
+    // Every acknowledgement is recorded, so nearly every packet sent has its 'down' answer (the
+    // simulated link loses about 1 %; the rest of the difference is the packets still in flight).
+    QVERIFY2(rig.log.down > 0.95 * rig.log.up_, qPrintable(QStringLiteral("%1 down for %2 up").arg(rig.log.down).arg(rig.log.up_)));
+    QVERIFY(rig.log.down <= rig.log.up_);
     QCOMPARE(rig.log.ticks, static_cast<int>(rig.engine->timing().tick) + 1);
 }
 
