@@ -4,7 +4,7 @@
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QPushButton>
+#include <QToolButton>
 #include <QStandardItemModel>
 #include <QVBoxLayout>
 
@@ -33,7 +33,7 @@ ConnectionStrip::ConnectionStrip(QWidget *parent) : QWidget(parent)
     setObjectName(QStringLiteral("connectionStrip"));
     auto *layout = new QHBoxLayout(this);
     layout->setContentsMargins(6, 4, 6, 4);
-    layout->setSpacing(14);
+    layout->setSpacing(10); // with the stop button the strip fits 1280 px
 
     auto *backendBox = new QVBoxLayout;
     auto *backendTitle = new QLabel(QStringLiteral("Backend"), this);
@@ -42,19 +42,20 @@ ConnectionStrip::ConnectionStrip(QWidget *parent) : QWidget(parent)
     m_backend->setObjectName(QStringLiteral("backendCombo"));
     m_backend->addItem(QStringLiteral("Simulation"));
     m_backend->addItem(QStringLiteral("Hardware"));
-    // The drivers are here (Hardware setup… checks them), the session that flies them is not.
+    // The drivers are here (Setup… checks them), the session that flies them is not.
     if (auto *items = qobject_cast<QStandardItemModel *>(m_backend->model())) {
         QStandardItem *hardware = items->item(1);
         hardware->setEnabled(false);
-        hardware->setToolTip(QStringLiteral("Flying hardware is not in this build yet; Hardware setup… scans the radios "
+        hardware->setToolTip(QStringLiteral("Flying hardware is not in this build yet; Setup… scans the radios "
                                             "and tests the mocap server."));
     }
     m_backend->setToolTip(QStringLiteral("Simulation: the simulated swarm, radio and motion capture. "
-                                         "Hardware: not in this build yet (Hardware setup… checks the radios and the mocap server)."));
-    auto *setup = new QPushButton(QStringLiteral("Hardware setup…"), this);
+                                         "Hardware: not in this build yet (Setup… checks the radios and the mocap server)."));
+    auto *setup = new QToolButton(this); // compact: the strip fits a 1280 px wide window
+    setup->setText(QStringLiteral("Setup…"));
     setup->setObjectName(QStringLiteral("hardwareSetupButton"));
     setup->setToolTip(QStringLiteral("Mocap server address and test, Crazyradio scan, and which of the mission's drones they cover."));
-    connect(setup, &QPushButton::clicked, this, &ConnectionStrip::hardwareSetupRequested);
+    connect(setup, &QToolButton::clicked, this, &ConnectionStrip::hardwareSetupRequested);
     auto *backendRow = new QHBoxLayout;
     backendRow->addWidget(m_backend);
     backendRow->addWidget(setup);
@@ -63,7 +64,7 @@ ConnectionStrip::ConnectionStrip(QWidget *parent) : QWidget(parent)
     layout->addLayout(backendBox);
 
     m_mocap = addField(QStringLiteral("Motion capture"), QStringLiteral("mocapStatus"),
-        QStringLiteral("Frame rate of the mocap system, drones tracked, and the age of the newest pose at the last tick."));
+        QStringLiteral("Frame rate of the mocap system, drones tracked, and the age of the newest pose at the last tick (ms)."));
     m_loop = addField(QStringLiteral("Control loop"), QStringLiteral("loopStatus"),
         QStringLiteral("Measured rate of the engine's control loop (nominal 100 Hz) and the formation controller's time per tick."));
     m_links = addField(QStringLiteral("Radio links"), QStringLiteral("linkStatus"),
@@ -125,7 +126,7 @@ void ConnectionStrip::setSnapshot(const engine::EngineSnapshot &snapshot)
         newestPose = std::max(newestPose, d.estimate.captureTime);
     }
     const int count = static_cast<int>(snapshot.drones.size());
-    const QString age = newestPose >= 0.0 ? QStringLiteral(" · pose %1 ms old").arg((timing.t - newestPose) * 1000.0, 0, 'f', 0) : QString();
+    const QString age = newestPose >= 0.0 ? QStringLiteral(" · %1 ms").arg((timing.t - newestPose) * 1000.0, 0, 'f', 0) : QString();
     m_mocap->setText(QStringLiteral("%1 fps · %2 tracked%3")
                          .arg(m_mocapRate, 0, 'f', 0)
                          .arg(coloured(QStringLiteral("%1/%2").arg(tracked).arg(count), tracked < count))

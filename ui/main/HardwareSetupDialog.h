@@ -12,7 +12,7 @@ namespace swarm::ui {
 class MocapServerPanel;
 class RadioScanPanel;
 
-/// The hardware side of the connection strip: where the mocap server is, which radios this PC
+/// The hardware side of the connection strip ("Setup…" next to the backend): where the mocap server is, which radios this PC
 /// has, and whether the mission's drones are covered (each drone's dongle found, its rigid body
 /// streamed). Not modal: the emergency stop stays one click away. The mocap settings persist
 /// (QSettings, group "hardware").
