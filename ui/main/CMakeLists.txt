@@ -17,6 +17,7 @@ add_library(swarm_ui_main STATIC
     ConnectionStrip.h ConnectionStrip.cpp
     MocapServerPanel.h MocapServerPanel.cpp
     RadioScanPanel.h RadioScanPanel.cpp
+    HardwareSettings.h HardwareSettings.cpp
     HardwareSetupDialog.h HardwareSetupDialog.cpp
     Workspace.h Workspace.cpp
     WindowSettings.h WindowSettings.cpp

@@ -1,5 +1,6 @@
 #include "main/HardwareSetupDialog.h"
 
+#include "main/HardwareSettings.h"
 #include "main/MocapServerPanel.h"
 #include "main/RadioScanPanel.h"
 
@@ -7,7 +8,6 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
-#include <QSettings>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -17,23 +17,9 @@ namespace swarm::ui {
 
 namespace {
 
-enum Column { Drone, Uri, Dongle, Body, ColumnCount };
+enum DroneColumn { Drone, Uri, Dongle, Body, DroneColumnCount };
 
-mocap::NatNetSettings loadMocapSettings()
-{
-    QSettings settings;
-    settings.beginGroup(QStringLiteral("hardware"));
-    mocap::NatNetSettings s;
-    s.serverAddress = settings.value(QStringLiteral("mocapServer"), s.serverAddress).toString();
-    s.localAddress = settings.value(QStringLiteral("mocapLocalInterface"), s.localAddress).toString();
-    s.transport = settings.value(QStringLiteral("mocapUnicast"), false).toBool() ? mocap::NatNetTransport::Unicast
-                                                                                   : mocap::NatNetTransport::Multicast;
-    s.commandPort = static_cast<std::uint16_t>(settings.value(QStringLiteral("mocapCommandPort"), s.commandPort).toUInt());
-    s.dataPort = static_cast<std::uint16_t>(settings.value(QStringLiteral("mocapDataPort"), s.dataPort).toUInt());
-    return s;
-}
-
-QTableWidgetItem *item(const QString &text, bool bad = false)
+QTableWidgetItem *droneCell(const QString &text, bool bad = false)
 {
     auto *cell = new QTableWidgetItem(text);
     if (bad)
@@ -51,7 +37,7 @@ HardwareSetupDialog::HardwareSetupDialog(const mission::Mission &mission, QWidge
     setModal(false);
     m_mocap->setSettings(loadMocapSettings());
 
-    m_droneTable = new QTableWidget(static_cast<int>(m_drones.size()), ColumnCount, this);
+    m_droneTable = new QTableWidget(static_cast<int>(m_drones.size()), DroneColumnCount, this);
     m_droneTable->setObjectName(QStringLiteral("hardwareDroneTable"));
     m_droneTable->setHorizontalHeaderLabels(
         {QStringLiteral("Drone"), QStringLiteral("Radio URI"), QStringLiteral("Dongle"), QStringLiteral("Rigid body")});
@@ -100,19 +86,19 @@ void HardwareSetupDialog::updateDrones()
     for (std::size_t i = 0; i < m_drones.size(); ++i) {
         const mission::DroneEntry &d = m_drones[i];
         const int row = static_cast<int>(i);
-        m_droneTable->setItem(row, Drone, item(d.name));
-        m_droneTable->setItem(row, Uri, item(d.uri.toString()));
+        m_droneTable->setItem(row, Drone, droneCell(d.name));
+        m_droneTable->setItem(row, Uri, droneCell(d.uri.toString()));
         if (!m_radios->scanned())
-            m_droneTable->setItem(row, Dongle, item(QStringLiteral("not scanned")));
+            m_droneTable->setItem(row, Dongle, droneCell(QStringLiteral("not scanned")));
         else if (d.uri.dongleIndex < m_radios->usableCount())
-            m_droneTable->setItem(row, Dongle, item(QStringLiteral("dongle %1 found").arg(d.uri.dongleIndex)));
+            m_droneTable->setItem(row, Dongle, droneCell(QStringLiteral("dongle %1 found").arg(d.uri.dongleIndex)));
         else
-            m_droneTable->setItem(row, Dongle, item(QStringLiteral("no dongle %1").arg(d.uri.dongleIndex), true));
+            m_droneTable->setItem(row, Dongle, droneCell(QStringLiteral("no dongle %1").arg(d.uri.dongleIndex), true));
         const bool streamed = std::find(seen.begin(), seen.end(), d.rigidBodyId) != seen.end();
         if (!m_mocap->testPassed())
-            m_droneTable->setItem(row, Body, item(QStringLiteral("%1 · not tested").arg(d.rigidBodyId)));
+            m_droneTable->setItem(row, Body, droneCell(QStringLiteral("%1 · not tested").arg(d.rigidBodyId)));
         else
-            m_droneTable->setItem(row, Body, item(QStringLiteral("%1 · %2").arg(d.rigidBodyId)
+            m_droneTable->setItem(row, Body, droneCell(QStringLiteral("%1 · %2").arg(d.rigidBodyId)
                                                       .arg(streamed ? QStringLiteral("streamed") : QStringLiteral("not streamed")),
                                                   !streamed));
     }
@@ -120,14 +106,7 @@ void HardwareSetupDialog::updateDrones()
 
 void HardwareSetupDialog::saveSettings() const
 {
-    const mocap::NatNetSettings s = m_mocap->settings();
-    QSettings settings;
-    settings.beginGroup(QStringLiteral("hardware"));
-    settings.setValue(QStringLiteral("mocapServer"), s.serverAddress);
-    settings.setValue(QStringLiteral("mocapLocalInterface"), s.localAddress);
-    settings.setValue(QStringLiteral("mocapUnicast"), s.transport == mocap::NatNetTransport::Unicast);
-    settings.setValue(QStringLiteral("mocapCommandPort"), s.commandPort);
-    settings.setValue(QStringLiteral("mocapDataPort"), s.dataPort);
+    saveMocapSettings(m_mocap->settings());
 }
 
 } // namespace swarm::ui
