@@ -20,6 +20,8 @@ inline constexpr std::uint16_t kCrazyradioProductId = 0x7777;
 /// The Nordic USB bootloader the dongle enumerates as after LAUNCH_BOOTLOADER (VID 0x1915).
 inline constexpr std::uint16_t kCrazyradioBootloaderProductId = 0x0101;
 inline constexpr std::uint8_t kConfigurationValue = 1;
+/// The one interface, claimed by the driver and by the scanner's probe (libusb takes an int).
+inline constexpr int kInterfaceNumber = 0;
 inline constexpr std::uint8_t kBulkOutEndpoint = 0x01;
 inline constexpr std::uint8_t kBulkInEndpoint = 0x81;
 

@@ -16,8 +16,6 @@ namespace swarm::radio {
 
 namespace {
 
-constexpr int kInterface = 0;
-
 QString udevAdvice()
 {
     return QStringLiteral("install the udev rules: sudo cp %1 /etc/udev/rules.d/ (or %2 from the package), "
@@ -61,10 +59,10 @@ void probe(libusb_device *device, const libusb_device_descriptor &descriptor, Cr
         info.accessible = true;
         info.problem = QStringLiteral("in the Nordic bootloader (1915:0101), not radio firmware; flash it "
                                       "(cfloader) or replug it");
-    } else if (const int rc = libusb_claim_interface(handle, kInterface); rc != LIBUSB_SUCCESS) {
+    } else if (const int rc = libusb_claim_interface(handle, kInterfaceNumber); rc != LIBUSB_SUCCESS) {
         info.problem = QStringLiteral("cannot claim interface 0: ") + openProblem(rc);
     } else {
-        libusb_release_interface(handle, kInterface);
+        libusb_release_interface(handle, kInterfaceNumber);
         info.accessible = true;
         const CrazyradioFirmware firmware = CrazyradioFirmware::fromBcdDevice(descriptor.bcdDevice);
         if (!firmware.usable())

@@ -9,8 +9,6 @@ namespace swarm::radio {
 
 namespace {
 
-constexpr int kInterface = 0;
-
 unsigned int timeoutMs(std::chrono::milliseconds timeout)
 {
     // libusb takes unsigned milliseconds, 0 meaning "wait forever", which a radio thread never
@@ -69,7 +67,7 @@ Result<std::unique_ptr<LibusbTransport>> LibusbTransport::open(std::shared_ptr<L
         if (const int rc = libusb_set_configuration(handle, kConfigurationValue); rc != LIBUSB_SUCCESS)
             return transport->error(QStringLiteral("set configuration 1"), rc);
     }
-    if (const int rc = libusb_claim_interface(handle, kInterface); rc != LIBUSB_SUCCESS) {
+    if (const int rc = libusb_claim_interface(handle, kInterfaceNumber); rc != LIBUSB_SUCCESS) {
         libusb_close(handle);
         transport->m_handle = nullptr;
         return makeError(name, QStringLiteral("claim interface 0: %1%2").arg(libusbErrorText(rc),
@@ -89,7 +87,7 @@ LibusbTransport::~LibusbTransport()
     if (!m_handle)
         return;
     // Fails harmlessly when the interface was never claimed or the device is gone.
-    libusb_release_interface(m_handle, kInterface);
+    libusb_release_interface(m_handle, kInterfaceNumber);
     libusb_close(m_handle);
 }
 
