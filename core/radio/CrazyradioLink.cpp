@@ -16,11 +16,6 @@ namespace swarm::radio {
 
 namespace {
 
-struct Outgoing
-{
-    crtp::Packet packet;
-};
-
 constexpr std::uint64_t kLogEveryNthError = 100;
 // Without traffic a radio thread sleeps this long before checking its stop flag again; stop()
 // also wakes it at once.
@@ -38,6 +33,13 @@ struct CrazyradioLink::Replies
 
 struct CrazyradioLink::DongleThread
 {
+    // A member type, not in the anonymous namespace: a field of this externally linked struct
+    // must not have an internal-linkage type (-Wsubobject-linkage in a unity build).
+    struct Outgoing
+    {
+        crtp::Packet packet;
+    };
+
     DongleThread(std::unique_ptr<CrazyradioDongle> d, std::size_t broadcastCapacity, std::shared_ptr<Replies> r,
                  Clock c)
         : dongle(std::move(d)), broadcasts(broadcastCapacity), replies(std::move(r)), clock(std::move(c))
@@ -319,7 +321,7 @@ bool CrazyradioLink::send(int drone, const crtp::Packet &packet)
     DongleThread &dongle = *m_dongles[static_cast<std::size_t>(d.dongle)];
     {
         std::lock_guard lock(dongle.mutex);
-        if (dongle.stopRequested || !dongle.queues[static_cast<std::size_t>(d.slot)].push(Outgoing{packet})) {
+        if (dongle.stopRequested || !dongle.queues[static_cast<std::size_t>(d.slot)].push(DongleThread::Outgoing{packet})) {
             stats.recordQueueFull();
             return false;
         }
