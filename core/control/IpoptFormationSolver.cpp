@@ -8,7 +8,9 @@
 
 namespace swarm::control {
 
-namespace {
+// Named, not anonymous: IpoptFormationSolver::Impl holds these, and a field of an externally
+// linked struct must not have an internal-linkage type (-Wsubobject-linkage in a unity build).
+namespace detail {
 
 /// The shooting objective J(U) and its gradient for one (t, T, x); see the class comment.
 class ShootingObjective
@@ -139,17 +141,17 @@ private:
     ShootingObjective *m_objective;
 };
 
-} // namespace
+} // namespace detail
 
 struct IpoptFormationSolver::Impl
 {
     Impl(const OptimalControlProblem &problem, int steps)
-        : objective(problem, steps), nlp(new ShootingNlp(objective)),
+        : objective(problem, steps), nlp(new detail::ShootingNlp(objective)),
           application(IpoptApplicationFactory())
     {
     }
-    ShootingObjective objective;
-    Ipopt::SmartPtr<ShootingNlp> nlp;
+    detail::ShootingObjective objective;
+    Ipopt::SmartPtr<detail::ShootingNlp> nlp;
     Ipopt::SmartPtr<Ipopt::IpoptApplication> application;
 };
 
