@@ -27,29 +27,29 @@ namespace {
 
 constexpr int kExitNoData = 1; // ran, but the server did not answer or sent nothing
 
-std::atomic<bool> g_interrupted{false};
+std::atomic<bool> g_listenInterrupted{false};
 static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
 
-void onInterrupt(int)
+void onListenInterrupt(int)
 {
-    g_interrupted.store(true);
+    g_listenInterrupted.store(true);
 }
 
 /// Ctrl-C ends the listening (exit 0 with what was seen); the previous handler comes back after.
-class InterruptGuard
+class ListenInterruptGuard
 {
 public:
-    InterruptGuard()
+    ListenInterruptGuard()
     {
-        g_interrupted.store(false);
+        g_listenInterrupted.store(false);
         struct sigaction action = {};
-        action.sa_handler = onInterrupt;
+        action.sa_handler = onListenInterrupt;
         sigemptyset(&action.sa_mask);
         sigaction(SIGINT, &action, &m_previous);
     }
-    ~InterruptGuard() { sigaction(SIGINT, &m_previous, nullptr); }
-    InterruptGuard(const InterruptGuard &) = delete;
-    InterruptGuard &operator=(const InterruptGuard &) = delete;
+    ~ListenInterruptGuard() { sigaction(SIGINT, &m_previous, nullptr); }
+    ListenInterruptGuard(const ListenInterruptGuard &) = delete;
+    ListenInterruptGuard &operator=(const ListenInterruptGuard &) = delete;
 
 private:
     struct sigaction m_previous = {};
@@ -197,7 +197,7 @@ int listen(const ListenRequest &request)
     // The client's own lines (connected, dropped datagrams) stay on stderr as warnings only.
     QLoggingCategory::setFilterRules(QStringLiteral("swarm.mocap.info=false"));
     mocap::NatNetClient client(request.settings);
-    const InterruptGuard guard;
+    const ListenInterruptGuard guard;
     if (Status started = client.start(); !started) {
         QTextStream(stderr) << "swarmstation-cli: " << started.error().toString() << '\n';
         return kExitNoData;
@@ -212,7 +212,7 @@ int listen(const ListenRequest &request)
     mocap::MocapFrame frame;
     bool haveFrame = false;
     double elapsed = 0.0;
-    while (!g_interrupted.load()) {
+    while (!g_listenInterrupted.load()) {
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
         haveFrame = client.takeLatest(frame) || haveFrame;
         const auto now = Clock::now();
