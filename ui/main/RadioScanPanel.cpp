@@ -12,7 +12,8 @@ namespace swarm::ui {
 
 namespace {
 
-enum Column { Index, Usb, Serial, Firmware, Status, ColumnCount };
+// Prefixed: the hardware setup dialog has its own table columns in this namespace.
+enum RadioColumn { RadioIndex, RadioUsb, RadioSerial, RadioFirmware, RadioStatus, RadioColumnCount };
 
 } // namespace
 
@@ -25,7 +26,7 @@ RadioScanPanel::RadioScanPanel(QWidget *parent) : QGroupBox(QStringLiteral("Radi
     m_result = new QLabel(QStringLiteral("Not scanned."));
     m_result->setObjectName(QStringLiteral("radioScanResult"));
     m_result->setWordWrap(true);
-    m_table = new QTableWidget(0, ColumnCount);
+    m_table = new QTableWidget(0, RadioColumnCount);
     m_table->setObjectName(QStringLiteral("radioTable"));
     m_table->setHorizontalHeaderLabels({QStringLiteral("Index"), QStringLiteral("USB"), QStringLiteral("Serial"),
                                         QStringLiteral("Firmware"), QStringLiteral("Status")});
@@ -63,11 +64,11 @@ void RadioScanPanel::scan()
         const int row = static_cast<int>(i);
         const bool usable = r.accessible && !r.bootloader && r.problem.isEmpty();
         m_usable += usable ? 1 : 0;
-        m_table->setItem(row, Index, new QTableWidgetItem(QString::number(i)));
-        m_table->setItem(row, Usb, new QTableWidgetItem(QStringLiteral("bus %1, address %2").arg(r.bus).arg(r.address)));
-        m_table->setItem(row, Serial, new QTableWidgetItem(r.serial.isEmpty() ? QStringLiteral("–") : r.serial));
-        m_table->setItem(row, Firmware, new QTableWidgetItem(r.firmwareDetails.isEmpty() ? r.firmware : r.firmwareDetails));
-        m_table->setItem(row, Status, new QTableWidgetItem(usable ? QStringLiteral("usable") : r.problem));
+        m_table->setItem(row, RadioIndex, new QTableWidgetItem(QString::number(i)));
+        m_table->setItem(row, RadioUsb, new QTableWidgetItem(QStringLiteral("bus %1, address %2").arg(r.bus).arg(r.address)));
+        m_table->setItem(row, RadioSerial, new QTableWidgetItem(r.serial.isEmpty() ? QStringLiteral("–") : r.serial));
+        m_table->setItem(row, RadioFirmware, new QTableWidgetItem(r.firmwareDetails.isEmpty() ? r.firmware : r.firmwareDetails));
+        m_table->setItem(row, RadioStatus, new QTableWidgetItem(usable ? QStringLiteral("usable") : r.problem));
     }
     if (radios.empty())
         m_result->setText(scan->note.isEmpty() ? QStringLiteral("No Crazyradio found.")
