@@ -18,6 +18,20 @@ std::vector<ReportSection> runSections(const RunData &run)
     return sections;
 }
 
+QString droneName(const RunData &run, int index, int *colour)
+{
+    for (std::size_t i = 0; i < run.drones.size(); ++i) {
+        if (run.drones[i].info.index == index) {
+            if (colour)
+                *colour = static_cast<int>(i);
+            return run.drones[i].info.name;
+        }
+    }
+    if (colour)
+        *colour = index;
+    return QStringLiteral("drone %1").arg(index);
+}
+
 std::optional<bool> timeToFormationPass(std::optional<double> timeToFormation)
 {
     if (!timeToFormation)

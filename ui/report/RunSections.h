@@ -41,6 +41,10 @@ struct TimingSummary
 };
 std::optional<TimingSummary> timingSummary(const RunData &run);
 
+/// The run's name of the drone with this log index, "drone N" when the run lacks it. `colour`, when
+/// given, gets the drone's position in run.drones (its series colour), else the index.
+QString droneName(const RunData &run, int index, int *colour = nullptr);
+
 /// pass/fail of a run's metrics against the limits above; none when it cannot be decided.
 std::optional<bool> timeToFormationPass(std::optional<double> timeToFormation);
 std::optional<bool> meanDeviationPass(double meanDeviation);

@@ -13,20 +13,6 @@ namespace {
 
 constexpr double kMm = 1000.0;
 
-QString droneName(const RunData &run, int index, int *colour = nullptr)
-{
-    for (std::size_t i = 0; i < run.drones.size(); ++i) {
-        if (run.drones[i].info.index == index) {
-            if (colour)
-                *colour = static_cast<int>(i);
-            return run.drones[i].info.name;
-        }
-    }
-    if (colour)
-        *colour = index;
-    return QStringLiteral("drone %1").arg(index);
-}
-
 std::vector<double> milliseconds(const std::vector<double> &seconds)
 {
     std::vector<double> out;

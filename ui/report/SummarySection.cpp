@@ -72,15 +72,6 @@ QString runInfoTable(const RunData &run)
     return t.toHtml();
 }
 
-QString droneName(const RunData &run, int index)
-{
-    for (const DroneSeries &d : run.drones) {
-        if (d.info.index == index)
-            return d.info.name;
-    }
-    return QStringLiteral("drone %1").arg(index);
-}
-
 QString runMetricsTable(const RunData &run)
 {
     const log::RunMetrics &m = *run.metrics;
