@@ -62,22 +62,26 @@ bool EngineRunner::step(double t, const AfterTick &afterTick)
     return afterTick && afterTick(t);
 }
 
-void EngineRunner::startRealTime(AfterTick afterTick)
+void EngineRunner::startRealTime(AfterTick afterTick, std::optional<SteadyTime> epoch)
 {
     Q_ASSERT(!m_thread.joinable());
     m_stop.store(false);
     m_running.store(true, std::memory_order_release);
-    m_thread = std::thread([this, afterTick = std::move(afterTick)] { realTimeLoop(afterTick); });
+    m_thread = std::thread([this, afterTick = std::move(afterTick), epoch] { realTimeLoop(afterTick, epoch); });
 }
 
-void EngineRunner::realTimeLoop(AfterTick afterTick)
+void EngineRunner::realTimeLoop(AfterTick afterTick, std::optional<SteadyTime> epoch)
 {
     using Clock = std::chrono::steady_clock;
     const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(m_engine.settings().controlPeriod));
-    const double offset = static_cast<double>(m_ticks) * m_engine.settings().controlPeriod; // resume after a virtual part
     prepareRealTimeThread();
-    const Clock::time_point start = Clock::now();
-    for (std::int64_t k = 0; !m_stop.load(std::memory_order_acquire); ++k) {
+    // Without an epoch: the clock starts now, after what a virtual part already ran. With one: the
+    // clock is the epoch's, and the first tick is the next grid point after now.
+    const double offset = epoch ? 0.0 : static_cast<double>(m_ticks) * m_engine.settings().controlPeriod;
+    const Clock::time_point start = epoch.value_or(Clock::now());
+    const Clock::time_point launched = Clock::now();
+    const std::int64_t first = epoch && launched > start ? (launched - start) / period + 1 : 0;
+    for (std::int64_t k = first; !m_stop.load(std::memory_order_acquire); ++k) {
         const Clock::time_point due = start + k * period;
         std::this_thread::sleep_until(due - kSpin);
         while (Clock::now() < due) {

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 namespace swarm::engine {
@@ -32,8 +33,15 @@ public:
     /// Ticks from the current time until afterTick says stop or `until` [s] is reached.
     void runVirtual(double until, const AfterTick &afterTick);
 
-    /// Starts the engine thread; tick k happens at start + k * period of wall time.
-    void startRealTime(AfterTick afterTick);
+    using SteadyTime = std::chrono::steady_clock::time_point;
+
+    /// Starts the engine thread; tick k happens at start + k * period of wall time, and the run
+    /// clock is the steady clock since the start (after any virtual part).
+    /// With an `epoch` the run clock is instead seconds since that epoch: tick k is due at
+    /// epoch + k * period, the first one at the next such grid point after now. Hardware sessions
+    /// pass the epoch their radio link and mocap client stamp arrivals with, so mocap ages and
+    /// latencies compare times on one clock (design.md, Frames and units: one clock per run).
+    void startRealTime(AfterTick afterTick, std::optional<SteadyTime> epoch = std::nullopt);
     /// Asks the thread to stop and joins it, waiting at most `timeout`; false if it did not
     /// stop in time (it is then detached: it only holds the engine, which must outlive it).
     bool stop(std::chrono::milliseconds timeout = std::chrono::milliseconds(2000));
@@ -46,7 +54,7 @@ public:
     std::uint64_t overruns() const { return m_overruns.load(std::memory_order_relaxed); }
 
 private:
-    void realTimeLoop(AfterTick afterTick);
+    void realTimeLoop(AfterTick afterTick, std::optional<SteadyTime> epoch);
     /// Catch up, tick, count; true when afterTick asks to stop.
     bool step(double t, const AfterTick &afterTick);
 
