@@ -3,7 +3,10 @@
 # below depends on it.
 add_library(swarm_session STATIC
     EngineConfiguration.h EngineConfiguration.cpp
+    SessionResult.h SessionResult.cpp
+    FlightSession.h
     RunRecorder.h RunRecorder.cpp
+    RecordedRun.h RecordedRun.cpp
     MissionScript.h MissionScript.cpp
     SimulatedSession.h SimulatedSession.cpp
     RunStoreLocation.h RunStoreLocation.cpp)

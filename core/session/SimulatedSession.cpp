@@ -2,30 +2,9 @@
 
 #include "session/EngineConfiguration.h"
 
-#include <QJsonArray>
-#include <QJsonDocument>
-
 #include <chrono>
 
 namespace swarm::session {
-
-QJsonObject SessionResult::toJson() const
-{
-    QJsonArray states;
-    for (engine::FlightState s : finalStates)
-        states.append(QString::fromLatin1(engine::toString(s)));
-    return QJsonObject{
-        {QStringLiteral("run_id"), runId},
-        {QStringLiteral("completed"), completed},
-        {QStringLiteral("all_landed"), allLanded},
-        {QStringLiteral("failure"), failure.isEmpty() ? QJsonValue() : QJsonValue(failure)},
-        {QStringLiteral("simulated_s"), simulatedSeconds},
-        {QStringLiteral("wall_s"), wallSeconds},
-        {QStringLiteral("final_states"), states},
-        {QStringLiteral("records_written"), static_cast<double>(storeStats.written)},
-        {QStringLiteral("records_dropped"), static_cast<double>(storeStats.dropped)},
-    };
-}
 
 SimulatedSession::SimulatedSession(const mission::Mission &mission, const SessionOptions &options)
     : m_mission(mission), m_options(options), m_script(mission)
@@ -36,7 +15,6 @@ SimulatedSession::~SimulatedSession()
 {
     if (m_runner)
         m_runner->stop();
-    m_store.close();
 }
 
 Result<std::unique_ptr<SimulatedSession>> SimulatedSession::create(const mission::Mission &asked, const SessionOptions &options)
@@ -65,35 +43,11 @@ Result<std::unique_ptr<SimulatedSession>> SimulatedSession::create(const mission
     s->m_engine = std::move(engine).value();
 
     if (!options.databasePath.isEmpty()) {
-        if (Status opened = s->m_store.open(options.databasePath); !opened)
-            return opened.error();
-        const QJsonObject missionJson = mission.toJsonObject();
-        QJsonObject parameters{
-            {QStringLiteral("controller"), missionJson.value(QStringLiteral("controller"))},
-            {QStringLiteral("safety"), missionJson.value(QStringLiteral("safety"))},
-            {QStringLiteral("seed"), static_cast<double>(world.seed)},
-            {QStringLiteral("control_period_s"), s->m_engine->settings().controlPeriod},
-            {QStringLiteral("real_time"), options.realTime},
-            {QStringLiteral("backend"), QStringLiteral("simulation")},
-        };
-        log::RunInfo info;
-        info.missionName = mission.name;
-        info.missionJson = QString::fromUtf8(mission.toJson());
-        info.controller = mission.controller.kind == mission::ControllerKind::CentralizedMpc ? QStringLiteral("cgmres-mpc")
-                                                                                             : QStringLiteral("hover-pid");
-        info.parametersJson = QString::fromUtf8(QJsonDocument(parameters).toJson(QJsonDocument::Compact));
-        info.softwareVersion = QStringLiteral(SWARM_VERSION);
-        std::vector<log::DroneInfo> drones;
-        for (std::size_t i = 0; i < mission.drones.size(); ++i) {
-            const mission::DroneEntry &d = mission.drones[i];
-            drones.push_back({static_cast<int>(i), d.name, d.uri.toString(), d.rigidBodyId});
-        }
-        Result<qint64> run = s->m_store.startRun(info, drones);
-        if (!run)
-            return run.error();
-        s->m_runId = run.value();
-        s->m_recorder = std::make_unique<RunRecorder>(s->m_store);
-        s->m_engine->addObserver(s->m_recorder.get());
+        const QJsonObject simulation{{QStringLiteral("seed"), static_cast<double>(world.seed)}};
+        if (Status recording = s->m_record.begin(options.databasePath, mission, *s->m_engine, QStringLiteral("simulation"),
+                                                 options.realTime, simulation);
+            !recording)
+            return recording.error();
     }
     sim::SimulatedWorld *w = s->m_world.get();
     s->m_runner = std::make_unique<engine::EngineRunner>(*s->m_engine, [w](double t) { w->advanceTo(t); });
@@ -149,7 +103,7 @@ SessionResult SimulatedSession::finish()
 {
     m_runner->stop();
     SessionResult r;
-    r.runId = m_runId;
+    r.runId = m_record.runId();
     r.completed = m_script.finished() && !m_script.failed();
     r.failure = m_script.failure();
     r.simulatedSeconds = m_runner->time();
@@ -159,20 +113,7 @@ SessionResult SimulatedSession::finish()
         r.finalStates.push_back(s);
         r.allLanded = r.allLanded && !engine::isAirborne(s) && m_world->drone(i).state().body.position.z() < 0.05;
     }
-    if (m_store.isOpen() && !m_finished) {
-        m_finished = true;
-        // A mission cut short (Ctrl-C) or whose script did not play to its end (a phase that
-        // overran) leaves an aborted run, with the reason as its last event; an interactive
-        // session ends when the operator ends it.
-        const bool cutShort = !m_abortReason.isEmpty() || (m_playScript && !r.completed);
-        if (cutShort)
-            m_engine->recordEvent(r.simulatedSeconds, -1, QStringLiteral("run.aborted"),
-                !m_abortReason.isEmpty() ? m_abortReason
-                : r.failure.isEmpty()    ? QStringLiteral("stopped before the mission's script ended")
-                                         : r.failure);
-        (void)m_store.finishRun(cutShort ? log::RunStatus::Aborted : log::RunStatus::Finished);
-        r.storeStats = m_store.stats();
-    }
+    m_record.end(*m_engine, r.simulatedSeconds, RecordedRun::abortReason(m_abortReason, m_playScript, r), r);
     r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_started).count();
     return r;
 }

@@ -3,11 +3,11 @@
 #include "engine/EngineRunner.h"
 #include "log/RunStore.h"
 #include "mission/Mission.h"
+#include "session/FlightSession.h"
 #include "session/MissionScript.h"
-#include "session/RunRecorder.h"
+#include "session/RecordedRun.h"
+#include "session/SessionResult.h"
 #include "sim/SimulatedWorld.h"
-
-#include <QJsonObject>
 
 #include <chrono>
 #include <functional>
@@ -27,31 +27,17 @@ struct SessionOptions
     bool recordPackets = true;
 };
 
-/// What a flown mission left behind.
-struct SessionResult
-{
-    qint64 runId = 0;              ///< 0 when nothing was recorded
-    bool completed = false;        ///< the script ran to its end (not failed, not timed out)
-    bool allLanded = false;        ///< every drone ended on the ground: landed, or stopped
-    QString failure;               ///< why the script failed, if it did
-    double simulatedSeconds = 0.0;
-    double wallSeconds = 0.0;
-    log::RunStoreStats storeStats;
-    std::vector<engine::FlightState> finalStates;
-    QJsonObject toJson() const;
-};
-
 /**
  * A mission flown on the simulated world: the world of the mission's drones, simulation
  * settings and scheduled faults; the engine on the world's radio and mocap; the mission script;
- * and the run store recording it all. The same engine drives hardware when a real RadioLink
- * and MocapSource are given (HardwareSession, later); nothing in it branches on simulation.
+ * and the run store recording it all. The same engine drives hardware (HardwareSession) on a
+ * real RadioLink and MocapSource; nothing in it branches on simulation.
  */
-class SimulatedSession
+class SimulatedSession final : public FlightSession
 {
 public:
     static Result<std::unique_ptr<SimulatedSession>> create(const mission::Mission &mission, const SessionOptions &options);
-    ~SimulatedSession();
+    ~SimulatedSession() override;
 
     /// Flies the whole mission (blocking). progress(fraction) is called about every simulated
     /// tenth of a second from the calling (virtual time) or engine (real time) thread.
@@ -60,18 +46,19 @@ public:
     /// Interactive use (the GUI): starts the engine thread on real time and returns. With
     /// `playScript` the mission's phases run as in run(); without, the swarm waits for commands
     /// (engine().commands()). Add observers before starting.
-    void start(bool playScript);
-    bool running() const { return m_runner && m_runner->running(); }
+    void start(bool playScript) override;
+    bool running() const override { return m_runner && m_runner->running(); }
     /// Stops the engine thread (bounded), finishes the run in the store and reports.
-    SessionResult finish();
+    SessionResult finish() override;
     /// The operator cut the mission short (Ctrl-C): the run is stored aborted, with `reason` as
     /// its last event, however the script ends. From the thread that ticks the engine (run()'s
     /// progress callback) or before finish().
-    void markAborted(const QString &reason) { m_abortReason = reason; }
+    void markAborted(const QString &reason) override { m_abortReason = reason; }
 
-    engine::SwarmEngine &engine() { return *m_engine; }
+    engine::SwarmEngine &engine() override { return *m_engine; }
     sim::SimulatedWorld &world() { return *m_world; }
-    log::RunStore &store() { return m_store; }
+    log::RunStore &store() override { return m_record.store(); }
+    qint64 runId() const override { return m_record.runId(); }
 
 private:
     SimulatedSession(const mission::Mission &mission, const SessionOptions &options);
@@ -82,14 +69,11 @@ private:
     std::unique_ptr<sim::SimulatedWorld> m_world;
     std::unique_ptr<engine::SwarmEngine> m_engine;
     std::unique_ptr<engine::EngineRunner> m_runner;
-    log::RunStore m_store;
-    std::unique_ptr<RunRecorder> m_recorder;
+    RecordedRun m_record;
     MissionScript m_script;
-    qint64 m_runId = 0;
     bool m_rejectionsInjected = false;
     double m_lastProgress = -1.0;
     bool m_playScript = true;
-    bool m_finished = false;
     QString m_abortReason; ///< set by markAborted()
     std::chrono::steady_clock::time_point m_started;
 };

@@ -1,0 +1,53 @@
+#pragma once
+
+#include "engine/SwarmEngine.h"
+#include "log/RunStore.h"
+#include "mission/Mission.h"
+#include "session/RunRecorder.h"
+#include "session/SessionResult.h"
+
+#include <QJsonObject>
+#include <QString>
+
+#include <memory>
+#include <optional>
+
+namespace swarm::session {
+
+/// The run store side of a flight session, the same for the simulated world and hardware: the
+/// store, the run with its mission, drones and parameters (docs/run-store.md, runs.parameters),
+/// the recorder on the engine, and the run's end (finished or aborted with the reason).
+class RecordedRun
+{
+public:
+    RecordedRun() = default;
+    ~RecordedRun();
+    RecordedRun(const RecordedRun &) = delete;
+    RecordedRun &operator=(const RecordedRun &) = delete;
+
+    /// Opens the store at `databasePath`, starts the run of `mission` flown by `engine` and
+    /// records the engine from then on. `parameters` gets what every run stores (controller,
+    /// safety, control period, real_time, backend: "simulation" or "hardware") on top of what the
+    /// backend adds (the simulation's seed).
+    Status begin(const QString &databasePath, const mission::Mission &mission, engine::SwarmEngine &engine,
+                 const QString &backend, bool realTime, QJsonObject parameters = {});
+    bool recording() const { return m_store.isOpen(); }
+    log::RunStore &store() { return m_store; }
+    qint64 runId() const { return m_runId; }
+
+    /// Why a run ends aborted, or nothing when it finished: the operator's reason (markAborted),
+    /// else, for a played script that did not complete, its failure or that it was stopped early.
+    /// An interactive session (no script) ends when the operator ends it: finished.
+    static std::optional<QString> abortReason(const QString &operatorReason, bool playScript, const SessionResult &result);
+    /// Ends the run once (later calls do nothing): an aborted run gets `abortedBecause` as its last
+    /// event, "run.aborted" at run time t, before the status is written. Fills result.storeStats.
+    void end(engine::SwarmEngine &engine, double t, const std::optional<QString> &abortedBecause, SessionResult &result);
+
+private:
+    log::RunStore m_store;
+    std::unique_ptr<RunRecorder> m_recorder;
+    qint64 m_runId = 0;
+    bool m_ended = false;
+};
+
+} // namespace swarm::session

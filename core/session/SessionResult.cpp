@@ -1,0 +1,25 @@
+#include "session/SessionResult.h"
+
+#include <QJsonArray>
+
+namespace swarm::session {
+
+QJsonObject SessionResult::toJson() const
+{
+    QJsonArray states;
+    for (engine::FlightState s : finalStates)
+        states.append(QString::fromLatin1(engine::toString(s)));
+    return QJsonObject{
+        {QStringLiteral("run_id"), runId},
+        {QStringLiteral("completed"), completed},
+        {QStringLiteral("all_landed"), allLanded},
+        {QStringLiteral("failure"), failure.isEmpty() ? QJsonValue() : QJsonValue(failure)},
+        {QStringLiteral("simulated_s"), simulatedSeconds},
+        {QStringLiteral("wall_s"), wallSeconds},
+        {QStringLiteral("final_states"), states},
+        {QStringLiteral("records_written"), static_cast<double>(storeStats.written)},
+        {QStringLiteral("records_dropped"), static_cast<double>(storeStats.dropped)},
+    };
+}
+
+} // namespace swarm::session
