@@ -1,6 +1,6 @@
 # A flight session: a mission flown by the engine on the simulated world (or hardware), its
-# script of phases, and the run store recording it. Uses engine, mission, log and sim; nothing
-# below depends on it.
+# script of phases, and the run store recording it. Uses engine, mission, log, sim and, for
+# hardware, the Crazyradio driver and the NatNet client; nothing below depends on it.
 add_library(swarm_session STATIC
     EngineConfiguration.h EngineConfiguration.cpp
     SessionResult.h SessionResult.cpp
@@ -9,10 +9,12 @@ add_library(swarm_session STATIC
     RecordedRun.h RecordedRun.cpp
     MissionScript.h MissionScript.cpp
     SimulatedSession.h SimulatedSession.cpp
+    HardwareOptions.h
+    HardwareSession.h HardwareSession.cpp
     RunStoreLocation.h RunStoreLocation.cpp)
 add_library(swarm::session ALIAS swarm_session)
 target_include_directories(swarm_session PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_compile_definitions(swarm_session PRIVATE SWARM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(swarm_session
-    PUBLIC swarm::engine swarm::mission swarm::log swarm::sim
+    PUBLIC swarm::engine swarm::mission swarm::log swarm::sim swarm::crazyradio swarm::mocap
     PRIVATE swarm::compile_options)

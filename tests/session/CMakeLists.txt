@@ -11,3 +11,8 @@ add_dependencies(tst_cli_simulate swarmstation-cli)
 swarm_add_test(NAME tst_realtimecrash SOURCES tst_realtimecrash.cpp LIBRARIES swarm::log LABELS integration TIMEOUT 120)
 target_compile_definitions(tst_realtimecrash PRIVATE SWARM_CLI="$<TARGET_FILE:swarmstation-cli>")
 add_dependencies(tst_realtimecrash swarmstation-cli)
+
+# HardwareSession without hardware: real libusb with no dongle, emulated dongles (tests/radio) and
+# an emulated Motive server (tests/mocap) on loopback with ephemeral ports, faults refused.
+swarm_add_test(NAME tst_hardwaresession SOURCES tst_hardwaresession.cpp
+    LIBRARIES swarm::session swarm_emulated_crazyradio swarm_mocap_fake_server LABELS integration TIMEOUT 120)
