@@ -142,6 +142,7 @@ private slots:
     void controllerSettingsApplyLive();
     void groundKeysKeepTheirMeaning();
     void hardwareSetupScansAndTestsTheMocapServer();
+    void hardwareBackendSaysWhatIsMissing();
     void badMissionFileIsShown();
     void remembersTheTakeOffHeight();
 
@@ -193,13 +194,12 @@ void TestMainWindow::buttonsSayWhyTheyAreOff()
         QVERIFY2(b->toolTip().contains(QLatin1String(o.reason)), qPrintable(QStringLiteral("%1: %2").arg(QLatin1String(o.button), b->toolTip())));
         QVERIFY2(b->toolTip().contains(QStringLiteral("4 idle")), qPrintable(b->toolTip()));
     }
-    // The hardware backend is there, greyed, and says why.
+    // Both backends are offered; the simulation flies first.
     auto *backend = s.find<QComboBox>("backendCombo");
     QVERIFY(backend);
     QCOMPARE(backend->currentText(), QStringLiteral("Simulation"));
-    const QStandardItem *hardware = qobject_cast<QStandardItemModel *>(backend->model())->item(1);
-    QVERIFY(!hardware->isEnabled());
-    QVERIFY2(hardware->toolTip().startsWith(QStringLiteral("Flying hardware is not in this build yet")), qPrintable(hardware->toolTip()));
+    QCOMPARE(backend->itemText(1), QStringLiteral("Hardware"));
+    QVERIFY(qobject_cast<QStandardItemModel *>(backend->model())->item(1)->isEnabled());
 
     // Connected, but every drone left out: take off says so.
     CLICK(s, "connectButton");
@@ -671,6 +671,44 @@ void TestMainWindow::hardwareSetupScansAndTestsTheMocapServer()
     QSettings settings;
     QCOMPARE(settings.value(QStringLiteral("hardware/mocapCommandPort")).toInt(), static_cast<int>(motive.commandPort()));
     QVERIFY(settings.value(QStringLiteral("hardware/mocapUnicast")).toBool());
+}
+
+void TestMainWindow::hardwareBackendSaysWhatIsMissing()
+{
+    Station s(db());
+    QVERIFY(s.started);
+    auto *backend = s.find<QComboBox>("backendCombo");
+    QTRY_VERIFY(backend->isEnabled());
+    const qint64 simulatedRun = s.controller->runId();
+
+    // This machine has no Crazyradio: the hardware session cannot open dongle 0, the error box
+    // says so, and the window is back on a fresh simulated run.
+    QString shown;
+    QTimer inDialog;
+    inDialog.setSingleShot(true);
+    inDialog.callOnTimeout([&shown] {
+        auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
+        if (!box)
+            return;
+        shown = box->text();
+        box->accept();
+    });
+    inDialog.start(300);
+    emit backend->activated(1); // what picking "Hardware" in the list emits
+    QVERIFY2(shown.contains(QStringLiteral("radio://0/80/2M/E7E7E7E701")), qPrintable(shown));
+    QVERIFY2(shown.contains(QStringLiteral("Crazyradio")), qPrintable(shown));
+    QVERIFY2(shown.contains(QStringLiteral("The simulation runs again")), qPrintable(shown));
+    QCOMPARE(s.controller->backend(), ui::SessionBackend::Simulation);
+    QVERIFY(s.controller->running());
+    QVERIFY(s.controller->runId() > simulatedRun);
+    QCOMPARE(backend->currentIndex(), 0);
+
+    // In flight the backend cannot change.
+    CLICK(s, "connectButton");
+    WAIT_ALL(s, FlightState::Ready, 5000);
+    CLICK(s, "takeOffButton");
+    QTRY_VERIFY(!backend->isEnabled());
+    QVERIFY2(backend->toolTip().contains(QStringLiteral("land first")), qPrintable(backend->toolTip()));
 }
 
 void TestMainWindow::groundKeysKeepTheirMeaning()

@@ -4,8 +4,8 @@
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QSignalBlocker>
 #include <QToolButton>
-#include <QStandardItemModel>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -42,15 +42,10 @@ ConnectionStrip::ConnectionStrip(QWidget *parent) : QWidget(parent)
     m_backend->setObjectName(QStringLiteral("backendCombo"));
     m_backend->addItem(QStringLiteral("Simulation"));
     m_backend->addItem(QStringLiteral("Hardware"));
-    // The drivers are here (Setup… checks them), the session that flies them is not.
-    if (auto *items = qobject_cast<QStandardItemModel *>(m_backend->model())) {
-        QStandardItem *hardware = items->item(1);
-        hardware->setEnabled(false);
-        hardware->setToolTip(QStringLiteral("Flying hardware is not in this build yet; Setup… scans the radios "
-                                            "and tests the mocap server."));
-    }
-    m_backend->setToolTip(QStringLiteral("Simulation: the simulated swarm, radio and motion capture. "
-                                         "Hardware: not in this build yet (Setup… checks the radios and the mocap server)."));
+    m_backendToolTip = QStringLiteral("Simulation: the simulated swarm, radio and motion capture. Hardware: the mission's "
+                                      "Crazyflies over the Crazyradios, positions from the Motive server of Setup…");
+    m_backend->setToolTip(m_backendToolTip);
+    connect(m_backend, &QComboBox::activated, this, [this](int index) { emit backendRequested(index == 1); });
     auto *setup = new QToolButton(this); // compact: the strip fits a 1280 px wide window
     setup->setText(QStringLiteral("Setup…"));
     setup->setObjectName(QStringLiteral("hardwareSetupButton"));
@@ -73,6 +68,18 @@ ConnectionStrip::ConnectionStrip(QWidget *parent) : QWidget(parent)
         QStringLiteral("Battery voltage: lowest drone and mean. The engine lands a drone below 3.2 V."));
     m_recording = addField(QStringLiteral("Recording"), QStringLiteral("recordingStatus"), QString());
     layout->addStretch(1);
+}
+
+void ConnectionStrip::setHardware(bool hardware)
+{
+    const QSignalBlocker quiet(m_backend);
+    m_backend->setCurrentIndex(hardware ? 1 : 0);
+}
+
+void ConnectionStrip::setBackendChangeAllowed(bool allowed, const QString &why)
+{
+    m_backend->setEnabled(allowed);
+    m_backend->setToolTip(allowed ? m_backendToolTip : why);
 }
 
 QLabel *ConnectionStrip::addField(const QString &title, const QString &objectName, const QString &toolTip)

@@ -26,14 +26,22 @@ public:
     void setStopped(qint64 runId);
     void setSnapshot(const engine::EngineSnapshot &snapshot);
 
+    /// Shows the backend that flies (no signal).
+    void setHardware(bool hardware);
+    /// The backend can change only on the ground; `why` is the tooltip when it cannot.
+    void setBackendChangeAllowed(bool allowed, const QString &why);
+
 signals:
-    /// "Hardware setup…": the mocap server, the radios, and the drones they cover.
+    /// "Setup…": the mocap server, the radios, and the drones they cover.
     void hardwareSetupRequested();
+    /// The operator picked the other backend.
+    void backendRequested(bool hardware);
 
 private:
     QLabel *addField(const QString &title, const QString &objectName, const QString &toolTip);
 
     QComboBox *m_backend;
+    QString m_backendToolTip;
     QLabel *m_mocap, *m_loop, *m_links, *m_battery, *m_recording;
     double m_mocapRate = 0.0;
     double m_smoothedPeriod = 0.0; ///< s, exponential average of the loop period

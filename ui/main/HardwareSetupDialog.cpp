@@ -46,12 +46,11 @@ HardwareSetupDialog::HardwareSetupDialog(const mission::Mission &mission, QWidge
     m_droneTable->verticalHeader()->hide();
     m_droneTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
 
-    // Honest about what this build flies: the drivers are here and tested against emulated
-    // peers, the session that flies them is not.
     auto *note = new QLabel(QStringLiteral(
-        "<b>Flying hardware is not in this build yet.</b> The Crazyradio driver and the NatNet client are here "
-        "(swarmstation-cli radios, swarmstation-cli mocap listen) and checked above; the session that flies the "
-        "engine on them comes next. Until then the swarm flies simulated, on the same radio bytes."));
+        "<b>To fly these drones</b>, pick <i>Hardware</i> in the backend list: a new run over the Crazyradios, "
+        "positions from this Motive server, the same engine and safety rules as the simulation. Until a flight "
+        "with real drones has been logged, treat it as untried: the driver and the NatNet client are tested "
+        "against emulated dongles and an emulated Motive only."));
     note->setObjectName(QStringLiteral("hardwareFlyNote"));
     note->setWordWrap(true);
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);

@@ -6,6 +6,7 @@
 #include "main/EventLogView.h"
 #include "main/FlightActions.h"
 #include "main/FlightControls.h"
+#include "main/HardwareSettings.h"
 #include "main/HardwareSetupDialog.h"
 #include "main/SessionController.h"
 #include "main/SwarmPanel.h"
@@ -127,6 +128,7 @@ void MainWindow::wireSession()
     });
     connect(&m_controller, &SessionController::eventsArrived, m_eventModel, &EventLogModel::append);
     connect(m_strip, &ConnectionStrip::hardwareSetupRequested, this, &MainWindow::showHardwareSetup);
+    connect(m_strip, &ConnectionStrip::backendRequested, this, &MainWindow::switchBackend);
     connect(m_swarmModel, &SwarmTableModel::enabledChanged, m_actions, &FlightActions::update);
 
     connect(m_stop, &EmergencyStopButton::emergencyStopRequested, this, [this] {
@@ -151,7 +153,9 @@ void MainWindow::sessionStarted()
     m_strip->setSession(mission, m_controller.databasePath(), m_controller.runId());
     m_actions->update();
     updateGroundOnlyActions();
-    setWindowTitle(QStringLiteral("SwarmStation — %1 (simulation)").arg(mission.name));
+    const bool hardware = m_controller.backend() == SessionBackend::Hardware;
+    m_strip->setHardware(hardware);
+    setWindowTitle(QStringLiteral("SwarmStation — %1 (%2)").arg(mission.name, hardware ? QStringLiteral("hardware") : QStringLiteral("simulation")));
 }
 
 void MainWindow::sessionStopped(const session::SessionResult &result)
@@ -193,6 +197,26 @@ void MainWindow::showHardwareSetup()
     m_hardwareSetup->show();
     m_hardwareSetup->raise();
     m_hardwareSetup->activateWindow();
+}
+
+void MainWindow::switchBackend(bool hardware)
+{
+    const mission::Mission mission = m_controller.mission();
+    if (!hardware) {
+        if (Status started = m_controller.start(mission); !started)
+            showError(QStringLiteral("Cannot start the simulation"), started.error().toString());
+        return;
+    }
+    if (Status started = m_controller.startHardware(mission, loadMocapSettings()); !started) {
+        // The simulated session has ended already: start it again, so the window keeps a swarm.
+        const Status simulated = m_controller.start(mission);
+        showError(QStringLiteral("Cannot fly the hardware"),
+            started.error().toString() + QStringLiteral("\n\nSetup… checks the radios and the Motive server. ") +
+                (simulated ? QStringLiteral("The simulation runs again.") : simulated.error().toString()));
+        return;
+    }
+    statusBar()->showMessage(QStringLiteral("Hardware: run %1 over the Crazyradios, positions from Motive. Connect to fly.")
+                                 .arg(m_controller.runId()));
 }
 
 void MainWindow::showError(const QString &title, const QString &text)

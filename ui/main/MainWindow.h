@@ -47,6 +47,9 @@ public:
     void editControllerSettings();
     /// Shows the hardware setup (mocap server, radios), not modal; raises it when already open.
     void showHardwareSetup();
+    /// Flies the mission on the other backend (a new run, on the ground only). When the hardware
+    /// cannot be reached the reason is shown and the simulation starts again.
+    void switchBackend(bool hardware);
 
 protected:
     void closeEvent(QCloseEvent *event) override;

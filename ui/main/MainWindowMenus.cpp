@@ -1,6 +1,7 @@
 // MainWindow: the menu bar (File, Run, View) and the controller settings it opens. The Run menu shows the same actions as the flight
 // controls, so a command is enabled, and explained, the same way in both places.
 
+#include "main/ConnectionStrip.h"
 #include "main/EmergencyStopButton.h"
 #include "main/SessionController.h"
 #include "settings/ControllerSettingsDialog.h"
@@ -23,8 +24,9 @@ void MainWindow::updateGroundOnlyActions()
         flying = flying || engine::isAirborne(d.state);
     // In flight Space and Esc stop from any dialog too (StopKeys).
     m_stop->setSwarmActive(flying);
-    // A new mission restarts the simulation: on the ground only.
+    // A new mission or backend restarts the session: on the ground only.
     m_openAction->setEnabled(!flying);
+    m_strip->setBackendChangeAllowed(!flying, QStringLiteral("Not now: land first; another backend starts a new run."));
     m_openAction->setToolTip(flying ? QStringLiteral("Not now: land first; a new mission restarts the simulation.")
                                     : QStringLiteral("Load a mission JSON file and restart the simulation on it."));
     const bool available = m_controller.running();

@@ -2,7 +2,9 @@
 
 #include "main/UiLogging.h"
 #include "session/EngineConfiguration.h"
+#include "session/HardwareSession.h"
 #include "session/RunStoreLocation.h"
+#include "session/SimulatedSession.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -51,15 +53,47 @@ Status SessionController::start(const mission::Mission &mission)
     options.realTime = true;
     options.seed = m_options.seed;
     options.databasePath = databasePath();
-    if (!options.databasePath.isEmpty() && !QDir().mkpath(QFileInfo(options.databasePath).absolutePath()))
-        return makeError(options.databasePath, QStringLiteral("cannot create the run store's folder"));
+    Status started = launch(mission, [&]() -> Result<std::unique_ptr<session::FlightSession>> {
+        Result<std::unique_ptr<session::SimulatedSession>> created = session::SimulatedSession::create(mission, options);
+        if (!created)
+            return created.error();
+        return std::unique_ptr<session::FlightSession>(std::move(created).value());
+    });
+    if (started)
+        m_backend = SessionBackend::Simulation;
+    return started;
+}
 
-    // Validate and build the new session before the old one goes, so a bad mission leaves the
-    // operator with the swarm they had.
+Status SessionController::startHardware(const mission::Mission &mission, const mocap::NatNetSettings &mocap)
+{
+    session::HardwareOptions options;
+    options.databasePath = databasePath();
+    options.mocap = mocap;
+    Status started = launch(mission, [&]() -> Result<std::unique_ptr<session::FlightSession>> {
+        Result<std::unique_ptr<session::HardwareSession>> created = session::HardwareSession::create(mission, options);
+        if (!created)
+            return created.error();
+        return std::unique_ptr<session::FlightSession>(std::move(created).value());
+    });
+    if (started) {
+        m_backend = SessionBackend::Hardware;
+        m_hardwareMocap = mocap;
+    }
+    return started;
+}
+
+Status SessionController::launch(const mission::Mission &mission,
+    const std::function<Result<std::unique_ptr<session::FlightSession>>()> &create)
+{
+    const QString store = databasePath();
+    if (!store.isEmpty() && !QDir().mkpath(QFileInfo(store).absolutePath()))
+        return makeError(store, QStringLiteral("cannot create the run store's folder"));
+    // Validate before the old session goes, so a bad mission leaves the operator with the swarm
+    // they had.
     if (Status valid = mission.validate(mission.name); !valid)
         return valid;
     finishCurrent();
-    Result<std::unique_ptr<session::SimulatedSession>> created = session::SimulatedSession::create(mission, options);
+    Result<std::unique_ptr<session::FlightSession>> created = create();
     if (!created)
         return created.error();
     m_mission = mission;
@@ -70,10 +104,10 @@ Status SessionController::start(const mission::Mission &mission)
     m_snapshot = engine::EngineSnapshot{};
     m_events.clear();
     m_session->start(m_options.playScript);
-    m_runId = m_session->store().currentRunId();
+    m_runId = m_session->runId();
     m_pollTimer.start();
     qCInfo(lcUi) << "session started:" << mission.name << m_session->engine().droneCount() << "drones, recording to"
-                 << (options.databasePath.isEmpty() ? QStringLiteral("nothing") : options.databasePath);
+                 << (store.isEmpty() ? QStringLiteral("nothing") : store);
     emit sessionStarted();
     emit formationChanged(m_formation);
     poll();
@@ -82,7 +116,7 @@ Status SessionController::start(const mission::Mission &mission)
 
 Status SessionController::restart()
 {
-    return start(m_mission);
+    return m_backend == SessionBackend::Hardware ? startHardware(m_mission, m_hardwareMocap) : start(m_mission);
 }
 
 void SessionController::stop()

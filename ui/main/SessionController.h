@@ -3,18 +3,23 @@
 #include "engine/EngineCommand.h"
 #include "engine/EngineSnapshot.h"
 #include "mission/Mission.h"
-#include "session/SimulatedSession.h"
+#include "mocap/NatNetSettings.h"
+#include "session/FlightSession.h"
 #include "util/Result.h"
 
 #include <QObject>
 #include <QString>
 #include <QTimer>
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
 
 namespace swarm::ui {
+
+/// What flies the session: the simulated swarm, or Crazyflies over Crazyradios under Motive.
+enum class SessionBackend { Simulation, Hardware };
 
 /// How the GUI's session is set up.
 struct SessionControllerOptions
@@ -50,11 +55,16 @@ public:
     /// validate leaves the previous session running; the error names the file and field. If the
     /// new session cannot be set up after that (the run store cannot be opened), none runs.
     Status start(const mission::Mission &mission);
+    /// The same on hardware (session::HardwareSession): the mission's radio URIs over the
+    /// Crazyradios, motion capture from the Motive server. An error (no dongle, no server) names
+    /// what is missing; the previous session has then already ended, none runs.
+    Status startHardware(const mission::Mission &mission, const mocap::NatNetSettings &mocap);
+    SessionBackend backend() const { return m_backend; }
     /// New controller settings and formation taxonomy, validated like a mission file: from the
     /// next go-to-formation, or live while the formation flies (engine::SetControllerCommand; a
     /// new taxonomy is a change of formation). The session's mission keeps them for a restart.
     Status applyController(const mission::ControllerSettings &controller, formation::Taxonomy taxonomy);
-    /// Finishes the session and starts a fresh one of the same mission (new world, new run).
+    /// Finishes the session and starts a fresh one of the same mission and backend (new run).
     Status restart();
     /// Finishes the session (bounded); the window then shows the last snapshot, frozen.
     void stop();
@@ -95,13 +105,17 @@ private:
     void poll();
     void push(engine::EngineCommand command);
     void finishCurrent();
+    /// Replaces the session by the one `create` builds (after the current one has finished).
+    Status launch(const mission::Mission &mission, const std::function<Result<std::unique_ptr<session::FlightSession>>()> &create);
 
     SessionControllerOptions m_options;
     mission::Mission m_mission;
     formation::FormationSpec m_formation;
     // Declared before the session: destroyed after it, since the engine thread writes into it.
     std::unique_ptr<engine::SnapshotPublisher> m_publisher;
-    std::unique_ptr<session::SimulatedSession> m_session;
+    std::unique_ptr<session::FlightSession> m_session;
+    SessionBackend m_backend = SessionBackend::Simulation;
+    mocap::NatNetSettings m_hardwareMocap; ///< of the last hardware start, for restart()
     engine::EngineSnapshot m_snapshot;
     std::vector<engine::EngineEvent> m_events;
     QTimer m_pollTimer;
