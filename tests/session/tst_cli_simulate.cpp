@@ -91,7 +91,15 @@ CliResult TestCliSimulate::interrupted(int interrupts, int after, const QString 
         return result;
     for (int i = 0; i < interrupts; ++i) {
         QTest::qWait(i == 0 ? after : 500);
-        ::kill(static_cast<pid_t>(process.processId()), SIGINT);
+        // processId() is 0 once the process has ended, and kill(0) would signal our own process
+        // group (ctest included): only a live child gets the interrupt.
+        const auto pid = static_cast<pid_t>(process.processId());
+        if (pid <= 0 || process.state() != QProcess::Running) {
+            result.err = QStringLiteral("the flight ended before interrupt %1").arg(i + 1);
+            process.waitForFinished();
+            return result;
+        }
+        ::kill(pid, SIGINT);
     }
     // Landing from 1 m takes a few seconds; the mission itself would take another 45.
     if (!process.waitForFinished(30000)) {
