@@ -3,7 +3,7 @@
 
 SWARM_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
-# Debian 12 packages (docs/building.md explains each; reference: shared/reference/debian-packages.md).
+# Debian 12 packages (docs/building.md says what each is for).
 SWARM_PACKAGES=(
     build-essential cmake ninja-build pkg-config
     qt6-base-dev qt6-base-dev-tools qt6-qpa-plugins qt6-svg-dev
@@ -29,10 +29,12 @@ swarm_install_packages() {
 
 # swarm_build DIR [cmake options...]: configures (a no-op when nothing changed), then builds
 # everything incrementally. SWARM_BUILD_TARGET=name builds only that target.
+# Unity builds (CMake joins up to 8 .cpp files of a target into one translation unit): most of a
+# build's time is parsing Qt and Eigen headers again for every file, and CI has two cores.
 swarm_build() {
     local dir="$1"; shift
     swarm_log "Configuring $dir"
-    cmake -S "$SWARM_ROOT" -B "$dir" -G Ninja "$@" >/dev/null
+    cmake -S "$SWARM_ROOT" -B "$dir" -G Ninja -DCMAKE_UNITY_BUILD=ON "$@" >/dev/null
     swarm_log "Building $dir${SWARM_BUILD_TARGET:+ (target $SWARM_BUILD_TARGET)}"
     cmake --build "$dir" -j"$(nproc)" ${SWARM_BUILD_TARGET:+--target "$SWARM_BUILD_TARGET"}
 }
