@@ -87,6 +87,14 @@ void SwarmEngine::handle(const MoveFormationCommand &c, const EngineCommand &com
     FormationMotion &motion = m_formation.motion();
     switch (c.kind) {
     case MoveFormationCommand::Kind::Waypoints:
+        // The formation's reference point never heads out of the geofence on purpose (the
+        // supervisor would land the drones that follow it there).
+        for (const Eigen::Vector3d &w : c.waypoints) {
+            if (m_settings.safety.geofenceEnabled && !m_settings.safety.geofence.contains(w)) {
+                refuse(t, -1, command, QStringLiteral("waypoint (%1, %2, %3) m is outside the geofence").arg(w.x()).arg(w.y()).arg(w.z()));
+                return;
+            }
+        }
         raise(t, -1, QStringLiteral("command.move_formation"), QStringLiteral("%1 waypoints at %2 m/s").arg(c.waypoints.size()).arg(c.speed));
         motion.throughWaypoints(c.waypoints, c.speed, t);
         break;

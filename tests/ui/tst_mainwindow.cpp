@@ -528,6 +528,22 @@ void TestMainWindow::formationEditorAppliesInFlight()
     QTest::keyClick(s.window.get(), Qt::Key_Right);
     QTRY_VERIFY2_WITH_TIMEOUT(std::abs(centroidX() - beforeX - 0.1) < 0.005, qPrintable(QString::number(centroidX() - beforeX)), 3000);
 
+    // A waypoint: the reference point (the centroid of the references) flies there.
+    const auto centroidOfReferences = [&] {
+        Eigen::Vector3d c = Eigen::Vector3d::Zero();
+        for (const engine::DroneSample &d : s.controller->snapshot().drones)
+            c += d.referencePosition / 4.0;
+        return c;
+    };
+    const Eigen::Vector3d waypoint(0.5, -0.3, 1.2);
+    s.find<QDoubleSpinBox>("waypointX")->setValue(waypoint.x());
+    s.find<QDoubleSpinBox>("waypointY")->setValue(waypoint.y());
+    s.find<QDoubleSpinBox>("waypointZ")->setValue(waypoint.z());
+    CLICK(s, "goToPointButton");
+    QTRY_VERIFY2_WITH_TIMEOUT((centroidOfReferences() - waypoint).norm() < 1e-6, // the leg ends exactly there
+        qPrintable(QString::number((centroidOfReferences() - waypoint).norm())), 8000);
+    QVERIFY2(s.all(FlightState::InFormation), qPrintable(s.states()));
+
     // A trajectory primitive from the flight controls: the formation flies the mission's
     // figure-eight (from its centre, where the formation is), without a refused command.
     const auto centroid = [&] {
@@ -546,6 +562,19 @@ void TestMainWindow::formationEditorAppliesInFlight()
             qPrintable(events->model()->index(row, 3).data().toString()));
     QAbstractButton *eight = s.find("figureEightButton");
     QVERIFY(eight->isEnabled());
+
+    // A waypoint outside the geofence (±3 m) is refused by the engine, which says why.
+    s.find<QDoubleSpinBox>("waypointX")->setValue(9.0);
+    CLICK(s, "goToPointButton");
+    const auto refusedWaypoint = [&] {
+        for (int row = 0; row < events->model()->rowCount(); ++row) {
+            if (events->model()->index(row, 2).data().toString() == QStringLiteral("command.refused"))
+                return events->model()->index(row, 3).data().toString();
+        }
+        return QString();
+    };
+    QTRY_VERIFY2(refusedWaypoint().contains(QStringLiteral("outside the geofence")), qPrintable(refusedWaypoint()));
+    QVERIFY2(s.all(FlightState::InFormation), qPrintable(s.states()));
 }
 
 /// Opens the controller settings from the menu action, sets one field and accepts; false when

@@ -37,6 +37,9 @@ FlightActions::FlightActions(SessionController &controller, SwarmTableModel &swa
     m_figureEight = make(QStringLiteral("Figure-eight"), QStringLiteral("figureEightAction"),
         QStringLiteral("Fly to the figure-eight's centre, then the mission's figure-eight."));
 
+    m_goToPoint = make(QStringLiteral("Go to point"), QStringLiteral("goToPointAction"),
+        QStringLiteral("Fly the formation's reference point to this waypoint at %1 m/s.").arg(formationMoves::kWaypointSpeed));
+
     // Screen view from above: Right/Left move along x, Up/Down along y; PageUp/PageDown climb.
     addStep(QStringLiteral("+x"), QStringLiteral("stepXPlusAction"), Eigen::Vector3d::UnitX(), QKeySequence(Qt::Key_Right));
     addStep(QStringLiteral("−x"), QStringLiteral("stepXMinusAction"), -Eigen::Vector3d::UnitX(), QKeySequence(Qt::Key_Left));
@@ -61,6 +64,7 @@ FlightActions::FlightActions(SessionController &controller, SwarmTableModel &swa
             formationMoves::flyTrajectory(formationMoves::missionTrajectory(m_controller.mission(), kind), *altitude))
             m_controller.move(move);
     };
+    connect(m_goToPoint, &QAction::triggered, this, [this] { m_controller.move(formationMoves::goTo(m_waypoint)); });
     connect(m_circle, &QAction::triggered, this, [fly] { fly(formation::TrajectoryKind::Circle); });
     connect(m_figureEight, &QAction::triggered, this, [fly] { fly(formation::TrajectoryKind::FigureEight); });
     update();
@@ -89,7 +93,7 @@ void FlightActions::addStep(const QString &text, const QString &objectName, cons
 
 std::vector<QAction *> FlightActions::all() const
 {
-    std::vector<QAction *> list{m_connect, m_takeOff, m_goToFormation, m_hold, m_land, m_circle, m_figureEight};
+    std::vector<QAction *> list{m_connect, m_takeOff, m_goToFormation, m_hold, m_land, m_circle, m_figureEight, m_goToPoint};
     list.insert(list.end(), m_steps.begin(), m_steps.end());
     return list;
 }
@@ -116,7 +120,7 @@ void FlightActions::update()
     apply(m_goToFormation, pre.goToFormation());
     apply(m_land, pre.land());
     const Availability moving = pre.moveFormation();
-    for (QAction *action : {m_hold, m_circle, m_figureEight})
+    for (QAction *action : {m_hold, m_circle, m_figureEight, m_goToPoint})
         apply(action, moving);
     for (QAction *action : m_steps)
         apply(action, moving);

@@ -30,6 +30,9 @@ public:
     QAction *landAction() const { return m_land; }
     QAction *circleAction() const { return m_circle; }
     QAction *figureEightAction() const { return m_figureEight; }
+    /// "Go to point": the formation's reference point to the waypoint of setWaypoint().
+    QAction *goToPointAction() const { return m_goToPoint; }
+    void setWaypoint(const Eigen::Vector3d &point) { m_waypoint = point; }
     /// Move-pad steps: +x, -x, +y, -y, +z, -z (keys Right, Left, Up, Down, PageUp, PageDown).
     const std::vector<QAction *> &stepActions() const { return m_steps; }
     /// Every action that needs a keyboard shortcut to work while its menu is closed.
@@ -53,7 +56,8 @@ private:
 
     SessionController &m_controller;
     SwarmTableModel &m_swarm;
-    QAction *m_connect, *m_takeOff, *m_goToFormation, *m_hold, *m_land, *m_circle, *m_figureEight;
+    QAction *m_connect, *m_takeOff, *m_goToFormation, *m_hold, *m_land, *m_circle, *m_figureEight, *m_goToPoint;
+    Eigen::Vector3d m_waypoint = Eigen::Vector3d(0.0, 0.0, 1.0);
     std::vector<QAction *> m_steps;
     double m_takeOffHeight = 1.0;
 };

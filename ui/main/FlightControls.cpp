@@ -20,6 +20,7 @@ FlightControls::FlightControls(FlightActions &actions, QWidget *parent) : QWidge
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(createSequence());
     layout->addWidget(createMovePad());
+    layout->addWidget(createWaypoint());
     layout->addWidget(createTrajectories());
     layout->addStretch(1);
 }
@@ -80,6 +81,35 @@ QWidget *FlightControls::createMovePad()
     hint->setWordWrap(true);
     hint->setStyleSheet(QStringLiteral("color: #5f6368;"));
     layout->addWidget(hint, 3, 0, 1, 5);
+    return box;
+}
+
+QWidget *FlightControls::createWaypoint()
+{
+    auto *box = new QGroupBox(QStringLiteral("Waypoint"), this);
+    auto *layout = new QHBoxLayout(box);
+    const Eigen::Vector3d start(0.0, 0.0, 1.0);
+    const QString axes[] = {QStringLiteral("x"), QStringLiteral("y"), QStringLiteral("z")};
+    for (int axis = 0; axis < 3; ++axis) {
+        auto *field = new QDoubleSpinBox(box);
+        field->setObjectName(QStringLiteral("waypoint%1").arg(axes[axis].toUpper()));
+        field->setPrefix(QStringLiteral("%1 ").arg(axes[axis]));
+        field->setSuffix(QStringLiteral(" m"));
+        field->setDecimals(2);
+        field->setSingleStep(0.1);
+        // The engine refuses a waypoint outside the mission's geofence, and says so.
+        field->setRange(axis == 2 ? 0.2 : -10.0, axis == 2 ? 5.0 : 10.0);
+        field->setValue(start[axis]);
+        field->setToolTip(QStringLiteral("Waypoint %1 of the formation's reference point, world frame (z up).").arg(axes[axis]));
+        connect(field, &QDoubleSpinBox::valueChanged, this, [this, axis](double value) {
+            m_waypoint[axis] = value;
+            m_actions.setWaypoint(m_waypoint);
+        });
+        layout->addWidget(field);
+    }
+    m_waypoint = start;
+    m_actions.setWaypoint(m_waypoint);
+    layout->addWidget(button(m_actions.goToPointAction(), QStringLiteral("goToPointButton")));
     return box;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <QWidget>
 
 class QDoubleSpinBox;
@@ -10,7 +11,7 @@ namespace swarm::ui {
 class FlightActions;
 
 /// The operator's flight buttons, in the order of a flight: connect, take off (with its height),
-/// go to formation, hold, land; the move pad and the trajectory primitives below. Every button
+/// go to formation, hold, land; the move pad, a waypoint and the trajectory primitives below. Every button
 /// shows one of FlightActions' actions, so its enabled state and tooltip are the action's.
 /// Emergency stop is not here: it has its own, always visible button (EmergencyStopButton).
 class FlightControls : public QWidget
@@ -25,11 +26,14 @@ public:
 private:
     QWidget *createSequence();
     QWidget *createMovePad();
+    /// x, y, z of a waypoint and "Go to point".
+    QWidget *createWaypoint();
     QWidget *createTrajectories();
     QToolButton *button(QAction *action, const QString &objectName);
 
     FlightActions &m_actions;
     QDoubleSpinBox *m_height = nullptr;
+    Eigen::Vector3d m_waypoint = Eigen::Vector3d::Zero();
 };
 
 } // namespace swarm::ui

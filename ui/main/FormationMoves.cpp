@@ -13,6 +13,15 @@ engine::MoveFormationCommand step(const Eigen::Vector3d &direction)
     return move;
 }
 
+engine::MoveFormationCommand goTo(const Eigen::Vector3d &point)
+{
+    engine::MoveFormationCommand move;
+    move.kind = engine::MoveFormationCommand::Kind::Waypoints;
+    move.waypoints = {point};
+    move.speed = kWaypointSpeed;
+    return move;
+}
+
 TimedTrajectory missionTrajectory(const mission::Mission &mission, formation::TrajectoryKind kind)
 {
     for (const mission::Phase &p : mission.phases) {

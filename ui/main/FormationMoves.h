@@ -24,6 +24,11 @@ constexpr double kStepSpeed = 0.2; ///< m/s: a 0.1 m minimum-jerk leg of 0.5 s, 
 /// needs to know the reference point itself.
 engine::MoveFormationCommand step(const Eigen::Vector3d &direction);
 
+constexpr double kWaypointSpeed = 0.3; ///< m/s of "Go to point", the engine's default move speed
+
+/// The formation's reference point to `point` [m, world frame] at kWaypointSpeed.
+engine::MoveFormationCommand goTo(const Eigen::Vector3d &point);
+
 /// The trajectory of `kind` the mission flies (its first trajectory phase of that kind), else a
 /// default around the mission formation's centre: a circle of 1 m radius in 20 s, a 2 m x 1 m
 /// figure-eight in 30 s.
