@@ -4,7 +4,7 @@ foreach(unit natnetpacket motivetoworld natnetsettings)
     swarm_add_test(NAME tst_${unit} SOURCES tst_${unit}.cpp NatNetTestWriter.h LIBRARIES swarm::mocap LABELS unit)
 endforeach()
 
-add_library(swarm_mocap_fake_server STATIC FakeMotiveServer.h FakeMotiveServer.cpp NatNetTestWriter.h)
+add_library(swarm_mocap_fake_server STATIC FakeMotiveServer.h FakeMotiveServer.cpp FakeMotiveSettings.h NatNetTestWriter.h)
 target_link_libraries(swarm_mocap_fake_server PUBLIC Qt6::Core Qt6::Network PRIVATE swarm::compile_options)
 target_include_directories(swarm_mocap_fake_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}) # also the GUI test's Motive
 foreach(unit natnetclient natnetprobe)

@@ -2,7 +2,7 @@
 // ports): the handshake, the measured frame rate, keep-latest, z-up poses, a silent server, garbage
 // datagrams, keep-alives and a bounded stop.
 
-#include "FakeMotiveServer.h"
+#include "FakeMotiveSettings.h"
 
 #include "mocap/NatNetClient.h"
 
@@ -20,17 +20,7 @@ using namespace std::chrono_literals;
 
 namespace {
 
-NatNetSettings settingsFor(const FakeMotiveServer &server)
-{
-    NatNetSettings s;
-    s.serverAddress = QStringLiteral("127.0.0.1");
-    s.localAddress = QStringLiteral("127.0.0.1");
-    s.commandPort = server.commandPort();
-    s.dataPort = 0; // frames come on the command socket; no fixed port, so ctest -j is safe
-    s.transport = NatNetTransport::Unicast;
-    s.serverInfoTimeout = 1000ms;
-    return s;
-}
+NatNetSettings settingsFor(const FakeMotiveServer &server) { return unicastSettingsFor(server, 1000ms); }
 
 template <typename Predicate>
 bool waitFor(Predicate done, std::chrono::milliseconds timeout)

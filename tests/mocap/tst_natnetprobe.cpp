@@ -1,7 +1,7 @@
 // core/mocap/probeNatNetServer, the GUI's "test connection": server info, measured rate and the
 // rigid-body ids, against FakeMotiveServer on loopback; a silent server is an error.
 
-#include "FakeMotiveServer.h"
+#include "FakeMotiveSettings.h"
 
 #include "mocap/NatNetProbe.h"
 
@@ -16,16 +16,7 @@ using namespace std::chrono_literals;
 
 namespace {
 
-NatNetSettings settingsFor(const FakeMotiveServer &server)
-{
-    NatNetSettings s;
-    s.localAddress = QStringLiteral("127.0.0.1");
-    s.commandPort = server.commandPort();
-    s.dataPort = 0;
-    s.transport = NatNetTransport::Unicast;
-    s.serverInfoTimeout = 300ms;
-    return s;
-}
+NatNetSettings settingsFor(const FakeMotiveServer &server) { return unicastSettingsFor(server, 300ms); }
 
 } // namespace
 

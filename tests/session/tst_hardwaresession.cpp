@@ -4,7 +4,7 @@
 // hardware refuses.
 
 #include "EmulatedCrazyradio.h"
-#include "FakeMotiveServer.h"
+#include "FakeMotiveSettings.h"
 
 #include "engine/EngineObserver.h"
 #include "log/RunReader.h"
@@ -150,12 +150,7 @@ void TestHardwareSession::emulatedSwarmTicksOnOneClock()
     QVERIFY(dir.isValid());
     session::HardwareOptions options;
     options.databasePath = dir.filePath(QStringLiteral("runs.sqlite"));
-    options.mocap.serverAddress = QStringLiteral("127.0.0.1");
-    options.mocap.localAddress = QStringLiteral("127.0.0.1");
-    options.mocap.commandPort = server.commandPort();
-    options.mocap.dataPort = 0; // frames on the command socket: no fixed port
-    options.mocap.transport = mocap::NatNetTransport::Unicast;
-    options.mocap.serverInfoTimeout = 1000ms;
+    options.mocap = mocap::test::unicastSettingsFor(server, 1000ms);
     options.transports = [dongle](int index) -> Result<std::unique_ptr<radio::UsbTransport>> {
         if (index != 0)
             return makeError(QStringLiteral("dongle %1").arg(index), QStringLiteral("not emulated"));
@@ -274,12 +269,7 @@ void TestHardwareSession::silentMocapServerIsNamed()
     serverOptions.answerConnect = false;
     FakeMotiveServer server(serverOptions);
     session::HardwareOptions options;
-    options.mocap.serverAddress = QStringLiteral("127.0.0.1");
-    options.mocap.localAddress = QStringLiteral("127.0.0.1");
-    options.mocap.commandPort = server.commandPort();
-    options.mocap.dataPort = 0;
-    options.mocap.transport = mocap::NatNetTransport::Unicast;
-    options.mocap.serverInfoTimeout = 300ms;
+    options.mocap = mocap::test::unicastSettingsFor(server, 300ms);
     options.transports = [dongle](int) -> Result<std::unique_ptr<radio::UsbTransport>> { return dongle->transport(); };
     QElapsedTimer timer;
     timer.start();
