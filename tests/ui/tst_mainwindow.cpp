@@ -1,5 +1,5 @@
-// The main window as an operator uses it: buttons by objectName, keys through the shortcut map,
-// on the simulated swarm in real time. A flight takes the time it takes (~25 s), so each test
+// The main window as an operator uses it: buttons by objectName, keys as key events (through the
+// stop keys' filter and the shortcut map), on the simulated swarm in real time. A flight takes the time it takes (~25 s), so each test
 // goes only as far through the flight as it needs.
 
 #include "FakeMotiveServer.h"
@@ -44,6 +44,7 @@
 #include <qcustomplot.h>
 
 #include <memory>
+#include <optional>
 
 using namespace swarm;
 using engine::FlightState;
@@ -119,6 +120,28 @@ struct Station
         QTRY_VERIFY2_WITH_TIMEOUT(button_->isEnabled(), qPrintable(button_->toolTip()), 2000);                         \
         QTest::mouseClick(button_, Qt::LeftButton);                                                                    \
     } while (false)
+
+/// Opens a modal dialog with `open`, presses Esc in it, and says whether the dialog was still
+/// open afterwards (it is then rejected); nullopt when no modal dialog appeared.
+std::optional<bool> dialogSurvivesEscape(QAction *open)
+{
+    std::optional<bool> survived;
+    // A timer of this scope: it cannot fire after `survived` is gone.
+    QTimer inDialog;
+    inDialog.setSingleShot(true);
+    inDialog.callOnTimeout([&survived] {
+        auto *dialog = qobject_cast<QDialog *>(QApplication::activeModalWidget());
+        if (!dialog)
+            return;
+        QTest::keyClick(dialog->focusWidget() ? dialog->focusWidget() : dialog, Qt::Key_Escape);
+        survived = dialog->isVisible();
+        if (*survived)
+            dialog->reject();
+    });
+    inDialog.start(300);
+    open->trigger();
+    return survived;
+}
 
 #define WAIT_ALL(station, state, ms) QTRY_VERIFY2_WITH_TIMEOUT((station).all(state), qPrintable((station).states()), ms)
 
@@ -404,21 +427,8 @@ void TestMainWindow::emergencyStop()
         QVERIFY(filter->text().isEmpty());
     } else if (trigger == QLatin1String("escape-in-dialog")) {
         // A modal dialog is open in flight: Esc stops the swarm instead of closing the dialog.
-        bool dialogStayed = false;
-        // A timer of this scope: it cannot fire after the captured locals are gone.
-        QTimer inDialog;
-        inDialog.setSingleShot(true);
-        inDialog.callOnTimeout([&dialogStayed] {
-            auto *dialog = qobject_cast<QDialog *>(QApplication::activeModalWidget());
-            if (!dialog)
-                return;
-            QTest::keyClick(dialog->focusWidget() ? dialog->focusWidget() : dialog, Qt::Key_Escape);
-            dialogStayed = dialog->isVisible();
-            dialog->reject();
-        });
-        inDialog.start(300);
-        s.window->findChild<QAction *>(QStringLiteral("controllerSettingsAction"))->trigger();
-        QVERIFY(dialogStayed);
+        QCOMPARE(dialogSurvivesEscape(s.window->findChild<QAction *>(QStringLiteral("controllerSettingsAction"))),
+                 std::optional<bool>(true));
     } else {
         QWidget *focus = QApplication::focusWidget() ? QApplication::focusWidget() : s.window.get();
         QTest::keyClick(focus, trigger == QLatin1String("space") ? Qt::Key_Space : Qt::Key_Escape);
@@ -528,8 +538,8 @@ void TestMainWindow::formationEditorAppliesInFlight()
     QTest::keyClick(s.window.get(), Qt::Key_Right);
     QTRY_VERIFY2_WITH_TIMEOUT(std::abs(centroidX() - beforeX - 0.1) < 0.005, qPrintable(QString::number(centroidX() - beforeX)), 3000);
 
-    // A waypoint: the reference point (the centroid of the references) flies there.
-    const auto centroidOfReferences = [&] {
+    // A waypoint: the reference point (the centroid of the references) flies there, and holds.
+    const auto centroid = [&] {
         Eigen::Vector3d c = Eigen::Vector3d::Zero();
         for (const engine::DroneSample &d : s.controller->snapshot().drones)
             c += d.referencePosition / 4.0;
@@ -540,18 +550,18 @@ void TestMainWindow::formationEditorAppliesInFlight()
     s.find<QDoubleSpinBox>("waypointY")->setValue(waypoint.y());
     s.find<QDoubleSpinBox>("waypointZ")->setValue(waypoint.z());
     CLICK(s, "goToPointButton");
-    QTRY_VERIFY2_WITH_TIMEOUT((centroidOfReferences() - waypoint).norm() < 1e-6, // the leg ends exactly there
-        qPrintable(QString::number((centroidOfReferences() - waypoint).norm())), 8000);
+    Eigen::Vector3d last = centroid();
+    const auto heldAtWaypoint = [&] { // the leg is over once the reference stops moving
+        const Eigen::Vector3d now = centroid();
+        const bool held = now == last && (now - waypoint).norm() < 1e-6;
+        last = now;
+        return held;
+    };
+    QTRY_VERIFY2_WITH_TIMEOUT(heldAtWaypoint(), qPrintable(QString::number((centroid() - waypoint).norm())), 8000);
     QVERIFY2(s.all(FlightState::InFormation), qPrintable(s.states()));
 
     // A trajectory primitive from the flight controls: the formation flies the mission's
     // figure-eight (from its centre, where the formation is), without a refused command.
-    const auto centroid = [&] {
-        Eigen::Vector3d c = Eigen::Vector3d::Zero();
-        for (const engine::DroneSample &d : s.controller->snapshot().drones)
-            c += d.referencePosition / 4.0;
-        return c;
-    };
     const Eigen::Vector3d before = centroid();
     CLICK(s, "figureEightButton");
     QTRY_VERIFY_WITH_TIMEOUT((centroid() - before).norm() > 0.1, 3000);
@@ -756,22 +766,8 @@ void TestMainWindow::groundKeysKeepTheirMeaning()
     QTest::keyClick(filter, Qt::Key_Space);
     QTest::keyClick(filter, Qt::Key_B);
     QCOMPARE(filter->text(), QStringLiteral("a b"));
-    bool dialogClosed = false;
-    // A timer of this scope: it cannot fire after the captured locals are gone.
-    QTimer inDialog;
-    inDialog.setSingleShot(true);
-    inDialog.callOnTimeout([&dialogClosed] {
-        auto *dialog = qobject_cast<QDialog *>(QApplication::activeModalWidget());
-        if (!dialog)
-            return;
-        QTest::keyClick(dialog->focusWidget() ? dialog->focusWidget() : dialog, Qt::Key_Escape);
-        dialogClosed = !dialog->isVisible();
-        if (!dialogClosed)
-            dialog->reject();
-    });
-    inDialog.start(300);
-    s.window->findChild<QAction *>(QStringLiteral("controllerSettingsAction"))->trigger();
-    QVERIFY(dialogClosed);
+    QCOMPARE(dialogSurvivesEscape(s.window->findChild<QAction *>(QStringLiteral("controllerSettingsAction"))),
+             std::optional<bool>(false));
     QTest::qWait(300);
     QVERIFY2(s.all(FlightState::Ready), qPrintable(s.states()));
 }

@@ -101,14 +101,13 @@ QWidget *FlightControls::createWaypoint()
         field->setRange(axis == 2 ? 0.2 : -10.0, axis == 2 ? 5.0 : 10.0);
         field->setValue(start[axis]);
         field->setToolTip(QStringLiteral("Waypoint %1 of the formation's reference point, world frame (z up).").arg(axes[axis]));
-        connect(field, &QDoubleSpinBox::valueChanged, this, [this, axis](double value) {
-            m_waypoint[axis] = value;
-            m_actions.setWaypoint(m_waypoint);
+        connect(field, &QDoubleSpinBox::valueChanged, this, [this] {
+            m_actions.setWaypoint(Eigen::Vector3d(m_waypoint[0]->value(), m_waypoint[1]->value(), m_waypoint[2]->value()));
         });
+        m_waypoint[axis] = field;
         layout->addWidget(field);
     }
-    m_waypoint = start;
-    m_actions.setWaypoint(m_waypoint);
+    m_actions.setWaypoint(start);
     layout->addWidget(button(m_actions.goToPointAction(), QStringLiteral("goToPointButton")));
     return box;
 }

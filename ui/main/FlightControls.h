@@ -1,6 +1,5 @@
 #pragma once
 
-#include <Eigen/Core>
 #include <QWidget>
 
 class QDoubleSpinBox;
@@ -33,7 +32,7 @@ private:
 
     FlightActions &m_actions;
     QDoubleSpinBox *m_height = nullptr;
-    Eigen::Vector3d m_waypoint = Eigen::Vector3d::Zero();
+    QDoubleSpinBox *m_waypoint[3] = {}; ///< x, y, z; FlightActions holds the point they show
 };
 
 } // namespace swarm::ui
