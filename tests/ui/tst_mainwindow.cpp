@@ -347,9 +347,16 @@ void TestMainWindow::fliesTheDefaultMissionAndRecordsIt()
     QVERIFY2(metrics, qPrintable(metrics ? QString() : metrics.error().toString()));
     QCOMPARE(metrics->status, log::RunStatus::Finished);
     QVERIFY(metrics->allLanded);
+    // On failure, every episode as the metrics split the run: where a flake comes from.
+    QStringList episodes;
+    for (const log::FormationEpisode &e : metrics->episodes)
+        episodes << QStringLiteral("%1-%2 s, %3 ticks, T_f %4, mean %5 m")
+                        .arg(e.start).arg(e.end).arg(e.ticks)
+                        .arg(e.timeToFormation ? QString::number(*e.timeToFormation) : QStringLiteral("none"))
+                        .arg(e.meanDeviation);
     QVERIFY(!metrics->episodes.empty());
     const log::FormationEpisode &episode = metrics->episodes.front();
-    QVERIFY(episode.timeToFormation);
+    QVERIFY2(episode.timeToFormation, qPrintable(episodes.join(QStringLiteral("; "))));
     QVERIFY2(*episode.timeToFormation <= 6.0, qPrintable(QString::number(*episode.timeToFormation)));
     QVERIFY2(episode.meanDeviation < 0.02,
         qPrintable(QStringLiteral("%1 m (T_f %2 s)").arg(episode.meanDeviation).arg(*episode.timeToFormation)));
