@@ -15,6 +15,7 @@ const char *toString(FlightState state)
     case FlightState::Landed: return "landed";
     case FlightState::Emergency: return "emergency";
     case FlightState::Lost: return "lost";
+    case FlightState::Crashed: return "crashed";
     }
     return "unknown";
 }
@@ -25,11 +26,18 @@ bool isAirborne(FlightState state)
         || state == FlightState::Landing;
 }
 
+bool endedWell(FlightState state)
+{
+    return state == FlightState::Landed || state == FlightState::Idle || state == FlightState::Connecting
+        || state == FlightState::Ready;
+}
+
 bool isCommandTransition(FlightState from, FlightState to)
 {
     using S = FlightState;
     switch (to) {
-    case S::Connecting: return from == S::Idle || from == S::Landed || from == S::Emergency || from == S::Lost;
+    case S::Connecting: return from == S::Idle || from == S::Landed || from == S::Emergency || from == S::Lost
+        || from == S::Crashed;
     case S::TakingOff: return from == S::Ready || from == S::Landed;
     case S::InFormation: return from == S::Hovering;
     case S::Hovering: return from == S::InFormation || from == S::TakingOff;
@@ -38,7 +46,8 @@ bool isCommandTransition(FlightState from, FlightState to)
     case S::Ready:
     case S::Landed:
     case S::Emergency:
-    case S::Lost: return false; // reached by the engine itself, not asked for
+    case S::Lost:
+    case S::Crashed: return false; // reached by the engine itself, not asked for
     }
     return false;
 }

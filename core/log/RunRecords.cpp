@@ -18,6 +18,7 @@ const char *flightStateName(FlightState state)
     case FlightState::Emergency: return "emergency";
     case FlightState::Connecting: return "connecting";
     case FlightState::Lost: return "lost";
+    case FlightState::Crashed: return "crashed";
     }
     return "unknown";
 }

@@ -23,6 +23,7 @@ enum class FlightState : int {
     Emergency = 7,
     Connecting = 8, ///< schema v2
     Lost = 9,       ///< schema v2: no mocap or no radio beyond the supervisor's timeout
+    Crashed = 10,   ///< schema v3: came down without a controlled landing
 };
 
 /// Name written to flight_states.name for a code.

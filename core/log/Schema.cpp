@@ -109,9 +109,15 @@ CREATE TABLE telemetry (
 CREATE INDEX telemetry_run_t ON telemetry (run_id, t);
 )sql";
 
-constexpr std::array<Migration, 2> migrations{{
+// v3: a drone that came down without a controlled landing is "crashed", not "landed".
+constexpr const char *schemaV3 = R"sql(
+INSERT INTO flight_states (id, name) VALUES (10, 'crashed');
+)sql";
+
+constexpr std::array<Migration, 3> migrations{{
     {1, "initial run store schema", schemaV1},
     {2, "engine flight states and onboard telemetry", schemaV2},
+    {3, "the crashed flight state", schemaV3},
 }};
 
 constexpr const char *createVersionTable =

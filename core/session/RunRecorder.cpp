@@ -17,6 +17,7 @@ log::FlightState RunRecorder::storedState(engine::FlightState state)
     case E::Landed: return L::Landed;
     case E::Emergency: return L::Emergency;
     case E::Lost: return L::Lost;
+    case E::Crashed: return L::Crashed;
     }
     return L::Idle;
 }

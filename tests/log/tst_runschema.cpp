@@ -39,10 +39,10 @@ void TestRunSchema::freshFileIsCurrentVersion()
         RunStore store;
         QVERIFY(store.open(path));
     }
-    QCOMPARE(currentSchemaVersion(), 2);
+    QCOMPARE(currentSchemaVersion(), 3);
     RawDb raw(path);
-    QCOMPARE(raw.scalar("SELECT MAX(version) FROM schema_version"), qint64{2});
-    QCOMPARE(raw.scalar("PRAGMA user_version"), qint64{2});
+    QCOMPARE(raw.scalar("SELECT MAX(version) FROM schema_version"), qint64{3});
+    QCOMPARE(raw.scalar("PRAGMA user_version"), qint64{3});
     for (const char *table : {"runs", "drones", "samples", "timing", "events", "radio_packets", "flight_states", "telemetry"}) {
         const QByteArray sql = QByteArray("SELECT COUNT(*) FROM sqlite_master WHERE type='table' AND name='") + table + "'";
         QVERIFY2(raw.scalar(sql.constData()) == 1, table);
@@ -51,15 +51,15 @@ void TestRunSchema::freshFileIsCurrentVersion()
         const QByteArray sql = QByteArray("SELECT COUNT(*) FROM sqlite_master WHERE type='index' AND name='") + index + "'";
         QVERIFY2(raw.scalar(sql.constData()) == 1, index);
     }
-    QCOMPARE(raw.scalar("SELECT COUNT(*) FROM flight_states"), qint64{10});
-    for (int code = 0; code < 10; ++code) {
+    QCOMPARE(raw.scalar("SELECT COUNT(*) FROM flight_states"), qint64{11});
+    for (int code = 0; code < 11; ++code) {
         const QByteArray sql = "SELECT name FROM flight_states WHERE id = " + QByteArray::number(code);
         QCOMPARE(raw.text(sql.constData()), QString::fromLatin1(flightStateName(static_cast<FlightState>(code))));
     }
     QCOMPARE(raw.text("SELECT name FROM flight_states WHERE id = 4"), QString::fromLatin1(flightStateName(FlightState::Formation)));
     auto reader = RunReader::open(path);
     QVERIFY(reader);
-    QCOMPARE(reader.value().schemaVersion().value(), 2);
+    QCOMPARE(reader.value().schemaVersion().value(), 3);
 }
 
 void TestRunSchema::reopenDoesNotMigrateAgain()
@@ -113,9 +113,9 @@ void TestRunSchema::migrationStepsApplyInOrderAndKeepData()
     QCOMPARE(raw.scalar("SELECT COUNT(*) FROM samples WHERE battery_v IS NULL"), qint64{1});
     QCOMPARE(raw.text("SELECT mission_name FROM runs"), QStringLiteral("before-migration"));
     QCOMPARE(raw.text("SELECT status FROM runs"), QStringLiteral("aborted"));
-    // v2 renamed code 1 and added the engine's states; the v1 sample keeps its code.
+    // v2 renamed code 1 and added the engine's states, v3 crashed; the v1 sample keeps its code.
     QCOMPARE(raw.text("SELECT f.name FROM samples s JOIN flight_states f ON f.id = s.flight_state"), QStringLiteral("ready"));
-    QCOMPARE(raw.scalar("SELECT COUNT(*) FROM flight_states"), qint64{10});
+    QCOMPARE(raw.scalar("SELECT COUNT(*) FROM flight_states"), qint64{11});
 }
 
 void TestRunSchema::failedMigrationRollsBack()

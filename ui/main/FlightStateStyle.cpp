@@ -18,6 +18,7 @@ QString stateCellText(engine::FlightState state)
     case S::Landed: return QStringLiteral("landed");
     case S::Emergency: return QStringLiteral("EMERGENCY STOP");
     case S::Lost: return QStringLiteral("LOST");
+    case S::Crashed: return QStringLiteral("CRASHED");
     }
     return QStringLiteral("unknown");
 }

@@ -26,6 +26,7 @@ QColor flightStateColor(log::FlightState state)
     case FlightState::Emergency: return QColor(0xd6, 0x27, 0x28);
     case FlightState::Connecting: return QColor(0xc5, 0xb0, 0xd5);
     case FlightState::Lost: return QColor(0x8b, 0x00, 0x8b);
+    case FlightState::Crashed: return QColor(0x5a, 0x1a, 0x1a);
     }
     return Qt::black;
 }

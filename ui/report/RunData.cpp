@@ -35,6 +35,7 @@ bool isAirborne(log::FlightState state)
     case FlightState::Ready:
     case FlightState::Landed:
     case FlightState::Emergency:
+    case FlightState::Crashed:
     case FlightState::Connecting:
         return false;
     }

@@ -27,6 +27,7 @@ QColor flightStateColor(engine::FlightState state)
     case FlightState::Landed: return QColor(0x99, 0x99, 0x99);
     case FlightState::Emergency: return QColor(0xd6, 0x27, 0x28);
     case FlightState::Lost: return QColor(0x8b, 0x00, 0x8b);
+    case FlightState::Crashed: return QColor(0x5a, 0x1a, 0x1a);
     }
     return Qt::black;
 }
