@@ -12,9 +12,11 @@ add_library(swarm_engine STATIC
     EngineSettings.h EngineSettings.cpp
     SafetySettings.h SafetySupervisor.h SafetySupervisor.cpp
     DronePilot.h DronePilot.cpp
+    HoverThrustLearner.h HoverThrustLearner.cpp
+    FlightFailureDetector.h FlightFailureDetector.cpp
     FormationMotion.h FormationMotion.cpp
     FormationManager.h FormationManager.cpp
-    SwarmEngine.h SwarmEngine.cpp SwarmEngineCommands.cpp
+    SwarmEngine.h SwarmEngine.cpp SwarmEngineCommands.cpp SwarmEngineSafety.cpp
     EngineRunner.h EngineRunner.cpp
     EngineSnapshot.h EngineSnapshot.cpp)
 add_library(swarm::engine ALIAS swarm_engine)

@@ -54,15 +54,49 @@ void DronePilot::descend(const DroneEstimate &from, double speed, double t)
     m_floorSince = -1.0;
 }
 
-void DronePilot::blindDescent(double height, double thrustRatio, double t)
+double DronePilot::nominalHoverForce() const { return m_mass * vehicle::kStandardGravity; }
+
+void DronePilot::blindDescent(const DroneEstimate &from, double hoverForce, double thrustRatio, double t)
 {
-    // Level, with thrust * ratio: it accelerates down at (1 - ratio) g and must have reached the
-    // floor after sqrt(2 h / a); half a second more for the touchdown.
-    const double a = (1.0 - thrustRatio) * vehicle::kStandardGravity;
     m_mode = Mode::BlindDescent;
-    m_blindRatio = thrustRatio;
-    m_blindUntil = t + std::sqrt(2.0 * std::max(height, 0.0) / std::max(a, 0.1)) + 0.5;
+    m_blind.position = from.position;
+    m_blind.velocity = from.velocity;
+    m_blind.velocity.z() = std::min(0.0, from.velocity.z()); // a climb at the loss is not flown on
+    m_blind.hoverForce = hoverForce;
+    m_blind.ratio = thrustRatio;
+    m_blind.deadline = t + kBlindDescentMaxTime;
+    m_target = from.position;
     m_targetVelocity.setZero();
+    m_controller.reset();
+}
+
+crtp::RpytSetpoint DronePilot::blindSetpoint(double t, double dt, double yaw)
+{
+    constexpr double kBrakeTime = 0.5;     // s: the horizontal velocity at the loss decays with this
+    constexpr double kMaxBraking = 2.0;    // m/s^2, about 11 degrees of tilt
+    BlindDescent &b = m_blind;
+    if (b.position.z() <= kTouchdownHeight || t >= b.deadline) {
+        off();
+        return {};
+    }
+    // Below the drone's own hover force by the whole margin until the descent is under way, then
+    // by a quarter of it: the descent speeds up gently instead of falling (at the first ratio it
+    // gains (1 - ratio) g, 0.8 m/s^2 at 0.92).
+    const double margin = 1.0 - b.ratio;
+    const double ratio = -b.velocity.z() < kBlindDescentSpeed ? b.ratio : 1.0 - 0.25 * margin;
+    Eigen::Vector2d braking = -b.velocity.head<2>() / kBrakeTime;
+    if (braking.norm() > kMaxBraking)
+        braking *= kMaxBraking / braking.norm();
+    const double vertical = ratio * b.hoverForce;
+    // Dead reckoning on the same model: the hover force balances gravity.
+    const double g = vehicle::kStandardGravity;
+    const Eigen::Vector3d acceleration(braking.x(), braking.y(), (ratio - 1.0) * g);
+    b.velocity += dt * acceleration;
+    b.position += dt * b.velocity;
+    m_target = b.position;
+    m_targetVelocity = b.velocity;
+    const Eigen::Vector3d force(braking.x() * vertical / g, braking.y() * vertical / g, vertical);
+    return rpytForForce(force, yaw, 0.0, m_maxTilt, m_thrustMap);
 }
 
 double DronePilot::rampPosition(double t) const
@@ -82,11 +116,7 @@ crtp::RpytSetpoint DronePilot::update(double t, double dt, const DroneEstimate &
     case Mode::Off:
         return {};
     case Mode::BlindDescent:
-        if (t >= m_blindUntil) {
-            off();
-            return {};
-        }
-        return rpytForForce(Eigen::Vector3d(0.0, 0.0, m_blindRatio * m_mass * vehicle::kStandardGravity), estimate.yaw, 0.0, m_maxTilt, m_thrustMap);
+        return blindSetpoint(t, dt, estimate.yaw);
     case Mode::Climb:
     case Mode::Descend: {
         const double z = rampPosition(t);

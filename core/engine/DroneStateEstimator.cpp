@@ -1,5 +1,6 @@
 #include "engine/DroneStateEstimator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -13,14 +14,26 @@ double DroneStateEstimator::yawOf(const Eigen::Quaterniond &q)
     return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
 }
 
+double DroneStateEstimator::tiltOf(const Eigen::Quaterniond &q)
+{
+    // The body z axis in the world is the third column of R_WB; its z component is cos(tilt).
+    const Eigen::Quaterniond n = q.normalized();
+    const double cosTilt = 1.0 - 2.0 * (n.x() * n.x() + n.y() * n.y());
+    return std::acos(std::clamp(cosTilt, -1.0, 1.0));
+}
+
 void DroneStateEstimator::update(const mocap::RigidBodyPose &pose, double captureTime)
 {
     if (!pose.tracked || captureTime <= m_estimate.captureTime)
         return;
     m_estimate.yaw = yawOf(pose.orientation);
+    m_estimate.tilt = tiltOf(pose.orientation);
     if (!m_estimate.valid) {
         m_estimate.position = pose.position;
         m_estimate.velocity.setZero();
+    } else if (const double gap = captureTime - m_estimate.captureTime; gap > kGapRestart) {
+        m_estimate.velocity = (pose.position - m_estimate.position) / gap;
+        m_estimate.position = pose.position;
     } else {
         const double dt = captureTime - m_estimate.captureTime;
         const Eigen::Vector3d predicted = m_estimate.position + dt * m_estimate.velocity;

@@ -12,6 +12,7 @@ struct DroneEstimate
     Eigen::Vector3d position = Eigen::Vector3d::Zero(); ///< m, world
     Eigen::Vector3d velocity = Eigen::Vector3d::Zero(); ///< m/s, world
     double yaw = 0.0;                                   ///< rad
+    double tilt = 0.0;                                  ///< rad between body z and world z
     double captureTime = -1.0;                          ///< s, exposure of the last pose used
     bool valid = false;                                 ///< at least one tracked pose seen
 };
@@ -32,6 +33,11 @@ public:
     double age(double now) const;
 
     static double yawOf(const Eigen::Quaterniond &q);
+    static double tiltOf(const Eigen::Quaterniond &q);
+
+    /// A gap longer than this between two poses (a tracking loss) restarts the filter from the
+    /// new pose, with the mean velocity over the gap: the old velocity is no prediction any more.
+    static constexpr double kGapRestart = 0.1; ///< s
 
 private:
     double m_alpha, m_beta;

@@ -1,5 +1,6 @@
 #include "engine/FormationManager.h"
 
+#include "formation/MemberSpec.h"
 #include "formation/ReferenceGeneratorFactory.h"
 #include "formation/SlotAssigner.h"
 #include "formation/Taxonomy.h"
@@ -14,7 +15,7 @@ FormationManager::FormationManager(FormationLoop::Settings settings, const vehic
 {
 }
 
-Status FormationManager::assign(std::vector<int> members, std::span<const DroneEstimate> all, double t)
+Status FormationManager::assign(std::vector<int> members, std::span<const DroneEstimate> all, double t, bool promoteLeader)
 {
     if (members.empty()) {
         clear();
@@ -23,15 +24,27 @@ Status FormationManager::assign(std::vector<int> members, std::span<const DroneE
     const int n = static_cast<int>(members.size());
     if (!m_loop)
         m_motion.holdAt(formation::MissionReference::hover(m_spec.shape.referencePoint()));
-    const formation::MissionReference &point = m_motion.at(t);
 
     // Slots where the formation is now (its reference point, this spec's offsets).
     const bool shrunk = m_formationSize > n;
-    if (shrunk && m_spec.taxonomy != formation::Taxonomy::VirtualStructure && m_spec.taxonomy != formation::Taxonomy::UnitCentred)
-        return makeError(QStringLiteral("formation.taxonomy"),
-            QStringLiteral("a %1 formation names its drones and cannot fly with %2 of its %3 drones")
-                .arg(formation::taxonomyName(m_spec.taxonomy)).arg(n).arg(m_formationSize));
+    // The leader and the graph name drones of the swarm; the generator numbers members.
+    Result<formation::FormationSpec> forMembers =
+        formation::specForMembers(m_spec, members, static_cast<int>(m_rigidBodyIds.size()), promoteLeader);
+    if (!forMembers)
+        return forMembers.error();
+    if (const bool led = m_spec.taxonomy == formation::Taxonomy::LeaderReferenced || m_spec.taxonomy == formation::Taxonomy::FormationLeader;
+        led && m_loop) {
+        const int leader = members[static_cast<std::size_t>(forMembers.value().leader)];
+        if (leader != m_spec.leader) {
+            // A promoted leader takes the formation's reference point: the point moves to where
+            // the new leader is, so nobody jumps a slot (into a drone that just left, perhaps),
+            // and the new leader keeps leading when the old one comes back as a follower.
+            m_motion.shift(all[static_cast<std::size_t>(leader)].position - m_motion.at(t).position);
+            m_spec.leader = leader;
+        }
+    }
     m_formationSize = std::max(m_formationSize, n);
+    const formation::MissionReference &point = m_motion.at(t);
     Result<std::vector<Eigen::Vector3d>> offsets = m_spec.shape.slotOffsets(m_formationSize);
     if (!offsets)
         return offsets.error();
@@ -44,7 +57,7 @@ Status FormationManager::assign(std::vector<int> members, std::span<const DroneE
     if (!slotOfMember)
         return slotOfMember.error();
     // The members' slots as a custom shape of exactly n slots (already turned: rotation 0).
-    formation::FormationSpec flown = m_spec;
+    formation::FormationSpec flown = std::move(forMembers).value();
     if (shrunk) {
         flown.shape = formation::Shape::custom(formation::SlotAssigner::slotsForDrones(offsets.value(), slotOfMember.value()));
         flown.shape.altitude = m_spec.shape.altitude;
@@ -66,6 +79,8 @@ Status FormationManager::assign(std::vector<int> members, std::span<const DroneE
     m_loop = std::move(loop).value();
     m_loop->injectRejections(m_pendingRejections);
     m_pendingRejections = 0;
+    const bool led = flown.taxonomy == formation::Taxonomy::LeaderReferenced || flown.taxonomy == formation::Taxonomy::FormationLeader;
+    m_leaderDrone = led ? members[static_cast<std::size_t>(flown.leader)] : -1;
     m_members = std::move(members);
     m_slotOfMember = std::move(slotOfMember).value();
     m_memberEstimates.assign(m_members.size(), DroneEstimate{});
@@ -76,6 +91,7 @@ void FormationManager::clear()
 {
     m_loop.reset();
     m_formationSize = 0;
+    m_leaderDrone = -1;
     m_members.clear();
     m_slotOfMember.clear();
 }

@@ -36,10 +36,11 @@ public:
     /// Flies `members` (drone indices) in formation from their current estimates; keeps the
     /// reference point where it is if the formation already flies, else moves it to the shape's
     /// reference point. The shape keeps the size it was first flown with: when drones leave,
-    /// the others take the nearest of its slots and the rest stay empty (virtual-structure and
-    /// unit-centred formations; the leader and graph taxonomies name drones, so they cannot lose
-    /// one). Error when the shape cannot take the drones.
-    Status assign(std::vector<int> members, std::span<const DroneEstimate> all, double t);
+    /// the others take the nearest of its slots and the rest stay empty. The leader and the
+    /// interaction graph follow the members (formation::specForMembers): a leader that left is
+    /// replaced when `promoteLeader`, else the error is at "formation.leader". Error when the
+    /// shape cannot take the drones.
+    Status assign(std::vector<int> members, std::span<const DroneEstimate> all, double t, bool promoteLeader = true);
     /// No drone in formation any more.
     void clear();
 
@@ -47,6 +48,9 @@ public:
     const FormationTick &step(double t, std::span<const DroneEstimate> all);
 
     const std::vector<int> &members() const { return m_members; }
+    /// The drone that leads the formation as flown (leader-referenced, formation leader); -1 for
+    /// the other taxonomies or when none flies.
+    int leaderDrone() const { return m_leaderDrone; }
     bool flying() const { return static_cast<bool>(m_loop); }
     /// k-th member's setpoint and reference, after step().
     const crtp::RpytSetpoint &setpoint(std::size_t k) const { return m_loop->lastSetpoint(k); }
@@ -61,7 +65,7 @@ private:
     FormationLoop::Settings m_settings;
     vehicle::VehicleParameters m_vehicle;
     vehicle::FirmwareVersion m_firmware;
-    std::vector<int> m_rigidBodyIds;
+    std::vector<int> m_rigidBodyIds; ///< one per drone of the swarm
     formation::FormationSpec m_spec;
     std::vector<int> m_members, m_slotOfMember;
     std::vector<DroneEstimate> m_memberEstimates;
@@ -69,6 +73,7 @@ private:
     FormationMotion m_motion;
     int m_pendingRejections = 0;
     int m_formationSize = 0; ///< slots of the shape as flown; 0 until the first assignment
+    int m_leaderDrone = -1;
 };
 
 } // namespace swarm::engine

@@ -15,6 +15,16 @@ void FormationMotion::hold(double t)
     holdAt(at(t));
 }
 
+void FormationMotion::shift(const Eigen::Vector3d &offset)
+{
+    m_current.position += offset;
+    for (Segment &s : m_segments) {
+        s.origin.position += offset;
+        s.trajectory.end += offset;
+        s.trajectory.centre += offset.head<2>();
+    }
+}
+
 void FormationMotion::enqueue(const formation::Trajectory &trajectory, double duration, double t)
 {
     (void)at(t); // settle the segments that ended before t

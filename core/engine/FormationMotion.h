@@ -24,6 +24,10 @@ public:
 
     /// The reference point and its velocity at time t (t never decreases between calls).
     const formation::MissionReference &at(double t);
+    /// Moves the reference point, and everything queued, by `offset` from now on (a formation
+    /// whose new leader takes the reference point flies the rest where it is, not where the old
+    /// leader was).
+    void shift(const Eigen::Vector3d &offset);
     bool moving() const { return !m_segments.empty(); }
 
 private:

@@ -15,6 +15,24 @@ const char *toString(SafetyResponse response)
     return "unknown";
 }
 
+const char *toString(MocapRecovery recovery)
+{
+    switch (recovery) {
+    case MocapRecovery::Rejoin: return "rejoin";
+    case MocapRecovery::Land: return "land";
+    }
+    return "unknown";
+}
+
+const char *toString(LeaderLoss loss)
+{
+    switch (loss) {
+    case LeaderLoss::Promote: return "promote";
+    case LeaderLoss::Land: return "land";
+    }
+    return "unknown";
+}
+
 const char *eventKind(SafetyRule rule)
 {
     switch (rule) {
@@ -97,9 +115,13 @@ void SafetySupervisor::checkDrone(double t, int index, const DroneSafetyInput &d
                 out.push_back({SafetyRule::GeofenceHard, SafetyResponse::Stop, index,
                     QStringLiteral("%1, more than %2 m outside the geofence; motors stopped").arg(where()).arg(s.geofenceHardMargin)});
             latch.hard = true;
-        } else if (!s.geofence.contains(d.position)) {
-            if (!latch.geofence && d.state != FlightState::Landing)
-                out.push_back({SafetyRule::Geofence, SafetyResponse::Land, index, QStringLiteral("%1, outside the geofence; landing").arg(where())});
+        } else if (const Eigen::Vector3d ahead = d.position + s.geofenceLookahead * d.velocity; !s.geofence.contains(ahead)) {
+            if (!latch.geofence && d.state != FlightState::Landing) {
+                const QString what = s.geofence.contains(d.position)
+                    ? QStringLiteral("heading out of the geofence at %1 m/s (outside in %2 s)").arg(d.velocity.norm(), 0, 'f', 2).arg(s.geofenceLookahead)
+                    : QStringLiteral("outside the geofence");
+                out.push_back({SafetyRule::Geofence, SafetyResponse::Land, index, QStringLiteral("%1, %2; landing").arg(where(), what)});
+            }
             latch.geofence = true;
         } else {
             latch.geofence = latch.hard = false;

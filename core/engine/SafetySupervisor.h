@@ -22,6 +22,7 @@ struct DroneSafetyInput
 {
     FlightState state = FlightState::Idle;
     Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
     double mocapAge = 0.0;       ///< s since the last tracked pose
     double ackAge = 0.0;         ///< s since the last ack from the drone
     double batteryVoltage = 0.0; ///< V; NaN when not known

@@ -1,7 +1,5 @@
 #include "engine/SwarmEngine.h"
 
-#include "vehicle/StandardGravity.h"
-
 #include <QLoggingCategory>
 
 #include <chrono>
@@ -14,7 +12,6 @@ Q_LOGGING_CATEGORY(lcEngine, "swarm.engine")
 
 namespace {
 
-constexpr double kFirmwareStopTimeout = 2.0; ///< s, commander.c COMMANDER_WDT_TIMEOUT_SHUTDOWN
 const crtp::Packet kEmptyAck; ///< the null packet 0xFF
 
 std::vector<int> rigidBodiesOf(const EngineSettings &settings)
@@ -58,8 +55,10 @@ SwarmEngine::SwarmEngine(EngineSettings settings, radio::RadioLink &radio, mocap
     m_drones.reserve(m_settings.drones.size());
     const radio::TelemetrySettings telemetry = telemetrySettingsOf(m_settings);
     for (std::size_t i = 0; i < m_settings.drones.size(); ++i) {
-        m_drones.emplace_back(m_settings.drones[i], m_settings.hoverMaxTilt, static_cast<int>(i), telemetry);
-        m_drones.back().legacyEmergencyStop = !vehicle::traitsOf(m_settings.drones[i].firmware).hasSupervisorPort;
+        m_drones.emplace_back(m_settings.drones[i], m_settings.hoverMaxTilt, static_cast<int>(i), telemetry, m_settings.safety);
+        const vehicle::FirmwareTraits traits = vehicle::traitsOf(m_settings.drones[i].firmware);
+        m_drones.back().legacyEmergencyStop = !traits.hasSupervisorPort;
+        m_drones.back().gapRearmsThrustLock = traits.timeoutRearmsThrustLock;
         m_drones.back().telemetry.batteryVoltage = std::numeric_limits<double>::quiet_NaN();
         m_samples[i].drone = static_cast<int>(i);
     }
@@ -69,7 +68,7 @@ SwarmEngine::SwarmEngine(EngineSettings settings, radio::RadioLink &radio, mocap
 bool SwarmEngine::allDown() const
 {
     for (const Drone &d : m_drones) {
-        if (isAirborne(d.state) || (d.state == FlightState::Lost && (!d.pilot.motorsOff() || m_lastTick < d.downAfter)))
+        if (isAirborne(d.state) || d.state == FlightState::Lost)
             return false;
     }
     return true;
@@ -87,7 +86,9 @@ void SwarmEngine::tick(double t)
     handleCommands(t);
     applySafety(t);
     advanceStates(t);
-    computeSetpoints(t, std::clamp(dt, 0.25 * m_settings.controlPeriod, 4.0 * m_settings.controlPeriod));
+    const double controlDt = std::clamp(dt, 0.25 * m_settings.controlPeriod, 4.0 * m_settings.controlPeriod);
+    computeSetpoints(t, controlDt);
+    learnHoverThrust(controlDt);
     if (m_emergencyRequested.exchange(false, std::memory_order_acq_rel)) {
         for (std::size_t i = 0; i < m_drones.size(); ++i)
             emergencyStop(i, t, QStringLiteral("emergency stop requested"));
@@ -177,6 +178,9 @@ void SwarmEngine::transition(std::size_t drone, FlightState to, double t, const 
         m_formationDirty = true;
     d.state = to;
     d.stateSince = t;
+    m_anyFlew = m_anyFlew || isAirborne(to);
+    if (!isAirborne(to))
+        d.failures.reset();
     raise(t, static_cast<int>(drone), QStringLiteral("state.%1").arg(QLatin1String(toString(to))),
         QStringLiteral("%1 -> %2: %3").arg(QLatin1String(toString(from)), QLatin1String(toString(to)), reason));
 }
@@ -197,58 +201,6 @@ void SwarmEngine::land(std::size_t drone, double t, const QString &reason)
     d.pilot.descend(m_tracker.estimate(drone), m_settings.landingSpeed, t);
     d.disarmUntil = -1.0;
     transition(drone, FlightState::Landing, t, reason);
-}
-
-void SwarmEngine::applySafety(double t)
-{
-    for (std::size_t i = 0; i < m_drones.size(); ++i) {
-        const Drone &d = m_drones[i];
-        DroneSafetyInput &in = m_safetyInputs[i];
-        in.state = d.state;
-        in.position = m_tracker.estimate(i).position;
-        in.mocapAge = m_tracker.age(i, t);
-        in.ackAge = t - d.lastAck;
-        in.batteryVoltage = d.telemetryClient.telemetry().valid ? d.telemetry.batteryVoltage : std::numeric_limits<double>::quiet_NaN();
-    }
-    m_actions.clear();
-    m_supervisor.evaluate(t, m_safetyInputs, m_formation.flying() ? m_formation.consecutiveRejections() : 0, m_actions);
-    for (const SafetyAction &a : m_actions) {
-        raise(t, a.drone, QLatin1String(eventKind(a.rule)), a.reason);
-        const auto drone = static_cast<std::size_t>(a.drone);
-        switch (a.rule) {
-        case SafetyRule::MocapLost:
-            m_drones[drone].pilot.blindDescent(m_tracker.estimate(drone).position.z(), m_settings.safety.blindDescentThrustRatio, t);
-            transition(drone, FlightState::Lost, t, a.reason);
-            continue;
-        case SafetyRule::RadioLost: {
-            // Nothing reaches it: its firmware levels it after 0.5 s and stops the motors after
-            // 2 s without setpoints (crazyflie-simulation.md, commander watchdog); then it falls.
-            const double height = std::max(0.0, m_tracker.estimate(drone).position.z());
-            m_drones[drone].downAfter = t + kFirmwareStopTimeout + std::sqrt(2.0 * height / vehicle::kStandardGravity) + 0.5;
-            m_drones[drone].pilot.off();
-            transition(drone, FlightState::Lost, t, a.reason);
-            continue;
-        }
-        default:
-            break;
-        }
-        switch (a.response) {
-        case SafetyResponse::Land:
-            land(drone, t, a.reason);
-            break;
-        case SafetyResponse::LandAll:
-            for (std::size_t i = 0; i < m_drones.size(); ++i)
-                land(i, t, a.reason);
-            break;
-        case SafetyResponse::Stop:
-            emergencyStop(drone, t, a.reason);
-            break;
-        case SafetyResponse::StopAll:
-            for (std::size_t i = 0; i < m_drones.size(); ++i)
-                emergencyStop(i, t, a.reason);
-            break;
-        }
-    }
 }
 
 void SwarmEngine::advanceStates(double t)
@@ -288,8 +240,9 @@ void SwarmEngine::advanceStates(double t)
             break;
         }
     }
+    finishRecoveries(t);
     if (m_formationDirty)
-        refreshFormation(t, QStringLiteral("a drone left the formation"));
+        refreshFormation(t, QStringLiteral("the formation's drones changed"));
 }
 
 void SwarmEngine::joinFormation(double t)
@@ -303,7 +256,7 @@ void SwarmEngine::joinFormation(double t)
         raise(t, -1, QStringLiteral("command.refused"), QStringLiteral("go_to_formation: no drone is hovering"));
         return;
     }
-    if (Status assigned = m_formation.assign(members, m_tracker.estimates(), t); !assigned) {
+    if (Status assigned = m_formation.assign(members, m_tracker.estimates(), t, m_settings.safety.leaderLoss == LeaderLoss::Promote); !assigned) {
         raise(t, -1, QStringLiteral("command.refused"), QStringLiteral("go_to_formation: %1").arg(assigned.error().toString()));
         return;
     }
@@ -326,17 +279,27 @@ void SwarmEngine::refreshFormation(double t, const QString &why)
         m_formation.clear();
         return;
     }
-    if (Status assigned = m_formation.assign(members, m_tracker.estimates(), t); !assigned) {
-        // The remaining drones cannot fly this shape (too few for it): they hold, then the operator decides.
+    const int leaderBefore = m_formation.leaderDrone();
+    const bool promote = m_settings.safety.leaderLoss == LeaderLoss::Promote;
+    if (Status assigned = m_formation.assign(members, m_tracker.estimates(), t, promote); !assigned) {
+        // The remaining drones cannot fly this formation: without their leader they land (the
+        // mission's safety.leaderLoss); else (too few for the shape) they hold and the operator decides.
         m_formation.clear();
+        const bool leaderless = !promote && assigned.error().where.startsWith(QStringLiteral("formation.leader"));
         for (int drone : members) {
-            m_drones[static_cast<std::size_t>(drone)].pilot.hold(m_tracker.estimate(static_cast<std::size_t>(drone)).position);
-            transition(static_cast<std::size_t>(drone), FlightState::Hovering, t,
-                QStringLiteral("%1; the formation cannot be re-assigned: %2").arg(why, assigned.error().toString()));
+            const auto i = static_cast<std::size_t>(drone);
+            const QString reason = QStringLiteral("%1; the formation cannot be re-assigned: %2").arg(why, assigned.error().toString());
+            m_drones[i].pilot.hold(m_tracker.estimate(i).position);
+            transition(i, FlightState::Hovering, t, reason);
+            if (leaderless)
+                land(i, t, reason);
         }
         return;
     }
     raise(t, -1, QStringLiteral("formation.reassigned"), QStringLiteral("%1; %2 drones re-assigned to the slots").arg(why).arg(members.size()));
+    if (leaderBefore >= 0 && m_formation.leaderDrone() != leaderBefore)
+        raise(t, m_formation.leaderDrone(), QStringLiteral("formation.leader_promoted"),
+            QStringLiteral("drone %1 left the formation; drone %2 leads it now").arg(leaderBefore).arg(m_formation.leaderDrone()));
 }
 
 void SwarmEngine::computeSetpoints(double t, double dt)
@@ -395,6 +358,8 @@ void SwarmEngine::send(double t)
                 packet = crtp::encode(crtp::UplinkMessage{crtp::RpytSetpoint{}});
             break;
         case FlightState::Emergency:
+        case FlightState::Crashed:
+            // Whatever brought it down, its motors stay stopped until it is connected again.
             packet = crtp::encode(crtp::UplinkMessage{crtp::EmergencyStop{d.legacyEmergencyStop}});
             break;
         case FlightState::TakingOff:
@@ -402,6 +367,12 @@ void SwarmEngine::send(double t)
         case FlightState::InFormation:
         case FlightState::Landing:
         case FlightState::Lost:
+            if (d.releaseThrustLock) {
+                // One tick (10 ms) without thrust costs the drone about half a millimetre.
+                packet = crtp::encode(crtp::UplinkMessage{crtp::RpytSetpoint{}});
+                d.releaseThrustLock = false;
+                break;
+            }
             packet = crtp::encode(crtp::UplinkMessage{m_samples[i].setpoint});
             break;
         }

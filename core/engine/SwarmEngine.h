@@ -4,7 +4,9 @@
 #include "engine/DronePilot.h"
 #include "engine/EngineObserver.h"
 #include "engine/EngineSettings.h"
+#include "engine/FlightFailureDetector.h"
 #include "engine/FormationManager.h"
+#include "engine/HoverThrustLearner.h"
 #include "engine/SafetySupervisor.h"
 #include "engine/SwarmTracker.h"
 #include "radio/RadioLink.h"
@@ -50,32 +52,54 @@ public:
     const DroneTelemetry &telemetry(std::size_t drone) const { return m_drones.at(drone).telemetry; }
     const TickTiming &timing() const { return m_timing; }
     const FormationManager &formation() const { return m_formation; }
-    /// Every drone landed, stopped, lost or never flew: nothing is airborne.
+    /// Nothing is airborne and no lost drone is still coming down: every drone landed, was
+    /// stopped, crashed or never flew.
     bool allDown() const;
+    /// Some drone has taken off in this engine's life (a run in which nothing flew is not a flight).
+    bool anyFlew() const { return m_anyFlew; }
     /// An event from outside the engine (the mission script), on the engine thread.
     void recordEvent(double t, int drone, const QString &kind, const QString &message) { raise(t, drone, kind, message); }
     /// Fault drill: the formation controller's next `count` steps count as rejected.
     void injectControllerRejections(int count) { m_formation.injectRejections(count); }
 
 private:
+    /// Why a drone is Lost, and what is known since.
+    enum class LostCause { None, Mocap, Radio };
+
     struct Drone
     {
-        Drone(const EngineDrone &d, double maxTilt, int index, const radio::TelemetrySettings &telemetrySettings)
-            : pilot(d.vehicle, d.firmware, maxTilt), telemetryClient(index, telemetrySettings)
+        Drone(const EngineDrone &d, double maxTilt, int index, const radio::TelemetrySettings &telemetrySettings,
+            const SafetySettings &safety)
+            : pilot(d.vehicle, d.firmware, maxTilt), thrustMap(d.vehicle, d.firmware), telemetryClient(index, telemetrySettings),
+              failures(safety)
         {
         }
         FlightState state = FlightState::Idle;
         double stateSince = 0.0;
         DronePilot pilot;
+        vehicle::ThrustMap thrustMap; ///< what its firmware makes of a thrust command
+        HoverThrustLearner hoverThrust;
         radio::TelemetryClient telemetryClient;
+        FlightFailureDetector failures;
         DroneTelemetry telemetry;
         double lastAck = 0.0;
         double lastTelemetryRecord = -1.0;
         double disarmUntil = -1.0; ///< s: stream zero thrust until then after touchdown
         double takeOffHeight = 1.0;
-        /// Lost: when the drone must be on the floor (after the firmware watchdog and the fall).
+        double takeOffFromZ = 0.0; ///< m, its height when the take-off began
+        LostCause lostCause = LostCause::None;
+        double lostAt = -1.0;      ///< s, when it became lost
+        double lostHeight = 0.0;   ///< m, its height then
+        double silentSince = 0.0;  ///< s, radio lost: its last ack before the silence
+        double freshSince = -1.0;  ///< s, mocap lost: fresh poses since then (-1: none)
+        /// Radio lost: when it must be on the floor (after the firmware watchdog and the fall).
         double downAfter = -1.0;
+        double recoveredAt = -1.0; ///< s, back under control after being lost (-1: not pending)
         bool legacyEmergencyStop = false;
+        /// Firmware before 2023.06 re-arms the RPYT thrust lock after 0.5 s without setpoints:
+        /// the first setpoint after such a gap must carry zero thrust (commander.c).
+        bool gapRearmsThrustLock = false;
+        bool releaseThrustLock = false; ///< send that zero-thrust setpoint next
     };
 
     SwarmEngine(EngineSettings settings, radio::RadioLink &radio, mocap::MocapSource &mocap);
@@ -94,6 +118,18 @@ private:
     void handle(const EmergencyStopCommand &c, const EngineCommand &command, double t);
     void refuse(double t, int drone, const EngineCommand &command, const QString &why);
     void applySafety(double t);
+    /// A rule of the supervisor fired for one drone: the response.
+    void respond(const SafetyAction &action, double t);
+    /// Lost drones: recover those whose tracking or link returned, stop a blind one seen climbing,
+    /// mark crashed those that came down.
+    void superviseLost(double t);
+    void recoverLost(std::size_t drone, double t, const QString &why);
+    /// Drones whose motion contradicts their commands (FlightFailureDetector).
+    void checkFailures(double t);
+    /// Recovered drones that have hovered long enough rejoin the formation or land.
+    void finishRecoveries(double t);
+    void learnHoverThrust(double dt);
+    double hoverForce(std::size_t drone) const;
     void advanceStates(double t);
     void computeSetpoints(double t, double dt);
     void send(double t);
@@ -128,6 +164,7 @@ private:
     double m_lastTick = -1.0;
     std::int64_t m_tickCount = 0;
     bool m_formationDirty = false;
+    bool m_anyFlew = false;
 };
 
 } // namespace swarm::engine

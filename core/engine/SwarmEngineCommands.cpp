@@ -42,6 +42,8 @@ void SwarmEngine::handle(const ConnectCommand &c, const EngineCommand &command, 
             continue;
         }
         d.telemetryClient.restart();
+        d.lostCause = LostCause::None;
+        d.recoveredAt = -1.0;
         d.lastAck = t; // the radio timeout counts from the first packet
         transition(i, FlightState::Connecting, t, QStringLiteral("connect"));
     }
@@ -67,6 +69,8 @@ void SwarmEngine::handle(const TakeOffCommand &c, const EngineCommand &command, 
             continue;
         }
         d.takeOffHeight = c.height;
+        d.takeOffFromZ = m_tracker.estimate(i).position.z();
+        d.hoverThrust.reset(); // a new flight: another battery, perhaps another payload
         d.pilot.climb(m_tracker.estimate(i), c.height, m_settings.takeOffSpeed, t);
         transition(i, FlightState::TakingOff, t, QStringLiteral("take off to %1 m").arg(c.height));
     }

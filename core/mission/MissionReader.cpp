@@ -407,17 +407,36 @@ engine::SafetySettings readSafety(JsonContext &ctx, const QJsonValue &value, con
     r.allowOnly({QStringLiteral("rules"), QStringLiteral("mocapTimeout"), QStringLiteral("blindDescentThrustRatio"),
         QStringLiteral("geofence"), QStringLiteral("geofenceHardMargin"), QStringLiteral("lowBatteryVoltage"),
         QStringLiteral("lowBatteryHoldTime"), QStringLiteral("maxConsecutiveRejections"), QStringLiteral("radioTimeout"),
-        QStringLiteral("minDistance"), QStringLiteral("minDistanceResponse")});
+        QStringLiteral("minDistance"), QStringLiteral("minDistanceResponse"), QStringLiteral("mocapRecovery"),
+        QStringLiteral("leaderLoss"), QStringLiteral("geofenceLookahead")});
     const QJsonObject object = value.toObject();
     JsonObjectReader rules(ctx, object.value(QStringLiteral("rules")), r.path(QStringLiteral("rules")));
     rules.allowOnly({QStringLiteral("mocapLoss"), QStringLiteral("geofence"), QStringLiteral("lowBattery"),
-        QStringLiteral("controllerFailure"), QStringLiteral("radioLoss"), QStringLiteral("minDistance")});
+        QStringLiteral("controllerFailure"), QStringLiteral("radioLoss"), QStringLiteral("minDistance"), QStringLiteral("droneFailure")});
     s.mocapLossEnabled = rules.boolean(QStringLiteral("mocapLoss"), s.mocapLossEnabled);
     s.geofenceEnabled = rules.boolean(QStringLiteral("geofence"), s.geofenceEnabled);
     s.lowBatteryEnabled = rules.boolean(QStringLiteral("lowBattery"), s.lowBatteryEnabled);
     s.controllerFailureEnabled = rules.boolean(QStringLiteral("controllerFailure"), s.controllerFailureEnabled);
     s.radioLossEnabled = rules.boolean(QStringLiteral("radioLoss"), s.radioLossEnabled);
     s.minDistanceEnabled = rules.boolean(QStringLiteral("minDistance"), s.minDistanceEnabled);
+    s.droneFailureEnabled = rules.boolean(QStringLiteral("droneFailure"), s.droneFailureEnabled);
+    s.geofenceLookahead = r.number(QStringLiteral("geofenceLookahead"), s.geofenceLookahead);
+    // Two-valued choices, read by their names (engine::toString).
+    const auto choice = [&](const QString &key, auto current, std::initializer_list<decltype(current)> values) {
+        if (!r.has(key))
+            return current;
+        const QString name = r.string(key, {});
+        QStringList names;
+        for (auto v : values) {
+            if (name == QLatin1String(engine::toString(v)))
+                return v;
+            names << QLatin1String(engine::toString(v));
+        }
+        ctx.fail(r.path(key), QStringLiteral("unknown value '%1'; expected one of %2").arg(name, quotedList(names)));
+        return current;
+    };
+    s.mocapRecovery = choice(QStringLiteral("mocapRecovery"), s.mocapRecovery, {engine::MocapRecovery::Rejoin, engine::MocapRecovery::Land});
+    s.leaderLoss = choice(QStringLiteral("leaderLoss"), s.leaderLoss, {engine::LeaderLoss::Promote, engine::LeaderLoss::Land});
     s.mocapTimeout = r.number(QStringLiteral("mocapTimeout"), s.mocapTimeout);
     s.blindDescentThrustRatio = r.number(QStringLiteral("blindDescentThrustRatio"), s.blindDescentThrustRatio);
     JsonObjectReader fence(ctx, object.value(QStringLiteral("geofence")), r.path(QStringLiteral("geofence")));

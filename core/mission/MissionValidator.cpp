@@ -167,6 +167,7 @@ void checkSafety(Checker &c, const engine::SafetySettings &s)
     if (!c.failed() && !(s.geofence.min().array() < s.geofence.max().array()).all())
         c.fail(QStringLiteral("safety.geofence"), QStringLiteral("expected min < max on every axis"));
     c.range(QStringLiteral("safety.geofenceHardMargin"), s.geofenceHardMargin, 0.0, 5.0, QStringLiteral("m"));
+    c.range(QStringLiteral("safety.geofenceLookahead"), s.geofenceLookahead, 0.0, 2.0, QStringLiteral("s"));
     c.range(QStringLiteral("safety.lowBatteryVoltage"), s.lowBatteryVoltage, 2.5, 4.2, QStringLiteral("V"));
     c.range(QStringLiteral("safety.lowBatteryHoldTime"), s.lowBatteryHoldTime, 0.0, 60.0, QStringLiteral("s"));
     c.range(QStringLiteral("safety.radioTimeout"), s.radioTimeout, 0.0, 5.0, QStringLiteral("s"), true);

@@ -155,9 +155,13 @@ QJsonObject writeSafety(const engine::SafetySettings &s)
 {
     const QJsonObject rules{{QStringLiteral("mocapLoss"), s.mocapLossEnabled}, {QStringLiteral("geofence"), s.geofenceEnabled},
         {QStringLiteral("lowBattery"), s.lowBatteryEnabled}, {QStringLiteral("controllerFailure"), s.controllerFailureEnabled},
-        {QStringLiteral("radioLoss"), s.radioLossEnabled}, {QStringLiteral("minDistance"), s.minDistanceEnabled}};
+        {QStringLiteral("radioLoss"), s.radioLossEnabled}, {QStringLiteral("minDistance"), s.minDistanceEnabled},
+        {QStringLiteral("droneFailure"), s.droneFailureEnabled}};
     return {{QStringLiteral("rules"), rules}, {QStringLiteral("mocapTimeout"), s.mocapTimeout},
         {QStringLiteral("blindDescentThrustRatio"), s.blindDescentThrustRatio},
+        {QStringLiteral("mocapRecovery"), QLatin1String(engine::toString(s.mocapRecovery))},
+        {QStringLiteral("leaderLoss"), QLatin1String(engine::toString(s.leaderLoss))},
+        {QStringLiteral("geofenceLookahead"), s.geofenceLookahead},
         {QStringLiteral("geofence"), QJsonObject{{QStringLiteral("min"), array3(s.geofence.min())}, {QStringLiteral("max"), array3(s.geofence.max())}}},
         {QStringLiteral("geofenceHardMargin"), s.geofenceHardMargin}, {QStringLiteral("lowBatteryVoltage"), s.lowBatteryVoltage},
         {QStringLiteral("lowBatteryHoldTime"), s.lowBatteryHoldTime},

@@ -1,0 +1,266 @@
+// SwarmEngine: the safety half of the flight state machine (docs/engine.md, "Safety supervisor"
+// and "Faults"): the supervisor's rules and their responses, lost drones until it is known how
+// their loss ended, and drones whose motion contradicts their commands.
+
+#include "engine/SwarmEngine.h"
+
+#include "vehicle/StandardGravity.h"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace swarm::engine {
+
+namespace {
+
+/// commander.c COMMANDER_WDT_TIMEOUT_SHUTDOWN: the firmware stops its motors this long after the
+/// last setpoint it received (and levels out after COMMANDER_WDT_TIMEOUT_STABILIZE, 0.5 s).
+constexpr double kFirmwareStopTimeout = 2.0;  ///< s
+constexpr double kFirmwareLevelTimeout = 0.5; ///< s, COMMANDER_WDT_TIMEOUT_STABILIZE
+/// A link that answers again this much before the firmware's cut takes the drone back: the
+/// setpoint that answers it reaches the firmware in time.
+constexpr double kFirmwareStopMargin = 0.1; ///< s
+/// A pose younger than this is a fresh one (mocap runs at 120-240 Hz, the loop at 100 Hz).
+constexpr double kFreshPose = 0.05; ///< s
+/// A recovered drone hovers this long before it rejoins the formation or lands.
+constexpr double kRecoveryHover = 1.0; ///< s
+/// On the floor, as mocap sees it: below this height and nearly still.
+constexpr double kOnTheFloor = 0.1;    ///< m
+constexpr double kStill = 0.2;         ///< m/s
+
+double verticalForce(const crtp::RpytSetpoint &s, const vehicle::ThrustMap &map)
+{
+    constexpr double kDegree = std::numbers::pi / 180.0;
+    if (s.thrust == 0)
+        return 0.0;
+    return 4.0 * map.thrustForCommand(s.thrust) * std::cos(s.roll * kDegree) * std::cos(s.pitch * kDegree);
+}
+
+} // namespace
+
+double SwarmEngine::hoverForce(std::size_t drone) const
+{
+    // Before it has hovered (lost during its take-off) the vehicle's nominal hover less 10 %: a
+    // nominal thrust map can be several per cent strong for a given drone and battery.
+    const Drone &d = m_drones[drone];
+    return d.hoverThrust.hoverForce().value_or(0.9 * d.pilot.nominalHoverForce());
+}
+
+void SwarmEngine::learnHoverThrust(double dt)
+{
+    for (std::size_t i = 0; i < m_drones.size(); ++i) {
+        Drone &d = m_drones[i];
+        const DroneSample &s = m_samples[i];
+        if ((d.state == FlightState::Hovering || d.state == FlightState::InFormation) && s.tracked)
+            d.hoverThrust.observe(s.setpoint, s.estimate, d.thrustMap, dt);
+    }
+}
+
+void SwarmEngine::applySafety(double t)
+{
+    for (std::size_t i = 0; i < m_drones.size(); ++i) {
+        const Drone &d = m_drones[i];
+        DroneSafetyInput &in = m_safetyInputs[i];
+        in.state = d.state;
+        in.position = m_tracker.estimate(i).position;
+        in.velocity = m_tracker.estimate(i).velocity;
+        in.mocapAge = m_tracker.age(i, t);
+        in.ackAge = t - d.lastAck;
+        in.batteryVoltage = d.telemetryClient.telemetry().valid ? d.telemetry.batteryVoltage : std::numeric_limits<double>::quiet_NaN();
+    }
+    m_actions.clear();
+    m_supervisor.evaluate(t, m_safetyInputs, m_formation.flying() ? m_formation.consecutiveRejections() : 0, m_actions);
+    for (const SafetyAction &a : m_actions) {
+        raise(t, a.drone, QLatin1String(eventKind(a.rule)), a.reason);
+        respond(a, t);
+    }
+    superviseLost(t);
+    checkFailures(t);
+}
+
+void SwarmEngine::respond(const SafetyAction &a, double t)
+{
+    const auto drone = static_cast<std::size_t>(a.drone);
+    switch (a.rule) {
+    case SafetyRule::MocapLost: {
+        Drone &d = m_drones[drone];
+        const DroneEstimate &e = m_tracker.estimate(drone);
+        const bool learned = d.hoverThrust.hoverForce().has_value();
+        const double hover = hoverForce(drone);
+        d.pilot.blindDescent(e, hover, m_settings.safety.blindDescentThrustRatio, t);
+        d.lostCause = LostCause::Mocap;
+        d.lostAt = t;
+        d.lostHeight = e.position.z();
+        d.freshSince = -1.0;
+        d.recoveredAt = -1.0;
+        transition(drone, FlightState::Lost, t,
+            QStringLiteral("%1; from z = %2 m at %3 % of its %4 hover thrust (%5 N)")
+                .arg(a.reason)
+                .arg(d.lostHeight, 0, 'f', 2)
+                .arg(100.0 * m_settings.safety.blindDescentThrustRatio, 0, 'f', 0)
+                .arg(learned ? QStringLiteral("learned") : QStringLiteral("nominal (less 10 %)"))
+                .arg(hover, 0, 'f', 3));
+        return;
+    }
+    case SafetyRule::RadioLost: {
+        // Nothing reaches it now. Its firmware levels it after 0.5 s and stops the motors after
+        // 2 s without setpoints; until then the engine keeps flying it (hover where it is, as
+        // mocap sees it), so the first setpoint through a link that comes back is a sane one.
+        Drone &d = m_drones[drone];
+        const DroneEstimate &e = m_tracker.estimate(drone);
+        d.pilot.hold(e.position);
+        d.lostCause = LostCause::Radio;
+        d.lostAt = t;
+        d.lostHeight = e.position.z();
+        d.silentSince = d.lastAck;
+        d.recoveredAt = -1.0;
+        const double height = std::max(0.0, e.position.z());
+        d.downAfter = d.silentSince + kFirmwareStopTimeout + std::sqrt(2.0 * height / vehicle::kStandardGravity) + 0.5;
+        transition(drone, FlightState::Lost, t, a.reason);
+        return;
+    }
+    default:
+        break;
+    }
+    switch (a.response) {
+    case SafetyResponse::Land:
+        land(drone, t, a.reason);
+        break;
+    case SafetyResponse::LandAll:
+        for (std::size_t i = 0; i < m_drones.size(); ++i)
+            land(i, t, a.reason);
+        break;
+    case SafetyResponse::Stop:
+        emergencyStop(drone, t, a.reason);
+        break;
+    case SafetyResponse::StopAll:
+        for (std::size_t i = 0; i < m_drones.size(); ++i)
+            emergencyStop(i, t, a.reason);
+        break;
+    }
+}
+
+void SwarmEngine::superviseLost(double t)
+{
+    const SafetySettings &s = m_settings.safety;
+    for (std::size_t i = 0; i < m_drones.size(); ++i) {
+        Drone &d = m_drones[i];
+        if (d.state != FlightState::Lost)
+            continue;
+        const DroneEstimate &e = m_tracker.estimate(i);
+        const bool fresh = m_tracker.age(i, t) <= kFreshPose;
+        if (d.lostCause == LostCause::Mocap) {
+            if (d.pilot.motorsOff()) {
+                transition(i, FlightState::Crashed, t,
+                    QStringLiteral("blind descent ended at the dead-reckoned floor after %1 s; motors off (not a controlled landing)")
+                        .arg(t - d.lostAt, 0, 'f', 2));
+                continue;
+            }
+            if (!fresh) {
+                d.freshSince = -1.0;
+                continue;
+            }
+            // A glimpse of the drone above where it was lost: the descent is not descending
+            // (a hover thrust learned wrong, a gust, a payload dropped). Nothing can fly it blind.
+            if (e.position.z() > d.lostHeight + s.blindClimbTolerance) {
+                const QString why = QStringLiteral("seen at z = %1 m while blind, %2 m above its height at the loss; motors stopped")
+                                        .arg(e.position.z(), 0, 'f', 2).arg(e.position.z() - d.lostHeight, 0, 'f', 2);
+                raise(t, static_cast<int>(i), QStringLiteral("safety.blind_climb"), why);
+                emergencyStop(i, t, why);
+                continue;
+            }
+            if (d.freshSince < 0.0)
+                d.freshSince = t;
+            if (t - d.freshSince >= s.recoveryTime - 1e-9)
+                recoverLost(i, t, QStringLiteral("tracking returned after %1 s blind").arg(d.freshSince - d.lostAt, 0, 'f', 2));
+            continue;
+        }
+        // Radio lost: its acks are back before its firmware cut the motors, or they are not.
+        const double silence = d.lastAck - d.silentSince;
+        if (d.lastAck > d.silentSince && silence < kFirmwareStopTimeout - kFirmwareStopMargin) {
+            d.releaseThrustLock = d.gapRearmsThrustLock && silence > kFirmwareLevelTimeout;
+            recoverLost(i, t, QStringLiteral("the radio answered again after %1 s, before the firmware's %2 s watchdog")
+                                  .arg(silence, 0, 'f', 2).arg(kFirmwareStopTimeout));
+            continue;
+        }
+        if (t - d.silentSince >= kFirmwareStopTimeout - kFirmwareStopMargin && !d.pilot.motorsOff())
+            d.pilot.off(); // its firmware has stopped (or is stopping) the motors: nothing to resume
+        const bool seenDown = fresh && e.position.z() < kOnTheFloor && e.velocity.norm() < kStill;
+        if (d.pilot.motorsOff() && (seenDown || t >= d.downAfter)) {
+            transition(i, FlightState::Crashed, t,
+                QStringLiteral("radio silent for %1 s: its firmware's watchdog stopped the motors; %2")
+                    .arg(t - d.silentSince, 0, 'f', 2)
+                    .arg(seenDown ? QStringLiteral("on the floor at z = %1 m").arg(e.position.z(), 0, 'f', 2)
+                                  : QStringLiteral("it must have reached the floor")));
+        }
+    }
+}
+
+void SwarmEngine::recoverLost(std::size_t drone, double t, const QString &why)
+{
+    Drone &d = m_drones[drone];
+    d.pilot.hold(m_tracker.estimate(drone).position);
+    d.lostCause = LostCause::None;
+    d.recoveredAt = t;
+    const QString next = m_settings.safety.mocapRecovery == MocapRecovery::Land ? QStringLiteral("then it lands")
+                                                                               : QStringLiteral("then it rejoins the formation");
+    transition(drone, FlightState::Hovering, t, QStringLiteral("%1; hovering where it is, %2").arg(why, next));
+}
+
+void SwarmEngine::finishRecoveries(double t)
+{
+    for (std::size_t i = 0; i < m_drones.size(); ++i) {
+        Drone &d = m_drones[i];
+        if (d.recoveredAt < 0.0 || t - d.recoveredAt < kRecoveryHover)
+            continue;
+        d.recoveredAt = -1.0;
+        if (d.state != FlightState::Hovering)
+            continue; // the operator or a rule has decided already
+        if (m_settings.safety.mocapRecovery == MocapRecovery::Land) {
+            land(i, t, QStringLiteral("recovered after a loss; landing (safety.mocapRecovery)"));
+        } else if (m_formation.flying()) {
+            transition(i, FlightState::InFormation, t, QStringLiteral("recovered after a loss; rejoins the formation"));
+            m_formationDirty = true;
+        }
+    }
+}
+
+void SwarmEngine::checkFailures(double t)
+{
+    if (!m_settings.safety.droneFailureEnabled)
+        return;
+    for (std::size_t i = 0; i < m_drones.size(); ++i) {
+        Drone &d = m_drones[i];
+        if (!isAirborne(d.state))
+            continue;
+        if (m_tracker.age(i, t) > kFreshPose) {
+            d.failures.reset(); // nothing measured: the mocap rule judges an untracked drone
+            continue;
+        }
+        const DroneEstimate &e = m_tracker.estimate(i);
+        FlightCheckInput in;
+        in.state = d.state;
+        in.stateSince = d.stateSince;
+        in.position = e.position;
+        in.velocity = e.velocity;
+        in.tilt = e.tilt;
+        in.referenceHeight = m_samples[i].referencePosition.z();
+        in.takeOffHeight = d.takeOffFromZ;
+        in.commandedForce = verticalForce(m_samples[i].setpoint, d.thrustMap);
+        in.hoverForce = hoverForce(i);
+        const std::optional<FlightFailure> failure = d.failures.check(t, in);
+        if (!failure)
+            continue;
+        raise(t, static_cast<int>(i), QLatin1String(eventKind(failure->kind)), failure->reason);
+        if (failure->kind == FlightFailure::Kind::TakeOffFailed) {
+            emergencyStop(i, t, QStringLiteral("take-off failed: %1").arg(failure->reason));
+        } else {
+            d.pilot.off();
+            d.disarmUntil = -1.0;
+            transition(i, FlightState::Crashed, t, QStringLiteral("failed: %1; motors stopped").arg(failure->reason));
+        }
+    }
+}
+
+} // namespace swarm::engine
