@@ -19,14 +19,14 @@ install(TARGETS swarmstation-cli RUNTIME DESTINATION bin)
 
 if(SWARM_BUILD_TESTS)
     # The default mission into a fresh store (the fixture deletes the last one): it completes and
-    # every drone lands. PASS_REGULAR_EXPRESSION ignores the exit code, so the expression asks for
-    # both (QJsonDocument writes the keys sorted). tests/session/tst_cli_simulate checks the rest.
+    # the run is finished (every drone landed). PASS_REGULAR_EXPRESSION ignores the exit code, so
+    # the expression asks for both (QJsonDocument writes the keys sorted). tests/session/tst_cli_simulate checks the rest.
     set(cli_simulate_db ${CMAKE_CURRENT_BINARY_DIR}/cli_simulate.db)
     add_test(NAME cli_simulate_clean COMMAND ${CMAKE_COMMAND} -E rm -f ${cli_simulate_db} ${cli_simulate_db}-wal ${cli_simulate_db}-shm)
     set_tests_properties(cli_simulate_clean PROPERTIES LABELS integration FIXTURES_SETUP cli_simulate_db)
     add_test(NAME cli_simulate COMMAND swarmstation-cli simulate --db ${cli_simulate_db} --json)
     set_tests_properties(cli_simulate PROPERTIES LABELS integration FIXTURES_REQUIRED cli_simulate_db
-        PASS_REGULAR_EXPRESSION "\"session\":{\"all_landed\":true,\"completed\":true")
+        PASS_REGULAR_EXPRESSION "\"session\":{\"abort_reason\":null,\"completed\":true,[^}]*\"status\":\"finished\"")
     add_test(NAME cli_rejects_bad_option COMMAND swarmstation-cli simulate --drones 0)
     set_tests_properties(cli_rejects_bad_option PROPERTIES LABELS integration WILL_FAIL TRUE)
     add_dependencies(swarm_sanitized_tests swarmstation-cli)

@@ -286,6 +286,8 @@ void printSummary(const mission::Mission &mission, const session::SessionResult 
     if (metrics)
         printMetrics(out, mission, *metrics);
     out << (r.allLanded ? "Every drone landed.\n" : "NOT every drone landed.\n");
+    out << (r.finished ? QStringLiteral("Run %1 finished.\n").arg(r.runId)
+                       : QStringLiteral("Run %1 aborted: %2\n").arg(r.runId).arg(r.abortReason));
 }
 
 // --- Options -------------------------------------------------------------------------------------
@@ -325,27 +327,6 @@ Result<SimulateRequest> readRequest(const QCommandLineParser &parser, const QCom
     return request;
 }
 
-/// The one-line reason a flight that ran did not succeed; empty when it did.
-QString flightFailure(const mission::Mission &mission, const session::SessionResult &r, int interrupts)
-{
-    QStringList reasons;
-    if (interrupts >= 2)
-        reasons << QStringLiteral("interrupted twice (SIGINT): motors stopped");
-    else if (interrupts == 1)
-        reasons << QStringLiteral("interrupted (SIGINT): every drone was told to land");
-    if (!r.completed)
-        reasons << (r.failure.isEmpty() ? QStringLiteral("the mission did not complete") : r.failure);
-    if (!r.allLanded) {
-        QStringList up;
-        for (std::size_t i = 0; i < r.finalStates.size(); ++i) {
-            if (r.finalStates[i] != engine::FlightState::Landed)
-                up << droneName(mission, i) + QLatin1Char(' ') + QLatin1String(engine::toString(r.finalStates[i]));
-        }
-        reasons << QStringLiteral("not every drone landed (%1)").arg(up.isEmpty() ? QStringLiteral("one is above the floor") : up.join(QStringLiteral(", ")));
-    }
-    return reasons.join(QStringLiteral("; "));
-}
-
 } // namespace
 
 int runSimulate(const QStringList &arguments)
@@ -354,8 +335,9 @@ int runSimulate(const QStringList &arguments)
     parser.setApplicationDescription(QStringLiteral(
         "Flies a mission on the simulated swarm with the controller engine, records the run in the "
         "run store, and prints the final states and the run's formation metrics (docs/metrics.md). "
-        "Exit code 0 when the mission completed and every drone landed, 1 when it flew but did "
-        "not, 2 on bad input. In real time, Ctrl-C lands every drone; a second Ctrl-C stops the motors. "
+        "Exit code 0 when the run finished (the mission's script played to its end and every drone "
+        "landed), 1 when it flew but did not finish (the run is stored aborted, with the reason), "
+        "2 when nothing flew or on bad input. In real time, Ctrl-C lands every drone; a second Ctrl-C stops the motors. "
         "The engine's events are in the run store (events table); QT_LOGGING_RULES=\"swarm.*=true\" also prints them."));
     const QCommandLineOption help = parser.addHelpOption();
     const QCommandLineOption missionOption(QStringLiteral("mission"),
@@ -395,7 +377,6 @@ int runSimulate(const QStringList &arguments)
     log::MetricsSettings settings;
     settings.nominalPeriod = session->engine().settings().controlPeriod;
     session::SessionResult result;
-    int interrupts = 0;
     {
         const InterruptGuard guard;
         ProgressReporter reporter(!json && isatty(STDERR_FILENO), options.realTime);
@@ -412,7 +393,6 @@ int runSimulate(const QStringList &arguments)
             }
         });
         reporter.finish();
-        interrupts = response.handled();
     }
     session.reset(); // closes the store: every record is in the file before it is read back
 
@@ -439,11 +419,11 @@ int runSimulate(const QStringList &arguments)
     }
     if (!metrics)
         return fail(QStringLiteral("metrics of run %1: %2").arg(result.runId).arg(metricsError));
-    const QString failure = flightFailure(mission, result, interrupts);
-    if (failure.isEmpty())
+    if (result.finished)
         return 0;
-    QTextStream(stderr) << "swarmstation-cli: " << failure << '\n';
-    return 1;
+    QTextStream(stderr) << "swarmstation-cli: " << (result.flew ? QString() : QStringLiteral("nothing flew: "))
+                        << result.abortReason << '\n';
+    return result.exitCode();
 }
 
 } // namespace swarm::cli

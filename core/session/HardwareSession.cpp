@@ -130,18 +130,7 @@ SessionResult HardwareSession::finish()
     r.completed = m_script.finished() && !m_script.failed();
     r.failure = m_script.failure();
     r.simulatedSeconds = m_runner->time();
-    // No ground truth: a drone is down when its state says so and, if the mocap ever tracked it,
-    // its last estimate is near the floor. 0.1 m leaves room for a rigid-body pivot defined above
-    // the floor (Motive puts it at the markers' centroid unless moved).
-    constexpr double kOnTheFloor = 0.10;
-    r.allLanded = true;
-    for (std::size_t i = 0; i < m_engine->droneCount(); ++i) {
-        const engine::FlightState state = m_engine->state(i);
-        const engine::DroneEstimate &estimate = m_engine->sample(i).estimate;
-        r.finalStates.push_back(state);
-        r.allLanded = r.allLanded && !engine::isAirborne(state) && (!estimate.valid || estimate.position.z() < kOnTheFloor);
-    }
-    m_record.end(*m_engine, r.simulatedSeconds, RecordedRun::abortReason(m_abortReason, m_playScript, r), r);
+    m_record.conclude(*m_engine, r.simulatedSeconds, m_abortReason, m_playScript, r);
     const auto since = m_started == std::chrono::steady_clock::time_point{} ? m_epoch : m_started;
     r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
     return r;

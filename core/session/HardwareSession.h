@@ -38,8 +38,7 @@ public:
 
     void start(bool playScript) override;
     /// Stops the engine thread, then the NatNet client and the radio threads (each bounded),
-    /// and ends the run. allLanded comes from the flight states and the mocap estimates (there
-    /// is no ground truth).
+    /// and ends the run (RecordedRun::conclude: allLanded from the engine's flight states).
     SessionResult finish() override;
     bool running() const override { return m_runner && m_runner->running(); }
     void markAborted(const QString &reason) override { m_abortReason = reason; }

@@ -18,7 +18,10 @@ bool every(const engine::SwarmEngine &engine, bool (*test)(FlightState))
     return true;
 }
 
-bool readyOrGone(FlightState s) { return s == FlightState::Ready || s == FlightState::Emergency || s == FlightState::Lost; }
+bool readyOrGone(FlightState s)
+{
+    return s == FlightState::Ready || s == FlightState::Emergency || s == FlightState::Lost || s == FlightState::Crashed;
+}
 bool upOrGone(FlightState s) { return s == FlightState::Hovering || s == FlightState::InFormation || !engine::isAirborne(s); }
 bool anyAirborne(const engine::SwarmEngine &engine) { return !every(engine, [](FlightState s) { return !engine::isAirborne(s); }); }
 
@@ -140,10 +143,14 @@ void MissionScript::update(double t, engine::SwarmEngine &engine)
                             .arg(allowed));
         return;
     }
-    // Everything came down before the script ended (safety rules): nothing left to fly.
+    // Everything came down before the script ended (safety rules): nothing left to fly, and the
+    // mission did not play to its end.
     if (m_phase >= 0 && m_mission.phases[static_cast<std::size_t>(m_phase)].kind != Kind::TakeOff && !anyAirborne(engine)
         && engine.allDown()) {
-        engine.recordEvent(t, -1, QStringLiteral("mission.ended_early"), QStringLiteral("no drone is flying any more"));
+        const QString phase = mission::phaseKindName(m_mission.phases[static_cast<std::size_t>(m_phase)].kind);
+        m_failure = QStringLiteral("ended early at %1 s, in phase %2 (%3) of %4: no drone is flying any more")
+                        .arg(t, 0, 'f', 1).arg(m_phase).arg(phase).arg(phases);
+        engine.recordEvent(t, -1, QStringLiteral("mission.ended_early"), m_failure);
         m_phase = phases;
     }
 }

@@ -13,6 +13,9 @@ Status RecordedRun::begin(const QString &databasePath, const mission::Mission &m
                           const QString &backend, bool realTime, QJsonObject parameters)
 {
     Q_ASSERT(!m_store.isOpen());
+    m_droneNames.clear();
+    for (const mission::DroneEntry &d : mission.drones)
+        m_droneNames << d.name;
     if (Status opened = m_store.open(databasePath); !opened)
         return opened.error();
     const QJsonObject missionJson = mission.toJsonObject();
@@ -42,15 +45,44 @@ Status RecordedRun::begin(const QString &databasePath, const mission::Mission &m
     return Done{};
 }
 
-std::optional<QString> RecordedRun::abortReason(const QString &operatorReason, bool playScript, const SessionResult &result)
+std::optional<QString> RecordedRun::abortReason(const QString &operatorReason, bool playScript, const SessionResult &result) const
 {
-    // A mission cut short (Ctrl-C) or whose script did not play to its end (a phase that
-    // overran) leaves an aborted run, with the reason as its last event.
+    // A mission cut short (Ctrl-C), whose script did not play to its end (a phase that overran,
+    // every drone down early), or a drone that did not land leaves an aborted run, with the
+    // reasons as its last event.
+    QStringList reasons;
     if (!operatorReason.isEmpty())
-        return operatorReason;
+        reasons << operatorReason;
     if (playScript && !result.completed)
-        return result.failure.isEmpty() ? QStringLiteral("stopped before the mission's script ended") : result.failure;
-    return std::nullopt;
+        reasons << (result.failure.isEmpty() ? QStringLiteral("stopped before the mission's script ended") : result.failure);
+    QStringList notLanded;
+    for (std::size_t i = 0; i < result.finalStates.size(); ++i) {
+        if (!engine::endedWell(result.finalStates[i])) {
+            const QString name = static_cast<qsizetype>(i) < m_droneNames.size() ? m_droneNames[static_cast<qsizetype>(i)]
+                                                                                 : QStringLiteral("drone %1").arg(i);
+            notLanded << name + QLatin1Char(' ') + QLatin1String(engine::toString(result.finalStates[i]));
+        }
+    }
+    if (!notLanded.isEmpty())
+        reasons << QStringLiteral("not every drone landed: %1").arg(notLanded.join(QStringLiteral(", ")));
+    if (reasons.isEmpty())
+        return std::nullopt;
+    return reasons.join(QStringLiteral("; "));
+}
+
+void RecordedRun::conclude(engine::SwarmEngine &engine, double t, const QString &operatorReason, bool playScript, SessionResult &result)
+{
+    result.finalStates.clear();
+    result.allLanded = true;
+    for (std::size_t i = 0; i < engine.droneCount(); ++i) {
+        result.finalStates.push_back(engine.state(i));
+        result.allLanded = result.allLanded && engine::endedWell(engine.state(i));
+    }
+    result.flew = engine.anyFlew();
+    const std::optional<QString> aborted = abortReason(operatorReason, playScript, result);
+    result.finished = !aborted;
+    result.abortReason = aborted.value_or(QString());
+    end(engine, t, aborted, result);
 }
 
 void RecordedRun::end(engine::SwarmEngine &engine, double t, const std::optional<QString> &abortedBecause, SessionResult &result)

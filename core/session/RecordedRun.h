@@ -8,6 +8,7 @@
 
 #include <QJsonObject>
 #include <QString>
+#include <QStringList>
 
 #include <memory>
 #include <optional>
@@ -35,18 +36,23 @@ public:
     log::RunStore &store() { return m_store; }
     qint64 runId() const { return m_runId; }
 
-    /// Why a run ends aborted, or nothing when it finished: the operator's reason (markAborted),
-    /// else, for a played script that did not complete, its failure or that it was stopped early.
-    /// An interactive session (no script) ends when the operator ends it: finished.
-    static std::optional<QString> abortReason(const QString &operatorReason, bool playScript, const SessionResult &result);
+    /// The outcome of a flight at its end, into `result` (whose completed and failure the session
+    /// set): the final states, allLanded, flew, finished and abortReason; then ends the run.
+    /// A run is finished only when the script (if one played) completed and every drone's flight
+    /// ended well; otherwise it is aborted with, as its last event, the operator's reason
+    /// (markAborted), the script's failure, or the drones that did not land.
+    void conclude(engine::SwarmEngine &engine, double t, const QString &operatorReason, bool playScript, SessionResult &result);
+
+private:
+    std::optional<QString> abortReason(const QString &operatorReason, bool playScript, const SessionResult &result) const;
     /// Ends the run once (later calls do nothing): an aborted run gets `abortedBecause` as its last
     /// event, "run.aborted" at run time t, before the status is written. Fills result.storeStats.
     void end(engine::SwarmEngine &engine, double t, const std::optional<QString> &abortedBecause, SessionResult &result);
 
-private:
     log::RunStore m_store;
     std::unique_ptr<RunRecorder> m_recorder;
     qint64 m_runId = 0;
+    QStringList m_droneNames;
     bool m_ended = false;
 };
 

@@ -11,8 +11,10 @@ QJsonObject SessionResult::toJson() const
         states.append(QString::fromLatin1(engine::toString(s)));
     return QJsonObject{
         {QStringLiteral("run_id"), runId},
+        {QStringLiteral("status"), finished ? QStringLiteral("finished") : QStringLiteral("aborted")},
+        {QStringLiteral("abort_reason"), finished ? QJsonValue() : QJsonValue(abortReason)},
         {QStringLiteral("completed"), completed},
-        {QStringLiteral("all_landed"), allLanded},
+        {QStringLiteral("flew"), flew},
         {QStringLiteral("failure"), failure.isEmpty() ? QJsonValue() : QJsonValue(failure)},
         {QStringLiteral("simulated_s"), simulatedSeconds},
         {QStringLiteral("wall_s"), wallSeconds},

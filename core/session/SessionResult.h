@@ -14,13 +14,21 @@ namespace swarm::session {
 struct SessionResult
 {
     qint64 runId = 0;              ///< 0 when nothing was recorded
-    bool completed = false;        ///< the script ran to its end (not failed, not timed out)
-    bool allLanded = false;        ///< every drone ended on the ground: landed, or stopped
+    bool completed = false;        ///< the script ran to its end (not failed, not timed out, not cut short)
+    /// Every drone's flight ended well: landed under control, or never took off
+    /// (engine::endedWell; the run's metrics judge the stored states by the same rule).
+    bool allLanded = false;
+    bool flew = false;             ///< some drone took off
+    bool finished = false;         ///< the run is stored finished: completed and every drone landed
+    QString abortReason;           ///< why it is stored aborted (the run's last event), if it is
     QString failure;               ///< why the script failed, if it did
     double simulatedSeconds = 0.0; ///< run-clock seconds at the last tick (real seconds on hardware)
     double wallSeconds = 0.0;
     log::RunStoreStats storeStats;
     std::vector<engine::FlightState> finalStates;
+    /// The process exit code of a flight (swarmstation-cli): 0 finished, 1 flew but did not
+    /// finish, 2 nothing flew.
+    int exitCode() const { return finished ? 0 : flew ? 1 : 2; }
     QJsonObject toJson() const;
 };
 

@@ -107,13 +107,7 @@ SessionResult SimulatedSession::finish()
     r.completed = m_script.finished() && !m_script.failed();
     r.failure = m_script.failure();
     r.simulatedSeconds = m_runner->time();
-    r.allLanded = true;
-    for (std::size_t i = 0; i < m_engine->droneCount(); ++i) {
-        const engine::FlightState s = m_engine->state(i);
-        r.finalStates.push_back(s);
-        r.allLanded = r.allLanded && !engine::isAirborne(s) && m_world->drone(i).state().body.position.z() < 0.05;
-    }
-    m_record.end(*m_engine, r.simulatedSeconds, RecordedRun::abortReason(m_abortReason, m_playScript, r), r);
+    m_record.conclude(*m_engine, r.simulatedSeconds, m_abortReason, m_playScript, r);
     r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_started).count();
     return r;
 }

@@ -1,6 +1,9 @@
 # Flight sessions: missions flown by the engine on the simulated world, recorded in the run store.
 swarm_add_test(NAME tst_missionflight SOURCES tst_missionflight.cpp LIBRARIES swarm::session LABELS integration TIMEOUT 300)
 swarm_add_test(NAME tst_safetyrules SOURCES tst_safetyrules.cpp LIBRARIES swarm::session LABELS integration TIMEOUT 300)
+# Every fault, in hover and in formation, on the default and the thesis vehicle set, judged on the
+# simulator's true positions and motor commands (docs/engine.md, "Faults").
+swarm_add_test(NAME tst_faultmatrix SOURCES tst_faultmatrix.cpp LIBRARIES swarm::session LABELS integration TIMEOUT 600)
 
 # swarmstation-cli simulate as a user runs it (the real binary through QProcess): bad input, --json,
 # the default store, Ctrl-C; and a real-time run killed with SIGKILL, reopened.

@@ -5,6 +5,7 @@
 #include "log/RunReader.h"
 
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -43,6 +44,9 @@ private slots:
     void summaryIntoTheDefaultStore();
     void interruptLandsEveryDrone();
     void secondInterruptStopsTheMotors();
+    /// 0 finished, 1 flew but did not finish, 2 nothing flew; the JSON and the store agree.
+    void exitCodeTellsTheOutcome_data();
+    void exitCodeTellsTheOutcome();
 
 private:
     QProcessEnvironment environment() const;
@@ -170,7 +174,10 @@ void TestCliSimulate::jsonHasSessionMetricsAndStore()
     const QJsonObject session = o[QStringLiteral("session")].toObject();
     const QJsonObject metrics = o[QStringLiteral("metrics")].toObject();
     QVERIFY(session[QStringLiteral("completed")].toBool());
-    QVERIFY(session[QStringLiteral("all_landed")].toBool());
+    QCOMPARE(session[QStringLiteral("status")].toString(), QStringLiteral("finished"));
+    QVERIFY(session[QStringLiteral("abort_reason")].isNull());
+    QVERIFY(session[QStringLiteral("flew")].toBool());
+    QVERIFY2(!session.contains(QStringLiteral("all_landed")), "one all_landed, the metrics'");
     QVERIFY(session[QStringLiteral("failure")].isNull());
     QCOMPARE(session[QStringLiteral("final_states")].toArray().size(), 4);
     for (const QJsonValue &s : session[QStringLiteral("final_states")].toArray())
@@ -226,8 +233,11 @@ void TestCliSimulate::interruptLandsEveryDrone()
     QCOMPARE(r.exitCode, 1);
     QVERIFY2(r.err.contains(QStringLiteral("interrupted: landing every drone")), qPrintable(r.err));
     QVERIFY2(r.err.contains(QStringLiteral("swarmstation-cli: interrupted (SIGINT): every drone was told to land")), qPrintable(r.err));
-    const QJsonObject session = QJsonDocument::fromJson(r.out.toUtf8()).object()[QStringLiteral("session")].toObject();
-    QVERIFY2(session[QStringLiteral("all_landed")].toBool(), qPrintable(r.out));
+    const QJsonObject output = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    const QJsonObject session = output[QStringLiteral("session")].toObject();
+    QVERIFY2(output[QStringLiteral("metrics")][QStringLiteral("all_landed")].toBool(), qPrintable(r.out));
+    QCOMPARE(session[QStringLiteral("status")].toString(), QStringLiteral("aborted"));
+    QVERIFY2(session[QStringLiteral("abort_reason")].toString().contains(QStringLiteral("interrupted")), qPrintable(r.out));
     for (const QJsonValue &s : session[QStringLiteral("final_states")].toArray())
         QCOMPARE(s.toString(), QStringLiteral("landed"));
     // Stopped long before the mission's 51 s.
@@ -255,6 +265,72 @@ void TestCliSimulate::secondInterruptStopsTheMotors()
     for (const QJsonValue &s : session[QStringLiteral("final_states")].toArray())
         anyStopped = anyStopped || s.toString() == QStringLiteral("emergency");
     QVERIFY2(anyStopped, qPrintable(r.out));
+}
+
+void TestCliSimulate::exitCodeTellsTheOutcome_data()
+{
+    QTest::addColumn<QJsonArray>("faults");
+    QTest::addColumn<int>("exitCode");
+    QTest::addColumn<QString>("status");
+    QTest::addColumn<bool>("allLanded");
+    QTest::addColumn<QString>("reason"); // a fragment of the abort reason and the stderr line
+    const auto fault = [](const char *kind, double start, double end, double value = -1.0) {
+        QJsonObject f{{QStringLiteral("kind"), QLatin1String(kind)}, {QStringLiteral("start"), start}, {QStringLiteral("end"), end}};
+        if (QLatin1String(kind) == QLatin1String("radio_blackout"))
+            f.insert(QStringLiteral("dongle"), -1);
+        else
+            f.insert(QStringLiteral("drone"), QStringLiteral("cf2"));
+        if (value >= 0.0) {
+            f.remove(QStringLiteral("end")); // a motor failure is permanent
+            f.insert(QStringLiteral("motor"), 1);
+            f.insert(QStringLiteral("value"), value);
+        }
+        return f;
+    };
+    // Every dongle blacked out for 2.5 s: every drone falls once its firmware's watchdog cuts it.
+    QTest::newRow("every dongle blacked out") << QJsonArray{fault("radio_blackout", 16.0, 18.5)} << 1 << QStringLiteral("aborted") << false
+                                              << QStringLiteral("cf1 crashed");
+    QTest::newRow("a motor fails") << QJsonArray{fault("motor_failure", 16.0, 16.0, 0.0)} << 1 << QStringLiteral("aborted") << false
+                                   << QStringLiteral("cf2 crashed");
+    // cf2 is never seen: nothing connects, nothing flies.
+    QTest::newRow("never tracked") << QJsonArray{fault("mocap_loss", 0.0, 1000.0)} << 2 << QStringLiteral("aborted") << true
+                                   << QStringLiteral("connect did not finish");
+}
+
+void TestCliSimulate::exitCodeTellsTheOutcome()
+{
+    QFETCH(QJsonArray, faults);
+    QFETCH(int, exitCode);
+    QFETCH(QString, status);
+    QFETCH(bool, allLanded);
+    QFETCH(QString, reason);
+    QFile defaults(qEnvironmentVariable("SWARM_RESOURCE_DIR") + QStringLiteral("/missions/default.json"));
+    QVERIFY(defaults.open(QIODevice::ReadOnly));
+    QJsonObject mission = QJsonDocument::fromJson(defaults.readAll()).object();
+    mission.insert(QStringLiteral("faults"), faults);
+    const QString file = path(QStringLiteral("%1.json").arg(QString::fromLatin1(QTest::currentDataTag()).replace(QLatin1Char(' '), QLatin1Char('-'))));
+    QFile out(file);
+    QVERIFY(out.open(QIODevice::WriteOnly));
+    out.write(QJsonDocument(mission).toJson());
+    out.close();
+
+    const CliResult r = cli({QStringLiteral("--mission"), file, QStringLiteral("--db"), path(QStringLiteral("outcome.db")), QStringLiteral("--json"),
+                             QStringLiteral("--no-packets")});
+    QCOMPARE(r.exitCode, exitCode);
+    QCOMPARE(r.err.count(QLatin1Char('\n')), 1);
+    QVERIFY2(r.err.contains(reason), qPrintable(r.err));
+    const QJsonObject output = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    const QJsonObject session = output[QStringLiteral("session")].toObject();
+    QCOMPARE(session[QStringLiteral("status")].toString(), status);
+    QVERIFY2(session[QStringLiteral("abort_reason")].toString().contains(reason), qPrintable(r.out));
+    QCOMPARE(session[QStringLiteral("flew")].toBool(), exitCode == 1);
+    if (output[QStringLiteral("metrics")].isObject())
+        QCOMPARE(output[QStringLiteral("metrics")][QStringLiteral("all_landed")].toBool(), allLanded);
+    auto reader = log::RunReader::open(path(QStringLiteral("outcome.db")));
+    QVERIFY(reader);
+    auto run = reader.value().run(session[QStringLiteral("run_id")].toInteger());
+    QVERIFY(run);
+    QCOMPARE(QLatin1String(log::runStatusName(run.value().status)), status);
 }
 
 QTEST_GUILESS_MAIN(TestCliSimulate)

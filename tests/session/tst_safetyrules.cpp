@@ -1,5 +1,6 @@
 // Each safety rule of the engine fires in a scripted fault during the default mission, and the
-// swarm ends on the ground (landed, lost with its motors off, or stopped), never flying away.
+// swarm ends on the ground (landed, crashed with its motors off, or stopped), never flying away.
+// tests/session/tst_faultmatrix.cpp flies every fault in hover and in formation on two vehicles.
 
 #include "log/RunReader.h"
 #include "mission/Mission.h"
@@ -8,6 +9,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <set>
 
 using namespace swarm;
@@ -59,7 +61,7 @@ void TestSafetyRules::ruleFiresAndTheSwarmEndsDown_data()
     using K = sim::Fault::Kind;
 
     QTest::newRow("mocap loss") << std::vector<sim::Fault>{fault(K::MocapLoss, 1, kFaultTime, kFaultTime + 4.0)}
-                                << defaults << 0 << QStringLiteral("safety.mocap_lost") << 1 << QStringLiteral("lost")
+                                << defaults << 0 << QStringLiteral("safety.mocap_lost") << 1 << QStringLiteral("crashed")
                                 << QStringLiteral("formation.reassigned");
     QTest::newRow("low battery") << std::vector<sim::Fault>{fault(K::BatteryDrop, 2, kFaultTime, kFaultTime, 0.97)}
                                  << defaults << 0 << QStringLiteral("safety.low_battery") << 2 << QStringLiteral("landed")
@@ -69,7 +71,7 @@ void TestSafetyRules::ruleFiresAndTheSwarmEndsDown_data()
     QTest::newRow("geofence") << std::vector<sim::Fault>{} << fence << 0 << QStringLiteral("safety.geofence") << -1
                               << QStringLiteral("landed") << QStringLiteral("state.landing");
     QTest::newRow("radio blackout") << std::vector<sim::Fault>{fault(K::RadioBlackout, 0, kFaultTime, kFaultTime + 5.0)}
-                                    << defaults << 0 << QStringLiteral("safety.radio_lost") << -1 << QStringLiteral("lost") << QString();
+                                    << defaults << 0 << QStringLiteral("safety.radio_lost") << -1 << QStringLiteral("crashed") << QString();
     QTest::newRow("forced controller failure") << std::vector<sim::Fault>{} << defaults << 200
                                                << QStringLiteral("safety.controller_failure") << -1 << QStringLiteral("landed")
                                                << QStringLiteral("state.landing");
@@ -140,7 +142,9 @@ void TestSafetyRules::ruleFiresAndTheSwarmEndsDown()
         QVERIFY2(cf.state().body.position.z() < 0.05, qPrintable(QStringLiteral("drone %1 still at z = %2").arg(i).arg(cf.state().body.position.z())));
         QVERIFY(!engine::isAirborne(result.finalStates[i]));
     }
-    QVERIFY(result.allLanded);
+    // Finished only when the script played to its end and every drone landed under control.
+    const bool everyoneLanded = std::all_of(result.finalStates.begin(), result.finalStates.end(), [](FlightState s) { return s == FlightState::Landed; });
+    QCOMPARE(result.finished, result.completed && everyoneLanded);
     const auto samples = reader.value().samples(result.runId);
     QVERIFY(samples);
     Eigen::AlignedBox3d hard = safety.geofence;

@@ -473,7 +473,8 @@ void TestMainWindow::survivesRestartInFlight()
     CLICK(s, "connectButton");
     WAIT_ALL(s, FlightState::Ready, 5000);
 
-    // The first run was finished in the store, not left running.
+    // The first run was ended in the store, not left running: aborted, as its drones were
+    // still climbing when the simulation restarted, and its last event says so.
     s.controller->stop();
     QVERIFY(!s.controller->running());
     QTRY_VERIFY(!s.find("connectButton")->isEnabled()); // stopped: nothing can be commanded
@@ -482,7 +483,11 @@ void TestMainWindow::survivesRestartInFlight()
     QVERIFY(reader);
     Result<log::RunSummary> first = reader.value().run(firstRun);
     QVERIFY(first);
-    QCOMPARE(first->status, log::RunStatus::Finished);
+    QCOMPARE(first->status, log::RunStatus::Aborted);
+    const auto events = reader.value().events(firstRun);
+    QVERIFY(events && !events.value().empty());
+    QCOMPARE(events.value().back().kind, QStringLiteral("run.aborted"));
+    QVERIFY2(events.value().back().message.contains(QStringLiteral("taking_off")), qPrintable(events.value().back().message));
 }
 
 void TestMainWindow::formationEditorAppliesInFlight()
