@@ -60,6 +60,12 @@ public:
     SqliteConnection(const SqliteConnection &) = delete;
     SqliteConnection &operator=(const SqliteConnection &) = delete;
 
+    /// ReadOnly is the reader's mode (docs/run-store.md, Reading a store read-only): the file is
+    /// opened SQLITE_OPEN_READONLY and never written. When its folder is not writable and there is
+    /// no -wal file (no writer can be at work), it is opened immutable, so SQLite creates no -wal or
+    /// -shm there; otherwise a plain read-only open sees a writer's committed batches, and on close
+    /// the -wal/-shm SQLite made for the reader are removed when no other connection uses them.
+    /// A file: URI is opened as given, without either.
     enum class Mode { ReadWriteCreate, ReadOnly };
     /// Opens path (a file name or a file: URI). Errors name the file.
     static Result<SqliteConnection> open(const QString &path, Mode mode);
@@ -67,6 +73,11 @@ public:
     sqlite3 *get() const { return m_db; }
     const QString &path() const { return m_path; }
     bool isReadOnly() const;
+    /// Opened with immutable=1: SQLite takes no locks and reads no WAL (a read-only folder).
+    bool isImmutable() const { return m_immutable; }
+    /// A ReadOnly open of a file in a folder that is not writable: a failure there is most
+    /// likely a -wal that a reader cannot use without writing (the caller explains).
+    bool inReadOnlyFolder() const { return m_readOnlyFolder; }
 
     /// Runs SQL without results; the error names the file and `what`.
     Status exec(const char *sql, const QString &what);
@@ -76,8 +87,13 @@ public:
     int lastErrorCode() const;
 
 private:
+    void close();
+
     sqlite3 *m_db = nullptr;
     QString m_path;
+    QString m_tidyOnClose; ///< file whose reader-made -wal/-shm close() removes; empty for none
+    bool m_immutable = false;
+    bool m_readOnlyFolder = false;
 };
 
 } // namespace swarm::log
