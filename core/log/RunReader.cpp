@@ -27,8 +27,16 @@ Result<RunReader> RunReader::open(const QString &path)
     RunReader reader(std::move(db).value());
     sqlite3_busy_timeout(reader.m_db.get(), 1000);
     auto version = log::schemaVersion(reader.m_db);
-    if (!version)
+    if (!version) {
+        // A -wal left in a folder the reader cannot write: SQLite would have to write to use it
+        // (docs/run-store.md, Reading a store read-only).
+        if (reader.m_db.inReadOnlyFolder()) {
+            return makeError(path, version.error().what +
+                                       QStringLiteral("; the store has a -wal file its read-only folder keeps from being "
+                                                      "read: open it once where its folder is writable"));
+        }
         return version.error();
+    }
     if (version.value() < 1)
         return makeError(path, QStringLiteral("not a run store (no schema_version table)"));
     if (version.value() > currentSchemaVersion()) {
@@ -36,6 +44,9 @@ Result<RunReader> RunReader::open(const QString &path)
                                    .arg(version.value())
                                    .arg(currentSchemaVersion()));
     }
+    // An older file is read as it is: a reader never migrates (the writer does, on its next
+    // open). What the older schema lacks reads as empty (telemetry before version 2).
+    reader.m_version = version.value();
     return reader;
 }
 
@@ -259,6 +270,8 @@ Result<std::vector<StoredPacket>> RunReader::radioPackets(qint64 runId)
 Result<std::vector<TelemetryRecord>> RunReader::telemetry(qint64 runId)
 {
     const QString what = QStringLiteral("reading the telemetry of run %1").arg(runId);
+    if (m_version < 2)
+        return std::vector<TelemetryRecord>{}; // the table came with schema version 2
     auto query = m_db.prepare("SELECT drone, t, battery_v, link_quality_pct, supervisor_state FROM telemetry "
                               "WHERE run_id = ?1 ORDER BY t, drone",
                               what);

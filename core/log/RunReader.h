@@ -19,8 +19,9 @@ struct StoredPacket
 };
 
 /// Read-only access to a run store for metrics, reports and the run browser. Safe while a
-/// RunStore writes the same file (WAL readers do not block the writer). Errors name the file
-/// and what failed.
+/// RunStore writes the same file (WAL readers do not block the writer). Never writes or migrates
+/// the file, and leaves no -wal/-shm behind (SqliteConnection::Mode::ReadOnly); a file of an
+/// older schema version is read as it is. Errors name the file and what failed.
 class RunReader
 {
 public:
@@ -42,6 +43,7 @@ public:
     Result<std::vector<EventRecord>> events(qint64 runId);
     Result<std::vector<StoredPacket>> radioPackets(qint64 runId);
     /// Ordered by t, then drone; a NULL battery reads as NaN, a NULL supervisor state as -1.
+    /// Empty for a file older than schema version 2 (no telemetry table).
     Result<std::vector<TelemetryRecord>> telemetry(qint64 runId);
 
 private:
@@ -49,6 +51,7 @@ private:
     Result<std::vector<RunSummary>> queryRuns(const char *sql, qint64 runId, const QString &what);
 
     SqliteConnection m_db;
+    int m_version = 0; ///< the file's schema version, read at open
 };
 
 } // namespace swarm::log
