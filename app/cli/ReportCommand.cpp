@@ -95,6 +95,9 @@ int runReport(const QStringList &arguments)
         return fail(QStringLiteral("--out: missing; give the report file to write (.html, .htm or .pdf)"));
     if (const auto format = report::formatForPath(parser.value(out)); !format)
         return fail(format.error().toString());
+    // Rendering takes seconds; find out first whether the report could be saved at all.
+    if (const Status writable = report::checkReportWritable(parser.value(out)); !writable)
+        return fail(writable.error().toString());
     if (auto reader = openRunStore(parser.value(db)); !reader)
         return fail(reader.error().toString());
 

@@ -6,6 +6,7 @@
 #include "report/ReportWriter.h"
 #include "report/RunData.h"
 #include "report/RunSections.h"
+#include "util/FolderAccess.h"
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -63,6 +64,16 @@ ReportDocument comparisonDocument(const std::vector<RunData> &runs, const QStrin
 
 } // namespace
 
+Status checkReportWritable(const QString &outPath)
+{
+    const QFileInfo out(outPath);
+    if (out.isDir())
+        return makeError(outPath, QStringLiteral("cannot write the report: this is a folder"));
+    if (const Status folder = checkFolderWritable(out.absolutePath()); !folder)
+        return makeError(outPath, QStringLiteral("cannot write the report: ") + folder.error().toString());
+    return Done{};
+}
+
 Result<QString> writeReport(const QString &dbPath, qint64 runId, const std::vector<qint64> &compare,
                             const QString &outPath)
 {
@@ -71,6 +82,8 @@ Result<QString> writeReport(const QString &dbPath, qint64 runId, const std::vect
         return format.error();
     if (!qobject_cast<QApplication *>(QCoreApplication::instance()))
         return makeError(outPath, QStringLiteral("rendering a report needs a QApplication (the plots are widgets drawn offscreen)"));
+    if (const Status writable = checkReportWritable(outPath); !writable)
+        return writable.error();
 
     QElapsedTimer timer;
     timer.start();
