@@ -63,8 +63,10 @@ void writeValue(std::uint8_t type, double value, std::uint8_t *out)
 
 } // namespace
 
-OnboardLogging::OnboardLogging()
+OnboardLogging::OnboardLogging(vehicle::FirmwareVersion version)
 {
+    // log.h types: 1 u8, 2 u16 (supervisor.c logs info as LOG_UINT16 in current firmware).
+    const std::uint8_t supervisorType = vehicle::traitsOf(version).supervisorInfo16Bit ? 2 : 1;
     m_variables = {
         {"pm", "vbat", 7, Source::Vbat},
         {"pm", "state", 4, Source::PowerState},
@@ -77,7 +79,7 @@ OnboardLogging::OnboardLogging()
         {"motor", "m2", 2, Source::Motor2},
         {"motor", "m3", 2, Source::Motor3},
         {"motor", "m4", 2, Source::Motor4},
-        {"supervisor", "info", 1, Source::Supervisor},
+        {"supervisor", "info", supervisorType, Source::Supervisor},
     };
     uLong crc = crc32(0L, Z_NULL, 0);
     for (const Variable &v : m_variables) {

@@ -2,6 +2,7 @@
 
 #include "radio/CrtpMessages.h"
 #include "sim/DownlinkQueue.h"
+#include "vehicle/FirmwareVersion.h"
 
 #include <array>
 #include <optional>
@@ -19,11 +20,12 @@ struct OnboardTelemetry
     float roll = 0.0f, pitch = 0.0f, yaw = 0.0f; ///< stabilizer.* [deg], legacy frame
     float thrust = 0.0f;         ///< stabilizer.thrust, command units
     std::array<std::uint16_t, 4> motors{}; ///< motor.m1..m4
-    std::uint8_t supervisorState = 0; ///< supervisor.info (this model's SupervisorState)
+    std::uint16_t supervisorState = 0; ///< supervisor.info (this model's SupervisorState)
 };
 
 /// The log subsystem (log.c): a TOC of variables, V2 block creation with the firmware's limits
-/// (26 value bytes per block, 16 blocks, 128 operations), periodic data packets.
+/// (26 value bytes per block, 16 blocks, 128 operations), periodic data packets. The TOC types
+/// supervisor.info as the firmware version does (FirmwareTraits::supervisorInfo16Bit: u16, or u8).
 class OnboardLogging
 {
 public:
@@ -31,7 +33,7 @@ public:
     static constexpr std::size_t kMaxOperations = 128;
     static constexpr std::size_t kMaxBlockBytes = 26;
 
-    OnboardLogging();
+    explicit OnboardLogging(vehicle::FirmwareVersion version = vehicle::kDefaultFirmwareVersion);
 
     /// Handles a log-port request; returns the reply the firmware queues.
     std::optional<crtp::DownlinkMessage> handle(const crtp::UplinkMessage &request, double t);

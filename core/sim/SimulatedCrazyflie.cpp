@@ -35,7 +35,7 @@ SimulatedCrazyflie::SimulatedCrazyflie(const DroneSetup &setup, const OnboardSen
     std::uint64_t seed)
     : m_setup(setup), m_sensors(sensors), m_thrustMap(setup.vehicle, setup.firmware.version),
       m_dynamics(setup.vehicle, m_thrustMap), m_firmware(setup.vehicle, setup.firmware),
-      m_battery(setup.vehicle, setup.initialCharge), m_random(seed), m_gyroNoise(0.0, sensors.gyroNoise)
+      m_battery(setup.vehicle, setup.initialCharge), m_logging(setup.firmware.version), m_random(seed), m_gyroNoise(0.0, sensors.gyroNoise)
 {
     m_lowVoltageParameter = m_parameters.idOf("pm", "lowVoltage");
     m_state.body.position = setup.initialPosition;
@@ -181,7 +181,7 @@ void SimulatedCrazyflie::refreshTelemetry()
     m_telemetry.yaw = static_cast<float>(estimate.yawDeg);
     m_telemetry.thrust = static_cast<float>(m_firmware.lastControl().thrust);
     m_telemetry.motors = m_firmware.motorCommands();
-    m_telemetry.supervisorState = static_cast<std::uint8_t>(m_firmware.commander().state());
+    m_telemetry.supervisorState = static_cast<std::uint16_t>(m_firmware.commander().state());
 }
 
 } // namespace swarm::sim

@@ -18,11 +18,11 @@ struct VersionEntry
 // Thrust full scales: motors.c in tags 2021.06/2023.02 (60 g total), platform_defaults_cf2.h
 // THRUST_MAX 0.1125 N (2025.09-2025.12) and 0.12 N (2026.04+).
 constexpr std::array<VersionEntry, 5> kVersions{{
-    {FirmwareVersion::Fw2017, "2017", {ThrustMeaning::RawDuty, 0.0, false, true, false, false}},
-    {FirmwareVersion::Fw2021_06, "2021.06", {ThrustMeaning::TotalSixtyGrams, 0.0, false, true, false, false}},
-    {FirmwareVersion::Fw2023_06, "2023.06", {ThrustMeaning::TotalSixtyGrams, 0.0, true, false, true, false}},
-    {FirmwareVersion::Fw2025_09, "2025.09", {ThrustMeaning::PerMotorNewtons, 0.1125, true, false, true, false}},
-    {FirmwareVersion::Fw2026_04, "2026.04", {ThrustMeaning::PerMotorNewtons, 0.12, true, false, true, true}},
+    {FirmwareVersion::Fw2017, "2017", {ThrustMeaning::RawDuty, 0.0, false, true, false, false, false}},
+    {FirmwareVersion::Fw2021_06, "2021.06", {ThrustMeaning::TotalSixtyGrams, 0.0, false, true, false, false, false}},
+    {FirmwareVersion::Fw2023_06, "2023.06", {ThrustMeaning::TotalSixtyGrams, 0.0, true, false, true, false, true}},
+    {FirmwareVersion::Fw2025_09, "2025.09", {ThrustMeaning::PerMotorNewtons, 0.1125, true, false, true, false, true}},
+    {FirmwareVersion::Fw2026_04, "2026.04", {ThrustMeaning::PerMotorNewtons, 0.12, true, false, true, true, true}},
 }};
 
 const VersionEntry &entryOf(FirmwareVersion version)

@@ -39,6 +39,10 @@ struct FirmwareTraits
     /// The supervisor port 9 (emergency stop, arming) exists from CRTP protocol 12, firmware
     /// 2026.04; older firmware only knows the localization-port emergency stop.
     bool hasSupervisorPort = true;
+    /// supervisor.info is the 16-bit bitfield of supervisor.c (log type u16), as in current
+    /// firmware. The releases before the supervisor (2023.06 here) are modelled logging it as u8,
+    /// the older width the ground station must still decode.
+    bool supervisorInfo16Bit = true;
 };
 
 FirmwareTraits traitsOf(FirmwareVersion version);

@@ -262,7 +262,7 @@ private slots:
         QVERIFY(!fw.driveTo(client, State::Streaming));
         QCOMPARE(name(client.state()), name(State::Streaming));
         QCOMPARE(client.tocSize(), std::uint16_t(fw.logging.variableCount()));
-        QCOMPARE(client.block().layout(), QStringLiteral("pm.vbat float, supervisor.info u8, pm.state i8"));
+        QCOMPARE(client.block().layout(), QStringLiteral("pm.vbat float, supervisor.info u16, pm.state i8"));
         QVERIFY(!client.telemetry().valid);
 
         sim::OnboardTelemetry onboard;
@@ -402,7 +402,7 @@ private slots:
                                                        << "drone 0, log data" << "log data for unknown block 7";
         QTest::newRow("log data of the wrong length")
             << State::Streaming << false << reply(DownlinkMessage{shortData}) << State::Streaming << "drone 0, log data"
-            << "has 2 value bytes: expected 6 (pm.vbat float, supervisor.info u8, pm.state i8)";
+            << "has 2 value bytes: expected 7 (pm.vbat float, supervisor.info u16, pm.state i8)";
         QTest::newRow("log data without a timestamp") << State::Streaming << false << hex("5E0100") << State::Streaming
                                                       << "drone 0, log data" << "timestampMs";
         QTest::newRow("log packet on channel 3") << State::Streaming << false << hex("5F00") << State::Streaming
