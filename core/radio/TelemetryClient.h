@@ -31,7 +31,14 @@ struct TelemetrySettings
 /// length, error code in a control reply) fails it too. A stray log packet (LogData of an unknown
 /// block or of the wrong length, a reply nothing asked for) is counted and kept in lastError().
 ///
-/// Once streaming, neither call allocates. Not thread-safe: one caller (the engine thread).
+/// Each LogData value is checked before it is used (TelemetryBlock::decode): a NaN, infinite or
+/// implausible pm.vbat, a supervisor.info that is no 16-bit integer, a pm.state outside its enum
+/// leave their field "unknown", set its *Rejected flag and say why in telemetry().problem, and
+/// count in telemetry().rejectedSamples (Telemetry documents what the engine does with them).
+/// Such a sample is no stray packet: it does not touch lastError() or ignoredReplies().
+///
+/// Once streaming, neither call allocates, except to word the reason of a rejected value. Not
+/// thread-safe: one caller (the engine thread).
 class TelemetryClient
 {
 public:

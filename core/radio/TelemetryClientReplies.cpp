@@ -177,7 +177,7 @@ void TelemetryClient::handleLogData(const crtp::Packet &packet, double t)
     if (m_state == State::StartingBlock)
         advanceTo(State::Streaming);
 
-    m_block.decode({data.values.data(), data.size}, m_telemetry);
+    m_block.decode(data.blockId, {data.values.data(), data.size}, m_telemetry);
     m_telemetry.onboardTimeMs = data.timestampMs;
     m_telemetry.lastUpdate = t;
     ++m_telemetry.updates;

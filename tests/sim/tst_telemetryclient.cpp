@@ -12,6 +12,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <limits>
 
 // ---------------------------------------------------------------- allocation counter
 // The client must not allocate once streaming (design: no allocation on the engine's hot path).
@@ -67,6 +68,7 @@ using namespace swarm;
 using State = radio::TelemetryClient::State;
 
 Q_DECLARE_METATYPE(State)
+Q_DECLARE_METATYPE(swarm::vehicle::FirmwareVersion)
 
 
 namespace {
@@ -151,8 +153,8 @@ struct DirectFirmware
 struct Reported
 {
     float voltage = 0.0f;
-    std::uint8_t before = 0; ///< supervisor state before the step (packets up to its time)
-    std::uint8_t after = 0;  ///< after the step and the packets of the next millisecond
+    std::uint16_t before = 0; ///< supervisor state before the step (packets up to its time)
+    std::uint16_t after = 0;  ///< after the step and the packets of the next millisecond
     bool set = false;
 };
 
@@ -187,7 +189,7 @@ struct Station
                     h.resize(key + 64);
                 const sim::SimulatedCrazyflie &cf = world().drone(i);
                 h[key].voltage = static_cast<float>(cf.firmware().filteredBatteryVoltage());
-                h[key].after = static_cast<std::uint8_t>(cf.firmware().commander().state());
+                h[key].after = static_cast<std::uint16_t>(cf.firmware().commander().state());
                 h[key + 2].before = h[key].after;
                 h[key].set = true;
             }
@@ -255,19 +257,38 @@ class TestTelemetryClient : public QObject
 private slots:
     // ------------------------------------------------------------ directly against the firmware
 
+    void decodesTheFirmwareBlock_data()
+    {
+        QTest::addColumn<vehicle::FirmwareVersion>("firmware");
+        QTest::addColumn<QString>("layout");
+        QTest::addColumn<int>("supervisor"); // decoded from an onboard 0x0A12
+        QTest::addColumn<int>("supervisorBits");
+        // Current firmware logs supervisor.info as u16 (supervisor.c): bits 9 and 11 arrive. The
+        // older width is u8: only the low byte is on the wire, and the client says so.
+        QTest::newRow("2026.04: supervisor.info u16")
+            << vehicle::FirmwareVersion::Fw2026_04 << "pm.vbat float, supervisor.info u16, pm.state i8" << 0x0A12 << 16;
+        QTest::newRow("2017: supervisor.info u8")
+            << vehicle::FirmwareVersion::Fw2017 << "pm.vbat float, supervisor.info u8, pm.state i8" << 0x12 << 8;
+    }
+
     void decodesTheFirmwareBlock()
     {
+        QFETCH(vehicle::FirmwareVersion, firmware);
+        QFETCH(QString, layout);
+        QFETCH(int, supervisor);
+        QFETCH(int, supervisorBits);
+
         radio::TelemetryClient client(0);
-        DirectFirmware fw;
+        DirectFirmware fw{sim::OnboardLogging(firmware)};
         QVERIFY(!fw.driveTo(client, State::Streaming));
         QCOMPARE(name(client.state()), name(State::Streaming));
         QCOMPARE(client.tocSize(), std::uint16_t(fw.logging.variableCount()));
-        QCOMPARE(client.block().layout(), QStringLiteral("pm.vbat float, supervisor.info u16, pm.state i8"));
+        QCOMPARE(client.block().layout(), layout);
         QVERIFY(!client.telemetry().valid);
 
         sim::OnboardTelemetry onboard;
         onboard.batteryVoltage = 3.8125f;
-        onboard.supervisorState = 2;
+        onboard.supervisorState = 0x0A12;
         onboard.powerState = 3;
         sim::DownlinkQueue queue;
         fw.logging.emitDue(fw.t, onboard, queue);
@@ -277,11 +298,81 @@ private slots:
         const radio::Telemetry &telemetry = client.telemetry();
         QVERIFY(telemetry.valid);
         QCOMPARE(telemetry.batteryVoltage, 3.8125f);
-        QCOMPARE(telemetry.supervisorState, std::uint8_t{2});
+        QCOMPARE(int(telemetry.supervisorState), supervisor);
+        QCOMPARE(int(telemetry.supervisorBits), supervisorBits);
         QCOMPARE(telemetry.powerState, std::int8_t{3});
         QCOMPARE(telemetry.lastUpdate, fw.t);
         QCOMPARE(telemetry.updates, std::uint64_t{1});
+        QCOMPARE(telemetry.rejectedSamples, std::uint64_t{0});
+        QVERIFY(telemetry.problem.isEmpty());
         QVERIFY(client.lastError().what.isEmpty());
+    }
+
+    /// A bad value the firmware logs reaches the engine as "unknown" with its reason, sample by
+    /// sample; it is no stray packet (lastError and ignoredReplies stay clean) and the stream goes on.
+    void rejectsBadValues_data()
+    {
+        QTest::addColumn<float>("voltage");
+        QTest::addColumn<int>("powerState");
+        QTest::addColumn<QString>("problem");
+        QTest::newRow("NaN pm.vbat") << std::numeric_limits<float>::quiet_NaN() << 0
+                                     << "pm.vbat: float NaN in LogData of block 1 is not a voltage in 0..6 V";
+        QTest::newRow("+inf pm.vbat") << std::numeric_limits<float>::infinity() << 0
+                                      << "pm.vbat: float inf in LogData of block 1 is not a voltage in 0..6 V";
+        QTest::newRow("negative pm.vbat") << -3.5f << 0 << "pm.vbat: float -3.5 in LogData of block 1 is not a voltage in 0..6 V";
+        QTest::newRow("100 V pm.vbat") << 100.0f << 0 << "pm.vbat: float 100 in LogData of block 1 is not a voltage in 0..6 V";
+        QTest::newRow("pm.state 9") << 3.9f << 9 << "pm.state: i8 9 in LogData of block 1 is not a power state (0..4, pm.h)";
+    }
+
+    void rejectsBadValues()
+    {
+        QFETCH(float, voltage);
+        QFETCH(int, powerState);
+        QFETCH(QString, problem);
+
+        radio::TelemetryClient client(0);
+        DirectFirmware fw;
+        QVERIFY(!fw.driveTo(client, State::Streaming));
+        const std::uint64_t ignored = client.ignoredReplies();
+        sim::OnboardTelemetry onboard;
+        onboard.batteryVoltage = voltage;
+        onboard.supervisorState = 0x0110;
+        onboard.powerState = static_cast<std::int8_t>(powerState);
+        sim::DownlinkQueue queue;
+        fw.logging.emitDue(fw.t, onboard, queue);
+        client.handleReply(queue.popForAck(), fw.t);
+
+        const radio::Telemetry &telemetry = client.telemetry();
+        const bool badVoltage = !(voltage >= 0.0f && voltage <= 6.0f);
+        QVERIFY(telemetry.valid);
+        QCOMPARE(telemetry.updates, std::uint64_t{1});
+        QCOMPARE(telemetry.problem, problem);
+        QCOMPARE(telemetry.rejectedSamples, std::uint64_t{1});
+        QCOMPARE(telemetry.batteryVoltageRejected, badVoltage);
+        QCOMPARE(telemetry.batteryVoltageKnown(), !badVoltage);
+        if (badVoltage)
+            QVERIFY(std::isnan(telemetry.batteryVoltage));
+        else
+            QCOMPARE(telemetry.batteryVoltage, voltage);
+        QCOMPARE(telemetry.powerStateRejected, powerState != 0);
+        QCOMPARE(int(telemetry.powerState), powerState != 0 ? -1 : 0);
+        QVERIFY(!telemetry.supervisorRejected);
+        QCOMPARE(telemetry.supervisorState, std::uint16_t{0x0110});
+        QCOMPARE(name(client.state()), name(State::Streaming));
+        QVERIFY2(client.lastError().what.isEmpty(), qPrintable(client.lastError().toString()));
+        QCOMPARE(client.ignoredReplies(), ignored);
+
+        // The next good sample is used again; the count stays.
+        onboard.batteryVoltage = 3.9f;
+        onboard.powerState = 0;
+        fw.t += 0.1;
+        fw.logging.emitDue(fw.t, onboard, queue);
+        client.handleReply(queue.popForAck(), fw.t);
+        QCOMPARE(telemetry.updates, std::uint64_t{2});
+        QCOMPARE(telemetry.batteryVoltage, 3.9f);
+        QVERIFY(telemetry.problem.isEmpty());
+        QVERIFY(!telemetry.batteryVoltageRejected && !telemetry.powerStateRejected);
+        QCOMPARE(telemetry.rejectedSamples, std::uint64_t{1});
     }
 
     void recoversFromLostReplies_data()
@@ -523,7 +614,7 @@ private slots:
                     qPrintable(QStringLiteral("drone %1 at %2 ms: state %3 decoded, %4/%5 onboard").arg(i)
                                    .arg(sample.onboardTimeMs).arg(sample.supervisorState).arg(reported.before).arg(reported.after)));
                 QCOMPARE(sample.powerState, std::int8_t{0});
-                sawFlying = sawFlying || sample.supervisorState == std::uint8_t(vehicle::SupervisorState::Flying);
+                sawFlying = sawFlying || sample.supervisorState == std::uint16_t(vehicle::SupervisorState::Flying);
             }
             station.send(t, allStreaming);
         }
