@@ -173,6 +173,29 @@ void checkSafety(Checker &c, const engine::SafetySettings &s)
     c.range(QStringLiteral("safety.minDistance"), s.minDistance, 0.0, 5.0, QStringLiteral("m"));
 }
 
+/// A drone that starts outside the geofence is landed (or stopped, beyond the hard margin) by the
+/// safety supervisor on its first tracked tick, so it never flies and the mission "completes"
+/// without it; refuse such a mission at load instead. Only while the geofence rule is on: with it
+/// off the box means nothing.
+void checkStartsInsideGeofence(Checker &c, const Mission &m)
+{
+    const engine::SafetySettings &s = m.safety;
+    if (!s.geofenceEnabled)
+        return;
+    const auto metres = [](const Eigen::Vector3d &v) {
+        return QStringLiteral("[%1, %2, %3]").arg(v.x()).arg(v.y()).arg(v.z());
+    };
+    for (std::size_t i = 0; i < m.drones.size() && !c.failed(); ++i) {
+        const DroneEntry &d = m.drones[i];
+        if (s.geofence.contains(d.initialPosition))
+            continue;
+        c.fail(elementPath(QStringLiteral("swarm.drones"), static_cast<qsizetype>(i)) + QStringLiteral(".initialPosition"),
+            QStringLiteral("drone '%1' starts at %2 m, outside safety.geofence (min %3, max %4 m); expected a start "
+                           "inside the fence, or the safety supervisor stops it on the ground")
+                .arg(d.name, metres(d.initialPosition), metres(s.geofence.min()), metres(s.geofence.max())));
+    }
+}
+
 void checkTrajectory(Checker &c, const formation::Trajectory &t, const QString &path)
 {
     switch (t.kind) {
@@ -308,6 +331,8 @@ Status MissionValidator::validate(const Mission &mission, const QString &source)
         checkFormation(c, mission.formation, static_cast<int>(mission.drones.size()), QStringLiteral("formation"));
     checkController(c, mission.controller);
     checkSafety(c, mission.safety);
+    if (!c.failed())
+        checkStartsInsideGeofence(c, mission);
     if (!c.failed())
         checkPhases(c, mission);
     checkSimulation(c, mission.simulation);

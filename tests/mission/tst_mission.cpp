@@ -55,6 +55,8 @@ private slots:
     void rejectsMistakes();
     void rejectsNonFiniteValuesBuiltInCode_data();
     void rejectsNonFiniteValuesBuiltInCode();
+    void acceptsStartsTheFenceAllows_data();
+    void acceptsStartsTheFenceAllows();
     void examplesLoad_data();
     void examplesLoad();
     void roundTrips_data();
@@ -138,6 +140,15 @@ void TstMission::rejectsMistakes_data()
     QTest::newRow("geofence min above max") << edited("\"phases\": [", R"("safety": {"geofence": {"min": [0, 0, 0], "max": [1, -1, 2]}}, "phases": [)") << QStringLiteral("safety.geofence");
     QTest::newRow("out of range: low battery voltage") << edited("\"phases\": [", R"("safety": {"lowBatteryVoltage": 12}, "phases": [)") << QStringLiteral("safety.lowBatteryVoltage");
     QTest::newRow("out of range: zero mocap timeout") << edited("\"phases\": [", R"("safety": {"mocapTimeout": 0}, "phases": [)") << QStringLiteral("safety.mocapTimeout");
+    QTest::newRow("start outside the default geofence: names drone and fence")
+        << edited("[0.75, 0.0, 0.0]", "[3.5, 0.0, 0.0]")
+        << QStringLiteral("swarm.drones[3].initialPosition: drone 'cf4' starts at [3.5, 0, 0] m, outside safety.geofence (min [-3, -3, -0.1], max [3, 3, 2.5] m)");
+    QTest::newRow("start outside the mission's geofence")
+        << edited("\"phases\": [", R"("safety": {"geofence": {"min": [-0.5, -1, -0.1], "max": [1, 1, 2]}}, "phases": [)")
+        << QStringLiteral("swarm.drones[0].initialPosition: drone 'cf1' starts at [-0.75, 0, 0] m, outside safety.geofence (min [-0.5, -1, -0.1], max [1, 1, 2] m)");
+    QTest::newRow("start below the geofence floor")
+        << edited("\"phases\": [", R"("safety": {"geofence": {"min": [-3, -3, 0.05], "max": [3, 3, 2]}}, "phases": [)")
+        << QStringLiteral("swarm.drones[0].initialPosition: drone 'cf1'");
     QTest::newRow("bad fault target: unknown drone") << edited("\"phases\": [", R"("faults": [{"kind": "mocap_loss", "drone": "cf9", "start": 1, "end": 2}], "phases": [)") << QStringLiteral("faults[0].drone");
     QTest::newRow("bad fault target: unused dongle") << edited("\"phases\": [", R"("faults": [{"kind": "radio_blackout", "dongle": 3, "start": 1, "end": 2}], "phases": [)") << QStringLiteral("faults[0].dongle");
     QTest::newRow("bad fault motor") << edited("\"phases\": [", R"("faults": [{"kind": "motor_failure", "drone": "cf1", "motor": 5, "start": 1, "value": 0.5}], "phases": [)") << QStringLiteral("faults[0].motor");
@@ -198,6 +209,22 @@ void TstMission::rejectsNonFiniteValuesBuiltInCode()
     const swarm::Status status = m.validate(QStringLiteral("edited"));
     QVERIFY2(!status.ok(), "accepted");
     QVERIFY2(status.error().toString().startsWith(QStringLiteral("edited: ") + where), qPrintable(status.error().toString()));
+}
+
+void TstMission::acceptsStartsTheFenceAllows_data()
+{
+    QTest::addColumn<QByteArray>("json");
+    QTest::newRow("start on the fence's face (the box is closed)")
+        << edited("[0.75, 0.0, 0.0]", "[3.0, 0.0, 0.0]");
+    QTest::newRow("start outside, geofence rule off")
+        << edited("\"phases\": [", R"("safety": {"rules": {"geofence": false}, "geofence": {"min": [-0.5, -1, -0.1], "max": [1, 1, 2]}}, "phases": [)");
+}
+
+void TstMission::acceptsStartsTheFenceAllows()
+{
+    QFETCH(QByteArray, json);
+    const auto mission = Mission::fromJson(json, QStringLiteral("default.json"));
+    QVERIFY2(mission.ok(), mission.ok() ? "" : qPrintable(mission.error().toString()));
 }
 
 void TstMission::examplesLoad_data()

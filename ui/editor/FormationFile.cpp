@@ -25,7 +25,9 @@ mission::Mission wrapperMission(const QStringList &names)
         drone.name = names[i];
         drone.uri.address.back() = static_cast<std::uint8_t>(i + 1);
         drone.rigidBodyId = static_cast<int>(i + 1);
-        drone.initialPosition = Eigen::Vector3d(0.5 * static_cast<double>(i), 0.0, 0.0);
+        // An 8 x 8 grid 0.5 m apart around the origin: up to the 64 drones a mission allows, all
+        // inside the default geofence (the mission check refuses starts outside it).
+        drone.initialPosition = Eigen::Vector3d(0.5 * static_cast<double>(i % 8) - 1.75, 0.5 * static_cast<double>(i / 8) - 1.75, 0.0);
         m.drones.push_back(drone);
     }
     return m;
