@@ -181,6 +181,14 @@ Result<qint64> RunReader::sampleCount(qint64 runId)
 
 Result<std::vector<TimingRecord>> RunReader::timing(qint64 runId)
 {
+    std::vector<TimingRecord> out;
+    if (Status read = forEachTiming(runId, [&out](const TimingRecord &r) { out.push_back(r); }); !read)
+        return read.error();
+    return out;
+}
+
+Status RunReader::forEachTiming(qint64 runId, const std::function<void(const TimingRecord &)> &visit)
+{
     const QString what = QStringLiteral("reading the timing of run %1").arg(runId);
     auto query = m_db.prepare("SELECT tick, t, loop_period_s, controller_s, latency_s, residual, status FROM timing "
                               "WHERE run_id = ?1 ORDER BY t, tick",
@@ -189,10 +197,9 @@ Result<std::vector<TimingRecord>> RunReader::timing(qint64 runId)
         return query.error();
     SqliteStatement &st = query.value();
     st.bind(1, static_cast<std::int64_t>(runId));
-    std::vector<TimingRecord> out;
+    TimingRecord r;
     int rc = SQLITE_ROW;
     while ((rc = st.step()) == SQLITE_ROW) {
-        TimingRecord r;
         r.tick = st.columnInt(0);
         r.t = st.columnDouble(1);
         r.loopPeriodS = st.columnDouble(2);
@@ -200,11 +207,11 @@ Result<std::vector<TimingRecord>> RunReader::timing(qint64 runId)
         r.latencyS = st.columnDouble(4);
         r.residual = st.columnDouble(5);
         r.status = st.columnText(6);
-        out.push_back(std::move(r));
+        visit(r);
     }
     if (rc != SQLITE_DONE)
         return m_db.lastError(what);
-    return out;
+    return Done{};
 }
 
 Result<std::vector<EventRecord>> RunReader::events(qint64 runId)

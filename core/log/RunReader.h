@@ -4,6 +4,7 @@
 #include "log/SqliteConnection.h"
 #include "util/Result.h"
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -39,6 +40,8 @@ public:
     Result<std::vector<SampleRecord>> samples(qint64 runId, std::optional<int> drone = std::nullopt);
     Result<qint64> sampleCount(qint64 runId);
     Result<std::vector<TimingRecord>> timing(qint64 runId);
+    /// The same rows one at a time, none kept: a day at 100 Hz is 8.6 million of them.
+    Status forEachTiming(qint64 runId, const std::function<void(const TimingRecord &)> &visit);
     Result<std::vector<EventRecord>> events(qint64 runId);
     Result<std::vector<StoredPacket>> radioPackets(qint64 runId);
     /// Ordered by t, then drone; a NULL battery reads as NaN, a NULL supervisor state as -1.

@@ -128,6 +128,7 @@ SessionResult HardwareSession::finish()
     SessionResult r;
     r.runId = m_record.runId();
     r.completed = m_script.finished() && !m_script.failed();
+    r.endedEarly = m_script.endedEarly();
     r.failure = m_script.failure();
     r.simulatedSeconds = m_runner->time();
     // No ground truth: a drone is down when its state says so and, if the mocap ever tracked it,

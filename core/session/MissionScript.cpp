@@ -144,6 +144,7 @@ void MissionScript::update(double t, engine::SwarmEngine &engine)
     if (m_phase >= 0 && m_mission.phases[static_cast<std::size_t>(m_phase)].kind != Kind::TakeOff && !anyAirborne(engine)
         && engine.allDown()) {
         engine.recordEvent(t, -1, QStringLiteral("mission.ended_early"), QStringLiteral("no drone is flying any more"));
+        m_endedEarly = true;
         m_phase = phases;
     }
 }

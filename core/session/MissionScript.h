@@ -23,6 +23,9 @@ public:
     bool finished() const { return m_finished; }
     bool failed() const { return !m_failure.isEmpty(); }
     const QString &failure() const { return m_failure; }
+    /// Every drone came down (safety rules: low battery, geofence, ...) before the last phase, so
+    /// the script stopped early without failing: finished() and !failed(), yet not flown as planned.
+    bool endedEarly() const { return m_endedEarly; }
     /// Index of the current phase (-1: connecting; phases().size(): done).
     int phaseIndex() const { return m_phase; }
     /// Planned length of the mission [s], waiting phases counted at their duration.
@@ -45,6 +48,7 @@ private:
     double m_phaseStart = 0.0;
     double m_readySince = -1.0; ///< s when every drone was ready (connect phase)
     bool m_finished = false;
+    bool m_endedEarly = false;
     QString m_failure;
 };
 

@@ -13,6 +13,7 @@ QJsonObject SessionResult::toJson() const
         {QStringLiteral("run_id"), runId},
         {QStringLiteral("completed"), completed},
         {QStringLiteral("all_landed"), allLanded},
+        {QStringLiteral("ended_early"), endedEarly},
         {QStringLiteral("failure"), failure.isEmpty() ? QJsonValue() : QJsonValue(failure)},
         {QStringLiteral("simulated_s"), simulatedSeconds},
         {QStringLiteral("wall_s"), wallSeconds},

@@ -106,6 +106,7 @@ SessionResult SimulatedSession::finish()
     r.runId = m_record.runId();
     r.completed = m_script.finished() && !m_script.failed();
     r.failure = m_script.failure();
+    r.endedEarly = m_script.endedEarly();
     r.simulatedSeconds = m_runner->time();
     r.allLanded = true;
     for (std::size_t i = 0; i < m_engine->droneCount(); ++i) {

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include <sys/resource.h>
@@ -17,33 +18,95 @@ namespace swarm::bench {
 
 namespace {
 
-/// The default mission with a figure-eight phase of `seconds`, flown at the same speed: the
-/// shorter phase flies the same share of the loops.
+/// A mission phase lasts at most an hour (MissionValidator's kMaxDuration).
+constexpr double kMaxPhaseSeconds = 3600.0;
+/// A 29 g Crazyflie hovers 7.0 min on its 250 mAh cell (docs/simulation.md, tst_vehicleparameters).
+constexpr double kHoverEnduranceSeconds = 420.0;
+
+/// The default mission with a figure-eight of `seconds` in total, flown at the same speed: the
+/// shorter phase flies the same share of the loops. Longer than an hour it is split into
+/// one-hour phases of whole loops (each ends where the next starts) and a remainder. The drones'
+/// batteries are sized so the planned flight uses at most half the charge: a real 250 mAh cell
+/// would trip the low-battery rule after about 6 minutes and end a soak early.
 Result<mission::Mission> missionFor(const EngineBenchmarkOptions &options)
 {
     mission::Mission m = mission::Mission::builtInDefault();
-    if (!options.trajectorySeconds)
-        return m;
-    for (mission::Phase &p : m.phases) {
-        if (p.kind != mission::Phase::Kind::Trajectory)
-            continue;
-        p.trajectory.loops *= *options.trajectorySeconds / p.duration;
-        p.duration = *options.trajectorySeconds;
+    if (options.trajectorySeconds) {
+        const auto trajectory = std::find_if(m.phases.begin(), m.phases.end(),
+            [](const mission::Phase &p) { return p.kind == mission::Phase::Kind::Trajectory; });
+        if (trajectory == m.phases.end())
+            return makeError(m.name, QStringLiteral("the default mission has no trajectory phase to size"));
+        const mission::Phase prototype = *trajectory;
+        const double loopsPerSecond = prototype.trajectory.loops / prototype.duration;
+        std::vector<mission::Phase> legs;
+        for (double left = *options.trajectorySeconds; left > 0.0;) {
+            mission::Phase leg = prototype;
+            leg.duration = std::min(left, kMaxPhaseSeconds);
+            leg.trajectory.loops = leg.duration * loopsPerSecond;
+            legs.push_back(leg);
+            left -= leg.duration;
+        }
+        const auto at = m.phases.erase(trajectory);
+        m.phases.insert(at, legs.begin(), legs.end());
+        m.name += QStringLiteral("-bench");
     }
-    m.name += QStringLiteral("-bench");
+    double planned = 0.0;
+    for (const mission::Phase &p : m.phases)
+        planned += p.duration;
+    const double capacityScale = std::max(1.0, 2.0 * planned / kHoverEnduranceSeconds);
+    for (mission::DroneEntry &d : m.drones)
+        d.vehicleParameters.batteryCapacity *= capacityScale;
     if (Status valid = m.validate(m.name); !valid)
         return valid.error();
     return m;
 }
 
-/// Nearest rank: the value at rank ceil(q N), 1-based, of ascending `sorted`.
-double nearestRank(const std::vector<double> &sorted, double q)
+/// Nearest-rank quantiles in bounded memory: 1 us bins up to 100 ms and an overflow bin, so a
+/// day-long run (8.6 million ticks) costs the same 800 kB as a minute. The maximum is exact.
+class BinnedQuantiles
 {
-    if (sorted.empty())
-        return 0.0;
-    const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(sorted.size())));
-    return sorted[std::clamp<std::size_t>(rank, 1, sorted.size()) - 1];
-}
+public:
+    void add(double seconds)
+    {
+        const double bin = std::floor(std::max(0.0, seconds) / kBinSeconds);
+        ++m_counts[bin < static_cast<double>(kBins) ? static_cast<std::size_t>(bin) : kBins];
+        ++m_total;
+        m_max = std::max(m_max, seconds);
+    }
+    std::uint64_t count() const { return m_total; }
+    double max() const { return m_max; }
+    /// Number of values above `seconds` (to the bin: values in its bin count as not above).
+    std::uint64_t countAbove(double seconds) const
+    {
+        const auto first = std::min(kBins, static_cast<std::size_t>(std::floor(seconds / kBinSeconds)) + 1);
+        std::uint64_t above = 0;
+        for (std::size_t i = first; i <= kBins; ++i)
+            above += m_counts[i];
+        return above;
+    }
+    /// The value at rank ceil(q N), 1-based, to the upper edge of its bin (the exact maximum if
+    /// it is in the overflow bin or the last value).
+    double nearestRank(double q) const
+    {
+        if (m_total == 0)
+            return 0.0;
+        const auto rank = std::clamp<std::uint64_t>(static_cast<std::uint64_t>(std::ceil(q * static_cast<double>(m_total))), 1, m_total);
+        std::uint64_t seen = 0;
+        for (std::size_t i = 0; i < kBins; ++i) {
+            seen += m_counts[i];
+            if (seen >= rank)
+                return std::min(m_max, static_cast<double>(i + 1) * kBinSeconds);
+        }
+        return m_max;
+    }
+
+private:
+    static constexpr double kBinSeconds = 1e-6;
+    static constexpr std::size_t kBins = 100000; // 100 ms
+    std::vector<std::uint64_t> m_counts = std::vector<std::uint64_t>(kBins + 1, 0);
+    std::uint64_t m_total = 0;
+    double m_max = 0.0;
+};
 
 /// Load average over the last minute, so a figure can be read against the machine's load.
 double loadAverage()
@@ -66,43 +129,54 @@ double processCpuSeconds()
     return seconds(usage.ru_utime) + seconds(usage.ru_stime);
 }
 
-/// The real-time figures from the run's timing table (tick 0 has no period and is skipped).
+/// The real-time figures from the run's timing table (tick 0 has no period and is skipped),
+/// streamed through bounded histograms.
 Result<QJsonObject> loopFigures(const QString &db, qint64 runId, double period)
 {
     auto reader = log::RunReader::open(db);
     if (!reader)
         return reader.error();
-    auto timing = reader.value().timing(runId);
-    if (!timing)
-        return timing.error();
-    std::vector<double> deviation, controller;
-    qint64 overruns = 0;
-    const auto ticks = static_cast<double>(timing.value().size());
-    for (const log::TimingRecord &r : timing.value()) {
+    BinnedQuantiles deviation, controller;
+    qint64 ticks = 0, overruns = 0;
+    const Status read = reader.value().forEachTiming(runId, [&](const log::TimingRecord &r) {
+        ++ticks;
         if (r.tick == 0 || !(r.loopPeriodS > 0.0))
-            continue;
-        deviation.push_back(std::abs(r.loopPeriodS - period));
+            return;
+        deviation.add(std::abs(r.loopPeriodS - period));
         if (r.loopPeriodS > 2.0 * period)
             ++overruns;
         if (r.status != QLatin1String("idle"))
-            controller.push_back(r.controllerS);
-    }
-    if (deviation.empty())
+            controller.add(r.controllerS);
+    });
+    if (!read)
+        return read.error();
+    if (deviation.count() == 0)
         return makeError(db, QStringLiteral("run %1 has no loop periods in its timing table").arg(runId));
-    std::sort(deviation.begin(), deviation.end());
-    std::sort(controller.begin(), controller.end());
-    const qint64 overHalfMs = deviation.end() - std::upper_bound(deviation.begin(), deviation.end(), 0.0005);
     return QJsonObject{
-        {QStringLiteral("ticks"), ticks},
-        {QStringLiteral("periods"), static_cast<double>(deviation.size())},
-        {QStringLiteral("period_deviation_median_ms"), nearestRank(deviation, 0.5) * 1e3},
-        {QStringLiteral("period_deviation_p99_ms"), nearestRank(deviation, 0.99) * 1e3},
-        {QStringLiteral("period_deviation_max_ms"), deviation.back() * 1e3},
-        {QStringLiteral("periods_over_0_5_ms"), overHalfMs},
+        {QStringLiteral("ticks"), static_cast<double>(ticks)},
+        {QStringLiteral("periods"), static_cast<double>(deviation.count())},
+        {QStringLiteral("period_deviation_median_ms"), deviation.nearestRank(0.5) * 1e3},
+        {QStringLiteral("period_deviation_p99_ms"), deviation.nearestRank(0.99) * 1e3},
+        {QStringLiteral("period_deviation_max_ms"), deviation.max() * 1e3},
+        {QStringLiteral("periods_over_0_5_ms"), static_cast<double>(deviation.countAbove(0.0005))},
         {QStringLiteral("overruns"), overruns},
-        {QStringLiteral("controller_median_ms"), nearestRank(controller, 0.5) * 1e3},
-        {QStringLiteral("controller_p99_ms"), nearestRank(controller, 0.99) * 1e3},
+        {QStringLiteral("controller_median_ms"), controller.nearestRank(0.5) * 1e3},
+        {QStringLiteral("controller_p99_ms"), controller.nearestRank(0.99) * 1e3},
     };
+}
+
+/// Safety events of the run ("safety.*": low battery, geofence, ...): a benchmark flight that
+/// needed one did not fly as planned. Events are per state change, not per tick: few.
+Result<int> safetyEvents(const QString &db, qint64 runId)
+{
+    auto reader = log::RunReader::open(db);
+    if (!reader)
+        return reader.error();
+    auto events = reader.value().events(runId);
+    if (!events)
+        return events.error();
+    return static_cast<int>(std::count_if(events.value().begin(), events.value().end(),
+        [](const log::EventRecord &e) { return e.kind.startsWith(QLatin1String("safety.")); }));
 }
 
 } // namespace
@@ -134,13 +208,26 @@ Result<QJsonObject> runEngineBenchmark(const EngineBenchmarkOptions &options)
     const double cpu = processCpuSeconds() - cpuBefore;
     session.reset(); // the store's last batch is in the file
 
+    Result<int> safety = safetyEvents(db, r.runId);
+    if (!safety)
+        return safety.error();
+    double planned = 0.0;
+    for (const mission::Phase &p : mission.value().phases)
+        planned += p.duration;
+    // The script "completes" when the safety rules land everything early (it did not fail);
+    // for a benchmark that is a flight cut short, so it is not completed here.
+    const bool completed = r.completed && !r.endedEarly && safety.value() == 0;
     QJsonObject result{
         {QStringLiteral("benchmark"), QStringLiteral("engine")},
         {QStringLiteral("mode"), options.realTime ? QStringLiteral("realtime") : QStringLiteral("virtual")},
         {QStringLiteral("mission"), mission.value().name},
         {QStringLiteral("drones"), static_cast<int>(mission.value().drones.size())},
-        {QStringLiteral("completed"), r.completed},
+        {QStringLiteral("completed"), completed},
+        {QStringLiteral("ended_early"), r.endedEarly},
+        {QStringLiteral("safety_events"), safety.value()},
         {QStringLiteral("all_landed"), r.allLanded},
+        {QStringLiteral("planned_seconds"), planned},
+        {QStringLiteral("battery_capacity_ah"), mission.value().drones.front().vehicleParameters.batteryCapacity},
         {QStringLiteral("simulated_seconds"), r.simulatedSeconds},
         {QStringLiteral("wall_seconds"), r.wallSeconds},
         {QStringLiteral("realtime_factor"), r.wallSeconds > 0.0 ? r.simulatedSeconds / r.wallSeconds : 0.0},
@@ -152,8 +239,11 @@ Result<QJsonObject> runEngineBenchmark(const EngineBenchmarkOptions &options)
         {QStringLiteral("loadavg_1min_before"), loadBefore},
         {QStringLiteral("loadavg_1min_after"), loadAverage()},
     };
-    if (!r.completed)
-        result[QStringLiteral("failure")] = r.failure;
+    if (!completed) {
+        result[QStringLiteral("failure")] = !r.failure.isEmpty() ? r.failure
+            : r.endedEarly ? QStringLiteral("every drone came down before the last phase (safety rules)")
+                           : QStringLiteral("%1 safety event(s) during the flight").arg(safety.value());
+    }
     Result<QJsonObject> loop = loopFigures(db, r.runId, period);
     if (!loop)
         return loop.error();

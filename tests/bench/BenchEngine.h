@@ -13,9 +13,10 @@ namespace swarm::bench {
 struct EngineBenchmarkOptions
 {
     bool realTime = false;
-    /// Duration of the figure-eight phase [s]; none keeps the default mission's (30 s). The
+    /// Duration of the figure-eight [s]; none keeps the default mission's (30 s). The
     /// figure-eight is cut to the same share of its loops, so the formation flies at the
-    /// default mission's speed.
+    /// default mission's speed; beyond an hour (a mission phase's limit) it is flown as one-hour
+    /// legs of whole loops and a remainder. The drones' batteries are sized for the flight.
     std::optional<double> trajectorySeconds;
     std::uint64_t seed = 1;
 };
@@ -30,6 +31,10 @@ struct EngineBenchmarkOptions
  *  - Real time (the engine thread paced by the steady clock): the loop period's deviation from
  *    the control period, |period - 0.01 s|, read back from the run's timing table: median, p99
  *    and max in ms, and the overruns (periods longer than two control periods).
+ *  - completed: the script ran to its end with no safety event and without the safety rules
+ *    bringing the swarm down early (SessionResult::endedEarly); ended_early and safety_events say
+ *    which. Memory stays bounded however long the flight: the timing table is streamed into
+ *    fixed histograms (1 us bins) rather than read whole.
  * Errors come from the session (mission, store) or from reading the run back.
  */
 Result<QJsonObject> runEngineBenchmark(const EngineBenchmarkOptions &options);

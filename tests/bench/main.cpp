@@ -20,6 +20,8 @@
 
 namespace {
 
+constexpr double kMaxEngineSeconds = 86400.0; ///< s, 24 h: `engine --seconds`
+
 int fail(const QString &reason)
 {
     QTextStream(stderr) << "swarmstation-bench: " << reason << '\n';
@@ -143,8 +145,8 @@ int runEngine(const QStringList &arguments)
     parser.addHelpOption();
     const QCommandLineOption realTime(QStringLiteral("realtime"), QStringLiteral("Pace the engine thread with the wall clock."));
     const QCommandLineOption seconds(QStringLiteral("seconds"),
-        QStringLiteral("Figure-eight phase duration in seconds, (0, 600] (default: 20 with --realtime, else the mission's 30); "
-                       "the rest of the mission adds about 28 s."),
+        QStringLiteral("Figure-eight duration in seconds, (0, 86400] (default: 20 with --realtime, else the mission's 30); "
+                       "the rest of the mission adds about 28 s. Over an hour it is flown as one-hour legs."),
         QStringLiteral("S"));
     const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Random seed."), QStringLiteral("N"), QStringLiteral("1"));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print one JSON object."));
@@ -156,8 +158,11 @@ int runEngine(const QStringList &arguments)
     bool ok = false;
     if (parser.isSet(seconds)) {
         const double s = parser.value(seconds).toDouble(&ok);
-        if (!ok || !(s > 0.0) || s > 600.0)
-            return fail(QStringLiteral("--seconds: expected a number in (0, 600], got \"%1\"").arg(parser.value(seconds)));
+        // A day is the longest soak worth running; the run store grows by roughly 0.3 GB per
+        // simulated hour (docs/benchmarks.md), which bounds it more than the bench does.
+        if (!ok || !(s > 0.0) || s > kMaxEngineSeconds)
+            return fail(QStringLiteral("--seconds: expected a number of seconds in (0, %1] (24 h), got \"%2\"")
+                            .arg(kMaxEngineSeconds).arg(parser.value(seconds)));
         o.trajectorySeconds = s;
     } else if (o.realTime) {
         o.trajectorySeconds = 20.0;
