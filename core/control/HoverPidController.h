@@ -15,7 +15,10 @@ public:
         Eigen::Vector3d kp = Eigen::Vector3d(6.0, 6.0, 8.0);   ///< 1/s^2
         Eigen::Vector3d kd = Eigen::Vector3d(4.0, 4.0, 5.0);   ///< 1/s
         Eigen::Vector3d ki = Eigen::Vector3d(1.0, 1.0, 3.0);   ///< 1/s^3
-        double integralLimit = 0.3;   ///< m s, per axis
+        /// m s, per axis: ki_z x 0.6 = 1.8 m/s^2. A 2017 (raw duty) Crazyflie on a fresh cell makes
+        /// ~1 m/s^2 more than the ground's thrust map says (docs/controller.md, "Offset-free
+        /// tracking"); 0.3 (0.9 m/s^2) left it 10 cm high.
+        double integralLimit = 0.6;
         double integralRadius = 0.2;  ///< m: integrate only this close to the target (no windup at take-off)
     };
 

@@ -37,7 +37,7 @@ FormationLoop::FormationLoop(std::vector<int> rigidBodyIds, const vehicle::Vehic
     : m_tracker(std::move(rigidBodyIds)), m_thrustMap(vehicle, firmware), m_problem(std::move(problem)),
       m_formation(std::move(formation)), m_swarm(m_tracker.droneCount()), m_references(m_tracker.droneCount()),
       m_fallback(m_tracker.droneCount(), control::HoverPidController(vehicle.mass)),
-      m_bias(m_tracker.droneCount(), ForceBiasEstimator(vehicle.mass, settings.biasGain, 1.0, settings.biasRadius)), m_last(m_tracker.droneCount()),
+      m_bias(m_tracker.droneCount(), ForceBiasEstimator(vehicle.mass, settings.biasGain, ForceBiasEstimator::kDefaultLimit, settings.biasRadius)), m_last(m_tracker.droneCount()),
       m_state(m_problem.nx()), m_useMpc(settings.useMpc)
 {
 }
@@ -127,7 +127,7 @@ void FormationLoop::compute(double t)
             force = m_fallback[i].update(e.position, e.velocity, m_references[i].position, m_references[i].velocity, dt);
         } else {
             m_fallback[i].reset();
-            force = m_problem.force(u, drone) + m_bias[i].update(m_references[i].position - e.position, dt);
+            force = m_problem.force(u, drone) + m_bias[i].update(m_references[i].position - e.position, m_references[i].velocity - e.velocity, dt);
             yawRate = m_problem.yawRate(u, drone);
         }
         m_last[i] = rpytForForce(force, e.yaw, yawRate, m_problem.settings().maxTilt, m_thrustMap);

@@ -1,13 +1,19 @@
 // The default mission end to end on virtual time: every drone lands, the run is in the store,
-// and its formation metrics meet the MPC issue's closed-loop numbers.
+// and its formation metrics meet the MPC issue's closed-loop numbers. The thesis vehicle set
+// (Crazyflie 2.0, firmware 2017: raw duty, no battery compensation) holds its altitude, judged on
+// the simulator's true state rather than the engine's estimate.
 
 #include "log/FormationMetrics.h"
 #include "log/RunReader.h"
 #include "mission/Mission.h"
 #include "session/SimulatedSession.h"
 
+#include <QDir>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <algorithm>
+#include <cmath>
 
 using namespace swarm;
 
@@ -17,6 +23,8 @@ class TestMissionFlight : public QObject
 
 private slots:
     void defaultMissionLandsAndMeetsTheClosedLoopNumbers();
+    void thesisVehicleHoldsItsAltitude_data();
+    void thesisVehicleHoldsItsAltitude();
 
 private:
     QTemporaryDir m_dir;
@@ -53,6 +61,85 @@ void TestMissionFlight::defaultMissionLandsAndMeetsTheClosedLoopNumbers()
     QVERIFY(*e.timeToFormation <= 6.0);       // issue 3: time to formation <= 6 s
     QVERIFY(e.meanDeviation < 0.02);          // mean deviation after formation < 2 cm
     QVERIFY(*m.minInterDroneDistance >= 0.9 * 0.3); // >= 0.9 R_r
+}
+
+void TestMissionFlight::thesisVehicleHoldsItsAltitude_data()
+{
+    // Steady state only: each window starts 10 s into its phase. The hand-off from the hover PID
+    // to the MPC restarts the MPC's force bias, which needs about 8 s to rebuild (docs/controller.md).
+    QTest::addColumn<bool>("formation");
+    QTest::addColumn<double>("from");
+    QTest::addColumn<double>("to");
+    QTest::newRow("hover (hover PID)") << false << 10.0 << 15.0;
+    QTest::newRow("diamond (MPC, leader-referenced)") << true << 10.0 << 15.0;
+}
+
+void TestMissionFlight::thesisVehicleHoldsItsAltitude()
+{
+    QFETCH(bool, formation);
+    QFETCH(double, from);
+    QFETCH(double, to);
+    // The shipped thesis mission (its vehicle preset resolves next to the file), without its
+    // scheduled faults, flying only a long hover or a long formation hold at 1.2 m.
+    const QString path = QDir(QStringLiteral(SWARM_TEST_RESOURCE_DIR)).filePath(QStringLiteral("missions/thesis-two-dongles-faults.json"));
+    auto loaded = mission::Mission::fromJsonFile(path);
+    QVERIFY2(loaded, qPrintable(loaded ? QString() : loaded.error().toString()));
+    mission::Mission m = loaded.value();
+    QCOMPARE(m.drones.front().vehicleParameters.name, QStringLiteral("crazyflie-2.0-thesis"));
+    QVERIFY(m.drones.front().firmware == vehicle::FirmwareVersion::Fw2017);
+    m.faults.clear();
+    const double height = 1.2;
+    QCOMPARE(m.formation.shape.altitude, height);
+    mission::Phase takeOff = m.phases.front(), land = m.phases.back();
+    QCOMPARE(takeOff.height, height);
+    mission::Phase hold;
+    hold.kind = formation ? mission::Phase::Kind::GoToFormation : mission::Phase::Kind::Hold;
+    hold.duration = to + 1.0;
+    m.phases = {takeOff, hold, land};
+    QVERIFY2(m.validate(m.name), "the edited mission is invalid");
+
+    session::SessionOptions options; // nothing recorded: the true state is read live
+    auto created = session::SimulatedSession::create(m, options);
+    QVERIFY2(created, qPrintable(created ? QString() : created.error().toString()));
+    session::SimulatedSession &session = *created.value();
+
+    // The phase starts when the engine says so; the progress callback runs on the ticking thread
+    // about every 0.1 s, where the world may be read.
+    double holdStart = -1.0, worst = 0.0, sum = 0.0;
+    int samples = 0;
+    const std::size_t drones = m.drones.size();
+    const engine::FlightState holding = formation ? engine::FlightState::InFormation : engine::FlightState::Hovering;
+    double planned = 0.0;
+    for (const mission::Phase &p : m.phases)
+        planned += p.duration;
+    const session::SessionResult result = session.run([&](double fraction) {
+        const double t = fraction * (planned + 2.0); // SimulatedSession::afterTick's fraction, undone
+        bool all = true;
+        for (std::size_t i = 0; i < drones; ++i)
+            all = all && session.engine().state(i) == holding;
+        if (!all) {
+            holdStart = -1.0;
+            return;
+        }
+        if (holdStart < 0.0)
+            holdStart = t;
+        const double elapsed = t - holdStart;
+        if (elapsed < from || elapsed > to)
+            return;
+        for (std::size_t i = 0; i < drones; ++i) {
+            const double error = session.world().drone(i).state().body.position.z() - height;
+            worst = std::max(worst, std::abs(error));
+            sum += error;
+            ++samples;
+        }
+    });
+    QVERIFY2(result.completed, qPrintable(result.failure));
+    QVERIFY(result.allLanded);
+    QVERIFY2(samples >= static_cast<int>(drones) * 40, qPrintable(QStringLiteral("%1 samples in the window").arg(samples)));
+    qInfo("true altitude error %.1f s to %.1f s into the phase: mean %+.1f mm, worst %.1f mm",
+        from, to, sum / samples * 1e3, worst * 1e3);
+    // Issue 10 item 7: the thesis set flew 0.2-0.35 m high; it must hold 1.2 m within 2 cm.
+    QVERIFY2(worst < 0.02, qPrintable(QStringLiteral("worst true altitude error %1 m").arg(worst)));
 }
 
 QTEST_GUILESS_MAIN(TestMissionFlight)
