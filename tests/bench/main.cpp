@@ -158,7 +158,7 @@ int runEngine(const QStringList &arguments)
     bool ok = false;
     if (parser.isSet(seconds)) {
         const double s = parser.value(seconds).toDouble(&ok);
-        // A day is the longest soak worth running; the run store grows by roughly 0.3 GB per
+        // A day is the longest soak worth running; the run store grows by about 0.4 GB per
         // simulated hour (docs/benchmarks.md), which bounds it more than the bench does.
         if (!ok || !(s > 0.0) || s > kMaxEngineSeconds)
             return fail(QStringLiteral("--seconds: expected a number of seconds in (0, %1] (24 h), got \"%2\"")
