@@ -128,6 +128,7 @@ SessionResult HardwareSession::finish()
     SessionResult r;
     r.runId = m_record.runId();
     r.completed = m_script.finished() && !m_script.failed();
+    r.endedEarly = m_script.endedEarly();
     r.failure = m_script.failure();
     r.simulatedSeconds = m_runner->time();
     m_record.conclude(*m_engine, r.simulatedSeconds, m_abortReason, m_playScript, r);

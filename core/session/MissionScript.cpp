@@ -151,6 +151,7 @@ void MissionScript::update(double t, engine::SwarmEngine &engine)
         m_failure = QStringLiteral("ended early at %1 s, in phase %2 (%3) of %4: no drone is flying any more")
                         .arg(t, 0, 'f', 1).arg(m_phase).arg(phase).arg(phases);
         engine.recordEvent(t, -1, QStringLiteral("mission.ended_early"), m_failure);
+        m_endedEarly = true;
         m_phase = phases;
     }
 }

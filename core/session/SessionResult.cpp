@@ -15,6 +15,7 @@ QJsonObject SessionResult::toJson() const
         {QStringLiteral("abort_reason"), finished ? QJsonValue() : QJsonValue(abortReason)},
         {QStringLiteral("completed"), completed},
         {QStringLiteral("flew"), flew},
+        {QStringLiteral("ended_early"), endedEarly},
         {QStringLiteral("failure"), failure.isEmpty() ? QJsonValue() : QJsonValue(failure)},
         {QStringLiteral("simulated_s"), simulatedSeconds},
         {QStringLiteral("wall_s"), wallSeconds},

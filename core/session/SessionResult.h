@@ -21,6 +21,9 @@ struct SessionResult
     bool flew = false;             ///< some drone took off
     bool finished = false;         ///< the run is stored finished: completed and every drone landed
     QString abortReason;           ///< why it is stored aborted (the run's last event), if it is
+    /// The safety rules brought every drone down before the last phase (MissionScript::endedEarly);
+    /// the script has failed then, with the reason in `failure`.
+    bool endedEarly = false;
     QString failure;               ///< why the script failed, if it did
     double simulatedSeconds = 0.0; ///< run-clock seconds at the last tick (real seconds on hardware)
     double wallSeconds = 0.0;
