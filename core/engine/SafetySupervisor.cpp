@@ -127,17 +127,16 @@ void SafetySupervisor::checkDrone(double t, int index, const DroneSafetyInput &d
             latch.geofence = latch.hard = false;
         }
     }
-    if (s.lowBatteryEnabled && !std::isnan(d.batteryVoltage)) {
-        if (d.batteryVoltage >= s.lowBatteryVoltage) {
+    if (s.lowBatteryEnabled && (d.batteryUnreadable || !std::isnan(d.batteryVoltage))) {
+        if (!d.batteryUnreadable && d.batteryVoltage >= s.lowBatteryVoltage) {
             latch.lowSince = -1.0;
         } else if (latch.lowSince < 0.0) {
             latch.lowSince = t;
         } else if (t - latch.lowSince >= s.lowBatteryHoldTime && !latch.battery && d.state != FlightState::Landing) {
+            const QString voltage = d.batteryUnreadable ? QStringLiteral("battery voltage unreadable, taken as below %1 V").arg(s.lowBatteryVoltage)
+                                                        : QStringLiteral("battery %1 V below %2 V").arg(d.batteryVoltage, 0, 'f', 2).arg(s.lowBatteryVoltage);
             out.push_back({SafetyRule::LowBattery, SafetyResponse::Land, index,
-                QStringLiteral("battery %1 V below %2 V for %3 s; landing, the formation re-assigns its slots")
-                    .arg(d.batteryVoltage, 0, 'f', 2)
-                    .arg(s.lowBatteryVoltage)
-                    .arg(s.lowBatteryHoldTime)});
+                QStringLiteral("%1 for %2 s; landing, the formation re-assigns its slots").arg(voltage).arg(s.lowBatteryHoldTime)});
             latch.battery = true;
         }
     }

@@ -26,6 +26,9 @@ struct DroneSafetyInput
     double mocapAge = 0.0;       ///< s since the last tracked pose
     double ackAge = 0.0;         ///< s since the last ack from the drone
     double batteryVoltage = 0.0; ///< V; NaN when not known
+    /// The drone reports a voltage, but not one that can be believed (NaN, out of range): the
+    /// low-battery rule takes it as low rather than switching itself off.
+    bool batteryUnreadable = false;
 };
 
 /// One firing of a rule: what to do, to whom, and why (the event message).

@@ -89,6 +89,7 @@ void SwarmEngine::tick(double t)
     const double controlDt = std::clamp(dt, 0.25 * m_settings.controlPeriod, 4.0 * m_settings.controlPeriod);
     computeSetpoints(t, controlDt);
     learnHoverThrust(controlDt);
+    compensateBattery();
     if (m_emergencyRequested.exchange(false, std::memory_order_acq_rel)) {
         for (std::size_t i = 0; i < m_drones.size(); ++i)
             emergencyStop(i, t, QStringLiteral("emergency stop requested"));
@@ -125,8 +126,14 @@ void SwarmEngine::pollRadio(double t)
         const radio::Telemetry &onboard = d.telemetryClient.telemetry();
         if (onboard.valid) {
             d.telemetry.batteryVoltage = onboard.batteryVoltage;
-            d.telemetry.supervisorState = onboard.supervisorState;
+            d.telemetry.supervisorState = onboard.supervisorBits != 0 ? int{onboard.supervisorState} : -1;
         }
+        if (onboard.rejectedSamples > d.rejectedTelemetry) {
+            // A value the firmware sent that cannot be used (radio::TelemetryBlock checks type,
+            // range and finiteness); the rule it feeds falls back safe.
+            raise(t, static_cast<int>(i), QStringLiteral("telemetry.rejected"), onboard.problem);
+        }
+        d.rejectedTelemetry = onboard.rejectedSamples; // a new connect counts from 0 again
         d.telemetry.linkQuality = m_radio.statistics(static_cast<int>(i)).linkQuality();
         if (d.state != FlightState::Idle && t - d.lastTelemetryRecord >= m_settings.telemetryPeriod - 1e-9) {
             d.lastTelemetryRecord = t;

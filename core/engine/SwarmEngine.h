@@ -84,6 +84,8 @@ private:
         DroneTelemetry telemetry;
         double lastAck = 0.0;
         double lastTelemetryRecord = -1.0;
+        std::uint16_t intendedThrust = 0; ///< of this tick's setpoint, before battery compensation
+        std::uint64_t rejectedTelemetry = 0; ///< telemetry samples with a rejected value, seen so far
         double disarmUntil = -1.0; ///< s: stream zero thrust until then after touchdown
         double takeOffHeight = 1.0;
         double takeOffFromZ = 0.0; ///< m, its height when the take-off began
@@ -129,6 +131,9 @@ private:
     /// Recovered drones that have hovered long enough rejoin the formation or land.
     void finishRecoveries(double t);
     void learnHoverThrust(double dt);
+    /// Firmware without onboard battery compensation: each thrust command scaled for the
+    /// drone's measured pm.vbat (vehicle::ThrustMap::commandAtSupply).
+    void compensateBattery();
     double hoverForce(std::size_t drone) const;
     void advanceStates(double t);
     void computeSetpoints(double t, double dt);

@@ -6,6 +6,7 @@
 
 #include "vehicle/StandardGravity.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -57,6 +58,17 @@ void SwarmEngine::learnHoverThrust(double dt)
     }
 }
 
+void SwarmEngine::compensateBattery()
+{
+    for (std::size_t i = 0; i < m_drones.size(); ++i) {
+        Drone &d = m_drones[i];
+        crtp::RpytSetpoint &s = m_samples[i].setpoint;
+        d.intendedThrust = s.thrust;
+        const double command = d.thrustMap.commandAtSupply(s.thrust, d.telemetry.batteryVoltage);
+        s.thrust = static_cast<std::uint16_t>(std::clamp(std::lround(command), 0L, 65535L));
+    }
+}
+
 void SwarmEngine::applySafety(double t)
 {
     for (std::size_t i = 0; i < m_drones.size(); ++i) {
@@ -67,7 +79,9 @@ void SwarmEngine::applySafety(double t)
         in.velocity = m_tracker.estimate(i).velocity;
         in.mocapAge = m_tracker.age(i, t);
         in.ackAge = t - d.lastAck;
-        in.batteryVoltage = d.telemetryClient.telemetry().valid ? d.telemetry.batteryVoltage : std::numeric_limits<double>::quiet_NaN();
+        const radio::Telemetry &onboard = d.telemetryClient.telemetry();
+        in.batteryVoltage = onboard.valid ? d.telemetry.batteryVoltage : std::numeric_limits<double>::quiet_NaN();
+        in.batteryUnreadable = onboard.valid && !onboard.batteryVoltageKnown();
     }
     m_actions.clear();
     m_supervisor.evaluate(t, m_safetyInputs, m_formation.flying() ? m_formation.consecutiveRejections() : 0, m_actions);
@@ -247,7 +261,9 @@ void SwarmEngine::checkFailures(double t)
         in.tilt = e.tilt;
         in.referenceHeight = m_samples[i].referencePosition.z();
         in.takeOffHeight = d.takeOffFromZ;
-        in.commandedForce = verticalForce(m_samples[i].setpoint, d.thrustMap);
+        crtp::RpytSetpoint intended = m_samples[i].setpoint;
+        intended.thrust = d.intendedThrust;
+        in.commandedForce = verticalForce(intended, d.thrustMap);
         in.hoverForce = hoverForce(i);
         const std::optional<FlightFailure> failure = d.failures.check(t, in);
         if (!failure)

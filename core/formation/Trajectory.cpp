@@ -15,10 +15,8 @@ std::pair<double, double> minimumJerk(double u)
     return {u3 * (10.0 - 15.0 * u + 6.0 * u2), u2 * (30.0 - 60.0 * u + 30.0 * u2)};
 }
 
-} // namespace
-
-MissionReference trajectoryReference(const Trajectory &trajectory, const MissionReference &origin,
-    double duration, double elapsed)
+/// The trajectory itself, without the lead-in of the closed curves.
+MissionReference curveReference(const Trajectory &trajectory, const MissionReference &origin, double duration, double elapsed)
 {
     const double tau = std::clamp(elapsed, 0.0, duration);
     const bool moving = elapsed < duration && duration > 0.0;
@@ -49,6 +47,31 @@ MissionReference trajectoryReference(const Trajectory &trajectory, const Mission
             r.velocity.head<2>() = Eigen::Vector2d(hx * w * std::cos(a), 2.0 * hy * w * std::cos(2.0 * a));
         break;
     }
+    }
+    return r;
+}
+
+} // namespace
+
+MissionReference trajectoryReference(const Trajectory &trajectory, const MissionReference &origin,
+    double duration, double elapsed)
+{
+    MissionReference r = curveReference(trajectory, origin, duration, elapsed);
+    const double tau = std::clamp(elapsed, 0.0, duration);
+    const bool moving = elapsed < duration && duration > 0.0;
+    if (trajectory.kind != TrajectoryKind::Line) {
+        // The closed curves start where they start (a circle at centre + (radius, 0)), which is
+        // seldom where the formation is: the gap to the origin fades out over the first
+        // kCurveLeadIn seconds on a minimum-jerk profile, so the reference never steps.
+        constexpr double kCurveLeadIn = 2.0; // s
+        const double leadIn = std::min(kCurveLeadIn, 0.25 * duration);
+        const Eigen::Vector2d gap = origin.position.head<2>() - curveReference(trajectory, origin, duration, 0.0).position.head<2>();
+        if (leadIn > 0.0 && tau < leadIn && gap.squaredNorm() > 0.0) {
+            const auto [s, ds] = minimumJerk(tau / leadIn);
+            r.position.head<2>() += (1.0 - s) * gap;
+            if (moving)
+                r.velocity.head<2>() -= ds / leadIn * gap;
+        }
     }
     return r;
 }

@@ -88,6 +88,13 @@ double ThrustMap::commandForThrust(double thrustPerMotor) const
     return std::clamp(command, 0.0, kFullScale);
 }
 
+double ThrustMap::commandAtSupply(double command, double supplyVoltage) const
+{
+    if (m_traits.thrustMeaning != ThrustMeaning::RawDuty || !std::isfinite(supplyVoltage) || supplyVoltage <= 0.0 || command <= 0.0)
+        return command;
+    return dutyForThrust(thrustForCommand(command), supplyVoltage) * kFullScale;
+}
+
 double ThrustMap::dutyForCommand(std::uint16_t command, double filteredBatteryVoltage) const
 {
     double duty = 0.0;

@@ -36,6 +36,12 @@ public:
     /// Inverse: the motor command that asks for a per-motor thrust, clamped to 0..65535. The
     /// ground side uses it to turn the controller's collective thrust into the RPYT thrust field.
     double commandForThrust(double thrustPerMotor) const;
+    /// What the ground side must send for the thrust that `command` asks for at the map voltage
+    /// when the motors run at `supplyVoltage` [V]: firmware that passes the command to the motors
+    /// as a raw duty (before battery compensation, 2017 firmware) makes more thrust on a fuller
+    /// cell, so the command is scaled back; other firmware compensates on board and gets
+    /// `command` unchanged, as does an unknown (non-finite) voltage.
+    double commandAtSupply(double command, double supplyVoltage) const;
     /// The firmware output stage: battery compensation of a motor command into a duty, given the
     /// firmware's filtered battery voltage, quantised to the 8-bit timer (motors.h
     /// MOTORS_PWM_BITS 8).

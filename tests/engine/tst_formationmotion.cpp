@@ -80,12 +80,22 @@ void TestFormationMotion::primitivesStartAndEndWhereDocumented()
     QCOMPARE(quarter.position.x(), 0.5 + 1.0); // w/2 at a quarter loop
     QCOMPARE(quarter.position.z(), 1.0);
 
+    // A circle starts where the formation is (no step in the reference) and is on its curve once
+    // the 2 s lead-in is over.
     Trajectory circle;
     circle.kind = TrajectoryKind::Circle;
     circle.centre = Eigen::Vector2d(0.0, 0.0);
     circle.radius = 0.8;
-    for (double t = 0.0; t <= 10.0; t += 0.5)
+    QVERIFY((formation::trajectoryReference(circle, kOrigin, 10.0, 0.0).position - kOrigin.position).norm() < 1e-12);
+    for (double t = 2.0; t <= 10.0; t += 0.5)
         QVERIFY(std::abs(formation::trajectoryReference(circle, kOrigin, 10.0, t).position.head<2>().norm() - 0.8) < 1e-12);
+    double largestStep = 0.0; // 10 ms apart, as the engine samples it
+    for (double t = 0.0; t < 10.0; t += 0.01) {
+        const auto a = formation::trajectoryReference(circle, kOrigin, 10.0, t).position;
+        const auto b = formation::trajectoryReference(circle, kOrigin, 10.0, t + 0.01).position;
+        largestStep = std::max(largestStep, (b - a).norm());
+    }
+    QVERIFY2(largestStep < 0.01, qPrintable(QString::number(largestStep))); // under 1 m/s
 }
 
 void TestFormationMotion::waypointsChainAndHold()

@@ -20,6 +20,7 @@ private slots:
     void firesOncePerIncidentAndReArms();
     void lowBatteryNeedsTheHoldTime();
     void groundedDronesAreNotJudged();
+    void unreadableBatteryIsTakenAsLow();
 };
 
 namespace {
@@ -127,6 +128,27 @@ void TestSafetySupervisor::lowBatteryNeedsTheHoldTime()
     d[0].batteryVoltage = std::numeric_limits<double>::quiet_NaN(); // unknown: no judgement
     supervisor.evaluate(20.0, d, 0, actions);
     QCOMPARE(actions.size(), std::size_t{1});
+}
+
+void TestSafetySupervisor::unreadableBatteryIsTakenAsLow()
+{
+    // A NaN pm.vbat (radio::TelemetryBlock rejects it) must not switch the rule off: the drone
+    // lands after the same hold time as a low battery, and the event says why.
+    SafetySettings s;
+    SafetySupervisor supervisor(s, 2);
+    std::vector<DroneSafetyInput> d = hovering(2);
+    d[1].batteryVoltage = std::numeric_limits<double>::quiet_NaN();
+    d[1].batteryUnreadable = true;
+    std::vector<SafetyAction> actions;
+    supervisor.evaluate(10.0, d, 0, actions);
+    supervisor.evaluate(10.0 + s.lowBatteryHoldTime - 0.01, d, 0, actions);
+    QVERIFY(actions.empty());
+    supervisor.evaluate(10.0 + s.lowBatteryHoldTime + 0.01, d, 0, actions);
+    QCOMPARE(actions.size(), std::size_t{1});
+    QCOMPARE(actions[0].rule, SafetyRule::LowBattery);
+    QCOMPARE(actions[0].response, SafetyResponse::Land);
+    QCOMPARE(actions[0].drone, 1);
+    QVERIFY2(actions[0].reason.contains(QStringLiteral("unreadable")), qPrintable(actions[0].reason));
 }
 
 void TestSafetySupervisor::groundedDronesAreNotJudged()

@@ -42,7 +42,7 @@ namespace {
 
 // The mission's timeline (connect and the pre-flight rest take about 1.3 s): hovering from about
 // 3.5 s, the formation formed by about 10 s.
-constexpr double kHoverFault = 5.0;     // s
+constexpr double kHoverFault = 6.3;     // s
 constexpr double kFormationFault = 12.0; // s
 constexpr int kTarget = 1;              // cf2, alone on dongle 1
 constexpr double kHeightTolerance = 0.02; // m: noise and one tick of reaction while blind
@@ -127,7 +127,6 @@ public:
             if (m_heightAtLoss < 0.0)
                 m_heightAtLoss = z;
             m_highestBlind = std::max(m_highestBlind, z);
-            if (qEnvironmentVariableIsSet("TRACE")) qInfo("t %.2f z %.3f vz %.3f", timing.t, z, m_world.drone(m_blindDrone).state().body.velocity.z());
         }
     }
 

@@ -104,6 +104,28 @@ private slots:
         QCOMPARE(raw.dutyForCommand(32768, 4.1), raw.dutyForCommand(32768, 3.5));
     }
 
+    void groundCompensatesRawFirmwareForTheBattery()
+    {
+        // Raw-duty firmware: the command sent at a supply voltage makes, on the physical motor,
+        // the thrust the plain command asks for at the map voltage (judged by the physical map,
+        // rotorThrust of steadyRotorSpeed, not by the inverse under test).
+        const VehicleParameters p;
+        const ThrustMap raw(p, FirmwareVersion::Fw2017);
+        for (double volts : {3.5, 3.8, 4.1}) {
+            const double command = 36000.0;
+            const double asked = raw.thrustForCommand(command);
+            const double sent = raw.commandAtSupply(command, volts);
+            const double made = raw.rotorThrust(raw.steadyRotorSpeed(sent / 65535.0, volts));
+            QVERIFY2(std::abs(made - asked) < 1e-9, qPrintable(QStringLiteral("%1 V: %2 N for %3 N").arg(volts).arg(made).arg(asked)));
+        }
+        QVERIFY(raw.commandAtSupply(36000.0, 4.1) < 36000.0); // a fuller cell needs less
+        QCOMPARE(raw.commandAtSupply(36000.0, std::nan("")), 36000.0); // unknown voltage: as is
+        QCOMPARE(raw.commandAtSupply(0.0, 4.1), 0.0);
+        // Firmware that compensates on board gets the command unchanged.
+        const ThrustMap compensated(p, kDefaultFirmwareVersion);
+        QCOMPARE(compensated.commandAtSupply(36000.0, 4.1), 36000.0);
+    }
+
     void firmwareVersionsParse()
     {
         QVERIFY(parseFirmwareVersion(QStringLiteral("2025.09"), QStringLiteral("x")).value() == FirmwareVersion::Fw2025_09);
