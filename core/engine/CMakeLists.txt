@@ -13,10 +13,11 @@ add_library(swarm_engine STATIC
     SafetySettings.h SafetySupervisor.h SafetySupervisor.cpp
     DronePilot.h DronePilot.cpp
     HoverThrustLearner.h HoverThrustLearner.cpp
+    PreflightSettings.h PreflightCheck.h PreflightCheck.cpp PoseWindow.h
     FlightFailureDetector.h FlightFailureDetector.cpp
     FormationMotion.h FormationMotion.cpp
     FormationManager.h FormationManager.cpp
-    SwarmEngine.h SwarmEngine.cpp SwarmEngineCommands.cpp SwarmEngineSafety.cpp
+    SwarmEngine.h SwarmEngine.cpp SwarmEngineCommands.cpp SwarmEngineSafety.cpp SwarmEnginePreflight.cpp
     EngineRunner.h EngineRunner.cpp
     EngineSnapshot.h EngineSnapshot.cpp)
 add_library(swarm::engine ALIAS swarm_engine)

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "engine/FormationLoop.h"
+#include "engine/PreflightSettings.h"
 #include "engine/SafetySettings.h"
 #include "formation/FormationSpec.h"
 #include "util/Result.h"
@@ -10,6 +11,7 @@
 #include <QString>
 
 #include <vector>
+
 
 namespace swarm::engine {
 
@@ -31,6 +33,7 @@ struct EngineSettings
     formation::FormationSpec formation;    ///< flown by go-to-formation
     FormationLoop::Settings controller;    ///< the formation MPC (or per-drone PID)
     SafetySettings safety;
+    PreflightSettings preflight;           ///< checked before every take-off
     double takeOffSpeed = 0.5;             ///< m/s of the climb ramp
     double landingSpeed = 0.4;             ///< m/s of the descent ramp
     double arrivalTolerance = 0.05;        ///< m: take-off is over within this of the height

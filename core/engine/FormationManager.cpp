@@ -22,6 +22,9 @@ Status FormationManager::assign(std::vector<int> members, std::span<const DroneE
         return Done{};
     }
     const int n = static_cast<int>(members.size());
+    // The shape is the mission's, for its whole swarm: drones that never took off (a failed
+    // pre-flight) or left leave their slots empty, the others fly the rest of it.
+    m_formationSize = std::max({m_formationSize, n, static_cast<int>(m_rigidBodyIds.size())});
     if (!m_loop)
         m_motion.holdAt(formation::MissionReference::hover(m_spec.shape.referencePoint()));
 
@@ -43,7 +46,6 @@ Status FormationManager::assign(std::vector<int> members, std::span<const DroneE
             m_spec.leader = leader;
         }
     }
-    m_formationSize = std::max(m_formationSize, n);
     const formation::MissionReference &point = m_motion.at(t);
     Result<std::vector<Eigen::Vector3d>> offsets = m_spec.shape.slotOffsets(m_formationSize);
     if (!offsets)

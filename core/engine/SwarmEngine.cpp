@@ -48,7 +48,8 @@ SwarmEngine::SwarmEngine(EngineSettings settings, radio::RadioLink &radio, mocap
     : m_settings(std::move(settings)), m_radio(radio), m_mocap(mocap), m_tracker(rigidBodiesOf(m_settings)),
       m_formation(m_settings.controller, m_settings.drones.front().vehicle, m_settings.drones.front().firmware,
           rigidBodiesOf(m_settings)),
-      m_supervisor(m_settings.safety, m_settings.drones.size()), m_samples(m_settings.drones.size()),
+      m_supervisor(m_settings.safety, m_settings.drones.size()), m_preflight(m_settings.preflight, m_settings.safety),
+      m_samples(m_settings.drones.size()),
       m_safetyInputs(m_settings.drones.size())
 {
     m_formation.setSpec(m_settings.formation);
@@ -82,6 +83,7 @@ void SwarmEngine::tick(double t)
     m_lastTick = t;
 
     m_tracker.refresh(m_mocap);
+    watchGround(t);
     pollRadio(t);
     handleCommands(t);
     applySafety(t);
@@ -218,7 +220,7 @@ void SwarmEngine::advanceStates(double t)
         const bool tracked = m_tracker.age(i, t) <= m_settings.safety.mocapTimeout;
         switch (d.state) {
         case FlightState::Connecting:
-            if (d.telemetryClient.isStreaming() && tracked) {
+            if (d.telemetryClient.isStreaming() && tracked && trackedLongEnough(i, t)) {
                 transition(i, FlightState::Ready, t, QStringLiteral("link up, telemetry streaming, tracked by mocap"));
             } else if (d.telemetryClient.isFailed()) {
                 transition(i, FlightState::Idle, t, QStringLiteral("connect failed: %1").arg(d.telemetryClient.lastError().toString()));

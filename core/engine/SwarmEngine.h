@@ -7,6 +7,8 @@
 #include "engine/FlightFailureDetector.h"
 #include "engine/FormationManager.h"
 #include "engine/HoverThrustLearner.h"
+#include "engine/PoseWindow.h"
+#include "engine/PreflightCheck.h"
 #include "engine/SafetySupervisor.h"
 #include "engine/SwarmTracker.h"
 #include "radio/RadioLink.h"
@@ -52,6 +54,8 @@ public:
     const DroneTelemetry &telemetry(std::size_t drone) const { return m_drones.at(drone).telemetry; }
     const TickTiming &timing() const { return m_timing; }
     const FormationManager &formation() const { return m_formation; }
+    /// The pre-flight checklist of a drone on the ground, as it stands at time t.
+    PreflightReport preflight(std::size_t drone, double t) const;
     /// Nothing is airborne and no lost drone is still coming down: every drone landed, was
     /// stopped, crashed or never flew.
     bool allDown() const;
@@ -79,6 +83,7 @@ private:
         DronePilot pilot;
         vehicle::ThrustMap thrustMap; ///< what its firmware makes of a thrust command
         HoverThrustLearner hoverThrust;
+        PoseWindow restPoses; ///< fresh poses while on the ground, for the pre-flight check
         radio::TelemetryClient telemetryClient;
         FlightFailureDetector failures;
         DroneTelemetry telemetry;
@@ -131,6 +136,10 @@ private:
     /// Recovered drones that have hovered long enough rejoin the formation or land.
     void finishRecoveries(double t);
     void learnHoverThrust(double dt);
+    /// Drones on the ground: their fresh poses into the pre-flight window.
+    void watchGround(double t);
+    /// Its poses cover the pre-flight's steady window: connected drones become ready then.
+    bool trackedLongEnough(std::size_t drone, double t) const;
     /// Firmware without onboard battery compensation: each thrust command scaled for the
     /// drone's measured pm.vbat (vehicle::ThrustMap::commandAtSupply).
     void compensateBattery();
@@ -155,6 +164,7 @@ private:
     SwarmTracker m_tracker;
     FormationManager m_formation;
     SafetySupervisor m_supervisor;
+    PreflightCheck m_preflight;
     CommandQueue m_commands;
     std::atomic<bool> m_emergencyRequested{false};
     std::vector<EngineObserver *> m_observers;

@@ -57,17 +57,35 @@ void SwarmEngine::handle(const TakeOffCommand &c, const EngineCommand &command, 
         refuse(t, -1, command, QStringLiteral("height %1 m outside 0.2 m .. %2 m (geofence top - 0.1 m)").arg(c.height).arg(ceiling));
         return;
     }
-    for (std::size_t i : selected(c.drones)) {
-        Drone &d = m_drones[i];
+    // The pre-flight check of every drone asked to fly: those that fail stay on the ground with
+    // the reasons; the others take off if there are enough of them (preflight.minDrones).
+    std::vector<std::size_t> cleared;
+    const std::vector<std::size_t> asked = selected(c.drones);
+    for (std::size_t i : asked) {
+        const Drone &d = m_drones[i];
         if (!isCommandTransition(d.state, FlightState::TakingOff)) {
             refuse(t, static_cast<int>(i), command,
                 QStringLiteral("drone is %1, expected ready or landed").arg(QLatin1String(toString(d.state))));
             continue;
         }
-        if (m_tracker.age(i, t) > m_settings.safety.mocapTimeout) {
-            refuse(t, static_cast<int>(i), command, QStringLiteral("not tracked by mocap"));
+        const PreflightReport report = preflight(i, t);
+        if (!report.passed()) {
+            raise(t, static_cast<int>(i), QStringLiteral("preflight.failed"), report.summary());
+            refuse(t, static_cast<int>(i), command, QStringLiteral("pre-flight failed: %1").arg(report.failures()));
             continue;
         }
+        raise(t, static_cast<int>(i), QStringLiteral("preflight.passed"), report.summary());
+        cleared.push_back(i);
+    }
+    const int needed = std::max(1, m_settings.preflight.minDrones);
+    if (static_cast<int>(cleared.size()) < needed) {
+        if (!cleared.empty())
+            refuse(t, -1, command, QStringLiteral("only %1 of %2 drones passed the pre-flight check, %3 needed (preflight.minDrones)")
+                                       .arg(cleared.size()).arg(asked.size()).arg(needed));
+        return;
+    }
+    for (std::size_t i : cleared) {
+        Drone &d = m_drones[i];
         d.takeOffHeight = c.height;
         d.takeOffFromZ = m_tracker.estimate(i).position.z();
         d.hoverThrust.reset(); // a new flight: another battery, perhaps another payload

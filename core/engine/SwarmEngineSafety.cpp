@@ -22,8 +22,6 @@ constexpr double kFirmwareLevelTimeout = 0.5; ///< s, COMMANDER_WDT_TIMEOUT_STAB
 /// A link that answers again this much before the firmware's cut takes the drone back: the
 /// setpoint that answers it reaches the firmware in time.
 constexpr double kFirmwareStopMargin = 0.1; ///< s
-/// A pose younger than this is a fresh one (mocap runs at 120-240 Hz, the loop at 100 Hz).
-constexpr double kFreshPose = 0.05; ///< s
 /// A recovered drone hovers this long before it rejoins the formation or lands.
 constexpr double kRecoveryHover = 1.0; ///< s
 /// On the floor, as mocap sees it: below this height and nearly still.
@@ -163,7 +161,7 @@ void SwarmEngine::superviseLost(double t)
         if (d.state != FlightState::Lost)
             continue;
         const DroneEstimate &e = m_tracker.estimate(i);
-        const bool fresh = m_tracker.age(i, t) <= kFreshPose;
+        const bool fresh = m_tracker.age(i, t) <= SwarmTracker::kFreshPose;
         if (d.lostCause == LostCause::Mocap) {
             if (d.pilot.motorsOff()) {
                 transition(i, FlightState::Crashed, t,
@@ -248,7 +246,7 @@ void SwarmEngine::checkFailures(double t)
         Drone &d = m_drones[i];
         if (!isAirborne(d.state))
             continue;
-        if (m_tracker.age(i, t) > kFreshPose) {
+        if (m_tracker.age(i, t) > SwarmTracker::kFreshPose) {
             d.failures.reset(); // nothing measured: the mocap rule judges an untracked drone
             continue;
         }

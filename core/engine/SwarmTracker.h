@@ -22,6 +22,9 @@ public:
     const DroneEstimate &estimate(std::size_t drone) const { return m_estimates.at(drone); }
     /// Every drone's estimate, contiguous (drone order).
     std::span<const DroneEstimate> estimates() const { return m_estimates; }
+    /// A pose younger than this is a fresh one: mocap runs at 120-240 Hz, the loop at 100 Hz, so
+    /// a drone in view has one at every tick.
+    static constexpr double kFreshPose = 0.05; ///< s
     /// Seconds since drone's last tracked pose was exposed, at time now (infinite before the first).
     double age(std::size_t drone, double now) const { return m_estimators.at(drone).age(now); }
     bool allValid() const;

@@ -16,6 +16,11 @@ constexpr double kTimeSlack = 1e-9;
 
 bool inFormation(double cell) { return !std::isnan(cell); }
 
+/// A stretch without ticks longer than this ends an episode (the recording was interrupted).
+/// Shorter ones, a real-time loop that dropped ticks under load or records the store dropped, do
+/// not: the formation flew on, and splitting there would restart its time to formation.
+constexpr double kEpisodeGap = 1.0; // s
+
 } // namespace
 
 bool isEpisodeSplit(const EventRecord &event)
@@ -68,7 +73,7 @@ void EpisodeTracker::addTick(const MetricsTick &tick, const DroneSlots &droneSlo
         closeEpisode(droneSlots);
         return;
     }
-    if (!m_t.empty() && (split || tick.t - m_t.back() > 2.0 * m_settings.nominalPeriod + kTimeSlack))
+    if (!m_t.empty() && (split || tick.t - m_t.back() > kEpisodeGap + kTimeSlack))
         closeEpisode(droneSlots);
 
     const std::size_t n = m_t.size();

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "engine/PreflightSettings.h"
 #include "engine/SafetySettings.h"
 #include "formation/FormationSpec.h"
 #include "mission/ControllerSettings.h"
@@ -35,6 +36,7 @@ struct Mission
     formation::FormationSpec formation; ///< the formation of go_to_formation and trajectories
     ControllerSettings controller;
     engine::SafetySettings safety;      ///< the engine's safety rules ("safety")
+    engine::PreflightSettings preflight; ///< checked before every take-off ("preflight")
     std::vector<Phase> phases;
     sim::SimulationSettings simulation;
     std::vector<sim::Fault> faults;     ///< targets are drone indices (dongle index for blackouts)

@@ -460,6 +460,20 @@ engine::SafetySettings readSafety(JsonContext &ctx, const QJsonValue &value, con
     return s;
 }
 
+engine::PreflightSettings readPreflight(JsonContext &ctx, const QJsonValue &value, const QString &path)
+{
+    engine::PreflightSettings s;
+    JsonObjectReader r(ctx, value, path);
+    r.allowOnly({QStringLiteral("minRestVoltage"), QStringLiteral("minAckRate"), QStringLiteral("maxPositionSpread"),
+        QStringLiteral("steadyWindow"), QStringLiteral("minDrones")});
+    s.minRestVoltage = r.number(QStringLiteral("minRestVoltage"), s.minRestVoltage);
+    s.minAckRate = r.number(QStringLiteral("minAckRate"), s.minAckRate);
+    s.maxPositionSpread = r.number(QStringLiteral("maxPositionSpread"), s.maxPositionSpread);
+    s.steadyWindow = r.number(QStringLiteral("steadyWindow"), s.steadyWindow);
+    s.minDrones = static_cast<int>(r.integer(QStringLiteral("minDrones"), s.minDrones, 1, 10000));
+    return s;
+}
+
 sim::SimulationSettings readSimulation(JsonContext &ctx, const QJsonValue &value, const QString &path)
 {
     sim::SimulationSettings s;
@@ -561,7 +575,7 @@ Result<Mission> MissionReader::read(const QByteArray &json, const QString &sourc
     JsonObjectReader r(ctx, root, QString());
     r.allowOnly({QStringLiteral("name"), QStringLiteral("description"), QStringLiteral("swarm"),
         QStringLiteral("formation"), QStringLiteral("controller"), QStringLiteral("phases"),
-        QStringLiteral("safety"), QStringLiteral("simulation"), QStringLiteral("faults")});
+        QStringLiteral("safety"), QStringLiteral("preflight"), QStringLiteral("simulation"), QStringLiteral("faults")});
 
     Mission mission;
     mission.name = r.requiredString(QStringLiteral("name"));
@@ -583,6 +597,7 @@ Result<Mission> MissionReader::read(const QByteArray &json, const QString &sourc
     mission.formation = readFormation(ctx, root.value(QStringLiteral("formation")), QStringLiteral("formation"), names);
     mission.controller = readController(ctx, root.value(QStringLiteral("controller")), QStringLiteral("controller"));
     mission.safety = readSafety(ctx, root.value(QStringLiteral("safety")), QStringLiteral("safety"));
+    mission.preflight = readPreflight(ctx, root.value(QStringLiteral("preflight")), QStringLiteral("preflight"));
 
     const QJsonArray phases = r.array(QStringLiteral("phases"), true);
     for (qsizetype i = 0; i < phases.size() && !ctx.failed(); ++i)

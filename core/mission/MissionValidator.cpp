@@ -332,6 +332,13 @@ Status MissionValidator::validate(const Mission &mission, const QString &source)
         checkFormation(c, mission.formation, static_cast<int>(mission.drones.size()), QStringLiteral("formation"));
     checkController(c, mission.controller);
     checkSafety(c, mission.safety);
+    c.range(QStringLiteral("preflight.minRestVoltage"), mission.preflight.minRestVoltage, 2.5, 4.35, QStringLiteral("V"));
+    c.range(QStringLiteral("preflight.minAckRate"), mission.preflight.minAckRate, 0.0, 1.0, QString());
+    c.range(QStringLiteral("preflight.maxPositionSpread"), mission.preflight.maxPositionSpread, 0.0, 0.5, QStringLiteral("m"), true);
+    c.range(QStringLiteral("preflight.steadyWindow"), mission.preflight.steadyWindow, 0.0, 1.2, QStringLiteral("s"), true);
+    if (mission.preflight.minDrones > static_cast<int>(mission.drones.size()))
+        c.fail(QStringLiteral("preflight.minDrones"), QStringLiteral("expected at most the mission's %1 drones, got %2")
+                                                          .arg(mission.drones.size()).arg(mission.preflight.minDrones));
     if (!c.failed())
         checkStartsInsideGeofence(c, mission);
     if (!c.failed())

@@ -212,7 +212,11 @@ QJsonObject MissionWriter::write(const Mission &m)
     QJsonObject o{{QStringLiteral("name"), m.name}, {QStringLiteral("swarm"), QJsonObject{{QStringLiteral("drones"), drones}}},
         {QStringLiteral("formation"), writeFormation(m.formation, names)},
         {QStringLiteral("controller"), writeController(m.controller)},
-        {QStringLiteral("safety"), writeSafety(m.safety)}, {QStringLiteral("phases"), phases},
+        {QStringLiteral("safety"), writeSafety(m.safety)},
+        {QStringLiteral("preflight"), QJsonObject{{QStringLiteral("minRestVoltage"), m.preflight.minRestVoltage},
+            {QStringLiteral("minAckRate"), m.preflight.minAckRate}, {QStringLiteral("maxPositionSpread"), m.preflight.maxPositionSpread},
+            {QStringLiteral("steadyWindow"), m.preflight.steadyWindow}, {QStringLiteral("minDrones"), m.preflight.minDrones}}},
+        {QStringLiteral("phases"), phases},
         {QStringLiteral("simulation"), writeSimulation(m.simulation)}, {QStringLiteral("faults"), faults}};
     if (!m.description.isEmpty())
         o.insert(QStringLiteral("description"), m.description);

@@ -9,6 +9,7 @@ engine::EngineSettings engineSettingsFor(const mission::Mission &mission)
         s.drones.push_back({d.name, d.rigidBodyId, d.vehicleParameters, d.firmware});
     s.formation = mission.formation;
     s.safety = mission.safety;
+    s.preflight = mission.preflight;
     s.controller = formationLoopSettingsFor(mission.controller);
     return s;
 }

@@ -9,7 +9,7 @@ target_compile_definitions(tst_cli_data PRIVATE SWARM_CLI="$<TARGET_FILE:swarmst
 add_dependencies(tst_cli_data swarmstation-cli)
 
 # The readers (runs, metrics, export, report) on a read-only archive, and report's --out check.
-swarm_add_test(NAME tst_cli_readonly SOURCES tst_cli_readonly.cpp ../log/RunStoreTestSupport.h
+swarm_add_test(NAME tst_cli_readonly SOURCES tst_cli_readonly.cpp ../log/ReadOnlyFolder.h ../log/RunStoreTestSupport.h
     LIBRARIES swarm::log SQLite::SQLite3 LABELS integration)
 target_include_directories(tst_cli_readonly PRIVATE ${PROJECT_SOURCE_DIR}/tests/log)
 target_compile_definitions(tst_cli_readonly PRIVATE SWARM_CLI="$<TARGET_FILE:swarmstation-cli>")

@@ -5,6 +5,7 @@
 // where permission bits do not stop writes: the listing comparison is what catches a reader that
 // wrote anyway.
 
+#include "ReadOnlyFolder.h"
 #include "RunStoreTestSupport.h"
 
 #include "log/RunStore.h"
@@ -45,31 +46,6 @@ QStringList folderListing(const QString &folder)
     return entries;
 }
 
-/// Makes the store 0444 and its folder 0555 for one scope; restores 0644 / 0755 on the way out,
-/// also when a check fails (QTemporaryDir cannot remove a read-only folder's contents).
-class ArchivePermissions
-{
-public:
-    ArchivePermissions(QString folder, QString file) : m_folder(std::move(folder)), m_file(std::move(file))
-    {
-        m_ok = QFile::setPermissions(m_file, QFile::ReadOwner | QFile::ReadGroup | QFile::ReadOther)
-               && QFile::setPermissions(m_folder, QFile::ReadOwner | QFile::ExeOwner | QFile::ReadGroup | QFile::ExeGroup
-                                                      | QFile::ReadOther | QFile::ExeOther);
-    }
-    ~ArchivePermissions()
-    {
-        QFile::setPermissions(m_folder, QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner | QFile::ReadGroup
-                                            | QFile::ExeGroup | QFile::ReadOther | QFile::ExeOther);
-        QFile::setPermissions(m_file, QFile::ReadOwner | QFile::WriteOwner | QFile::ReadGroup | QFile::ReadOther);
-    }
-    ArchivePermissions(const ArchivePermissions &) = delete;
-    ArchivePermissions &operator=(const ArchivePermissions &) = delete;
-    bool ok() const { return m_ok; }
-
-private:
-    QString m_folder, m_file;
-    bool m_ok = false;
-};
 
 } // namespace
 
@@ -177,7 +153,7 @@ void TestCliReadOnly::readersLeaveTheFolderAsItWas()
         a.replace(QStringLiteral("{db}"), m_db).replace(QStringLiteral("{run}"), QString::number(m_run));
         a.replace(QStringLiteral("{out}"), path(QStringLiteral("out")));
     }
-    std::optional<ArchivePermissions> archived;
+    std::optional<FolderMadeReadOnly> archived;
     if (readOnly) {
         archived.emplace(m_archive, m_db);
         QVERIFY(archived->ok());
@@ -220,7 +196,7 @@ void TestCliReadOnly::reportRefusesAnUnwritableOutBeforeRendering()
         return s.replace(QStringLiteral("{archive}"), m_archive).replace(QStringLiteral("{dir}"), m_dir.path());
     };
     QVERIFY(QDir().mkpath(path(QStringLiteral("out.html"))));
-    ArchivePermissions archived(m_archive, m_db);
+    FolderMadeReadOnly archived(m_archive, m_db);
     QVERIFY(archived.ok());
     const QStringList before = folderListing(m_archive);
 

@@ -4,3 +4,4 @@ swarm_add_test(NAME tst_formationflight SOURCES tst_formationflight.cpp Formatio
 swarm_add_test(NAME tst_swarmengine SOURCES tst_swarmengine.cpp LIBRARIES swarm::engine swarm::sim LABELS integration TIMEOUT 300)
 swarm_add_test(NAME tst_safetysupervisor SOURCES tst_safetysupervisor.cpp LIBRARIES swarm::engine LABELS unit)
 swarm_add_test(NAME tst_formationmotion SOURCES tst_formationmotion.cpp LIBRARIES swarm::engine LABELS unit)
+swarm_add_test(NAME tst_preflightcheck SOURCES tst_preflightcheck.cpp LIBRARIES swarm::engine LABELS unit)

@@ -16,5 +16,5 @@ target_compile_definitions(tst_runstorecrash PRIVATE SWARM_CRASH_WRITER="$<TARGE
 add_dependencies(tst_runstorecrash log_crash_writer)
 swarm_add_test(NAME tst_formationmetrics SOURCES tst_formationmetrics.cpp RunStoreTestSupport.h
     LIBRARIES swarm::log SQLite::SQLite3 LABELS unit)
-swarm_add_test(NAME tst_runstorereadonly SOURCES tst_runstorereadonly.cpp RunStoreTestSupport.h
+swarm_add_test(NAME tst_runstorereadonly SOURCES tst_runstorereadonly.cpp ReadOnlyFolder.h RunStoreTestSupport.h
     LIBRARIES swarm::log SQLite::SQLite3 LABELS unit)

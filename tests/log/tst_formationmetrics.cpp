@@ -420,10 +420,15 @@ void TestFormationMetrics::episodes_data()
     QTest::newRow("change between two ticks splits at the next")
         << Events{event(6.005, "command.change_formation", "wedge")} << std::vector<int>{} << -1 << -1 << Times{1.0, 6.01}
         << Times{6.0, 10.99} << Times{1.73, 0.49};
-    QTest::newRow("one missing tick (2 periods) is no gap")
-        << Events{} << std::vector<int>{600} << -1 << -1 << one << oneEnd << oneTf;
-    QTest::newRow("two missing ticks split")
-        << Events{} << std::vector<int>{600, 601} << -1 << -1 << Times{1.0, 6.02} << twoEnds << Times{1.73, 0.48};
+    std::vector<int> stall, outage;
+    for (int k = 600; k < 610; ++k)
+        stall.push_back(k); // 0.11 s without ticks: a loop that stalled under load
+    for (int k = 600; k <= 700; ++k)
+        outage.push_back(k); // 1.02 s: the recording was interrupted
+    QTest::newRow("one missing tick is no gap") << Events{} << std::vector<int>{600} << -1 << -1 << one << oneEnd << oneTf;
+    QTest::newRow("a 0.11 s stall is no gap") << Events{} << stall << -1 << -1 << one << oneEnd << oneTf;
+    QTest::newRow("more than 1 s without ticks splits")
+        << Events{} << outage << -1 << -1 << Times{1.0, 7.01} << twoEnds << Times{1.73, 0.0};
     QTest::newRow("a hovering drone ends the episode")
         << Events{} << std::vector<int>{} << 3 << -1 << Times{1.0, 6.5} << twoEnds << Times{1.73, 0.0};
     QTest::newRow("a lost drone is not airborne: no split")

@@ -4,6 +4,7 @@
 // root in CI, where permission bits do not stop writes, so every check compares the folder's
 // listing rather than trusting an error.
 
+#include "ReadOnlyFolder.h"
 #include "RunStoreTestSupport.h"
 
 #include "log/RunReader.h"
@@ -44,31 +45,6 @@ QStringList readOnlyTestNames(const QString &folder)
     return QDir(folder).entryList(QDir::Files | QDir::Hidden | QDir::System, QDir::Name);
 }
 
-/// Folder 0555 (and, if given, the file 0444) for one scope; 0755 / 0644 again on the way out.
-class FolderMadeReadOnly
-{
-public:
-    explicit FolderMadeReadOnly(QString folder, QString file = {}) : m_folder(std::move(folder)), m_file(std::move(file))
-    {
-        m_ok = QFile::setPermissions(m_folder, QFile::ReadOwner | QFile::ExeOwner | QFile::ReadGroup | QFile::ExeGroup
-                                                   | QFile::ReadOther | QFile::ExeOther)
-               && (m_file.isEmpty() || QFile::setPermissions(m_file, QFile::ReadOwner | QFile::ReadGroup | QFile::ReadOther));
-    }
-    ~FolderMadeReadOnly()
-    {
-        QFile::setPermissions(m_folder, QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner | QFile::ReadGroup
-                                            | QFile::ExeGroup | QFile::ReadOther | QFile::ExeOther);
-        if (!m_file.isEmpty())
-            QFile::setPermissions(m_file, QFile::ReadOwner | QFile::WriteOwner | QFile::ReadGroup | QFile::ReadOther);
-    }
-    FolderMadeReadOnly(const FolderMadeReadOnly &) = delete;
-    FolderMadeReadOnly &operator=(const FolderMadeReadOnly &) = delete;
-    bool ok() const { return m_ok; }
-
-private:
-    QString m_folder, m_file;
-    bool m_ok = false;
-};
 
 } // namespace
 

@@ -4,6 +4,8 @@ target_compile_definitions(tst_missionflight PRIVATE SWARM_TEST_RESOURCE_DIR="${
 swarm_add_test(NAME tst_safetyrules SOURCES tst_safetyrules.cpp LIBRARIES swarm::session LABELS integration TIMEOUT 300)
 # Every fault, in hover and in formation, on the default and the thesis vehicle set, judged on the
 # simulator's true positions and motor commands (docs/engine.md, "Faults").
+# A drone that fails its pre-flight check stays on the ground, the others fly the mission.
+swarm_add_test(NAME tst_preflight SOURCES tst_preflight.cpp LIBRARIES swarm::session LABELS integration TIMEOUT 300)
 swarm_add_test(NAME tst_faultmatrix SOURCES tst_faultmatrix.cpp LIBRARIES swarm::session LABELS integration TIMEOUT 600)
 
 # swarmstation-cli simulate as a user runs it (the real binary through QProcess): bad input, --json,

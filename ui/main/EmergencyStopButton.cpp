@@ -10,7 +10,7 @@ EmergencyStopButton::EmergencyStopButton(QWidget *parent) : QPushButton(parent),
     setText(QStringLiteral("EMERGENCY STOP\nSpace / Esc"));
     setToolTip(QStringLiteral("Stops every drone's motors now; they fall. Space or Esc does the same from anywhere "
                               "in the application (on the ground, text fields and dialogs keep those keys). "
-                              "Afterwards, Connect brings the drones back to ready."));
+                              "Afterwards the firmware is locked until each drone is restarted (power-cycled)."));
     setFocusPolicy(Qt::NoFocus); // Space must stop, not "click the focused button" on release
     setSizePolicy(QSizePolicy::Minimum, QSizePolicy::Expanding);
     setMinimumHeight(64); // the width follows the text: never clipped

@@ -133,7 +133,7 @@ void MainWindow::wireSession()
 
     connect(m_stop, &EmergencyStopButton::emergencyStopRequested, this, [this] {
         m_controller.emergencyStop();
-        statusBar()->showMessage(QStringLiteral("EMERGENCY STOP sent to every drone. Connect brings them back to ready."));
+        statusBar()->showMessage(QStringLiteral("EMERGENCY STOP sent to every drone: their firmware is locked until each is restarted (power-cycle it); a take-off before that is stopped after 2 s."));
     });
     connect(m_swarmPanel, &SwarmPanel::takeOffRequested, this,
         [this](const std::vector<int> &drones) { m_controller.takeOff(drones, m_actions->takeOffHeight()); });

@@ -1,0 +1,78 @@
+#include "engine/PreflightCheck.h"
+
+#include <QStringList>
+
+#include <cmath>
+
+namespace swarm::engine {
+
+bool PreflightReport::passed() const
+{
+    for (const PreflightItem &i : items) {
+        if (!i.passed)
+            return false;
+    }
+    return !items.empty();
+}
+
+QString PreflightReport::failures() const
+{
+    QStringList out;
+    for (const PreflightItem &i : items) {
+        if (!i.passed)
+            out << i.check + QStringLiteral(": ") + i.detail;
+    }
+    return out.join(QStringLiteral("; "));
+}
+
+QString PreflightReport::summary() const
+{
+    QStringList out;
+    for (const PreflightItem &i : items)
+        out << QStringLiteral("%1 %2 (%3)").arg(i.check, i.passed ? QStringLiteral("ok") : QStringLiteral("FAILED"), i.detail);
+    return out.join(QStringLiteral("; "));
+}
+
+PreflightCheck::PreflightCheck(const PreflightSettings &settings, const SafetySettings &safety)
+    : m_settings(settings), m_safety(safety)
+{
+}
+
+PreflightReport PreflightCheck::check(const PreflightInput &in) const
+{
+    const PreflightSettings &s = m_settings;
+    PreflightReport r;
+    const auto add = [&r](const char *check, bool passed, QString detail) {
+        r.items.push_back({QLatin1String(check), passed, std::move(detail)});
+    };
+    add("radio", in.ackRate >= s.minAckRate,
+        QStringLiteral("%1 % of packets acked, at least %2 %").arg(100.0 * in.ackRate, 0, 'f', 0).arg(100.0 * s.minAckRate, 0, 'f', 0));
+    if (std::isnan(in.batteryVoltage))
+        add("battery", false, QStringLiteral("pm.vbat unknown or unreadable"));
+    else
+        add("battery", in.batteryVoltage >= s.minRestVoltage,
+            QStringLiteral("%1 V at rest, at least %2 V").arg(in.batteryVoltage, 0, 'f', 2).arg(s.minRestVoltage, 0, 'f', 2));
+    const bool tracked = in.mocapAge <= m_safety.mocapTimeout;
+    if (!tracked) {
+        add("tracking", false, std::isinf(in.mocapAge) ? QStringLiteral("rigid body never streamed")
+                                                      : QStringLiteral("no pose for %1 s").arg(in.mocapAge, 0, 'f', 2));
+    } else if (in.spreadWindow < kCoveredShare * s.steadyWindow) {
+        add("tracking", false, QStringLiteral("tracked for %1 s only, %2 s needed to judge the pose steady").arg(in.spreadWindow, 0, 'f', 2).arg(s.steadyWindow));
+    } else {
+        add("tracking", in.positionSpread <= s.maxPositionSpread,
+            QStringLiteral("pose moved %1 mm at rest over %2 s, at most %3 mm")
+                .arg(1000.0 * in.positionSpread, 0, 'f', 1).arg(s.steadyWindow).arg(1000.0 * s.maxPositionSpread, 0, 'f', 0));
+    }
+    if (m_safety.geofenceEnabled) {
+        add("geofence", tracked && m_safety.geofence.contains(in.position),
+            QStringLiteral("at (%1, %2, %3) m").arg(in.position.x(), 0, 'f', 2).arg(in.position.y(), 0, 'f', 2).arg(in.position.z(), 0, 'f', 2));
+    }
+    if (m_safety.minDistanceEnabled) {
+        add("spacing", in.nearestDrone >= m_safety.minDistance,
+            std::isinf(in.nearestDrone) ? QStringLiteral("no other drone")
+                                        : QStringLiteral("%1 m to the nearest drone, at least %2 m").arg(in.nearestDrone, 0, 'f', 2).arg(m_safety.minDistance));
+    }
+    return r;
+}
+
+} // namespace swarm::engine

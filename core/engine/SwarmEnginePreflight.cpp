@@ -1,0 +1,50 @@
+// SwarmEngine: the pre-flight check of the drones on the ground (docs/engine.md, "Pre-flight").
+
+#include "engine/SwarmEngine.h"
+
+#include <cmath>
+#include <limits>
+
+namespace swarm::engine {
+
+void SwarmEngine::watchGround(double t)
+{
+    for (std::size_t i = 0; i < m_drones.size(); ++i) {
+        Drone &d = m_drones[i];
+        const bool onTheGround = d.state == FlightState::Connecting || d.state == FlightState::Ready || d.state == FlightState::Landed;
+        if (!onTheGround || m_tracker.age(i, t) > SwarmTracker::kFreshPose) {
+            if (!onTheGround)
+                d.restPoses.clear();
+            continue;
+        }
+        d.restPoses.push(t, m_tracker.estimate(i).position);
+    }
+}
+
+bool SwarmEngine::trackedLongEnough(std::size_t drone, double t) const
+{
+    return m_drones[drone].restPoses.spread(t, m_settings.preflight.steadyWindow).second
+        >= PreflightCheck::kCoveredShare * m_settings.preflight.steadyWindow;
+}
+
+PreflightReport SwarmEngine::preflight(std::size_t drone, double t) const
+{
+    const Drone &d = m_drones[drone];
+    const radio::Telemetry &onboard = d.telemetryClient.telemetry();
+    PreflightInput in;
+    in.ackRate = m_radio.statistics(static_cast<int>(drone)).ackRate();
+    in.batteryVoltage = onboard.valid && onboard.batteryVoltageKnown() ? onboard.batteryVoltage : std::numeric_limits<double>::quiet_NaN();
+    in.mocapAge = m_tracker.age(drone, t);
+    in.position = m_tracker.estimate(drone).position;
+    const auto [spread, window] = d.restPoses.spread(t, m_settings.preflight.steadyWindow);
+    in.positionSpread = spread;
+    in.spreadWindow = window;
+    in.nearestDrone = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < m_drones.size(); ++j) {
+        if (j != drone && m_tracker.estimate(j).valid)
+            in.nearestDrone = std::min(in.nearestDrone, (m_tracker.estimate(j).position - in.position).norm());
+    }
+    return m_preflight.check(in);
+}
+
+} // namespace swarm::engine

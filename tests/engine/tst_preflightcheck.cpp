@@ -1,0 +1,117 @@
+// The pre-flight checklist line by line, just inside and just outside each limit; and the window
+// of poses at rest it judges the tracking on.
+
+#include "engine/PoseWindow.h"
+#include "engine/PreflightCheck.h"
+
+#include <QTest>
+
+#include <cmath>
+#include <limits>
+
+using namespace swarm::engine;
+
+class TestPreflightCheck : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void eachLineAtItsLimit_data();
+    void eachLineAtItsLimit();
+    void poseWindowSpreadAndSpan();
+};
+
+namespace {
+
+PreflightInput healthy()
+{
+    PreflightInput in;
+    in.ackRate = 1.0;
+    in.batteryVoltage = 4.1;
+    in.mocapAge = 0.004;
+    in.position = Eigen::Vector3d(0.5, -0.5, 0.0);
+    in.positionSpread = 0.001;
+    in.spreadWindow = 0.49;
+    in.nearestDrone = 0.5;
+    return in;
+}
+
+const PreflightItem *line(const PreflightReport &r, const QString &check)
+{
+    for (const PreflightItem &i : r.items) {
+        if (i.check == check)
+            return &i;
+    }
+    return nullptr;
+}
+
+} // namespace
+
+Q_DECLARE_METATYPE(PreflightInput)
+
+void TestPreflightCheck::eachLineAtItsLimit_data()
+{
+    QTest::addColumn<PreflightInput>("input");
+    QTest::addColumn<QString>("check");
+    QTest::addColumn<bool>("passes");
+    QTest::addColumn<QString>("detail"); // a fragment of the line's text
+    const PreflightSettings s;
+    const auto with = [](auto change) {
+        PreflightInput in = healthy();
+        change(in);
+        return in;
+    };
+    QTest::newRow("healthy") << healthy() << QStringLiteral("battery") << true << QStringLiteral("4.10 V at rest");
+    QTest::newRow("ack rate at the limit") << with([&](PreflightInput &i) { i.ackRate = s.minAckRate; }) << QStringLiteral("radio") << true << QStringLiteral("90 %");
+    QTest::newRow("ack rate below") << with([&](PreflightInput &i) { i.ackRate = s.minAckRate - 0.01; }) << QStringLiteral("radio") << false << QStringLiteral("89 %");
+    QTest::newRow("battery just above") << with([&](PreflightInput &i) { i.batteryVoltage = s.minRestVoltage + 0.01; }) << QStringLiteral("battery") << true << QStringLiteral("3.81 V");
+    QTest::newRow("battery just below") << with([&](PreflightInput &i) { i.batteryVoltage = s.minRestVoltage - 0.01; }) << QStringLiteral("battery") << false << QStringLiteral("3.79 V");
+    QTest::newRow("battery unreadable") << with([](PreflightInput &i) { i.batteryVoltage = std::numeric_limits<double>::quiet_NaN(); })
+                                        << QStringLiteral("battery") << false << QStringLiteral("unknown or unreadable");
+    QTest::newRow("never streamed") << with([](PreflightInput &i) { i.mocapAge = std::numeric_limits<double>::infinity(); })
+                                    << QStringLiteral("tracking") << false << QStringLiteral("never streamed");
+    QTest::newRow("pose stale") << with([](PreflightInput &i) { i.mocapAge = 0.3; }) << QStringLiteral("tracking") << false << QStringLiteral("no pose for 0.30 s");
+    QTest::newRow("tracked too briefly") << with([](PreflightInput &i) { i.spreadWindow = 0.3; }) << QStringLiteral("tracking") << false << QStringLiteral("0.30 s only");
+    QTest::newRow("pose wanders") << with([&](PreflightInput &i) { i.positionSpread = s.maxPositionSpread + 0.001; }) << QStringLiteral("tracking") << false << QStringLiteral("11.0 mm");
+    QTest::newRow("pose steady at the limit") << with([&](PreflightInput &i) { i.positionSpread = s.maxPositionSpread; }) << QStringLiteral("tracking") << true << QStringLiteral("10.0 mm");
+    QTest::newRow("outside the geofence") << with([](PreflightInput &i) { i.position.x() = 3.01; }) << QStringLiteral("geofence") << false << QStringLiteral("(3.01, -0.50");
+    QTest::newRow("on the geofence face") << with([](PreflightInput &i) { i.position.x() = 3.0; }) << QStringLiteral("geofence") << true << QStringLiteral("(3.00,");
+    QTest::newRow("too close") << with([](PreflightInput &i) { i.nearestDrone = 0.14; }) << QStringLiteral("spacing") << false << QStringLiteral("0.14 m");
+    QTest::newRow("spaced at the limit") << with([](PreflightInput &i) { i.nearestDrone = 0.15; }) << QStringLiteral("spacing") << true << QStringLiteral("0.15 m");
+}
+
+void TestPreflightCheck::eachLineAtItsLimit()
+{
+    QFETCH(PreflightInput, input);
+    QFETCH(QString, check);
+    QFETCH(bool, passes);
+    QFETCH(QString, detail);
+    const PreflightCheck checker{PreflightSettings{}, SafetySettings{}};
+    const PreflightReport report = checker.check(input);
+    const PreflightItem *item = line(report, check);
+    QVERIFY2(item, qPrintable(check));
+    QCOMPARE(item->passed, passes);
+    QVERIFY2(item->detail.contains(detail), qPrintable(item->detail));
+    QCOMPARE(report.passed(), passes); // every other line of the input is healthy
+    QCOMPARE(report.failures().isEmpty(), passes);
+    if (!passes)
+        QVERIFY(report.failures().startsWith(check + QStringLiteral(": ")));
+}
+
+void TestPreflightCheck::poseWindowSpreadAndSpan()
+{
+    PoseWindow w;
+    QCOMPARE(w.spread(1.0, 0.5).second, 0.0);
+    for (int k = 0; k < 200; ++k) // 2 s at 100 Hz: more than the ring holds
+        w.push(0.01 * k, Eigen::Vector3d(k % 2 ? 0.002 : -0.002, 0.0, 0.0));
+    const auto [spread, span] = w.spread(1.99, 0.5);
+    QVERIFY(std::abs(spread - 0.002) < 1e-4); // from the mean of 51 alternating poses
+    QVERIFY(std::abs(span - 0.5) < 1e-9);
+    w.push(2.0, Eigen::Vector3d(0.5, 0.0, 0.0)); // a jump shows at once
+    QVERIFY(w.spread(2.0, 0.5).first > 0.4);
+    w.clear();
+    QCOMPARE(w.spread(2.0, 0.5).second, 0.0);
+}
+
+QTEST_GUILESS_MAIN(TestPreflightCheck)
+#include "tst_preflightcheck.moc"
