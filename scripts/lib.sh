@@ -8,7 +8,7 @@ SWARM_PACKAGES=(
     build-essential cmake ninja-build pkg-config
     qt6-base-dev qt6-base-dev-tools qt6-qpa-plugins qt6-svg-dev
     libqcustomplot-dev libeigen3-dev libusb-1.0-0-dev libsqlite3-dev sqlite3 zlib1g-dev
-    coinor-libipopt-dev
+    coinor-libipopt-dev libyaml-cpp-dev
     xvfb xauth poppler-utils
 )
 

@@ -5,3 +5,10 @@ swarm_add_test(NAME tst_mission
     LABELS unit)
 # Fallback when the test runs outside ctest (ctest sets SWARM_RESOURCE_DIR).
 target_compile_definitions(tst_mission PRIVATE SWARM_TEST_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
+
+# core/mission/CrazyswarmImport: Crazyswarm2 swarm files (tests/mission/data/crazyflies.yaml) into missions.
+swarm_add_test(NAME tst_crazyswarmimport
+    SOURCES tst_crazyswarmimport.cpp
+    LIBRARIES swarm::mission
+    LABELS unit)
+target_compile_definitions(tst_crazyswarmimport PRIVATE SWARM_MISSION_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
