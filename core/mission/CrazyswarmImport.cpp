@@ -35,8 +35,15 @@ constexpr double kGatherSpeed = 0.5;      // m/s, slow enough for any start-to-s
 /// m kept between the fence and a start or the flown path: the supervisor lands a drone whose
 /// position 0.3 s ahead (geofenceLookahead) is outside, so a start on the fence would never fly.
 constexpr double kFenceMargin = 0.5;
-// MissionValidator's ranges, checked here too so the error can name the YAML key.
-constexpr double kMinVoltage = 2.5;
+/// V: Crazyswarm2 compares a battery's voltage at rest before a flight (chooser.py runs
+/// `crazyflie battery` on the ground); safety.lowBatteryVoltage is compared with pm.vbat in flight,
+/// which sags by about this much under hover load (engine::SafetySettings; the simulated
+/// Crazyflie: 4.18 V at rest, 3.78 V hovering). Taken unchanged, a 3.75 V critical voltage landed
+/// every drone of the fixture about 20 s after take-off on full batteries.
+constexpr double kLoadSag = 0.3;
+// MissionValidator's range for safety.lowBatteryVoltage is [2.5, 4.2] V; with kLoadSag taken off,
+// a file's voltages must lie in:
+constexpr double kMinVoltage = 2.8;
 constexpr double kMaxVoltage = 4.2;
 
 const QString kConnectionCrazyflie = QStringLiteral("crazyflie");
@@ -368,16 +375,18 @@ void Importer::buildMission(const std::vector<Robot> &robots)
                         .arg(centre.x()).arg(centre.y());
 
     // The battery rule is one voltage for the swarm: the highest critical voltage of the drones'
-    // types, so no drone flies on below its own type's threshold.
+    // types, so no drone flies on below its own type's threshold, less the sag under load.
     for (const Robot &r : robots) {
         const auto it = m_criticalVoltage.find(r.type);
         if (it == m_criticalVoltage.end())
             continue;
-        if (m_result.lowBatterySource.isEmpty() || it->second > m.safety.lowBatteryVoltage) {
-            m.safety.lowBatteryVoltage = it->second;
+        if (!m_result.criticalVoltage || it->second > *m_result.criticalVoltage) {
+            m_result.criticalVoltage = it->second;
             m_result.lowBatterySource = QStringLiteral("robot_types.%1.battery.voltage_critical").arg(r.type);
         }
     }
+    if (m_result.criticalVoltage)
+        m.safety.lowBatteryVoltage = std::round((*m_result.criticalVoltage - kLoadSag) * 1000.0) / 1000.0; // mV
 
     // Grow the fence (never shrink it) to hold every start and the flown path with a margin.
     Eigen::AlignedBox3d needed;

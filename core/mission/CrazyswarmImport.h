@@ -57,6 +57,9 @@ public:
     /// Key path of the battery threshold safety.lowBatteryVoltage came from; empty when no
     /// imported robot's type has one and the mission default stayed.
     QString lowBatterySource;
+    /// [V] that threshold, a voltage at rest; safety.lowBatteryVoltage is it less 0.3 V, the sag
+    /// of a hovering Crazyflie's battery (docs/missions.md).
+    std::optional<double> criticalVoltage;
     bool geofenceGrown = false;      ///< safety.geofence is larger than the mission default
     QStringList unusedKeys;          ///< Crazyswarm2 keys SwarmStation has no use for
     QStringList unknownKeys;         ///< keys the Crazyswarm2 format does not define (typos?)

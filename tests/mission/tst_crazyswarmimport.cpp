@@ -98,8 +98,9 @@ void TstCrazyswarmImport::importsTheFixture()
     QCOMPARE(r.skipped.size(), std::size_t{1});
     QCOMPARE(r.skipped[0].name, QStringLiteral("cf7"));
     QCOMPARE(r.skipped[0].reason, QStringLiteral("enabled: false"));
-    // The highest voltage_critical of the drones' types (3.7 and 3.75).
-    QCOMPARE(m.safety.lowBatteryVoltage, 3.75);
+    // The highest voltage_critical of the drones' types (3.7 and 3.75), less 0.3 V of sag under load.
+    QCOMPARE(r.criticalVoltage, std::optional<double>(3.75));
+    QCOMPARE(m.safety.lowBatteryVoltage, 3.45);
     QCOMPARE(r.lowBatterySource, QStringLiteral("robot_types.cf21_mocap_deck.battery.voltage_critical"));
     QVERIFY(!r.geofenceGrown);
     QCOMPARE(m.safety.geofence.min(), Mission::builtInDefault().safety.geofence.min());
@@ -271,7 +272,7 @@ void TstCrazyswarmImport::rejectsBadInput_data()
                                                   << "crazyflies.yaml: robots.cf2.initial_position" << "expected at least 0.1 m";
     QTest::newRow("battery out of range")
         << swarmFile(cf1, "robot_types:\n  cf21:\n    battery:\n      voltage_critical: 37\n") << name
-        << "crazyflies.yaml: robot_types.cf21.battery.voltage_critical" << "expected a voltage in [2.5, 4.2] V, got 37";
+        << "crazyflies.yaml: robot_types.cf21.battery.voltage_critical" << "expected a voltage in [2.8, 4.2] V, got 37";
     QTest::newRow("unknown connection") << swarmFile(cf1, "robot_types:\n  cf21:\n    connection: wifi\n") << name
                                         << "crazyflies.yaml: robot_types.cf21.connection" << "unknown connection 'wifi'";
     QTest::newRow("robot defined twice") << swarmFile(cf1 + robot("cf1", "radio://0/80/2M/E7E7E7E702", "[1, 0, 0]")) << name
