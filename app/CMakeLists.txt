@@ -7,7 +7,8 @@ add_executable(swarmstation-cli cli/main.cpp cli/CliSupport.h
     cli/MetricsCommand.h cli/MetricsCommand.cpp
     cli/ExportCommand.h cli/ExportCommand.cpp
     cli/MocapCommand.h cli/MocapCommand.cpp
-    cli/ReportCommand.h cli/ReportCommand.cpp)
+    cli/ReportCommand.h cli/ReportCommand.cpp
+    cli/ImportCrazyswarmCommand.h cli/ImportCrazyswarmCommand.cpp)
 find_package(SQLite3 REQUIRED)
 target_compile_definitions(swarmstation-cli PRIVATE SWARM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(swarmstation-cli PRIVATE swarm::session swarm::sim swarm::engine swarm::log Qt6::Core SQLite::SQLite3
@@ -15,6 +16,7 @@ target_link_libraries(swarmstation-cli PRIVATE swarm::session swarm::sim swarm::
 target_link_libraries(swarmstation-cli PRIVATE swarm::mocap) # mocap listen: the NatNet client
 target_link_libraries(swarmstation-cli PRIVATE swarm::report Qt6::Widgets)
 target_link_libraries(swarmstation-cli PRIVATE swarm::crazyradio) # radios: the libusb driver
+target_link_libraries(swarmstation-cli PRIVATE swarm::mission) # import-crazyswarm
 install(TARGETS swarmstation-cli RUNTIME DESTINATION bin)
 
 if(SWARM_BUILD_TESTS)

@@ -31,7 +31,7 @@ QCommandLineOption runIdOption()
 }
 
 std::optional<int> parseArguments(QCommandLineParser &parser, const QCommandLineOption &help,
-                                  const QStringList &arguments)
+                                  const QStringList &arguments, qsizetype positionals)
 {
     if (!parser.parse(arguments))
         return fail(parser.errorText());
@@ -45,8 +45,8 @@ std::optional<int> parseArguments(QCommandLineParser &parser, const QCommandLine
         QTextStream(stdout) << text;
         return 0;
     }
-    if (!parser.positionalArguments().isEmpty())
-        return fail(QStringLiteral("unexpected argument \"%1\"; try --help").arg(parser.positionalArguments().constFirst()));
+    if (parser.positionalArguments().size() > positionals)
+        return fail(QStringLiteral("unexpected argument \"%1\"; try --help").arg(parser.positionalArguments().at(positionals)));
     return std::nullopt;
 }
 

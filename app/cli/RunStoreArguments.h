@@ -24,9 +24,10 @@ QCommandLineOption runIdOption();
 
 /// Parses `arguments` (arguments[0] is "swarmstation-cli <command>"). Returns an exit code when
 /// the command must stop: 0 after printing --help, kExitFailure after a one-line error (unknown
-/// option, missing value, stray argument); nothing when the command should go on.
+/// option, missing value, stray argument); nothing when the command should go on. Up to
+/// `positionals` positional arguments are the command's (checking how many it needs is its job).
 std::optional<int> parseArguments(QCommandLineParser &parser, const QCommandLineOption &help,
-                                  const QStringList &arguments);
+                                  const QStringList &arguments, qsizetype positionals = 0);
 
 /// Opens the run store read-only. A missing file is an error; nothing is ever created.
 Result<log::RunReader> openRunStore(const QString &path);

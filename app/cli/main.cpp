@@ -3,6 +3,7 @@
 
 #include "CliSupport.h"
 #include "ExportCommand.h"
+#include "ImportCrazyswarmCommand.h"
 #include "MetricsCommand.h"
 #include "MocapCommand.h"
 #include "RadiosCommand.h"
@@ -33,13 +34,14 @@ const Command kCommands[] = {
     {"report", "HTML or PDF report of a run or a comparison of runs", swarm::cli::runReport},
     {"mocap", "listen to an OptiTrack Motive server (docs/mocap.md)", swarm::cli::runMocap},
     {"radios", "list the Crazyradio dongles on this machine (docs/radio.md)", swarm::cli::runRadios},
+    {"import-crazyswarm", "a Crazyswarm2 crazyflies.yaml into a mission file (docs/missions.md)", swarm::cli::runImportCrazyswarm},
 };
 
 QString usage()
 {
     QString text = QStringLiteral("usage: swarmstation-cli <command> [--help]\ncommands:\n");
     for (const Command &c : kCommands)
-        text += QStringLiteral("  %1 %2\n").arg(QLatin1String(c.name), -10).arg(QLatin1String(c.summary));
+        text += QStringLiteral("  %1 %2\n").arg(QLatin1String(c.name), -17).arg(QLatin1String(c.summary));
     return text;
 }
 

@@ -14,3 +14,9 @@ swarm_add_test(NAME tst_cli_readonly SOURCES tst_cli_readonly.cpp ../log/RunStor
 target_include_directories(tst_cli_readonly PRIVATE ${PROJECT_SOURCE_DIR}/tests/log)
 target_compile_definitions(tst_cli_readonly PRIVATE SWARM_CLI="$<TARGET_FILE:swarmstation-cli>")
 add_dependencies(tst_cli_readonly swarmstation-cli)
+
+# import-crazyswarm on the Crazyswarm2 fixture of tests/mission/data: exit codes, --out, --json.
+swarm_add_test(NAME tst_cli_import SOURCES tst_cli_import.cpp LIBRARIES swarm::mission LABELS integration)
+target_compile_definitions(tst_cli_import PRIVATE SWARM_CLI="$<TARGET_FILE:swarmstation-cli>"
+    SWARM_MISSION_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/mission/data")
+add_dependencies(tst_cli_import swarmstation-cli)
