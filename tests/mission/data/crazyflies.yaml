@@ -1,4 +1,4 @@
-# A Crazyswarm2 swarm file for tst_crazyswarmimport, written in the format of IMRCLab/crazyswarm2
+# A Crazyswarm2 swarm file for tst_missionimport (and tst_cli_import), written in the format of IMRCLab/crazyswarm2
 # crazyflie/config/crazyflies.yaml (docs2/usage.rst): four Crazyflies in a row and one disabled,
 # two robot types with battery thresholds, and keys SwarmStation has no use for.
 fileversion: 3

@@ -296,4 +296,4 @@ void TstCrazyswarmImport::rejectsBadInput()
 }
 
 QTEST_GUILESS_MAIN(TstCrazyswarmImport)
-#include "tst_crazyswarmimport.moc"
+#include "tst_missionimport.moc"
