@@ -1,11 +1,12 @@
 # Unit tests of core/radio: CRTP packets and codec, the Crazyradio USB protocol, radio URIs, link statistics,
-# the telemetry log block's decoding.
+# the telemetry log block's decoding, the log TOC cache.
 swarm_add_test(NAME tst_crtppacket SOURCES tst_crtppacket.cpp LIBRARIES swarm::radio LABELS unit)
 swarm_add_test(NAME tst_crtpcodec SOURCES tst_crtpcodec.cpp LIBRARIES swarm::radio LABELS unit)
 swarm_add_test(NAME tst_crazyradioprotocol SOURCES tst_crazyradioprotocol.cpp LIBRARIES swarm::radio LABELS unit)
 swarm_add_test(NAME tst_radiouri SOURCES tst_radiouri.cpp LIBRARIES swarm::radio LABELS unit)
 swarm_add_test(NAME tst_linkstatistics SOURCES tst_linkstatistics.cpp LIBRARIES swarm::radio LABELS unit)
 swarm_add_test(NAME tst_telemetryblock SOURCES tst_telemetryblock.cpp LIBRARIES swarm::radio LABELS unit)
+swarm_add_test(NAME tst_toccache SOURCES tst_toccache.cpp LIBRARIES swarm::radio LABELS unit)
 
 # The Crazyradio driver (swarm::crazyradio) against an emulated dongle, and the real scan.
 add_library(swarm_emulated_crazyradio STATIC EmulatedCrazyradio.h EmulatedCrazyradio.cpp)
