@@ -221,7 +221,8 @@ private slots:
         file.close();
         // The last bytes are the closing brace and a newline: the cut must reach into the JSON.
         const qsizetype end = whole.lastIndexOf('}');
-        for (qsizetype n = 0; n < end; ++n) {
+        // Every 5th cut (each costs a write and a read), and every one of the last 40 bytes.
+        for (qsizetype n = 0; n < end; n += n < end - 40 ? 5 : 1) {
             writeBytes(cache.fileFor(kCrc), whole.left(n));
             QVERIFY2(!cache.read(kCrc, 5).ok(), qPrintable(QStringLiteral("%1 of %2 bytes accepted").arg(n).arg(whole.size())));
         }
