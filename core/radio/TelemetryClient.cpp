@@ -26,7 +26,7 @@ bool useLegacyStart(std::uint16_t periodMs)
 } // namespace
 
 TelemetryClient::TelemetryClient(int drone, const TelemetrySettings &settings)
-    : m_drone(drone), m_settings(settings)
+    : m_drone(drone), m_settings(settings), m_tocCache(settings.tocCacheDirectory)
 {
     assert(drone >= 0);
     assert(settings.periodMs > 0 && settings.timeout > 0.0 && settings.retries >= 0);
@@ -154,14 +154,62 @@ QString TelemetryClient::expectedReply() const
     }
 }
 
+bool TelemetryClient::useCachedToc(const CachedToc &cached)
+{
+    // The file passed TocCache's checks; whether its items make this block is the block's
+    // question, asked as for downloaded items. A file that fails it is treated like a corrupt one
+    // (download, then replace): the cache must never make a connect fail that a download passes.
+    TelemetryBlock block;
+    for (const crtp::TocItemReply &item : cached.items) {
+        if (const Status offered = block.offer(item); !offered) {
+            qCWarning(lcTelemetry, "drone %d: log TOC cache: ignoring %s: %s; the TOC is downloaded", m_drone,
+                qPrintable(m_tocCache.fileFor(cached.crc)), qPrintable(offered.error().toString()));
+            return false;
+        }
+    }
+    const bool more = !block.complete() && !cached.complete();
+    if (!more && !block.missing().isEmpty()) {
+        qCWarning(lcTelemetry, "drone %d: log TOC cache: ignoring %s: all %u items cached and none is %s; the TOC is downloaded",
+            m_drone, qPrintable(m_tocCache.fileFor(cached.crc)), unsigned{cached.count}, qPrintable(block.missing()));
+        return false;
+    }
+    m_block = block;
+    m_tocItems = cached.items;
+    m_cachedItems = static_cast<std::uint16_t>(cached.items.size());
+    m_nextItem = m_cachedItems;
+    if (more) {
+        // A prefix that lacks a variable the block wants (written by a client that wanted less):
+        // fetch the rest as a download would, and store the longer prefix.
+        advanceTo(State::FetchingTocItems);
+        return true;
+    }
+    m_tocItems = {};
+    advanceTo(State::CreatingBlock);
+    return true;
+}
+
+void TelemetryClient::storeToc()
+{
+    if (m_tocCache.enabled() && m_tocItems.size() > m_cachedItems) {
+        CachedToc toc;
+        toc.crc = m_tocCrc;
+        toc.count = m_tocSize;
+        toc.items = std::move(m_tocItems);
+        if (const Status stored = m_tocCache.store(toc); !stored)
+            qCWarning(lcTelemetry, "drone %d: log TOC cache: %s", m_drone, qPrintable(stored.error().toString()));
+    }
+    m_tocItems = {}; // not needed while streaming
+}
+
 void TelemetryClient::advanceTo(State state)
 {
     m_state = state;
     m_awaiting = false;
     m_attempts = 0;
     if (state == State::Streaming)
-        qCInfo(lcTelemetry, "drone %d: telemetry block %u streams every %u ms (%s)", m_drone,
-            unsigned{m_settings.blockId}, unsigned{m_settings.periodMs}, qPrintable(m_block.layout()));
+        qCInfo(lcTelemetry, "drone %d: telemetry block %u streams every %u ms (%s; %u of its TOC items from the cache)",
+            m_drone, unsigned{m_settings.blockId}, unsigned{m_settings.periodMs}, qPrintable(m_block.layout()),
+            unsigned{m_cachedItems});
 }
 
 void TelemetryClient::fail(const QString &what, const QString &step)

@@ -2,10 +2,12 @@
 
 #include "radio/CrtpPacket.h"
 #include "radio/TelemetryBlock.h"
+#include "radio/TocCache.h"
 #include "util/Result.h"
 
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 namespace swarm::radio {
 
@@ -15,12 +17,23 @@ struct TelemetrySettings
     double timeout = 0.2;         ///< s without an answer before a request is sent again
     int retries = 3;              ///< resends per request before the client gives up
     std::uint8_t blockId = 1;     ///< log block id this client owns on the drone
+    /// Folder of the log TOC cache (TocCache): a drone whose TOC CRC is there needs no
+    /// GET_ITEM_V2 request. Empty: no cache, the TOC is downloaded on every connect. The engine
+    /// passes TocCache::defaultDirectory(); tests pass a temporary folder.
+    QString tocCacheDirectory;
 };
 
 /// The ground side of the Crazyflie log subsystem for one drone (crazyflie-radio-protocol.md
 /// §6.1, §6.3): reset the drone's log blocks, read the log TOC (V2) until pm.vbat, supervisor.info
 /// and, if present, pm.state are found, create one block with them, start it, then decode its
 /// LogData packets into telemetry().
+///
+/// With settings.tocCacheDirectory set, the TOC info reply's CRC and count are looked up in the
+/// TocCache first (as cflib's toc.py does): a hit takes the items from the file and goes straight
+/// to CREATE_BLOCK_V2 without a single GET_ITEM_V2 request; a miss downloads the items and stores
+/// them once the block has all it needs. A cache file that is invalid, or whose items do not give
+/// the block its required variables, is ignored with a warning and replaced after the download:
+/// the cache can make a connect faster, never fail it. A file write that fails is a warning too.
 ///
 /// Non-blocking and driven by the engine tick: nextRequest() hands out at most one packet to send
 /// to the drone, handleReply() takes every downlink packet of that drone (ack payloads; packets of
@@ -80,6 +93,8 @@ public:
     /// The drone's log TOC: number of variables (0 before the TOC info reply) and CRC32.
     std::uint16_t tocSize() const { return m_tocSize; }
     std::uint32_t tocCrc() const { return m_tocCrc; }
+    /// TOC items taken from the cache file on this connect (0: downloaded, or no cache).
+    std::uint16_t cachedTocItems() const { return m_cachedItems; }
     const TelemetryBlock &block() const { return m_block; }
 
 private:
@@ -96,6 +111,8 @@ private:
     void handleControlReply(const crtp::Packet &packet);
     void handleTocReply(const crtp::Packet &packet);
     void handleTocItem(const crtp::TocItemReply &item);
+    bool useCachedToc(const CachedToc &cached);
+    void storeToc();
     void handleLogData(const crtp::Packet &packet, double t);
 
     int m_drone;
@@ -107,6 +124,9 @@ private:
     std::uint16_t m_tocSize = 0;
     std::uint32_t m_tocCrc = 0;
     std::uint16_t m_nextItem = 0;
+    TocCache m_tocCache;
+    std::vector<crtp::TocItemReply> m_tocItems; ///< fetched so far, for the cache; freed once stored
+    std::uint16_t m_cachedItems = 0;
     TelemetryBlock m_block;
     Telemetry m_telemetry;
     Error m_lastError;

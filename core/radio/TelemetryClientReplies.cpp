@@ -121,6 +121,11 @@ void TelemetryClient::handleTocReply(const crtp::Packet &packet)
             return;
         }
         m_nextItem = 0;
+        m_tocItems.clear();
+        m_cachedItems = 0;
+        m_block = TelemetryBlock();
+        if (const std::optional<CachedToc> cached = m_tocCache.lookup(m_tocCrc, m_tocSize); cached && useCachedToc(*cached))
+            return;
         advanceTo(State::FetchingTocItems);
         return;
     }
@@ -138,6 +143,8 @@ void TelemetryClient::handleTocItem(const crtp::TocItemReply &item)
         fail(offered.error().toString());
         return;
     }
+    if (m_tocCache.enabled())
+        m_tocItems.push_back(item);
     m_awaiting = false;
     m_attempts = 0;
     ++m_nextItem;
@@ -147,6 +154,7 @@ void TelemetryClient::handleTocItem(const crtp::TocItemReply &item)
         fail(QStringLiteral("none of its %1 variables is %2").arg(m_tocSize).arg(missing), QStringLiteral("log TOC"));
         return;
     }
+    storeToc();
     advanceTo(State::CreatingBlock);
 }
 
