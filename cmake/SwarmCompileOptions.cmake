@@ -40,5 +40,7 @@ function(swarm_add_test)
     endif()
     set_tests_properties(${ARG_NAME} PROPERTIES
         LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
-        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;SWARM_RESOURCE_DIR=${PROJECT_SOURCE_DIR}/resources")
+        # No per-user log TOC cache (~/.cache/swarmstation/toc): a test's connect must not depend on
+        # what an earlier run left there. Tests of the cache pass their own temporary folder.
+        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;SWARM_RESOURCE_DIR=${PROJECT_SOURCE_DIR}/resources;SWARMSTATION_TOC_CACHE=off")
 endfunction()

@@ -26,6 +26,8 @@ radio::TelemetrySettings telemetrySettingsOf(const EngineSettings &settings)
 {
     radio::TelemetrySettings t;
     t.periodMs = static_cast<std::uint16_t>(std::lround(settings.telemetryPeriod * 1000.0));
+    // The per-user log TOC cache (docs/radio.md): a swarm of one firmware downloads its TOC once.
+    t.tocCacheDirectory = radio::TocCache::defaultDirectory();
     return t;
 }
 
