@@ -5,6 +5,7 @@
 
 #include <QLoggingCategory>
 
+#include <algorithm>
 #include <array>
 #include <cassert>
 
@@ -190,7 +191,16 @@ bool TelemetryClient::useCachedToc(const CachedToc &cached)
 
 void TelemetryClient::storeToc()
 {
-    if (m_tocCache.enabled() && m_tocItems.size() > m_cachedItems) {
+    // The drones of a swarm connect at once, so on a cold cache each downloads the same TOC: the
+    // first one to finish writes it, the others find the same items there and leave it (QSaveFile
+    // syncs the file to disk, a read is cheaper). Same items, not just a valid file: a file the
+    // block could not use is valid too, and must be replaced.
+    const auto alreadyThere = [this] {
+        const Result<CachedToc> there = m_tocCache.read(m_tocCrc, m_tocSize);
+        return there.ok() && there->items.size() >= m_tocItems.size()
+            && std::equal(m_tocItems.begin(), m_tocItems.end(), there->items.begin());
+    };
+    if (m_tocCache.enabled() && m_tocItems.size() > m_cachedItems && !alreadyThere()) {
         CachedToc toc;
         toc.crc = m_tocCrc;
         toc.count = m_tocSize;
