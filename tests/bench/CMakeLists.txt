@@ -1,5 +1,6 @@
 # swarmstation-bench: benchmarks with JSON output (docs/benchmarks.md). Not a ctest test.
-add_executable(swarmstation-bench main.cpp BenchSim.h BenchSim.cpp BenchMpc.h BenchMpc.cpp BenchEngine.h BenchEngine.cpp)
+add_executable(swarmstation-bench main.cpp BenchSim.h BenchSim.cpp BenchMpc.h BenchMpc.cpp BenchEngine.h BenchEngine.cpp
+    BenchConnect.h BenchConnect.cpp)
 target_link_libraries(swarmstation-bench PRIVATE swarm::sim swarm::engine swarm::control swarm::log swarm::session
     Qt6::Core swarm::compile_options)
 
@@ -17,3 +18,5 @@ set_tests_properties(bench_engine_smoke PROPERTIES LABELS bench PASS_REGULAR_EXP
 add_test(NAME bench_engine_realtime_smoke COMMAND swarmstation-bench engine --realtime --seconds 1 --json)
 set_tests_properties(bench_engine_realtime_smoke PROPERTIES LABELS bench TIMEOUT 120
     PASS_REGULAR_EXPRESSION "\"period_deviation_p99_ms\":")
+add_test(NAME bench_connect_smoke COMMAND swarmstation-bench connect --drones 1,2 --json)
+set_tests_properties(bench_connect_smoke PROPERTIES LABELS bench PASS_REGULAR_EXPRESSION "\"toc_item_requests\":0")

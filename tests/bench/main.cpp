@@ -4,7 +4,9 @@
 //                          [--speed-reference] [--json]
 //   swarmstation-bench log [--rows N] [--db FILE] [--json]
 //   swarmstation-bench engine [--realtime] [--seconds S] [--seed N] [--json]
+//   swarmstation-bench connect [--drones 1,4,10] [--per-dongle K] [--seed N] [--json]
 
+#include "BenchConnect.h"
 #include "BenchEngine.h"
 #include "BenchMpc.h"
 #include "BenchSim.h"
@@ -12,6 +14,7 @@
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QLoggingCategory>
 #include <QTextStream>
@@ -179,6 +182,60 @@ int runEngine(const QStringList &arguments)
     return 0;
 }
 
+int runConnect(const QStringList &arguments)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Connects simulated swarms through the engine with a cold and a warm log TOC cache and reports "
+        "the connect time on the run clock and the wall clock."));
+    parser.addHelpOption();
+    const QCommandLineOption drones(QStringLiteral("drones"), QStringLiteral("Drone counts, comma-separated (each 1-256)."),
+        QStringLiteral("N,N,..."), QStringLiteral("1,4,10"));
+    const QCommandLineOption perDongle(QStringLiteral("per-dongle"),
+        QStringLiteral("Drones per simulated Crazyradio (1-256; default 10: up to 10 drones on one)."), QStringLiteral("K"),
+        QStringLiteral("10"));
+    const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Random seed."), QStringLiteral("N"), QStringLiteral("1"));
+    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print one JSON object."));
+    parser.addOptions({drones, perDongle, seed, json});
+    parser.process(arguments);
+
+    swarm::bench::ConnectBenchmarkOptions o;
+    o.droneCounts.clear();
+    bool ok = false;
+    for (const QString &count : parser.value(drones).split(QLatin1Char(','))) {
+        const int n = count.trimmed().toInt(&ok);
+        if (!ok || n < 1 || n > 256)
+            return fail(QStringLiteral("--drones: expected whole numbers 1-256 separated by commas, got \"%1\"").arg(parser.value(drones)));
+        o.droneCounts.push_back(n);
+    }
+    o.perDongle = parser.value(perDongle).toInt(&ok);
+    if (!ok || o.perDongle < 1 || o.perDongle > 256)
+        return fail(QStringLiteral("--per-dongle: expected a whole number 1-256, got \"%1\"").arg(parser.value(perDongle)));
+    o.seed = parser.value(seed).toULongLong(&ok);
+    if (!ok)
+        return fail(QStringLiteral("--seed: expected a whole number, got \"%1\"").arg(parser.value(seed)));
+    QLoggingCategory::setFilterRules(QStringLiteral("swarm.*.debug=false\nswarm.*.info=false"));
+    const auto result = swarm::bench::runConnectBenchmark(o);
+    if (!result)
+        return fail(result.error().toString());
+    if (parser.isSet(json)) {
+        print(result.value(), true);
+        return 0;
+    }
+    QTextStream out(stdout);
+    out << "drones  cache  run_s   wall_s   toc_items  (" << o.perDongle << " drones per Crazyradio)\n";
+    for (const QJsonValue &v : result->value(QStringLiteral("runs")).toArray()) {
+        const QJsonObject r = v.toObject();
+        out << QStringLiteral("%1  %2  %3  %4  %5\n")
+                   .arg(r.value(QStringLiteral("drones")).toInt(), 6)
+                   .arg(r.value(QStringLiteral("cache")).toString(), 5)
+                   .arg(r.value(QStringLiteral("run_seconds")).toDouble(), 6, 'f', 2)
+                   .arg(r.value(QStringLiteral("wall_seconds")).toDouble(), 7, 'f', 4)
+                   .arg(r.value(QStringLiteral("toc_item_requests")).toInt(), 9);
+    }
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char *argv[])
@@ -186,12 +243,13 @@ int main(int argc, char *argv[])
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("swarmstation-bench"));
     QStringList arguments = QCoreApplication::arguments();
-    const QString usage = QStringLiteral("usage: swarmstation-bench sim|mpc|log|engine [--help] [options]");
+    const QString usage = QStringLiteral("usage: swarmstation-bench sim|mpc|log|engine|connect [--help] [options]");
     if (arguments.size() < 2 || arguments.at(1) == QStringLiteral("--help") || arguments.at(1) == QStringLiteral("-h")) {
         QTextStream(stdout) << usage << "\n  sim    real-time factor of the simulated swarm"
                                  "\n  mpc    update time of the formation MPC (C/GMRES or Ipopt)"
                                  "\n  log    sample rows per second into the SQLite run store"
-                                 "\n  engine the default mission through the engine: real-time factor, loop jitter\n";
+                                 "\n  engine the default mission through the engine: real-time factor, loop jitter"
+                                 "\n  connect connect time of 1, 4, 10 simulated drones, cold and warm log TOC cache\n";
         return arguments.size() < 2 ? 2 : 0;
     }
     const QString command = arguments.takeAt(1);
@@ -203,5 +261,7 @@ int main(int argc, char *argv[])
         return runMpc(arguments);
     if (command == QStringLiteral("engine"))
         return runEngine(arguments);
+    if (command == QStringLiteral("connect"))
+        return runConnect(arguments);
     return fail(QStringLiteral("unknown benchmark \"%1\"; %2").arg(command, usage));
 }
