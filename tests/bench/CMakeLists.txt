@@ -20,3 +20,6 @@ set_tests_properties(bench_engine_realtime_smoke PROPERTIES LABELS bench TIMEOUT
     PASS_REGULAR_EXPRESSION "\"period_deviation_p99_ms\":")
 add_test(NAME bench_connect_smoke COMMAND swarmstation-bench connect --drones 1,2 --json)
 set_tests_properties(bench_connect_smoke PROPERTIES LABELS bench PASS_REGULAR_EXPRESSION "\"toc_item_requests\":0")
+# The engine benches connect through the engine, which uses the per-user log TOC cache: keep the
+# smoke runs off ~/.cache, as swarm_add_test does for the tests.
+set_tests_properties(bench_engine_smoke bench_engine_realtime_smoke PROPERTIES ENVIRONMENT "SWARMSTATION_TOC_CACHE=off")
