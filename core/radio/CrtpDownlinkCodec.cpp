@@ -106,6 +106,24 @@ Packet encodeDownlink(const ProtocolVersionReply &m)
     return w.packet(Port::Platform, platform::kVersionChannel);
 }
 
+Packet encodeDownlink(const ArmingReply &m)
+{
+    PayloadWriter w;
+    if (m.legacy) {
+        // platformservice.c echoes the command packet with data[1..] overwritten.
+        w.u8(platform::kRequestArming);
+        w.flag(m.success);
+        if (m.armedKnown)
+            w.flag(m.armed);
+        return w.packet(Port::Platform, platform::kCommandChannel);
+    }
+    assert(m.armedKnown && "the supervisor port always answers with the armed byte");
+    w.u8(supervisor::kResponse | supervisor::kArmSystem);
+    w.flag(m.success);
+    w.flag(m.armed);
+    return w.packet(Port::Supervisor, supervisor::kCommandChannel);
+}
+
 Packet encodeDownlink(const ConsoleText &m)
 {
     PayloadWriter w;
@@ -220,6 +238,21 @@ DownlinkResult decodeProtocolVersionReply(PayloadReader &r)
     return r.finish<DownlinkMessage>(ProtocolVersionReply{.version = r.u8("version")});
 }
 
+DownlinkResult decodeArmingReply(PayloadReader &r, bool legacy)
+{
+    const std::uint8_t expected = legacy ? platform::kRequestArming : (supervisor::kResponse | supervisor::kArmSystem);
+    if (!r.expectU8("command", expected, legacy ? "1 request arming" : "0x81 arming response"))
+        return r.error();
+    r.setMessage("arming reply");
+    ArmingReply m{.legacy = legacy};
+    m.success = r.flag("success");
+    if (legacy && r.remaining() == 0)
+        m.armedKnown = false; // before 2026.04: p->size = 2
+    else
+        m.armed = r.flag("armed");
+    return r.finish<DownlinkMessage>(m);
+}
+
 DownlinkResult decodeConsole(PayloadReader &r)
 {
     r.setMessage("console text");
@@ -270,8 +303,14 @@ Result<DownlinkMessage> decodeDownlink(const Packet &packet)
             return decodeLogData(r);
         break;
     case Port::Platform:
+        if (channel == platform::kCommandChannel)
+            return decodeArmingReply(r, true);
         if (channel == platform::kVersionChannel)
             return decodeProtocolVersionReply(r);
+        break;
+    case Port::Supervisor:
+        if (channel == supervisor::kCommandChannel)
+            return decodeArmingReply(r, false);
         break;
     default:
         break;

@@ -20,10 +20,10 @@ namespace swarm::crtp {
 // ---------------------------------------------------------------- uplink (PC -> Crazyflie)
 
 /// Null/poll packet (port 15 channel 3), also the "empty" ack payload byte 0xF3 from the nRF.
-/// Decoding maps every port-15-channel-3 packet to this, whatever its link bits and payload: the
-/// payload forms (safelink FF 05 01, scan probe FF FF FF, bootloader FF FE .., the RSSI ack
-/// F3 01 rssi) are link-layer traffic that the radio chips consume (nrf esb.c, §2.3, §2.5), so
-/// they never reach a CRTP port.
+/// Decoding maps every port-15-channel-3 packet to this, whatever its link bits and payload, except
+/// the nRF power/reset commands of NrfCommand: the payload forms (safelink FF 05 01, scan probe
+/// FF FF FF, other bootloader commands FF FE .., the RSSI ack F3 01 rssi) are link-layer traffic
+/// that the radio chips consume (nrf esb.c, §2.3, §2.5), so they never reach a CRTP port.
 struct NullPacket
 {
     bool operator==(const NullPacket &) const = default;
@@ -101,6 +101,40 @@ struct EmergencyStop
     bool legacy = false;
 
     bool operator==(const EmergencyStop &) const = default;
+};
+
+/// Arm (arm = true) or disarm: supervisor port 9 ch 1 [0x01, arm] (crtp_supervisor.c
+/// CMD_ARM_SYSTEM, CRTP protocol >= 12, firmware 2026.04) or, legacy, platform port 13 ch 0
+/// [0x01, arm] (platformservice.c armSystem, 2023.06+, deprecated but kept in 2026.04). cflib's
+/// supervisor.send_arming_request picks the legacy form for protocol < 12. The firmware calls
+/// supervisorRequestArming(): arming is refused unless the supervisor is in PreFlChecksPassed.
+struct ArmingRequest
+{
+    bool arm = true;
+    bool legacy = false;
+
+    bool operator==(const ArmingRequest &) const = default;
+};
+
+/// The nRF51's power and reset commands, port 15 channel 3 [0xFE, command, ...]: what cflib's
+/// utils/power_switch.py PowerSwitch sends (BOOTLOADER_CMD_*) and crazyflie2-nrf-firmware
+/// src/main.c handleBootloaderCmd executes. The nRF consumes them; they never reach the STM32.
+enum class NrfCommand : std::uint8_t {
+    AllOff = 0x01,    ///< platform power down (nRF and STM32), like the power button
+    SysOff = 0x02,    ///< STM32 and decks off, the nRF stays up (stm_power_down)
+    SysOn = 0x03,     ///< STM32 and decks on: boots the firmware (stm_power_up)
+    Reset = 0xF0,     ///< [0xF0, 1] reboot the whole platform into the firmware, [0xF0, 0] into the bootloader; only after ResetInit
+    ResetInit = 0xFF, ///< arms Reset; the nRF answers [FE FF + its 6-byte address]
+};
+
+/// One nRF command. cflib restarts a Crazyflie with ResetInit then Reset{toFirmware}
+/// (reboot_to_fw), or power-cycles the STM32 with SysOff, 1 s, SysOn (stm_power_cycle).
+struct NrfBootloaderCommand
+{
+    NrfCommand command = NrfCommand::ResetInit;
+    bool toFirmware = true; ///< Reset only: boot into the firmware rather than the bootloader
+
+    bool operator==(const NrfBootloaderCommand &) const = default;
 };
 
 /// Emergency-stop keep-alive watchdog (port 9 ch 1 cmd 0x04, legacy port 6 ch 1 type 4).
@@ -335,7 +369,7 @@ using UplinkMessage = std::variant<NullPacket, EchoRequest, RpytSetpoint, StopSe
     HighLevelTakeoffLand, HighLevelStop, HighLevelGoTo, HighLevelDefineTrajectory,
     HighLevelStartTrajectory, TocInfoRequest, TocItemRequest, ParamReadRequest, ParamWriteRequest,
     ParamSetByNameRequest, LogCreateBlock, LogStartBlock, LogStopBlock, LogDeleteBlock, LogReset,
-    GetProtocolVersion>;
+    GetProtocolVersion, ArmingRequest, NrfBootloaderCommand>;
 
 /// Encodes one uplink message. Every alternative has a byte-exact form (§9 test vectors).
 /// Floats quantised to int16 (full state: mm, mm/s, mm/s^2, mrad/s) round to nearest and saturate
@@ -441,6 +475,20 @@ struct ProtocolVersionReply
     bool operator==(const ProtocolVersionReply &) const = default;
 };
 
+/// The answer to an ArmingRequest: supervisor port 9 ch 1 [0x81, success, armed]
+/// (crtp_supervisor.c sendSupervisorResponse), or the platform command echoed on port 13 ch 0:
+/// [0x01, success, armed] in 2026.04, [0x01, success] before (platformservice.c set p->size = 2,
+/// cutting the armed byte off), so armedKnown is false then.
+struct ArmingReply
+{
+    bool legacy = false;
+    bool success = false;
+    bool armed = false;
+    bool armedKnown = true;
+
+    bool operator==(const ArmingReply &) const = default;
+};
+
 /// Console text (port 0).
 struct ConsoleText
 {
@@ -451,7 +499,7 @@ struct ConsoleText
 
 using DownlinkMessage = std::variant<NullPacket, EchoReply, TocInfoReply, TocItemReply,
     ParamReadReply, ParamWriteReply, ParamSetByNameReply, LogControlReply, LogData,
-    ProtocolVersionReply, ConsoleText>;
+    ProtocolVersionReply, ConsoleText, ArmingReply>;
 
 Packet encode(const DownlinkMessage &message);
 

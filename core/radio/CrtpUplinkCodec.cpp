@@ -13,6 +13,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace swarm::crtp {
 
@@ -352,6 +353,31 @@ Packet encodeUplink(const GetProtocolVersion &)
     return w.packet(Port::Platform, platform::kVersionChannel);
 }
 
+Packet encodeUplink(const ArmingRequest &m)
+{
+    PayloadWriter w;
+    if (m.legacy) {
+        w.u8(platform::kRequestArming);
+        w.flag(m.arm);
+        return w.packet(Port::Platform, platform::kCommandChannel);
+    }
+    w.u8(supervisor::kArmSystem);
+    w.flag(m.arm);
+    return w.packet(Port::Supervisor, supervisor::kCommandChannel);
+}
+
+// cflib's PowerSwitch sends CRTPPacket(0xFF, [0xFE, cmd] + data) through the link driver: the
+// header 0xFF is port 15 channel 3 with both link bits, what Packet::make builds.
+Packet encodeUplink(const NrfBootloaderCommand &m)
+{
+    PayloadWriter w;
+    w.u8(nrf::kBootloaderMarker);
+    w.u8(static_cast<std::uint8_t>(m.command));
+    if (m.command == NrfCommand::Reset)
+        w.u8(m.toFirmware ? 1 : 0);
+    return w.packet(Port::LinkControl, nrf::kChannel);
+}
+
 // ---------------------------------------------------------------- uplink decoders
 
 using UplinkResult = Result<UplinkMessage>;
@@ -531,6 +557,11 @@ UplinkResult decodeSupervisorCommand(PayloadReader &r)
     if (r.failed())
         return r.error();
     switch (command) {
+    case supervisor::kArmSystem: {
+        r.setMessage("arming request");
+        const bool arm = r.flag("arm");
+        return r.finish<UplinkMessage>(ArmingRequest{.arm = arm, .legacy = false});
+    }
     case supervisor::kEmergencyStop:
         r.setMessage("emergency stop");
         return r.finish<UplinkMessage>(EmergencyStop{.legacy = false});
@@ -538,7 +569,7 @@ UplinkResult decodeSupervisorCommand(PayloadReader &r)
         r.setMessage("emergency-stop watchdog");
         return r.finish<UplinkMessage>(EmergencyStopWatchdog{.legacy = false});
     default:
-        r.failUnknown("command", 0, command, "3 emergency stop, 4 watchdog");
+        r.failUnknown("command", 0, command, "1 arm, 3 emergency stop, 4 watchdog");
         return r.error();
     }
 }
@@ -759,6 +790,37 @@ UplinkResult decodeLogControl(PayloadReader &r)
     }
 }
 
+UplinkResult decodePlatformCommand(PayloadReader &r)
+{
+    if (!r.expectU8("command", platform::kRequestArming, "1 request arming"))
+        return r.error();
+    r.setMessage("arming request");
+    const bool arm = r.flag("arm");
+    return r.finish<UplinkMessage>(ArmingRequest{.arm = arm, .legacy = true});
+}
+
+// handleBootloaderCmd switches on data[2]; the nRF ignores the commands it does not know and a
+// RESET whose packet is not exactly 4 bytes, so those stay null packets here.
+std::optional<UplinkMessage> decodeNrfCommand(const Packet &packet)
+{
+    const auto payload = packet.payload();
+    if (packet.channel() != nrf::kChannel || payload.size() < 2 || payload[0] != nrf::kBootloaderMarker)
+        return std::nullopt;
+    switch (payload[1]) {
+    case static_cast<std::uint8_t>(NrfCommand::AllOff):
+    case static_cast<std::uint8_t>(NrfCommand::SysOff):
+    case static_cast<std::uint8_t>(NrfCommand::SysOn):
+    case static_cast<std::uint8_t>(NrfCommand::ResetInit):
+        return UplinkMessage{NrfBootloaderCommand{.command = static_cast<NrfCommand>(payload[1])}};
+    case static_cast<std::uint8_t>(NrfCommand::Reset):
+        if (payload.size() != 3)
+            return std::nullopt;
+        return UplinkMessage{NrfBootloaderCommand{.command = NrfCommand::Reset, .toFirmware = payload[2] != 0}};
+    default:
+        return std::nullopt;
+    }
+}
+
 UplinkResult decodePlatformVersion(PayloadReader &r)
 {
     if (!r.expectU8("command", platform::kGetProtocolVersion, "0 get protocol version"))
@@ -778,8 +840,11 @@ Packet encode(const UplinkMessage &message)
 
 Result<UplinkMessage> decodeUplink(const Packet &packet)
 {
-    if (packet.isNull())
+    if (packet.isNull()) {
+        if (std::optional<UplinkMessage> command = decodeNrfCommand(packet))
+            return std::move(*command);
         return UplinkMessage{NullPacket{}};
+    }
     PayloadReader r(packet);
     const std::uint8_t channel = packet.channel();
     switch (packet.port()) {
@@ -830,6 +895,8 @@ Result<UplinkMessage> decodeUplink(const Packet &packet)
             return decodeLogControl(r);
         break;
     case Port::Platform:
+        if (channel == platform::kCommandChannel)
+            return decodePlatformCommand(r);
         if (channel == platform::kVersionChannel)
             return decodePlatformVersion(r);
         break;

@@ -37,8 +37,10 @@ inline constexpr std::size_t kPackedPositionItemSize = 7; // id u8 + 3 x int16 m
 inline constexpr std::size_t kPackedPoseItemSize = 11;    // id u8 + 3 x int16 mm + quat u32
 } // namespace localization
 
-namespace supervisor { // port 9 channel 1 commands (crtp_supervisor.md)
+namespace supervisor { // port 9 channel 1 commands (crtp_supervisor.h, crtp_supervisor.c)
 inline constexpr std::uint8_t kCommandChannel = 1;
+inline constexpr std::uint8_t kArmSystem = 0x01;
+inline constexpr std::uint8_t kResponse = 0x80; // CMD_RESPONSE, ORed into a reply's command byte
 inline constexpr std::uint8_t kEmergencyStop = 0x03;
 inline constexpr std::uint8_t kEmergencyStopWatchdog = 0x04;
 } // namespace supervisor
@@ -85,10 +87,17 @@ inline constexpr std::uint8_t kFirstVariableType = 1; // fetch/storage types 1 u
 inline constexpr std::uint8_t kLastVariableType = 8;
 } // namespace logging
 
-namespace platform { // port 13 channel 1 (crtp_platform.md)
+namespace platform { // port 13 (crtp_platform.md, platformservice.c)
+inline constexpr std::uint8_t kCommandChannel = 0; // platformCommand
+inline constexpr std::uint8_t kRequestArming = 0x01; // armSystem (2023.06+), cflib PLATFORM_REQUEST_ARMING
 inline constexpr std::uint8_t kVersionChannel = 1;
 inline constexpr std::uint8_t kGetProtocolVersion = 0;
 } // namespace platform
+
+namespace nrf { // port 15 channel 3 packets [0xFE, cmd, ...] the nRF51 consumes (crazyflie2-nrf-firmware main.c)
+inline constexpr std::uint8_t kChannel = 3;
+inline constexpr std::uint8_t kBootloaderMarker = 0xFE;
+} // namespace nrf
 
 // TOC requests and replies exist on the param and log ports only.
 inline constexpr bool isTocPort(Port port)

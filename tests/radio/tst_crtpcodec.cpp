@@ -200,6 +200,24 @@ private slots:
         QTest::newRow("log stop") << hex("5D 04 01") << UplinkMessage{LogStopBlock{.blockId = 1}};
         QTest::newRow("log delete") << hex("5D 02 01") << UplinkMessage{LogDeleteBlock{.blockId = 1}};
         QTest::newRow("v27 protocol version") << hex("DD 00") << UplinkMessage{GetProtocolVersion{}};
+        // crtp_supervisor.c CMD_ARM_SYSTEM on port 9 channel 1; platformservice.c armSystem on
+        // port 13 channel 0; the byte after the command is doArm.
+        QTest::newRow("arm, supervisor port") << hex("9D 01 01") << UplinkMessage{ArmingRequest{.arm = true}};
+        QTest::newRow("disarm, supervisor port") << hex("9D 01 00") << UplinkMessage{ArmingRequest{.arm = false}};
+        QTest::newRow("arm, platform port") << hex("DC 01 01")
+                                            << UplinkMessage{ArmingRequest{.arm = true, .legacy = true}};
+        QTest::newRow("disarm, platform port") << hex("DC 01 00")
+                                               << UplinkMessage{ArmingRequest{.arm = false, .legacy = true}};
+        // cflib power_switch.py: CRTPPacket(0xFF, [0xFE, cmd] + data); nrf main.c handleBootloaderCmd.
+        QTest::newRow("nRF reset init") << hex("FF FE FF")
+                                        << UplinkMessage{NrfBootloaderCommand{.command = NrfCommand::ResetInit}};
+        QTest::newRow("nRF reset to firmware") << hex("FF FE F0 01")
+                                               << UplinkMessage{NrfBootloaderCommand{.command = NrfCommand::Reset}};
+        QTest::newRow("nRF reset to bootloader")
+            << hex("FF FE F0 00") << UplinkMessage{NrfBootloaderCommand{.command = NrfCommand::Reset, .toFirmware = false}};
+        QTest::newRow("nRF STM32 off") << hex("FF FE 02") << UplinkMessage{NrfBootloaderCommand{.command = NrfCommand::SysOff}};
+        QTest::newRow("nRF STM32 on") << hex("FF FE 03") << UplinkMessage{NrfBootloaderCommand{.command = NrfCommand::SysOn}};
+        QTest::newRow("nRF all off") << hex("FF FE 01") << UplinkMessage{NrfBootloaderCommand{.command = NrfCommand::AllOff}};
         QTest::newRow("v27 echo latency probe") << withZeros("FC 00", 8) << UplinkMessage{latencyProbe()};
     }
 
@@ -225,7 +243,13 @@ private slots:
         QTest::addColumn<UplinkMessage>("message");
         QTest::newRow("v2 safelink enable") << hex("FF 05 01") << UplinkMessage{NullPacket{}};
         QTest::newRow("v3 scan probe") << hex("FF FF FF") << UplinkMessage{NullPacket{}};
-        QTest::newRow("bootloader packet") << hex("FF FE 10") << UplinkMessage{NullPacket{}};
+        QTest::newRow("bootloader packet, unknown command") << hex("FF FE 10") << UplinkMessage{NullPacket{}};
+        // The nRF ignores a RESET that is not exactly 4 bytes (packet->size == 4).
+        QTest::newRow("nRF reset without its byte") << hex("FF FE F0") << UplinkMessage{NullPacket{}};
+        QTest::newRow("nRF reset with a byte too many") << hex("FF FE F0 01 00") << UplinkMessage{NullPacket{}};
+        // cflib's legacy PowerSwitch path sends the raw header 0xF3 (link bits clear).
+        QTest::newRow("nRF reset, link bits clear") << hex("F3 FE F0 01")
+                                                    << UplinkMessage{NrfBootloaderCommand{.command = NrfCommand::Reset}};
         QTest::newRow("null with safelink bits clear") << hex("F3") << UplinkMessage{NullPacket{}};
         QTest::newRow("RPYT, safelink up bit clear")
             << hex("34 00 00 00 00 00 00 00 00 00 00 00 00 30 75") << UplinkMessage{RpytSetpoint{.thrust = 30000}};
@@ -285,6 +309,17 @@ private slots:
             << hex("5D 06 01 0C") << DownlinkMessage{LogControlReply{.command = 6, .blockId = 1, .errorCode = 12}};
         QTest::newRow("protocol version 12") << hex("DD 00 0C") << DownlinkMessage{ProtocolVersionReply{.version = 12}};
         QTest::newRow("console text") << hex("0C") + QByteArray("ok\n") << DownlinkMessage{ConsoleText{.text = "ok\n"}};
+        // crtp_supervisor.c sendSupervisorResponse: [CMD_RESPONSE | cmd, success, isArmed].
+        QTest::newRow("arming reply, supervisor port")
+            << hex("9D 81 01 01") << DownlinkMessage{ArmingReply{.success = true, .armed = true}};
+        QTest::newRow("arming refused, supervisor port")
+            << hex("9D 81 00 00") << DownlinkMessage{ArmingReply{.success = false, .armed = false}};
+        // platformservice.c echoes [armSystem, success, isArmed] (2026.04), or only
+        // [armSystem, success] before (p->size = 2).
+        QTest::newRow("arming reply, platform port 2026.04")
+            << hex("DC 01 01 01") << DownlinkMessage{ArmingReply{.legacy = true, .success = true, .armed = true}};
+        QTest::newRow("arming reply, platform port 2023.06")
+            << hex("DC 01 00") << DownlinkMessage{ArmingReply{.legacy = true, .success = false, .armedKnown = false}};
     }
 
     void downlinkVectors()
@@ -330,6 +365,9 @@ private slots:
         };
 
         QTest::newRow("RPYT empty") << hex("3C") << f({"port 3", "payload is 0 bytes, expected 14 bytes"});
+        QTest::newRow("arming flag 2") << hex("9D 01 02") << f({"arming request", "'arm'"});
+        QTest::newRow("arming without flag") << hex("DC 01") << f({"arming request", "'arm'", "runs past"});
+        QTest::newRow("platform continuous wave") << hex("DC 00 01") << f({"port 13", "'command'", "unknown value 0"});
         QTest::newRow("RPYT short") << withZeros("3C", 13) << f({"RPYT", "payload is 13 bytes, expected 14 bytes"});
         QTest::newRow("RPYT long") << withZeros("3C", 15) << f({"payload is 15 bytes, expected 14 bytes"});
         QTest::newRow("RPYT NaN roll") << withZeros("3C 00 00 C0 7F", 10) << f({"'roll'", "offset 0", "NaN"});
@@ -377,7 +415,6 @@ private slots:
                                                    << f({"'type'", "offset 3", "unknown value 2"});
         QTest::newRow("start trajectory reversed 5") << hex("8C 0D 00 00 00 05 01 00 00 80 3F")
                                                      << f({"'reversed'", "offset 4"});
-        QTest::newRow("supervisor arm") << hex("9D 01 01") << f({"port 9", "'command'", "unknown value 1"});
         QTest::newRow("e-stop trailing byte") << hex("9D 03 00") << f({"emergency stop", "payload is 2 bytes, expected 1 byte"});
         QTest::newRow("supervisor channel 0") << hex("9C 00") << f({"port 9 (supervisor) channel 0", "no uplink message"});
         QTest::newRow("memory port") << hex("4C 00") << f({"port 4 (memory)", "no uplink message"});
@@ -408,7 +445,7 @@ private slots:
         QTest::newRow("log start legacy short") << hex("5D 03 01") << f({"log START", "expected 3 bytes"});
         QTest::newRow("log data on uplink") << hex("5E 01 00 00 00") << f({"port 5 (log) channel 2", "no uplink message"});
         QTest::newRow("platform firmware version") << hex("DD 01") << f({"port 13", "'command'", "unknown value 1"});
-        QTest::newRow("platform channel 0") << hex("DC 01") << f({"port 13 (platform) channel 0", "no uplink message"});
+        QTest::newRow("platform app channel") << hex("DE 00") << f({"port 13 (platform) channel 2", "no uplink message"});
         QTest::newRow("protocol version trailing") << hex("DD 00 00") << f({"protocol version", "expected 1 byte"});
     }
 
@@ -432,6 +469,7 @@ private slots:
             return out;
         };
         QTest::newRow("log data empty") << hex("5E") << f({"log data", "'blockId'", "runs past"});
+        QTest::newRow("supervisor arming reply without armed") << hex("9D 81 01") << f({"arming reply", "'armed'"});
         QTest::newRow("log data short timestamp") << hex("5E 01 45 23") << f({"'timestampMs'", "offset 1"});
         QTest::newRow("TOC item past the end") << hex("2C 02") << f({"port 2", "past the end of the TOC"});
         QTest::newRow("TOC item name not terminated") << hex("2C 02 05 00 08 61 00 62") << f({"'name'", "offset 6", "NUL"});
