@@ -10,6 +10,7 @@ add_library(swarm_radio STATIC
     RadioLink.h
     LogVariableType.h LogVariableType.cpp
     TelemetryBlock.h TelemetryBlock.cpp
+    SupervisorInfo.h SupervisorInfo.cpp
     TelemetryClient.h TelemetryClient.cpp TelemetryClientReplies.cpp)
 add_library(swarm::radio ALIAS swarm_radio)
 target_include_directories(swarm_radio PUBLIC ${PROJECT_SOURCE_DIR}/core)

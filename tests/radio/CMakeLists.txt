@@ -6,6 +6,7 @@ swarm_add_test(NAME tst_crazyradioprotocol SOURCES tst_crazyradioprotocol.cpp LI
 swarm_add_test(NAME tst_radiouri SOURCES tst_radiouri.cpp LIBRARIES swarm::radio LABELS unit)
 swarm_add_test(NAME tst_linkstatistics SOURCES tst_linkstatistics.cpp LIBRARIES swarm::radio LABELS unit)
 swarm_add_test(NAME tst_telemetryblock SOURCES tst_telemetryblock.cpp LIBRARIES swarm::radio LABELS unit)
+swarm_add_test(NAME tst_supervisorinfo SOURCES tst_supervisorinfo.cpp LIBRARIES swarm::radio LABELS unit)
 
 # The Crazyradio driver (swarm::crazyradio) against an emulated dongle, and the real scan.
 add_library(swarm_emulated_crazyradio STATIC EmulatedCrazyradio.h EmulatedCrazyradio.cpp)
