@@ -19,6 +19,9 @@ public:
     /// header, nrf esb.c) when there is nothing to send.
     crtp::Packet popForAck();
 
+    /// A reset of the chip that holds the queue (nRF reset, STM32 powered off) loses what is queued.
+    void clear() { m_queue.clear(); }
+
     std::size_t size() const { return m_queue.size(); }
     std::uint64_t dropped() const { return m_dropped; }
 

@@ -63,9 +63,10 @@ void writeValue(std::uint8_t type, double value, std::uint8_t *out)
 
 } // namespace
 
-OnboardLogging::OnboardLogging(vehicle::FirmwareVersion version)
+OnboardLogging::OnboardLogging(vehicle::FirmwareVersion version, double bootTime) : m_bootTime(bootTime)
 {
-    // log.h types: 1 u8, 2 u16 (supervisor.c logs info as LOG_UINT16 in current firmware).
+    // log.h types: 1 u8, 2 u16 (supervisor.c logs info as LOG_UINT16 since 2023.06; the older
+    // releases are modelled with a u8, FirmwareTraits::supervisorInfoMask).
     const std::uint8_t supervisorType = vehicle::traitsOf(version).supervisorInfo16Bit ? 2 : 1;
     m_variables = {
         {"pm", "vbat", 7, Source::Vbat},
@@ -217,7 +218,8 @@ double OnboardLogging::sourceValue(Source source, const OnboardTelemetry &teleme
     case Source::Motor4:
         return telemetry.motors[3];
     case Source::Supervisor:
-        return telemetry.supervisorState;
+        // A u8 slot takes the low byte, as log.c copies the first byte of a little-endian field.
+        return telemetry.supervisorInfo;
     }
     return 0.0;
 }
@@ -229,7 +231,8 @@ void OnboardLogging::emitDue(double t, const OnboardTelemetry &telemetry, Downli
             continue;
         crtp::LogData data;
         data.blockId = block.id;
-        data.timestampMs = static_cast<std::uint32_t>(t * 1000.0) & 0xFFFFFFu; // u24 on the wire
+        // ms since boot, u24 on the wire
+        data.timestampMs = static_cast<std::uint32_t>(std::max(0.0, t - m_bootTime) * 1000.0) & 0xFFFFFFu;
         std::size_t offset = 0;
         for (const crtp::LogBlockItem &item : block.items) {
             const Variable &v = m_variables[item.variableId];

@@ -20,7 +20,7 @@ struct OnboardTelemetry
     float roll = 0.0f, pitch = 0.0f, yaw = 0.0f; ///< stabilizer.* [deg], legacy frame
     float thrust = 0.0f;         ///< stabilizer.thrust, command units
     std::array<std::uint16_t, 4> motors{}; ///< motor.m1..m4
-    std::uint16_t supervisorState = 0; ///< supervisor.info (this model's SupervisorState)
+    std::uint16_t supervisorInfo = 0; ///< supervisor.info, the bitfield of supervisor.c
 };
 
 /// The log subsystem (log.c): a TOC of variables, V2 block creation with the firmware's limits
@@ -33,7 +33,8 @@ public:
     static constexpr std::size_t kMaxOperations = 128;
     static constexpr std::size_t kMaxBlockBytes = 26;
 
-    explicit OnboardLogging(vehicle::FirmwareVersion version = vehicle::kDefaultFirmwareVersion);
+    /// bootTime [s]: when the firmware booted; LogData timestamps count from it.
+    explicit OnboardLogging(vehicle::FirmwareVersion version = vehicle::kDefaultFirmwareVersion, double bootTime = 0.0);
 
     /// Handles a log-port request; returns the reply the firmware queues.
     std::optional<crtp::DownlinkMessage> handle(const crtp::UplinkMessage &request, double t);
@@ -70,6 +71,7 @@ private:
     std::vector<Variable> m_variables;
     std::vector<Block> m_blocks;
     std::uint32_t m_crc = 0;
+    double m_bootTime = 0.0;
 };
 
 } // namespace swarm::sim

@@ -48,6 +48,12 @@ public:
     /// One physics step of dt (1 kHz): battery load, rotor lag, rigid body, floor.
     void stepPhysics(double dt);
 
+    /// The STM32 runs the firmware: false after the nRF powered it off (NrfCommand::SysOff) or
+    /// reset into the bootloader; packets for the firmware are then dropped and the motors stop.
+    bool firmwareRunning() const { return m_stmRunning; }
+    /// Firmware boots so far, the first one included: each restart over the radio adds one.
+    int boots() const { return m_boots; }
+
     // Fault injection.
     void setMotorHealth(int motor, double health);
     void dropBattery(double fraction) { m_battery.dropCharge(fraction); }
@@ -55,6 +61,8 @@ public:
     const DroneSetup &setup() const { return m_setup; }
     const vehicle::VehicleState &state() const { return m_state; }
     const vehicle::OnboardFirmware &firmware() const { return m_firmware; }
+    /// The PWM duty the motors get now: the firmware's output, 0 while the STM32 is off.
+    const Eigen::Vector4d &motorDuty() const { return m_actuators.duty; }
     const vehicle::Battery &battery() const { return m_battery; }
     double batteryVoltage() const { return m_batteryVoltage; }
     const OnboardParameters &parameters() const { return m_parameters; }
@@ -70,6 +78,13 @@ public:
 private:
     void handle(const crtp::Packet &packet, double t);
     void handleParamWrite(int id);
+    void handleNrfCommand(const crtp::NrfBootloaderCommand &command, double t);
+    void handleArming(const crtp::ArmingRequest &request);
+    /// A fresh firmware boot at time t: supervisor, commander (thrust lock), parameters, log blocks
+    /// and the onboard clock start over; the body stays where it is.
+    void bootFirmware(double t);
+    void powerOffFirmware();
+    vehicle::AttitudeEstimate sense(double t);
     void refreshTelemetry();
 
     DroneSetup m_setup;
@@ -91,6 +106,14 @@ private:
 
     bool m_emergencyWatchdogArmed = false;
     double m_emergencyWatchdogLast = 0.0;
+
+    bool m_stmRunning = true;
+    int m_boots = 1;
+    bool m_nrfResetInit = false;   ///< handleBootloaderCmd's resetInit
+    double m_nrfResetAt = -1.0;    ///< pending nRF reset (after its msDelay(100)); < 0 none
+    bool m_nrfResetToFirmware = true;
+    Eigen::Vector3d m_lastVelocity = Eigen::Vector3d::Zero(); ///< for the accelerometer
+    double m_lastSenseTime = -1.0;
 
     std::mt19937_64 m_random;
     std::normal_distribution<double> m_gyroNoise;

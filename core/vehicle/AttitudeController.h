@@ -39,6 +39,9 @@ struct AttitudeEstimate
     double pitchDeg = 0.0; ///< legacy: positive = nose up
     double yawDeg = 0.0;
     double gyroX = 0.0, gyroY = 0.0, gyroZ = 0.0; ///< body rates, x forward y left z up
+    /// Accelerometer, body frame [g]: the specific force (thrust and contact, not gravity) over g,
+    /// so 1 on z at rest level. The supervisor's tumble check reads it.
+    double accX = 0.0, accY = 0.0, accZ = 1.0;
 };
 
 /// The controller's output to the mixer (control_t): int16 torque commands and the thrust.

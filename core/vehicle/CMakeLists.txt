@@ -9,6 +9,7 @@ add_library(swarm_vehicle STATIC
     AttitudeController.h AttitudeController.cpp
     Mixer.h Mixer.cpp
     Commander.h Commander.cpp
+    Supervisor.h Supervisor.cpp
     Battery.h Battery.cpp
     OnboardFirmware.h OnboardFirmware.cpp)
 add_library(swarm::vehicle ALIAS swarm_vehicle)

@@ -16,13 +16,61 @@ struct VersionEntry
 };
 
 // Thrust full scales: motors.c in tags 2021.06/2023.02 (60 g total), platform_defaults_cf2.h
-// THRUST_MAX 0.1125 N (2025.09-2025.12) and 0.12 N (2026.04+).
+// THRUST_MAX 0.1125 N (2025.09-2025.12) and 0.12 N (2026.04+). Supervisor facts per tag of
+// crazyflie-firmware src/modules/src/supervisor.c and supervisor_state_machine.c (FirmwareTraits).
+constexpr FirmwareTraits kPreSupervisor{.thrustMeaning = ThrustMeaning::RawDuty,
+    .thrustMax = 0.0,
+    .timeoutLocks = false,
+    .timeoutRearmsThrustLock = true,
+    .capKeepsTorque = false,
+    .hasSupervisorPort = false,
+    .supervisorInfo16Bit = false,
+    .supervisorInfoMask = 0x0038,
+    .hasCrashedState = false,
+    .landingTimeout = 0.0,
+    .preflightTimeout = 0.0,
+    .platformArmingReplyHasArmed = false};
+
+constexpr FirmwareTraits with(FirmwareTraits t, ThrustMeaning meaning)
+{
+    t.thrustMeaning = meaning;
+    return t;
+}
+
+constexpr FirmwareTraits kFw2023_06 = [] {
+    FirmwareTraits t = with(kPreSupervisor, ThrustMeaning::TotalSixtyGrams);
+    t.timeoutLocks = true;
+    t.timeoutRearmsThrustLock = false;
+    t.capKeepsTorque = true;
+    t.supervisorInfo16Bit = true;
+    t.supervisorInfoMask = 0x003F;
+    return t;
+}();
+
+constexpr FirmwareTraits kFw2025_09 = [] {
+    FirmwareTraits t = with(kFw2023_06, ThrustMeaning::PerMotorNewtons);
+    t.thrustMax = 0.1125;
+    t.supervisorInfoMask = 0x07FF;
+    t.hasCrashedState = true;
+    t.landingTimeout = 3.0;
+    t.preflightTimeout = 30.0;
+    return t;
+}();
+
+constexpr FirmwareTraits kFw2026_04 = [] {
+    FirmwareTraits t = kFw2025_09;
+    t.thrustMax = 0.12;
+    t.hasSupervisorPort = true;
+    t.platformArmingReplyHasArmed = true;
+    return t;
+}();
+
 constexpr std::array<VersionEntry, 5> kVersions{{
-    {FirmwareVersion::Fw2017, "2017", {ThrustMeaning::RawDuty, 0.0, false, true, false, false, false}},
-    {FirmwareVersion::Fw2021_06, "2021.06", {ThrustMeaning::TotalSixtyGrams, 0.0, false, true, false, false, false}},
-    {FirmwareVersion::Fw2023_06, "2023.06", {ThrustMeaning::TotalSixtyGrams, 0.0, true, false, true, false, true}},
-    {FirmwareVersion::Fw2025_09, "2025.09", {ThrustMeaning::PerMotorNewtons, 0.1125, true, false, true, false, true}},
-    {FirmwareVersion::Fw2026_04, "2026.04", {ThrustMeaning::PerMotorNewtons, 0.12, true, false, true, true, true}},
+    {FirmwareVersion::Fw2017, "2017", kPreSupervisor},
+    {FirmwareVersion::Fw2021_06, "2021.06", with(kPreSupervisor, ThrustMeaning::TotalSixtyGrams)},
+    {FirmwareVersion::Fw2023_06, "2023.06", kFw2023_06},
+    {FirmwareVersion::Fw2025_09, "2025.09", kFw2025_09},
+    {FirmwareVersion::Fw2026_04, "2026.04", kFw2026_04},
 }};
 
 const VersionEntry &entryOf(FirmwareVersion version)

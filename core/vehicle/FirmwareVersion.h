@@ -4,6 +4,8 @@
 
 #include <QString>
 
+#include <cstdint>
+
 namespace swarm::vehicle {
 
 /// The Crazyflie firmware releases whose ground-facing behaviour differs
@@ -27,8 +29,10 @@ struct FirmwareTraits
 {
     ThrustMeaning thrustMeaning = ThrustMeaning::PerMotorNewtons;
     double thrustMax = 0.12; ///< N per motor at c = 65535 (PerMotorNewtons only)
-    /// Supervisor (2023.06+): a 2 s setpoint gap while flying locks the motors until reboot.
-    /// Before, the commander cut the motors without latching.
+    /// The supervisor state machine of supervisor.c / supervisor_state_machine.c (2023.06+, added
+    /// with "Basic arming functionality", crazyflie-firmware 449b2469): arming, a 2 s setpoint gap
+    /// while flying locks the motors until reboot, tumble detection. Before, the commander cut the
+    /// motors without latching and nothing could be armed.
     bool timeoutLocks = true;
     /// commander.c before 2023.06: the 500 ms timeout dropped the priority to DISABLE, which
     /// re-arms the RPYT thrust lock, so a new zero-thrust packet is needed after every gap.
@@ -43,6 +47,24 @@ struct FirmwareTraits
     /// firmware. The releases before the supervisor (2023.06 here) are modelled logging it as u8,
     /// the older width the ground station must still decode.
     bool supervisorInfo16Bit = true;
+    /// The bits of supervisor.info this release sets (supervisor.c updateLogData): bits 0-5 (can
+    /// arm, armed, auto-arm, can fly, flying, tumbled) since 2023.06, bit 6 locked since 2023.11
+    /// (d843555a "Added locked info to supervisor"), bit 7 crashed since 2024.10 (971eeb20 "Added
+    /// crashed state"), bits 8-10 high-level commander state since 2025.09, bit 11 deck fault only
+    /// after 2026.04. The releases before 2023.06 had no supervisor.info (only sys.canfly,
+    /// sys.isFlying, sys.isTumbled); the model logs those three in bits 3-5 of its u8 field.
+    std::uint16_t supervisorInfoMask = 0x07FF;
+    /// 2024.10+: a tumble while flying enters the Crashed state (recovery or reboot needed); in
+    /// 2023.06 it went through ExceptFreeFall to Locked.
+    bool hasCrashedState = true;
+    /// 2024.10+: Landed lets the motors run and waits LANDING_TIMEOUT_MS (3 s) for a new take-off
+    /// before it resets and disarms; 2023.06 reset on the next supervisor tick. 0 = no wait.
+    double landingTimeout = 3.0;
+    /// 2025.09+: ReadyToFly without taking off for PREFLIGHT_TIMEOUT_MS (30 s) disarms. 0 = never.
+    double preflightTimeout = 30.0;
+    /// Platform port 13 channel 0 command 1 (arm) answers [cmd, success, armed] in 2026.04; the
+    /// releases before set p->size = 2, so only [cmd, success] goes back.
+    bool platformArmingReplyHasArmed = true;
 };
 
 FirmwareTraits traitsOf(FirmwareVersion version);

@@ -115,13 +115,19 @@ Result<VehicleParameters> VehicleParameters::fromJson(const QByteArray &json, co
         {"batteryResistance", &p.batteryResistance},
         {"batteryIdleCurrent", &p.batteryIdleCurrent},
         {"batteryLoadCoefficient", &p.batteryLoadCoefficient},
+        {"idleThrust", &p.idleThrust},
     };
     for (const NumberField &n : numbers) {
         if (Status s = readNumber(object, source, n.key, *n.target); !s)
             return s.error();
     }
+    if (object.contains(QStringLiteral("armingRequired"))) {
+        if (!object.value(QStringLiteral("armingRequired")).isBool())
+            return makeError(field(source, QStringLiteral("armingRequired")), QStringLiteral("expected true or false"));
+        p.armingRequired = object.value(QStringLiteral("armingRequired")).toBool();
+    }
     QStringList known = {QStringLiteral("name"), QStringLiteral("comment"), QStringLiteral("configuration"),
-        QStringLiteral("inertia")};
+        QStringLiteral("inertia"), QStringLiteral("armingRequired")};
     for (const NumberField &n : numbers)
         known << QString::fromLatin1(n.key);
     for (const QString &key : object.keys()) {
@@ -167,6 +173,13 @@ Status VehicleParameters::validate(const QString &source) const
             return makeError(field(source, QString::fromLatin1(nonNegativeKeys[i])),
                 QStringLiteral("expected a finite number >= 0, got %1").arg(nonNegatives[i]));
     }
+    // Kconfig MOTORS_DEFAULT_IDLE_THRUST: range 0 15000, and only with arming required.
+    if (!std::isfinite(idleThrust) || idleThrust < 0.0 || idleThrust > 15000.0)
+        return makeError(field(source, QStringLiteral("idleThrust")),
+            QStringLiteral("expected a motor command 0..15000, got %1").arg(idleThrust));
+    if (idleThrust > 0.0 && !armingRequired)
+        return makeError(field(source, QStringLiteral("idleThrust")),
+            QStringLiteral("an idle thrust needs armingRequired: the firmware refuses idle thrust with auto-arming"));
     if (!inertia.allFinite() || !inertia.isApprox(inertia.transpose(), 1e-12))
         return makeError(field(source, QStringLiteral("inertia")),
             QStringLiteral("expected a finite symmetric matrix"));

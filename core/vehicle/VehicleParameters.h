@@ -55,6 +55,16 @@ struct VehicleParameters
     double batteryIdleCurrent = 0.10;
     double batteryLoadCoefficient = 25.5;
 
+    /// The platform's firmware build requires an explicit arming request before the motors may
+    /// run (CONFIG_MOTORS_REQUIRE_ARMING, set in crazyflie-firmware configs/cf21bl_defconfig for
+    /// the Crazyflie 2.1 Brushless); otherwise the supervisor auto-arms (AUTO_ARMING in
+    /// supervisor.c). Only firmware with the supervisor (2023.06+) knows arming.
+    bool armingRequired = false;
+    /// Motor command the armed motors idle at (powerDist.idleThrust, Kconfig
+    /// MOTORS_DEFAULT_IDLE_THRUST, default 7000 when arming is required); the firmware forces it to
+    /// 0 without armingRequired (power_distribution_quadrotor.c). 0..15000.
+    double idleThrust = 0.0;
+
     /// Loads a parameter set from JSON (docs/simulation.md lists the fields). Every field is
     /// optional and falls back to the default above; a present field with the wrong type or an
     /// impossible value is an error naming the file and field.

@@ -39,6 +39,74 @@ void run(SimulatedCrazyflie &cf, double t0, double t1)
     }
 }
 
+/// Polls with null packets until the nRF answers with its empty ack; returns what came back.
+std::vector<crtp::Packet> drain(SimulatedCrazyflie &cf, double t)
+{
+    std::vector<crtp::Packet> out;
+    for (int i = 0; i < 64; ++i) {
+        const crtp::Packet ack = cf.receive(crtp::Packet{}, t);
+        if (ack.size() == 1 && ack.header() == 0xF3)
+            break;
+        out.push_back(ack);
+    }
+    return out;
+}
+
+QByteArray toBytes(const crtp::Packet &packet)
+{
+    return QByteArray(reinterpret_cast<const char *>(packet.bytes().data()), static_cast<int>(packet.size()));
+}
+
+crtp::Packet fromBytes(const QByteArray &bytes)
+{
+    return crtp::Packet::fromBytes({reinterpret_cast<const std::uint8_t *>(bytes.constData()),
+                                       static_cast<std::size_t>(bytes.size())})
+        .value();
+}
+
+/// No motor is driven: the firmware commands 0 (or does not run) and the duty is 0.
+bool motorsStopped(const SimulatedCrazyflie &cf)
+{
+    const bool commandsZero = !cf.firmwareRunning() || cf.firmware().motorCommands() == vehicle::MotorCommands{0, 0, 0, 0};
+    return commandsZero && cf.motorDuty().isZero();
+}
+
+/// Sends `thrust` as RPYT every 10 ms from t0 to t1 while the drone runs; returns the acks.
+std::vector<crtp::Packet> stream(SimulatedCrazyflie &cf, double t0, double t1, std::uint16_t thrust)
+{
+    std::vector<crtp::Packet> acks;
+    for (double t = t0; t < t1 - 1e-9; t += 0.01) {
+        acks.push_back(cf.receive(rpyt(0, 0, 0, thrust), t));
+        run(cf, t, t + 0.01);
+    }
+    return acks;
+}
+
+/// The latest supervisor.info of log block 7 in what came back, or -1.
+int latestInfo(const std::vector<crtp::Packet> &packets)
+{
+    int info = -1;
+    for (const crtp::Packet &p : packets) {
+        const auto decoded = crtp::decodeDownlink(p);
+        if (!decoded.ok())
+            continue;
+        if (const auto *data = std::get_if<crtp::LogData>(&decoded.value()); data && data->blockId == 7)
+            info = data->size == 1 ? data->values[0] : data->values[0] | (data->values[1] << 8);
+    }
+    return info;
+}
+
+constexpr std::uint16_t kSupervisorInfoId = 11; // OnboardLogging's TOC order
+
+void startInfoBlock(SimulatedCrazyflie &cf, double t, std::uint8_t type = 0x22)
+{
+    crtp::LogCreateBlock create;
+    create.blockId = 7;
+    create.items.push_back({type, kSupervisorInfoId});
+    cf.receive(crtp::encode(crtp::UplinkMessage{create}), t);
+    cf.receive(crtp::encode(crtp::UplinkMessage{crtp::LogStartBlock{7, 20, false}}), t);
+}
+
 } // namespace
 
 class TestSimulatedCrazyflie : public QObject
@@ -100,8 +168,8 @@ private slots:
         const auto *data = reinterpret_cast<const std::uint8_t *>(packet.constData());
         cf.receive(crtp::Packet::fromBytes({data, static_cast<std::size_t>(packet.size())}).value(), 0.05);
         cf.receive(rpyt(0, 0, 0, 40000), 0.06);
-        run(cf, 0.06, 0.1);
-        QCOMPARE(cf.firmware().commander().state() == vehicle::SupervisorState::Locked, locks);
+        run(cf, 0.06, 0.2); // the supervisor acts on its 25 Hz ticks: ExceptFreeFall, then Locked
+        QCOMPARE(cf.firmware().supervisor().state() == vehicle::SupervisorState::Locked, locks);
         QCOMPARE(cf.firmware().motorCommands()[0] == 0, locks);
     }
 
@@ -137,7 +205,7 @@ private slots:
         QCOMPARE(after.pitchDeg, before.pitchDeg);
         QCOMPARE(after.yawRateDegPerS, before.yawRateDegPerS);
         QCOMPARE(after.thrust, before.thrust);
-        QCOMPARE(cf.firmware().commander().state(), vehicle::SupervisorState::Flying);
+        QVERIFY(!cf.firmware().emergencyStopRequested());
     }
 
     void repliesRideOnLaterAcks()
@@ -172,11 +240,11 @@ private slots:
         const auto reply = crtp::decodeDownlink(cf.receive(crtp::Packet{}, 0.03));
         QVERIFY(reply.ok());
         QCOMPARE(std::get<crtp::ParamSetByNameReply>(reply.value()).errorCode, std::uint8_t{2});
-        QVERIFY(cf.firmware().commander().state() != vehicle::SupervisorState::Locked);
+        QVERIFY(!cf.firmware().emergencyStopRequested());
         // stabilizer.stop = 1 is an emergency stop (supervisor.c).
         crtp::ParamSetByNameRequest stop{"stabilizer", "stop", crtp::paramValueU8(1)};
         cf.receive(crtp::encode(crtp::UplinkMessage{stop}), 0.04);
-        QCOMPARE(cf.firmware().commander().state(), vehicle::SupervisorState::Locked);
+        QVERIFY(cf.firmware().emergencyStopRequested());
         const auto ok = crtp::decodeDownlink(cf.receive(crtp::Packet{}, 0.05));
         QCOMPARE(std::get<crtp::ParamSetByNameReply>(ok.value()).errorCode, std::uint8_t{0});
     }
@@ -207,6 +275,150 @@ private slots:
         QVERIFY2(voltages.size() > 1150 && voltages.size() <= 1200, qPrintable(QString::number(voltages.size())));
         QVERIFY(voltages.front() > 3.7f && voltages.front() < 4.2f);
         QVERIFY(voltages.back() < voltages[20] - 0.03f); // discharges over minutes
+    }
+
+    // A platform that requires arming (the Crazyflie 2.1 Brushless, cf21bl_defconfig): thrust
+    // setpoints leave the motors at 0 until an arming request, sent as cflib sends it; the reply
+    // bytes are the firmware's.
+    void armingRequiredThroughCrtpBytes_data()
+    {
+        QTest::addColumn<int>("version");
+        QTest::addColumn<QByteArray>("request");
+        QTest::addColumn<QByteArray>("reply");
+        QTest::newRow("2026.04 supervisor port") << int(vehicle::FirmwareVersion::Fw2026_04)
+                                                 << QByteArray("\x9D\x01\x01", 3) << QByteArray("\x9D\x81\x01\x01", 4);
+        QTest::newRow("2026.04 platform port") << int(vehicle::FirmwareVersion::Fw2026_04)
+                                               << QByteArray("\xDC\x01\x01", 3) << QByteArray("\xDC\x01\x01\x01", 4);
+        QTest::newRow("2023.06 platform port") << int(vehicle::FirmwareVersion::Fw2023_06)
+                                               << QByteArray("\xDC\x01\x01", 3) << QByteArray("\xDC\x01\x01", 3);
+    }
+
+    void armingRequiredThroughCrtpBytes()
+    {
+        QFETCH(int, version);
+        QFETCH(QByteArray, request);
+        QFETCH(QByteArray, reply);
+        DroneSetup setup = setupFor(static_cast<vehicle::FirmwareVersion>(version));
+        setup.vehicle.armingRequired = true;
+        setup.vehicle.idleThrust = 7000;
+        SimulatedCrazyflie cf(setup, {}, 1);
+        cf.receive(rpyt(0, 0, 0, 0), 0.0);
+        stream(cf, 0.0, 1.0, 44000);
+        QVERIFY(motorsStopped(cf));
+        QCOMPARE(cf.state().body.position.z(), 0.0);
+
+        cf.receive(fromBytes(request), 1.0);
+        const std::vector<crtp::Packet> answers = drain(cf, 1.0);
+        QCOMPARE(answers.size(), std::size_t{1});
+        QCOMPARE(toBytes(answers.front()), reply);
+        stream(cf, 1.0, 1.5, 44000);
+        for (std::uint16_t m : cf.firmware().motorCommands())
+            QVERIFY(m > 30000);
+        QVERIFY(cf.state().body.position.z() > 0.01);
+    }
+
+    // An emergency stop locks the drone (supervisor.info bit 6 in its log) and thrust setpoints
+    // give 0 motor commands until the restart cflib's PowerSwitch.reboot_to_fw sends; then the
+    // drone boots afresh where it is (thrust lock re-armed, log blocks gone) and flies again.
+    void emergencyStopLocksUntilRestart()
+    {
+        SimulatedCrazyflie cf(DroneSetup{}, {}, 1);
+        startInfoBlock(cf, 0.0);
+        cf.receive(rpyt(0, 0, 0, 0), 0.0);
+        stream(cf, 0.0, 0.5, 40000);
+        QVERIFY(!motorsStopped(cf));
+        drain(cf, 0.5);
+
+        cf.receive(fromBytes(QByteArray("\x9D\x03", 2)), 0.5); // e-stop, supervisor port
+        const int locked = latestInfo(stream(cf, 0.5, 1.5, 40000));
+        QVERIFY(motorsStopped(cf));
+        QVERIFY2(locked >= 0 && (locked & vehicle::supervisor_info::kLocked), qPrintable(QString::number(locked, 16)));
+        cf.receive(rpyt(0, 0, 0, 0), 1.5);
+        stream(cf, 1.5, 2.0, 40000);
+        QVERIFY(motorsStopped(cf));
+
+        const Eigen::Vector3d where = cf.state().body.position;
+        cf.receive(fromBytes(QByteArray("\xFF\xFE\xFF", 3)), 2.0); // reset init
+        const std::vector<crtp::Packet> init = drain(cf, 2.0);
+        QCOMPARE(init.size(), std::size_t{1});
+        QCOMPARE(toBytes(init.front()).left(3), QByteArray("\xFF\xFE\xFF", 3));
+        cf.receive(fromBytes(QByteArray("\xFF\xFE\xF0\x01", 4)), 2.0); // reset to firmware
+        run(cf, 2.0, 2.09);
+        QCOMPARE(cf.boots(), 1); // the nRF waits 100 ms first
+        run(cf, 2.09, 2.11);
+        QCOMPARE(cf.boots(), 2);
+        QCOMPARE(cf.state().body.position, where);
+        QVERIFY(!cf.firmware().supervisor().locked());
+        QVERIFY(cf.firmware().commander().thrustLocked());
+
+        // The old log block is gone: starting it again is ENOENT.
+        cf.receive(crtp::encode(crtp::UplinkMessage{crtp::LogStartBlock{7, 20, false}}), 2.2);
+        const auto start = crtp::decodeDownlink(cf.receive(crtp::Packet{}, 2.2));
+        QVERIFY(start.ok());
+        QCOMPARE(std::get<crtp::LogControlReply>(start.value()).errorCode, std::uint8_t{2});
+
+        stream(cf, 2.2, 2.6, 40000); // thrust lock: still 0
+        QVERIFY(motorsStopped(cf));
+        cf.receive(rpyt(0, 0, 0, 0), 2.6);
+        stream(cf, 2.6, 3.0, 40000);
+        QVERIFY(!motorsStopped(cf));
+    }
+
+    // cflib's stm_power_cycle: STM32 off (the firmware stops, the nRF stays up), then on.
+    void stmPowerCycleReboots()
+    {
+        SimulatedCrazyflie cf(DroneSetup{}, {}, 1);
+        cf.receive(rpyt(0, 0, 0, 0), 0.0);
+        stream(cf, 0.0, 0.5, 40000);
+        cf.receive(fromBytes(QByteArray("\xFF\xFE\x02", 3)), 0.5);
+        QVERIFY(!cf.firmwareRunning());
+        stream(cf, 0.5, 1.0, 40000);
+        QVERIFY(motorsStopped(cf));
+        cf.receive(fromBytes(QByteArray("\xFF\xFE\x03", 3)), 1.0);
+        QVERIFY(cf.firmwareRunning());
+        QCOMPARE(cf.boots(), 2);
+        cf.receive(rpyt(0, 0, 0, 0), 1.0);
+        stream(cf, 1.0, 1.5, 40000);
+        QVERIFY(!motorsStopped(cf));
+    }
+
+    // supervisor.info is u16 from 2023.06; the older releases are modelled with a u8, which
+    // carries the low byte only.
+    void supervisorInfoWidth_data()
+    {
+        QTest::addColumn<int>("version");
+        QTest::addColumn<int>("tocType");
+        QTest::addColumn<int>("expected");
+        QTest::newRow("2026.04 u16") << int(vehicle::FirmwareVersion::Fw2026_04) << 2
+                                     << int(vehicle::supervisor_info::kArmed | vehicle::supervisor_info::kAutoArm
+                                            | vehicle::supervisor_info::kCanFly | vehicle::supervisor_info::kHighLevelFinished);
+        QTest::newRow("2021.06 u8") << int(vehicle::FirmwareVersion::Fw2021_06) << 1
+                                    << int(vehicle::supervisor_info::kCanFly);
+    }
+
+    void supervisorInfoWidth()
+    {
+        QFETCH(int, version);
+        QFETCH(int, tocType);
+        QFETCH(int, expected);
+        SimulatedCrazyflie cf(setupFor(static_cast<vehicle::FirmwareVersion>(version)), {}, 1);
+        cf.receive(crtp::encode(crtp::UplinkMessage{crtp::TocItemRequest{crtp::Port::Log, kSupervisorInfoId}}), 0.0);
+        const auto item = crtp::decodeDownlink(cf.receive(crtp::Packet{}, 0.0));
+        QVERIFY(item.ok());
+        const auto &toc = std::get<crtp::TocItemReply>(item.value());
+        QCOMPARE(QString::fromStdString(toc.group + "." + toc.name), QStringLiteral("supervisor.info"));
+        QCOMPARE(int(toc.type), tocType);
+        startInfoBlock(cf, 0.0, static_cast<std::uint8_t>(tocType << 4 | tocType));
+        run(cf, 0.0, 0.5);
+        const std::vector<crtp::Packet> packets = drain(cf, 0.5);
+        std::size_t valueBytes = 0;
+        for (const crtp::Packet &p : packets) {
+            const auto decoded = crtp::decodeDownlink(p);
+            if (const auto *data = decoded.ok() ? std::get_if<crtp::LogData>(&decoded.value()) : nullptr)
+                valueBytes = data->size;
+        }
+        QCOMPARE(valueBytes, std::size_t(tocType == 2 ? 2 : 1));
+        QCOMPARE(latestInfo(packets), expected);
     }
 };
 

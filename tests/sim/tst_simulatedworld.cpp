@@ -82,16 +82,16 @@ private slots:
     {
         ClosedLoop loop(lineOfDrones(1));
         loop.runUntil(3.0);
-        QCOMPARE(loop.world.drone(0).firmware().commander().state(), vehicle::SupervisorState::Flying);
+        QCOMPARE(loop.world.drone(0).firmware().supervisor().state(), vehicle::SupervisorState::Flying);
         loop.controlling = false; // the station goes silent
         loop.runUntil(3.45);
-        QCOMPARE(loop.world.drone(0).firmware().commander().state(), vehicle::SupervisorState::Flying);
+        QCOMPARE(loop.world.drone(0).firmware().supervisor().state(), vehicle::SupervisorState::Flying);
         loop.runUntil(3.6);
-        QCOMPARE(loop.world.drone(0).firmware().commander().state(), vehicle::SupervisorState::WarningLevelOut);
+        QCOMPARE(loop.world.drone(0).firmware().supervisor().state(), vehicle::SupervisorState::WarningLevelOut);
         QCOMPARE(loop.world.drone(0).firmware().lastSetpoint().rollDeg, 0.0);
         QVERIFY(loop.world.drone(0).firmware().lastSetpoint().thrust > 30000.0);
-        loop.runUntil(5.1);
-        QCOMPARE(loop.world.drone(0).firmware().commander().state(), vehicle::SupervisorState::Locked);
+        loop.runUntil(5.15); // age > 2 s on a 25 Hz tick: ExceptFreeFall, Locked on the next tick
+        QCOMPARE(loop.world.drone(0).firmware().supervisor().state(), vehicle::SupervisorState::Locked);
         loop.runUntil(6.5);
         QCOMPARE(loop.world.drone(0).state().body.position.z(), 0.0); // fell and rests
         loop.controlling = true;

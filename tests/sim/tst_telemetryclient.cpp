@@ -189,7 +189,7 @@ struct Station
                     h.resize(key + 64);
                 const sim::SimulatedCrazyflie &cf = world().drone(i);
                 h[key].voltage = static_cast<float>(cf.firmware().filteredBatteryVoltage());
-                h[key].after = static_cast<std::uint16_t>(cf.firmware().commander().state());
+                h[key].after = cf.firmware().supervisorInfo();
                 h[key + 2].before = h[key].after;
                 h[key].set = true;
             }
@@ -288,7 +288,7 @@ private slots:
 
         sim::OnboardTelemetry onboard;
         onboard.batteryVoltage = 3.8125f;
-        onboard.supervisorState = 0x0A12;
+        onboard.supervisorInfo = 0x0A12;
         onboard.powerState = 3;
         sim::DownlinkQueue queue;
         fw.logging.emitDue(fw.t, onboard, queue);
@@ -336,7 +336,7 @@ private slots:
         const std::uint64_t ignored = client.ignoredReplies();
         sim::OnboardTelemetry onboard;
         onboard.batteryVoltage = voltage;
-        onboard.supervisorState = 0x0110;
+        onboard.supervisorInfo = 0x0110;
         onboard.powerState = static_cast<std::int8_t>(powerState);
         sim::DownlinkQueue queue;
         fw.logging.emitDue(fw.t, onboard, queue);
@@ -614,7 +614,7 @@ private slots:
                     qPrintable(QStringLiteral("drone %1 at %2 ms: state %3 decoded, %4/%5 onboard").arg(i)
                                    .arg(sample.onboardTimeMs).arg(sample.supervisorState).arg(reported.before).arg(reported.after)));
                 QCOMPARE(sample.powerState, std::int8_t{0});
-                sawFlying = sawFlying || sample.supervisorState == std::uint16_t(vehicle::SupervisorState::Flying);
+                sawFlying = sawFlying || (sample.supervisorState & vehicle::supervisor_info::kFlying) != 0;
             }
             station.send(t, allStreaming);
         }

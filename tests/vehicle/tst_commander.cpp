@@ -36,44 +36,15 @@ private slots:
         QCOMPARE(sp.yawRateDegPerS, -30.0); // "legacy rate input is inverted"
     }
 
-    void supervisorLevelsOutThenLocks()
+    void supervisorFirmwarePassesTheSetpointOn()
     {
+        // From 2023.06 the commander no longer ages setpoints: the supervisor does (tst_supervisor).
         Commander commander(FirmwareVersion::Fw2026_04);
         commander.submitRpyt({0, 0, 0, 0}, 0.0);
         commander.submitRpyt({8.0, 2.0, 10.0, 40000}, 1.0);
-        QCOMPARE(commander.setpointAt(1.49).rollDeg, 8.0);
-        QCOMPARE(commander.state(), SupervisorState::Flying);
-        AttitudeSetpoint sp = commander.setpointAt(1.51);
-        QCOMPARE(commander.state(), SupervisorState::WarningLevelOut);
-        QCOMPARE(sp.rollDeg, 0.0);
-        QCOMPARE(sp.pitchDeg, 0.0);
-        QCOMPARE(sp.yawRateDegPerS, 0.0);
-        QCOMPARE(sp.thrust, 40000.0); // thrust kept while levelling out
-        // Fresh setpoints bring it back.
-        commander.submitRpyt({1.0, 0, 0, 41000}, 1.6);
-        QCOMPARE(commander.state(), SupervisorState::Flying);
-        QCOMPARE(commander.setpointAt(1.6).rollDeg, 1.0);
-        // 2 s without setpoints: locked, and stays locked.
-        QCOMPARE(commander.setpointAt(3.61).thrust, 0.0);
-        QCOMPARE(commander.state(), SupervisorState::Locked);
-        commander.submitRpyt({0, 0, 0, 0}, 3.7);
-        commander.submitRpyt({0, 0, 0, 40000}, 3.71);
-        QCOMPARE(commander.setpointAt(3.72).thrust, 0.0);
-        QCOMPARE(commander.state(), SupervisorState::Locked);
-    }
-
-    void timeoutDoesNotLockAfterLandingWithZeros()
-    {
-        // Streaming zero thrust for more than the 2 s "is flying" hysteresis before stopping the
-        // stream leaves the vehicle unlocked (firmware#1297 workaround).
-        Commander commander(FirmwareVersion::Fw2026_04);
-        commander.submitRpyt({0, 0, 0, 0}, 0.0);
-        commander.submitRpyt({0, 0, 0, 40000}, 0.1);
-        for (double t = 0.2; t < 2.5; t += 0.01)
-            commander.submitRpyt({0, 0, 0, 0}, t);
-        QCOMPARE(commander.state(), SupervisorState::PreFlight);
-        commander.setpointAt(10.0);
-        QVERIFY(commander.state() != SupervisorState::Locked);
+        QCOMPARE(commander.setpointAt(10.0).rollDeg, 8.0);
+        QCOMPARE(commander.setpointAt(10.0).thrust, 40000.0);
+        QCOMPARE(commander.lastSetpointTime(), 1.0);
     }
 
     void oldFirmwareRearmsLockAndDoesNotLatch()
@@ -84,26 +55,12 @@ private slots:
         QCOMPARE(commander.setpointAt(0.4).thrust, 40000.0);
         QCOMPARE(commander.setpointAt(0.6).thrust, 40000.0); // level out keeps thrust
         QVERIFY(commander.thrustLocked());                   // priority DISABLE re-arms the lock
-        QCOMPARE(commander.setpointAt(2.1).thrust, 0.0);     // motors cut at 2 s
-        QVERIFY(commander.state() != SupervisorState::Locked);
+        QCOMPARE(commander.setpointAt(2.1).thrust, 0.0);     // motors cut at 2 s, not latched
         commander.submitRpyt({0, 0, 0, 40000}, 2.2);
         QCOMPARE(commander.setpointAt(2.2).thrust, 0.0); // locked until a zero-thrust packet
         commander.submitRpyt({0, 0, 0, 0}, 2.3);
         commander.submitRpyt({0, 0, 0, 40000}, 2.31);
         QCOMPARE(commander.setpointAt(2.31).thrust, 40000.0);
-    }
-
-    void emergencyStopLatches()
-    {
-        Commander commander(FirmwareVersion::Fw2021_06);
-        commander.submitRpyt({0, 0, 0, 0}, 0.0);
-        commander.submitRpyt({0, 0, 0, 40000}, 0.01);
-        commander.emergencyStop();
-        QCOMPARE(commander.setpointAt(0.02).thrust, 0.0);
-        commander.submitRpyt({0, 0, 0, 0}, 0.03);
-        commander.submitRpyt({0, 0, 0, 40000}, 0.04);
-        QCOMPARE(commander.setpointAt(0.05).thrust, 0.0);
-        QCOMPARE(commander.state(), SupervisorState::Locked);
     }
 
     void pidDerivativeOnMeasurementAndIntegralLimit()

@@ -15,19 +15,26 @@ private slots:
     {
         QTest::addColumn<QString>("file");
         QTest::addColumn<double>("mass");
-        QTest::newRow("crazyflie-2.x") << QStringLiteral("crazyflie-2.x.json") << 0.029;
-        QTest::newRow("crazyflie-2.0-thesis") << QStringLiteral("crazyflie-2.0-thesis.json") << 0.027;
-        QTest::newRow("crazyflie-2.1-mocap") << QStringLiteral("crazyflie-2.1-mocap.json") << 0.032;
+        QTest::addColumn<bool>("armingRequired");
+        QTest::addColumn<double>("idleThrust");
+        QTest::newRow("crazyflie-2.x") << QStringLiteral("crazyflie-2.x.json") << 0.029 << false << 0.0;
+        QTest::newRow("crazyflie-2.0-thesis") << QStringLiteral("crazyflie-2.0-thesis.json") << 0.027 << false << 0.0;
+        QTest::newRow("crazyflie-2.1-mocap") << QStringLiteral("crazyflie-2.1-mocap.json") << 0.032 << false << 0.0;
+        QTest::newRow("crazyflie-2.1-brushless") << QStringLiteral("crazyflie-2.1-brushless.json") << 0.029 << true << 7000.0;
     }
 
     void shippedParameterSetsLoad()
     {
         QFETCH(QString, file);
         QFETCH(double, mass);
+        QFETCH(bool, armingRequired);
+        QFETCH(double, idleThrust);
         const QString path = qEnvironmentVariable("SWARM_RESOURCE_DIR") + QStringLiteral("/vehicles/") + file;
         const Result<VehicleParameters> p = VehicleParameters::fromJsonFile(path);
         QVERIFY2(p.ok(), p.ok() ? "" : qPrintable(p.error().toString()));
         QCOMPARE(p->mass, mass);
+        QCOMPARE(p->armingRequired, armingRequired);
+        QCOMPARE(p->idleThrust, idleThrust);
         QVERIFY(p->inertia(0, 0) > 1e-5);
     }
 
@@ -43,6 +50,9 @@ private slots:
         QTest::newRow("inertia shape") << QByteArray(R"({"inertia": [1, 2]})") << QStringLiteral("inertia: expected a 3x3 array");
         QTest::newRow("inertia indefinite") << QByteArray(R"({"inertia": [[1e-5,0,0],[0,-1e-5,0],[0,0,1e-5]]})") << QStringLiteral("inertia: expected a positive-definite matrix");
         QTest::newRow("unknown field") << QByteArray(R"({"mas": 0.03})") << QStringLiteral("cf.json: mas: unknown field");
+        QTest::newRow("armingRequired not a bool") << QByteArray(R"({"armingRequired": 1})") << QStringLiteral("armingRequired: expected true or false");
+        QTest::newRow("idle thrust without arming") << QByteArray(R"({"idleThrust": 7000})") << QStringLiteral("idleThrust: an idle thrust needs armingRequired");
+        QTest::newRow("idle thrust too high") << QByteArray(R"({"armingRequired": true, "idleThrust": 20000})") << QStringLiteral("idleThrust: expected a motor command 0..15000");
         QTest::newRow("drag negative") << QByteArray(R"({"dragXY": -1})") << QStringLiteral("dragXY: expected a finite number >= 0");
     }
 
