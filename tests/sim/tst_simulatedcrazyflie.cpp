@@ -377,8 +377,11 @@ private slots:
         cf.receive(fromBytes(QByteArray("\xFF\xFE\x03", 3)), 1.0);
         QVERIFY(cf.firmwareRunning());
         QCOMPARE(cf.boots(), 2);
-        cf.receive(rpyt(0, 0, 0, 0), 1.0);
-        stream(cf, 1.0, 1.5, 40000);
+        QCOMPARE(cf.firmware().supervisor().state(), vehicle::SupervisorState::NotInitialized); // a fresh boot
+        stream(cf, 1.0, 1.2, 40000);
+        QVERIFY(motorsStopped(cf)); // the thrust lock is armed again
+        cf.receive(rpyt(0, 0, 0, 0), 1.2);
+        stream(cf, 1.2, 1.5, 40000);
         QVERIFY(!motorsStopped(cf));
     }
 
