@@ -99,7 +99,7 @@ struct Connect
     {
         sim::OnboardTelemetry onboard;
         onboard.batteryVoltage = 3.71875f;
-        onboard.supervisorState = 0x0812;
+        onboard.supervisorInfo = 0x0812;
         onboard.powerState = 1;
         sim::DownlinkQueue queue;
         firmware.emitDue(t, onboard, queue);
