@@ -20,7 +20,7 @@ struct RpytCommand
 /// The commander: crtp_commander_rpyt.c (thrust lock, thrust limits, yaw rate negation) and, for
 /// firmware before the supervisor (2017, 2021.06), commander.c's own setpoint watchdog (500 ms
 /// level-out, 2 s cut). From 2023.06 the watchdog is the supervisor's (Supervisor), which sees the
-/// setpoint's age (reference crazyflie-simulation.md §3.4, §3.5; radio-protocol §3.1, §3.3).
+/// setpoint's age (crazyflie-firmware src/modules/src/commander.c, crtp_commander_rpyt.c).
 class Commander
 {
 public:
