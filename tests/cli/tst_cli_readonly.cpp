@@ -33,19 +33,6 @@ struct ReadOnlyCliResult
     QString err;
 };
 
-/// Every entry of `folder` with its size and modification time, hidden files included.
-QStringList folderListing(const QString &folder)
-{
-    QStringList entries;
-    const QFileInfoList infos =
-        QDir(folder).entryInfoList(QDir::AllEntries | QDir::Hidden | QDir::System | QDir::NoDotAndDotDot, QDir::Name);
-    for (const QFileInfo &info : infos) {
-        entries << QStringLiteral("%1 %2 %3").arg(info.fileName()).arg(info.size())
-                       .arg(info.lastModified().toMSecsSinceEpoch());
-    }
-    return entries;
-}
-
 
 } // namespace
 

@@ -28,18 +28,6 @@ using namespace swarm::log::test;
 
 namespace {
 
-QStringList readOnlyTestListing(const QString &folder)
-{
-    QStringList entries;
-    const QFileInfoList infos =
-        QDir(folder).entryInfoList(QDir::AllEntries | QDir::Hidden | QDir::System | QDir::NoDotAndDotDot, QDir::Name);
-    for (const QFileInfo &info : infos) {
-        entries << QStringLiteral("%1 %2 %3").arg(info.fileName()).arg(info.size())
-                       .arg(info.lastModified().toMSecsSinceEpoch());
-    }
-    return entries;
-}
-
 QStringList readOnlyTestNames(const QString &folder)
 {
     return QDir(folder).entryList(QDir::Files | QDir::Hidden | QDir::System, QDir::Name);
@@ -105,7 +93,7 @@ void TestRunStoreReadOnly::readerLeavesNothing()
         archived.emplace(folder, path);
         QVERIFY(archived->ok());
     }
-    const QStringList before = readOnlyTestListing(folder);
+    const QStringList before = folderListing(folder);
     QCOMPARE(before.size(), 1);
     {
         auto reader = RunReader::open(path);
@@ -116,7 +104,7 @@ void TestRunStoreReadOnly::readerLeavesNothing()
         QCOMPARE(reader.value().sampleCount(runs.value().front().id).value(), qint64{40});
         QCOMPARE(reader.value().integrityCheck().value(), QStringLiteral("ok"));
     }
-    QCOMPARE(readOnlyTestListing(folder), before);
+    QCOMPARE(folderListing(folder), before);
 }
 
 void TestRunStoreReadOnly::immutableOnlyWithoutWriter()
@@ -220,7 +208,7 @@ void TestRunStoreReadOnly::lastOfTwoReadersRemovesTheFiles()
     const QString path = makeStore(QStringLiteral("two"));
     QVERIFY(!path.isEmpty());
     const QString folder = QFileInfo(path).absolutePath();
-    const QStringList before = readOnlyTestListing(folder);
+    const QStringList before = folderListing(folder);
     std::optional<Result<RunReader>> first(RunReader::open(path));
     QVERIFY(*first);
     {
@@ -233,7 +221,7 @@ void TestRunStoreReadOnly::lastOfTwoReadersRemovesTheFiles()
     QVERIFY(QFileInfo::exists(path + QStringLiteral("-shm")));
     QVERIFY(first->value().listRuns());
     first.reset();
-    QCOMPARE(readOnlyTestListing(folder), before);
+    QCOMPARE(folderListing(folder), before);
 }
 
 void TestRunStoreReadOnly::olderSchemaIsReadNotMigrated_data()
@@ -266,7 +254,7 @@ void TestRunStoreReadOnly::olderSchemaIsReadNotMigrated()
         archived.emplace(folder, path);
         QVERIFY(archived->ok());
     }
-    const QStringList before = readOnlyTestListing(folder);
+    const QStringList before = folderListing(folder);
     QCOMPARE(before.size(), 1);
     {
         auto reader = RunReader::open(path);
@@ -278,7 +266,7 @@ void TestRunStoreReadOnly::olderSchemaIsReadNotMigrated()
         QVERIFY2(telemetry, qPrintable(telemetry ? QString() : telemetry.error().toString()));
         QVERIFY(telemetry.value().empty());
     }
-    QCOMPARE(readOnlyTestListing(folder), before); // not migrated: not a byte, not a file
+    QCOMPARE(folderListing(folder), before); // not migrated: not a byte, not a file
     auto again = RunReader::open(path);
     QVERIFY(again);
     QCOMPARE(again.value().schemaVersion().value(), 1);
