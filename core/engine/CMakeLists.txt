@@ -18,6 +18,7 @@ add_library(swarm_engine STATIC
     FormationMotion.h FormationMotion.cpp
     FormationManager.h FormationManager.cpp
     SwarmEngine.h SwarmEngine.cpp SwarmEngineCommands.cpp SwarmEngineSafety.cpp SwarmEnginePreflight.cpp
+    SwarmEngineSupervisor.cpp
     EngineRunner.h EngineRunner.cpp
     EngineSnapshot.h EngineSnapshot.cpp)
 add_library(swarm::engine ALIAS swarm_engine)

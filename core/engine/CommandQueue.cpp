@@ -12,8 +12,12 @@ const char *commandName(const EngineCommand &command)
         const char *operator()(const MoveFormationCommand &) const { return "move_formation"; }
         const char *operator()(const ChangeFormationCommand &) const { return "change_formation"; }
         const char *operator()(const SetControllerCommand &) const { return "set_controller"; }
+        const char *operator()(const AuthoriseCommand &) const { return "authorise"; }
+        const char *operator()(const ArmCommand &c) const { return c.arm ? "arm" : "disarm"; }
+        const char *operator()(const RestartCommand &) const { return "restart"; }
         const char *operator()(const HoldCommand &) const { return "hold"; }
         const char *operator()(const LandCommand &) const { return "land"; }
+        const char *operator()(const StopCommand &) const { return "stop"; }
         const char *operator()(const EmergencyStopCommand &) const { return "emergency_stop"; }
     };
     return std::visit(Name{}, command);

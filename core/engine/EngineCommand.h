@@ -60,9 +60,39 @@ struct SetControllerCommand
     FormationLoop::Settings settings;
 };
 
-/// Hold where the formation reference point is now (stops a move).
+/// Runs the pre-flight check of the drones on the ground and authorises those that pass for
+/// their next take-off; a drone whose firmware needs an explicit arm (supervisor.info: no
+/// auto-arm) is armed now. Those that fail stay on the ground, each with its reasons
+/// (docs/engine.md, "Pre-flight and authorisation"). A landing, a stop or a restart ends the
+/// authorisation: every sortie is authorised anew.
+struct AuthoriseCommand
+{
+    DroneSelection drones;
+};
+
+/// Arm or disarm (the supervisor's arming request, crtp_supervisor.c). Refused on a drone that is
+/// not on the ground, and answered with the firmware's reason when its supervisor cannot arm.
+struct ArmCommand
+{
+    DroneSelection drones;
+    bool arm = true;
+};
+
+/// Restarts drones on the ground (or stopped, or crashed) over the radio, as cflib's
+/// PowerSwitch.reboot_to_fw does: the nRF resets the platform into the firmware, which clears a
+/// locked supervisor. The engine connects again by itself once the firmware is back.
+struct RestartCommand
+{
+    DroneSelection drones;
+};
+
+/// Hold, the first abort level. With no drones: the formation's reference point stops where it
+/// is and every drone taking off hovers where it is. With drones: those leave the formation
+/// (which re-assigns its slots) and hover where they are. A landing is not held: the abort levels
+/// only escalate.
 struct HoldCommand
 {
+    DroneSelection drones;
 };
 
 struct LandCommand
@@ -70,7 +100,16 @@ struct LandCommand
     DroneSelection drones;
 };
 
-/// Stops the motors at once, from any state. Also an atomic flag the engine checks before every
+/// Stop, the third abort level: the motors off now with the commander's stop setpoint
+/// (commander.c, setpoint type 0). Unlike the emergency stop it does not lock the supervisor, so
+/// the drone may be connected and flown again without a restart.
+struct StopCommand
+{
+    DroneSelection drones;
+};
+
+/// Stops the motors at once and locks the supervisor (only a restart clears that), from any
+/// state. Also an atomic flag the engine checks before every
 /// output (Engine::emergencyStop), so it never waits behind other commands.
 struct EmergencyStopCommand
 {
@@ -78,7 +117,8 @@ struct EmergencyStopCommand
 };
 
 using EngineCommand = std::variant<ConnectCommand, TakeOffCommand, GoToFormationCommand, MoveFormationCommand,
-    ChangeFormationCommand, SetControllerCommand, HoldCommand, LandCommand, EmergencyStopCommand>;
+    ChangeFormationCommand, SetControllerCommand, AuthoriseCommand, ArmCommand, RestartCommand, HoldCommand, LandCommand,
+    StopCommand, EmergencyStopCommand>;
 
 const char *commandName(const EngineCommand &command);
 

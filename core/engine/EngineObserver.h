@@ -2,7 +2,9 @@
 
 #include "engine/DroneStateEstimator.h"
 #include "engine/FlightState.h"
+#include "engine/PreflightCheck.h"
 #include "radio/CrtpMessages.h"
+#include "radio/SupervisorInfo.h"
 
 #include <QString>
 
@@ -50,6 +52,17 @@ struct DroneTelemetry
     double batteryVoltage = 0.0; ///< V, NaN until the log block streams
     double linkQuality = 0.0;    ///< %, acked share of recent packets
     int supervisorState = -1;    ///< supervisor.info, -1 when unknown
+    int supervisorKnown = 0;     ///< the bits of supervisor.info the drone reports (SupervisorInfo::knownBits)
+};
+
+/// What an operator needs to see of a drone before it may fly, published a few times a second
+/// (EngineSettings::readinessPeriod): the firmware supervisor's state, the pre-flight checklist
+/// and whether the operator authorised its next take-off.
+struct DroneReadiness
+{
+    radio::SupervisorInfo supervisor; ///< as last reported; every flag unknown before that
+    PreflightReport preflight;        ///< its checklist now, for a drone on the ground; empty otherwise
+    bool authorised = false;
 };
 
 /// Receives everything the engine produces, on the engine thread: implementations must not
@@ -63,6 +76,8 @@ public:
     virtual void telemetryReceived(double t, int drone, const DroneTelemetry &telemetry) = 0;
     /// up: station to drone; down: the ack payload the drone returned.
     virtual void packetExchanged(double t, int drone, bool up, const crtp::Packet &packet) = 0;
+    /// Every EngineSettings::readinessPeriod; only a user interface needs it.
+    virtual void readinessUpdated(double /*t*/, std::span<const DroneReadiness> /*drones*/) {}
 };
 
 } // namespace swarm::engine

@@ -43,6 +43,13 @@ struct EngineSettings
     /// s of zero thrust after touchdown, longer than the firmware supervisor's 2 s "is flying"
     /// hysteresis, so stopping the stream afterwards does not lock the drone (firmware#1297).
     double disarmTime = 2.5;
+    double readinessPeriod = 0.2;          ///< s between DroneReadiness publications (the checklist)
+    double armTimeout = 1.0;               ///< s a take-off waits for the drone to confirm its arming
+    /// s from a restart request to the new connect: the nRF resets the platform after 0.1 s and
+    /// the STM32 firmware boots in about a second (crazyflie2-nrf-firmware main.c, system.c).
+    double restartTime = 1.5;
+    /// s a landing may take beyond its height / landingSpeed before it is reported overdue.
+    double landingMargin = 5.0;
     bool recordPackets = true;             ///< report every radio packet to the observers
 
     /// Ranges and consistency; Error.where names the field ("engine.controlPeriod").

@@ -8,6 +8,7 @@ SnapshotPublisher::SnapshotPublisher(std::size_t droneCount, std::size_t maxEven
 {
     m_latest.drones.resize(droneCount);
     m_latest.telemetry.resize(droneCount);
+    m_latest.readiness.resize(droneCount);
 }
 
 bool SnapshotPublisher::read(EngineSnapshot &out) const
@@ -18,6 +19,7 @@ bool SnapshotPublisher::read(EngineSnapshot &out) const
     out.timing = m_latest.timing;
     out.drones.assign(m_latest.drones.begin(), m_latest.drones.end());
     out.telemetry.assign(m_latest.telemetry.begin(), m_latest.telemetry.end());
+    out.readiness.assign(m_latest.readiness.begin(), m_latest.readiness.end());
     out.sequence = m_latest.sequence;
     return true;
 }
@@ -58,6 +60,12 @@ void SnapshotPublisher::telemetryReceived(double, int drone, const DroneTelemetr
     const std::lock_guard lock(m_mutex);
     if (drone >= 0 && static_cast<std::size_t>(drone) < m_latest.telemetry.size())
         m_latest.telemetry[static_cast<std::size_t>(drone)] = telemetry;
+}
+
+void SnapshotPublisher::readinessUpdated(double, std::span<const DroneReadiness> drones)
+{
+    const std::lock_guard lock(m_mutex);
+    std::copy_n(drones.begin(), std::min(drones.size(), m_latest.readiness.size()), m_latest.readiness.begin());
 }
 
 } // namespace swarm::engine

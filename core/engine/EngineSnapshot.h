@@ -16,6 +16,7 @@ struct EngineSnapshot
     TickTiming timing;
     std::vector<DroneSample> drones;
     std::vector<DroneTelemetry> telemetry;
+    std::vector<DroneReadiness> readiness;
     std::uint64_t sequence = 0; ///< increases with every tick; equal means nothing new
 };
 
@@ -39,6 +40,7 @@ public:
     void eventRaised(const EngineEvent &event) override;
     void telemetryReceived(double t, int drone, const DroneTelemetry &telemetry) override;
     void packetExchanged(double, int, bool, const crtp::Packet &) override {}
+    void readinessUpdated(double t, std::span<const DroneReadiness> drones) override;
 
 private:
     mutable std::mutex m_mutex;

@@ -33,6 +33,33 @@ QString PreflightReport::summary() const
     return out.join(QStringLiteral("; "));
 }
 
+namespace {
+
+using radio::SupervisorFlag;
+
+// Firmware that does not report a flag (older releases, or no supervisor.info at all) is not held
+// on the ground for it: it has no such state to be in (docs/engine.md, "The firmware supervisor").
+bool supervisorAllowsFlight(const radio::SupervisorInfo &s)
+{
+    if (s.isSet(SupervisorFlag::Locked) || s.isSet(SupervisorFlag::Tumbled) || s.isSet(SupervisorFlag::Crashed))
+        return false;
+    const bool needsArming = s.flag(SupervisorFlag::AutoArm) == false && !s.isSet(SupervisorFlag::Armed);
+    return !needsArming || s.flag(SupervisorFlag::CanBeArmed) != false;
+}
+
+QString supervisorDetail(const radio::SupervisorInfo &s)
+{
+    if (s.knownBits() == 0)
+        return QStringLiteral("supervisor.info not reported by this firmware");
+    QString text = s.summaryText();
+    if (s.flag(SupervisorFlag::AutoArm) == false && !s.isSet(SupervisorFlag::Armed))
+        text += s.flag(SupervisorFlag::CanBeArmed) != false ? QStringLiteral(", can be armed (its firmware needs an arm)")
+                                                            : QStringLiteral(", cannot be armed: its own pre-flight checks have not passed");
+    return text + QStringLiteral(" (supervisor.info 0x%1)").arg(s.value(), 4, 16, QLatin1Char('0'));
+}
+
+} // namespace
+
 PreflightCheck::PreflightCheck(const PreflightSettings &settings, const SafetySettings &safety)
     : m_settings(settings), m_safety(safety)
 {
@@ -46,7 +73,9 @@ PreflightReport PreflightCheck::check(const PreflightInput &in) const
         r.items.push_back({QLatin1String(check), passed, std::move(detail)});
     };
     add("radio", in.ackRate >= s.minAckRate,
-        QStringLiteral("%1 % of packets acked, at least %2 %").arg(100.0 * in.ackRate, 0, 'f', 0).arg(100.0 * s.minAckRate, 0, 'f', 0));
+        QStringLiteral("%1 % of packets acked, at least %2 %; firmware %3")
+            .arg(100.0 * in.ackRate, 0, 'f', 0).arg(100.0 * s.minAckRate, 0, 'f', 0).arg(in.firmware));
+    add("supervisor", supervisorAllowsFlight(in.supervisor), supervisorDetail(in.supervisor));
     if (std::isnan(in.batteryVoltage))
         add("battery", false, QStringLiteral("pm.vbat unknown or unreadable"));
     else
@@ -71,6 +100,15 @@ PreflightReport PreflightCheck::check(const PreflightInput &in) const
         add("spacing", in.nearestDrone >= m_safety.minDistance,
             std::isinf(in.nearestDrone) ? QStringLiteral("no other drone")
                                         : QStringLiteral("%1 m to the nearest drone, at least %2 m").arg(in.nearestDrone, 0, 'f', 2).arg(m_safety.minDistance));
+    }
+    if (in.exchangeTime > 0.0) {
+        const double busy = in.dongleDrones * in.exchangeTime;
+        add("radio budget", busy <= s.maxRadioLoad * in.controlPeriod + 1e-12,
+            QStringLiteral("%1 drones on dongle %2 x %3 ms = %4 ms of the %5 ms period, at most %6 %")
+                .arg(in.dongleDrones).arg(in.dongle).arg(1000.0 * in.exchangeTime, 0, 'f', 2).arg(1000.0 * busy, 0, 'f', 1)
+                .arg(1000.0 * in.controlPeriod, 0, 'f', 0).arg(100.0 * s.maxRadioLoad, 0, 'f', 0));
+    } else {
+        add("radio budget", false, QStringLiteral("no exchange on dongle %1 measured yet").arg(in.dongle));
     }
     return r;
 }

@@ -2,6 +2,7 @@
 
 #include "engine/PreflightSettings.h"
 #include "engine/SafetySettings.h"
+#include "radio/SupervisorInfo.h"
 
 #include <Eigen/Geometry>
 
@@ -15,7 +16,7 @@ namespace swarm::engine {
 /// measured value with the limit ("battery: 3.71 V at rest, at least 3.80 V").
 struct PreflightItem
 {
-    QString check; ///< "radio", "battery", "tracking", "geofence", "spacing"
+    QString check; ///< "radio", "supervisor", "battery", "tracking", "geofence", "spacing", "radio budget"
     bool passed = false;
     QString detail;
 };
@@ -35,17 +36,23 @@ struct PreflightReport
 struct PreflightInput
 {
     double ackRate = 0.0;            ///< share of recent packets acked
+    QString firmware;                ///< its firmware release, as the mission names it
+    radio::SupervisorInfo supervisor; ///< supervisor.info as last reported
     double batteryVoltage = 0.0;     ///< V; NaN when not known or unreadable
     double mocapAge = 0.0;           ///< s since its last tracked pose
     Eigen::Vector3d position = Eigen::Vector3d::Zero();
     double positionSpread = 0.0;     ///< m, largest distance of the recent poses from their mean
     double spreadWindow = 0.0;       ///< s of poses behind positionSpread
     double nearestDrone = 0.0;       ///< m to the nearest other drone (infinite when alone)
+    int dongle = 0;                  ///< the Crazyradio that serves it ...
+    int dongleDrones = 1;            ///< ... and how many drones that dongle serves
+    double exchangeTime = 0.0;       ///< s, mean round trip of an exchange on that dongle (0: none yet)
+    double controlPeriod = 0.01;     ///< s: every drone of a dongle gets one exchange per period
 };
 
-/// The staged pre-flight check (radio link, battery at rest, mocap tracking steady and inside the
-/// geofence, distance to the other drones). Pure: the engine gathers the input, this judges it.
-/// Not yet checked: the supervisor's state and the dongles' radio budget (docs/engine.md).
+/// The staged pre-flight check (radio link, the firmware supervisor, battery at rest, mocap
+/// tracking steady and inside the geofence, distance to the other drones, the dongle's radio
+/// budget). Pure: the engine gathers the input, this judges it (docs/engine.md, "Pre-flight").
 class PreflightCheck
 {
 public:

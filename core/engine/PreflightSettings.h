@@ -10,6 +10,9 @@ struct PreflightSettings
     double minAckRate = 0.9;       ///< share of packets acked over the link's window
     double maxPositionSpread = 0.01; ///< m: the pose at rest moves no more than this ...
     double steadyWindow = 0.5;     ///< s ... over this window (mocap noise is sub-millimetre)
+    /// Share of the control period a dongle's exchanges may take (drones on it times the mean
+    /// exchange time): the rest is the margin for retransmissions and USB jitter.
+    double maxRadioLoad = 0.8;
     /// Drones that must pass for any to take off; those that fail stay on the ground and the rest
     /// fly. A formation mission that cannot do with fewer sets its drone count.
     int minDrones = 1;

@@ -60,12 +60,14 @@ SwarmEngine::SwarmEngine(EngineSettings settings, radio::RadioLink &radio, mocap
     for (std::size_t i = 0; i < m_settings.drones.size(); ++i) {
         m_drones.emplace_back(m_settings.drones[i], m_settings.hoverMaxTilt, static_cast<int>(i), telemetry, m_settings.safety);
         const vehicle::FirmwareTraits traits = vehicle::traitsOf(m_settings.drones[i].firmware);
-        m_drones.back().legacyEmergencyStop = !traits.hasSupervisorPort;
+        m_drones.back().legacySupervisorPort = !traits.hasSupervisorPort;
+        m_drones.back().supervisorMask = traits.supervisorInfoMask;
         m_drones.back().gapRearmsThrustLock = traits.timeoutRearmsThrustLock;
         m_drones.back().telemetry.batteryVoltage = std::numeric_limits<double>::quiet_NaN();
         m_samples[i].drone = static_cast<int>(i);
     }
     m_actions.reserve(4 * m_drones.size());
+    m_readiness.resize(m_drones.size());
 }
 
 bool SwarmEngine::allDown() const
@@ -83,6 +85,10 @@ void SwarmEngine::tick(double t)
     const double dt = m_lastTick < 0.0 ? m_settings.controlPeriod : t - m_lastTick;
     m_timing.loopPeriod = m_lastTick < 0.0 ? 0.0 : dt;
     m_lastTick = t;
+    if (m_timing.loopPeriod > kLoopStall * m_settings.controlPeriod && !allDown()) {
+        raise(t, -1, QStringLiteral("engine.loop_stall"), QStringLiteral("no control tick for %1 ms (period %2 ms) while drones fly")
+            .arg(1000.0 * m_timing.loopPeriod, 0, 'f', 0).arg(1000.0 * m_settings.controlPeriod, 0, 'f', 0));
+    }
 
     m_tracker.refresh(m_mocap);
     watchGround(t);
@@ -90,6 +96,8 @@ void SwarmEngine::tick(double t)
     handleCommands(t);
     applySafety(t);
     advanceStates(t);
+    startArmedTakeOffs(t);
+    reconnectRestarted(t);
     const double controlDt = std::clamp(dt, 0.25 * m_settings.controlPeriod, 4.0 * m_settings.controlPeriod);
     computeSetpoints(t, controlDt);
     learnHoverThrust(controlDt);
@@ -102,6 +110,7 @@ void SwarmEngine::tick(double t)
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
     m_timing.latency = m_tracker.hasFrame() ? t + elapsed - m_tracker.lastFrame().arrivalTime : 0.0;
     publish(t);
+    publishReadiness(t);
 }
 
 void SwarmEngine::pollRadio(double t)
@@ -123,6 +132,13 @@ void SwarmEngine::pollRadio(double t)
         }
         if (!m_reply.hasPayload)
             continue;
+        const auto port = m_reply.payload.port();
+        if (port == crtp::Port::Supervisor || port == crtp::Port::Platform) {
+            if (Result<crtp::DownlinkMessage> message = crtp::decodeDownlink(m_reply.payload)) {
+                if (const auto *arming = std::get_if<crtp::ArmingReply>(&message.value()))
+                    handleArmingReply(static_cast<std::size_t>(m_reply.drone), *arming, t);
+            }
+        }
         d.telemetryClient.handleReply(m_reply.payload, t);
     }
     for (std::size_t i = 0; i < m_drones.size(); ++i) {
@@ -131,6 +147,8 @@ void SwarmEngine::pollRadio(double t)
         if (onboard.valid) {
             d.telemetry.batteryVoltage = onboard.batteryVoltage;
             d.telemetry.supervisorState = onboard.supervisorBits != 0 ? int{onboard.supervisorState} : -1;
+            readSupervisor(i, t);
+            d.telemetry.supervisorKnown = d.supervisor.knownBits();
         }
         if (onboard.rejectedSamples > d.rejectedTelemetry) {
             // A value the firmware sent that cannot be used (radio::TelemetryBlock checks type,
@@ -189,6 +207,9 @@ void SwarmEngine::transition(std::size_t drone, FlightState to, double t, const 
         m_formationDirty = true;
     d.state = to;
     d.stateSince = t;
+    // An authorisation is for one sortie, from the ground to the ground.
+    if (to != FlightState::Ready && !isAirborne(to))
+        d.authorised = false;
     m_anyFlew = m_anyFlew || isAirborne(to);
     if (!isAirborne(to))
         d.failures.reset();
@@ -201,6 +222,8 @@ void SwarmEngine::emergencyStop(std::size_t drone, double t, const QString &reas
     Drone &d = m_drones[drone];
     d.pilot.off();
     d.disarmUntil = -1.0;
+    d.takeOffWaitsSince = -1.0;
+    d.stoppedByOperator = false;
     transition(drone, FlightState::Emergency, t, reason);
 }
 
@@ -211,6 +234,8 @@ void SwarmEngine::land(std::size_t drone, double t, const QString &reason)
         return;
     d.pilot.descend(m_tracker.estimate(drone), m_settings.landingSpeed, t);
     d.disarmUntil = -1.0;
+    d.landingFromZ = m_tracker.estimate(drone).position.z();
+    d.landingOverdue = false;
     transition(drone, FlightState::Landing, t, reason);
 }
 
@@ -240,6 +265,7 @@ void SwarmEngine::advanceStates(double t)
             }
             break;
         case FlightState::Landing:
+            watchLanding(i, t);
             if (d.pilot.motorsOff()) {
                 if (d.disarmUntil < 0.0)
                     d.disarmUntil = t + m_settings.disarmTime;
@@ -370,8 +396,11 @@ void SwarmEngine::send(double t)
             break;
         case FlightState::Emergency:
         case FlightState::Crashed:
-            // Whatever brought it down, its motors stay stopped until it is connected again.
-            packet = crtp::encode(crtp::UplinkMessage{crtp::EmergencyStop{d.legacyEmergencyStop}});
+            // Whatever brought it down, its motors stay stopped until it is connected again: by
+            // the stop setpoint after the operator's Stop, else by the emergency stop, which
+            // also locks the supervisor.
+            packet = d.stoppedByOperator ? crtp::encode(crtp::UplinkMessage{crtp::StopSetpoint{}})
+                                         : crtp::encode(crtp::UplinkMessage{crtp::EmergencyStop{d.legacySupervisorPort}});
             break;
         case FlightState::TakingOff:
         case FlightState::Hovering:

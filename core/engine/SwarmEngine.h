@@ -52,6 +52,8 @@ public:
     FlightState state(std::size_t drone) const { return m_drones.at(drone).state; }
     const DroneSample &sample(std::size_t drone) const { return m_samples.at(drone); }
     const DroneTelemetry &telemetry(std::size_t drone) const { return m_drones.at(drone).telemetry; }
+    const radio::SupervisorInfo &supervisor(std::size_t drone) const { return m_drones.at(drone).supervisor; }
+    bool authorised(std::size_t drone) const { return m_drones.at(drone).authorised; }
     const TickTiming &timing() const { return m_timing; }
     const FormationManager &formation() const { return m_formation; }
     /// The pre-flight checklist of a drone on the ground, as it stands at time t.
@@ -63,6 +65,10 @@ public:
     bool anyFlew() const { return m_anyFlew; }
     /// An event from outside the engine (the mission script), on the engine thread.
     void recordEvent(double t, int drone, const QString &kind, const QString &message) { raise(t, drone, kind, message); }
+    /// A tick this many control periods after the previous one, with drones in the air, is a
+    /// loop stall (event "engine.loop_stall"): their setpoints were that old.
+    static constexpr double kLoopStall = 5.0;
+
     /// Fault drill: the formation controller's next `count` steps count as rejected.
     void injectControllerRejections(int count) { m_formation.injectRejections(count); }
 
@@ -102,7 +108,18 @@ private:
         /// Radio lost: when it must be on the floor (after the firmware watchdog and the fall).
         double downAfter = -1.0;
         double recoveredAt = -1.0; ///< s, back under control after being lost (-1: not pending)
-        bool legacyEmergencyStop = false;
+        /// Firmware before CRTP protocol 12 has no supervisor port: its emergency stop goes to
+        /// the localization port and its arming request to the platform port (cflib).
+        bool legacySupervisorPort = false;
+        std::uint16_t supervisorMask = 0; ///< the supervisor.info bits its release sets (FirmwareTraits)
+        radio::SupervisorInfo supervisor; ///< as last reported
+        bool authorised = false;          ///< for its next take-off (AuthoriseCommand)
+        bool armConfirmed = false;        ///< the firmware answered an arming request with "armed"
+        double takeOffWaitsSince = -1.0;  ///< s: a take-off waits for the drone to arm (-1: none)
+        bool stoppedByOperator = false;   ///< Emergency by StopCommand: stop setpoints, no lock
+        double restartAt = -1.0;          ///< s: connect again then, after a restart (-1: none)
+        double landingFromZ = 0.0;        ///< m, its height when the landing began
+        bool landingOverdue = false;      ///< reported once per landing
         /// Firmware before 2023.06 re-arms the RPYT thrust lock after 0.5 s without setpoints:
         /// the first setpoint after such a gap must carry zero thrust (commander.c).
         bool gapRearmsThrustLock = false;
@@ -120,10 +137,33 @@ private:
     void handle(const MoveFormationCommand &c, const EngineCommand &command, double t);
     void handle(const ChangeFormationCommand &c, const EngineCommand &command, double t);
     void handle(const SetControllerCommand &c, const EngineCommand &command, double t);
-    void handle(const HoldCommand &, const EngineCommand &command, double t);
+    void handle(const AuthoriseCommand &c, const EngineCommand &command, double t);
+    void handle(const ArmCommand &c, const EngineCommand &command, double t);
+    void handle(const RestartCommand &c, const EngineCommand &command, double t);
+    void handle(const HoldCommand &c, const EngineCommand &command, double t);
     void handle(const LandCommand &c, const EngineCommand &command, double t);
+    void handle(const StopCommand &c, const EngineCommand &command, double t);
     void handle(const EmergencyStopCommand &c, const EngineCommand &command, double t);
     void refuse(double t, int drone, const EngineCommand &command, const QString &why);
+    /// The drone's supervisor.info from its telemetry: an event for every change, and a drone
+    /// that the firmware locked, or found tumbled or crashed, in flight leaves its flight.
+    void readSupervisor(std::size_t drone, double t);
+    /// An arming or disarming answer in an ack payload (port 9, or the platform port before 12).
+    void handleArmingReply(std::size_t drone, const crtp::ArmingReply &reply, double t);
+    /// Its firmware needs an arming request before its motors may run (supervisor.info says no
+    /// auto-arm, and it is not armed).
+    bool needsArming(std::size_t drone) const;
+    void sendArmingRequest(std::size_t drone, bool arm, double t);
+    /// A packet out of the tick's rhythm (arming, restart), reported to the observers like the rest.
+    void sendNow(std::size_t drone, const crtp::Packet &packet, double t);
+    /// Take-offs waiting for their drone to arm: start those that did, refuse those that timed out.
+    void startArmedTakeOffs(double t);
+    void startTakeOff(std::size_t drone, double t);
+    /// Restarted drones whose firmware has had time to boot are connected again.
+    void reconnectRestarted(double t);
+    /// A landing that should have reached the floor by now is reported (once).
+    void watchLanding(std::size_t drone, double t);
+    void publishReadiness(double t);
     void applySafety(double t);
     /// A rule of the supervisor fired for one drone: the response.
     void respond(const SafetyAction &action, double t);
@@ -150,6 +190,7 @@ private:
     void publish(double t);
 
     void transition(std::size_t drone, FlightState to, double t, const QString &reason);
+    void connect(std::size_t drone, double t, const QString &reason);
     void emergencyStop(std::size_t drone, double t, const QString &reason);
     void land(std::size_t drone, double t, const QString &reason);
     void joinFormation(double t);
@@ -173,6 +214,8 @@ private:
     std::vector<DroneSample> m_samples;
     std::vector<DroneSafetyInput> m_safetyInputs;
     std::vector<SafetyAction> m_actions;
+    std::vector<DroneReadiness> m_readiness;
+    double m_lastReadiness = -1.0;
     std::deque<EngineCommand> m_pending;
     TickTiming m_timing;
     radio::LinkReply m_reply;

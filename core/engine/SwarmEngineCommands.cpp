@@ -41,12 +41,21 @@ void SwarmEngine::handle(const ConnectCommand &c, const EngineCommand &command, 
                 refuse(t, static_cast<int>(i), command, QStringLiteral("drone is %1").arg(QLatin1String(toString(d.state))));
             continue;
         }
-        d.telemetryClient.restart();
-        d.lostCause = LostCause::None;
-        d.recoveredAt = -1.0;
-        d.lastAck = t; // the radio timeout counts from the first packet
-        transition(i, FlightState::Connecting, t, QStringLiteral("connect"));
+        connect(i, t, QStringLiteral("connect"));
     }
+}
+
+void SwarmEngine::connect(std::size_t drone, double t, const QString &reason)
+{
+    Drone &d = m_drones[drone];
+    d.telemetryClient.restart();
+    d.lostCause = LostCause::None;
+    d.recoveredAt = -1.0;
+    d.restartAt = -1.0;
+    d.stoppedByOperator = false;
+    d.armConfirmed = false;
+    d.lastAck = t; // the radio timeout counts from the first packet
+    transition(drone, FlightState::Connecting, t, reason);
 }
 
 void SwarmEngine::handle(const TakeOffCommand &c, const EngineCommand &command, double t)
@@ -68,6 +77,8 @@ void SwarmEngine::handle(const TakeOffCommand &c, const EngineCommand &command, 
                 QStringLiteral("drone is %1, expected ready or landed").arg(QLatin1String(toString(d.state))));
             continue;
         }
+        if (d.takeOffWaitsSince >= 0.0)
+            continue; // already taking off, waiting for its arming
         const PreflightReport report = preflight(i, t);
         if (!report.passed()) {
             raise(t, static_cast<int>(i), QStringLiteral("preflight.failed"), report.summary());
@@ -87,11 +98,26 @@ void SwarmEngine::handle(const TakeOffCommand &c, const EngineCommand &command, 
     for (std::size_t i : cleared) {
         Drone &d = m_drones[i];
         d.takeOffHeight = c.height;
-        d.takeOffFromZ = m_tracker.estimate(i).position.z();
-        d.hoverThrust.reset(); // a new flight: another battery, perhaps another payload
-        d.pilot.climb(m_tracker.estimate(i), c.height, m_settings.takeOffSpeed, t);
-        transition(i, FlightState::TakingOff, t, QStringLiteral("take off to %1 m").arg(c.height));
+        d.authorised = true;
+        if (!needsArming(i)) {
+            startTakeOff(i, t);
+            continue;
+        }
+        // Its firmware spins no motor before it is armed: arm, and climb once it says so.
+        sendArmingRequest(i, true, t);
+        d.takeOffWaitsSince = t;
+        raise(t, static_cast<int>(i), QStringLiteral("command.take_off"), QStringLiteral("arming first: its firmware does not arm by itself"));
     }
+}
+
+void SwarmEngine::startTakeOff(std::size_t drone, double t)
+{
+    Drone &d = m_drones[drone];
+    d.takeOffWaitsSince = -1.0;
+    d.takeOffFromZ = m_tracker.estimate(drone).position.z();
+    d.hoverThrust.reset(); // a new flight: another battery, perhaps another payload
+    d.pilot.climb(m_tracker.estimate(drone), d.takeOffHeight, m_settings.takeOffSpeed, t);
+    transition(drone, FlightState::TakingOff, t, QStringLiteral("take off to %1 m").arg(d.takeOffHeight));
 }
 
 void SwarmEngine::handle(const GoToFormationCommand &, const EngineCommand &, double t)
@@ -169,11 +195,24 @@ void SwarmEngine::handle(const SetControllerCommand &c, const EngineCommand &com
     raise(t, -1, QStringLiteral("command.set_controller"), summary + QStringLiteral("; live, the formation controller restarted"));
 }
 
-void SwarmEngine::handle(const HoldCommand &, const EngineCommand &, double t)
+void SwarmEngine::handle(const HoldCommand &c, const EngineCommand &, double t)
 {
-    raise(t, -1, QStringLiteral("command.hold"), QStringLiteral("the formation holds where it is"));
-    if (m_formation.flying())
+    const bool everyone = c.drones.empty();
+    raise(t, -1, QStringLiteral("command.hold"), everyone ? QStringLiteral("the formation holds where it is")
+                                                          : QStringLiteral("%1 hover where they are").arg(selectionText(c.drones)));
+    if (everyone && m_formation.flying())
         m_formation.motion().hold(t);
+    for (std::size_t i : selected(c.drones)) {
+        Drone &d = m_drones[i];
+        // With everyone, the formation's drones hold as a formation; the drones taking off (and
+        // the drones named) freeze where they are under the hover controller. A landing goes on:
+        // the abort levels only escalate (Hold < Land < Stop), and a safety rule may have begun it.
+        const bool freeze = d.state == FlightState::TakingOff || (!everyone && d.state == FlightState::InFormation);
+        if (!freeze)
+            continue;
+        d.pilot.hold(m_tracker.estimate(i).position);
+        transition(i, FlightState::Hovering, t, QStringLiteral("hold where it is"));
+    }
 }
 
 void SwarmEngine::handle(const LandCommand &c, const EngineCommand &, double t)
@@ -182,6 +221,18 @@ void SwarmEngine::handle(const LandCommand &c, const EngineCommand &, double t)
     for (std::size_t i : selected(c.drones)) {
         if (isCommandTransition(m_drones[i].state, FlightState::Landing))
             land(i, t, QStringLiteral("land"));
+    }
+}
+
+void SwarmEngine::handle(const StopCommand &c, const EngineCommand &, double t)
+{
+    raise(t, -1, QStringLiteral("command.stop"), selectionText(c.drones));
+    for (std::size_t i : selected(c.drones)) {
+        Drone &d = m_drones[i];
+        if (!isAirborne(d.state) && d.state != FlightState::Lost && d.takeOffWaitsSince < 0.0)
+            continue;
+        emergencyStop(i, t, QStringLiteral("stopped by the operator: motors off, the supervisor not locked"));
+        d.stoppedByOperator = true;
     }
 }
 

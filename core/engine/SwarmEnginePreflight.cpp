@@ -33,6 +33,8 @@ PreflightReport SwarmEngine::preflight(std::size_t drone, double t) const
     const radio::Telemetry &onboard = d.telemetryClient.telemetry();
     PreflightInput in;
     in.ackRate = m_radio.statistics(static_cast<int>(drone)).ackRate();
+    in.firmware = vehicle::toString(m_settings.drones[drone].firmware);
+    in.supervisor = d.supervisor;
     in.batteryVoltage = onboard.valid && onboard.batteryVoltageKnown() ? onboard.batteryVoltage : std::numeric_limits<double>::quiet_NaN();
     in.mocapAge = m_tracker.age(drone, t);
     in.position = m_tracker.estimate(drone).position;
@@ -44,6 +46,13 @@ PreflightReport SwarmEngine::preflight(std::size_t drone, double t) const
         if (j != drone && m_tracker.estimate(j).valid)
             in.nearestDrone = std::min(in.nearestDrone, (m_tracker.estimate(j).position - in.position).norm());
     }
+    // The radio budget: every drone of the mission on this dongle takes one exchange a period.
+    in.dongle = m_radio.dongleOf(static_cast<int>(drone));
+    in.dongleDrones = 0;
+    for (std::size_t j = 0; j < m_drones.size(); ++j)
+        in.dongleDrones += m_radio.dongleOf(static_cast<int>(j)) == in.dongle ? 1 : 0;
+    in.exchangeTime = m_radio.exchangeTime(in.dongle);
+    in.controlPeriod = m_settings.controlPeriod;
     return m_preflight.check(in);
 }
 

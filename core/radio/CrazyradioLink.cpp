@@ -357,6 +357,19 @@ bool CrazyradioLink::poll(LinkReply &reply)
     return true;
 }
 
+double CrazyradioLink::exchangeTime(int dongle) const
+{
+    double sum = 0.0;
+    int measured = 0;
+    for (std::size_t i = 0; i < m_drones.size(); ++i) {
+        if (m_drones[i].dongle == dongle && m_statistics[i].meanRoundTrip() > 0.0) {
+            sum += m_statistics[i].meanRoundTrip();
+            ++measured;
+        }
+    }
+    return measured == 0 ? 0.0 : sum / measured;
+}
+
 const LinkStatistics &CrazyradioLink::statistics(int drone) const
 {
     return m_statistics.at(static_cast<std::size_t>(drone));

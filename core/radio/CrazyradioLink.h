@@ -73,6 +73,10 @@ public:
     bool broadcast(const crtp::Packet &packet) override;
     bool poll(LinkReply &reply) override;
     const LinkStatistics &statistics(int drone) const override;
+    int dongleOf(int drone) const override { return m_drones.at(static_cast<std::size_t>(drone)).dongle; }
+    /// The dongle's exchanges are synchronous (USB out, radio, ack, USB in): an exchange takes
+    /// its round trip, averaged over the dongle's drones.
+    double exchangeTime(int dongle) const override;
 
     std::size_t dongleCount() const { return m_dongles.size(); }
     /// Failed USB transfers on a dongle (each also counts as a lost exchange for its drone).

@@ -36,6 +36,12 @@ public:
     /// Takes the next reply; false when there is none yet.
     virtual bool poll(LinkReply &reply) = 0;
     virtual const LinkStatistics &statistics(int drone) const = 0;
+    /// The dongle that serves a drone; drones on one dongle share its exchanges in turn, which is
+    /// what the pre-flight's radio budget counts.
+    virtual int dongleOf(int drone) const = 0;
+    /// Mean time [s] the dongle is busy with one exchange (retransmissions included), as
+    /// measured so far; 0 before the first. A dongle does one exchange at a time.
+    virtual double exchangeTime(int dongle) const = 0;
 };
 
 } // namespace swarm::radio

@@ -55,6 +55,17 @@ bool SimulatedRadio::poll(radio::LinkReply &reply)
     return true;
 }
 
+int SimulatedRadio::dongleOf(int drone) const
+{
+    return m_drones.at(static_cast<std::size_t>(drone))->setup().dongle;
+}
+
+double SimulatedRadio::exchangeTime(int dongle) const
+{
+    const Dongle &d = m_dongles.at(static_cast<std::size_t>(dongle));
+    return d.exchanges == 0 ? 0.0 : d.busyTotal / static_cast<double>(d.exchanges);
+}
+
 const radio::LinkStatistics &SimulatedRadio::statistics(int drone) const
 {
     return m_statistics.at(static_cast<std::size_t>(drone));
@@ -142,6 +153,8 @@ void SimulatedRadio::startExchange(Dongle &dongle, double start)
         schedule(e);
     }
     dongle.busyUntil = start + occupied;
+    dongle.busyTotal += occupied;
+    ++dongle.exchanges;
 }
 
 void SimulatedRadio::process(Event event)

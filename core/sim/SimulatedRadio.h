@@ -5,6 +5,7 @@
 #include "sim/SimulatedCrazyflie.h"
 #include "sim/SimulationSettings.h"
 
+#include <cstdint>
 #include <queue>
 #include <random>
 #include <vector>
@@ -26,6 +27,8 @@ public:
     bool broadcast(const crtp::Packet &packet) override;
     bool poll(radio::LinkReply &reply) override;
     const radio::LinkStatistics &statistics(int drone) const override;
+    int dongleOf(int drone) const override;
+    double exchangeTime(int dongle) const override;
 
     /// Runs every exchange, delivery and reply due up to time t [s]; packets sent after this call
     /// leave their queue no earlier than t.
@@ -50,6 +53,8 @@ private:
         explicit Dongle(std::size_t capacity) : queue(capacity) {}
         BoundedQueue<Outgoing> queue;
         double busyUntil = 0.0;
+        double busyTotal = 0.0;     ///< s of exchanges so far ...
+        std::uint64_t exchanges = 0; ///< ... and how many
         bool blackout = false;
         std::vector<int> drones;
     };

@@ -10,6 +10,7 @@
 #include <limits>
 
 using namespace swarm::engine;
+using swarm::radio::SupervisorInfo;
 
 class TestPreflightCheck : public QObject
 {
@@ -33,6 +34,10 @@ PreflightInput healthy()
     in.positionSpread = 0.001;
     in.spreadWindow = 0.49;
     in.nearestDrone = 0.5;
+    in.supervisor = SupervisorInfo(0x020D, 16); // can be armed, auto-arm, can fly, high-level idle
+    in.dongleDrones = 4;
+    in.exchangeTime = 0.001;
+    in.controlPeriod = 0.01;
     return in;
 }
 
@@ -77,6 +82,30 @@ void TestPreflightCheck::eachLineAtItsLimit_data()
     QTest::newRow("outside the geofence") << with([](PreflightInput &i) { i.position.x() = 3.01; }) << QStringLiteral("geofence") << false << QStringLiteral("(3.01, -0.50");
     QTest::newRow("on the geofence face") << with([](PreflightInput &i) { i.position.x() = 3.0; }) << QStringLiteral("geofence") << true << QStringLiteral("(3.00,");
     QTest::newRow("too close") << with([](PreflightInput &i) { i.nearestDrone = 0.14; }) << QStringLiteral("spacing") << false << QStringLiteral("0.14 m");
+    const auto bits = [](std::initializer_list<int> set) {
+        std::uint16_t v = 0;
+        for (int b : set)
+            v |= static_cast<std::uint16_t>(1u << b);
+        return v;
+    };
+    QTest::newRow("supervisor locked") << with([&](PreflightInput &i) { i.supervisor = SupervisorInfo(bits({2, 6}), 16); })
+                                       << QStringLiteral("supervisor") << false << QStringLiteral("locked: restart the drone");
+    QTest::newRow("supervisor tumbled") << with([&](PreflightInput &i) { i.supervisor = SupervisorInfo(bits({2, 5}), 16); })
+                                        << QStringLiteral("supervisor") << false << QStringLiteral("tumbled");
+    QTest::newRow("supervisor crashed") << with([&](PreflightInput &i) { i.supervisor = SupervisorInfo(bits({2, 5, 7}), 16); })
+                                        << QStringLiteral("supervisor") << false << QStringLiteral("crashed");
+    QTest::newRow("arming needed, can arm") << with([&](PreflightInput &i) { i.supervisor = SupervisorInfo(bits({0}), 16); })
+                                            << QStringLiteral("supervisor") << true << QStringLiteral("can be armed");
+    QTest::newRow("arming needed, cannot arm") << with([&](PreflightInput &i) { i.supervisor = SupervisorInfo(0, 16); })
+                                               << QStringLiteral("supervisor") << false << QStringLiteral("cannot be armed");
+    QTest::newRow("no supervisor.info") << with([](PreflightInput &i) { i.supervisor = SupervisorInfo(); })
+                                        << QStringLiteral("supervisor") << true << QStringLiteral("not reported");
+    QTest::newRow("radio budget at the limit") << with([](PreflightInput &i) { i.dongleDrones = 8; })
+                                               << QStringLiteral("radio budget") << true << QStringLiteral("8.0 ms of the 10 ms");
+    QTest::newRow("radio budget exceeded") << with([](PreflightInput &i) { i.dongleDrones = 9; })
+                                           << QStringLiteral("radio budget") << false << QStringLiteral("9 drones on dongle 0");
+    QTest::newRow("radio not measured") << with([](PreflightInput &i) { i.exchangeTime = 0.0; })
+                                        << QStringLiteral("radio budget") << false << QStringLiteral("no exchange");
     QTest::newRow("spaced at the limit") << with([](PreflightInput &i) { i.nearestDrone = 0.15; }) << QStringLiteral("spacing") << true << QStringLiteral("0.15 m");
 }
 
