@@ -224,6 +224,7 @@ void SwarmEngine::emergencyStop(std::size_t drone, double t, const QString &reas
     d.disarmUntil = -1.0;
     d.takeOffWaitsSince = -1.0;
     d.stoppedByOperator = false;
+    d.cutThrustFirst = true;
     transition(drone, FlightState::Emergency, t, reason);
 }
 
@@ -399,8 +400,16 @@ void SwarmEngine::send(double t)
             // Whatever brought it down, its motors stay stopped until it is connected again: by
             // the stop setpoint after the operator's Stop, else by the emergency stop, which
             // also locks the supervisor.
-            packet = d.stoppedByOperator ? crtp::encode(crtp::UplinkMessage{crtp::StopSetpoint{}})
-                                         : crtp::encode(crtp::UplinkMessage{crtp::EmergencyStop{d.legacySupervisorPort}});
+            if (d.cutThrustFirst || d.stoppedByOperator) {
+                const crtp::Packet stop = crtp::encode(crtp::UplinkMessage{crtp::StopSetpoint{}});
+                if (d.stoppedByOperator) {
+                    packet = stop;
+                    break;
+                }
+                sendNow(i, stop, t);
+            }
+            d.cutThrustFirst = false;
+            packet = crtp::encode(crtp::UplinkMessage{crtp::EmergencyStop{d.legacySupervisorPort}});
             break;
         case FlightState::TakingOff:
         case FlightState::Hovering:

@@ -117,6 +117,10 @@ private:
         bool armConfirmed = false;        ///< the firmware answered an arming request with "armed"
         double takeOffWaitsSince = -1.0;  ///< s: a take-off waits for the drone to arm (-1: none)
         bool stoppedByOperator = false;   ///< Emergency by StopCommand: stop setpoints, no lock
+        /// Emergency just begun: a stop setpoint goes out before the emergency stop. The firmware
+        /// zeroes the motors on the next 1 kHz step for a zero setpoint, while the supervisor's
+        /// lock gates them only at its next 25 Hz tick (stabilizer.c, supervisor.c).
+        bool cutThrustFirst = false;
         double restartAt = -1.0;          ///< s: connect again then, after a restart (-1: none)
         double landingFromZ = 0.0;        ///< m, its height when the landing began
         bool landingOverdue = false;      ///< reported once per landing

@@ -33,21 +33,29 @@ void SwarmEngine::readSupervisor(std::size_t drone, double t)
     const int index = static_cast<int>(drone);
     raise(t, index, QStringLiteral("supervisor.changed"), QStringLiteral("%1 -> %2 (supervisor.info %3 -> %4)")
         .arg(before.summaryText(), now.summaryText(), hex(before.value()), hex(now.value())));
+    // A lock the engine's own emergency stop caused is expected; any other lock, tumble or crash
+    // is a safety event, whichever rule brought the drone down first.
+    const auto newly = [&](SupervisorFlag f) { return now.isSet(f) && !before.isSet(f); };
+    const bool ownStop = d.state == FlightState::Emergency && !d.stoppedByOperator;
+    const bool locked = newly(SupervisorFlag::Locked) && !ownStop;
+    const bool down = !locked && (newly(SupervisorFlag::Crashed) || newly(SupervisorFlag::Tumbled));
+    if (locked) {
+        raise(t, index, QStringLiteral("supervisor.locked"),
+            QStringLiteral("its firmware locked the supervisor (supervisor.info bit 6): motors off, restart the drone"));
+    } else if (down) {
+        const bool crashed = now.isSet(SupervisorFlag::Crashed);
+        raise(t, index, crashed ? QStringLiteral("supervisor.crashed") : QStringLiteral("supervisor.tumbled"),
+            crashed ? QStringLiteral("its firmware reports a crash (supervisor.info bit 7)")
+                    : QStringLiteral("its firmware reports it tumbled (supervisor.info bit 5)"));
+    }
     if (!isAirborne(d.state))
         return;
     // In flight the firmware has the last word: locked means its motors are already off (an
     // emergency stop or a setpoint timeout, supervisor.c), tumbled or crashed that it is down.
     // The drone leaves the formation, which re-assigns its slots (refreshFormation).
-    const auto newly = [&](SupervisorFlag f) { return now.isSet(f) && !before.isSet(f); };
-    if (newly(SupervisorFlag::Locked)) {
-        raise(t, index, QStringLiteral("supervisor.locked"),
-            QStringLiteral("its firmware locked the supervisor in flight (supervisor.info bit 6): motors off, restart the drone"));
+    if (locked) {
         emergencyStop(drone, t, QStringLiteral("the firmware supervisor locked"));
-    } else if (newly(SupervisorFlag::Crashed) || newly(SupervisorFlag::Tumbled)) {
-        const bool crashed = now.isSet(SupervisorFlag::Crashed);
-        raise(t, index, crashed ? QStringLiteral("supervisor.crashed") : QStringLiteral("supervisor.tumbled"),
-            crashed ? QStringLiteral("its firmware reports a crash (supervisor.info bit 7)")
-                    : QStringLiteral("its firmware reports it tumbled (supervisor.info bit 5)"));
+    } else if (down) {
         d.pilot.off();
         d.takeOffWaitsSince = -1.0;
         transition(drone, FlightState::Crashed, t, QStringLiteral("the firmware supervisor reports %1").arg(now.summaryText()));

@@ -113,7 +113,7 @@ Result<RunMetrics> computeRunMetrics(RunReader &reader, qint64 runId, const Metr
     m.settings = settings;
 
     for (const EventRecord &e : events.value()) {
-        if (e.kind.startsWith(QLatin1String("safety.")))
+        if (e.isSafety())
             ++m.safetyEvents;
     }
 

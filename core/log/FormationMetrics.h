@@ -81,7 +81,7 @@ struct RunMetrics
     int closestPairA = -1, closestPairB = -1;
     double closestPairTime = 0.0; ///< s
     ControlTimingMetrics timing;
-    int safetyEvents = 0;  ///< events whose kind starts with "safety."
+    int safetyEvents = 0;  ///< EventRecord::isSafety: safety rules, stops, supervisor locks, loop stalls
     bool allLanded = false; ///< every drone's last sample is landed (or idle/ready, never flew)
 
     QJsonObject toJson() const;

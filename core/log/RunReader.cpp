@@ -279,7 +279,11 @@ Result<std::vector<TelemetryRecord>> RunReader::telemetry(qint64 runId)
     const QString what = QStringLiteral("reading the telemetry of run %1").arg(runId);
     if (m_version < 2)
         return std::vector<TelemetryRecord>{}; // the table came with schema version 2
-    auto query = m_db.prepare("SELECT drone, t, battery_v, link_quality_pct, supervisor_state FROM telemetry "
+    // Before v4 the reported bits were not stored: all 16 count as reported, as the column said.
+    auto query = m_db.prepare(m_version >= 4
+            ? "SELECT drone, t, battery_v, link_quality_pct, supervisor_state, supervisor_known FROM telemetry "
+              "WHERE run_id = ?1 ORDER BY t, drone"
+            : "SELECT drone, t, battery_v, link_quality_pct, supervisor_state, 65535 FROM telemetry "
                               "WHERE run_id = ?1 ORDER BY t, drone",
                               what);
     if (!query)
@@ -295,6 +299,7 @@ Result<std::vector<TelemetryRecord>> RunReader::telemetry(qint64 runId)
         r.batteryVoltage = st.columnIsNull(2) ? std::numeric_limits<double>::quiet_NaN() : st.columnDouble(2);
         r.linkQuality = st.columnDouble(3);
         r.supervisorState = st.columnIsNull(4) ? -1 : static_cast<int>(st.columnInt(4));
+        r.supervisorKnown = r.supervisorState < 0 || st.columnIsNull(5) ? 0 : static_cast<int>(st.columnInt(5));
         out.push_back(r);
     }
     if (rc != SQLITE_DONE)

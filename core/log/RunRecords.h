@@ -97,6 +97,14 @@ struct EventRecord
     std::optional<int> drone;     ///< none for swarm-wide events
     QString kind;                 ///< dotted category, e.g. "safety.geofence", "log.dropped"
     QString message;
+
+    /// Something went wrong in flight, or an operator had to stop it: a safety rule or watchdog
+    /// ("safety.*"), an emergency stop or stop, a supervisor lock, tumble, crash or refused arm,
+    /// a stall of the control loop. The run summary counts these and the report lists every one
+    /// (docs/run-store.md, "Events").
+    bool isSafety() const;
+    /// A change of the firmware supervisor's state ("supervisor.*"); the report lists all of them.
+    bool isSupervisor() const { return kind.startsWith(QLatin1String("supervisor.")); }
 };
 
 /// Onboard telemetry of one drone, as the log subsystem and the radio report it (schema v2).
@@ -106,7 +114,8 @@ struct TelemetryRecord
     double t = 0.0;              ///< s since run start
     double batteryVoltage = 0.0; ///< V, pm.vbat; NaN when not known yet
     double linkQuality = 0.0;    ///< %, acked share of recent packets (LinkStatistics)
-    int supervisorState = -1;    ///< supervisor.info code; -1 when not known
+    int supervisorState = -1;    ///< supervisor.info, the whole 16-bit field; -1 when not known
+    int supervisorKnown = 0;     ///< the bits of supervisorState the drone reported (schema v4)
 };
 
 enum class PacketDirection { Up, Down }; ///< up = PC to drone, down = drone to PC (acks)

@@ -92,8 +92,8 @@ Status RunStoreWriter::prepareStatements()
                     "status) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)"},
         {&m_event, "INSERT INTO events (run_id, t, drone, kind, message) VALUES (?1, ?2, ?3, ?4, ?5)"},
         {&m_packet, "INSERT INTO radio_packets (run_id, t, drone, direction, bytes) VALUES (?1, ?2, ?3, ?4, ?5)"},
-        {&m_telemetry, "INSERT INTO telemetry (run_id, drone, t, battery_v, link_quality_pct, supervisor_state) "
-                       "VALUES (?1, ?2, ?3, ?4, ?5, ?6)"},
+        {&m_telemetry, "INSERT INTO telemetry (run_id, drone, t, battery_v, link_quality_pct, supervisor_state, supervisor_known) "
+                       "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)"},
         {&m_run, "INSERT INTO runs (started_at, mission_name, mission_json, controller, parameters_json, "
                  "software_version, status) VALUES (?1, ?2, ?3, ?4, ?5, ?6, 'running')"},
         {&m_drone, "INSERT INTO drones (run_id, drone, name, uri, rigid_body_id) VALUES (?1, ?2, ?3, ?4, ?5)"},
@@ -209,10 +209,13 @@ Status RunStoreWriter::insert(const QueuedRecord &record)
                 else
                     st.bind(4, r.batteryVoltage);
                 st.bind(5, r.linkQuality);
-                if (r.supervisorState < 0)
+                if (r.supervisorState < 0) {
                     st.bindNull(6);
-                else
+                    st.bindNull(7);
+                } else {
                     st.bind(6, r.supervisorState);
+                    st.bind(7, r.supervisorKnown);
+                }
                 return stepDone(st, QStringLiteral("writing a telemetry row"));
             },
         },

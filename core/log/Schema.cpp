@@ -114,10 +114,18 @@ constexpr const char *schemaV3 = R"sql(
 INSERT INTO flight_states (id, name) VALUES (10, 'crashed');
 )sql";
 
-constexpr std::array<Migration, 3> migrations{{
+// v4: which bits of supervisor_state the drone reported. The field grew with the firmware
+// (arming bits 2023.06, locked 2023.10, crashed 2024.2; u8 before 16 bits): a 0 in a bit the
+// drone does not have is "unknown", not "clear".
+constexpr const char *schemaV4 = R"sql(
+ALTER TABLE telemetry ADD COLUMN supervisor_known INTEGER; -- mask of the reported bits; NULL when unknown
+)sql";
+
+constexpr std::array<Migration, 4> migrations{{
     {1, "initial run store schema", schemaV1},
     {2, "engine flight states and onboard telemetry", schemaV2},
     {3, "the crashed flight state", schemaV3},
+    {4, "the reported bits of supervisor.info", schemaV4},
 }};
 
 constexpr const char *createVersionTable =

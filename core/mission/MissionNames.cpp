@@ -49,9 +49,9 @@ constexpr std::array<std::pair<ControllerKind, const char *>, 2> kControllers{{
     {ControllerKind::CentralizedMpc, "centralized_mpc"}, {ControllerKind::HoverPid, "hover_pid"}}};
 
 using FK = sim::Fault::Kind;
-constexpr std::array<std::pair<FK, const char *>, 4> kFaults{{{FK::MocapLoss, "mocap_loss"},
+constexpr std::array<std::pair<FK, const char *>, 6> kFaults{{{FK::MocapLoss, "mocap_loss"},
     {FK::RadioBlackout, "radio_blackout"}, {FK::MotorFailure, "motor_failure"},
-    {FK::BatteryDrop, "battery_drop"}}};
+    {FK::BatteryDrop, "battery_drop"}, {FK::TipOver, "tip_over"}, {FK::Displaced, "displaced"}}};
 
 using WS = control::WarmStart;
 constexpr std::array<std::pair<WS, const char *>, 4> kWarmStarts{{{WS::Zero, "zero"},

@@ -527,6 +527,7 @@ sim::Fault readFault(JsonContext &ctx, const QJsonValue &value, const QString &p
     const QString value_ = QStringLiteral("value");
     switch (f.kind) {
     case sim::Fault::Kind::MocapLoss:
+    case sim::Fault::Kind::TipOver:
         r.allowOnly({QStringLiteral("kind"), start, end, drone}, note);
         break;
     case sim::Fault::Kind::RadioBlackout:
@@ -536,12 +537,12 @@ sim::Fault readFault(JsonContext &ctx, const QJsonValue &value, const QString &p
         r.allowOnly({QStringLiteral("kind"), start, drone, QStringLiteral("motor"), value_}, note);
         break;
     case sim::Fault::Kind::BatteryDrop:
+    case sim::Fault::Kind::Displaced:
         r.allowOnly({QStringLiteral("kind"), start, drone, value_}, note);
         break;
     }
     f.start = r.requiredNumber(start);
-    const bool interval = f.kind == sim::Fault::Kind::MocapLoss || f.kind == sim::Fault::Kind::RadioBlackout;
-    if (interval)
+    if (f.hasEnd())
         f.end = r.requiredNumber(end);
     if (f.kind == sim::Fault::Kind::RadioBlackout)
         f.target = static_cast<int>(r.integer(QStringLiteral("dongle"), -1, std::numeric_limits<int>::min(), kMaxInt));
@@ -553,7 +554,7 @@ sim::Fault readFault(JsonContext &ctx, const QJsonValue &value, const QString &p
         // Files number the motors M1..M4 as the firmware does; Fault counts from 0.
         f.motor = static_cast<int>(r.integer(QStringLiteral("motor"), 1, std::numeric_limits<int>::min(), kMaxInt)) - 1;
     }
-    if (!interval)
+    if (!f.hasEnd())
         f.value = r.requiredNumber(value_);
     return f;
 }

@@ -297,6 +297,7 @@ void checkFaults(Checker &c, const Mission &m)
         switch (f.kind) {
         case sim::Fault::Kind::MocapLoss:
         case sim::Fault::Kind::RadioBlackout:
+        case sim::Fault::Kind::TipOver:
             if (!c.failed() && !(std::isfinite(f.end) && f.end > f.start && f.end <= kMaxDuration))
                 c.fail(path + QStringLiteral(".end"), QStringLiteral("expected a time after start (%1 s) and at most %2 s, got %3")
                                                      .arg(f.start).arg(kMaxDuration).arg(f.end));
@@ -307,6 +308,10 @@ void checkFaults(Checker &c, const Mission &m)
             break;
         case sim::Fault::Kind::BatteryDrop:
             c.range(path + QStringLiteral(".value"), f.value, 0.0, 1.0, QStringLiteral("(charge fraction lost)"));
+            break;
+        case sim::Fault::Kind::Displaced:
+            c.range(path + QStringLiteral(".value"), f.value, -sim::Fault::kMaxDisplacement, sim::Fault::kMaxDisplacement,
+                QStringLiteral("m (along +x)"));
             break;
         }
         if (c.failed())

@@ -174,6 +174,7 @@ QJsonObject writeFault(const sim::Fault &f, const std::vector<QString> &names)
     QJsonObject o{{QStringLiteral("kind"), faultKindName(f.kind)}, {QStringLiteral("start"), f.start}};
     switch (f.kind) {
     case sim::Fault::Kind::MocapLoss:
+    case sim::Fault::Kind::TipOver:
         o.insert(QStringLiteral("end"), f.end);
         o.insert(QStringLiteral("drone"), droneName(names, f.target));
         break;
@@ -188,6 +189,7 @@ QJsonObject writeFault(const sim::Fault &f, const std::vector<QString> &names)
         o.insert(QStringLiteral("value"), f.value);
         break;
     case sim::Fault::Kind::BatteryDrop:
+    case sim::Fault::Kind::Displaced:
         o.insert(QStringLiteral("drone"), droneName(names, f.target));
         o.insert(QStringLiteral("value"), f.value);
         break;

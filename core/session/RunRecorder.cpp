@@ -72,7 +72,8 @@ void RunRecorder::eventRaised(const engine::EngineEvent &event)
 
 void RunRecorder::telemetryReceived(double t, int drone, const engine::DroneTelemetry &telemetry)
 {
-    m_store.record(log::TelemetryRecord{drone, t, telemetry.batteryVoltage, telemetry.linkQuality, telemetry.supervisorState});
+    m_store.record(log::TelemetryRecord{drone, t, telemetry.batteryVoltage, telemetry.linkQuality, telemetry.supervisorState,
+        telemetry.supervisorKnown});
 }
 
 void RunRecorder::packetExchanged(double t, int drone, bool up, const crtp::Packet &packet)

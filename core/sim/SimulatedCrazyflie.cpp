@@ -279,6 +279,18 @@ void SimulatedCrazyflie::stepPhysics(double dt)
     m_actuators.supplyVoltage = m_batteryVoltage;
     m_dynamics.step(m_state, m_actuators, dt);
     m_battery.discharge(current, dt);
+    if (m_tippedOver) {
+        m_state.body.position.z() = 0.0;
+        m_state.body.velocity.setZero();
+        m_state.body.bodyRate.setZero();
+        m_state.body.euler.x() = M_PI / 2.0;
+        m_state.body.euler.y() = 0.0;
+    }
+}
+
+void SimulatedCrazyflie::displace(const Eigen::Vector3d &offset)
+{
+    m_state.body.position += offset;
 }
 
 void SimulatedCrazyflie::setMotorHealth(int motor, double health)

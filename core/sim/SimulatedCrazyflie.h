@@ -57,6 +57,12 @@ public:
     // Fault injection.
     void setMotorHealth(int motor, double health);
     void dropBattery(double fraction) { m_battery.dropCharge(fraction); }
+    /// Knocked over: it lies on its side on the floor (rolled 90 degrees, its rotors cannot lift
+    /// it) until set upright again; its accelerometer then reads no gravity along z, which the
+    /// firmware supervisor takes for a tumble.
+    void setTippedOver(bool tipped) { m_tippedOver = tipped; }
+    /// Put down elsewhere by hand: moved by `offset` where it stands (on the floor, at rest).
+    void displace(const Eigen::Vector3d &offset);
 
     const DroneSetup &setup() const { return m_setup; }
     const vehicle::VehicleState &state() const { return m_state; }
@@ -110,6 +116,7 @@ private:
     bool m_stmRunning = true;
     int m_boots = 1;
     bool m_nrfResetInit = false;   ///< handleBootloaderCmd's resetInit
+    bool m_tippedOver = false;
     double m_nrfResetAt = -1.0;    ///< pending nRF reset (after its msDelay(100)); < 0 none
     bool m_nrfResetToFirmware = true;
     Eigen::Vector3d m_lastVelocity = Eigen::Vector3d::Zero(); ///< for the accelerometer

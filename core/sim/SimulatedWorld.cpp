@@ -63,11 +63,13 @@ Status SimulatedWorld::schedule(const Fault &fault)
         return makeError(QStringLiteral("fault.motor"), QStringLiteral("expected 0..3, got %1").arg(fault.motor));
     if (!std::isfinite(fault.start) || fault.start < 0.0)
         return makeError(QStringLiteral("fault.start"), QStringLiteral("expected a time >= 0 s"));
-    const bool hasEnd = fault.kind == Fault::Kind::MocapLoss || fault.kind == Fault::Kind::RadioBlackout;
-    if (hasEnd && !(fault.end > fault.start))
+    if (fault.hasEnd() && !(fault.end > fault.start))
         return makeError(QStringLiteral("fault.end"), QStringLiteral("expected a time after fault.start"));
-    if (!hasEnd && !(fault.value >= 0.0 && fault.value <= 1.0))
+    const bool share = fault.kind == Fault::Kind::MotorFailure || fault.kind == Fault::Kind::BatteryDrop;
+    if (share && !(fault.value >= 0.0 && fault.value <= 1.0))
         return makeError(QStringLiteral("fault.value"), QStringLiteral("expected a share in 0..1"));
+    if (fault.kind == Fault::Kind::Displaced && !(std::abs(fault.value) <= Fault::kMaxDisplacement))
+        return makeError(QStringLiteral("fault.value"), QStringLiteral("expected a distance within +-%1 m").arg(Fault::kMaxDisplacement));
     m_faults.push_back({fault, false, false});
     return Done{};
 }
@@ -87,6 +89,12 @@ void SimulatedWorld::setFaultActive(const Fault &fault, bool active)
     case Fault::Kind::BatteryDrop:
         m_drones[static_cast<std::size_t>(fault.target)]->dropBattery(fault.value);
         break;
+    case Fault::Kind::TipOver:
+        m_drones[static_cast<std::size_t>(fault.target)]->setTippedOver(active);
+        break;
+    case Fault::Kind::Displaced:
+        m_drones[static_cast<std::size_t>(fault.target)]->displace(Eigen::Vector3d(fault.value, 0.0, 0.0));
+        break;
     }
 }
 
@@ -97,8 +105,7 @@ void SimulatedWorld::applyFaults(double t)
             s.started = true;
             setFaultActive(s.fault, true);
         }
-        const bool hasEnd = s.fault.kind == Fault::Kind::MocapLoss || s.fault.kind == Fault::Kind::RadioBlackout;
-        if (hasEnd && s.started && !s.ended && t >= s.fault.end) {
+        if (s.fault.hasEnd() && s.started && !s.ended && t >= s.fault.end) {
             s.ended = true;
             setFaultActive(s.fault, false);
         }

@@ -2,106 +2,16 @@
 // and mocap (the real boundaries): connect, take off, formation, moves, change of formation,
 // land; emergency stop from every flight state; refused commands say why.
 
-#include "engine/EngineRunner.h"
-#include "engine/SwarmEngine.h"
+#include "EngineRig.h"
+
 #include "formation/Shape.h"
-#include "sim/SimulatedWorld.h"
-#include "sim/SwarmLayout.h"
 
 #include <QTest>
 
 using namespace swarm;
 using engine::FlightState;
+using swarm::testing::Rig;
 
-namespace {
-
-/// Collects the events for assertions.
-class EventLog : public engine::EngineObserver
-{
-public:
-    void tickCompleted(const engine::TickTiming &timing, std::span<const engine::DroneSample>) override
-    {
-        ++ticks;
-        solverStatus = QLatin1String(timing.solverStatus);
-    }
-    void eventRaised(const engine::EngineEvent &event) override { events.push_back(event); }
-    void telemetryReceived(double, int, const engine::DroneTelemetry &) override { ++telemetry; }
-    void packetExchanged(double, int, bool up, const crtp::Packet &) override { ++(up ? up_ : down); }
-
-    int count(const QString &kind) const
-    {
-        return static_cast<int>(std::count_if(events.begin(), events.end(), [&](const engine::EngineEvent &e) { return e.kind == kind; }));
-    }
-    const engine::EngineEvent *last(const QString &kind) const
-    {
-        for (auto it = events.rbegin(); it != events.rend(); ++it) {
-            if (it->kind == kind)
-                return &*it;
-        }
-        return nullptr;
-    }
-
-    std::vector<engine::EngineEvent> events;
-    QString solverStatus; ///< of the last tick
-    int ticks = 0, telemetry = 0, up_ = 0, down = 0;
-};
-
-/// Four drones 0.5 m apart on one dongle, the engine ticking the world at 100 Hz.
-struct Rig
-{
-    Rig()
-        : setups(sim::droneGrid({4, 4, 0.5, 4})), world(setups, sim::SimulationSettings{})
-    {
-        engine::EngineSettings s;
-        for (const sim::DroneSetup &d : setups)
-            s.drones.push_back({d.name, d.rigidBodyId, d.vehicle, d.firmware.version});
-        s.formation.shape = formation::Shape::builtIn(formation::ShapeKind::Diamond, 0.5);
-        s.formation.shape.centre = Eigen::Vector2d(0.75, 0.0);
-        s.controller.problem.speedReference = true;
-        engine = engine::SwarmEngine::create(s, world.radio(), world.mocap()).value();
-        engine->addObserver(&log);
-        runner = std::make_unique<engine::EngineRunner>(*engine, [this](double t) { world.advanceTo(t); });
-    }
-
-    /// Runs until `done` or `seconds` more of simulated time; true if done.
-    bool runUntil(const std::function<bool()> &done, double seconds)
-    {
-        const double until = runner->time() + seconds;
-        bool reached = false;
-        runner->runVirtual(until, [&](double) { return reached = done(); });
-        return reached;
-    }
-    bool all(FlightState s) const
-    {
-        for (std::size_t i = 0; i < engine->droneCount(); ++i) {
-            if (engine->state(i) != s)
-                return false;
-        }
-        return true;
-    }
-    bool reach(FlightState s, double seconds = 10.0) { return runUntil([&] { return all(s); }, seconds); }
-    /// The largest distance of a drone from its nearest slot of `spec`.
-    double worstSlotError(const formation::FormationSpec &spec) const
-    {
-        const std::vector<Eigen::Vector3d> slotList = spec.shape.slotPositions(static_cast<int>(setups.size())).value();
-        double worst = 0.0;
-        for (std::size_t i = 0; i < setups.size(); ++i) {
-            double nearest = 10.0;
-            for (const Eigen::Vector3d &slot : slotList)
-                nearest = std::min(nearest, (world.drone(i).state().body.position - slot).norm());
-            worst = std::max(worst, nearest);
-        }
-        return worst;
-    }
-
-    std::vector<sim::DroneSetup> setups;
-    sim::SimulatedWorld world;
-    std::unique_ptr<engine::SwarmEngine> engine;
-    std::unique_ptr<engine::EngineRunner> runner;
-    EventLog log;
-};
-
-} // namespace
 
 class TestSwarmEngine : public QObject
 {

@@ -39,10 +39,10 @@ void TestRunSchema::freshFileIsCurrentVersion()
         RunStore store;
         QVERIFY(store.open(path));
     }
-    QCOMPARE(currentSchemaVersion(), 3);
+    QCOMPARE(currentSchemaVersion(), 4);
     RawDb raw(path);
-    QCOMPARE(raw.scalar("SELECT MAX(version) FROM schema_version"), qint64{3});
-    QCOMPARE(raw.scalar("PRAGMA user_version"), qint64{3});
+    QCOMPARE(raw.scalar("SELECT MAX(version) FROM schema_version"), qint64{4});
+    QCOMPARE(raw.scalar("PRAGMA user_version"), qint64{4});
     for (const char *table : {"runs", "drones", "samples", "timing", "events", "radio_packets", "flight_states", "telemetry"}) {
         const QByteArray sql = QByteArray("SELECT COUNT(*) FROM sqlite_master WHERE type='table' AND name='") + table + "'";
         QVERIFY2(raw.scalar(sql.constData()) == 1, table);
@@ -59,7 +59,7 @@ void TestRunSchema::freshFileIsCurrentVersion()
     QCOMPARE(raw.text("SELECT name FROM flight_states WHERE id = 4"), QString::fromLatin1(flightStateName(FlightState::Formation)));
     auto reader = RunReader::open(path);
     QVERIFY(reader);
-    QCOMPARE(reader.value().schemaVersion().value(), 3);
+    QCOMPARE(reader.value().schemaVersion().value(), 4);
 }
 
 void TestRunSchema::reopenDoesNotMigrateAgain()

@@ -70,7 +70,7 @@ void TestRunStore::roundTripEveryTable()
         QVERIFY(store.record(RadioPacketRecord::make(0.011, 0, PacketDirection::Down, ack, sizeof ack)));
         QVERIFY(store.record(TelemetryRecord{1, 0.1, std::numeric_limits<double>::quiet_NaN(), 100.0, -1}));
         // supervisor.info is a 16-bit field (supervisor.c): bits 9 and 11 must survive the store.
-        QVERIFY(store.record(TelemetryRecord{1, 0.2, 4.05, 96.5, 0x0A5B}));
+        QVERIFY(store.record(TelemetryRecord{1, 0.2, 4.05, 96.5, 0x0A5B, 0x07FF}));
         QVERIFY(store.finishRun());
         const RunStoreStats stats = store.stats();
         QCOMPARE(stats.accepted, quint64{100 + 50 + 2 + 2 + 2});
@@ -163,6 +163,8 @@ void TestRunStore::roundTripEveryTable()
     QCOMPARE(telemetry.value()[1].batteryVoltage, 4.05);
     QCOMPARE(telemetry.value()[1].linkQuality, 96.5);
     QCOMPARE(telemetry.value()[1].supervisorState, 0x0A5B);
+    QCOMPARE(telemetry.value()[1].supervisorKnown, 0x07FF);
+    QCOMPARE(telemetry.value()[0].supervisorKnown, 0);
 
     // The file speaks for itself: the flight state lookup joins without our code.
     RawDb raw(path);

@@ -1,5 +1,6 @@
-// The pre-flight check before take-off, on the simulated swarm: a drone that fails one of its
-// checks stays on the ground (judged on the simulator's true position and motor commands at
+// The pre-flight check before take-off, on the simulated swarm (low battery, not tracked, outside
+// the geofence, tumbled; the locked supervisor and the radio budget are in
+// tests/engine/tst_firmwaresupervisor.cpp): a drone that fails one of its checks stays on the ground (judged on the simulator's true position and motor commands at
 // every tick, not on the engine's label), the event names the check with its measured value,
 // and the other drones fly the whole mission.
 
@@ -80,6 +81,10 @@ void TestPreflight::failedDroneStaysOnTheGround_data()
     QTest::newRow("low battery") << fault(sim::Fault::Kind::BatteryDrop, 0.05, 0.05, 0.9) << QStringLiteral("battery: 3.");
     // Connected and tracked at 0.3 s, then out of the cameras' view before the take-off at 1.3 s.
     QTest::newRow("not tracked") << fault(sim::Fault::Kind::MocapLoss, 0.6, 1000.0, 0.0) << QStringLiteral("tracking: no pose for");
+    // Put down 5 m further along x than the mission says, beyond the geofence's face.
+    QTest::newRow("outside the geofence") << fault(sim::Fault::Kind::Displaced, 0.05, 0.05, 5.0) << QStringLiteral("geofence: at (4.75,");
+    // Knocked over on the floor: its firmware's supervisor finds it tumbled after 1 s on its side.
+    QTest::newRow("tumbled") << fault(sim::Fault::Kind::TipOver, 0.05, 1000.0, 0.0) << QStringLiteral("supervisor: tumbled");
 }
 
 void TestPreflight::failedDroneStaysOnTheGround()

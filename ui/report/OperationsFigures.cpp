@@ -136,7 +136,7 @@ std::optional<Figure> flightStateFigure(const RunData &run)
     std::vector<double> ex, ey;
     bool swarmWide = false;
     for (const log::EventRecord &e : run.events) {
-        if (!e.kind.startsWith(QStringLiteral("safety.")))
+        if (!e.isSafety())
             continue;
         if (e.drone && rowOf.count(*e.drone)) {
             ex.push_back(e.t);
@@ -162,9 +162,10 @@ std::optional<Figure> flightStateFigure(const RunData &run)
     return plot.render(QStringLiteral(
         "Flight state of each drone (samples.flight_state) against time since the run start%1.")
                            .arg(ex.empty() && !swarmWide ? QString()
-                                                         : QStringLiteral("; red marks: safety events (events of kind "
-                                                                          "safety.*), on the drone's row or, for the "
-                                                                          "whole swarm, as a dashed line")));
+                                                         : QStringLiteral("; red marks: safety events (safety rules, "
+                                                                          "stops, supervisor locks, loop stalls), on the "
+                                                                          "drone's row or, for the whole swarm, as a "
+                                                                          "dashed line")));
 }
 
 } // namespace swarm::report

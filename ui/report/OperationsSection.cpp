@@ -49,30 +49,53 @@ QString telemetryTable(const RunData &run)
     return t.toHtml();
 }
 
+QString droneName(const RunData &run, const log::EventRecord &e)
+{
+    if (!e.drone)
+        return QStringLiteral("swarm");
+    for (const DroneSeries &d : run.drones) {
+        if (d.info.index == *e.drone)
+            return d.info.name;
+    }
+    return QStringLiteral("drone %1").arg(*e.drone);
+}
+
+// Every change of supervisor.info the engine saw, with the flags decoded (docs/engine.md, "The
+// firmware supervisor").
+QString supervisorTable(const RunData &run)
+{
+    html::Table t({QStringLiteral("t [s]"), QStringLiteral("drone"), QStringLiteral("kind"), QStringLiteral("change")});
+    int rows = 0;
+    for (const log::EventRecord &e : run.events) {
+        if (!e.isSupervisor())
+            continue;
+        t.addRow({html::number(e.t, 3), html::escaped(droneName(run, e)), html::escaped(e.kind), html::escaped(e.message)},
+                 e.isSafety() ? QStringLiteral("#fde2e2") : QString());
+        ++rows;
+    }
+    if (rows == 0)
+        return html::paragraph(QStringLiteral("No change of supervisor.info among this run's events: its firmware does not "
+                                              "log the field, or the run was recorded before SwarmStation read it."));
+    return html::paragraph(QStringLiteral("%1 changes of the drones' supervisor state (supervisor.info).").arg(rows)) + t.toHtml();
+}
+
 QString eventTable(const RunData &run, int *shown)
 {
     int safety = 0;
     for (const log::EventRecord &e : run.events)
-        safety += e.kind.startsWith(QStringLiteral("safety.")) ? 1 : 0;
+        safety += e.isSafety() ? 1 : 0;
     // Every safety event is listed; the others fill the table up to kMaxEventRows in time order.
     int budget = std::max(kMaxEventRows - safety, 0);
     html::Table t({QStringLiteral("t [s]"), QStringLiteral("drone"), QStringLiteral("kind"), QStringLiteral("message")});
     *shown = 0;
     for (const log::EventRecord &e : run.events) {
-        const bool isSafety = e.kind.startsWith(QStringLiteral("safety."));
+        const bool isSafety = e.isSafety();
         if (!isSafety) {
             if (budget == 0)
                 continue;
             --budget;
         }
-        QString drone = QStringLiteral("swarm");
-        if (e.drone) {
-            drone = QStringLiteral("drone %1").arg(*e.drone);
-            for (const DroneSeries &d : run.drones) {
-                if (d.info.index == *e.drone)
-                    drone = d.info.name;
-            }
-        }
+        const QString drone = droneName(run, e);
         const QString kind = isSafety ? QStringLiteral("<b>%1</b>").arg(html::escaped(e.kind)) : html::escaped(e.kind);
         t.addRow({html::number(e.t, 3), html::escaped(drone), kind, html::escaped(e.message)},
                  isSafety ? QStringLiteral("#fde2e2") : QString());
@@ -113,8 +136,10 @@ ReportSection operationsSection(const RunData &run)
     const QString table = eventTable(run, &shown);
     int safety = 0;
     for (const log::EventRecord &e : run.events)
-        safety += e.kind.startsWith(QStringLiteral("safety.")) ? 1 : 0;
-    s.addHtml(html::paragraph(QStringLiteral("%1 events, %2 of them safety events (kind safety.*, highlighted)%3.")
+        safety += e.isSafety() ? 1 : 0;
+    s.addHtml(html::paragraph(QStringLiteral("%1 events, %2 of them safety events (safety rules and watchdogs, emergency "
+                                             "stops and stops, supervisor locks, tumbles and crashes, loop stalls; "
+                                             "highlighted)%3.")
                                   .arg(run.events.size())
                                   .arg(safety)
                                   .arg(shown < static_cast<int>(run.events.size())
@@ -122,6 +147,8 @@ ReportSection operationsSection(const RunData &run)
                                                             "the events table").arg(shown)
                                            : QString())));
     s.addHtml(table);
+    s.addHtml(QStringLiteral("<h3>Firmware supervisor</h3>\n"));
+    s.addHtml(supervisorTable(run));
     return s;
 }
 

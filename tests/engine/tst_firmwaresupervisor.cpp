@@ -1,0 +1,258 @@
+// The drones' firmware supervisor seen from the engine, judged on the simulated Crazyflies'
+// motor commands, true positions and true supervisor state: an emergency stop locks them until a
+// restart over the radio; the operator's Stop does not lock; a Brushless-type drone spins no
+// motor until armed; a drone the firmware locks in flight leaves the formation; drones on an
+// overloaded dongle stay on the ground while the others fly.
+
+#include "EngineRig.h"
+
+#include "vehicle/VehicleParameters.h"
+
+#include <QTest>
+
+using namespace swarm;
+using engine::FlightState;
+using swarm::testing::Rig;
+
+namespace {
+
+/// When the engine first sent a given kind of packet to each drone, and the largest motor command
+/// of any simulated drone so far.
+class WireWatch : public engine::EngineObserver
+{
+public:
+    WireWatch(sim::SimulatedWorld &world, std::size_t drones) : m_world(world), firstStop(drones, -1.0), firstArm(drones, -1.0) {}
+
+    void tickCompleted(const engine::TickTiming &, std::span<const engine::DroneSample>) override
+    {
+        for (std::size_t i = 0; i < m_world.droneCount(); ++i) {
+            for (std::uint16_t m : m_world.drone(i).firmware().motorCommands()) {
+                motorMax = std::max<int>(motorMax, m);
+                if (firstArm[i] < 0.0)
+                    motorMaxBeforeArming = std::max<int>(motorMaxBeforeArming, m);
+            }
+        }
+    }
+    void eventRaised(const engine::EngineEvent &) override {}
+    void telemetryReceived(double, int, const engine::DroneTelemetry &) override {}
+    void packetExchanged(double t, int drone, bool up, const crtp::Packet &packet) override
+    {
+        if (!up)
+            return;
+        const Result<crtp::UplinkMessage> m = crtp::decodeUplink(packet);
+        if (!m)
+            return;
+        const auto i = static_cast<std::size_t>(drone);
+        const bool stop = std::holds_alternative<crtp::EmergencyStop>(m.value()) || std::holds_alternative<crtp::StopSetpoint>(m.value());
+        if (stop && firstStop[i] < 0.0)
+            firstStop[i] = t;
+        if (std::holds_alternative<crtp::ArmingRequest>(m.value()) && firstArm[i] < 0.0)
+            firstArm[i] = t;
+    }
+
+    sim::SimulatedWorld &m_world;
+    std::vector<double> firstStop, firstArm;
+    int motorMax = 0;
+    int motorMaxBeforeArming = 0;
+};
+
+bool allMotorsOff(const sim::SimulatedWorld &world)
+{
+    for (std::size_t i = 0; i < world.droneCount(); ++i) {
+        for (std::uint16_t m : world.drone(i).firmware().motorCommands()) {
+            if (m != 0)
+                return false;
+        }
+    }
+    return true;
+}
+
+double lowest(const sim::SimulatedWorld &world)
+{
+    double z = 100.0;
+    for (std::size_t i = 0; i < world.droneCount(); ++i)
+        z = std::min(z, world.drone(i).state().body.position.z());
+    return z;
+}
+
+double highest(const sim::SimulatedWorld &world)
+{
+    double z = -100.0;
+    for (std::size_t i = 0; i < world.droneCount(); ++i)
+        z = std::max(z, world.drone(i).state().body.position.z());
+    return z;
+}
+
+/// Connects and takes off every drone; true once all hover.
+bool upAndHovering(Rig &rig)
+{
+    rig.engine->commands().push(engine::ConnectCommand{});
+    if (!rig.reach(FlightState::Ready, 5.0))
+        return false;
+    rig.engine->commands().push(engine::TakeOffCommand{{}, 1.0});
+    return rig.reach(FlightState::Hovering, 8.0);
+}
+
+/// The motors are off within 20 ms of the first stop packet, on every drone.
+void motorsOffWithin20ms(Rig &rig, const WireWatch &wire)
+{
+    QVERIFY(rig.runUntil([&] { return *std::min_element(wire.firstStop.begin(), wire.firstStop.end()) >= 0.0; }, 0.1));
+    const double sentLast = *std::max_element(wire.firstStop.begin(), wire.firstStop.end());
+    rig.runUntil([] { return false; }, sentLast + 0.02 - rig.runner->time());
+    QVERIFY2(allMotorsOff(rig.world), "a motor still runs 20 ms after the stop packet");
+}
+
+} // namespace
+
+class TestFirmwareSupervisor : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void emergencyStopLocksUntilRestart();
+    void stopDoesNotLock();
+    void brushlessSpinsOnlyWhenArmed();
+    void lockedInFlightLeavesTheFormation();
+    void overloadedDongleStaysOnTheGround();
+};
+
+void TestFirmwareSupervisor::emergencyStopLocksUntilRestart()
+{
+    Rig rig;
+    WireWatch wire(rig.world, rig.setups.size());
+    rig.engine->addObserver(&wire);
+    QVERIFY(upAndHovering(rig));
+
+    rig.engine->commands().push(engine::EmergencyStopCommand{});
+    motorsOffWithin20ms(rig, wire);
+    rig.runUntil([] { return false; }, 2.0);
+    QVERIFY(lowest(rig.world) >= 0.0 && highest(rig.world) < 0.02);
+    for (std::size_t i = 0; i < rig.setups.size(); ++i) {
+        QVERIFY(rig.world.drone(i).firmware().supervisor().locked()); // the firmware's truth ...
+        QCOMPARE(rig.engine->supervisor(i).summaryText(), QStringLiteral("locked: restart the drone")); // ... as the table shows it
+    }
+
+    // Connect alone does not unlock it: the take-off is refused with the reason, nothing spins.
+    rig.engine->commands().push(engine::ConnectCommand{});
+    QVERIFY(rig.reach(FlightState::Ready, 5.0));
+    rig.engine->commands().push(engine::TakeOffCommand{{}, 1.0});
+    rig.runUntil([] { return false; }, 2.0);
+    QVERIFY(highest(rig.world) < 0.02);
+    QVERIFY(allMotorsOff(rig.world));
+    const engine::EngineEvent *refused = rig.log.last(QStringLiteral("command.refused"));
+    QVERIFY(refused);
+    QVERIFY2(refused->message.contains(QStringLiteral("supervisor: locked: restart the drone")), qPrintable(refused->message));
+
+    // A restart over the radio reboots the firmware; the engine connects it again and it flies.
+    rig.engine->commands().push(engine::RestartCommand{});
+    QVERIFY(rig.runUntil([&] { return rig.all(FlightState::Ready); }, 8.0));
+    for (std::size_t i = 0; i < rig.setups.size(); ++i) {
+        QCOMPARE(rig.world.drone(i).boots(), 2);
+        QVERIFY(!rig.world.drone(i).firmware().supervisor().locked());
+    }
+    rig.engine->commands().push(engine::TakeOffCommand{{}, 1.0});
+    QVERIFY(rig.reach(FlightState::Hovering, 8.0));
+    QVERIFY2(lowest(rig.world) > 0.9, qPrintable(QString::number(lowest(rig.world))));
+}
+
+void TestFirmwareSupervisor::stopDoesNotLock()
+{
+    Rig rig;
+    WireWatch wire(rig.world, rig.setups.size());
+    rig.engine->addObserver(&wire);
+    QVERIFY(upAndHovering(rig));
+
+    rig.engine->commands().push(engine::StopCommand{});
+    motorsOffWithin20ms(rig, wire);
+    rig.runUntil([] { return false; }, 2.0);
+    QVERIFY(highest(rig.world) < 0.02);
+    for (std::size_t i = 0; i < rig.setups.size(); ++i)
+        QVERIFY(!rig.world.drone(i).firmware().supervisor().locked());
+
+    // Flown again without a restart.
+    QVERIFY(upAndHovering(rig));
+    QVERIFY(lowest(rig.world) > 0.9);
+    for (std::size_t i = 0; i < rig.setups.size(); ++i)
+        QCOMPARE(rig.world.drone(i).boots(), 1);
+}
+
+void TestFirmwareSupervisor::brushlessSpinsOnlyWhenArmed()
+{
+    const auto brushless = vehicle::VehicleParameters::fromJsonFile(
+        qEnvironmentVariable("SWARM_RESOURCE_DIR") + QStringLiteral("/vehicles/crazyflie-2.1-brushless.json"));
+    QVERIFY2(brushless, qPrintable(brushless ? QString() : brushless.error().toString()));
+    std::vector<sim::DroneSetup> setups = sim::droneGrid({2, 2, 0.5, 2});
+    for (sim::DroneSetup &s : setups)
+        s.vehicle = brushless.value();
+    Rig rig(setups);
+    WireWatch wire(rig.world, setups.size());
+    rig.engine->addObserver(&wire);
+    rig.engine->commands().push(engine::ConnectCommand{});
+    QVERIFY(rig.reach(FlightState::Ready, 5.0));
+    const engine::PreflightReport report = rig.engine->preflight(0, rig.runner->time());
+    QVERIFY2(report.summary().contains(QStringLiteral("can be armed")), qPrintable(report.summary()));
+
+    // Full-thrust setpoints from another client on the same radio: the firmware is not armed,
+    // so no motor turns.
+    for (int k = 0; k < 20; ++k) {
+        crtp::RpytSetpoint full;
+        full.thrust = 50000;
+        rig.world.radio().send(0, crtp::encode(crtp::UplinkMessage{full}));
+        rig.runUntil([] { return false; }, 0.01);
+    }
+    QCOMPARE(wire.motorMax, 0);
+
+    rig.engine->commands().push(engine::TakeOffCommand{{}, 1.0});
+    QVERIFY(rig.reach(FlightState::Hovering, 8.0));
+    QVERIFY(wire.firstArm[0] >= 0.0 && wire.firstArm[1] >= 0.0);
+    QCOMPARE(wire.motorMaxBeforeArming, 0);
+    QVERIFY(rig.world.drone(0).firmware().supervisor().armed());
+    QVERIFY(lowest(rig.world) > 0.9);
+}
+
+void TestFirmwareSupervisor::lockedInFlightLeavesTheFormation()
+{
+    Rig rig;
+    QVERIFY(upAndHovering(rig));
+    rig.engine->commands().push(engine::GoToFormationCommand{});
+    QVERIFY(rig.reach(FlightState::InFormation, 1.0));
+    rig.runUntil([] { return false; }, 3.0);
+
+    // Another client on the same radio (cfclient, a second station) stops drone 1: its firmware
+    // locks. The engine hears it in supervisor.info and takes the drone out of the formation.
+    rig.world.radio().send(1, crtp::encode(crtp::UplinkMessage{crtp::EmergencyStop{}}));
+    QVERIFY(rig.runUntil([&] { return rig.log.last(QStringLiteral("supervisor.locked")) != nullptr; }, 1.0));
+    const engine::EngineEvent *locked = rig.log.last(QStringLiteral("supervisor.locked"));
+    QCOMPARE(locked->drone, 1);
+    QVERIFY2(locked->message.contains(QStringLiteral("bit 6")), qPrintable(locked->message));
+    rig.runUntil([] { return false; }, 3.0);
+    QVERIFY(rig.log.last(QStringLiteral("formation.reassigned")));
+    QVERIFY(rig.world.drone(1).state().body.position.z() < 0.02);
+    for (std::size_t i : {0u, 2u, 3u})
+        QVERIFY2(rig.world.drone(i).state().body.position.z() > 0.8, qPrintable(QString::number(i)));
+}
+
+void TestFirmwareSupervisor::overloadedDongleStaysOnTheGround()
+{
+    // Nine drones share dongle 0 (9 x 1 ms of the 10 ms period, over the 80 % budget); four
+    // share dongle 1.
+    Rig rig(sim::droneGrid({13, 5, 0.5, 9}));
+    rig.engine->commands().push(engine::ConnectCommand{});
+    QVERIFY(rig.reach(FlightState::Ready, 8.0));
+    rig.engine->commands().push(engine::TakeOffCommand{{}, 1.0});
+    rig.runUntil([] { return false; }, 5.0);
+    int refused = 0;
+    for (const engine::EngineEvent &e : rig.log.events)
+        refused += e.kind == QLatin1String("command.refused") && e.message.contains(QStringLiteral("radio budget: 9 drones on dongle 0")) ? 1 : 0;
+    QCOMPARE(refused, 9);
+    for (std::size_t i = 0; i < 13; ++i) {
+        const double z = rig.world.drone(i).state().body.position.z();
+        if (i < 9)
+            QVERIFY2(z < 0.02, qPrintable(QString::number(i)));
+        else
+            QVERIFY2(z > 0.9, qPrintable(QString::number(i)));
+    }
+}
+
+QTEST_GUILESS_MAIN(TestFirmwareSupervisor)
+#include "tst_firmwaresupervisor.moc"
