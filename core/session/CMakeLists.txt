@@ -7,6 +7,7 @@ add_library(swarm_session STATIC
     FlightSession.h
     RunRecorder.h RunRecorder.cpp
     RecordedRun.h RecordedRun.cpp
+    TakeOffGate.h TakeOffGate.cpp
     MissionScript.h MissionScript.cpp
     SimulatedSession.h SimulatedSession.cpp
     HardwareOptions.h

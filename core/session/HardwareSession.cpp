@@ -8,7 +8,7 @@
 namespace swarm::session {
 
 HardwareSession::HardwareSession(const mission::Mission &mission, const HardwareOptions &options)
-    : m_mission(mission), m_options(options), m_epoch(std::chrono::steady_clock::now()), m_script(mission)
+    : m_mission(mission), m_options(options), m_epoch(std::chrono::steady_clock::now()), m_script(mission, options.takeOffGate)
 {
 }
 

@@ -27,7 +27,10 @@ bool anyAirborne(const engine::SwarmEngine &engine) { return !every(engine, [](F
 
 } // namespace
 
-MissionScript::MissionScript(const mission::Mission &mission) : m_mission(mission) {}
+MissionScript::MissionScript(const mission::Mission &mission, std::shared_ptr<TakeOffGate> gate)
+    : m_mission(mission), m_gate(std::move(gate)), m_gateStage(m_gate ? Gate::Shut : Gate::Passed)
+{
+}
 
 double MissionScript::plannedDuration() const
 {
@@ -62,7 +65,7 @@ void MissionScript::start(int phase, double t, engine::SwarmEngine &engine)
     phaseEvent(t, engine, QStringLiteral("%1 (phase %2, %3 s)").arg(mission::phaseKindName(p.kind)).arg(phase).arg(p.duration));
     switch (p.kind) {
     case Kind::TakeOff:
-        engine.commands().push(engine::TakeOffCommand{{}, p.height});
+        engine.commands().push(engine::TakeOffCommand{m_flyers, p.height});
         break;
     case Kind::GoToFormation:
         engine.commands().push(engine::GoToFormationCommand{});
@@ -91,6 +94,10 @@ bool MissionScript::phaseDone(double t, const engine::SwarmEngine &engine)
 {
     const double elapsed = t - m_phaseStart;
     if (m_phase == -1) {
+        // Before the operator's gate a drone that never got ready is not waited for beyond the
+        // connect timeout: it is on the checklist with the checks it fails.
+        if (m_gate && elapsed >= engine.settings().connectTimeout + kPreflight)
+            return true;
         if (!every(engine, readyOrGone)) {
             m_readySince = -1.0;
             return false;
@@ -110,6 +117,38 @@ bool MissionScript::phaseDone(double t, const engine::SwarmEngine &engine)
     }
 }
 
+void MissionScript::passGate(double t, engine::SwarmEngine &engine)
+{
+    if (m_gateStage == Gate::Asking) {
+        const std::optional<engine::DroneSelection> answer = m_gate->answer();
+        if (!answer)
+            return; // the swarm waits on the ground, streaming its zero-thrust setpoints
+        if (answer->empty()) {
+            m_gateStage = Gate::Passed;
+            fail(t, engine, QStringLiteral("the operator authorised no drone"));
+            return;
+        }
+        // The engine runs the checks again on the command: a drone that failed since the
+        // checklist (a dongle unplugged, Motive gone) is refused with its reason.
+        engine.commands().push(engine::AuthoriseCommand{*answer});
+        m_gateStage = Gate::Authorising;
+        return;
+    }
+    // The command was applied in the tick before this update.
+    m_gateStage = Gate::Passed;
+    for (std::size_t i = 0; i < engine.droneCount(); ++i) {
+        if (engine.authorised(i))
+            m_flyers.push_back(static_cast<int>(i));
+    }
+    const int needed = std::max(1, m_mission.preflight.minDrones);
+    if (static_cast<int>(m_flyers.size()) < needed) {
+        fail(t, engine, QStringLiteral("%1 of %2 drones authorised, %3 needed (preflight.minDrones)")
+                            .arg(m_flyers.size()).arg(engine.droneCount()).arg(needed));
+        return;
+    }
+    start(0, t, engine);
+}
+
 void MissionScript::update(double t, engine::SwarmEngine &engine)
 {
     if (m_finished)
@@ -127,7 +166,25 @@ void MissionScript::update(double t, engine::SwarmEngine &engine)
         m_finished = engine.allDown() && every(engine, [](FlightState s) { return s != FlightState::Landing; });
         return;
     }
+    if (m_gateStage == Gate::Asking || m_gateStage == Gate::Authorising) {
+        passGate(t, engine);
+        return;
+    }
     if (phaseDone(t, engine)) {
+        if (m_phase == -1 && m_gateStage == Gate::Shut) {
+            std::vector<DroneCheck> checks;
+            phaseEvent(t, engine, QStringLiteral("pre-flight checklist to the operator"));
+            for (std::size_t i = 0; i < engine.droneCount(); ++i) {
+                checks.push_back({engine.state(i), engine.preflight(i, t)});
+                const engine::PreflightReport &report = checks.back().report;
+                // The checklist the operator decided on, in the run's events.
+                engine.recordEvent(t, static_cast<int>(i), report.passed() ? QStringLiteral("preflight.passed") : QStringLiteral("preflight.failed"),
+                                   report.summary());
+            }
+            m_gate->post(std::move(checks));
+            m_gateStage = Gate::Asking;
+            return;
+        }
         if (m_phase == -1 && every(engine, [](FlightState s) { return s != FlightState::Ready; })) {
             fail(t, engine, QStringLiteral("no drone connected"));
             return;

@@ -2,8 +2,11 @@
 
 #include "engine/SwarmEngine.h"
 #include "mission/Mission.h"
+#include "session/TakeOffGate.h"
 
 #include <QString>
+
+#include <memory>
 
 namespace swarm::session {
 
@@ -12,10 +15,16 @@ namespace swarm::session {
 /// that waits for the swarm (connect, take off, land) ends when the swarm got there, or fails
 /// after its duration plus a grace period: then every airborne drone lands and the script ends.
 /// Each phase start is an event "mission.phase" with the phase name.
+///
+/// With a TakeOffGate the operator decides between connecting and the first take-off: once
+/// every drone is ready (or has given up connecting: connect timeout), the script posts every
+/// drone's pre-flight checklist to the gate and keeps the swarm on the ground until the answer;
+/// then it authorises the chosen drones (AuthoriseCommand) and only those the engine authorised
+/// take off, if there are preflight.minDrones of them.
 class MissionScript
 {
 public:
-    explicit MissionScript(const mission::Mission &mission);
+    explicit MissionScript(const mission::Mission &mission, std::shared_ptr<TakeOffGate> gate = {});
 
     /// Called after each engine tick; issues the commands due at t.
     void update(double t, engine::SwarmEngine &engine);
@@ -38,6 +47,11 @@ public:
     static constexpr double kPreflight = 1.0;
 
 private:
+    /// Where the script stands at the operator's gate (Passed from the start without a gate).
+    enum class Gate { Shut, Asking, Authorising, Passed };
+
+    /// At the gate: the answer read, the authorisation sent, the take-off started or refused.
+    void passGate(double t, engine::SwarmEngine &engine);
     void start(int phase, double t, engine::SwarmEngine &engine);
     bool phaseDone(double t, const engine::SwarmEngine &engine);
     void fail(double t, engine::SwarmEngine &engine, const QString &why);
@@ -50,6 +64,9 @@ private:
     bool m_finished = false;
     bool m_endedEarly = false;
     QString m_failure;
+    std::shared_ptr<TakeOffGate> m_gate;
+    Gate m_gateStage = Gate::Passed;
+    engine::DroneSelection m_flyers; ///< who takes off (empty: every drone)
 };
 
 } // namespace swarm::session

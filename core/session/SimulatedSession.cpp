@@ -7,7 +7,7 @@
 namespace swarm::session {
 
 SimulatedSession::SimulatedSession(const mission::Mission &mission, const SessionOptions &options)
-    : m_mission(mission), m_options(options), m_script(mission)
+    : m_mission(mission), m_options(options), m_script(mission, options.takeOffGate)
 {
 }
 

@@ -7,6 +7,7 @@
 #include "session/MissionScript.h"
 #include "session/RecordedRun.h"
 #include "session/SessionResult.h"
+#include "session/TakeOffGate.h"
 #include "sim/SimulatedWorld.h"
 
 #include <chrono>
@@ -25,6 +26,9 @@ struct SessionOptions
     int injectedRejections = 0;
     double rejectAt = 0.0;
     bool recordPackets = true;
+    /// The operator authorises the take-off through this gate (MissionScript); none: the script
+    /// takes off every drone by itself.
+    std::shared_ptr<TakeOffGate> takeOffGate;
 };
 
 /**
