@@ -1,7 +1,20 @@
 # Thin mains: swarmstation-cli (headless) and, with the GUI, swarmstation.
-add_executable(swarmstation-cli cli/main.cpp cli/CliSupport.h
+# `fly` and the pieces it shares with simulate and mocap, as a library: tests/session calls the
+# command in process with emulated Crazyradios (tst_cli_fly_hardware).
+add_library(swarm_cli_flight STATIC cli/CliSupport.h
+    cli/FlyCommand.h cli/FlyCommand.cpp
+    cli/OperatorConsole.h cli/OperatorConsole.cpp
+    cli/PreflightChecklist.h cli/PreflightChecklist.cpp
+    cli/FlightReport.h cli/FlightReport.cpp
+    cli/Interrupts.h cli/Interrupts.cpp
+    cli/NatNetArguments.h cli/NatNetArguments.cpp
+    cli/RunStoreArguments.h cli/RunStoreArguments.cpp)
+target_include_directories(swarm_cli_flight PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(swarm_cli_flight PUBLIC swarm::session swarm::engine swarm::log swarm::mocap swarm::crazyradio Qt6::Core
+    PRIVATE swarm::compile_options)
+
+add_executable(swarmstation-cli cli/main.cpp
     cli/SimulateCommand.h cli/SimulateCommand.cpp
-    cli/RunStoreArguments.h cli/RunStoreArguments.cpp
     cli/RunsCommand.h cli/RunsCommand.cpp
     cli/RadiosCommand.h cli/RadiosCommand.cpp
     cli/MetricsCommand.h cli/MetricsCommand.cpp
@@ -11,7 +24,7 @@ add_executable(swarmstation-cli cli/main.cpp cli/CliSupport.h
     cli/ImportCrazyswarmCommand.h cli/ImportCrazyswarmCommand.cpp)
 find_package(SQLite3 REQUIRED)
 target_compile_definitions(swarmstation-cli PRIVATE SWARM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(swarmstation-cli PRIVATE swarm::session swarm::sim swarm::engine swarm::log Qt6::Core SQLite::SQLite3
+target_link_libraries(swarmstation-cli PRIVATE swarm_cli_flight swarm::session swarm::sim swarm::engine swarm::log Qt6::Core SQLite::SQLite3
     swarm::compile_options)
 target_link_libraries(swarmstation-cli PRIVATE swarm::mocap) # mocap listen: the NatNet client
 target_link_libraries(swarmstation-cli PRIVATE swarm::report Qt6::Widgets)

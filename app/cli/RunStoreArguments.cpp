@@ -4,6 +4,7 @@
 #include "session/RunStoreLocation.h"
 
 #include <QCoreApplication>
+#include <QDir>
 #include <QFileInfo>
 #include <QTextStream>
 
@@ -22,6 +23,16 @@ QCommandLineOption runStoreOption()
                                              "$XDG_DATA_HOME moves it), where `simulate` records its runs.")
                                   .arg(path),
                               QStringLiteral("FILE"), path);
+}
+
+Result<QString> runStoreToRecordInto(const QString &path)
+{
+    if (path.isEmpty())
+        return makeError(QStringLiteral("--db"), QStringLiteral("expected a file name"));
+    const QString folder = QFileInfo(path).absolutePath();
+    if (!QDir().mkpath(folder))
+        return makeError(folder, QStringLiteral("cannot create the run store's folder"));
+    return QFileInfo(path).absoluteFilePath();
 }
 
 QCommandLineOption runIdOption()

@@ -1,7 +1,7 @@
 #pragma once
 
-// The command-line pieces the run-store commands (runs, metrics, export) share: --db with its
-// default, --run, parsing with one-line errors (design.md, Contracts).
+// The command-line pieces the run-store commands (runs, metrics, export, and simulate and fly
+// that record) share: --db with its default, --run, parsing with one-line errors (design.md, Contracts).
 
 #include "log/RunReader.h"
 #include "util/Result.h"
@@ -28,6 +28,10 @@ QCommandLineOption runIdOption();
 /// `positionals` positional arguments are the command's (checking how many it needs is its job).
 std::optional<int> parseArguments(QCommandLineParser &parser, const QCommandLineOption &help,
                                   const QStringList &arguments, qsizetype positionals = 0);
+
+/// The value of --db for a command that records (simulate, fly): the absolute path, with the
+/// store's folder created (the default one does not exist before the first run).
+Result<QString> runStoreToRecordInto(const QString &path);
 
 /// Opens the run store read-only. A missing file is an error; nothing is ever created.
 Result<log::RunReader> openRunStore(const QString &path);

@@ -5,24 +5,20 @@
 #include "SimulateCommand.h"
 
 #include "CliSupport.h"
+#include "FlightReport.h"
+#include "Interrupts.h"
 #include "RunStoreArguments.h"
 
-#include "log/FormationMetrics.h"
-#include "log/RunReader.h"
 #include "mission/Mission.h"
 #include "session/SimulatedSession.h"
 
-#include <QDir>
 #include <QElapsedTimer>
-#include <QFileInfo>
-#include <QJsonDocument>
 #include <QLoggingCategory>
 #include <QTextStream>
 
 #include <atomic>
 #include <cmath>
 #include <condition_variable>
-#include <csignal>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -33,44 +29,7 @@ namespace swarm::cli {
 
 namespace {
 
-// --- Ctrl-C --------------------------------------------------------------------------------------
-// The operator's abort semantics (reference/swarm-operator-ux.md): the first SIGINT lands every
-// drone, the second stops the motors, a third kills the program (default action restored).
-// The handler only counts; the flight's progress callback acts on the count (engine thread).
-
-std::atomic<int> g_interrupts{0};
-static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a lock-free counter");
-
-void onInterrupt(int)
-{
-    if (g_interrupts.fetch_add(1, std::memory_order_acq_rel) + 1 >= 2) {
-        struct sigaction action = {};
-        action.sa_handler = SIG_DFL;
-        sigemptyset(&action.sa_mask);
-        sigaction(SIGINT, &action, nullptr); // async-signal-safe (POSIX)
-    }
-}
-
-/// Installs onInterrupt for the flight and puts the previous handler back afterwards.
-class InterruptGuard
-{
-public:
-    InterruptGuard()
-    {
-        g_interrupts.store(0);
-        struct sigaction action = {};
-        action.sa_handler = onInterrupt;
-        sigemptyset(&action.sa_mask);
-        action.sa_flags = SA_RESTART; // the logger's writes and the pacer's sleeps just go on
-        sigaction(SIGINT, &action, &m_previous);
-    }
-    ~InterruptGuard() { sigaction(SIGINT, &m_previous, nullptr); }
-    InterruptGuard(const InterruptGuard &) = delete;
-    InterruptGuard &operator=(const InterruptGuard &) = delete;
-
-private:
-    struct sigaction m_previous = {};
-};
+// --- Ctrl-C (Interrupts.h) -----------------------------------------------------------------------
 
 /// Turns the interrupt count into engine commands. poll() runs on the thread that ticks the
 /// engine (the progress callback), so reading the flight states there is safe.
@@ -79,7 +38,7 @@ class InterruptResponse
 public:
     void poll(engine::SwarmEngine &engine)
     {
-        const int interrupts = g_interrupts.load(std::memory_order_acquire);
+        const int interrupts = interruptCount();
         if (interrupts >= 2 && m_handled < 2) {
             engine.requestEmergencyStop();
             engine.commands().push(engine::EmergencyStopCommand{});
@@ -161,7 +120,7 @@ private:
     void report(bool last)
     {
         QTextStream err(stderr);
-        const int interrupts = g_interrupts.load(std::memory_order_acquire);
+        const int interrupts = interruptCount();
         if (interrupts > m_noticed) {
             if (m_drawn)
                 err << '\n';
@@ -203,91 +162,21 @@ private:
     bool m_drawn = false;
 };
 
-// --- The readable summary ------------------------------------------------------------------------
+// --- The summary's first lines (FlightReport.h prints the rest) ---------------------------------
 
-QString droneName(const mission::Mission &mission, std::size_t index)
+QStringList headline(const mission::Mission &mission, const session::SessionResult &r, std::uint64_t seed, bool realTime)
 {
-    return index < mission.drones.size() ? mission.drones[index].name : QStringLiteral("drone %1").arg(index);
-}
-
-QString milliseconds(const log::TimingStatistics &s, double value)
-{
-    return s.count > 0 ? QStringLiteral("%1 ms").arg(value * 1000.0, 0, 'f', 3) : QStringLiteral("-");
-}
-
-void printEpisodes(QTextStream &out, const log::RunMetrics &m)
-{
-    if (m.episodes.empty()) {
-        out << "Formation: no episode (never every airborne drone in formation)\n";
-        return;
-    }
-    out << QStringLiteral("Formation %1 %2 %3 %4 %5 %6\n")
-               .arg(QStringLiteral("episode"), -8)
-               .arg(QStringLiteral("from"), 9)
-               .arg(QStringLiteral("T_f"), 8)
-               .arg(QStringLiteral("mean dev"), 9)
-               .arg(QStringLiteral("max dev"), 9)
-               .arg(QStringLiteral("in formation"), 13);
-    for (std::size_t i = 0; i < m.episodes.size(); ++i) {
-        const log::FormationEpisode &e = m.episodes[i];
-        out << QStringLiteral("          %1 %2 %3 %4 %5 %6\n")
-                   .arg(static_cast<int>(i) + 1, -8)
-                   .arg(QStringLiteral("%1 s").arg(e.start, 0, 'f', 1), 9)
-                   .arg(e.timeToFormation ? QStringLiteral("%1 s").arg(*e.timeToFormation, 0, 'f', 2) : QStringLiteral("never"), 8)
-                   .arg(millimetres(e.meanDeviation), 9)
-                   .arg(millimetres(e.maxDeviation), 9)
-                   .arg(QStringLiteral("%1 %").arg(e.timeInFormationPercent, 0, 'f', 1), 13);
-    }
-}
-
-void printMetrics(QTextStream &out, const mission::Mission &mission, const log::RunMetrics &m)
-{
-    printEpisodes(out, m);
-    if (m.minInterDroneDistance) {
-        out << QStringLiteral("Closest approach: %1 m (%2 and %3 at t = %4 s)\n")
-                   .arg(*m.minInterDroneDistance, 0, 'f', 3)
-                   .arg(droneName(mission, static_cast<std::size_t>(std::max(0, m.closestPairA))),
-                        droneName(mission, static_cast<std::size_t>(std::max(0, m.closestPairB))))
-                   .arg(m.closestPairTime, 0, 'f', 2);
-    } else {
-        out << "Closest approach: never two drones airborne at once\n";
-    }
-    const log::ControlTimingMetrics &t = m.timing;
-    out << QStringLiteral("Controller step: median %1, p99 %2 (%3 ticks, %4 not ok)\n")
-               .arg(milliseconds(t.controller, t.controller.median), milliseconds(t.controller, t.controller.p99))
-               .arg(t.ticks)
-               .arg(t.solverNotOk);
-    out << QStringLiteral("Loop period: p99 jitter %1, max %2 (|period - %3 ms|)\n")
-               .arg(milliseconds(t.jitter, t.jitter.p99), milliseconds(t.jitter, t.jitter.max))
-               .arg(m.settings.nominalPeriod * 1000.0, 0, 'g', 3);
-    out << QStringLiteral("Safety events: %1\n").arg(m.safetyEvents);
-}
-
-void printSummary(const mission::Mission &mission, const session::SessionResult &r, const std::optional<log::RunMetrics> &metrics,
-                  const QString &db, std::uint64_t seed, bool realTime)
-{
-    QTextStream out(stdout);
-    out << QStringLiteral("Mission \"%1\": %2 drones, %3, seed %4\n")
-               .arg(mission.name)
-               .arg(mission.drones.size())
-               .arg(realTime ? QStringLiteral("real time") : QStringLiteral("virtual time"))
-               .arg(seed);
-    out << QStringLiteral("Recorded as run %1 in %2\n").arg(r.runId).arg(db);
-    out << QStringLiteral("Simulated %1 s in %2 s of wall time (%3x); %4 records written, %5 dropped\n")
-               .arg(r.simulatedSeconds, 0, 'f', 2)
-               .arg(r.wallSeconds, 0, 'f', 2)
-               .arg(r.wallSeconds > 0.0 ? r.simulatedSeconds / r.wallSeconds : 0.0, 0, 'f', 1)
-               .arg(r.storeStats.written)
-               .arg(r.storeStats.dropped);
-    QStringList states;
-    for (std::size_t i = 0; i < r.finalStates.size(); ++i)
-        states << droneName(mission, i) + QLatin1Char(' ') + QLatin1String(engine::toString(r.finalStates[i]));
-    out << QStringLiteral("Final states: %1\n").arg(states.join(QStringLiteral(", ")));
-    if (metrics)
-        printMetrics(out, mission, *metrics);
-    out << (r.allLanded ? "Every drone landed.\n" : "NOT every drone landed.\n");
-    out << (r.finished ? QStringLiteral("Run %1 finished.\n").arg(r.runId)
-                       : QStringLiteral("Run %1 aborted: %2\n").arg(r.runId).arg(r.abortReason));
+    return {QStringLiteral("Mission \"%1\": %2 drones, %3, seed %4")
+                .arg(mission.name)
+                .arg(mission.drones.size())
+                .arg(realTime ? QStringLiteral("real time") : QStringLiteral("virtual time"))
+                .arg(seed),
+            QStringLiteral("Simulated %1 s in %2 s of wall time (%3x); %4 records written, %5 dropped")
+                .arg(r.simulatedSeconds, 0, 'f', 2)
+                .arg(r.wallSeconds, 0, 'f', 2)
+                .arg(r.wallSeconds > 0.0 ? r.simulatedSeconds / r.wallSeconds : 0.0, 0, 'f', 1)
+                .arg(r.storeStats.written)
+                .arg(r.storeStats.dropped)};
 }
 
 // --- Options -------------------------------------------------------------------------------------
@@ -316,14 +205,10 @@ Result<SimulateRequest> readRequest(const QCommandLineParser &parser, const QCom
         if (!ok)
             return makeError(QStringLiteral("--seed"), QStringLiteral("expected a whole number >= 0, got \"%1\"").arg(parser.value(seedOption)));
     }
-    QString db = parser.value(dbOption);
-    if (db.isEmpty())
-        return makeError(QStringLiteral("--db"), QStringLiteral("expected a file name"));
-    // The default store's folder does not exist before the first run.
-    const QString folder = QFileInfo(db).absolutePath();
-    if (!QDir().mkpath(folder))
-        return makeError(folder, QStringLiteral("cannot create the run store's folder"));
-    request.options.databasePath = QFileInfo(db).absoluteFilePath();
+    Result<QString> db = runStoreToRecordInto(parser.value(dbOption));
+    if (!db)
+        return db.error();
+    request.options.databasePath = db.value();
     return request;
 }
 
@@ -374,8 +259,7 @@ int runSimulate(const QStringList &arguments)
         return fail(created.error().toString());
     std::unique_ptr<session::SimulatedSession> session = std::move(created).value();
 
-    log::MetricsSettings settings;
-    settings.nominalPeriod = session->engine().settings().controlPeriod;
+    const double nominalPeriod = session->engine().settings().controlPeriod;
     session::SessionResult result;
     {
         const InterruptGuard guard;
@@ -396,34 +280,13 @@ int runSimulate(const QStringList &arguments)
     }
     session.reset(); // closes the store: every record is in the file before it is read back
 
-    std::optional<log::RunMetrics> metrics;
-    QString metricsError;
-    auto reader = log::RunReader::open(options.databasePath);
-    if (!reader) {
-        metricsError = reader.error().toString();
-    } else if (auto computed = log::computeRunMetrics(reader.value(), result.runId, settings)) {
-        metrics = std::move(computed).value();
-    } else {
-        metricsError = computed.error().toString();
-    }
-
-    if (json) {
-        const QJsonObject object{
-            {QStringLiteral("session"), result.toJson()},
-            {QStringLiteral("metrics"), metrics ? QJsonValue(metrics->toJson()) : QJsonValue()},
-            {QStringLiteral("db"), options.databasePath},
-        };
-        QTextStream(stdout) << QJsonDocument(object).toJson(QJsonDocument::Compact) << '\n';
-    } else {
-        printSummary(mission, result, metrics, options.databasePath, seed, options.realTime);
-    }
-    if (!metrics)
-        return fail(QStringLiteral("metrics of run %1: %2").arg(result.runId).arg(metricsError));
-    if (result.finished)
-        return 0;
-    QTextStream(stderr) << "swarmstation-cli: " << (result.flew ? QString() : QStringLiteral("nothing flew: "))
-                        << result.abortReason << '\n';
-    return result.exitCode();
+    FlightOutput output;
+    output.databasePath = options.databasePath;
+    output.nominalPeriod = nominalPeriod;
+    output.json = json;
+    output.headline = headline(mission, result, seed, options.realTime);
+    QTextStream out(stdout), err(stderr);
+    return reportFlight(mission, result, output, out, err);
 }
 
 } // namespace swarm::cli

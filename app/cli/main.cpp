@@ -3,6 +3,7 @@
 
 #include "CliSupport.h"
 #include "ExportCommand.h"
+#include "FlyCommand.h"
 #include "ImportCrazyswarmCommand.h"
 #include "MetricsCommand.h"
 #include "MocapCommand.h"
@@ -28,6 +29,7 @@ struct Command
 
 const Command kCommands[] = {
     {"simulate", "fly the built-in simulated swarm headless", swarm::cli::runSimulate},
+    {"fly", "pre-flight, authorise and fly a mission on Crazyflies (or --simulate)", [](const QStringList &a) { return swarm::cli::runFly(a); }},
     {"runs", "list the runs of a run store", swarm::cli::runRuns},
     {"metrics", "formation metrics of one run (docs/metrics.md)", swarm::cli::runMetrics},
     {"export", "export one run as CSV files, one per table", swarm::cli::runExport},

@@ -20,3 +20,10 @@ swarm_add_test(NAME tst_cli_import SOURCES tst_cli_import.cpp LIBRARIES swarm::m
 target_compile_definitions(tst_cli_import PRIVATE SWARM_CLI="$<TARGET_FILE:swarmstation-cli>"
     SWARM_MISSION_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/mission/data")
 add_dependencies(tst_cli_import swarmstation-cli)
+
+# fly --simulate as an operator runs it: --yes flies the default mission, "n" on stdin and a failed
+# check keep every drone on the ground (judged on the stored heights and thrusts).
+swarm_add_test(NAME tst_cli_fly SOURCES tst_cli_fly.cpp LIBRARIES swarm::log LABELS integration TIMEOUT 400)
+target_compile_definitions(tst_cli_fly PRIVATE SWARM_CLI="$<TARGET_FILE:swarmstation-cli>"
+    SWARM_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
+add_dependencies(tst_cli_fly swarmstation-cli)

@@ -234,8 +234,9 @@ AckReplyBytes EmulatedCrazyradio::transmit(const QByteArray &packet)
             continue;
         // Status: retransmissions in bits 7..4, power detector (strong ack) bit 1, ack bit 0.
         reply.data[0] = static_cast<std::uint8_t>((drone.retries << 4) | 0x02 | 0x01);
-        const auto n = std::min<std::size_t>(static_cast<std::size_t>(drone.ackPayload.size()), kRadioPayload);
-        std::copy_n(drone.ackPayload.constData(), n, reinterpret_cast<char *>(reply.data.data()) + 1);
+        const QByteArray payload = drone.respond ? drone.respond(packet) : drone.ackPayload;
+        const auto n = std::min<std::size_t>(static_cast<std::size_t>(payload.size()), kRadioPayload);
+        std::copy_n(payload.constData(), n, reinterpret_cast<char *>(reply.data.data()) + 1);
         reply.size = static_cast<std::uint8_t>(1 + n);
     }
     return reply;

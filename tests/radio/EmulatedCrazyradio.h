@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -32,6 +33,10 @@ public:
         bool dropAcks = false;
         QByteArray ackPayload = QByteArray::fromHex("F3"); // the nRF's empty ack (§1.3)
         std::vector<QByteArray> received;                   // every radio packet it heard
+        /// A Crazyflie behind the emulation (e.g. sim::SimulatedCrazyflie): given each unicast
+        /// packet it acks, returns that ack's payload instead of `ackPayload`. Called on the
+        /// radio thread, under the emulation's lock.
+        std::function<QByteArray(const QByteArray &packet)> respond;
     };
     /// One radio packet the dongle transmitted, with the radio state at that moment.
     struct Transmission

@@ -22,3 +22,10 @@ add_dependencies(tst_realtimecrash swarmstation-cli)
 # an emulated Motive server (tests/mocap) on loopback with ephemeral ports, faults refused.
 swarm_add_test(NAME tst_hardwaresession SOURCES tst_hardwaresession.cpp
     LIBRARIES swarm::session swarm_emulated_crazyradio swarm_mocap_fake_server LABELS integration TIMEOUT 120)
+
+# swarmstation-cli fly in process on emulated dongles with simulated Crazyflies behind them and an
+# emulated Motive server: a failed check is named, and nothing takes off (bytes on the wire, the
+# simulated drones' true state).
+swarm_add_test(NAME tst_cli_fly_hardware SOURCES tst_cli_fly_hardware.cpp EmulatedCrazyflies.h EmulatedCrazyflies.cpp
+    LIBRARIES swarm_cli_flight swarm_emulated_crazyradio swarm_mocap_fake_server LABELS integration TIMEOUT 120)
+target_compile_definitions(tst_cli_fly_hardware PRIVATE SWARM_TEST_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
