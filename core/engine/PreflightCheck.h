@@ -52,7 +52,7 @@ struct PreflightInput
 
 /// The staged pre-flight check (radio link, the firmware supervisor, battery at rest, mocap
 /// tracking steady and inside the geofence, distance to the other drones, the dongle's radio
-/// budget). Pure: the engine gathers the input, this judges it (docs/engine.md, "Pre-flight").
+/// budget). Pure: the engine gathers the input, this judges it (docs/engine.md, "Pre-flight and authorisation").
 class PreflightCheck
 {
 public:

@@ -3,7 +3,7 @@
 namespace swarm::engine {
 
 /// The staged pre-flight check of every drone before its take-off (docs/engine.md,
-/// "Pre-flight"): the thresholds, and how many drones a mission needs to fly.
+/// "Pre-flight and authorisation"): the thresholds, and how many drones a mission needs to fly.
 struct PreflightSettings
 {
     double minRestVoltage = 3.8;   ///< V of pm.vbat on the ground (a 1S LiPo rests at 3.7-4.2 V)

@@ -1,4 +1,4 @@
-// SwarmEngine: the pre-flight check of the drones on the ground (docs/engine.md, "Pre-flight").
+// SwarmEngine: the pre-flight check of the drones on the ground (docs/engine.md, "Pre-flight and authorisation").
 
 #include "engine/SwarmEngine.h"
 

@@ -465,11 +465,12 @@ engine::PreflightSettings readPreflight(JsonContext &ctx, const QJsonValue &valu
     engine::PreflightSettings s;
     JsonObjectReader r(ctx, value, path);
     r.allowOnly({QStringLiteral("minRestVoltage"), QStringLiteral("minAckRate"), QStringLiteral("maxPositionSpread"),
-        QStringLiteral("steadyWindow"), QStringLiteral("minDrones")});
+        QStringLiteral("steadyWindow"), QStringLiteral("maxRadioLoad"), QStringLiteral("minDrones")});
     s.minRestVoltage = r.number(QStringLiteral("minRestVoltage"), s.minRestVoltage);
     s.minAckRate = r.number(QStringLiteral("minAckRate"), s.minAckRate);
     s.maxPositionSpread = r.number(QStringLiteral("maxPositionSpread"), s.maxPositionSpread);
     s.steadyWindow = r.number(QStringLiteral("steadyWindow"), s.steadyWindow);
+    s.maxRadioLoad = r.number(QStringLiteral("maxRadioLoad"), s.maxRadioLoad);
     s.minDrones = static_cast<int>(r.integer(QStringLiteral("minDrones"), s.minDrones, 1, 10000));
     return s;
 }

@@ -217,7 +217,8 @@ QJsonObject MissionWriter::write(const Mission &m)
         {QStringLiteral("safety"), writeSafety(m.safety)},
         {QStringLiteral("preflight"), QJsonObject{{QStringLiteral("minRestVoltage"), m.preflight.minRestVoltage},
             {QStringLiteral("minAckRate"), m.preflight.minAckRate}, {QStringLiteral("maxPositionSpread"), m.preflight.maxPositionSpread},
-            {QStringLiteral("steadyWindow"), m.preflight.steadyWindow}, {QStringLiteral("minDrones"), m.preflight.minDrones}}},
+            {QStringLiteral("steadyWindow"), m.preflight.steadyWindow}, {QStringLiteral("maxRadioLoad"), m.preflight.maxRadioLoad},
+            {QStringLiteral("minDrones"), m.preflight.minDrones}}},
         {QStringLiteral("phases"), phases},
         {QStringLiteral("simulation"), writeSimulation(m.simulation)}, {QStringLiteral("faults"), faults}};
     if (!m.description.isEmpty())

@@ -20,7 +20,7 @@ struct DroneCheck
 };
 
 /// The operator's word between the pre-flight check and the first take-off (swarmstation-cli
-/// fly; the staged pre-flight of reference/swarm-operator-ux.md). The mission script, on the
+/// fly; docs/engine.md, "Pre-flight and authorisation"). The mission script, on the
 /// engine thread, posts every drone's checklist once the swarm has connected and keeps the
 /// drones on the ground; the operator's thread reads the checklist and answers. Neither side
 /// waits on the other while holding the engine: the script only looks at the answer.
