@@ -12,7 +12,8 @@ Q_DECLARE_METATYPE(std::vector<FlightState>)
 
 namespace {
 
-engine::EngineSnapshot snapshotOf(const std::vector<FlightState> &states, bool tracked = true)
+/// Every drone authorised by default: the state tests are about the states.
+engine::EngineSnapshot snapshotOf(const std::vector<FlightState> &states, bool tracked = true, bool authorised = true)
 {
     engine::EngineSnapshot s;
     for (std::size_t i = 0; i < states.size(); ++i) {
@@ -23,6 +24,9 @@ engine::EngineSnapshot snapshotOf(const std::vector<FlightState> &states, bool t
         s.drones.push_back(d);
     }
     s.telemetry.resize(states.size());
+    s.readiness.resize(states.size());
+    for (engine::DroneReadiness &r : s.readiness)
+        r.authorised = authorised;
     return s;
 }
 
@@ -38,6 +42,7 @@ private slots:
     void commandsFollowTheStates_data();
     void commandsFollowTheStates();
     void takeOffNeedsEnabledTrackedDrones();
+    void authoriseFollowsTheChecklist();
     void nothingWhileStopped();
 };
 
@@ -45,18 +50,19 @@ void TestFlightPreconditions::commandsFollowTheStates_data()
 {
     using S = FlightState;
     QTest::addColumn<std::vector<FlightState>>("states");
-    QTest::addColumn<QString>("available"); // c t f m l: connect, take off, formation, move, land
+    // c t f m l h s r: connect, take off, formation, move, land, hold, stop, restart
+    QTest::addColumn<QString>("available");
     QTest::addColumn<QString>("summary");
     QTest::addRow("idle") << std::vector<S>{S::Idle, S::Idle, S::Idle} << QStringLiteral("c") << QStringLiteral("3 idle");
-    QTest::addRow("connecting") << std::vector<S>{S::Connecting, S::Connecting, S::Ready} << QStringLiteral("t") << QStringLiteral("2 connecting, 1 ready");
-    QTest::addRow("ready") << std::vector<S>{S::Ready, S::Ready, S::Ready} << QStringLiteral("t") << QStringLiteral("3 ready");
-    QTest::addRow("taking off") << std::vector<S>{S::TakingOff, S::TakingOff, S::TakingOff} << QStringLiteral("l") << QStringLiteral("3 taking off");
-    QTest::addRow("hovering") << std::vector<S>{S::Hovering, S::Hovering, S::Hovering} << QStringLiteral("fl") << QStringLiteral("3 hovering");
-    QTest::addRow("in formation") << std::vector<S>{S::InFormation, S::InFormation, S::InFormation} << QStringLiteral("ml") << QStringLiteral("3 in formation");
-    QTest::addRow("one left hovering") << std::vector<S>{S::InFormation, S::InFormation, S::Hovering} << QStringLiteral("fml") << QStringLiteral("1 hovering, 2 in formation");
-    QTest::addRow("landing") << std::vector<S>{S::Landing, S::Landing, S::Landing} << QString() << QStringLiteral("3 landing");
-    QTest::addRow("landed") << std::vector<S>{S::Landed, S::Landed, S::Landed} << QStringLiteral("ct") << QStringLiteral("3 landed");
-    QTest::addRow("stopped") << std::vector<S>{S::Emergency, S::Emergency, S::Lost} << QStringLiteral("c") << QStringLiteral("2 emergency stop, 1 lost");
+    QTest::addRow("connecting") << std::vector<S>{S::Connecting, S::Connecting, S::Ready} << QStringLiteral("tr") << QStringLiteral("2 connecting, 1 ready");
+    QTest::addRow("ready") << std::vector<S>{S::Ready, S::Ready, S::Ready} << QStringLiteral("tr") << QStringLiteral("3 ready");
+    QTest::addRow("taking off") << std::vector<S>{S::TakingOff, S::TakingOff, S::TakingOff} << QStringLiteral("lhs") << QStringLiteral("3 taking off");
+    QTest::addRow("hovering") << std::vector<S>{S::Hovering, S::Hovering, S::Hovering} << QStringLiteral("fls") << QStringLiteral("3 hovering");
+    QTest::addRow("in formation") << std::vector<S>{S::InFormation, S::InFormation, S::InFormation} << QStringLiteral("mlhs") << QStringLiteral("3 in formation");
+    QTest::addRow("one left hovering") << std::vector<S>{S::InFormation, S::InFormation, S::Hovering} << QStringLiteral("fmlhs") << QStringLiteral("1 hovering, 2 in formation");
+    QTest::addRow("landing") << std::vector<S>{S::Landing, S::Landing, S::Landing} << QStringLiteral("s") << QStringLiteral("3 landing");
+    QTest::addRow("landed") << std::vector<S>{S::Landed, S::Landed, S::Landed} << QStringLiteral("ctr") << QStringLiteral("3 landed");
+    QTest::addRow("stopped") << std::vector<S>{S::Emergency, S::Emergency, S::Lost} << QStringLiteral("csr") << QStringLiteral("2 emergency stop, 1 lost");
 }
 
 void TestFlightPreconditions::commandsFollowTheStates()
@@ -69,7 +75,8 @@ void TestFlightPreconditions::commandsFollowTheStates()
     QCOMPARE(pre.stateSummary(), summary);
     const std::pair<QChar, ui::Availability> checks[] = {
         {QLatin1Char('c'), pre.connect()}, {QLatin1Char('t'), pre.takeOff()}, {QLatin1Char('f'), pre.goToFormation()},
-        {QLatin1Char('m'), pre.moveFormation()}, {QLatin1Char('l'), pre.land()}};
+        {QLatin1Char('m'), pre.moveFormation()}, {QLatin1Char('l'), pre.land()}, {QLatin1Char('h'), pre.hold()},
+        {QLatin1Char('s'), pre.stop()}, {QLatin1Char('r'), pre.restart()}};
     for (const auto &[letter, a] : checks) {
         QCOMPARE(a.available, available.contains(letter));
         // Off always says why, and names the states it saw.
@@ -97,11 +104,36 @@ void TestFlightPreconditions::takeOffNeedsEnabledTrackedDrones()
     QCOMPARE(untracked.takeOff().reason, QStringLiteral("Not tracked by motion capture: cf1, cf2."));
 }
 
+void TestFlightPreconditions::authoriseFollowsTheChecklist()
+{
+    // cf1 passed, cf2 is locked, cf3 passed but is left out; nobody is authorised yet.
+    engine::EngineSnapshot s = snapshotOf({FlightState::Ready, FlightState::Ready, FlightState::Landed}, true, false);
+    const engine::PreflightItem ok{QStringLiteral("battery"), true, QStringLiteral("4.10 V at rest, at least 3.80 V")};
+    s.readiness[0].preflight.items = {ok};
+    s.readiness[1].preflight.items = {ok, {QStringLiteral("supervisor"), false, QStringLiteral("locked: restart the drone")}};
+    s.readiness[2].preflight.items = {ok};
+    const std::vector<bool> enabled{true, true, false};
+    const ui::FlightPreconditions before(s, enabled, kNames, true);
+    QVERIFY(before.authorise().available);
+    QCOMPARE(before.authoriseCandidates(), std::vector<int>{0});
+    QVERIFY(!before.takeOff().available);
+    QVERIFY2(before.takeOff().reason.contains(QStringLiteral("cf2: supervisor: locked: restart the drone")), qPrintable(before.takeOff().reason));
+
+    // Authorised: take off lifts cf1 only; authorise has nothing left and says why.
+    s.readiness[0].authorised = true;
+    const ui::FlightPreconditions after(s, enabled, kNames, true);
+    QVERIFY(after.takeOff().available);
+    QCOMPARE(after.takeOffCandidates(), std::vector<int>{0});
+    QVERIFY(!after.authorise().available);
+    QVERIFY2(after.authorise().reason.contains(QStringLiteral("cf2: supervisor")), qPrintable(after.authorise().reason));
+}
+
 void TestFlightPreconditions::nothingWhileStopped()
 {
     const engine::EngineSnapshot snapshot = snapshotOf({FlightState::Hovering, FlightState::Ready, FlightState::Idle});
     const ui::FlightPreconditions pre(snapshot, {true, true, true}, kNames, false);
-    for (const ui::Availability &a : {pre.connect(), pre.takeOff(), pre.goToFormation(), pre.moveFormation(), pre.land()}) {
+    for (const ui::Availability &a : {pre.connect(), pre.authorise(), pre.takeOff(), pre.goToFormation(), pre.moveFormation(),
+             pre.land(), pre.hold(), pre.stop(), pre.restart()}) {
         QVERIFY(!a.available);
         QVERIFY2(a.reason.contains(QStringLiteral("Restart simulation")), qPrintable(a.reason));
     }

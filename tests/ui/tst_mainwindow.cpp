@@ -3,6 +3,7 @@
 // goes only as far through the flight as it needs.
 
 #include "FakeMotiveServer.h"
+#include "Station.h"
 
 #include "editor/FormationEditor.h"
 #include "formation/Shape.h"
@@ -39,6 +40,7 @@
 #include <QLabel>
 #include <QTableWidget>
 #include <QSpinBox>
+#include <QStatusBar>
 #include <QTimer>
 
 #include <qcustomplot.h>
@@ -49,77 +51,9 @@
 using namespace swarm;
 using engine::FlightState;
 
+using testing::Station;
+
 namespace {
-
-/// A session recording into the test's store and the window on it, shown and active (keyboard
-/// shortcuts need an active window).
-struct Station
-{
-    explicit Station(const QString &db)
-    {
-        ui::SessionControllerOptions options;
-        options.databasePath = db;
-        controller = std::make_unique<ui::SessionController>(options);
-        started = controller->start(mission::Mission::builtInDefault()).ok();
-        window = std::make_unique<ui::MainWindow>(*controller);
-        window->resize(1600, 1000);
-        window->show();
-        window->activateWindow();
-    }
-    ~Station()
-    {
-        window.reset();
-        controller.reset();
-    }
-
-    template <typename T = QAbstractButton>
-    T *find(const char *name) const { return window->findChild<T *>(QLatin1String(name)); }
-
-    bool all(FlightState state) const
-    {
-        const engine::EngineSnapshot &s = controller->snapshot();
-        if (s.drones.empty())
-            return false;
-        for (const engine::DroneSample &d : s.drones) {
-            if (d.state != state)
-                return false;
-        }
-        return true;
-    }
-    int count(FlightState state) const
-    {
-        int n = 0;
-        for (const engine::DroneSample &d : controller->snapshot().drones)
-            n += d.state == state ? 1 : 0;
-        return n;
-    }
-    QString states() const
-    {
-        QStringList list;
-        for (const engine::DroneSample &d : controller->snapshot().drones)
-            list << QLatin1String(engine::toString(d.state));
-        return list.join(QStringLiteral(", "));
-    }
-    /// The table's text of one cell.
-    QString cell(int row, int column) const
-    {
-        auto *table = find<QTableView>("swarmTable");
-        return table->model()->index(row, column).data().toString();
-    }
-
-    std::unique_ptr<ui::SessionController> controller;
-    std::unique_ptr<ui::MainWindow> window;
-    bool started = false;
-};
-
-/// Clicks a button once it is enabled (the snapshot that enables it arrives at 30 Hz).
-#define CLICK(station, name)                                                                                           \
-    do {                                                                                                               \
-        QAbstractButton *button_ = (station).find(name);                                                               \
-        QVERIFY2(button_, name);                                                                                       \
-        QTRY_VERIFY2_WITH_TIMEOUT(button_->isEnabled(), qPrintable(button_->toolTip()), 2000);                         \
-        QTest::mouseClick(button_, Qt::LeftButton);                                                                    \
-    } while (false)
 
 /// Opens a modal dialog with `open`, presses Esc in it, and says whether the dialog was still
 /// open afterwards (it is then rejected); nullopt when no modal dialog appeared.
@@ -142,8 +76,6 @@ std::optional<bool> dialogSurvivesEscape(QAction *open)
     open->trigger();
     return survived;
 }
-
-#define WAIT_ALL(station, state, ms) QTRY_VERIFY2_WITH_TIMEOUT((station).all(state), qPrintable((station).states()), ms)
 
 } // namespace
 
@@ -177,10 +109,7 @@ private:
 void TestMainWindow::initTestCase()
 {
     QVERIFY(m_dir.isValid());
-    QStandardPaths::setTestModeEnabled(true);
-    // The user's saved layout must not shape the test's window, nor the test's the user's.
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, m_dir.filePath(QStringLiteral("settings")));
+    testing::useTestSettings(m_dir.filePath(QStringLiteral("settings")));
 }
 
 void TestMainWindow::init()
@@ -205,7 +134,10 @@ void TestMainWindow::buttonsSayWhyTheyAreOff()
     } off[] = {
         {"takeOffButton", "Connect first"},
         {"goToFormationButton", "take off first"},
-        {"holdButton", "go to formation first"},
+        {"holdButton", "no drone is taking off or in formation"},
+        {"authoriseButton", "Connect first"},
+        {"stopAllButton", "Nothing is flying"},
+        {"restartDronesButton", "No drone is down and connected"},
         {"landButton", "Nothing is flying"},
         {"stepXPlusButton", "go to formation first"},
         {"figureEightButton", "go to formation first"},
@@ -224,10 +156,12 @@ void TestMainWindow::buttonsSayWhyTheyAreOff()
     QCOMPARE(backend->itemText(1), QStringLiteral("Hardware"));
     QVERIFY(qobject_cast<QStandardItemModel *>(backend->model())->item(1)->isEnabled());
 
-    // Connected, but every drone left out: take off says so.
+    // Connected: the checklist passes and Authorise is on; take off waits for it, and says so.
     CLICK(s, "connectButton");
     WAIT_ALL(s, FlightState::Ready, 5000);
-    QTRY_VERIFY(s.find("takeOffButton")->isEnabled());
+    QTRY_VERIFY_WITH_TIMEOUT(s.find("authoriseButton")->isEnabled(), 3000);
+    QVERIFY(!s.find("takeOffButton")->isEnabled());
+    QVERIFY2(s.find("takeOffButton")->toolTip().contains(QStringLiteral("No drone is authorised")), qPrintable(s.find("takeOffButton")->toolTip()));
 
     // The event log: every event, narrowed by kind and by text.
     auto *events = s.find<QTableView>("eventTable");
@@ -305,7 +239,7 @@ void TestMainWindow::fliesTheDefaultMissionAndRecordsIt()
 
     CLICK(s, "connectButton");
     WAIT_ALL(s, FlightState::Ready, 5000);
-    CLICK(s, "takeOffButton");
+    AUTHORISE_AND_TAKE_OFF(s);
     WAIT_ALL(s, FlightState::Hovering, 10000);
     CLICK(s, "goToFormationButton");
     WAIT_ALL(s, FlightState::InFormation, 2000);
@@ -339,6 +273,17 @@ void TestMainWindow::fliesTheDefaultMissionAndRecordsIt()
     for (int row = 0; row < events->model()->rowCount(); ++row)
         landed += events->model()->index(row, 2).data().toString() == QStringLiteral("state.landed") ? 1 : 0;
     QCOMPARE(landed, 4);
+
+    // The sortie ends at the landing: the run's metrics are shown while the session still runs,
+    // under the checklist and in the runs browser, not only when the simulation restarts.
+    auto *sortie = s.find<QLabel>("sortieSummary");
+    QVERIFY(sortie);
+    QTRY_VERIFY_WITH_TIMEOUT(sortie->isVisible(), 3000);
+    QVERIFY2(sortie->text().contains(QStringLiteral("T_f ")) && sortie->text().contains(QStringLiteral("all landed: yes")),
+        qPrintable(sortie->text()));
+    QVERIFY(s.controller->running());
+    QTRY_VERIFY_WITH_TIMEOUT(workspace->runs()->metrics(run).has_value(), 10000);
+    QVERIFY(!workspace->runs()->metrics(run)->episodes.empty());
 
     s.controller->stop();
     Result<log::RunReader> reader = log::RunReader::open(db());
@@ -403,7 +348,7 @@ void TestMainWindow::emergencyStop()
             QVERIFY(table->model()->setData(table->model()->index(3, ui::SwarmTableModel::Fly), Qt::Unchecked, Qt::CheckStateRole));
             flying = 3;
         }
-        CLICK(s, "takeOffButton");
+        AUTHORISE_AND_TAKE_OFF(s);
         const FlightState climbed = target == FlightState::TakingOff ? FlightState::TakingOff : FlightState::Hovering;
         QTRY_VERIFY2_WITH_TIMEOUT(s.count(climbed) == flying, qPrintable(s.states()), 10000);
         if (target == FlightState::Hovering)
@@ -443,9 +388,11 @@ void TestMainWindow::emergencyStop()
     // "Immediately": the next tick after the next 30 Hz poll, well inside half a second.
     QTRY_VERIFY2_WITH_TIMEOUT(s.all(FlightState::Emergency), qPrintable(s.states()), 500);
     QTRY_COMPARE(s.cell(0, ui::SwarmTableModel::State), QStringLiteral("EMERGENCY STOP"));
-    // After a stop, connect is how the swarm comes back; take off must wait for it.
-    QTRY_VERIFY(s.find("connectButton")->isEnabled());
+    // After an emergency stop the firmware is locked: a restart is how the swarm comes back
+    // (tst_preflightrecovery flies it again); take off must wait for it.
+    QTRY_VERIFY(s.find("restartDronesButton")->isEnabled());
     QVERIFY(!s.find("takeOffButton")->isEnabled());
+    QVERIFY2(s.window->statusBar()->currentMessage().contains(QStringLiteral("Restart drones")), qPrintable(s.window->statusBar()->currentMessage()));
 }
 
 void TestMainWindow::survivesRestartInFlight()
@@ -455,7 +402,7 @@ void TestMainWindow::survivesRestartInFlight()
     QVERIFY(QTest::qWaitForWindowActive(s.window.get()));
     CLICK(s, "connectButton");
     WAIT_ALL(s, FlightState::Ready, 5000);
-    CLICK(s, "takeOffButton");
+    AUTHORISE_AND_TAKE_OFF(s);
     QTRY_VERIFY2_WITH_TIMEOUT(s.count(FlightState::TakingOff) == 4, qPrintable(s.states()), 2000);
     const qint64 firstRun = s.controller->runId();
 
@@ -497,7 +444,7 @@ void TestMainWindow::formationEditorAppliesInFlight()
     QVERIFY(QTest::qWaitForWindowActive(s.window.get()));
     CLICK(s, "connectButton");
     WAIT_ALL(s, FlightState::Ready, 5000);
-    CLICK(s, "takeOffButton");
+    AUTHORISE_AND_TAKE_OFF(s);
     WAIT_ALL(s, FlightState::Hovering, 10000);
     CLICK(s, "goToFormationButton");
     WAIT_ALL(s, FlightState::InFormation, 2000);
@@ -655,7 +602,7 @@ void TestMainWindow::controllerSettingsApplyLive()
     // In formation: applied at once, and the formation flies on.
     CLICK(s, "connectButton");
     WAIT_ALL(s, FlightState::Ready, 5000);
-    CLICK(s, "takeOffButton");
+    AUTHORISE_AND_TAKE_OFF(s);
     WAIT_ALL(s, FlightState::Hovering, 10000);
     CLICK(s, "goToFormationButton");
     WAIT_ALL(s, FlightState::InFormation, 2000);
@@ -757,7 +704,7 @@ void TestMainWindow::hardwareBackendSaysWhatIsMissing()
     // In flight the backend cannot change.
     CLICK(s, "connectButton");
     WAIT_ALL(s, FlightState::Ready, 5000);
-    CLICK(s, "takeOffButton");
+    AUTHORISE_AND_TAKE_OFF(s);
     QTRY_VERIFY(!backend->isEnabled());
     QVERIFY2(backend->toolTip().contains(QStringLiteral("land first")), qPrintable(backend->toolTip()));
 }

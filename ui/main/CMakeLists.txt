@@ -8,6 +8,9 @@ add_library(swarm_ui_main STATIC
     FormationMoves.h FormationMoves.cpp
     FlightActions.h FlightActions.cpp
     FlightControls.h FlightControls.cpp
+    PreflightChecklist.h PreflightChecklist.cpp
+    SortieWatch.h SortieWatch.cpp
+    SortieReport.h SortieReport.cpp
     StopKeys.h StopKeys.cpp
     EmergencyStopButton.h EmergencyStopButton.cpp
     SwarmTableModel.h SwarmTableModel.cpp
@@ -27,5 +30,5 @@ target_include_directories(swarm_ui_main PUBLIC ${PROJECT_SOURCE_DIR}/ui)
 target_link_libraries(swarm_ui_main
     PUBLIC swarm::session swarm::engine swarm::mission swarm::mocap Qt6::Widgets
     PRIVATE swarm::crazyradio
-    PRIVATE swarm::ui_scene swarm::ui_plots swarm::ui_editor swarm::ui_settings swarm::ui_runs
+    PRIVATE swarm::ui_scene swarm::ui_plots swarm::ui_editor swarm::ui_settings swarm::ui_runs swarm::log
     PRIVATE swarm::compile_options)

@@ -20,18 +20,28 @@ FlightActions::FlightActions(SessionController &controller, SwarmTableModel &swa
     m_connect = make(QStringLiteral("&Connect"), QStringLiteral("connectAction"),
         QStringLiteral("Open the radio links and start telemetry; the drones become ready."));
     m_connect->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_K));
+    m_authorise = make(QStringLiteral("&Authorise"), QStringLiteral("authoriseAction"),
+        QStringLiteral("Authorise the enabled drones whose pre-flight checklist passed; the others stay on the ground."));
     m_takeOff = make(QStringLiteral("&Take off"), QStringLiteral("takeOffAction"),
-        QStringLiteral("The enabled drones climb to the take-off height and hover."));
+        QStringLiteral("The authorised drones climb to the take-off height and hover."));
     m_takeOff->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
     m_goToFormation = make(QStringLiteral("Go to &formation"), QStringLiteral("goToFormationAction"),
         QStringLiteral("Every hovering drone flies to its formation slot under the formation controller."));
     m_goToFormation->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_F));
-    m_hold = make(QStringLiteral("&Hold"), QStringLiteral("holdAction"),
-        QStringLiteral("The formation stops where it is (cancels a move or trajectory)."));
+    // The abort levels for every drone (docs/gui.md, "Abort levels"): Ctrl+H, Ctrl+L, and
+    // Ctrl+Shift+S for the one that drops the drones, so a habitual Ctrl+S never does.
+    m_hold = make(QStringLiteral("&Hold all"), QStringLiteral("holdAction"),
+        QStringLiteral("The formation stops where it is (cancels a move or trajectory); drones taking off hover where they are."));
     m_hold->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_H));
     m_land = make(QStringLiteral("&Land all"), QStringLiteral("landAction"),
         QStringLiteral("Every flying drone descends and switches its motors off."));
     m_land->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
+    m_stop = make(QStringLiteral("&Stop all"), QStringLiteral("stopAction"),
+        QStringLiteral("Every flying drone's motors off now: they fall. Not locked: connect, authorise and fly again, no restart."));
+    m_stop->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+    m_restart = make(QStringLiteral("&Restart drones"), QStringLiteral("restartDronesAction"),
+        QStringLiteral("Reboot every drone that is down (on the ground, stopped, locked, crashed) over the radio; "
+                       "this clears a locked supervisor, and they connect again by themselves."));
     m_circle = make(QStringLiteral("Circle"), QStringLiteral("circleAction"),
         QStringLiteral("Fly to the circle's start, then once around it (mission trajectory)."));
     m_figureEight = make(QStringLiteral("Figure-eight"), QStringLiteral("figureEightAction"),
@@ -49,13 +59,24 @@ FlightActions::FlightActions(SessionController &controller, SwarmTableModel &swa
     addStep(QStringLiteral("Down"), QStringLiteral("stepZMinusAction"), -Eigen::Vector3d::UnitZ(), QKeySequence(Qt::Key_PageDown));
 
     connect(m_connect, &QAction::triggered, this, [this] { m_controller.connectSwarm(); });
+    // Authorise, take off and restart name their drones: an empty selection would mean every
+    // drone to the engine, the failed and the left-out ones too.
+    connect(m_authorise, &QAction::triggered, this, [this] {
+        if (const std::vector<int> drones = preconditions().authoriseCandidates(); !drones.empty())
+            m_controller.authorise(drones);
+    });
     connect(m_takeOff, &QAction::triggered, this, [this] {
-        const FlightPreconditions pre(m_controller.snapshot(), m_swarm.enabledMask(), m_swarm.names(), m_controller.running());
-        m_controller.takeOff(pre.takeOffCandidates(), m_takeOffHeight);
+        if (const std::vector<int> drones = preconditions().takeOffCandidates(); !drones.empty())
+            m_controller.takeOff(drones, m_takeOffHeight);
+    });
+    connect(m_restart, &QAction::triggered, this, [this] {
+        if (const std::vector<int> drones = preconditions().restartCandidates(); !drones.empty())
+            m_controller.restartDrones(drones);
     });
     connect(m_goToFormation, &QAction::triggered, this, [this] { m_controller.goToFormation(); });
     connect(m_hold, &QAction::triggered, this, [this] { m_controller.hold(); });
     connect(m_land, &QAction::triggered, this, [this] { m_controller.land(); });
+    connect(m_stop, &QAction::triggered, this, [this] { m_controller.stopMotors(); });
     const auto fly = [this](formation::TrajectoryKind kind) {
         const std::optional<double> altitude = formationMoves::formationAltitude(m_controller.snapshot());
         if (!altitude)
@@ -93,7 +114,8 @@ void FlightActions::addStep(const QString &text, const QString &objectName, cons
 
 std::vector<QAction *> FlightActions::all() const
 {
-    std::vector<QAction *> list{m_connect, m_takeOff, m_goToFormation, m_hold, m_land, m_circle, m_figureEight, m_goToPoint};
+    std::vector<QAction *> list{m_connect, m_authorise, m_takeOff, m_goToFormation, m_hold, m_land, m_stop, m_restart,
+        m_circle, m_figureEight, m_goToPoint};
     list.insert(list.end(), m_steps.begin(), m_steps.end());
     return list;
 }
@@ -105,10 +127,16 @@ void FlightActions::apply(QAction *action, const Availability &availability)
     action->setToolTip(availability.available ? what : QStringLiteral("Not now: %1").arg(availability.reason));
 }
 
+FlightPreconditions FlightActions::preconditions() const
+{
+    return FlightPreconditions(m_controller.snapshot(), m_swarm.enabledMask(), m_swarm.names(), m_controller.running());
+}
+
 void FlightActions::update()
 {
-    const FlightPreconditions pre(m_controller.snapshot(), m_swarm.enabledMask(), m_swarm.names(), m_controller.running());
+    const FlightPreconditions pre = preconditions();
     apply(m_connect, pre.connect());
+    apply(m_authorise, pre.authorise());
     apply(m_takeOff, pre.takeOff());
     if (m_takeOff->isEnabled()) {
         // Say exactly who lifts: the enabled drones on the ground, not every drone.
@@ -119,8 +147,11 @@ void FlightActions::update()
     }
     apply(m_goToFormation, pre.goToFormation());
     apply(m_land, pre.land());
+    apply(m_hold, pre.hold());
+    apply(m_stop, pre.stop());
+    apply(m_restart, pre.restart());
     const Availability moving = pre.moveFormation();
-    for (QAction *action : {m_hold, m_circle, m_figureEight, m_goToPoint})
+    for (QAction *action : {m_circle, m_figureEight, m_goToPoint})
         apply(action, moving);
     for (QAction *action : m_steps)
         apply(action, moving);

@@ -24,10 +24,16 @@ public:
     FlightActions(SessionController &controller, SwarmTableModel &swarm, QObject *parent = nullptr);
 
     QAction *connectAction() const { return m_connect; }
+    /// Authorise the enabled drones whose pre-flight checklist passed (AuthoriseCommand).
+    QAction *authoriseAction() const { return m_authorise; }
     QAction *takeOffAction() const { return m_takeOff; }
     QAction *goToFormationAction() const { return m_goToFormation; }
     QAction *holdAction() const { return m_hold; }
     QAction *landAction() const { return m_land; }
+    /// Stop all: every drone's motors off now, the supervisor not locked (abort level 3).
+    QAction *stopAction() const { return m_stop; }
+    /// Restart the drones that are down (on the ground, stopped, locked, crashed) over the radio.
+    QAction *restartAction() const { return m_restart; }
     QAction *circleAction() const { return m_circle; }
     QAction *figureEightAction() const { return m_figureEight; }
     /// "Go to point": the formation's reference point to the waypoint of setWaypoint().
@@ -50,13 +56,15 @@ public:
     void update();
 
 private:
+    FlightPreconditions preconditions() const;
     QAction *make(const QString &text, const QString &objectName, const QString &whatItDoes);
     void apply(QAction *action, const Availability &availability);
     void addStep(const QString &text, const QString &objectName, const Eigen::Vector3d &direction, const QKeySequence &key);
 
     SessionController &m_controller;
     SwarmTableModel &m_swarm;
-    QAction *m_connect, *m_takeOff, *m_goToFormation, *m_hold, *m_land, *m_circle, *m_figureEight, *m_goToPoint;
+    QAction *m_connect, *m_authorise, *m_takeOff, *m_goToFormation, *m_hold, *m_land, *m_stop, *m_restart, *m_circle,
+        *m_figureEight, *m_goToPoint;
     Eigen::Vector3d m_waypoint = Eigen::Vector3d(0.0, 0.0, 1.0);
     std::vector<QAction *> m_steps;
     double m_takeOffHeight = 1.0;

@@ -19,6 +19,7 @@ FlightControls::FlightControls(FlightActions &actions, QWidget *parent) : QWidge
     setObjectName(QStringLiteral("flightControls"));
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(createSequence());
+    layout->addWidget(createAbort());
     layout->addWidget(createMovePad());
     layout->addWidget(createWaypoint());
     layout->addWidget(createTrajectories());
@@ -55,9 +56,28 @@ QWidget *FlightControls::createSequence()
     layout->addWidget(button(m_actions.takeOffAction(), QStringLiteral("takeOffButton")), 1, 0);
     layout->addWidget(m_height, 1, 1);
 
-    layout->addWidget(button(m_actions.goToFormationAction(), QStringLiteral("goToFormationButton")), 2, 0);
-    layout->addWidget(button(m_actions.holdAction(), QStringLiteral("holdButton")), 2, 1);
-    layout->addWidget(button(m_actions.landAction(), QStringLiteral("landButton")), 3, 0, 1, 2);
+    layout->addWidget(button(m_actions.goToFormationAction(), QStringLiteral("goToFormationButton")), 2, 0, 1, 2);
+    return box;
+}
+
+QWidget *FlightControls::createAbort()
+{
+    auto *box = new QGroupBox(QStringLiteral("Abort (all drones)"), this);
+    auto *layout = new QGridLayout(box);
+    layout->addWidget(button(m_actions.holdAction(), QStringLiteral("holdButton")), 0, 0);
+    layout->addWidget(button(m_actions.landAction(), QStringLiteral("landButton")), 0, 1);
+    // Stop on its own row, apart from hold and land (operator UX §4.2: the level that drops the
+    // drones is never next to the routine ones).
+    QToolButton *stop = button(m_actions.stopAction(), QStringLiteral("stopAllButton"));
+    stop->setStyleSheet(QStringLiteral("QToolButton:enabled { color: #b71c1c; font-weight: bold; }"));
+    layout->setRowMinimumHeight(1, 8);
+    layout->addWidget(stop, 2, 0);
+    layout->addWidget(button(m_actions.restartAction(), QStringLiteral("restartDronesButton")), 2, 1);
+    auto *hint = new QLabel(QStringLiteral("Ctrl+H hold · Ctrl+L land · Ctrl+Shift+S stop; Ctrl+Alt+H / L / S for the "
+                                           "drones selected in the swarm table"), box);
+    hint->setWordWrap(true);
+    hint->setStyleSheet(QStringLiteral("color: #5f6368;"));
+    layout->addWidget(hint, 3, 0, 1, 2);
     return box;
 }
 

@@ -10,7 +10,9 @@ namespace swarm::ui {
 class FlightActions;
 
 /// The operator's flight buttons, in the order of a flight: connect, take off (with its height),
-/// go to formation, hold, land; the move pad, a waypoint and the trajectory primitives below. Every button
+/// go to formation; the abort levels for all drones (hold, land, stop) and restart; the move pad,
+/// a waypoint and the trajectory primitives below. Authorise is on the pre-flight checklist
+/// (PreflightChecklist). Every button
 /// shows one of FlightActions' actions, so its enabled state and tooltip are the action's.
 /// Emergency stop is not here: it has its own, always visible button (EmergencyStopButton).
 class FlightControls : public QWidget
@@ -24,6 +26,8 @@ public:
 
 private:
     QWidget *createSequence();
+    /// Hold all, land all, stop all, restart drones.
+    QWidget *createAbort();
     QWidget *createMovePad();
     /// x, y, z of a waypoint and "Go to point".
     QWidget *createWaypoint();

@@ -56,15 +56,79 @@ Availability FlightPreconditions::connect() const
     return Availability::no(QStringLiteral("Every drone is connected (%1).").arg(stateSummary()));
 }
 
+const engine::DroneReadiness *FlightPreconditions::readiness(std::size_t drone) const
+{
+    return drone < m_snapshot.readiness.size() ? &m_snapshot.readiness[drone] : nullptr;
+}
+
+std::vector<int> FlightPreconditions::authoriseCandidates() const
+{
+    std::vector<int> drones;
+    for (std::size_t i = 0; i < m_snapshot.drones.size(); ++i) {
+        const engine::DroneReadiness *r = readiness(i);
+        if (enabled(i) && canTakeOff(m_snapshot.drones[i].state) && r && r->preflight.passed() && !r->authorised)
+            drones.push_back(static_cast<int>(i));
+    }
+    return drones;
+}
+
 std::vector<int> FlightPreconditions::takeOffCandidates() const
 {
     std::vector<int> drones;
     for (std::size_t i = 0; i < m_snapshot.drones.size(); ++i) {
         const engine::DroneSample &d = m_snapshot.drones[i];
-        if (i < m_enabled.size() && m_enabled[i] && canTakeOff(d.state) && d.tracked)
+        const engine::DroneReadiness *r = readiness(i);
+        if (enabled(i) && canTakeOff(d.state) && d.tracked && r && r->authorised)
             drones.push_back(static_cast<int>(i));
     }
     return drones;
+}
+
+std::vector<int> FlightPreconditions::restartCandidates() const
+{
+    std::vector<int> drones;
+    for (std::size_t i = 0; i < m_snapshot.drones.size(); ++i) {
+        if (canRestart(m_snapshot.drones[i].state))
+            drones.push_back(static_cast<int>(i));
+    }
+    return drones;
+}
+
+QString FlightPreconditions::checklistFailures() const
+{
+    QStringList failures;
+    for (std::size_t i = 0; i < m_snapshot.drones.size(); ++i) {
+        const engine::DroneReadiness *r = readiness(i);
+        if (enabled(i) && canTakeOff(m_snapshot.drones[i].state) && r && !r->preflight.items.empty() && !r->preflight.passed())
+            failures << QStringLiteral("%1: %2").arg(m_names.value(static_cast<qsizetype>(i)), r->preflight.failures());
+    }
+    return failures.join(QStringLiteral("; "));
+}
+
+Availability FlightPreconditions::authorise() const
+{
+    if (!m_running)
+        return Availability::no(kStopped);
+    if (!authoriseCandidates().empty())
+        return Availability::yes();
+    bool onGround = false, authorised = false;
+    for (std::size_t i = 0; i < m_snapshot.drones.size(); ++i) {
+        if (!enabled(i) || !canTakeOff(m_snapshot.drones[i].state))
+            continue;
+        onGround = true;
+        const engine::DroneReadiness *r = readiness(i);
+        authorised = authorised || (r && r->authorised);
+    }
+    if (!onGround)
+        return Availability::no(any(canConnect) && !any(engine::isAirborne)
+                ? QStringLiteral("Connect first (%1).").arg(stateSummary())
+                : QStringLiteral("No enabled drone is on the ground and connected (%1).").arg(stateSummary()));
+    const QString failures = checklistFailures();
+    if (authorised)
+        return Availability::no(failures.isEmpty() ? QStringLiteral("Every drone that passed is authorised: take off.")
+                                                   : QStringLiteral("The drones that passed are authorised; the others failed: %1.").arg(failures));
+    return Availability::no(failures.isEmpty() ? QStringLiteral("The pre-flight check is still running.")
+                                               : QStringLiteral("Pre-flight failed: %1.").arg(failures));
 }
 
 Availability FlightPreconditions::takeOff() const
@@ -74,19 +138,26 @@ Availability FlightPreconditions::takeOff() const
     if (!takeOffCandidates().empty())
         return Availability::yes();
     QStringList enabledNames, untracked;
-    bool enabledConnected = false;
+    bool enabledConnected = false, authorised = false;
     for (std::size_t i = 0; i < m_snapshot.drones.size(); ++i) {
-        if (i >= m_enabled.size() || !m_enabled[i])
+        if (!enabled(i))
             continue;
         enabledNames << m_names.value(static_cast<qsizetype>(i));
         if (canTakeOff(m_snapshot.drones[i].state)) {
             enabledConnected = true;
+            const engine::DroneReadiness *r = readiness(i);
+            authorised = authorised || (r && r->authorised);
             if (!m_snapshot.drones[i].tracked)
                 untracked << m_names.value(static_cast<qsizetype>(i));
         }
     }
     if (enabledNames.isEmpty())
         return Availability::no(QStringLiteral("No drone is enabled: tick \"Fly\" in the swarm table."));
+    if (enabledConnected && !authorised) {
+        const QString failures = checklistFailures();
+        return Availability::no(failures.isEmpty() ? QStringLiteral("No drone is authorised: check the pre-flight checklist, then Authorise.")
+                                                   : QStringLiteral("No drone is authorised; pre-flight failed: %1.").arg(failures));
+    }
     if (enabledConnected)
         return Availability::no(QStringLiteral("Not tracked by motion capture: %1.").arg(untracked.join(QStringLiteral(", "))));
     if (any(canConnect) && !any(engine::isAirborne))
@@ -123,6 +194,33 @@ Availability FlightPreconditions::land() const
     if (any([](S s) { return s == S::Landing; }))
         return Availability::no(QStringLiteral("Landing already (%1).").arg(stateSummary()));
     return Availability::no(QStringLiteral("Nothing is flying (%1).").arg(stateSummary()));
+}
+
+Availability FlightPreconditions::hold() const
+{
+    if (!m_running)
+        return Availability::no(kStopped);
+    if (any(canHold))
+        return Availability::yes();
+    return Availability::no(QStringLiteral("Nothing to hold: no drone is taking off or in formation (%1).").arg(stateSummary()));
+}
+
+Availability FlightPreconditions::stop() const
+{
+    if (!m_running)
+        return Availability::no(kStopped);
+    if (any(canStop))
+        return Availability::yes();
+    return Availability::no(QStringLiteral("Nothing is flying (%1).").arg(stateSummary()));
+}
+
+Availability FlightPreconditions::restart() const
+{
+    if (!m_running)
+        return Availability::no(kStopped);
+    if (any(canRestart))
+        return Availability::yes();
+    return Availability::no(QStringLiteral("No drone is down and connected: land or stop it first, or connect it (%1).").arg(stateSummary()));
 }
 
 } // namespace swarm::ui

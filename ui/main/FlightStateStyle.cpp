@@ -32,4 +32,29 @@ QColor stateCellColour(engine::FlightState state)
     return QColor(lighten(marker.red()), lighten(marker.green()), lighten(marker.blue()));
 }
 
+QColor passedColour()
+{
+    return QColor(0xc8, 0xe6, 0xc9);
+}
+
+QColor failedColour()
+{
+    return QColor(0xef, 0x9a, 0x9a); // the swarm table's critical red
+}
+
+QColor supervisorColour(const radio::SupervisorInfo &supervisor)
+{
+    using radio::SupervisorSummary;
+    switch (supervisor.summary()) {
+    case SupervisorSummary::Locked:
+    case SupervisorSummary::Crashed:
+    case SupervisorSummary::Tumbled: return failedColour();
+    case SupervisorSummary::NotArmed: return QColor(0xff, 0xcc, 0x80);
+    case SupervisorSummary::ReadyToFly:
+    case SupervisorSummary::Flying: return passedColour();
+    case SupervisorSummary::Unknown: return {};
+    }
+    return {};
+}
+
 } // namespace swarm::ui

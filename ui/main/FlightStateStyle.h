@@ -1,6 +1,7 @@
 #pragma once
 
 #include "engine/FlightState.h"
+#include "radio/SupervisorInfo.h"
 
 #include <QColor>
 #include <QString>
@@ -12,5 +13,14 @@ namespace swarm::ui {
 /// lightened for text, so the table shows the state at a glance.
 QString stateCellText(engine::FlightState state);
 QColor stateCellColour(engine::FlightState state);
+
+/// The firmware supervisor's state (supervisor.info) as the swarm table and the pre-flight
+/// checklist show it: red where only a restart or a recovery helps (locked, crashed, tumbled),
+/// orange for "not armed", green for ready or flying; no colour (invalid) while unknown.
+QColor supervisorColour(const radio::SupervisorInfo &supervisor);
+
+/// The checklist's colours of a passed and a failed line.
+QColor passedColour();
+QColor failedColour();
 
 } // namespace swarm::ui

@@ -8,12 +8,16 @@
 #include "main/FlightControls.h"
 #include "main/HardwareSettings.h"
 #include "main/HardwareSetupDialog.h"
+#include "main/PreflightChecklist.h"
+#include "main/SortieReport.h"
+#include "main/SortieWatch.h"
 #include "main/SessionController.h"
 #include "main/SwarmPanel.h"
 #include "main/SwarmTableModel.h"
 #include "main/UiLogging.h"
 #include "main/WindowSettings.h"
 #include "main/Workspace.h"
+#include "runs/RunsBrowser.h"
 
 #include <QCloseEvent>
 #include <QDockWidget>
@@ -32,7 +36,8 @@ namespace swarm::ui {
 
 MainWindow::MainWindow(SessionController &controller, QWidget *parent)
     : QMainWindow(parent), m_controller(controller), m_swarmModel(new SwarmTableModel(this)),
-      m_eventModel(new EventLogModel(this)), m_actions(new FlightActions(controller, *m_swarmModel, this))
+      m_eventModel(new EventLogModel(this)), m_actions(new FlightActions(controller, *m_swarmModel, this)),
+      m_sortie(new SortieWatch(this))
 {
     setObjectName(QStringLiteral("mainWindow"));
     setWindowTitle(QStringLiteral("SwarmStation"));
@@ -72,6 +77,8 @@ MainWindow::MainWindow(SessionController &controller, QWidget *parent)
     // Keyboard shortcuts of the actions work with the menus closed and from any dock.
     for (QAction *action : m_actions->all())
         addAction(action);
+    for (QAction *action : m_swarmPanel->actions())
+        addAction(action);
 
     m_firstStart = !windowSettings::restore(*this, *m_splitter);
     if (m_firstStart)
@@ -109,6 +116,14 @@ void MainWindow::createDocks()
     m_flightDock->setMinimumWidth(m_flightControls->sizeHint().width() + 24);
     addDockWidget(Qt::RightDockWidgetArea, m_flightDock);
 
+    m_checklist = new PreflightChecklist(m_actions->authoriseAction(), this);
+    m_checklistDock = new QDockWidget(QStringLiteral("Pre-flight checklist"), this);
+    m_checklistDock->setObjectName(QStringLiteral("preflightDock"));
+    m_checklistDock->setWidget(m_checklist);
+    // On the left, wide enough for the measured values and their limits; the flight controls
+    // stay on the right, so the screen reads checklist, swarm, buttons.
+    addDockWidget(Qt::LeftDockWidgetArea, m_checklistDock);
+
     m_eventLog = new EventLogView(*m_eventModel, this);
     m_eventDock = new QDockWidget(QStringLiteral("Event log"), this);
     m_eventDock->setObjectName(QStringLiteral("eventLogDock"));
@@ -123,6 +138,8 @@ void MainWindow::wireSession()
     connect(&m_controller, &SessionController::snapshotUpdated, this, [this](const engine::EngineSnapshot &snapshot) {
         m_swarmModel->setSnapshot(snapshot);
         m_strip->setSnapshot(snapshot);
+        m_checklist->setSnapshot(snapshot);
+        m_sortie->setSnapshot(snapshot);
         m_actions->update();
         updateGroundOnlyActions();
     });
@@ -133,11 +150,23 @@ void MainWindow::wireSession()
 
     connect(m_stop, &EmergencyStopButton::emergencyStopRequested, this, [this] {
         m_controller.emergencyStop();
-        statusBar()->showMessage(QStringLiteral("EMERGENCY STOP sent to every drone: their firmware is locked until each is restarted (power-cycle it); a take-off before that is stopped after 2 s."));
+        // Their firmware supervisor is locked now, on a real Crazyflie as in the simulation:
+        // connecting again does not clear it, only a restart does (docs/gui.md, "Restart").
+        statusBar()->showMessage(QStringLiteral("EMERGENCY STOP sent to every drone: their firmware is locked. Press Restart drones "
+                                                "to reboot them (they reconnect by themselves), then check the pre-flight checklist "
+                                                "and Authorise before Take off."));
     });
+    connect(m_sortie, &SortieWatch::sortieEnded, this, [this](const std::vector<int> &drones) { sortieEnded(drones); });
     connect(m_swarmPanel, &SwarmPanel::takeOffRequested, this,
         [this](const std::vector<int> &drones) { m_controller.takeOff(drones, m_actions->takeOffHeight()); });
+    connect(m_swarmPanel, &SwarmPanel::holdRequested, this, [this](const std::vector<int> &drones) { m_controller.hold(drones); });
     connect(m_swarmPanel, &SwarmPanel::landRequested, this, [this](const std::vector<int> &drones) { m_controller.land(drones); });
+    connect(m_swarmPanel, &SwarmPanel::stopRequested, this, [this](const std::vector<int> &drones) { m_controller.stopMotors(drones); });
+    connect(m_swarmPanel, &SwarmPanel::restartRequested, this, [this](const std::vector<int> &drones) {
+        m_controller.restartDrones(drones);
+        statusBar()->showMessage(QStringLiteral("Restarting %1 drone(s) over the radio: they connect again by themselves; "
+                                                "then Authorise.").arg(drones.size()));
+    });
     connect(m_swarmPanel, &SwarmPanel::emergencyStopRequested, this, [this](const std::vector<int> &drones) {
         // An empty selection would mean "every drone" to the engine: never from a per-drone button.
         if (!drones.empty())
@@ -150,6 +179,9 @@ void MainWindow::sessionStarted()
     const mission::Mission &mission = m_controller.mission();
     m_swarmModel->setDrones(mission.drones);
     m_eventModel->reset(m_swarmModel->names());
+    m_checklist->setDrones(m_swarmModel->names());
+    m_checklist->setSortieSummary({});
+    m_sortie->reset();
     m_strip->setSession(mission, m_controller.databasePath(), m_controller.runId());
     m_actions->update();
     updateGroundOnlyActions();
@@ -163,6 +195,37 @@ void MainWindow::sessionStopped(const session::SessionResult &result)
     m_strip->setStopped(result.runId);
     m_actions->update();
     updateGroundOnlyActions();
+}
+
+void MainWindow::sortieEnded(const std::vector<int> &drones)
+{
+    const QString db = m_controller.databasePath();
+    const qint64 run = m_controller.runId();
+    if (db.isEmpty() || run <= 0)
+        return;
+    QStringList flown;
+    for (int d : drones)
+        flown << m_swarmModel->names().value(d);
+    // Bounded, on the logger thread: the landing's last samples must be in the store before the
+    // metrics read it. The engine goes on ticking meanwhile.
+    if (Status flushed = m_controller.flushRecording(std::chrono::milliseconds(1000)); !flushed)
+        qCWarning(lcUi).noquote() << "sortie metrics without the last samples:" << flushed.error().toString();
+    Result<log::RunMetrics> metrics = sortieReport::compute(db, run);
+    const QString text = metrics ? sortieReport::text(metrics.value(), flown)
+                                 : QStringLiteral("Sortie over; no metrics: %1").arg(metrics.error().toString());
+    qCInfo(lcUi).noquote() << text;
+    m_checklist->setSortieSummary(text);
+    // After a stop the status bar keeps what to do next (restart, connect); the summary is
+    // under the checklist all the same.
+    const bool allLanded = std::all_of(drones.begin(), drones.end(),
+        [this](int d) { return m_swarmModel->state(d) == engine::FlightState::Landed; });
+    if (allLanded)
+        statusBar()->showMessage(text);
+    // The runs browser shows the same numbers: setDatabase drops the metrics it cached earlier.
+    if (ui::RunsBrowser *runs = m_workspace->runs(); runs && runs->database() == db) {
+        runs->setDatabase(db);
+        runs->selectRuns({run});
+    }
 }
 
 bool MainWindow::openMission(const QString &path)
@@ -237,6 +300,7 @@ void MainWindow::showEvent(QShowEvent *event)
     // (a 1280 x 800 screen keeps room for the scene), the swarm table what shows every drone,
     // the workspace the rest.
     resizeDocks({m_eventDock}, {std::clamp(height() / 5, 120, 220)}, Qt::Vertical);
+    resizeDocks({m_checklistDock}, {std::clamp(width() / 4, 300, 480)}, Qt::Horizontal);
     m_splitter->setSizes({m_splitter->height(), 0});
 }
 

@@ -3,6 +3,8 @@
 #include <QMainWindow>
 #include <QPointer>
 
+#include <vector>
+
 class QDockWidget;
 class QMenuBar;
 class QSplitter;
@@ -20,6 +22,8 @@ class EventLogView;
 class FlightActions;
 class FlightControls;
 class HardwareSetupDialog;
+class PreflightChecklist;
+class SortieWatch;
 class SessionController;
 class SwarmPanel;
 class SwarmTableModel;
@@ -27,7 +31,7 @@ class Workspace;
 
 /// The operator's window. It only assembles: the connection strip and the emergency stop on
 /// top, the workspace tabs (scene, plots, editor, runs) over the swarm table in the middle,
-/// flight controls and the event log in docks. Each piece is its own widget; the window wires
+/// flight controls, the pre-flight checklist and the event log in docks. Each piece is its own widget; the window wires
 /// them to the SessionController and keeps the layout in QSettings.
 class MainWindow : public QMainWindow
 {
@@ -65,6 +69,9 @@ private:
     void showError(const QString &title, const QString &text);
     /// Open mission is on only while every drone is on the ground; the stop keys follow too.
     void updateGroundOnlyActions();
+    /// Every drone that flew is down: the run's metrics so far, shown under the checklist and
+    /// in the runs browser.
+    void sortieEnded(const std::vector<int> &drones);
 
     SessionController &m_controller;
     SwarmTableModel *m_swarmModel;
@@ -78,6 +85,9 @@ private:
     QSplitter *m_splitter = nullptr;
     FlightControls *m_flightControls = nullptr;
     EventLogView *m_eventLog = nullptr;
+    PreflightChecklist *m_checklist = nullptr;
+    SortieWatch *m_sortie = nullptr;
+    QDockWidget *m_checklistDock = nullptr;
     QDockWidget *m_flightDock = nullptr;
     QDockWidget *m_eventDock = nullptr;
     QAction *m_settingsAction = nullptr;

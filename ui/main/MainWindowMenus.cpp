@@ -76,10 +76,14 @@ void MainWindow::createMenus()
     QMenu *run = m_menuBar->addMenu(QStringLiteral("&Run"));
     run->setToolTipsVisible(true); // the "why not" of a disabled command
     run->addAction(m_actions->connectAction());
+    run->addAction(m_actions->authoriseAction());
     run->addAction(m_actions->takeOffAction());
     run->addAction(m_actions->goToFormationAction());
+    run->addSeparator();
     run->addAction(m_actions->holdAction());
     run->addAction(m_actions->landAction());
+    run->addAction(m_actions->stopAction());
+    run->addAction(m_actions->restartAction());
     run->addSeparator();
     QAction *stop = run->addAction(QStringLiteral("&Emergency stop (Space, Esc)"));
     stop->setObjectName(QStringLiteral("emergencyStopAction"));
@@ -97,6 +101,7 @@ void MainWindow::createMenus()
 
     QMenu *view = m_menuBar->addMenu(QStringLiteral("&View"));
     view->addAction(m_flightDock->toggleViewAction());
+    view->addAction(m_checklistDock->toggleViewAction());
     view->addAction(m_eventDock->toggleViewAction());
 }
 

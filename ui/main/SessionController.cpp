@@ -101,6 +101,8 @@ Status SessionController::launch(const mission::Mission &mission,
     m_session = std::move(created).value();
     m_publisher = std::make_unique<engine::SnapshotPublisher>(m_session->engine().droneCount());
     m_session->engine().addObserver(m_publisher.get());
+    if (m_options.beforeStart)
+        m_options.beforeStart(*m_session);
     m_snapshot = engine::EngineSnapshot{};
     m_events.clear();
     m_session->start(m_options.playScript);
@@ -142,6 +144,13 @@ void SessionController::finishCurrent()
     m_session.reset();
     m_publisher.reset();
     emit sessionStopped(result);
+}
+
+Status SessionController::flushRecording(std::chrono::milliseconds timeout)
+{
+    if (!m_session || databasePath().isEmpty())
+        return makeError(QStringLiteral("run store"), QStringLiteral("this session records nothing"));
+    return m_session->store().flush(timeout);
 }
 
 void SessionController::poll()
@@ -208,9 +217,24 @@ Status SessionController::applyController(const mission::ControllerSettings &con
     return Done{};
 }
 
-void SessionController::hold()
+void SessionController::authorise(const engine::DroneSelection &drones)
 {
-    push(engine::HoldCommand{});
+    push(engine::AuthoriseCommand{drones});
+}
+
+void SessionController::hold(const engine::DroneSelection &drones)
+{
+    push(engine::HoldCommand{drones});
+}
+
+void SessionController::stopMotors(const engine::DroneSelection &drones)
+{
+    push(engine::StopCommand{drones});
+}
+
+void SessionController::restartDrones(const engine::DroneSelection &drones)
+{
+    push(engine::RestartCommand{drones});
 }
 
 void SessionController::land(const engine::DroneSelection &drones)

@@ -11,6 +11,7 @@
 #include <QString>
 #include <QTimer>
 
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -30,6 +31,9 @@ struct SessionControllerOptions
     /// Play the mission's script (connect, take off, ...) instead of waiting for the operator.
     bool playScript = false;
     std::optional<std::uint64_t> seed; ///< overrides the mission's simulation seed
+    /// Called with each new session before its engine thread starts, the only moment observers
+    /// may be added to its engine (FlightSession): e.g. a view of the simulated world's truth.
+    std::function<void(session::FlightSession &)> beforeStart;
 };
 
 /**
@@ -78,6 +82,9 @@ public:
     /// The formation go-to-formation flies (the mission's, or the last change of formation).
     const formation::FormationSpec &formation() const { return m_formation; }
     const engine::EngineSnapshot &snapshot() const { return m_snapshot; }
+    /// Waits (at most `timeout`, the logger thread's, never the engine's) until what the session
+    /// recorded so far is in the run store, so a reader sees it: the metrics at a sortie's end.
+    Status flushRecording(std::chrono::milliseconds timeout);
 
 public slots:
     void connectSwarm(const engine::DroneSelection &drones = {});
@@ -85,8 +92,15 @@ public slots:
     void goToFormation();
     void move(const engine::MoveFormationCommand &move);
     void changeFormation(const formation::FormationSpec &formation);
-    void hold();
+    /// Runs the pre-flight check of these drones on the ground and authorises those that pass.
+    void authorise(const engine::DroneSelection &drones);
+    /// The abort levels (docs/gui.md): hold where they are, land, motors off (not locked).
+    void hold(const engine::DroneSelection &drones = {});
     void land(const engine::DroneSelection &drones = {});
+    void stopMotors(const engine::DroneSelection &drones = {});
+    /// Reboots these drones over the radio (clears a locked supervisor); the engine reconnects
+    /// them by itself.
+    void restartDrones(const engine::DroneSelection &drones);
     /// Every drone (empty selection): the engine's atomic flag, then the queued command as well,
     /// so the stop is in the run's event log even if the flag is seen first.
     void emergencyStop(const engine::DroneSelection &drones = {});

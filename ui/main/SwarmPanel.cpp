@@ -3,6 +3,7 @@
 #include "main/FlightPreconditions.h"
 #include "main/SwarmTableModel.h"
 
+#include <QAction>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QMenu>
@@ -29,29 +30,45 @@ SwarmPanel::SwarmPanel(SwarmTableModel &model, QWidget *parent) : QWidget(parent
     m_table->horizontalHeader()->setStretchLastSection(true);
     m_table->setAlternatingRowColors(true);
 
-    m_takeOff = new QPushButton(QStringLiteral("Take off selected"), this);
-    m_takeOff->setObjectName(QStringLiteral("takeOffSelectedButton"));
-    m_land = new QPushButton(QStringLiteral("Land selected"), this);
-    m_land->setObjectName(QStringLiteral("landSelectedButton"));
-    m_stop = new QPushButton(QStringLiteral("Stop selected"), this);
-    m_stop->setObjectName(QStringLiteral("stopSelectedButton"));
-    m_stop->setToolTip(QStringLiteral("Stops the motors of the selected drones now (they fall)."));
-    m_stop->setStyleSheet(QStringLiteral("QPushButton:enabled { color: #b71c1c; font-weight: bold; }"));
+    const auto state = [this](int d) { return m_model.state(d); };
+    m_takeOff = addCommand(QStringLiteral("Take off selected"), QStringLiteral("takeOffSelectedAction"), {},
+        QStringLiteral("The selected authorised drones climb to the take-off height."),
+        QStringLiteral("no selected drone is on the ground and authorised (pre-flight checklist, Authorise)"),
+        [this, state](int d) { return canTakeOff(state(d)) && m_model.authorised(d); }, &SwarmPanel::takeOffRequested);
+    // The abort levels on the selection: Ctrl+Alt with the letters of the all-drones keys
+    // (Skybrush puts its selection commands on Mod+Alt chords too; docs/gui.md).
+    m_hold = addCommand(QStringLiteral("Hold selected"), QStringLiteral("holdSelectedAction"), QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_H),
+        QStringLiteral("The selected drones leave the formation and hover where they are."),
+        QStringLiteral("no selected drone is taking off or in formation"), [state](int d) { return canHold(state(d)); },
+        &SwarmPanel::holdRequested);
+    m_land = addCommand(QStringLiteral("Land selected"), QStringLiteral("landSelectedAction"), QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_L),
+        QStringLiteral("The selected drones that fly descend and switch off."), QStringLiteral("no selected drone is flying"),
+        [state](int d) { return canLand(state(d)); }, &SwarmPanel::landRequested);
+    m_stop = addCommand(QStringLiteral("Stop selected"), QStringLiteral("stopSelectedAction"), QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_S),
+        QStringLiteral("The selected drones' motors off now: they fall. Not locked: no restart needed."),
+        QStringLiteral("no selected drone is in the air"), [state](int d) { return canStop(state(d)); }, &SwarmPanel::stopRequested);
+    m_restart = addCommand(QStringLiteral("Restart selected"), QStringLiteral("restartSelectedAction"), {},
+        QStringLiteral("Reboot the selected drones over the radio (clears a locked supervisor); they connect again by themselves."),
+        QStringLiteral("no selected drone is down and connected (on the ground, stopped, crashed)"),
+        [state](int d) { return canRestart(state(d)); }, &SwarmPanel::restartRequested);
+    for (QAction *action : actions())
+        addAction(action);
 
     auto *buttons = new QHBoxLayout;
-    buttons->addWidget(m_takeOff);
-    buttons->addWidget(m_land);
-    // Kept apart from take off and land (operator UX §4.2: stop never next to the routine actions).
+    buttons->addWidget(makeButton(m_takeOff, QStringLiteral("takeOffSelectedButton")));
+    buttons->addWidget(makeButton(m_hold, QStringLiteral("holdSelectedButton")));
+    buttons->addWidget(makeButton(m_land, QStringLiteral("landSelectedButton")));
+    // Stop kept apart from the routine actions (operator UX §4.2), restart after it.
     buttons->addStretch(1);
-    buttons->addWidget(m_stop);
+    QPushButton *stop = makeButton(m_stop, QStringLiteral("stopSelectedButton"));
+    stop->setStyleSheet(QStringLiteral("QPushButton:enabled { color: #b71c1c; font-weight: bold; }"));
+    buttons->addWidget(stop);
+    buttons->addWidget(makeButton(m_restart, QStringLiteral("restartSelectedButton")));
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m_table);
     layout->addLayout(buttons);
 
-    connect(m_takeOff, &QPushButton::clicked, this, [this] { emit takeOffRequested(selectedDrones()); });
-    connect(m_land, &QPushButton::clicked, this, [this] { emit landRequested(selectedDrones()); });
-    connect(m_stop, &QPushButton::clicked, this, [this] { emit emergencyStopRequested(selectedDrones()); });
     connect(m_table, &QWidget::customContextMenuRequested, this, &SwarmPanel::showContextMenu);
     connect(m_table->selectionModel(), &QItemSelectionModel::selectionChanged, this, &SwarmPanel::updateButtons);
     connect(&m_model, &QAbstractItemModel::dataChanged, this, &SwarmPanel::updateButtons);
@@ -59,6 +76,40 @@ SwarmPanel::SwarmPanel(SwarmTableModel &model, QWidget *parent) : QWidget(parent
     connect(&m_model, &QAbstractItemModel::modelReset, this, &SwarmPanel::fitRows);
     updateButtons();
     fitRows();
+}
+
+QAction *SwarmPanel::addCommand(const QString &text, const QString &objectName, const QKeySequence &key, const QString &whatItDoes,
+    const QString &whyNot, std::function<bool(int)> applies, void (SwarmPanel::*signal)(const std::vector<int> &))
+{
+    auto *action = new QAction(text, this);
+    action->setObjectName(objectName);
+    if (!key.isEmpty()) {
+        action->setShortcut(key);
+        action->setShortcutContext(Qt::WindowShortcut);
+        action->setAutoRepeat(false);
+    }
+    connect(action, &QAction::triggered, this, [this, applies, signal] {
+        // Only the drones it applies to: a stop of a drone on the ground would be refused noisily.
+        if (const std::vector<int> drones = applicable(applies); !drones.empty())
+            emit(this->*signal)(drones);
+    });
+    m_commands.push_back({action, std::move(applies), whatItDoes, whyNot});
+    return action;
+}
+
+QPushButton *SwarmPanel::makeButton(QAction *action, const QString &objectName)
+{
+    auto *button = new QPushButton(action->text(), this);
+    button->setObjectName(objectName);
+    // The button mirrors its action: enabled together, the same tooltip.
+    const auto mirror = [button, action] {
+        button->setEnabled(action->isEnabled());
+        button->setToolTip(action->toolTip());
+    };
+    connect(action, &QAction::changed, button, mirror);
+    connect(button, &QPushButton::clicked, action, &QAction::trigger);
+    mirror();
+    return button;
 }
 
 std::vector<int> SwarmPanel::selectedDrones() const
@@ -70,26 +121,25 @@ std::vector<int> SwarmPanel::selectedDrones() const
     return drones;
 }
 
+std::vector<int> SwarmPanel::applicable(const std::function<bool(int)> &applies) const
+{
+    std::vector<int> drones = selectedDrones();
+    std::erase_if(drones, [&](int d) { return !applies(d); });
+    return drones;
+}
+
 void SwarmPanel::updateButtons()
 {
-    const std::vector<int> drones = selectedDrones();
-    const auto anyIs = [&](bool (*test)(engine::FlightState)) {
-        return std::any_of(drones.begin(), drones.end(), [&](int d) { return test(m_model.state(d)); });
-    };
-    const QString none = QStringLiteral("Select drones in the table first.");
-    m_takeOff->setEnabled(anyIs(canTakeOff));
-    m_takeOff->setToolTip(drones.empty() ? none
-            : m_takeOff->isEnabled() ? QStringLiteral("The selected drones that are ready climb to the take-off height.")
-                                     : QStringLiteral("Not now: no selected drone is ready or landed."));
-    m_land->setEnabled(anyIs(canLand));
-    m_land->setToolTip(drones.empty() ? none
-            : m_land->isEnabled() ? QStringLiteral("The selected drones that fly descend and switch off.")
-                                  : QStringLiteral("Not now: no selected drone is flying."));
-    m_stop->setEnabled(!drones.empty());
-    if (drones.empty())
-        m_stop->setToolTip(none);
-    else
-        m_stop->setToolTip(QStringLiteral("Stops the motors of the selected drones now (they fall)."));
+    const bool none = selectedDrones().empty();
+    for (const SelectionCommand &c : m_commands) {
+        const bool on = !applicable(c.applies).empty();
+        c.action->setEnabled(on);
+        const QString keys = c.action->shortcut().isEmpty() ? QString()
+                                                            : QStringLiteral(" (%1)").arg(c.action->shortcut().toString(QKeySequence::NativeText));
+        c.action->setToolTip(none ? QStringLiteral("Select drones in the table first.")
+                : on              ? c.whatItDoes + keys
+                                  : QStringLiteral("Not now: %1.").arg(c.whyNot));
+    }
 }
 
 void SwarmPanel::fitRows()
@@ -107,21 +157,28 @@ void SwarmPanel::showContextMenu(const QPoint &at)
         return;
     const int drone = index.row();
     const QString name = m_model.names().value(drone);
-    const engine::FlightState state = m_model.state(drone);
     QMenu menu(this);
-    QAction *takeOff = menu.addAction(QStringLiteral("Take off %1").arg(name));
-    takeOff->setEnabled(canTakeOff(state));
-    QAction *land = menu.addAction(QStringLiteral("Land %1").arg(name));
-    land->setEnabled(canLand(state));
+    std::vector<std::pair<QAction *, const SelectionCommand *>> entries;
+    for (const SelectionCommand &c : m_commands) {
+        QString text = c.action->text();
+        QAction *entry = menu.addAction(text.replace(QStringLiteral("selected"), name));
+        entry->setEnabled(c.applies(drone));
+        entries.emplace_back(entry, &c);
+    }
     menu.addSeparator();
-    QAction *stop = menu.addAction(QStringLiteral("Emergency stop %1").arg(name));
+    QAction *emergency = menu.addAction(QStringLiteral("Emergency stop %1 (locks it: restart needed)").arg(name));
     QAction *chosen = menu.exec(m_table->viewport()->mapToGlobal(at));
-    if (chosen == takeOff)
-        emit takeOffRequested({drone});
-    else if (chosen == land)
-        emit landRequested({drone});
-    else if (chosen == stop)
+    if (chosen == emergency) {
         emit emergencyStopRequested({drone});
+        return;
+    }
+    for (const auto &[entry, command] : entries) {
+        if (entry != chosen)
+            continue;
+        // The context menu acts on the clicked row, whatever else is selected.
+        m_table->selectRow(drone);
+        command->action->trigger();
+    }
 }
 
 } // namespace swarm::ui

@@ -68,6 +68,18 @@ void SwarmTableModel::setDroneEnabled(int drone, bool enabled)
     emit enabledChanged();
 }
 
+radio::SupervisorInfo SwarmTableModel::supervisor(std::size_t drone) const
+{
+    // Every flag unknown before the first readiness report: the table says "unknown".
+    return drone < m_snapshot.readiness.size() ? m_snapshot.readiness[drone].supervisor : radio::SupervisorInfo();
+}
+
+bool SwarmTableModel::authorised(int drone) const
+{
+    const auto d = static_cast<std::size_t>(drone);
+    return d < m_snapshot.readiness.size() && m_snapshot.readiness[d].authorised;
+}
+
 engine::FlightState SwarmTableModel::state(int drone) const
 {
     return m_snapshot.drones.at(static_cast<std::size_t>(drone)).state;
@@ -99,6 +111,7 @@ QVariant SwarmTableModel::display(int row, int column) const
     switch (column) {
     case Name: return m_drones[r].name;
     case State: return stateCellText(d.state);
+    case Supervisor: return supervisor(r).summaryText();
     case Battery: return knownVoltage(tm.batteryVoltage) ? QStringLiteral("%1 V").arg(tm.batteryVoltage, 0, 'f', 2) : QStringLiteral("–");
     case Link: return d.state == engine::FlightState::Idle ? QStringLiteral("–") : QStringLiteral("%1 %").arg(tm.linkQuality, 0, 'f', 0);
     case Tracked: return d.tracked ? QStringLiteral("yes") : QStringLiteral("NO");
@@ -119,6 +132,10 @@ QVariant SwarmTableModel::background(int row, int column) const
     const engine::DroneTelemetry &tm = m_snapshot.telemetry[r];
     switch (column) {
     case State: return QBrush(stateCellColour(d.state));
+    case Supervisor: {
+        const QColor c = supervisorColour(supervisor(r));
+        return c.isValid() ? QBrush(c) : QVariant();
+    }
     case Battery:
         if (!knownVoltage(tm.batteryVoltage))
             return {};
@@ -142,6 +159,9 @@ QVariant SwarmTableModel::toolTip(int row, int column) const
         return engine::isAirborne(m_snapshot.drones[r].state)
             ? QStringLiteral("%1 is flying; it can be left out only on the ground.").arg(m_drones[r].name)
             : QStringLiteral("Ticked: %1 takes off with the swarm. Unticked: it stays on the ground.").arg(m_drones[r].name);
+    case Supervisor:
+        return QStringLiteral("The firmware supervisor (supervisor.info): \"locked\" after an emergency stop until the drone is "
+                              "restarted (Restart); \"unknown\" when its firmware does not report it.");
     case Battery: return QStringLiteral("Battery voltage (pm.vbat). Below %1 V: warning; the engine lands a drone below 3.2 V.").arg(kBatteryWarning);
     case Link: return QStringLiteral("Share of recent radio packets the drone acknowledged.");
     case Tracked: return QStringLiteral("A motion-capture pose arrived within the mocap timeout.");
@@ -211,6 +231,7 @@ QVariant SwarmTableModel::headerData(int section, Qt::Orientation orientation, i
         case Fly: return QStringLiteral("Fly");
         case Name: return QStringLiteral("Drone");
         case State: return QStringLiteral("State");
+        case Supervisor: return QStringLiteral("Supervisor");
         case Battery: return QStringLiteral("Battery");
         case Link: return QStringLiteral("Link");
         case Tracked: return QStringLiteral("Tracked");

@@ -10,7 +10,8 @@
 
 namespace swarm::ui {
 
-/// One row per drone of the session: whether it flies this time, its flight state, battery,
+/// One row per drone of the session: whether it flies this time, its flight state, its firmware
+/// supervisor's state (supervisor.info, "unknown" until reported), battery,
 /// link, tracking and formation error from the latest snapshot, and where it is configured
 /// (radio URI, rigid body). The "Fly" checkbox can change only while the drone is on the ground.
 class SwarmTableModel : public QAbstractTableModel
@@ -18,7 +19,7 @@ class SwarmTableModel : public QAbstractTableModel
     Q_OBJECT
 
 public:
-    enum Column { Fly, Name, State, Battery, Link, Tracked, FormationError, RigidBody, Uri, ColumnCount };
+    enum Column { Fly, Name, State, Supervisor, Battery, Link, Tracked, FormationError, RigidBody, Uri, ColumnCount };
 
     /// A drone's formation error above this is shown as a warning: the metrics' "in formation"
     /// threshold (docs/metrics.md).
@@ -38,6 +39,9 @@ public:
     std::vector<int> enabledDrones() const;
     void setDroneEnabled(int drone, bool enabled);
     engine::FlightState state(int drone) const;
+    radio::SupervisorInfo supervisor(std::size_t drone) const;
+    /// The operator authorised its next take-off (AuthoriseCommand) and it passed its check.
+    bool authorised(int drone) const;
 
     int rowCount(const QModelIndex &parent = {}) const override;
     int columnCount(const QModelIndex &parent = {}) const override;
