@@ -10,8 +10,8 @@
 
 namespace swarm::gui {
 
-Screenshot::Screenshot(QWidget &window, QString path, double afterSeconds, QObject *parent)
-    : QObject(parent), m_window(window), m_path(std::move(path))
+Screenshot::Screenshot(QWidget &window, QWidget &widget, QString path, double afterSeconds, QObject *parent)
+    : QObject(parent), m_window(window), m_widget(widget), m_path(std::move(path))
 {
     QTimer::singleShot(static_cast<int>(afterSeconds * 1000.0), this, &Screenshot::take);
 }
@@ -19,7 +19,7 @@ Screenshot::Screenshot(QWidget &window, QString path, double afterSeconds, QObje
 void Screenshot::take()
 {
     QDir().mkpath(QFileInfo(m_path).absolutePath());
-    const QPixmap image = m_window.grab();
+    const QPixmap image = m_widget.grab();
     const bool saved = image.save(m_path, "PNG");
     QTextStream(saved ? stdout : stderr) << (saved ? "screenshot: " : "screenshot: cannot write ") << m_path << " ("
                                          << image.width() << "x" << image.height() << ")\n";

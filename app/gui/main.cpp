@@ -56,7 +56,11 @@ int main(int argc, char *argv[])
     const QCommandLineOption scriptOption = hidden({QStringLiteral("script"), QStringLiteral("Play the mission's script instead of waiting for the operator.")});
     const QCommandLineOption sizeOption = hidden({QStringLiteral("size"), QStringLiteral("Window size WIDTHxHEIGHT."), QStringLiteral("SIZE")});
     const QCommandLineOption tabOption = hidden({QStringLiteral("tab"), QStringLiteral("Workspace tab to show, by its title."), QStringLiteral("TITLE")});
-    parser.addOptions({missionOption, dbOption, screenshotOption, afterOption, scriptOption, sizeOption, tabOption});
+    // For the checklist's screenshot: connect at the start (the swarm waits on the ground with its
+    // pre-flight checklist), and grab one widget of the window by its objectName.
+    const QCommandLineOption connectOption = hidden({QStringLiteral("connect"), QStringLiteral("Connect the swarm at the start.")});
+    const QCommandLineOption grabOption = hidden({QStringLiteral("grab"), QStringLiteral("Screenshot only the window's widget of this objectName."), QStringLiteral("NAME")});
+    parser.addOptions({missionOption, dbOption, screenshotOption, afterOption, scriptOption, sizeOption, tabOption, connectOption, grabOption});
     parser.process(app);
     if (!parser.positionalArguments().isEmpty())
         return fail(QStringLiteral("unexpected argument \"%1\"; try --help").arg(parser.positionalArguments().constFirst()));
@@ -107,6 +111,14 @@ int main(int argc, char *argv[])
         workspace->setCurrentIndex(index);
     }
     window.show();
+    if (parser.isSet(connectOption))
+        controller.connectSwarm();
+    QWidget *grabbed = &window;
+    if (parser.isSet(grabOption)) {
+        grabbed = window.findChild<QWidget *>(parser.value(grabOption));
+        if (!grabbed)
+            return fail(QStringLiteral("--grab: the window has no widget \"%1\"").arg(parser.value(grabOption)));
+    }
 
     std::unique_ptr<swarm::gui::Screenshot> shot;
     if (screenshot) {
@@ -114,7 +126,7 @@ int main(int argc, char *argv[])
         const double after = parser.value(afterOption).toDouble(&ok);
         if (!ok || after < 0.0)
             return fail(QStringLiteral("--after: expected seconds, got \"%1\"").arg(parser.value(afterOption)));
-        shot = std::make_unique<swarm::gui::Screenshot>(window, parser.value(screenshotOption), after);
+        shot = std::make_unique<swarm::gui::Screenshot>(window, *grabbed, parser.value(screenshotOption), after);
     }
     const int code = QApplication::exec();
     controller.stop(); // bounded: the engine thread joins, the run is finished in the store
