@@ -9,6 +9,7 @@
 #include <QTemporaryDir>
 
 #include <chrono>
+#include <cmath>
 #include <memory>
 
 namespace swarm::bench {
@@ -74,8 +75,20 @@ Result<QJsonObject> connectOnce(int drones, const ConnectBenchmarkOptions &optio
     const double start = runner.time();
     swarm.commands().push(engine::ConnectCommand{});
     const auto wallStart = std::chrono::steady_clock::now();
-    double readyAt = -1.0;
+    // The link's part (log TOC, block set up: what the cache speeds up) ends when every drone's
+    // telemetry streams (its first sample, or Ready: the block started); Ready itself waits on top
+    // for the pre-flight's steady window of mocap poses.
+    const auto allStreaming = [&swarm] {
+        for (std::size_t i = 0; i < swarm.droneCount(); ++i) {
+            if (!std::isfinite(swarm.telemetry(i).batteryVoltage) && swarm.state(i) != engine::FlightState::Ready)
+                return false;
+        }
+        return true;
+    };
+    double readyAt = -1.0, streamingAt = -1.0;
     runner.runVirtual(start + kConnectLimitSeconds, [&](double t) {
+        if (streamingAt < 0.0 && allStreaming())
+            streamingAt = t;
         if (!allReady())
             return false;
         readyAt = t;
@@ -89,6 +102,7 @@ Result<QJsonObject> connectOnce(int drones, const ConnectBenchmarkOptions &optio
     run[QStringLiteral("drones")] = drones;
     run[QStringLiteral("cache")] = cache;
     run[QStringLiteral("run_seconds")] = readyAt - start;
+    run[QStringLiteral("streaming_seconds")] = streamingAt - start;
     run[QStringLiteral("wall_seconds")] = wall;
     run[QStringLiteral("toc_info_requests")] = static_cast<double>(counter.info);
     run[QStringLiteral("toc_item_requests")] = static_cast<double>(counter.items);

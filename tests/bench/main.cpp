@@ -223,12 +223,13 @@ int runConnect(const QStringList &arguments)
         return 0;
     }
     QTextStream out(stdout);
-    out << "drones  cache  run_s   wall_s   toc_items  (" << o.perDongle << " drones per Crazyradio)\n";
+    out << "drones  cache  streaming_s  run_s   wall_s   toc_items  (" << o.perDongle << " drones per Crazyradio)\n";
     for (const QJsonValue &v : result->value(QStringLiteral("runs")).toArray()) {
         const QJsonObject r = v.toObject();
-        out << QStringLiteral("%1  %2  %3  %4  %5\n")
+        out << QStringLiteral("%1  %2  %3  %4  %5  %6\n")
                    .arg(r.value(QStringLiteral("drones")).toInt(), 6)
                    .arg(r.value(QStringLiteral("cache")).toString(), 5)
+                   .arg(r.value(QStringLiteral("streaming_seconds")).toDouble(), 11, 'f', 2)
                    .arg(r.value(QStringLiteral("run_seconds")).toDouble(), 6, 'f', 2)
                    .arg(r.value(QStringLiteral("wall_seconds")).toDouble(), 7, 'f', 4)
                    .arg(r.value(QStringLiteral("toc_item_requests")).toInt(), 9);
