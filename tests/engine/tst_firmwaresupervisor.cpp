@@ -102,6 +102,19 @@ void motorsOffWithin20ms(Rig &rig, const WireWatch &wire)
     QVERIFY2(allMotorsOff(rig.world), "a motor still runs 20 ms after the stop packet");
 }
 
+/// Two Crazyflie 2.1 Brushless (their firmware needs an explicit arm); empty if the preset is missing.
+std::vector<sim::DroneSetup> brushlessPair()
+{
+    const auto brushless = vehicle::VehicleParameters::fromJsonFile(
+        qEnvironmentVariable("SWARM_RESOURCE_DIR") + QStringLiteral("/vehicles/crazyflie-2.1-brushless.json"));
+    if (!brushless)
+        return {};
+    std::vector<sim::DroneSetup> setups = sim::droneGrid({2, 2, 0.5, 2});
+    for (sim::DroneSetup &s : setups)
+        s.vehicle = brushless.value();
+    return setups;
+}
+
 } // namespace
 
 class TestFirmwareSupervisor : public QObject
@@ -112,6 +125,7 @@ private slots:
     void emergencyStopLocksUntilRestart();
     void stopDoesNotLock();
     void brushlessSpinsOnlyWhenArmed();
+    void tippedOverCannotArm();
     void lockedInFlightLeavesTheFormation();
     void overloadedDongleStaysOnTheGround();
 };
@@ -178,12 +192,8 @@ void TestFirmwareSupervisor::stopDoesNotLock()
 
 void TestFirmwareSupervisor::brushlessSpinsOnlyWhenArmed()
 {
-    const auto brushless = vehicle::VehicleParameters::fromJsonFile(
-        qEnvironmentVariable("SWARM_RESOURCE_DIR") + QStringLiteral("/vehicles/crazyflie-2.1-brushless.json"));
-    QVERIFY2(brushless, qPrintable(brushless ? QString() : brushless.error().toString()));
-    std::vector<sim::DroneSetup> setups = sim::droneGrid({2, 2, 0.5, 2});
-    for (sim::DroneSetup &s : setups)
-        s.vehicle = brushless.value();
+    const std::vector<sim::DroneSetup> setups = brushlessPair();
+    QVERIFY(!setups.empty());
     Rig rig(setups);
     WireWatch wire(rig.world, setups.size());
     rig.engine->addObserver(&wire);
@@ -208,6 +218,45 @@ void TestFirmwareSupervisor::brushlessSpinsOnlyWhenArmed()
     QCOMPARE(wire.motorMaxBeforeArming, 0);
     QVERIFY(rig.world.drone(0).firmware().supervisor().armed());
     QVERIFY(lowest(rig.world) > 0.9);
+}
+
+void TestFirmwareSupervisor::tippedOverCannotArm()
+{
+    const std::vector<sim::DroneSetup> setups = brushlessPair();
+    QVERIFY(!setups.empty());
+    Rig rig(setups);
+    WireWatch wire(rig.world, setups.size());
+    rig.engine->addObserver(&wire);
+    sim::Fault tip;
+    tip.kind = sim::Fault::Kind::TipOver;
+    tip.target = 1;
+    tip.start = 0.0;
+    tip.end = 1000.0;
+    QVERIFY(rig.world.schedule(tip));
+    rig.engine->commands().push(engine::ConnectCommand{});
+    QVERIFY(rig.reach(FlightState::Ready, 5.0));
+    rig.runUntil([] { return false; }, 1.5); // the firmware's tumble check takes 1 s on its side
+
+    // The arm is refused with the supervisor's reason; the upright drone arms.
+    rig.engine->commands().push(engine::ArmCommand{{0, 1}, true});
+    rig.runUntil([] { return false; }, 0.5);
+    const engine::EngineEvent *refused = rig.log.last(QStringLiteral("command.refused"));
+    QVERIFY(refused);
+    QCOMPARE(refused->drone, 1);
+    QVERIFY2(refused->message.contains(QStringLiteral("cannot arm now: tumbled")), qPrintable(refused->message));
+    QVERIFY(!rig.world.drone(1).firmware().supervisor().armed());
+    QVERIFY(rig.world.drone(0).firmware().supervisor().armed());
+    QVERIFY(rig.log.last(QStringLiteral("supervisor.armed")));
+
+    // A take-off lifts the upright one only.
+    rig.engine->commands().push(engine::TakeOffCommand{{}, 1.0});
+    rig.runUntil([] { return false; }, 4.0);
+    QVERIFY(rig.world.drone(0).state().body.position.z() > 0.9);
+    QVERIFY(rig.world.drone(1).state().body.position.z() < 0.02);
+    for (std::uint16_t m : rig.world.drone(1).firmware().motorCommands())
+        QCOMPARE(m, std::uint16_t{0});
+    QVERIFY2(rig.log.last(QStringLiteral("command.refused"))->message.contains(QStringLiteral("supervisor: tumbled")),
+        qPrintable(rig.log.last(QStringLiteral("command.refused"))->message));
 }
 
 void TestFirmwareSupervisor::lockedInFlightLeavesTheFormation()
