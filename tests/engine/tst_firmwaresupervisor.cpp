@@ -126,6 +126,7 @@ private slots:
     void stopDoesNotLock();
     void brushlessSpinsOnlyWhenArmed();
     void tippedOverCannotArm();
+    void failedMotorAtTakeOffIsStopped();
     void lockedInFlightLeavesTheFormation();
     void overloadedDongleStaysOnTheGround();
 };
@@ -257,6 +258,42 @@ void TestFirmwareSupervisor::tippedOverCannotArm()
         QCOMPARE(m, std::uint16_t{0});
     QVERIFY2(rig.log.last(QStringLiteral("command.refused"))->message.contains(QStringLiteral("supervisor: tumbled")),
         qPrintable(rig.log.last(QStringLiteral("command.refused"))->message));
+}
+
+void TestFirmwareSupervisor::failedMotorAtTakeOffIsStopped()
+{
+    Rig rig;
+    sim::Fault motor;
+    motor.kind = sim::Fault::Kind::MotorFailure;
+    motor.target = 2;
+    motor.motor = 0;
+    motor.value = 0.0;
+    QVERIFY(rig.world.schedule(motor));
+    rig.engine->commands().push(engine::ConnectCommand{});
+    QVERIFY(rig.reach(FlightState::Ready, 5.0));
+    const double commanded = rig.runner->time();
+    rig.engine->commands().push(engine::TakeOffCommand{{}, 1.0});
+
+    // Its motors are stopped by the take-off watchdog (or, if it flips first, by the failure
+    // detector) within 2.5 s of the command; the event says which.
+    double stoppedAt = -1.0;
+    rig.runUntil([&] {
+        bool off = true;
+        for (std::uint16_t m : rig.world.drone(2).firmware().motorCommands())
+            off = off && m == 0;
+        if (off && rig.engine->state(2) != FlightState::TakingOff && stoppedAt < 0.0)
+            stoppedAt = rig.runner->time();
+        return stoppedAt >= 0.0;
+    }, 3.0);
+    QVERIFY2(stoppedAt >= 0.0 && stoppedAt - commanded <= 2.5, qPrintable(QString::number(stoppedAt - commanded)));
+    const engine::EngineEvent *watchdog = rig.log.last(QStringLiteral("safety.take_off_failed"));
+    const engine::EngineEvent *failure = rig.log.last(QStringLiteral("safety.drone_failure"));
+    QVERIFY(watchdog || failure);
+    QCOMPARE((watchdog ? watchdog : failure)->drone, 2);
+    rig.runUntil([] { return false; }, 2.0);
+    QVERIFY(rig.world.drone(2).state().body.position.z() < 0.05);
+    for (std::size_t i : {0u, 1u, 3u})
+        QVERIFY2(rig.world.drone(i).state().body.position.z() > 0.9, qPrintable(QString::number(i)));
 }
 
 void TestFirmwareSupervisor::lockedInFlightLeavesTheFormation()
