@@ -30,6 +30,14 @@ Status EngineSettings::validate() const
         return fieldError("arrivalTolerance", QStringLiteral("expected 0.005-0.5 m, got %1").arg(arrivalTolerance));
     if (!inRange(connectTimeout, 0.1, 60.0))
         return fieldError("connectTimeout", QStringLiteral("expected 0.1-60 s, got %1").arg(connectTimeout));
+    if (!inRange(readinessPeriod, 0.01, 5.0))
+        return fieldError("readinessPeriod", QStringLiteral("expected 0.01-5 s, got %1").arg(readinessPeriod));
+    if (!inRange(armTimeout, 0.05, 10.0))
+        return fieldError("armTimeout", QStringLiteral("expected 0.05-10 s, got %1").arg(armTimeout));
+    if (!inRange(restartTime, 0.2, 30.0))
+        return fieldError("restartTime", QStringLiteral("expected 0.2-30 s, got %1").arg(restartTime));
+    if (!inRange(landingMargin, 0.0, 60.0))
+        return fieldError("landingMargin", QStringLiteral("expected 0-60 s, got %1").arg(landingMargin));
     if (!inRange(safety.mocapTimeout, 0.0, 5.0))
         return fieldError("safety.mocapTimeout", QStringLiteral("expected 0-5 s, got %1").arg(safety.mocapTimeout));
     if (!inRange(safety.radioTimeout, 0.0, 5.0))

@@ -52,7 +52,8 @@ public:
 /// engine ticking the world at 100 Hz through its radio and mocap.
 struct Rig
 {
-    explicit Rig(std::vector<sim::DroneSetup> drones = sim::droneGrid({4, 4, 0.5, 4}))
+    explicit Rig(std::vector<sim::DroneSetup> drones = sim::droneGrid({4, 4, 0.5, 4}),
+        const std::function<void(engine::EngineSettings &)> &adjust = {})
         : setups(std::move(drones)), world(setups, sim::SimulationSettings{})
     {
         engine::EngineSettings s;
@@ -63,6 +64,8 @@ struct Rig
         s.formation.shape = formation::Shape::builtIn(four ? formation::ShapeKind::Diamond : formation::ShapeKind::Grid, 0.5);
         s.formation.shape.centre = Eigen::Vector2d(0.75, 0.0);
         s.controller.problem.speedReference = true;
+        if (adjust)
+            adjust(s);
         engine = engine::SwarmEngine::create(s, world.radio(), world.mocap()).value();
         engine->addObserver(&log);
         runner = std::make_unique<engine::EngineRunner>(*engine, [this](double t) { world.advanceTo(t); });

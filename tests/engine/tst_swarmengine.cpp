@@ -25,6 +25,7 @@ private slots:
     void changeFormationInFlight();
     void changeControllerOnTheGroundAndInFlight();
     void invalidSettingsAreRefused();
+    void overdueLandingIsReported();
 };
 
 void TestSwarmEngine::connectsTakesOffFliesAndLands()
@@ -262,6 +263,25 @@ void TestSwarmEngine::invalidSettingsAreRefused()
     auto mismatch = engine::SwarmEngine::create(s, world.radio(), world.mocap());
     QVERIFY(!mismatch);
     QVERIFY(mismatch.error().what.contains(QStringLiteral("serves 2 drones")));
+}
+
+// The landing watchdog on a real landing from 1 m (2.5 s at 0.4 m/s, then touchdown): with the
+// default 5 s margin it stays quiet; with none the same landing is overdue and reported once.
+void TestSwarmEngine::overdueLandingIsReported()
+{
+    for (const double margin : {5.0, 0.0}) {
+        Rig rig(sim::droneGrid({4, 4, 0.5, 4}), [margin](engine::EngineSettings &s) { s.landingMargin = margin; });
+        rig.engine->commands().push(engine::ConnectCommand{});
+        QVERIFY(rig.reach(FlightState::Ready, 2.0));
+        rig.engine->commands().push(engine::TakeOffCommand{{}, 1.0});
+        QVERIFY(rig.reach(FlightState::Hovering, 6.0));
+        rig.engine->commands().push(engine::LandCommand{});
+        QVERIFY(rig.reach(FlightState::Landed, 12.0));
+        QCOMPARE(rig.log.count(QStringLiteral("safety.landing_overdue")), margin > 0.0 ? 0 : 4);
+        if (margin == 0.0)
+            QVERIFY2(rig.log.last(QStringLiteral("safety.landing_overdue"))->message.contains(QStringLiteral("expected on the floor within 2.")),
+                qPrintable(rig.log.last(QStringLiteral("safety.landing_overdue"))->message));
+    }
 }
 
 QTEST_GUILESS_MAIN(TestSwarmEngine)
