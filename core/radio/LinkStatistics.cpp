@@ -4,8 +4,20 @@
 
 namespace swarm::radio {
 
+void LinkStatistics::recordInWindow(bool acked)
+{
+    if (m_windowCount == kWindow)
+        m_windowAcked -= m_ackedWindow[m_windowNext] ? 1 : 0;
+    else
+        ++m_windowCount;
+    m_ackedWindow[m_windowNext] = acked;
+    m_windowAcked += acked ? 1 : 0;
+    m_windowNext = (m_windowNext + 1) % kWindow;
+}
+
 void LinkStatistics::recordReply(bool acked, int retries, double roundTrip)
 {
+    recordInWindow(acked);
     if (!acked) {
         ++m_lost;
         ++m_consecutiveLost;
@@ -34,8 +46,7 @@ double LinkStatistics::linkQuality() const
 
 double LinkStatistics::ackRate() const
 {
-    const std::uint64_t finished = m_acked + m_lost;
-    return finished == 0 ? 1.0 : static_cast<double>(m_acked) / static_cast<double>(finished);
+    return m_windowCount == 0 ? 1.0 : static_cast<double>(m_windowAcked) / static_cast<double>(m_windowCount);
 }
 
 } // namespace swarm::radio

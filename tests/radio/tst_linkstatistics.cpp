@@ -126,8 +126,12 @@ private slots:
         QTest::newRow("losses after an ack count from zero")
             << sequence({lost(5), acked(1, 0), lost(2)}) << 1 << 7 << 2 << 0.125;
         QTest::newRow("3 of 4 acked") << sequence({acked(1, 0), lost(1), acked(2, 4)}) << 3 << 1 << 0 << 0.75;
+        // The rate is over the last 100 exchanges; the counters over the link's life.
         QTest::newRow("100 losses in a row")
-            << sequence({acked(10, 0), lost(100)}) << 10 << 100 << 100 << 10.0 / 110.0;
+            << sequence({acked(10, 0), lost(100)}) << 10 << 100 << 100 << 0.0;
+        QTest::newRow("a link that just died after a long good one")
+            << sequence({acked(1000, 0), lost(20)}) << 1000 << 20 << 20 << 0.8;
+        QTest::newRow("it came back") << sequence({acked(1000, 0), lost(20), acked(100, 0)}) << 1100 << 20 << 0 << 1.0;
     }
 
     void counters()
