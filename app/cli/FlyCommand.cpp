@@ -98,6 +98,29 @@ QStringList headline(const FlyRequest &r, const session::SessionResult &result)
                 .arg(result.storeStats.written).arg(result.storeStats.dropped)};
 }
 
+/// What the hardware itself says when the swarm stayed on the ground: the engine's refusals
+/// name each drone's failed check ("radio: 87 % of packets acked"), not that the dongle behind
+/// them is gone or that Motive went quiet; this names the dongle with its last USB error and
+/// the server with the age of its last frame. Empty when nothing is wrong with them.
+QString hardwareTrouble(session::HardwareSession &hardware, const FlyRequest &r)
+{
+    QStringList trouble;
+    radio::CrazyradioLink &radio = hardware.radio();
+    for (std::size_t d = 0; d < radio.dongleCount(); ++d) {
+        const int dongle = static_cast<int>(d);
+        if (const std::uint64_t errors = radio.usbErrors(dongle); errors > 0)
+            trouble << QStringLiteral("dongle %1: %2 USB transfers failed, the last: %3").arg(dongle).arg(errors).arg(radio.lastUsbError(dongle));
+    }
+    const mocap::NatNetStatistics motive = hardware.mocap().statistics();
+    const double now = std::chrono::duration<double>(std::chrono::steady_clock::now() - hardware.epoch()).count();
+    const QString server = QStringLiteral("Motive at %1:%2").arg(r.motive->serverAddress).arg(r.motive->commandPort);
+    if (motive.framesReceived == 0)
+        trouble << QStringLiteral("%1: no frame received").arg(server);
+    else if (now - motive.lastArrival > hardware.engine().settings().safety.mocapTimeout)
+        trouble << QStringLiteral("%1: no frame for %2 s (after %3 frames)").arg(server).arg(now - motive.lastArrival, 0, 'f', 2).arg(motive.framesReceived);
+    return trouble.join(QStringLiteral("; "));
+}
+
 } // namespace
 
 int runFly(const QStringList &arguments)
@@ -156,6 +179,9 @@ int runFly(const QStringList &arguments, const FlyEnvironment &environment)
         console.emplace(*session, *gate, publisher, r.mission, talk, environment.input, r.yes);
         session->start(true);
         console->run();
+        // The link and the client still run until finish(): what they saw is still there.
+        if (auto *hardware = dynamic_cast<session::HardwareSession *>(session.get()); hardware && !console->refusal().isEmpty())
+            console->addTrouble(hardwareTrouble(*hardware, r));
         result = session->finish();
     }
     session.reset(); // closes the store: every record is in the file before it is read back

@@ -36,7 +36,9 @@ void OperatorConsole::run()
     if (m_refusal.isEmpty() && !m_session.engine().anyFlew()) {
         // Everything passed the checklist, yet the engine's own checks at the authorisation (a
         // dongle unplugged, Motive gone since) kept every drone down: its reasons name them.
-        m_refusal = engineRefusals();
+        const QString refusals = engineRefusals();
+        if (!refusals.isEmpty())
+            m_refusal = QStringLiteral("nothing takes off: the checks at the authorisation failed since the checklist: %1").arg(refusals);
     }
 }
 
@@ -144,6 +146,12 @@ void OperatorConsole::watchFlight()
             sinceLand = std::chrono::steady_clock::now();
         }
     }
+}
+
+void OperatorConsole::addTrouble(const QString &trouble)
+{
+    if (!trouble.isEmpty())
+        m_refusal += QStringLiteral("; ") + trouble;
 }
 
 QString OperatorConsole::engineRefusals()

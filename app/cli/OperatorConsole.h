@@ -32,6 +32,8 @@ public:
     /// Why nothing took off, when the checklist, the operator, Ctrl-C or the engine's own checks
     /// at the authorisation kept the swarm on the ground; empty otherwise.
     const QString &refusal() const { return m_refusal; }
+    /// Appends what the hardware says (a dongle's USB errors, Motive's silence) to the refusal.
+    void addTrouble(const QString &trouble);
 
 private:
     void waitForChecklist();

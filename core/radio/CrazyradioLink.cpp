@@ -68,6 +68,8 @@ struct CrazyradioLink::DongleThread
     bool finished = false; // under finishedMutex
 
     std::atomic<std::uint64_t> usbErrors{0};
+    mutable std::mutex errorMutex;
+    QString lastError; // under errorMutex
     std::atomic<std::uint64_t> broadcastsSent{0};
     std::shared_ptr<Replies> replies;
     Clock clock;
@@ -128,6 +130,10 @@ void CrazyradioLink::DongleThread::run()
 void CrazyradioLink::DongleThread::countError(const Error &error)
 {
     const std::uint64_t n = ++usbErrors;
+    {
+        const std::lock_guard lock(errorMutex);
+        lastError = error.toString();
+    }
     if (n == 1 || n % kLogEveryNthError == 0)
         qCWarning(lcRadio).noquote() << error.toString() << QStringLiteral("(USB error %1 on this dongle)").arg(n);
 }
@@ -378,6 +384,13 @@ const LinkStatistics &CrazyradioLink::statistics(int drone) const
 std::uint64_t CrazyradioLink::usbErrors(int dongle) const
 {
     return m_dongles.at(static_cast<std::size_t>(dongle))->usbErrors.load();
+}
+
+QString CrazyradioLink::lastUsbError(int dongle) const
+{
+    const DongleThread &d = *m_dongles.at(static_cast<std::size_t>(dongle));
+    const std::lock_guard lock(d.errorMutex);
+    return d.lastError;
 }
 
 std::uint64_t CrazyradioLink::broadcastsSent(int dongle) const

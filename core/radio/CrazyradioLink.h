@@ -81,6 +81,9 @@ public:
     std::size_t dongleCount() const { return m_dongles.size(); }
     /// Failed USB transfers on a dongle (each also counts as a lost exchange for its drone).
     std::uint64_t usbErrors(int dongle) const;
+    /// The newest of them, naming the dongle and the transfer (libusb's error name); empty
+    /// before the first.
+    QString lastUsbError(int dongle) const;
     std::uint64_t broadcastsSent(int dongle) const;
     /// Replies lost because poll() was not called often enough.
     std::uint64_t repliesDropped() const;

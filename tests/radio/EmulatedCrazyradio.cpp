@@ -107,6 +107,7 @@ int EmulatedCrazyradio::power() const { std::lock_guard lock(m_mutex); return m_
 int EmulatedCrazyradio::arc() const { std::lock_guard lock(m_mutex); return m_arc; }
 int EmulatedCrazyradio::ard() const { std::lock_guard lock(m_mutex); return m_ard; }
 bool EmulatedCrazyradio::ackEnabled() const { std::lock_guard lock(m_mutex); return m_ack; }
+int EmulatedCrazyradio::failedTransfers() const { std::lock_guard lock(m_mutex); return m_failed; }
 int EmulatedCrazyradio::bulkInCount() const { std::lock_guard lock(m_mutex); return m_bulkIns; }
 
 std::vector<EmulatedCrazyradio::ControlRecord> EmulatedCrazyradio::controls() const
@@ -152,6 +153,7 @@ bool EmulatedCrazyradio::failing(const QString &transfer, Error &error)
         return false;
     }
     --m_failCount;
+    ++m_failed;
     error = usbError(transfer, m_failName);
     return true;
 }

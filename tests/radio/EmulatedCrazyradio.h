@@ -70,6 +70,8 @@ public:
     void setInDelay(std::chrono::milliseconds delay);
     /// After `after` more transfers of any kind, the next `count` fail with this libusb error name.
     void failTransfers(int count, const char *libusbErrorName, int after = 0);
+    /// Transfers failed so far by failTransfers().
+    int failedTransfers() const;
 
     // What the firmware state is and what it saw; all under the lock, so safe while a radio
     // thread runs.
@@ -122,6 +124,7 @@ private:
     int m_failAfter = 0;
     const char *m_failName = "LIBUSB_ERROR_IO";
     int m_bulkIns = 0;
+    int m_failed = 0;
 };
 
 } // namespace swarm::radio::test
