@@ -1,18 +1,23 @@
 // swarmstation-cli fly --simulate run as an operator would: the real binary through QProcess, the
-// answer on its stdin. Judged on what the run store recorded of the drones (their tracked heights
-// and the thrust of every setpoint sent), not on the command's own words.
+// answer on its stdin, Ctrl-C as SIGINT. Judged on what the run store recorded of the drones
+// (their tracked heights and the thrust of every setpoint sent), not on the command's own words.
 
 #include "log/RunReader.h"
 
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <QElapsedTimer>
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <map>
+#include <optional>
+
+#include <csignal>
 
 using namespace swarm;
 
@@ -78,6 +83,34 @@ std::map<int, Flown> flownByDrone(const QString &db, qint64 &runId, log::RunStat
     return flown;
 }
 
+/// Every drone of the newest run in `db` has a stored sample above `height`, as far as written.
+bool everyDroneAbove(const QString &db, double height)
+{
+    qint64 runId = 0;
+    log::RunStatus status = log::RunStatus::Running;
+    const std::map<int, Flown> flown = flownByDrone(db, runId, status);
+    return flown.size() == 4 && std::all_of(flown.begin(), flown.end(), [height](const auto &f) { return f.second.maxHeight > height; });
+}
+
+/// The first stored event of this kind in the newest run, if any.
+std::optional<log::EventRecord> firstEvent(const QString &db, const QString &kind)
+{
+    auto reader = log::RunReader::open(db);
+    if (!reader)
+        return std::nullopt;
+    auto runs = reader.value().listRuns();
+    if (!runs || runs.value().empty())
+        return std::nullopt;
+    auto events = reader.value().events(runs.value().back().id);
+    if (!events)
+        return std::nullopt;
+    for (const log::EventRecord &e : events.value()) {
+        if (e.kind == kind)
+            return e;
+    }
+    return std::nullopt;
+}
+
 } // namespace
 
 class TestCliFly : public QObject
@@ -88,6 +121,8 @@ private slots:
     void yesFliesTheDefaultMission();
     void noOnStdinKeepsEveryDroneDown();
     void failedCheckIsNamedAndNothingTakesOff();
+    void ctrlCLandsAndASecondStops_data();
+    void ctrlCLandsAndASecondStops();
     void rejectsBadInput_data();
     void rejectsBadInput();
 
@@ -175,6 +210,101 @@ void TestCliFly::failedCheckIsNamedAndNothingTakesOff()
     for (const auto &[drone, f] : flown) {
         QCOMPARE(f.maxThrust, 0);
         QVERIFY(f.maxHeight < 0.05);
+    }
+}
+
+void TestCliFly::ctrlCLandsAndASecondStops_data()
+{
+    QTest::addColumn<bool>("twice");
+    QTest::newRow("once: land") << false;
+    QTest::newRow("twice: stop during the landing") << true;
+}
+
+void TestCliFly::ctrlCLandsAndASecondStops()
+{
+    // The operator presses Ctrl-C as soon as the swarm is airborne (every drone above 0.3 m in
+    // the store, early in the 1 m take-off): the mission is not flown, the drones land; a
+    // second Ctrl-C while they descend cuts the motors.
+    QFETCH(bool, twice);
+    const QString db = path(twice ? QStringLiteral("ctrl-c-twice.sqlite") : QStringLiteral("ctrl-c.sqlite"));
+    QProcess process;
+    process.start(QStringLiteral(SWARM_CLI), {QStringLiteral("fly"), QStringLiteral("--simulate"), QStringLiteral("--yes"),
+                                              QStringLiteral("--mission"), defaultMission(), QStringLiteral("--db"), db});
+    QVERIFY(process.waitForStarted());
+    process.closeWriteChannel();
+    QByteArray out;
+    const auto readUntil = [&process, &out](const QByteArray &text, int timeoutMs) {
+        QElapsedTimer timer;
+        timer.start();
+        while (!out.contains(text) && timer.elapsed() < timeoutMs) {
+            process.waitForReadyRead(50);
+            out += process.readAllStandardOutput();
+        }
+        return out.contains(text);
+    };
+    QVERIFY2(readUntil("taking off.", 30000), out.constData());
+    QElapsedTimer climbing;
+    climbing.start();
+    while (!everyDroneAbove(db, 0.3) && climbing.elapsed() < 10000)
+        QTest::qWait(50);
+    QVERIFY2(everyDroneAbove(db, 0.3), "the swarm never climbed above 0.3 m");
+    ::kill(static_cast<pid_t>(process.processId()), SIGINT);
+    QVERIFY2(readUntil("interrupted: landing every drone", 5000), out.constData());
+    if (twice) {
+        // Well into the descent from about 0.3-0.5 m, before the floor.
+        QTest::qWait(300);
+        ::kill(static_cast<pid_t>(process.processId()), SIGINT);
+        QVERIFY2(readUntil("interrupted again: stopping every drone's motors", 5000), out.constData());
+    }
+    QVERIFY(process.waitForFinished(30000));
+    out += process.readAllStandardOutput();
+    const QString err = QString::fromUtf8(process.readAllStandardError());
+    qInfo().noquote() << out.right(300) << "\nstderr:" << err;
+    QCOMPARE(process.exitStatus(), QProcess::NormalExit);
+    QCOMPARE(process.exitCode(), 1); // flew, did not finish
+    QCOMPARE(err.trimmed().count(QLatin1Char('\n')), 0);
+
+    // The run is stored aborted, with the operator's reason; the mission's own phases after the
+    // take-off never started.
+    qint64 runId = 0;
+    log::RunStatus status = log::RunStatus::Running;
+    flownByDrone(db, runId, status);
+    QCOMPARE(status, log::RunStatus::Aborted);
+    const std::optional<log::EventRecord> aborted = firstEvent(db, QStringLiteral("run.aborted"));
+    QVERIFY(aborted);
+    QVERIFY2(aborted->message.contains(twice ? QStringLiteral("interrupted twice (SIGINT)") : QStringLiteral("interrupted (SIGINT)")),
+             qPrintable(aborted->message));
+    const std::optional<log::EventRecord> land = firstEvent(db, QStringLiteral("command.land"));
+    QVERIFY(land);
+    const std::optional<log::EventRecord> stop = firstEvent(db, QStringLiteral("command.stop"));
+    QCOMPARE(stop.has_value(), twice);
+
+    auto reader = log::RunReader::open(db);
+    QVERIFY(reader);
+    auto samples = reader.value().samples(runId);
+    QVERIFY(samples);
+    std::map<int, double> heightAtStop, lastHeight;
+    for (const log::SampleRecord &s : samples.value()) {
+        lastHeight[s.drone] = s.position[2];
+        if (s.t <= land->t)
+            continue;
+        if (!twice || s.t < stop->t) {
+            // Landing under control: the motors still carry the drone above the floor, and it
+            // comes down no faster than a controlled descent.
+            if (s.position[2] > 0.1)
+                QVERIFY2(s.thrust > 0, qPrintable(QStringLiteral("drone %1 at %2 m with thrust 0 at t = %3 s").arg(s.drone).arg(s.position[2]).arg(s.t)));
+            QVERIFY2(s.velocity[2] > -1.0, qPrintable(QStringLiteral("drone %1 fell at %2 m/s at t = %3 s").arg(s.drone).arg(s.velocity[2]).arg(s.t)));
+            heightAtStop[s.drone] = s.position[2];
+        } else if (s.t > stop->t + 0.015) {
+            // Stopped: from the tick after the command on, not one setpoint with thrust.
+            QVERIFY2(s.thrust == 0, qPrintable(QStringLiteral("drone %1: thrust %2 at t = %3 s, stop at %4 s").arg(s.drone).arg(s.thrust).arg(s.t).arg(stop->t)));
+        }
+    }
+    QCOMPARE(lastHeight.size(), std::size_t{4});
+    for (const auto &[drone, z] : lastHeight) {
+        QVERIFY2(z < 0.1, qPrintable(QStringLiteral("drone %1 ended at %2 m").arg(drone).arg(z)));
+        if (twice) // still in the air when the motors stopped: it was the landing that was cut
+            QVERIFY2(heightAtStop[drone] > 0.1, qPrintable(QStringLiteral("drone %1 at %2 m at the stop").arg(drone).arg(heightAtStop[drone])));
     }
 }
 
