@@ -72,9 +72,12 @@ PreflightReport PreflightCheck::check(const PreflightInput &in) const
     const auto add = [&r](const char *check, bool passed, QString detail) {
         r.items.push_back({QLatin1String(check), passed, std::move(detail)});
     };
-    add("radio", in.ackRate >= s.minAckRate,
-        QStringLiteral("%1 % of packets acked, at least %2 %; firmware %3")
-            .arg(100.0 * in.ackRate, 0, 'f', 0).arg(100.0 * s.minAckRate, 0, 'f', 0).arg(in.firmware));
+    if (in.lostInARow >= kMaxLostInARow)
+        add("radio", false, QStringLiteral("the last %1 packets unacked: the link is down; firmware %2").arg(in.lostInARow).arg(in.firmware));
+    else
+        add("radio", in.ackRate >= s.minAckRate,
+            QStringLiteral("%1 % of packets acked, at least %2 %; firmware %3")
+                .arg(100.0 * in.ackRate, 0, 'f', 0).arg(100.0 * s.minAckRate, 0, 'f', 0).arg(in.firmware));
     add("supervisor", supervisorAllowsFlight(in.supervisor), supervisorDetail(in.supervisor));
     if (std::isnan(in.batteryVoltage))
         add("battery", false, QStringLiteral("pm.vbat unknown or unreadable"));

@@ -36,6 +36,7 @@ struct PreflightReport
 struct PreflightInput
 {
     double ackRate = 0.0;            ///< share of recent packets acked
+    int lostInARow = 0;              ///< unacked exchanges since the last ack (a link that just died)
     QString firmware;                ///< its firmware release, as the mission names it
     radio::SupervisorInfo supervisor; ///< supervisor.info as last reported
     double batteryVoltage = 0.0;     ///< V; NaN when not known or unreadable
@@ -63,6 +64,9 @@ public:
     /// The poses of a window of w seconds span a little less than w (the first is one period
     /// in): this share of it is a full window.
     static constexpr double kCoveredShare = 0.8;
+    /// Unacked exchanges in a row that fail the radio line whatever the recent ack rate: 0.1 s
+    /// of silence at 100 Hz; 1 % loss with 3 retransmissions makes even 3 in a row rare.
+    static constexpr int kMaxLostInARow = 10;
 
 private:
     PreflightSettings m_settings;

@@ -33,6 +33,7 @@ PreflightReport SwarmEngine::preflight(std::size_t drone, double t) const
     const radio::Telemetry &onboard = d.telemetryClient.telemetry();
     PreflightInput in;
     in.ackRate = m_radio.statistics(static_cast<int>(drone)).ackRate();
+    in.lostInARow = m_radio.statistics(static_cast<int>(drone)).consecutiveLost();
     in.firmware = vehicle::toString(m_settings.drones[drone].firmware);
     in.supervisor = d.supervisor;
     in.batteryVoltage = onboard.valid && onboard.batteryVoltageKnown() ? onboard.batteryVoltage : std::numeric_limits<double>::quiet_NaN();

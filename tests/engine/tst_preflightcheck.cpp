@@ -68,6 +68,10 @@ void TestPreflightCheck::eachLineAtItsLimit_data()
     };
     QTest::newRow("healthy") << healthy() << QStringLiteral("battery") << true << QStringLiteral("4.10 V at rest");
     QTest::newRow("ack rate at the limit") << with([&](PreflightInput &i) { i.ackRate = s.minAckRate; }) << QStringLiteral("radio") << true << QStringLiteral("90 %");
+    QTest::newRow("link just died") << with([](PreflightInput &i) { i.lostInARow = PreflightCheck::kMaxLostInARow; })
+                                    << QStringLiteral("radio") << false << QStringLiteral("the last 10 packets unacked");
+    QTest::newRow("a few lost in a row") << with([](PreflightInput &i) { i.lostInARow = PreflightCheck::kMaxLostInARow - 1; })
+                                         << QStringLiteral("radio") << true << QStringLiteral("100 %");
     QTest::newRow("ack rate below") << with([&](PreflightInput &i) { i.ackRate = s.minAckRate - 0.01; }) << QStringLiteral("radio") << false << QStringLiteral("89 %");
     QTest::newRow("battery just above") << with([&](PreflightInput &i) { i.batteryVoltage = s.minRestVoltage + 0.01; }) << QStringLiteral("battery") << true << QStringLiteral("3.81 V");
     QTest::newRow("battery just below") << with([&](PreflightInput &i) { i.batteryVoltage = s.minRestVoltage - 0.01; }) << QStringLiteral("battery") << false << QStringLiteral("3.79 V");
