@@ -22,6 +22,13 @@ FlightActions::FlightActions(SessionController &controller, SwarmTableModel &swa
     m_connect->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_K));
     m_authorise = make(QStringLiteral("&Authorise"), QStringLiteral("authoriseAction"),
         QStringLiteral("Authorise the enabled drones whose pre-flight checklist passed; the others stay on the ground."));
+    // Ctrl+Shift+A, not Ctrl+A: that selects all in the swarm table and in text fields.
+    m_authorise->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_A));
+    m_arm = make(QStringLiteral("Ar&m all"), QStringLiteral("armAllAction"),
+        QStringLiteral("Ask the enabled drones on the ground to arm their motors (needed on firmware without auto-arm, "
+                       "e.g. the Crazyflie 2.1 Brushless); the firmware may refuse, the event log says why."));
+    m_disarm = make(QStringLiteral("&Disarm all"), QStringLiteral("disarmAllAction"),
+        QStringLiteral("Disarm every drone on the ground; this also ends their authorisation."));
     m_takeOff = make(QStringLiteral("&Take off"), QStringLiteral("takeOffAction"),
         QStringLiteral("The authorised drones climb to the take-off height and hover."));
     m_takeOff->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
@@ -42,6 +49,8 @@ FlightActions::FlightActions(SessionController &controller, SwarmTableModel &swa
     m_restart = make(QStringLiteral("&Restart drones"), QStringLiteral("restartDronesAction"),
         QStringLiteral("Reboot every drone that is down (on the ground, stopped, locked, crashed) over the radio; "
                        "this clears a locked supervisor, and they connect again by themselves."));
+    // Ctrl+B (reboot), not Ctrl+Shift+R: one slip from Ctrl+R, which starts a new run.
+    m_restart->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_B));
     m_circle = make(QStringLiteral("Circle"), QStringLiteral("circleAction"),
         QStringLiteral("Fly to the circle's start, then once around it (mission trajectory)."));
     m_figureEight = make(QStringLiteral("Figure-eight"), QStringLiteral("figureEightAction"),
@@ -59,7 +68,7 @@ FlightActions::FlightActions(SessionController &controller, SwarmTableModel &swa
     addStep(QStringLiteral("Down"), QStringLiteral("stepZMinusAction"), -Eigen::Vector3d::UnitZ(), QKeySequence(Qt::Key_PageDown));
 
     connect(m_connect, &QAction::triggered, this, [this] { m_controller.connectSwarm(); });
-    // Authorise, take off and restart name their drones: an empty selection would mean every
+    // Authorise, arm, take off and restart name their drones: an empty selection would mean every
     // drone to the engine, the failed and the left-out ones too.
     connect(m_authorise, &QAction::triggered, this, [this] {
         if (const std::vector<int> drones = preconditions().authoriseCandidates(); !drones.empty())
@@ -68,6 +77,14 @@ FlightActions::FlightActions(SessionController &controller, SwarmTableModel &swa
     connect(m_takeOff, &QAction::triggered, this, [this] {
         if (const std::vector<int> drones = preconditions().takeOffCandidates(); !drones.empty())
             m_controller.takeOff(drones, m_takeOffHeight);
+    });
+    connect(m_arm, &QAction::triggered, this, [this] {
+        if (const std::vector<int> drones = preconditions().armCandidates(true); !drones.empty())
+            m_controller.arm(drones, true);
+    });
+    connect(m_disarm, &QAction::triggered, this, [this] {
+        if (const std::vector<int> drones = preconditions().armCandidates(false); !drones.empty())
+            m_controller.arm(drones, false);
     });
     connect(m_restart, &QAction::triggered, this, [this] {
         if (const std::vector<int> drones = preconditions().restartCandidates(); !drones.empty())
@@ -114,7 +131,7 @@ void FlightActions::addStep(const QString &text, const QString &objectName, cons
 
 std::vector<QAction *> FlightActions::all() const
 {
-    std::vector<QAction *> list{m_connect, m_authorise, m_takeOff, m_goToFormation, m_hold, m_land, m_stop, m_restart,
+    std::vector<QAction *> list{m_connect, m_authorise, m_arm, m_disarm, m_takeOff, m_goToFormation, m_hold, m_land, m_stop, m_restart,
         m_circle, m_figureEight, m_goToPoint};
     list.insert(list.end(), m_steps.begin(), m_steps.end());
     return list;
@@ -137,6 +154,8 @@ void FlightActions::update()
     const FlightPreconditions pre = preconditions();
     apply(m_connect, pre.connect());
     apply(m_authorise, pre.authorise());
+    apply(m_arm, pre.arm(true));
+    apply(m_disarm, pre.arm(false));
     apply(m_takeOff, pre.takeOff());
     if (m_takeOff->isEnabled()) {
         // Say exactly who lifts: the enabled drones on the ground, not every drone.

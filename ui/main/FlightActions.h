@@ -26,6 +26,10 @@ public:
     QAction *connectAction() const { return m_connect; }
     /// Authorise the enabled drones whose pre-flight checklist passed (AuthoriseCommand).
     QAction *authoriseAction() const { return m_authorise; }
+    /// Arm the enabled drones on the ground / disarm every drone on the ground (ArmCommand):
+    /// firmware that needs an explicit arm (Crazyflie 2.1 Brushless) spins only when armed.
+    QAction *armAction() const { return m_arm; }
+    QAction *disarmAction() const { return m_disarm; }
     QAction *takeOffAction() const { return m_takeOff; }
     QAction *goToFormationAction() const { return m_goToFormation; }
     QAction *holdAction() const { return m_hold; }
@@ -63,7 +67,7 @@ private:
 
     SessionController &m_controller;
     SwarmTableModel &m_swarm;
-    QAction *m_connect, *m_authorise, *m_takeOff, *m_goToFormation, *m_hold, *m_land, *m_stop, *m_restart, *m_circle,
+    QAction *m_connect, *m_authorise, *m_arm, *m_disarm, *m_takeOff, *m_goToFormation, *m_hold, *m_land, *m_stop, *m_restart, *m_circle,
         *m_figureEight, *m_goToPoint;
     Eigen::Vector3d m_waypoint = Eigen::Vector3d(0.0, 0.0, 1.0);
     std::vector<QAction *> m_steps;

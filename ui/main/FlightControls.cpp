@@ -42,6 +42,9 @@ QWidget *FlightControls::createSequence()
     auto *box = new QGroupBox(QStringLiteral("Flight"), this);
     auto *layout = new QGridLayout(box);
     layout->addWidget(button(m_actions.connectAction(), QStringLiteral("connectButton")), 0, 0, 1, 2);
+    // Arming sits between connect and take off, where cfclient's Arm button is in the flow.
+    layout->addWidget(button(m_actions.armAction(), QStringLiteral("armAllButton")), 1, 0);
+    layout->addWidget(button(m_actions.disarmAction(), QStringLiteral("disarmAllButton")), 1, 1);
 
     m_height = new QDoubleSpinBox(box);
     m_height->setObjectName(QStringLiteral("takeOffHeight"));
@@ -53,10 +56,10 @@ QWidget *FlightControls::createSequence()
     m_height->setValue(m_actions.takeOffHeight());
     m_height->setToolTip(QStringLiteral("Height above the take-off spot the drones climb to."));
     connect(m_height, &QDoubleSpinBox::valueChanged, this, [this](double h) { m_actions.setTakeOffHeight(h); });
-    layout->addWidget(button(m_actions.takeOffAction(), QStringLiteral("takeOffButton")), 1, 0);
-    layout->addWidget(m_height, 1, 1);
+    layout->addWidget(button(m_actions.takeOffAction(), QStringLiteral("takeOffButton")), 2, 0);
+    layout->addWidget(m_height, 2, 1);
 
-    layout->addWidget(button(m_actions.goToFormationAction(), QStringLiteral("goToFormationButton")), 2, 0, 1, 2);
+    layout->addWidget(button(m_actions.goToFormationAction(), QStringLiteral("goToFormationButton")), 3, 0, 1, 2);
     return box;
 }
 
@@ -73,8 +76,8 @@ QWidget *FlightControls::createAbort()
     layout->setRowMinimumHeight(1, 8);
     layout->addWidget(stop, 2, 0);
     layout->addWidget(button(m_actions.restartAction(), QStringLiteral("restartDronesButton")), 2, 1);
-    auto *hint = new QLabel(QStringLiteral("Ctrl+H hold · Ctrl+L land · Ctrl+Shift+S stop; Ctrl+Alt+H / L / S for the "
-                                           "drones selected in the swarm table"), box);
+    auto *hint = new QLabel(QStringLiteral("Ctrl+H hold · Ctrl+L land · Ctrl+Shift+S stop · Ctrl+B restart; Ctrl+Alt+H / L / S / B "
+                                           "for the drones selected in the swarm table"), box);
     hint->setWordWrap(true);
     hint->setStyleSheet(QStringLiteral("color: #5f6368;"));
     layout->addWidget(hint, 3, 0, 1, 2);

@@ -9,7 +9,7 @@ namespace swarm::ui {
 
 class FlightActions;
 
-/// The operator's flight buttons, in the order of a flight: connect, take off (with its height),
+/// The operator's flight buttons, in the order of a flight: connect, arm / disarm all, take off (with its height),
 /// go to formation; the abort levels for all drones (hold, land, stop) and restart; the move pad,
 /// a waypoint and the trajectory primitives below. Authorise is on the pre-flight checklist
 /// (PreflightChecklist). Every button

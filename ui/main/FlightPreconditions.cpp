@@ -165,62 +165,69 @@ Availability FlightPreconditions::takeOff() const
     return Availability::no(QStringLiteral("No enabled drone is on the ground and connected (%1).").arg(stateSummary()));
 }
 
-Availability FlightPreconditions::goToFormation() const
+Availability FlightPreconditions::whenAny(bool (*test)(engine::FlightState), const QString &whyNot) const
 {
     if (!m_running)
         return Availability::no(kStopped);
-    if (any(hovering))
+    if (any(test))
         return Availability::yes();
-    if (any(inFormation))
+    return Availability::no(whyNot.arg(stateSummary()));
+}
+
+Availability FlightPreconditions::goToFormation() const
+{
+    if (m_running && !any(hovering) && any(inFormation))
         return Availability::no(QStringLiteral("The swarm is in formation already (%1).").arg(stateSummary()));
-    return Availability::no(QStringLiteral("No drone is hovering: take off first (%1).").arg(stateSummary()));
+    return whenAny(hovering, QStringLiteral("No drone is hovering: take off first (%1)."));
 }
 
 Availability FlightPreconditions::moveFormation() const
 {
-    if (!m_running)
-        return Availability::no(kStopped);
-    if (any(inFormation))
-        return Availability::yes();
-    return Availability::no(QStringLiteral("No formation is flying: go to formation first (%1).").arg(stateSummary()));
+    return whenAny(inFormation, QStringLiteral("No formation is flying: go to formation first (%1)."));
 }
 
 Availability FlightPreconditions::land() const
 {
-    if (!m_running)
-        return Availability::no(kStopped);
-    if (any(canLand))
-        return Availability::yes();
-    if (any([](S s) { return s == S::Landing; }))
+    if (m_running && !any(canLand) && any([](S s) { return s == S::Landing; }))
         return Availability::no(QStringLiteral("Landing already (%1).").arg(stateSummary()));
-    return Availability::no(QStringLiteral("Nothing is flying (%1).").arg(stateSummary()));
+    return whenAny(canLand, QStringLiteral("Nothing is flying (%1)."));
 }
 
 Availability FlightPreconditions::hold() const
 {
-    if (!m_running)
-        return Availability::no(kStopped);
-    if (any(canHold))
-        return Availability::yes();
-    return Availability::no(QStringLiteral("Nothing to hold: no drone is taking off or in formation (%1).").arg(stateSummary()));
+    return whenAny(canHold, QStringLiteral("Nothing to hold: no drone is taking off or in formation (%1)."));
 }
 
 Availability FlightPreconditions::stop() const
 {
-    if (!m_running)
-        return Availability::no(kStopped);
-    if (any(canStop))
-        return Availability::yes();
-    return Availability::no(QStringLiteral("Nothing is flying (%1).").arg(stateSummary()));
+    return whenAny(canStop, QStringLiteral("Nothing is flying (%1)."));
 }
 
 Availability FlightPreconditions::restart() const
 {
+    return whenAny(canRestart, QStringLiteral("No drone is down and connected: land or stop it first, or connect it (%1)."));
+}
+
+std::vector<int> FlightPreconditions::armCandidates(bool arm) const
+{
+    std::vector<int> drones;
+    for (std::size_t i = 0; i < m_snapshot.drones.size(); ++i) {
+        if (canArm(m_snapshot.drones[i].state) && (!arm || enabled(i)))
+            drones.push_back(static_cast<int>(i));
+    }
+    return drones;
+}
+
+Availability FlightPreconditions::arm(bool arm) const
+{
     if (!m_running)
         return Availability::no(kStopped);
-    if (any(canRestart))
+    if (!armCandidates(arm).empty())
         return Availability::yes();
-    return Availability::no(QStringLiteral("No drone is down and connected: land or stop it first, or connect it (%1).").arg(stateSummary()));
+    if (arm && any(canArm))
+        return Availability::no(QStringLiteral("No drone on the ground is enabled: tick \"Fly\" in the swarm table (%1).").arg(stateSummary()));
+    return Availability::no(QStringLiteral("No drone is on the ground and connected: %1 only there (%2).")
+                                .arg(arm ? QStringLiteral("arming") : QStringLiteral("disarming"), stateSummary()));
 }
 
 } // namespace swarm::ui

@@ -27,6 +27,8 @@ inline bool canLand(engine::FlightState s) { return engine::isCommandTransition(
 inline bool canHold(engine::FlightState s) { return s == engine::FlightState::TakingOff || s == engine::FlightState::InFormation; }
 /// Stop (motors off): a drone in the air, or lost there.
 inline bool canStop(engine::FlightState s) { return engine::isAirborne(s) || s == engine::FlightState::Lost; }
+/// Arm and disarm (engine::ArmCommand): a connected drone on the ground.
+inline bool canArm(engine::FlightState s) { return s == engine::FlightState::Ready || s == engine::FlightState::Landed; }
 /// A restart over the radio: a connected drone that is down (on the ground, stopped, crashed).
 inline bool canRestart(engine::FlightState s)
 {
@@ -59,11 +61,16 @@ public:
     Availability stop() const;
     /// Restart: a drone is down (on the ground, stopped, crashed).
     Availability restart() const;
+    /// Arm all: an enabled drone is on the ground. Disarm all (`arm` false): any drone is.
+    Availability arm(bool arm) const;
 
     /// The enabled drones on the ground whose checklist passed and that are not authorised yet.
     std::vector<int> authoriseCandidates() const;
     /// The enabled drones a take-off would lift (ready or landed, tracked, authorised).
     std::vector<int> takeOffCandidates() const;
+    /// The drones Arm all arms (enabled, on the ground) or Disarm all disarms (every drone on
+    /// the ground: one left out of the flight must not stay armed either).
+    std::vector<int> armCandidates(bool arm) const;
     /// The drones a restart of all reboots (canRestart); the others are left alone.
     std::vector<int> restartCandidates() const;
     /// "cf1: supervisor: locked: restart the drone; cf2: battery: ..." for the drones on the
@@ -74,6 +81,8 @@ public:
 
 private:
     bool any(bool (*test)(engine::FlightState)) const;
+    /// Off while stopped; on when a drone passes `test`; else `whyNot` with the state summary as %1.
+    Availability whenAny(bool (*test)(engine::FlightState), const QString &whyNot) const;
     bool enabled(std::size_t drone) const { return drone < m_enabled.size() && m_enabled[drone]; }
     /// Nullptr before the engine's first readiness report.
     const engine::DroneReadiness *readiness(std::size_t drone) const;

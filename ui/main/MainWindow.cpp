@@ -144,6 +144,7 @@ void MainWindow::wireSession()
         updateGroundOnlyActions();
     });
     connect(&m_controller, &SessionController::eventsArrived, m_eventModel, &EventLogModel::append);
+    connect(&m_controller, &SessionController::eventsArrived, this, &MainWindow::reportArming);
     connect(m_strip, &ConnectionStrip::hardwareSetupRequested, this, &MainWindow::showHardwareSetup);
     connect(m_strip, &ConnectionStrip::backendRequested, this, &MainWindow::switchBackend);
     connect(m_swarmModel, &SwarmTableModel::enabledChanged, m_actions, &FlightActions::update);
@@ -157,6 +158,8 @@ void MainWindow::wireSession()
                                                 "and Authorise before Take off."));
     });
     connect(m_sortie, &SortieWatch::sortieEnded, this, [this](const std::vector<int> &drones) { sortieEnded(drones); });
+    connect(m_swarmPanel, &SwarmPanel::armRequested, this, [this](const std::vector<int> &drones) { m_controller.arm(drones, true); });
+    connect(m_swarmPanel, &SwarmPanel::disarmRequested, this, [this](const std::vector<int> &drones) { m_controller.arm(drones, false); });
     connect(m_swarmPanel, &SwarmPanel::takeOffRequested, this,
         [this](const std::vector<int> &drones) { m_controller.takeOff(drones, m_actions->takeOffHeight()); });
     connect(m_swarmPanel, &SwarmPanel::holdRequested, this, [this](const std::vector<int> &drones) { m_controller.hold(drones); });
@@ -188,6 +191,20 @@ void MainWindow::sessionStarted()
     const bool hardware = m_controller.backend() == SessionBackend::Hardware;
     m_strip->setHardware(hardware);
     setWindowTitle(QStringLiteral("SwarmStation — %1 (%2)").arg(mission.name, hardware ? QStringLiteral("hardware") : QStringLiteral("simulation")));
+}
+
+void MainWindow::reportArming(const std::vector<engine::EngineEvent> &events)
+{
+    // The firmware's answer to Arm / Disarm, or the engine's refusal with its reason, in the
+    // status bar as well as the event log: the operator pressed a button and waits for it.
+    for (const engine::EngineEvent &e : events) {
+        const bool answer = e.kind == QLatin1String("supervisor.armed") || e.kind == QLatin1String("supervisor.disarmed")
+            || e.kind == QLatin1String("supervisor.arming_refused");
+        const bool refused = e.kind == QLatin1String("command.refused")
+            && (e.message.startsWith(QLatin1String("arm:")) || e.message.startsWith(QLatin1String("disarm:")));
+        if (answer || refused)
+            statusBar()->showMessage(QStringLiteral("%1: %2").arg(m_swarmModel->names().value(e.drone), e.message));
+    }
 }
 
 void MainWindow::sessionStopped(const session::SessionResult &result)

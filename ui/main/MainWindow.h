@@ -9,6 +9,10 @@ class QDockWidget;
 class QMenuBar;
 class QSplitter;
 
+namespace swarm::engine {
+struct EngineEvent;
+}
+
 namespace swarm::session {
 struct SessionResult;
 }
@@ -66,6 +70,8 @@ private:
     void wireSession();
     void sessionStarted();
     void sessionStopped(const session::SessionResult &result);
+    /// Shows the firmware's answer to an arming request, or its refusal, in the status bar.
+    void reportArming(const std::vector<engine::EngineEvent> &events);
     void showError(const QString &title, const QString &text);
     /// Open mission is on only while every drone is on the ground; the stop keys follow too.
     void updateGroundOnlyActions();

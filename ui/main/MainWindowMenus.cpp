@@ -77,6 +77,8 @@ void MainWindow::createMenus()
     run->setToolTipsVisible(true); // the "why not" of a disabled command
     run->addAction(m_actions->connectAction());
     run->addAction(m_actions->authoriseAction());
+    run->addAction(m_actions->armAction());
+    run->addAction(m_actions->disarmAction());
     run->addAction(m_actions->takeOffAction());
     run->addAction(m_actions->goToFormationAction());
     run->addSeparator();

@@ -222,6 +222,11 @@ void SessionController::authorise(const engine::DroneSelection &drones)
     push(engine::AuthoriseCommand{drones});
 }
 
+void SessionController::arm(const engine::DroneSelection &drones, bool arm)
+{
+    push(engine::ArmCommand{drones, arm});
+}
+
 void SessionController::hold(const engine::DroneSelection &drones)
 {
     push(engine::HoldCommand{drones});

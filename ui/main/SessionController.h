@@ -94,6 +94,9 @@ public slots:
     void changeFormation(const formation::FormationSpec &formation);
     /// Runs the pre-flight check of these drones on the ground and authorises those that pass.
     void authorise(const engine::DroneSelection &drones);
+    /// Arms (or disarms) these drones on the ground; the firmware answers with
+    /// supervisor.armed / supervisor.disarmed / supervisor.arming_refused.
+    void arm(const engine::DroneSelection &drones, bool arm);
     /// The abort levels (docs/gui.md): hold where they are, land, motors off (not locked).
     void hold(const engine::DroneSelection &drones = {});
     void land(const engine::DroneSelection &drones = {});

@@ -31,6 +31,14 @@ SwarmPanel::SwarmPanel(SwarmTableModel &model, QWidget *parent) : QWidget(parent
     m_table->setAlternatingRowColors(true);
 
     const auto state = [this](int d) { return m_model.state(d); };
+    m_arm = addCommand(QStringLiteral("Arm selected"), QStringLiteral("armSelectedAction"), {},
+        QStringLiteral("Ask the selected drones on the ground to arm their motors; the firmware may refuse, the event log says why."),
+        QStringLiteral("no selected drone is on the ground and connected"), [state](int d) { return canArm(state(d)); },
+        &SwarmPanel::armRequested);
+    m_disarm = addCommand(QStringLiteral("Disarm selected"), QStringLiteral("disarmSelectedAction"), {},
+        QStringLiteral("Disarm the selected drones on the ground; this ends their authorisation."),
+        QStringLiteral("no selected drone is on the ground and connected"), [state](int d) { return canArm(state(d)); },
+        &SwarmPanel::disarmRequested);
     m_takeOff = addCommand(QStringLiteral("Take off selected"), QStringLiteral("takeOffSelectedAction"), {},
         QStringLiteral("The selected authorised drones climb to the take-off height."),
         QStringLiteral("no selected drone is on the ground and authorised (pre-flight checklist, Authorise)"),
@@ -47,7 +55,7 @@ SwarmPanel::SwarmPanel(SwarmTableModel &model, QWidget *parent) : QWidget(parent
     m_stop = addCommand(QStringLiteral("Stop selected"), QStringLiteral("stopSelectedAction"), QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_S),
         QStringLiteral("The selected drones' motors off now: they fall. Not locked: no restart needed."),
         QStringLiteral("no selected drone is in the air"), [state](int d) { return canStop(state(d)); }, &SwarmPanel::stopRequested);
-    m_restart = addCommand(QStringLiteral("Restart selected"), QStringLiteral("restartSelectedAction"), {},
+    m_restart = addCommand(QStringLiteral("Restart selected"), QStringLiteral("restartSelectedAction"), QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_B),
         QStringLiteral("Reboot the selected drones over the radio (clears a locked supervisor); they connect again by themselves."),
         QStringLiteral("no selected drone is down and connected (on the ground, stopped, crashed)"),
         [state](int d) { return canRestart(state(d)); }, &SwarmPanel::restartRequested);
@@ -55,6 +63,8 @@ SwarmPanel::SwarmPanel(SwarmTableModel &model, QWidget *parent) : QWidget(parent
         addAction(action);
 
     auto *buttons = new QHBoxLayout;
+    buttons->addWidget(makeButton(m_arm, QStringLiteral("armSelectedButton")));
+    buttons->addWidget(makeButton(m_disarm, QStringLiteral("disarmSelectedButton")));
     buttons->addWidget(makeButton(m_takeOff, QStringLiteral("takeOffSelectedButton")));
     buttons->addWidget(makeButton(m_hold, QStringLiteral("holdSelectedButton")));
     buttons->addWidget(makeButton(m_land, QStringLiteral("landSelectedButton")));

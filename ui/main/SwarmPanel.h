@@ -13,8 +13,9 @@ namespace swarm::ui {
 
 class SwarmTableModel;
 
-/// The swarm table and its per-drone commands on the selected rows: take off, the abort levels
-/// hold, land and stop (keys Ctrl+Alt+H, Ctrl+Alt+L, Ctrl+Alt+S), and restart; the buttons under
+/// The swarm table and its per-drone commands on the selected rows: arm, disarm, take off, the
+/// abort levels hold, land and stop (keys Ctrl+Alt+H, Ctrl+Alt+L, Ctrl+Alt+S), and restart
+/// (Ctrl+Alt+B); the buttons under
 /// the table or a row's context menu, which also has the drone's emergency stop. Which drones fly
 /// at all is the table's "Fly" checkbox.
 class SwarmPanel : public QWidget
@@ -29,9 +30,11 @@ public:
     std::vector<int> selectedDrones() const;
     /// The per-drone actions with their shortcuts, for the window (shortcuts of a window's actions
     /// work from every dock).
-    std::vector<QAction *> actions() const { return {m_hold, m_land, m_stop}; }
+    std::vector<QAction *> actions() const { return {m_hold, m_land, m_stop, m_restart}; }
 
 signals:
+    void armRequested(const std::vector<int> &drones);
+    void disarmRequested(const std::vector<int> &drones);
     void takeOffRequested(const std::vector<int> &drones);
     void holdRequested(const std::vector<int> &drones);
     void landRequested(const std::vector<int> &drones);
@@ -65,7 +68,7 @@ private:
     SwarmTableModel &m_model;
     QTableView *m_table;
     std::vector<SelectionCommand> m_commands;
-    QAction *m_takeOff, *m_hold, *m_land, *m_stop, *m_restart;
+    QAction *m_arm, *m_disarm, *m_takeOff, *m_hold, *m_land, *m_stop, *m_restart;
 };
 
 } // namespace swarm::ui
