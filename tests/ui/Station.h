@@ -16,6 +16,7 @@
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTableView>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include <algorithm>
@@ -40,6 +41,7 @@ public:
         m_height.assign(n, 0.0);
         m_motorMax.assign(n, 0);
         m_boots.assign(n, 0);
+        m_armed.assign(n, 0);
         m_estopAt.assign(n, kNever);
         m_lastSpinning.assign(n, kNever);
     }
@@ -57,6 +59,7 @@ public:
                 top = std::max<int>(top, m);
             m_motorMax[i] = top;
             m_boots[i] = cf.boots();
+            m_armed[i] = cf.firmware().supervisor().armed() ? 1 : 0;
             if (top > 0)
                 m_lastSpinning[i] = m_world->time();
         }
@@ -80,6 +83,8 @@ public:
     double height(std::size_t drone) const { return read(m_height, drone); }
     int motorMax(std::size_t drone) const { return read(m_motorMax, drone); }
     int boots(std::size_t drone) const { return read(m_boots, drone); }
+    /// The simulated firmware's own supervisor has armed the motors.
+    bool armed(std::size_t drone) const { return read(m_armed, drone) != 0; }
     double emergencyStopAt(std::size_t drone) const { return read(m_estopAt, drone); }
     double lastSpinning(std::size_t drone) const { return read(m_lastSpinning, drone); }
     std::size_t droneCount() const
@@ -101,7 +106,7 @@ private:
     mutable std::mutex m_mutex;
     sim::SimulatedWorld *m_world = nullptr;
     std::vector<double> m_height, m_estopAt, m_lastSpinning;
-    std::vector<int> m_motorMax, m_boots;
+    std::vector<int> m_motorMax, m_boots, m_armed;
 };
 
 /// The user's saved layout must not shape the test's window, nor the test's the user's: settings
@@ -113,10 +118,32 @@ inline void useTestSettings(const QString &folder)
     QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, folder);
 }
 
+/// The GUI tests' fixture: a run store and settings of the test's own, the settings cleared
+/// before each test function. Test classes derive from it (Qt Test runs inherited private slots).
+class StationTest : public QObject
+{
+    Q_OBJECT
+
+protected:
+    QString db() const { return testFile(QStringLiteral("runs.db")); }
+    QString testFile(const QString &name) const { return m_dir.filePath(name); }
+
+private slots:
+    void initTestCase()
+    {
+        QVERIFY(m_dir.isValid());
+        useTestSettings(m_dir.filePath(QStringLiteral("settings")));
+    }
+    void init() { QSettings().clear(); }
+
+private:
+    QTemporaryDir m_dir;
+};
+
 /// A session recording into the test's store and the window on it, shown and active.
 struct Station
 {
-    explicit Station(const QString &db)
+    explicit Station(const QString &db, const mission::Mission &mission = mission::Mission::builtInDefault())
     {
         ui::SessionControllerOptions options;
         options.databasePath = db;
@@ -128,7 +155,7 @@ struct Station
             }
         };
         controller = std::make_unique<ui::SessionController>(options);
-        started = controller->start(mission::Mission::builtInDefault()).ok();
+        started = controller->start(mission).ok();
         window = std::make_unique<ui::MainWindow>(*controller);
         window->resize(1600, 1000);
         window->show();
@@ -192,6 +219,12 @@ struct Station
 };
 
 } // namespace swarm::testing
+
+/// Declares Station `station` on these arguments, started and its window active, or fails the test.
+#define OPEN_STATION(station, ...)                                                                                     \
+    Station station(__VA_ARGS__);                                                                                      \
+    QVERIFY((station).started);                                                                                        \
+    QVERIFY(QTest::qWaitForWindowActive((station).window.get()))
 
 /// Clicks a button once it is enabled (the snapshot that enables it arrives at 30 Hz).
 #define CLICK(station, name)                                                                                           \

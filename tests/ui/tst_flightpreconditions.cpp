@@ -43,6 +43,7 @@ private slots:
     void commandsFollowTheStates();
     void takeOffNeedsEnabledTrackedDrones();
     void authoriseFollowsTheChecklist();
+    void armNeedsDronesOnTheGround();
     void nothingWhileStopped();
 };
 
@@ -50,18 +51,18 @@ void TestFlightPreconditions::commandsFollowTheStates_data()
 {
     using S = FlightState;
     QTest::addColumn<std::vector<FlightState>>("states");
-    // c t f m l h s r: connect, take off, formation, move, land, hold, stop, restart
+    // c t f m l h s r a d: connect, take off, formation, move, land, hold, stop, restart, arm all, disarm all
     QTest::addColumn<QString>("available");
     QTest::addColumn<QString>("summary");
     QTest::addRow("idle") << std::vector<S>{S::Idle, S::Idle, S::Idle} << QStringLiteral("c") << QStringLiteral("3 idle");
-    QTest::addRow("connecting") << std::vector<S>{S::Connecting, S::Connecting, S::Ready} << QStringLiteral("tr") << QStringLiteral("2 connecting, 1 ready");
-    QTest::addRow("ready") << std::vector<S>{S::Ready, S::Ready, S::Ready} << QStringLiteral("tr") << QStringLiteral("3 ready");
+    QTest::addRow("connecting") << std::vector<S>{S::Connecting, S::Connecting, S::Ready} << QStringLiteral("trad") << QStringLiteral("2 connecting, 1 ready");
+    QTest::addRow("ready") << std::vector<S>{S::Ready, S::Ready, S::Ready} << QStringLiteral("trad") << QStringLiteral("3 ready");
     QTest::addRow("taking off") << std::vector<S>{S::TakingOff, S::TakingOff, S::TakingOff} << QStringLiteral("lhs") << QStringLiteral("3 taking off");
     QTest::addRow("hovering") << std::vector<S>{S::Hovering, S::Hovering, S::Hovering} << QStringLiteral("fls") << QStringLiteral("3 hovering");
     QTest::addRow("in formation") << std::vector<S>{S::InFormation, S::InFormation, S::InFormation} << QStringLiteral("mlhs") << QStringLiteral("3 in formation");
     QTest::addRow("one left hovering") << std::vector<S>{S::InFormation, S::InFormation, S::Hovering} << QStringLiteral("fmlhs") << QStringLiteral("1 hovering, 2 in formation");
     QTest::addRow("landing") << std::vector<S>{S::Landing, S::Landing, S::Landing} << QStringLiteral("s") << QStringLiteral("3 landing");
-    QTest::addRow("landed") << std::vector<S>{S::Landed, S::Landed, S::Landed} << QStringLiteral("ctr") << QStringLiteral("3 landed");
+    QTest::addRow("landed") << std::vector<S>{S::Landed, S::Landed, S::Landed} << QStringLiteral("ctrad") << QStringLiteral("3 landed");
     QTest::addRow("stopped") << std::vector<S>{S::Emergency, S::Emergency, S::Lost} << QStringLiteral("csr") << QStringLiteral("2 emergency stop, 1 lost");
 }
 
@@ -76,7 +77,8 @@ void TestFlightPreconditions::commandsFollowTheStates()
     const std::pair<QChar, ui::Availability> checks[] = {
         {QLatin1Char('c'), pre.connect()}, {QLatin1Char('t'), pre.takeOff()}, {QLatin1Char('f'), pre.goToFormation()},
         {QLatin1Char('m'), pre.moveFormation()}, {QLatin1Char('l'), pre.land()}, {QLatin1Char('h'), pre.hold()},
-        {QLatin1Char('s'), pre.stop()}, {QLatin1Char('r'), pre.restart()}};
+        {QLatin1Char('s'), pre.stop()}, {QLatin1Char('r'), pre.restart()}, {QLatin1Char('a'), pre.arm(true)},
+        {QLatin1Char('d'), pre.arm(false)}};
     for (const auto &[letter, a] : checks) {
         QCOMPARE(a.available, available.contains(letter));
         // Off always says why, and names the states it saw.
@@ -128,12 +130,26 @@ void TestFlightPreconditions::authoriseFollowsTheChecklist()
     QVERIFY2(after.authorise().reason.contains(QStringLiteral("cf2: supervisor")), qPrintable(after.authorise().reason));
 }
 
+void TestFlightPreconditions::armNeedsDronesOnTheGround()
+{
+    // Arm all: the enabled drones on the ground; disarm all: every drone on the ground, so one
+    // left out of the flight is not left armed.
+    const engine::EngineSnapshot s = snapshotOf({FlightState::Ready, FlightState::Hovering, FlightState::Landed});
+    const ui::FlightPreconditions pre(s, {true, true, false}, kNames, true);
+    QCOMPARE(pre.armCandidates(true), std::vector<int>{0});
+    QCOMPARE(pre.armCandidates(false), (std::vector<int>{0, 2}));
+    const ui::FlightPreconditions leftOut(s, {false, true, false}, kNames, true);
+    QVERIFY(!leftOut.arm(true).available);
+    QVERIFY2(leftOut.arm(true).reason.contains(QStringLiteral("tick")), qPrintable(leftOut.arm(true).reason));
+    QVERIFY(leftOut.arm(false).available);
+}
+
 void TestFlightPreconditions::nothingWhileStopped()
 {
     const engine::EngineSnapshot snapshot = snapshotOf({FlightState::Hovering, FlightState::Ready, FlightState::Idle});
     const ui::FlightPreconditions pre(snapshot, {true, true, true}, kNames, false);
     for (const ui::Availability &a : {pre.connect(), pre.authorise(), pre.takeOff(), pre.goToFormation(), pre.moveFormation(),
-             pre.land(), pre.hold(), pre.stop(), pre.restart()}) {
+             pre.land(), pre.hold(), pre.stop(), pre.restart(), pre.arm(true), pre.arm(false)}) {
         QVERIFY(!a.available);
         QVERIFY2(a.reason.contains(QStringLiteral("Restart simulation")), qPrintable(a.reason));
     }

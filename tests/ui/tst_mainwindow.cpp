@@ -79,13 +79,11 @@ std::optional<bool> dialogSurvivesEscape(QAction *open)
 
 } // namespace
 
-class TestMainWindow : public QObject
+class TestMainWindow : public testing::StationTest
 {
     Q_OBJECT
 
 private slots:
-    void initTestCase();
-    void init();
     void buttonsSayWhyTheyAreOff();
     void fitsTheScreen_data();
     void fitsTheScreen();
@@ -100,28 +98,11 @@ private slots:
     void hardwareBackendSaysWhatIsMissing();
     void badMissionFileIsShown();
     void remembersTheTakeOffHeight();
-
-private:
-    QTemporaryDir m_dir;
-    QString db() const { return m_dir.filePath(QStringLiteral("runs.db")); }
 };
-
-void TestMainWindow::initTestCase()
-{
-    QVERIFY(m_dir.isValid());
-    testing::useTestSettings(m_dir.filePath(QStringLiteral("settings")));
-}
-
-void TestMainWindow::init()
-{
-    QSettings().clear();
-}
 
 void TestMainWindow::buttonsSayWhyTheyAreOff()
 {
-    Station s(db());
-    QVERIFY(s.started);
-    QVERIFY(QTest::qWaitForWindowActive(s.window.get()));
+    OPEN_STATION(s, db());
     QTRY_VERIFY(s.all(FlightState::Idle));
 
     // Before connect: only connect (and the stop) can do anything; the others say why not.
@@ -231,9 +212,7 @@ void TestMainWindow::fitsTheScreen()
 
 void TestMainWindow::fliesTheDefaultMissionAndRecordsIt()
 {
-    Station s(db());
-    QVERIFY(s.started);
-    QVERIFY(QTest::qWaitForWindowActive(s.window.get()));
+    OPEN_STATION(s, db());
     const qint64 run = s.controller->runId();
     QVERIFY(run > 0);
 
@@ -334,9 +313,7 @@ void TestMainWindow::emergencyStop()
     QFETCH(int, state);
     QFETCH(QString, trigger);
     const auto target = static_cast<FlightState>(state);
-    Station s(db());
-    QVERIFY(s.started);
-    QVERIFY(QTest::qWaitForWindowActive(s.window.get()));
+    OPEN_STATION(s, db());
 
     CLICK(s, "connectButton");
     WAIT_ALL(s, FlightState::Ready, 5000);
@@ -397,9 +374,7 @@ void TestMainWindow::emergencyStop()
 
 void TestMainWindow::survivesRestartInFlight()
 {
-    Station s(db());
-    QVERIFY(s.started);
-    QVERIFY(QTest::qWaitForWindowActive(s.window.get()));
+    OPEN_STATION(s, db());
     CLICK(s, "connectButton");
     WAIT_ALL(s, FlightState::Ready, 5000);
     AUTHORISE_AND_TAKE_OFF(s);
@@ -439,9 +414,7 @@ void TestMainWindow::survivesRestartInFlight()
 
 void TestMainWindow::formationEditorAppliesInFlight()
 {
-    Station s(db());
-    QVERIFY(s.started);
-    QVERIFY(QTest::qWaitForWindowActive(s.window.get()));
+    OPEN_STATION(s, db());
     CLICK(s, "connectButton");
     WAIT_ALL(s, FlightState::Ready, 5000);
     AUTHORISE_AND_TAKE_OFF(s);
@@ -711,9 +684,7 @@ void TestMainWindow::hardwareBackendSaysWhatIsMissing()
 
 void TestMainWindow::groundKeysKeepTheirMeaning()
 {
-    Station s(db());
-    QVERIFY(s.started);
-    QVERIFY(QTest::qWaitForWindowActive(s.window.get()));
+    OPEN_STATION(s, db());
     CLICK(s, "connectButton");
     WAIT_ALL(s, FlightState::Ready, 5000);
 
@@ -735,7 +706,7 @@ void TestMainWindow::badMissionFileIsShown()
 {
     Station s(db());
     QVERIFY(s.started);
-    const QString path = m_dir.filePath(QStringLiteral("bad-mission.json"));
+    const QString path = testFile(QStringLiteral("bad-mission.json"));
     QFile file(path);
     QVERIFY(file.open(QIODevice::WriteOnly));
     QJsonObject bad = mission::Mission::builtInDefault().toJsonObject();

@@ -9,12 +9,16 @@
 #include "main/FlightStateStyle.h"
 #include "main/SwarmTableModel.h"
 
+#include "vehicle/VehicleParameters.h"
+
 #include <QBrush>
 #include <QStatusBar>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTreeWidget>
+#include <QElapsedTimer>
+#include <QMap>
 
 using namespace swarm;
 using engine::FlightState;
@@ -61,6 +65,29 @@ int eventsOfKind(const Station &s, const QString &kind)
     return n;
 }
 
+/// The event log's last lines, "kind: message", for failure messages.
+QString lastEvents(const Station &s, int n = 8)
+{
+    auto *events = s.find<QTableView>("eventTable");
+    QStringList lines;
+    for (int row = std::max(0, events->model()->rowCount() - n); row < events->model()->rowCount(); ++row)
+        lines << QStringLiteral("%1 %2: %3").arg(events->model()->index(row, 1).data().toString(),
+            events->model()->index(row, 2).data().toString(), events->model()->index(row, 3).data().toString());
+    return lines.join(QLatin1Char('\n'));
+}
+
+/// The drone's latest supervisor.info (telemetry, 10 Hz) says it can be armed and is not, so an
+/// arming request now is accepted: after a disarm the firmware re-runs its own checks first and
+/// reports "cannot be armed" for a moment. Bits 0 and 1: can be armed, armed (docs/engine.md).
+bool armable(const Station &s, std::size_t drone)
+{
+    const engine::EngineSnapshot &snapshot = s.controller->snapshot();
+    if (drone >= snapshot.telemetry.size())
+        return false;
+    const int info = snapshot.telemetry[drone].supervisorState;
+    return info >= 0 && (info & 0x1) && !(info & 0x2);
+}
+
 bool allAbove(const Station &s, double z)
 {
     for (int i = 0; i < kDrones; ++i) {
@@ -70,35 +97,39 @@ bool allAbove(const Station &s, double z)
     return true;
 }
 
+/// Every shortcut of the window's actions once: a key that did two things would do the wrong one.
+QString collidingShortcuts(const QMainWindow &window)
+{
+    QMap<QString, QStringList> owners;
+    for (const QAction *action : window.findChildren<QAction *>()) {
+        for (const QKeySequence &key : action->shortcuts())
+            owners[key.toString()] << action->objectName();
+    }
+    QStringList collisions;
+    for (auto it = owners.cbegin(); it != owners.cend(); ++it) {
+        // The Space / Esc stop is an event filter, never an action's shortcut.
+        if (it.value().size() > 1 || it.key() == QLatin1String("Space") || it.key() == QLatin1String("Esc"))
+            collisions << QStringLiteral("%1: %2").arg(it.key(), it.value().join(QStringLiteral(", ")));
+    }
+    return collisions.join(QStringLiteral("; "));
+}
+
 } // namespace
 
-class TestPreflightRecovery : public QObject
+class TestPreflightRecovery : public testing::StationTest
 {
     Q_OBJECT
 
 private slots:
-    void initTestCase();
-    void init() { QSettings().clear(); }
     void emergencyStopLocksUntilRestart();
     void abortLevels_data();
     void abortLevels();
-
-private:
-    QTemporaryDir m_dir;
-    QString db() const { return m_dir.filePath(QStringLiteral("runs.db")); }
+    void failedDroneStaysDownBrushlessArms();
 };
-
-void TestPreflightRecovery::initTestCase()
-{
-    QVERIFY(m_dir.isValid());
-    testing::useTestSettings(m_dir.filePath(QStringLiteral("settings")));
-}
 
 void TestPreflightRecovery::emergencyStopLocksUntilRestart()
 {
-    Station s(db());
-    QVERIFY(s.started);
-    QVERIFY(QTest::qWaitForWindowActive(s.window.get()));
+    OPEN_STATION(s, db());
     const qint64 run = s.controller->runId();
     const QStringList names{QStringLiteral("cf1"), QStringLiteral("cf2"), QStringLiteral("cf3"), QStringLiteral("cf4")};
 
@@ -198,9 +229,7 @@ void TestPreflightRecovery::abortLevels()
     const bool hold = command == QLatin1String("command.hold");
     const bool land = command == QLatin1String("command.land");
     const std::size_t target = 1; // cf2
-    Station s(db());
-    QVERIFY(s.started);
-    QVERIFY(QTest::qWaitForWindowActive(s.window.get()));
+    OPEN_STATION(s, db());
     CLICK(s, "connectButton");
     WAIT_ALL(s, FlightState::Ready, 5000);
     AUTHORISE_AND_TAKE_OFF(s);
@@ -266,6 +295,91 @@ void TestPreflightRecovery::abortLevels()
         QTest::qWait(500);
         QVERIFY2(s.cell(static_cast<int>(target), ui::SwarmTableModel::Supervisor) != kLocked,
             qPrintable(s.cell(static_cast<int>(target), ui::SwarmTableModel::Supervisor)));
+    }
+}
+
+void TestPreflightRecovery::failedDroneStaysDownBrushlessArms()
+{
+    // cf2 loses 90 % of its charge on the floor (docs/missions.md, Faults): its battery line fails.
+    // cf4 is a Crazyflie 2.1 Brushless, whose firmware spins its motors only once armed.
+    constexpr std::size_t failed = 1, brushless = 3;
+    mission::Mission mission = mission::Mission::builtInDefault();
+    sim::Fault drop;
+    drop.kind = sim::Fault::Kind::BatteryDrop;
+    drop.target = static_cast<int>(failed);
+    drop.start = 0.05;
+    drop.value = 0.9;
+    mission.faults.push_back(drop);
+    const QString vehicle = qEnvironmentVariable("SWARM_RESOURCE_DIR") + QStringLiteral("/vehicles/crazyflie-2.1-brushless.json");
+    Result<vehicle::VehicleParameters> parameters = vehicle::VehicleParameters::fromJsonFile(vehicle);
+    QVERIFY2(parameters, qPrintable(parameters ? QString() : parameters.error().toString()));
+    mission.drones[brushless].vehicle = vehicle;
+    mission.drones[brushless].vehicleParameters = parameters.value();
+    OPEN_STATION(s, db(), mission);
+    QVERIFY2(collidingShortcuts(*s.window).isEmpty(), qPrintable(collidingShortcuts(*s.window)));
+    const QStringList names{QStringLiteral("cf1"), QStringLiteral("cf2"), QStringLiteral("cf3"), QStringLiteral("cf4")};
+    auto *table = s.find<QTableView>("swarmTable");
+
+    CLICK(s, "connectButton");
+    WAIT_ALL(s, FlightState::Ready, 5000);
+    // Arm and disarm the Brushless drone from its row: its simulated firmware's own supervisor.
+    QTRY_COMPARE_WITH_TIMEOUT(s.cell(static_cast<int>(brushless), ui::SwarmTableModel::Supervisor), QStringLiteral("not armed"), 3000);
+    QTRY_VERIFY2_WITH_TIMEOUT(armable(s, brushless), qPrintable(lastEvents(s)), 3000);
+    QVERIFY(!s.truth.armed(brushless));
+    table->selectRow(static_cast<int>(brushless));
+    CLICK(s, "armSelectedButton");
+    QTRY_VERIFY2_WITH_TIMEOUT(s.truth.armed(brushless), qPrintable(lastEvents(s)), 2000);
+    QTRY_COMPARE_WITH_TIMEOUT(s.cell(static_cast<int>(brushless), ui::SwarmTableModel::Supervisor), QStringLiteral("ready to fly"), 2000);
+    QTRY_VERIFY2(s.window->statusBar()->currentMessage().contains(QStringLiteral("cf4: its firmware armed")),
+        qPrintable(s.window->statusBar()->currentMessage()));
+    CLICK(s, "disarmSelectedButton");
+    QTRY_VERIFY_WITH_TIMEOUT(!s.truth.armed(brushless), 2000);
+    QTRY_COMPARE(eventsOfKind(s, QStringLiteral("supervisor.disarmed")), 1);
+    QTRY_VERIFY2_WITH_TIMEOUT(armable(s, brushless), qPrintable(lastEvents(s)), 3000);
+
+    // The checklist shows cf2's battery line red with its reason, and cf2 failed.
+    QTRY_VERIFY_WITH_TIMEOUT(lineShows(s, names[failed], QStringLiteral("battery"), QStringLiteral("at least"), ui::failedColour()), 3000);
+    QVERIFY(lineShows(s, names[0], QStringLiteral("battery"), QStringLiteral("at least"), ui::passedColour()));
+    // The disarmed Brushless drone passes again once its firmware's checks did (5 Hz checklist).
+    QTRY_VERIFY_WITH_TIMEOUT(lineShows(s, names[brushless], QStringLiteral("supervisor"), QStringLiteral("can be armed"), ui::passedColour()), 3000);
+
+    // Authorise (by its key) clears the other three only; the Brushless one is armed by it.
+    QTRY_VERIFY_WITH_TIMEOUT(s.find("authoriseButton")->isEnabled(), 3000);
+    QTest::keyClick(s.window.get(), Qt::Key_A, Qt::ControlModifier | Qt::ShiftModifier);
+    QTRY_COMPARE_WITH_TIMEOUT(eventsOfKind(s, QStringLiteral("preflight.authorised")), 3, 2000);
+    QCOMPARE(s.controller->snapshot().readiness.at(failed).authorised, false);
+    QTRY_VERIFY_WITH_TIMEOUT(s.truth.armed(brushless), 2000);
+
+    // Take off lifts the three; cf2's true height and motors stay at zero all the while.
+    CLICK(s, "takeOffButton");
+    const auto othersUp = [&] {
+        for (std::size_t i = 0; i < kDrones; ++i) {
+            if (i != failed && s.truth.height(i) < 0.9 * kHover)
+                return false;
+        }
+        return true;
+    };
+    QElapsedTimer climb;
+    climb.start();
+    while (!othersUp() && climb.elapsed() < 10000) {
+        QVERIFY2(s.truth.height(failed) < 0.02 && s.truth.motorMax(failed) == 0,
+            qPrintable(QStringLiteral("cf2 at %1 m, motor %2").arg(s.truth.height(failed)).arg(s.truth.motorMax(failed))));
+        QTest::qWait(50);
+    }
+    QVERIFY2(othersUp(), qPrintable(s.heights()));
+    QCOMPARE(s.state(static_cast<int>(failed)), FlightState::Ready);
+    QVERIFY(s.truth.height(failed) < 0.02 && s.truth.motorMax(failed) == 0);
+
+    // Arm is for drones on the ground: not for a flying one.
+    table->selectRow(0);
+    QTRY_VERIFY(!s.find("armSelectedButton")->isEnabled());
+
+    // Restart drones (Ctrl+B) reboots the one that is down, cf2, and none in the air.
+    QTest::keyClick(s.window.get(), Qt::Key_B, Qt::ControlModifier);
+    QTRY_COMPARE_WITH_TIMEOUT(s.truth.boots(failed), 2, 2000);
+    for (std::size_t i = 0; i < kDrones; ++i) {
+        if (i != failed)
+            QCOMPARE(s.truth.boots(i), 1);
     }
 }
 
