@@ -371,6 +371,7 @@ void TestPreflightRecovery::failedDroneStaysDownBrushlessArms()
     QVERIFY(s.truth.height(failed) < 0.02 && s.truth.motorMax(failed) == 0);
 
     // Arm is for drones on the ground: not for a flying one.
+    QTRY_VERIFY2_WITH_TIMEOUT(s.state(0) == FlightState::Hovering, qPrintable(s.states()), 5000);
     table->selectRow(0);
     QTRY_VERIFY(!s.find("armSelectedButton")->isEnabled());
 
