@@ -5,7 +5,7 @@ swarm_add_test(NAME tst_mainwindow SOURCES tst_mainwindow.cpp Station.h
     swarm_mocap_fake_server Qt6::Widgets LABELS gui TIMEOUT 300)
 swarm_add_test(NAME tst_flightpreconditions SOURCES tst_flightpreconditions.cpp
     LIBRARIES swarm::ui_main LABELS unit gui)
-# Issue 11: the emergency stop's lock, the pre-flight checklist, authorise, restart and the abort
+# The emergency stop's lock, the pre-flight checklist, authorise, restart and the abort
 # levels, judged on the simulated world's true heights and motor commands (Station.h).
 swarm_add_test(NAME tst_preflightrecovery SOURCES tst_preflightrecovery.cpp Station.h
     LIBRARIES swarm::ui_main swarm::session Qt6::Widgets LABELS gui TIMEOUT 300)

@@ -1,4 +1,4 @@
-// Issue 11's scenario through the real window, judged on what the simulated drones physically did
+// The first-flight scenario (docs/gui.md) through the real window, judged on what the simulated drones physically did
 // (true heights and motor commands, tests/ui/Station.h), not on the engine's labels: an
 // emergency stop in flight, the locked firmware shown and keeping the swarm on the ground, the
 // operator's restart, and a second flight in the same program; and the abort levels hold, land
@@ -29,7 +29,7 @@ namespace {
 const QString kLocked = QStringLiteral("locked: restart the drone");
 constexpr int kDrones = 4;          // the default mission's
 constexpr double kHover = 1.0;      // m, the take-off height (FlightControls' default)
-constexpr double kStopWithin = 0.020; // s of world time from the emergency-stop packet (issue 11)
+constexpr double kStopWithin = 0.020; // s of world time from the emergency-stop packet to every motor at 0
 
 /// The checklist line `check` of `drone` (by name), or nullptr.
 QTreeWidgetItem *checklistLine(const Station &s, const QString &drone, const QString &check)

@@ -9,7 +9,7 @@
 namespace swarm::ui {
 
 /// Tells when a sortie ends: the drones that left the ground since the last end are all down
-/// again (landed, stopped or crashed; issue 11: "a sortie ends at landing"), so the run's
+/// again (landed, stopped or crashed; docs/gui.md, "End of a sortie"), so the run's
 /// metrics can be shown then rather than only when the session ends. A drone lost in the air is
 /// not down: the sortie goes on until it is landed or stopped.
 class SortieWatch : public QObject
