@@ -1,8 +1,10 @@
 // The drones' firmware supervisor seen from the engine, judged on the simulated Crazyflies'
 // motor commands, true positions and true supervisor state: an emergency stop locks them until a
 // restart over the radio; the operator's Stop does not lock; a Brushless-type drone spins no
-// motor until armed; a drone the firmware locks in flight leaves the formation; drones on an
-// overloaded dongle stay on the ground while the others fly.
+// motor until armed, and one lying tipped over cannot be armed; a locked drone stays on the
+// ground while the others fly; a drone the firmware locks in flight leaves the formation; a dead
+// motor at take-off is stopped by the take-off watchdog; drones on an overloaded dongle stay on
+// the ground while the others fly.
 
 #include "EngineRig.h"
 
@@ -123,6 +125,7 @@ class TestFirmwareSupervisor : public QObject
 
 private slots:
     void emergencyStopLocksUntilRestart();
+    void lockedDroneStaysDownOthersFly();
     void stopDoesNotLock();
     void brushlessSpinsOnlyWhenArmed();
     void tippedOverCannotArm();
@@ -168,6 +171,31 @@ void TestFirmwareSupervisor::emergencyStopLocksUntilRestart()
     rig.engine->commands().push(engine::TakeOffCommand{{}, 1.0});
     QVERIFY(rig.reach(FlightState::Hovering, 8.0));
     QVERIFY2(lowest(rig.world) > 0.9, qPrintable(QString::number(lowest(rig.world))));
+}
+
+void TestFirmwareSupervisor::lockedDroneStaysDownOthersFly()
+{
+    Rig rig;
+    rig.engine->commands().push(engine::ConnectCommand{});
+    QVERIFY(rig.reach(FlightState::Ready, 5.0));
+    // An emergency stop of drone 2 on the ground locks its firmware; connected again, it is Ready
+    // but its pre-flight fails while the other three take off.
+    rig.engine->commands().push(engine::EmergencyStopCommand{{2}});
+    rig.runUntil([] { return false; }, 0.5);
+    QVERIFY(rig.world.drone(2).firmware().supervisor().locked());
+    rig.engine->commands().push(engine::ConnectCommand{{2}});
+    QVERIFY(rig.reach(FlightState::Ready, 5.0));
+    rig.engine->commands().push(engine::TakeOffCommand{{}, 1.0});
+    rig.runUntil([] { return false; }, 4.0);
+    const engine::EngineEvent *refused = rig.log.last(QStringLiteral("command.refused"));
+    QVERIFY(refused);
+    QCOMPARE(refused->drone, 2);
+    QVERIFY2(refused->message.contains(QStringLiteral("supervisor: locked: restart the drone")), qPrintable(refused->message));
+    QVERIFY(rig.world.drone(2).state().body.position.z() < 0.02);
+    for (std::uint16_t m : rig.world.drone(2).firmware().motorCommands())
+        QCOMPARE(m, std::uint16_t{0});
+    for (std::size_t i : {0u, 1u, 3u})
+        QVERIFY2(rig.world.drone(i).state().body.position.z() > 0.9, qPrintable(QString::number(i)));
 }
 
 void TestFirmwareSupervisor::stopDoesNotLock()
