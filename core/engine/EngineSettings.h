@@ -23,6 +23,7 @@ struct EngineDrone
     int rigidBodyId = 1;
     vehicle::VehicleParameters vehicle;
     vehicle::FirmwareVersion firmware = vehicle::kDefaultFirmwareVersion;
+    double expectedYaw = 0.0; ///< rad: how the mission expects it to stand on the floor (pre-flight)
 };
 
 /// Everything the engine needs to fly; the session layer fills it from a mission.

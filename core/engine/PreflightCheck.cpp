@@ -95,6 +95,13 @@ PreflightReport PreflightCheck::check(const PreflightInput &in) const
             QStringLiteral("pose moved %1 mm at rest over %2 s, at most %3 mm")
                 .arg(1000.0 * in.positionSpread, 0, 'f', 1).arg(s.steadyWindow).arg(1000.0 * s.maxPositionSpread, 0, 'f', 0));
     }
+    if (tracked) {
+        const double error = std::abs(std::remainder(in.yaw - in.expectedYaw, 2.0 * M_PI));
+        constexpr double kDeg = 180.0 / M_PI;
+        add("yaw", error <= s.maxYawError + 1e-9,
+            QStringLiteral("%1 deg tracked, the mission expects %2 deg, at most %3 deg apart")
+                .arg(in.yaw * kDeg, 0, 'f', 0).arg(in.expectedYaw * kDeg, 0, 'f', 0).arg(s.maxYawError * kDeg, 0, 'f', 0));
+    }
     if (m_safety.geofenceEnabled) {
         add("geofence", tracked && m_safety.geofence.contains(in.position),
             QStringLiteral("at (%1, %2, %3) m").arg(in.position.x(), 0, 'f', 2).arg(in.position.y(), 0, 'f', 2).arg(in.position.z(), 0, 'f', 2));

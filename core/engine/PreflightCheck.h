@@ -16,7 +16,7 @@ namespace swarm::engine {
 /// measured value with the limit ("battery: 3.71 V at rest, at least 3.80 V").
 struct PreflightItem
 {
-    QString check; ///< "radio", "supervisor", "battery", "tracking", "geofence", "spacing", "radio budget"
+    QString check; ///< "radio", "supervisor", "battery", "tracking", "yaw", "geofence", "spacing", "radio budget"
     bool passed = false;
     QString detail;
 };
@@ -42,6 +42,8 @@ struct PreflightInput
     double batteryVoltage = 0.0;     ///< V; NaN when not known or unreadable
     double mocapAge = 0.0;           ///< s since its last tracked pose
     Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    double yaw = 0.0;                ///< rad, tracked
+    double expectedYaw = 0.0;        ///< rad, as the mission places it
     double positionSpread = 0.0;     ///< m, largest distance of the recent poses from their mean
     double spreadWindow = 0.0;       ///< s of poses behind positionSpread
     double nearestDrone = 0.0;       ///< m to the nearest other drone (infinite when alone)

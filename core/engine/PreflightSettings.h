@@ -13,6 +13,9 @@ struct PreflightSettings
     /// Share of the control period a dongle's exchanges may take (drones on it times the mean
     /// exchange time): the rest is the margin for retransmissions and USB jitter.
     double maxRadioLoad = 0.8;
+    /// rad the tracked yaw may differ from the mission's: more means the drone stands turned, or
+    /// its rigid body was defined turned, and the controllers would steer it the wrong way.
+    double maxYawError = 20.0 * 3.14159265358979323846 / 180.0;
     /// Drones that must pass for any to take off; those that fail stay on the ground and the rest
     /// fly. A formation mission that cannot do with fewer sets its drone count.
     int minDrones = 1;

@@ -39,6 +39,8 @@ PreflightReport SwarmEngine::preflight(std::size_t drone, double t) const
     in.batteryVoltage = onboard.valid && onboard.batteryVoltageKnown() ? onboard.batteryVoltage : std::numeric_limits<double>::quiet_NaN();
     in.mocapAge = m_tracker.age(drone, t);
     in.position = m_tracker.estimate(drone).position;
+    in.yaw = m_tracker.estimate(drone).yaw;
+    in.expectedYaw = m_settings.drones[drone].expectedYaw;
     const auto [spread, window] = d.restPoses.spread(t, m_settings.preflight.steadyWindow);
     in.positionSpread = spread;
     in.spreadWindow = window;

@@ -18,7 +18,7 @@ struct DroneEntry
                                   ///< packed-broadcast id and must be unique per dongle and channel
     int rigidBodyId = 1;          ///< the mocap rigid-body id (NatNet streaming id), unique
     Eigen::Vector3d initialPosition = Eigen::Vector3d::Zero(); ///< [m] where simulation places it
-    double initialYaw = 0.0;      ///< [rad] simulation only
+    double initialYaw = 0.0;      ///< [rad] how it stands: the simulation places it so, the pre-flight expects it
     /// The vehicle parameter set as written in the file: empty (the built-in Crazyflie 2.x), a
     /// preset name under resources/vehicles, or a .json path relative to the mission file.
     QString vehicle;

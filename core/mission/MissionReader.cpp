@@ -11,6 +11,7 @@
 #include <QJsonDocument>
 #include <QStringList>
 
+#include <cmath>
 #include <limits>
 
 namespace swarm::mission {
@@ -465,12 +466,14 @@ engine::PreflightSettings readPreflight(JsonContext &ctx, const QJsonValue &valu
     engine::PreflightSettings s;
     JsonObjectReader r(ctx, value, path);
     r.allowOnly({QStringLiteral("minRestVoltage"), QStringLiteral("minAckRate"), QStringLiteral("maxPositionSpread"),
-        QStringLiteral("steadyWindow"), QStringLiteral("maxRadioLoad"), QStringLiteral("minDrones")});
+        QStringLiteral("steadyWindow"), QStringLiteral("maxRadioLoad"), QStringLiteral("maxYawError"), QStringLiteral("minDrones")});
     s.minRestVoltage = r.number(QStringLiteral("minRestVoltage"), s.minRestVoltage);
     s.minAckRate = r.number(QStringLiteral("minAckRate"), s.minAckRate);
     s.maxPositionSpread = r.number(QStringLiteral("maxPositionSpread"), s.maxPositionSpread);
     s.steadyWindow = r.number(QStringLiteral("steadyWindow"), s.steadyWindow);
     s.maxRadioLoad = r.number(QStringLiteral("maxRadioLoad"), s.maxRadioLoad);
+    // Files speak degrees, as an operator measures a turned drone.
+    s.maxYawError = r.number(QStringLiteral("maxYawError"), s.maxYawError * 180.0 / M_PI) * M_PI / 180.0;
     s.minDrones = static_cast<int>(r.integer(QStringLiteral("minDrones"), s.minDrones, 1, 10000));
     return s;
 }

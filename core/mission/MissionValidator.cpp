@@ -341,6 +341,7 @@ Status MissionValidator::validate(const Mission &mission, const QString &source)
     c.range(QStringLiteral("preflight.minAckRate"), mission.preflight.minAckRate, 0.0, 1.0, QString());
     c.range(QStringLiteral("preflight.maxPositionSpread"), mission.preflight.maxPositionSpread, 0.0, 0.5, QStringLiteral("m"), true);
     c.range(QStringLiteral("preflight.steadyWindow"), mission.preflight.steadyWindow, 0.0, 1.2, QStringLiteral("s"), true);
+    c.range(QStringLiteral("preflight.maxYawError"), mission.preflight.maxYawError * 180.0 / M_PI, 0.0, 180.0, QStringLiteral("deg"), true);
     c.range(QStringLiteral("preflight.maxRadioLoad"), mission.preflight.maxRadioLoad, 0.0, 1.0, QStringLiteral("(share of the control period)"), true);
     if (mission.preflight.minDrones > static_cast<int>(mission.drones.size()))
         c.fail(QStringLiteral("preflight.minDrones"), QStringLiteral("expected at most the mission's %1 drones, got %2")

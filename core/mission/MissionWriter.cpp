@@ -6,6 +6,8 @@
 
 #include <QJsonArray>
 
+#include <cmath>
+
 namespace swarm::mission {
 
 namespace {
@@ -218,6 +220,7 @@ QJsonObject MissionWriter::write(const Mission &m)
         {QStringLiteral("preflight"), QJsonObject{{QStringLiteral("minRestVoltage"), m.preflight.minRestVoltage},
             {QStringLiteral("minAckRate"), m.preflight.minAckRate}, {QStringLiteral("maxPositionSpread"), m.preflight.maxPositionSpread},
             {QStringLiteral("steadyWindow"), m.preflight.steadyWindow}, {QStringLiteral("maxRadioLoad"), m.preflight.maxRadioLoad},
+            {QStringLiteral("maxYawError"), m.preflight.maxYawError * 180.0 / M_PI},
             {QStringLiteral("minDrones"), m.preflight.minDrones}}},
         {QStringLiteral("phases"), phases},
         {QStringLiteral("simulation"), writeSimulation(m.simulation)}, {QStringLiteral("faults"), faults}};

@@ -6,7 +6,7 @@ engine::EngineSettings engineSettingsFor(const mission::Mission &mission)
 {
     engine::EngineSettings s;
     for (const mission::DroneEntry &d : mission.drones)
-        s.drones.push_back({d.name, d.rigidBodyId, d.vehicleParameters, d.firmware});
+        s.drones.push_back({d.name, d.rigidBodyId, d.vehicleParameters, d.firmware, d.initialYaw});
     s.formation = mission.formation;
     s.safety = mission.safety;
     s.preflight = mission.preflight;

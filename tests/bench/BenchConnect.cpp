@@ -53,7 +53,7 @@ Result<QJsonObject> connectOnce(int drones, const ConnectBenchmarkOptions &optio
     sim::SimulatedWorld world(setups, simulation);
     engine::EngineSettings settings;
     for (const sim::DroneSetup &d : setups)
-        settings.drones.push_back({d.name, d.rigidBodyId, d.vehicle, d.firmware.version});
+        settings.drones.push_back({d.name, d.rigidBodyId, d.vehicle, d.firmware.version, d.initialYaw});
     settings.formation.shape = formation::Shape::builtIn(formation::ShapeKind::Line, 0.5);
     settings.connectTimeout = kConnectLimitSeconds;
     auto created = engine::SwarmEngine::create(settings, world.radio(), world.mocap());

@@ -58,7 +58,7 @@ struct Rig
     {
         engine::EngineSettings s;
         for (const sim::DroneSetup &d : setups)
-            s.drones.push_back({d.name, d.rigidBodyId, d.vehicle, d.firmware.version});
+            s.drones.push_back({d.name, d.rigidBodyId, d.vehicle, d.firmware.version, d.initialYaw});
         // The thesis diamond for four drones; a grid, which takes any count, otherwise.
         const bool four = setups.size() == 4;
         s.formation.shape = formation::Shape::builtIn(four ? formation::ShapeKind::Diamond : formation::ShapeKind::Grid, 0.5);

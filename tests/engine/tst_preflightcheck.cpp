@@ -110,6 +110,12 @@ void TestPreflightCheck::eachLineAtItsLimit_data()
                                            << QStringLiteral("radio budget") << false << QStringLiteral("9 drones on dongle 0");
     QTest::newRow("radio not measured") << with([](PreflightInput &i) { i.exchangeTime = 0.0; })
                                         << QStringLiteral("radio budget") << false << QStringLiteral("no exchange");
+    QTest::newRow("yaw as expected") << with([](PreflightInput &i) { i.yaw = 0.3; i.expectedYaw = 0.2; })
+                                     << QStringLiteral("yaw") << true << QStringLiteral("17 deg tracked, the mission expects 11 deg");
+    QTest::newRow("turned 30 deg") << with([](PreflightInput &i) { i.yaw = 30.0 * M_PI / 180.0; })
+                                   << QStringLiteral("yaw") << false << QStringLiteral("30 deg tracked");
+    QTest::newRow("yaw across +-180 deg") << with([](PreflightInput &i) { i.yaw = -179.0 * M_PI / 180.0; i.expectedYaw = 179.0 * M_PI / 180.0; })
+                                          << QStringLiteral("yaw") << true << QStringLiteral("-179 deg tracked");
     QTest::newRow("spaced at the limit") << with([](PreflightInput &i) { i.nearestDrone = 0.15; }) << QStringLiteral("spacing") << true << QStringLiteral("0.15 m");
 }
 
