@@ -1,7 +1,7 @@
 #pragma once
 
-// Ctrl-C during a flight (simulate, fly). The operator's abort semantics
-// (reference: docs/engine.md, "Abort levels"): the first SIGINT lands every drone, the second
+// Ctrl-C during a flight (simulate, fly). The operator's abort levels (docs/engine.md,
+// "Commands": hold, land, stop): the first SIGINT lands every drone, the second
 // stops the motors, a third kills the program (the default action is restored). The handler only
 // counts, with a lock-free atomic; the command's own loop turns the count into engine commands.
 

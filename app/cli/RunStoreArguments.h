@@ -1,7 +1,7 @@
 #pragma once
 
 // The command-line pieces the run-store commands (runs, metrics, export, and simulate and fly
-// that record) share: --db with its default, --run, parsing with one-line errors (design.md, Contracts).
+// that record) share: --db with its default, --run, parsing with one-line errors (docs/architecture.md, "Errors").
 
 #include "log/RunReader.h"
 #include "util/Result.h"

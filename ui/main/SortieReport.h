@@ -8,8 +8,8 @@
 
 namespace swarm::ui {
 
-/// The run's formation metrics at the end of a sortie, from the run store alone (design.md:
-/// metrics are computed from the store, the same for simulated and real flights). The run is
+/// The run's formation metrics at the end of a sortie, from the run store alone (docs/metrics.md:
+/// computed from the store, the same for simulated and real flights). The run is
 /// still recording: its store is flushed first so the last samples of the landing are in.
 namespace sortieReport {
 
