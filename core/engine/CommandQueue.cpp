@@ -1,5 +1,7 @@
 #include "engine/CommandQueue.h"
 
+#include <QStringList>
+
 namespace swarm::engine {
 
 const char *commandName(const EngineCommand &command)
@@ -21,6 +23,16 @@ const char *commandName(const EngineCommand &command)
         const char *operator()(const EmergencyStopCommand &) const { return "emergency_stop"; }
     };
     return std::visit(Name{}, command);
+}
+
+QString selectionText(const DroneSelection &drones)
+{
+    if (drones.empty())
+        return QStringLiteral("all drones");
+    QStringList names;
+    for (int d : drones)
+        names << QString::number(d);
+    return QStringLiteral("drones %1").arg(names.join(QStringLiteral(", ")));
 }
 
 void CommandQueue::push(EngineCommand command)

@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include <QString>
+
 #include <variant>
 #include <vector>
 
@@ -121,5 +123,7 @@ using EngineCommand = std::variant<ConnectCommand, TakeOffCommand, GoToFormation
     StopCommand, EmergencyStopCommand>;
 
 const char *commandName(const EngineCommand &command);
+/// "all drones", or "drones 0, 2": for a command's event.
+QString selectionText(const DroneSelection &drones);
 
 } // namespace swarm::engine

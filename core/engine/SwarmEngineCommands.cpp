@@ -7,19 +7,6 @@
 
 namespace swarm::engine {
 
-namespace {
-
-QString selectionText(const DroneSelection &drones)
-{
-    if (drones.empty())
-        return QStringLiteral("all drones");
-    QStringList names;
-    for (int d : drones)
-        names << QString::number(d);
-    return QStringLiteral("drones %1").arg(names.join(QStringLiteral(", ")));
-}
-
-} // namespace
 
 void SwarmEngine::refuse(double t, int drone, const EngineCommand &command, const QString &why)
 {

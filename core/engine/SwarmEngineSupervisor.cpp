@@ -19,6 +19,11 @@ bool onTheGround(FlightState state)
     return state == FlightState::Ready || state == FlightState::Landed;
 }
 
+QString notOnTheGround(FlightState state)
+{
+    return QStringLiteral("drone is %1, expected ready or landed").arg(QLatin1String(toString(state)));
+}
+
 } // namespace
 
 void SwarmEngine::readSupervisor(std::size_t drone, double t)
@@ -122,13 +127,12 @@ void SwarmEngine::startArmedTakeOffs(double t)
 
 void SwarmEngine::handle(const AuthoriseCommand &c, const EngineCommand &command, double t)
 {
-    raise(t, -1, QStringLiteral("command.authorise"), c.drones.empty() ? QStringLiteral("all drones")
-                                                                        : QStringLiteral("%1 drones").arg(c.drones.size()));
+    raise(t, -1, QStringLiteral("command.authorise"), selectionText(c.drones));
     for (std::size_t i : selected(c.drones)) {
         Drone &d = m_drones[i];
         const int index = static_cast<int>(i);
         if (!onTheGround(d.state)) {
-            refuse(t, index, command, QStringLiteral("drone is %1, expected ready or landed").arg(QLatin1String(toString(d.state))));
+            refuse(t, index, command, notOnTheGround(d.state));
             continue;
         }
         const PreflightReport report = preflight(i, t);
@@ -147,12 +151,12 @@ void SwarmEngine::handle(const AuthoriseCommand &c, const EngineCommand &command
 void SwarmEngine::handle(const ArmCommand &c, const EngineCommand &command, double t)
 {
     raise(t, -1, c.arm ? QStringLiteral("command.arm") : QStringLiteral("command.disarm"),
-        c.drones.empty() ? QStringLiteral("all drones") : QStringLiteral("%1 drones").arg(c.drones.size()));
+        selectionText(c.drones));
     for (std::size_t i : selected(c.drones)) {
         Drone &d = m_drones[i];
         const int index = static_cast<int>(i);
         if (!onTheGround(d.state)) {
-            refuse(t, index, command, QStringLiteral("drone is %1, expected ready or landed").arg(QLatin1String(toString(d.state))));
+            refuse(t, index, command, notOnTheGround(d.state));
             continue;
         }
         if (c.arm && d.supervisor.flag(SupervisorFlag::CanBeArmed) == false && !d.supervisor.isSet(SupervisorFlag::Armed)) {
@@ -170,8 +174,7 @@ void SwarmEngine::handle(const ArmCommand &c, const EngineCommand &command, doub
 
 void SwarmEngine::handle(const RestartCommand &c, const EngineCommand &command, double t)
 {
-    raise(t, -1, QStringLiteral("command.restart"), c.drones.empty() ? QStringLiteral("all drones")
-                                                                      : QStringLiteral("%1 drones").arg(c.drones.size()));
+    raise(t, -1, QStringLiteral("command.restart"), selectionText(c.drones));
     for (std::size_t i : selected(c.drones)) {
         Drone &d = m_drones[i];
         if (isAirborne(d.state) || d.state == FlightState::Lost) {
