@@ -11,6 +11,7 @@ add_library(swarm_vehicle STATIC
     Commander.h Commander.cpp
     Supervisor.h Supervisor.cpp
     Battery.h Battery.cpp
+    BatteryGauge.h BatteryGauge.cpp
     OnboardFirmware.h OnboardFirmware.cpp)
 add_library(swarm::vehicle ALIAS swarm_vehicle)
 target_include_directories(swarm_vehicle PUBLIC ${PROJECT_SOURCE_DIR}/core)
