@@ -8,6 +8,7 @@
 
 #include <QString>
 
+#include <cstdint>
 #include <span>
 
 namespace swarm::engine {
@@ -50,7 +51,11 @@ struct TickTiming
 struct DroneTelemetry
 {
     double batteryVoltage = 0.0; ///< V, NaN until the log block streams
-    double linkQuality = 0.0;    ///< %, acked share of recent packets
+    double linkQuality = 0.0;    ///< %, cflib's link quality of recent acked packets (LinkStatistics)
+    double ackRate = 1.0;        ///< share of the last 100 exchanges acked: 1 - the recent packet loss
+    double meanRetries = 0.0;    ///< retransmissions per acked packet, over the last 100 acked
+    std::uint64_t packetsSent = 0; ///< exchanges since the session started ...
+    std::uint64_t packetsLost = 0; ///< ... and those never acked
     int supervisorState = -1;    ///< supervisor.info, -1 when unknown
     int supervisorKnown = 0;     ///< the bits of supervisor.info the drone reports (SupervisorInfo::knownBits)
 };

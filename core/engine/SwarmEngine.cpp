@@ -156,7 +156,12 @@ void SwarmEngine::pollRadio(double t)
             raise(t, static_cast<int>(i), QStringLiteral("telemetry.rejected"), onboard.problem);
         }
         d.rejectedTelemetry = onboard.rejectedSamples; // a new connect counts from 0 again
-        d.telemetry.linkQuality = m_radio.statistics(static_cast<int>(i)).linkQuality();
+        const radio::LinkStatistics &link = m_radio.statistics(static_cast<int>(i));
+        d.telemetry.linkQuality = link.linkQuality();
+        d.telemetry.ackRate = link.ackRate();
+        d.telemetry.meanRetries = link.meanRetries();
+        d.telemetry.packetsSent = link.acked() + link.lost();
+        d.telemetry.packetsLost = link.lost();
         if (d.state != FlightState::Idle && t - d.lastTelemetryRecord >= m_settings.telemetryPeriod - 1e-9) {
             d.lastTelemetryRecord = t;
             for (EngineObserver *o : m_observers)

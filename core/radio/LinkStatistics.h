@@ -27,6 +27,8 @@ public:
     int consecutiveLost() const { return m_consecutiveLost; }
     /// 0..100 %, 100 until the first ack.
     double linkQuality() const;
+    /// Retransmissions per acked packet over the same window, the count link quality is made of.
+    double meanRetries() const { return (100.0 - linkQuality()) / 10.0; }
     /// Share of the last kWindow exchanges acked, 1 before the first.
     double ackRate() const;
     /// Exponentially averaged round trip of acked exchanges [s].

@@ -226,7 +226,7 @@ void TestMainWindow::fliesTheDefaultMissionAndRecordsIt()
     QTest::qWait(13000);
     QVERIFY2(s.all(FlightState::InFormation), qPrintable(s.states()));
     for (int row = 0; row < 4; ++row) {
-        const QString error = s.cell(row, ui::SwarmTableModel::FormationError);
+        const QString error = s.cell(row, ui::SwarmTableModel::TargetError);
         QVERIFY2(error.endsWith(QStringLiteral(" cm")) && error.chopped(3).toDouble() < 5.0, qPrintable(error));
         QCOMPARE(s.cell(row, ui::SwarmTableModel::State), QStringLiteral("in formation"));
     }
@@ -457,8 +457,8 @@ void TestMainWindow::formationEditorAppliesInFlight()
     };
     QTRY_VERIFY2_WITH_TIMEOUT(std::abs(distances().first - 1.8) < 0.01 && std::abs(distances().second - 0.6) < 0.01,
         qPrintable(QStringLiteral("span %1 m, closest %2 m").arg(distances().first).arg(distances().second)), 1000);
-    QTRY_VERIFY_WITH_TIMEOUT(s.cell(0, ui::SwarmTableModel::FormationError).chopped(3).toDouble() < 5.0
-            && s.cell(3, ui::SwarmTableModel::FormationError).chopped(3).toDouble() < 5.0, 6000);
+    QTRY_VERIFY_WITH_TIMEOUT(s.cell(0, ui::SwarmTableModel::TargetError).chopped(3).toDouble() < 5.0
+            && s.cell(3, ui::SwarmTableModel::TargetError).chopped(3).toDouble() < 5.0, 6000);
     QVERIFY2(s.all(FlightState::InFormation), qPrintable(s.states()));
     auto *events = s.find<QTableView>("eventTable");
     bool changed = false;

@@ -13,7 +13,10 @@ add_library(swarm_ui_main STATIC
     SortieReport.h SortieReport.cpp
     StopKeys.h StopKeys.cpp
     EmergencyStopButton.h EmergencyStopButton.cpp
+    FormationConvergence.h FormationConvergence.cpp
+    BatteryHealth.h BatteryHealth.cpp
     SwarmTableModel.h SwarmTableModel.cpp
+    SwarmStatusLine.h SwarmStatusLine.cpp
     SwarmPanel.h SwarmPanel.cpp
     EventLogModel.h EventLogModel.cpp
     EventLogView.h EventLogView.cpp

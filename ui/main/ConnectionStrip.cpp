@@ -1,5 +1,7 @@
 #include "main/ConnectionStrip.h"
 
+#include "main/SwarmTableModel.h"
+
 #include <QComboBox>
 #include <QFileInfo>
 #include <QHBoxLayout>
@@ -63,9 +65,11 @@ ConnectionStrip::ConnectionStrip(QWidget *parent) : QWidget(parent)
     m_loop = addField(QStringLiteral("Control loop"), QStringLiteral("loopStatus"),
         QStringLiteral("Measured rate of the engine's control loop (nominal 100 Hz) and the formation controller's time per tick."));
     m_links = addField(QStringLiteral("Radio links"), QStringLiteral("linkStatus"),
-        QStringLiteral("Share of radio packets acknowledged: worst drone and mean."));
+        QStringLiteral("Link quality (cflib: 100 % means no retransmissions) of the worst drone, and the most packets lost "
+                       "of the last 100 by any drone."));
     m_battery = addField(QStringLiteral("Batteries"), QStringLiteral("batteryStatus"),
-        QStringLiteral("Battery voltage: lowest drone and mean. The engine lands a drone below 3.2 V."));
+        QStringLiteral("The emptiest drone's state of charge and hovering time left, from pm.vbat and the battery model "
+                       "(docs/simulation.md)."));
     m_recording = addField(QStringLiteral("Recording"), QStringLiteral("recordingStatus"), QString());
     layout->addStretch(1);
 }
@@ -105,6 +109,11 @@ QLabel *ConnectionStrip::addField(const QString &title, const QString &objectNam
 void ConnectionStrip::setSession(const mission::Mission &mission, const QString &databasePath, qint64 runId)
 {
     m_mocapRate = mission.simulation.mocap.rate;
+    m_minAckRate = mission.preflight.minAckRate;
+    m_names.clear();
+    for (const mission::DroneEntry &d : mission.drones)
+        m_names << d.name;
+    m_batteries.setMission(mission);
     m_smoothedPeriod = 0.0;
     m_databasePath = databasePath;
     if (databasePath.isEmpty()) {
@@ -150,29 +159,33 @@ void ConnectionStrip::setSnapshot(const engine::EngineSnapshot &snapshot)
                             .arg(timing.controllerTime * 1000.0, 0, 'f', 2));
     }
 
-    double worstLink = 100.0, linkSum = 0.0, lowest = 1e9, voltSum = 0.0;
-    int linked = 0, powered = 0;
+    double worstLink = 100.0, worstAck = 1.0;
+    int linked = 0;
+    std::optional<BatteryReading> emptiest;
+    QString emptiestName;
     for (std::size_t i = 0; i < snapshot.telemetry.size() && i < snapshot.drones.size(); ++i) {
         const engine::DroneTelemetry &t = snapshot.telemetry[i];
         if (snapshot.drones[i].state != engine::FlightState::Idle) {
             worstLink = std::min(worstLink, t.linkQuality);
-            linkSum += t.linkQuality;
+            worstAck = std::min(worstAck, t.ackRate);
             ++linked;
         }
-        if (std::isfinite(t.batteryVoltage) && t.batteryVoltage > 0.0) {
-            lowest = std::min(lowest, t.batteryVoltage);
-            voltSum += t.batteryVoltage;
-            ++powered;
+        const std::optional<BatteryReading> b = m_batteries.read(i, t, snapshot.drones[i].state);
+        if (b && (!emptiest || b->charge < emptiest->charge)) {
+            emptiest = b;
+            emptiestName = m_names.value(static_cast<int>(i));
         }
     }
     m_links->setText(linked == 0 ? QStringLiteral("not connected")
-                                 : QStringLiteral("min %1 · mean %2 %")
-                                       .arg(coloured(QStringLiteral("%1 %").arg(worstLink, 0, 'f', 0), worstLink < 80.0))
-                                       .arg(linkSum / linked, 0, 'f', 0));
-    m_battery->setText(powered == 0 ? QStringLiteral("no telemetry yet")
-                                    : QStringLiteral("min %1 · mean %2 V")
-                                          .arg(coloured(QStringLiteral("%1 V").arg(lowest, 0, 'f', 2), lowest < 3.5))
-                                          .arg(voltSum / powered, 0, 'f', 2));
+                                 : QStringLiteral("min %1 · %2 lost")
+                                       .arg(coloured(QStringLiteral("%1 %").arg(worstLink, 0, 'f', 0), worstLink < SwarmTableModel::kLinkWarning))
+                                       .arg(coloured(QStringLiteral("%1 %").arg((1.0 - worstAck) * 100.0, 0, 'f', 0), worstAck < m_minAckRate)));
+    if (!emptiest) {
+        m_battery->setText(QStringLiteral("no telemetry yet"));
+        return;
+    }
+    m_battery->setText(QStringLiteral("min %1 · %2").arg(coloured(emptiest->text(), emptiest->level != BatteryReading::Level::Ok), emptiestName));
+    m_battery->setToolTip(QStringLiteral("%1: %2").arg(emptiestName, emptiest->details()));
 }
 
 } // namespace swarm::ui

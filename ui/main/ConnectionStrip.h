@@ -1,8 +1,10 @@
 #pragma once
 
 #include "engine/EngineSnapshot.h"
+#include "main/BatteryHealth.h"
 #include "mission/Mission.h"
 
+#include <QStringList>
 #include <QWidget>
 
 class QComboBox;
@@ -44,6 +46,9 @@ private:
     QString m_backendToolTip;
     QLabel *m_mocap, *m_loop, *m_links, *m_battery, *m_recording;
     double m_mocapRate = 0.0;
+    double m_minAckRate = 0.0;
+    QStringList m_names;
+    BatteryHealth m_batteries;
     double m_smoothedPeriod = 0.0; ///< s, exponential average of the loop period
     QString m_databasePath;
 };

@@ -32,6 +32,16 @@ QColor stateCellColour(engine::FlightState state)
     return QColor(lighten(marker.red()), lighten(marker.green()), lighten(marker.blue()));
 }
 
+QString convergingCellText()
+{
+    return QStringLiteral("converging");
+}
+
+QColor convergingCellColour()
+{
+    return QColor(0xff, 0xe0, 0x82);
+}
+
 QColor passedColour()
 {
     return QColor(0xc8, 0xe6, 0xc9);

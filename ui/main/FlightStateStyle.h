@@ -13,6 +13,10 @@ namespace swarm::ui {
 /// lightened for text, so the table shows the state at a glance.
 QString stateCellText(engine::FlightState state);
 QColor stateCellColour(engine::FlightState state);
+/// A drone in FlightState::InFormation still on its way to its slot (FormationConvergence), on a
+/// pale amber: under way, not yet the formation's green.
+QString convergingCellText();
+QColor convergingCellColour();
 
 /// The firmware supervisor's state (supervisor.info) as the swarm table and the pre-flight
 /// checklist show it: red where only a restart or a recovery helps (locked, crashed, tumbled),

@@ -13,6 +13,7 @@
 #include "main/SortieWatch.h"
 #include "main/SessionController.h"
 #include "main/SwarmPanel.h"
+#include "main/SwarmStatusLine.h"
 #include "main/SwarmTableModel.h"
 #include "main/UiLogging.h"
 #include "main/WindowSettings.h"
@@ -52,6 +53,7 @@ MainWindow::MainWindow(SessionController &controller, QWidget *parent)
     m_menuBar = new QMenuBar(top);
     topLayout->addWidget(m_menuBar);
     topLayout->addWidget(createTopBar());
+    topLayout->addWidget(new SwarmStatusLine(m_controller, *m_swarmModel, top));
     setMenuWidget(top);
 
     auto *central = new QWidget(this);
@@ -180,7 +182,7 @@ void MainWindow::wireSession()
 void MainWindow::sessionStarted()
 {
     const mission::Mission &mission = m_controller.mission();
-    m_swarmModel->setDrones(mission.drones);
+    m_swarmModel->setMission(mission);
     m_eventModel->reset(m_swarmModel->names());
     m_checklist->setDrones(m_swarmModel->names());
     m_checklist->setSortieSummary({});

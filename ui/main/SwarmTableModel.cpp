@@ -14,20 +14,35 @@ namespace {
 const QColor kWarning(0xff, 0xcc, 0x80);
 const QColor kCritical(0xef, 0x9a, 0x9a);
 
-bool knownVoltage(double v) { return std::isfinite(v) && v > 0.0; }
+/// What the Error column measures in each state: the reference the engine flies the drone to.
+QString targetOf(engine::FlightState state)
+{
+    using S = engine::FlightState;
+    switch (state) {
+    case S::TakingOff: return QStringLiteral("its take-off climb's reference");
+    case S::Hovering: return QStringLiteral("the spot it holds");
+    case S::InFormation: return QStringLiteral("its formation slot");
+    case S::Landing: return QStringLiteral("its descent's reference");
+    case S::Lost: return QStringLiteral("the reference it had when it was lost");
+    default: return {};
+    }
+}
 
 } // namespace
 
 SwarmTableModel::SwarmTableModel(QObject *parent) : QAbstractTableModel(parent) {}
 
-void SwarmTableModel::setDrones(const std::vector<mission::DroneEntry> &drones)
+void SwarmTableModel::setMission(const mission::Mission &mission)
 {
     beginResetModel();
-    m_drones = drones;
-    m_enabled.assign(drones.size(), true);
+    m_drones = mission.drones;
+    m_enabled.assign(m_drones.size(), true);
     m_snapshot = engine::EngineSnapshot{};
-    m_snapshot.drones.resize(drones.size());
-    m_snapshot.telemetry.resize(drones.size());
+    m_snapshot.drones.resize(m_drones.size());
+    m_snapshot.telemetry.resize(m_drones.size());
+    m_convergence.reset(m_drones.size());
+    m_battery.setMission(mission);
+    m_minAckRate = mission.preflight.minAckRate;
     endResetModel();
     emit enabledChanged();
 }
@@ -35,10 +50,11 @@ void SwarmTableModel::setDrones(const std::vector<mission::DroneEntry> &drones)
 void SwarmTableModel::setSnapshot(const engine::EngineSnapshot &snapshot)
 {
     if (snapshot.drones.size() != m_drones.size())
-        return; // a snapshot of another session, before setDrones
+        return; // a snapshot of another session, before setMission
     m_snapshot = snapshot;
+    m_convergence.update(m_snapshot.drones);
     if (!m_drones.empty())
-        emit dataChanged(index(0, State), index(rowCount() - 1, FormationError));
+        emit dataChanged(index(0, State), index(rowCount() - 1, TargetError));
 }
 
 QStringList SwarmTableModel::names() const
@@ -95,28 +111,50 @@ int SwarmTableModel::columnCount(const QModelIndex &parent) const
     return parent.isValid() ? 0 : ColumnCount;
 }
 
-std::optional<double> SwarmTableModel::formationError(int row) const
+std::optional<BatteryReading> SwarmTableModel::battery(int drone) const
 {
-    const engine::DroneSample &d = m_snapshot.drones[static_cast<std::size_t>(row)];
-    if (!engine::isAirborne(d.state) || !d.estimate.valid)
-        return std::nullopt;
-    return (d.estimate.position - d.referencePosition).norm();
+    const auto d = static_cast<std::size_t>(drone);
+    return m_battery.read(d, m_snapshot.telemetry.at(d), m_snapshot.drones.at(d).state);
+}
+
+QString SwarmTableModel::linkText(int row) const
+{
+    const engine::DroneTelemetry &tm = m_snapshot.telemetry[static_cast<std::size_t>(row)];
+    return QStringLiteral("%1 % · %2 % lost").arg(tm.linkQuality, 0, 'f', 0).arg((1.0 - tm.ackRate) * 100.0, 0, 'f', 0);
+}
+
+QString SwarmTableModel::linkDetails(int row) const
+{
+    const engine::DroneTelemetry &tm = m_snapshot.telemetry[static_cast<std::size_t>(row)];
+    const double lostShare = tm.packetsSent == 0 ? 0.0 : 100.0 * static_cast<double>(tm.packetsLost) / static_cast<double>(tm.packetsSent);
+    return QStringLiteral("Link quality %1 % (%2 retries per acked packet); %3 % of the last 100 packets lost "
+                          "(the pre-flight check needs at most %4 %); %5 of %6 lost this session (%7 %).")
+        .arg(tm.linkQuality, 0, 'f', 0)
+        .arg(tm.meanRetries, 0, 'f', 1)
+        .arg((1.0 - tm.ackRate) * 100.0, 0, 'f', 0)
+        .arg((1.0 - m_minAckRate) * 100.0, 0, 'f', 0)
+        .arg(tm.packetsLost)
+        .arg(tm.packetsSent)
+        .arg(lostShare, 0, 'f', 1);
 }
 
 QVariant SwarmTableModel::display(int row, int column) const
 {
     const auto r = static_cast<std::size_t>(row);
     const engine::DroneSample &d = m_snapshot.drones[r];
-    const engine::DroneTelemetry &tm = m_snapshot.telemetry[r];
     switch (column) {
     case Name: return m_drones[r].name;
-    case State: return stateCellText(d.state);
+    case State:
+        return d.state == engine::FlightState::InFormation && !inFormation(row) ? convergingCellText() : stateCellText(d.state);
     case Supervisor: return supervisor(r).summaryText();
-    case Battery: return knownVoltage(tm.batteryVoltage) ? QStringLiteral("%1 V").arg(tm.batteryVoltage, 0, 'f', 2) : QStringLiteral("–");
-    case Link: return d.state == engine::FlightState::Idle ? QStringLiteral("–") : QStringLiteral("%1 %").arg(tm.linkQuality, 0, 'f', 0);
+    case Battery: {
+        const std::optional<BatteryReading> b = battery(row);
+        return b ? b->text() : QStringLiteral("–");
+    }
+    case Link: return d.state == engine::FlightState::Idle ? QStringLiteral("–") : linkText(row);
     case Tracked: return d.tracked ? QStringLiteral("yes") : QStringLiteral("NO");
-    case FormationError: {
-        const std::optional<double> e = formationError(row);
+    case TargetError: {
+        const std::optional<double> e = FormationConvergence::error(d);
         return e ? QStringLiteral("%1 cm").arg(*e * 100.0, 0, 'f', 1) : QStringLiteral("–");
     }
     case Uri: return m_drones[r].uri.toString();
@@ -131,21 +169,24 @@ QVariant SwarmTableModel::background(int row, int column) const
     const engine::DroneSample &d = m_snapshot.drones[r];
     const engine::DroneTelemetry &tm = m_snapshot.telemetry[r];
     switch (column) {
-    case State: return QBrush(stateCellColour(d.state));
+    case State:
+        return QBrush(d.state == engine::FlightState::InFormation && !inFormation(row) ? convergingCellColour() : stateCellColour(d.state));
     case Supervisor: {
         const QColor c = supervisorColour(supervisor(r));
         return c.isValid() ? QBrush(c) : QVariant();
     }
-    case Battery:
-        if (!knownVoltage(tm.batteryVoltage))
-            return {};
-        return tm.batteryVoltage < 3.2 ? QBrush(kCritical) : tm.batteryVoltage < kBatteryWarning ? QBrush(kWarning) : QVariant();
+    case Battery: {
+        const std::optional<BatteryReading> b = battery(row);
+        const QColor c = b ? BatteryHealth::colour(b->level) : QColor();
+        return c.isValid() ? QBrush(c) : QVariant();
+    }
     case Link:
-        return d.state != engine::FlightState::Idle && tm.linkQuality < kLinkWarning ? QBrush(kWarning) : QVariant();
+        return d.state != engine::FlightState::Idle && (tm.linkQuality < kLinkWarning || tm.ackRate < m_minAckRate) ? QBrush(kWarning)
+                                                                                                                     : QVariant();
     case Tracked: return d.tracked ? QVariant() : QBrush(kCritical);
-    case FormationError: {
-        const std::optional<double> e = formationError(row);
-        return e && d.state == engine::FlightState::InFormation && *e > kFormationThreshold ? QBrush(kWarning) : QVariant();
+    case TargetError: {
+        const std::optional<double> e = FormationConvergence::error(d);
+        return e && d.state == engine::FlightState::InFormation && *e > FormationConvergence::threshold() ? QBrush(kWarning) : QVariant();
     }
     default: return {};
     }
@@ -154,6 +195,8 @@ QVariant SwarmTableModel::background(int row, int column) const
 QVariant SwarmTableModel::toolTip(int row, int column) const
 {
     const auto r = static_cast<std::size_t>(row);
+    const engine::FlightState state = m_snapshot.drones[r].state;
+    const double thresholdCm = FormationConvergence::threshold() * 100.0;
     switch (column) {
     case Fly:
         return engine::isAirborne(m_snapshot.drones[r].state)
@@ -162,10 +205,28 @@ QVariant SwarmTableModel::toolTip(int row, int column) const
     case Supervisor:
         return QStringLiteral("The firmware supervisor (supervisor.info): \"locked\" after an emergency stop until the drone is "
                               "restarted (Restart); \"unknown\" when its firmware does not report it.");
-    case Battery: return QStringLiteral("Battery voltage (pm.vbat). Below %1 V: warning; the engine lands a drone below 3.2 V.").arg(kBatteryWarning);
-    case Link: return QStringLiteral("Share of recent radio packets the drone acknowledged.");
+    case State:
+        return QStringLiteral("The drone's flight state. A drone the formation controller flies is \"converging\" until it is within "
+                              "%1 cm of its slot (the metrics' formation threshold), then \"in formation\"; beyond %2 cm it is "
+                              "converging again.").arg(thresholdCm).arg(thresholdCm + FormationConvergence::kHysteresis * 100.0);
+    case Battery: {
+        const std::optional<BatteryReading> b = battery(row);
+        const QString model = QStringLiteral("State of charge and hovering time left, from pm.vbat and the battery model "
+                                             "(docs/simulation.md). Orange: below the charge the pre-flight check needs for a take-off; "
+                                             "red: the low-battery rule lands it.");
+        return b ? b->details() + QStringLiteral("\n") + model : model;
+    }
+    case Link:
+        return state == engine::FlightState::Idle ? QStringLiteral("Link quality (retransmissions) and packet loss once connected.")
+                                                  : linkDetails(row);
     case Tracked: return QStringLiteral("A motion-capture pose arrived within the mocap timeout.");
-    case FormationError: return QStringLiteral("Distance from the drone's estimate to its reference; orange above %1 cm in formation.").arg(kFormationThreshold * 100.0);
+    case TargetError: {
+        const QString target = targetOf(state);
+        return target.isEmpty() ? QStringLiteral("Distance from the drone's estimate to the reference it flies to, while it flies.")
+                                : QStringLiteral("Distance from the drone's estimate to %1; orange above %2 cm in formation.")
+                                      .arg(target)
+                                      .arg(thresholdCm);
+    }
     case Uri: return QStringLiteral("Crazyradio address (radio://dongle/channel/rate/address).");
     case RigidBody: return QStringLiteral("Motion-capture rigid-body id.");
     default: return {};
@@ -195,7 +256,7 @@ QVariant SwarmTableModel::data(const QModelIndex &index, int role) const
         }
         return {};
     case Qt::TextAlignmentRole:
-        if (column == Battery || column == Link || column == FormationError || column == RigidBody)
+        if (column == Battery || column == Link || column == TargetError || column == RigidBody)
             return QVariant::fromValue(Qt::AlignRight | Qt::AlignVCenter);
         return {};
     case Qt::ToolTipRole: return toolTip(row, column);
@@ -235,7 +296,7 @@ QVariant SwarmTableModel::headerData(int section, Qt::Orientation orientation, i
         case Battery: return QStringLiteral("Battery");
         case Link: return QStringLiteral("Link");
         case Tracked: return QStringLiteral("Tracked");
-        case FormationError: return QStringLiteral("Formation error");
+        case TargetError: return QStringLiteral("Error to target");
         case Uri: return QStringLiteral("Radio URI");
         case RigidBody: return QStringLiteral("Body");
         default: return {};
@@ -244,6 +305,9 @@ QVariant SwarmTableModel::headerData(int section, Qt::Orientation orientation, i
     if (role == Qt::ToolTipRole) {
         if (section == Fly)
             return QStringLiteral("Ticked drones take off with the swarm; change it while they are on the ground.");
+        if (section == TargetError)
+            return QStringLiteral("Distance from each drone's estimate to the reference it flies to now: the take-off climb, the "
+                                  "hover spot, its formation slot or the descent (the cell's tooltip says which).");
         return rowCount() > 0 ? toolTip(0, section) : QVariant();
     }
     return {};

@@ -1,7 +1,9 @@
 #pragma once
 
 #include "engine/EngineSnapshot.h"
-#include "mission/DroneEntry.h"
+#include "main/BatteryHealth.h"
+#include "main/FormationConvergence.h"
+#include "mission/Mission.h"
 
 #include <QAbstractTableModel>
 #include <QStringList>
@@ -10,28 +12,29 @@
 
 namespace swarm::ui {
 
-/// One row per drone of the session: whether it flies this time, its flight state, its firmware
-/// supervisor's state (supervisor.info, "unknown" until reported), battery,
-/// link, tracking and formation error from the latest snapshot, and where it is configured
-/// (radio URI, rigid body). The "Fly" checkbox can change only while the drone is on the ground.
+/// One row per drone of the session: whether it flies this time, its flight state ("converging"
+/// until a drone the formation controller flies is within the metrics' formation threshold,
+/// FormationConvergence), its firmware supervisor's state (supervisor.info, "unknown" until
+/// reported), battery (charge and hover time left, BatteryHealth), link (quality, loss, retries),
+/// tracking and the distance to its present target from the latest snapshot, and where it is
+/// configured (radio URI, rigid body). The "Fly" checkbox can change only on the ground.
 class SwarmTableModel : public QAbstractTableModel
 {
     Q_OBJECT
 
 public:
-    enum Column { Fly, Name, State, Supervisor, Battery, Link, Tracked, FormationError, RigidBody, Uri, ColumnCount };
+    enum Column { Fly, Name, State, Supervisor, Battery, Link, Tracked, TargetError, RigidBody, Uri, ColumnCount };
 
-    /// A drone's formation error above this is shown as a warning: the metrics' "in formation"
-    /// threshold (docs/metrics.md).
-    static constexpr double kFormationThreshold = 0.05; ///< m
-    static constexpr double kBatteryWarning = 3.5;      ///< V; the engine lands a drone below 3.2 V
-    static constexpr double kLinkWarning = 80.0;        ///< % of packets acked
+    /// [%] link quality below this is a warning: cflib's link quality counts retransmissions, so
+    /// 80 % means two retries per packet on average.
+    static constexpr double kLinkWarning = 80.0;
 
     explicit SwarmTableModel(QObject *parent = nullptr);
 
-    /// A new session: its drones, every one enabled.
-    void setDrones(const std::vector<mission::DroneEntry> &drones);
+    /// A new session: its drones, every one enabled, and the mission's battery and link limits.
+    void setMission(const mission::Mission &mission);
     void setSnapshot(const engine::EngineSnapshot &snapshot);
+    const engine::EngineSnapshot &snapshot() const { return m_snapshot; }
 
     QStringList names() const;
     std::vector<bool> enabledMask() const { return m_enabled; }
@@ -39,6 +42,9 @@ public:
     std::vector<int> enabledDrones() const;
     void setDroneEnabled(int drone, bool enabled);
     engine::FlightState state(int drone) const;
+    /// Flown by the formation controller and within the formation threshold.
+    bool inFormation(int drone) const { return m_convergence.arrived(static_cast<std::size_t>(drone)); }
+    std::optional<BatteryReading> battery(int drone) const;
     radio::SupervisorInfo supervisor(std::size_t drone) const;
     /// The operator authorised its next take-off (AuthoriseCommand) and it passed its check.
     bool authorised(int drone) const;
@@ -57,12 +63,15 @@ private:
     QVariant display(int row, int column) const;
     QVariant background(int row, int column) const;
     QVariant toolTip(int row, int column) const;
-    /// m; none while the drone is on the ground (its reference is meaningless there).
-    std::optional<double> formationError(int row) const;
+    QString linkText(int row) const;
+    QString linkDetails(int row) const;
 
     std::vector<mission::DroneEntry> m_drones;
     std::vector<bool> m_enabled;
     engine::EngineSnapshot m_snapshot;
+    FormationConvergence m_convergence;
+    BatteryHealth m_battery;
+    double m_minAckRate = engine::PreflightSettings{}.minAckRate;
 };
 
 } // namespace swarm::ui
