@@ -9,3 +9,6 @@ swarm_add_test(NAME tst_flightpreconditions SOURCES tst_flightpreconditions.cpp
 # levels, judged on the simulated world's true heights and motor commands (Station.h).
 swarm_add_test(NAME tst_preflightrecovery SOURCES tst_preflightrecovery.cpp Station.h
     LIBRARIES swarm::ui_main swarm::session Qt6::Widgets LABELS gui TIMEOUT 300)
+# "converging" -> "in formation" against the simulated world's truth, on virtual time.
+swarm_add_test(NAME tst_formationconvergence SOURCES tst_formationconvergence.cpp ../engine/EngineRig.h
+    LIBRARIES swarm::ui_main swarm::engine swarm::sim LABELS integration)
