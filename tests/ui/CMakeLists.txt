@@ -12,3 +12,6 @@ swarm_add_test(NAME tst_preflightrecovery SOURCES tst_preflightrecovery.cpp Stat
 # "converging" -> "in formation" against the simulated world's truth, on virtual time.
 swarm_add_test(NAME tst_formationconvergence SOURCES tst_formationconvergence.cpp ../engine/EngineRig.h
     LIBRARIES swarm::ui_main swarm::engine swarm::sim LABELS integration)
+# The status line and the converging state through the real window, on the real-time swarm.
+swarm_add_test(NAME tst_swarmhealth SOURCES tst_swarmhealth.cpp Station.h
+    LIBRARIES swarm::ui_main swarm::session Qt6::Widgets LABELS gui TIMEOUT 120)

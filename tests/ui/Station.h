@@ -28,7 +28,8 @@
 namespace swarm::testing {
 
 /// What the simulated drones physically do, sampled at every engine tick (100 Hz: 10 ms
-/// resolution): true heights and motor commands, the world time of each drone's first
+/// resolution): true heights and motor commands, the true distance from the reference the engine
+/// sent at that tick, the battery's true state of charge, the world time of each drone's first
 /// emergency-stop packet since clearEmergencyStops(), and the last tick its motors still ran.
 class WorldTruth : public engine::EngineObserver
 {
@@ -39,6 +40,8 @@ public:
         m_world = &world;
         const std::size_t n = world.droneCount();
         m_height.assign(n, 0.0);
+        m_referenceError.assign(n, 0.0);
+        m_charge.assign(n, 0.0);
         m_motorMax.assign(n, 0);
         m_boots.assign(n, 0);
         m_armed.assign(n, 0);
@@ -46,7 +49,7 @@ public:
         m_lastSpinning.assign(n, kNever);
     }
 
-    void tickCompleted(const engine::TickTiming &, std::span<const engine::DroneSample>) override
+    void tickCompleted(const engine::TickTiming &, std::span<const engine::DroneSample> drones) override
     {
         std::lock_guard lock(m_mutex);
         if (!m_world)
@@ -54,6 +57,9 @@ public:
         for (std::size_t i = 0; i < m_world->droneCount(); ++i) {
             const sim::SimulatedCrazyflie &cf = m_world->drone(i);
             m_height[i] = cf.state().body.position.z();
+            if (i < drones.size())
+                m_referenceError[i] = (cf.state().body.position - drones[i].referencePosition).norm();
+            m_charge[i] = cf.battery().stateOfCharge();
             int top = 0;
             for (std::uint16_t m : cf.firmware().motorCommands())
                 top = std::max<int>(top, m);
@@ -81,6 +87,10 @@ public:
     void telemetryReceived(double, int, const engine::DroneTelemetry &) override {}
 
     double height(std::size_t drone) const { return read(m_height, drone); }
+    /// m from the true position to the reference of the same tick.
+    double referenceError(std::size_t drone) const { return read(m_referenceError, drone); }
+    /// The simulated battery's state of charge, 0..1.
+    double charge(std::size_t drone) const { return read(m_charge, drone); }
     int motorMax(std::size_t drone) const { return read(m_motorMax, drone); }
     int boots(std::size_t drone) const { return read(m_boots, drone); }
     /// The simulated firmware's own supervisor has armed the motors.
@@ -105,7 +115,7 @@ private:
 
     mutable std::mutex m_mutex;
     sim::SimulatedWorld *m_world = nullptr;
-    std::vector<double> m_height, m_estopAt, m_lastSpinning;
+    std::vector<double> m_height, m_referenceError, m_charge, m_estopAt, m_lastSpinning;
     std::vector<int> m_motorMax, m_boots, m_armed;
 };
 
