@@ -34,11 +34,20 @@ struct GoToFormationCommand
 };
 
 /// Moves the formation's reference point: along waypoints at a cruise speed, at a constant
-/// velocity for a time, or along a trajectory primitive.
+/// velocity for a time, along a trajectory primitive, or jogged by the move pad (Step, Held,
+/// Released: FormationMotion's jog, which never queues presses; docs/engine.md, "Jog").
 struct MoveFormationCommand
 {
-    enum class Kind { Waypoints, Velocity, Trajectory };
+    enum class Kind {
+        Waypoints,
+        Velocity,
+        Trajectory,
+        Step,    ///< one press: the jog's target `step` further (FormationMotion::stepTarget)
+        Held,    ///< a held key repeating: the target `step` ahead of the reference point
+        Released ///< the held key let go: the reference brakes to a stop
+    };
     Kind kind = Kind::Waypoints;
+    Eigen::Vector3d step = Eigen::Vector3d::Zero(); ///< m, Step and Held
     std::vector<Eigen::Vector3d> waypoints; ///< m, world
     double speed = 0.3;                     ///< m/s along the waypoints
     Eigen::Vector3d velocity = Eigen::Vector3d::Zero(); ///< m/s, Velocity

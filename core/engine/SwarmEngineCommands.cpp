@@ -142,6 +142,26 @@ void SwarmEngine::handle(const MoveFormationCommand &c, const EngineCommand &com
         raise(t, -1, QStringLiteral("command.move_formation"), QStringLiteral("trajectory for %1 s").arg(c.duration));
         motion.follow(c.trajectory, c.duration, t);
         break;
+    case MoveFormationCommand::Kind::Step:
+    case MoveFormationCommand::Kind::Held: {
+        const bool held = c.kind == MoveFormationCommand::Kind::Held;
+        const Eigen::Vector3d target = held ? motion.heldTarget(c.step, t) : motion.stepTarget(c.step, t);
+        if (m_settings.safety.geofenceEnabled && !m_settings.safety.geofence.contains(target)) {
+            refuse(t, -1, command, QStringLiteral("jog target (%1, %2, %3) m is outside the geofence").arg(target.x()).arg(target.y()).arg(target.z()));
+            return;
+        }
+        // A held key repeats some 30 times a second: its event is raised once, when it starts.
+        if (!held || !motion.jogHeld())
+            raise(t, -1, QStringLiteral("command.move_formation"),
+                QStringLiteral("%1 (%2, %3, %4) m").arg(held ? QStringLiteral("jog held") : QStringLiteral("step")).arg(c.step.x()).arg(c.step.y()).arg(c.step.z()));
+        motion.jogTo(target, held, t);
+        break;
+    }
+    case MoveFormationCommand::Kind::Released:
+        if (motion.jogHeld())
+            raise(t, -1, QStringLiteral("command.move_formation"), QStringLiteral("jog released"));
+        motion.endJog(t);
+        break;
     }
 }
 

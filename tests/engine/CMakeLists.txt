@@ -7,3 +7,4 @@ swarm_add_test(NAME tst_formationmotion SOURCES tst_formationmotion.cpp LIBRARIE
 swarm_add_test(NAME tst_preflightcheck SOURCES tst_preflightcheck.cpp LIBRARIES swarm::engine LABELS unit)
 swarm_add_test(NAME tst_firmwaresupervisor SOURCES tst_firmwaresupervisor.cpp EngineRig.h
     LIBRARIES swarm::engine swarm::sim swarm::vehicle LABELS integration TIMEOUT 300)
+swarm_add_test(NAME tst_formationjog SOURCES tst_formationjog.cpp EngineRig.h LIBRARIES swarm::engine swarm::sim LABELS integration TIMEOUT 120)

@@ -4,12 +4,32 @@
 
 namespace swarm::ui::formationMoves {
 
-engine::MoveFormationCommand step(const Eigen::Vector3d &direction)
+namespace {
+
+engine::MoveFormationCommand jog(engine::MoveFormationCommand::Kind kind, const Eigen::Vector3d &direction)
 {
     engine::MoveFormationCommand move;
-    move.kind = engine::MoveFormationCommand::Kind::Velocity;
-    move.velocity = direction.normalized() * kStepSpeed;
-    move.duration = kStep / kStepSpeed;
+    move.kind = kind;
+    move.step = direction.normalized() * kStep;
+    return move;
+}
+
+} // namespace
+
+engine::MoveFormationCommand step(const Eigen::Vector3d &direction)
+{
+    return jog(engine::MoveFormationCommand::Kind::Step, direction);
+}
+
+engine::MoveFormationCommand heldStep(const Eigen::Vector3d &direction)
+{
+    return jog(engine::MoveFormationCommand::Kind::Held, direction);
+}
+
+engine::MoveFormationCommand releasedStep()
+{
+    engine::MoveFormationCommand move;
+    move.kind = engine::MoveFormationCommand::Kind::Released;
     return move;
 }
 

@@ -15,14 +15,18 @@ namespace swarm::ui {
 /// primitives, built so that the formation's reference point never jumps.
 namespace formationMoves {
 
-constexpr double kStep = 0.1;      ///< m per press of the move pad (issue 5)
-constexpr double kStepSpeed = 0.2; ///< m/s: a 0.1 m minimum-jerk leg of 0.5 s, peak 2.3 m/s^2
+constexpr double kStep = 0.1; ///< m per press of the move pad (issue 5)
 
-/// One move-pad step of kStep along `direction` (a unit axis). Sent as a velocity move: the
-/// engine turns it into a waypoint kStep from its exact reference point, or from the end of the
-/// moves still queued (FormationMotion::atVelocity), so quick presses add up and the GUI never
-/// needs to know the reference point itself.
+/// One press of the move pad: the engine's jog target kStep further along `direction` (a unit
+/// axis), from the target of the jog still moving, else from the reference point; the reference
+/// flies there at the jog speed and stops on it (FormationMotion::stepTarget), so quick presses
+/// add up without queueing and the GUI never needs to know the reference point itself.
 engine::MoveFormationCommand step(const Eigen::Vector3d &direction);
+/// A held key's auto-repeat: the jog's target kStep ahead of the reference point, so the
+/// formation moves on at the jog speed while the key is down.
+engine::MoveFormationCommand heldStep(const Eigen::Vector3d &direction);
+/// The held key released: the reference brakes to a stop.
+engine::MoveFormationCommand releasedStep();
 
 constexpr double kWaypointSpeed = 0.3; ///< m/s of "Go to point", the engine's default move speed
 
