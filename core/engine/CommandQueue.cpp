@@ -11,6 +11,7 @@ const char *commandName(const EngineCommand &command)
         const char *operator()(const ConnectCommand &) const { return "connect"; }
         const char *operator()(const TakeOffCommand &) const { return "take_off"; }
         const char *operator()(const GoToFormationCommand &) const { return "go_to_formation"; }
+        const char *operator()(const DisconnectCommand &) const { return "disconnect"; }
         const char *operator()(const MoveFormationCommand &) const { return "move_formation"; }
         const char *operator()(const ChangeFormationCommand &) const { return "change_formation"; }
         const char *operator()(const SetControllerCommand &) const { return "set_controller"; }

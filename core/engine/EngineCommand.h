@@ -22,6 +22,14 @@ struct ConnectCommand
     DroneSelection drones;
 };
 
+/// Close the links of drones that are down (connecting, ready, landed, stopped, crashed): the
+/// engine stops sending to them (the station's side of closing a link; cflib's close_link) and
+/// they go Idle, unauthorised. Refused for a drone in the air or lost. A connect opens them again.
+struct DisconnectCommand
+{
+    DroneSelection drones;
+};
+
 struct TakeOffCommand
 {
     DroneSelection drones;
@@ -127,7 +135,7 @@ struct EmergencyStopCommand
     DroneSelection drones;
 };
 
-using EngineCommand = std::variant<ConnectCommand, TakeOffCommand, GoToFormationCommand, MoveFormationCommand,
+using EngineCommand = std::variant<ConnectCommand, DisconnectCommand, TakeOffCommand, GoToFormationCommand, MoveFormationCommand,
     ChangeFormationCommand, SetControllerCommand, AuthoriseCommand, ArmCommand, RestartCommand, HoldCommand, LandCommand,
     StopCommand, EmergencyStopCommand>;
 

@@ -136,6 +136,7 @@ private:
     void handleCommands(double t);
     void apply(const EngineCommand &command, double t);
     void handle(const ConnectCommand &c, const EngineCommand &command, double t);
+    void handle(const DisconnectCommand &c, const EngineCommand &command, double t);
     void handle(const TakeOffCommand &c, const EngineCommand &command, double t);
     void handle(const GoToFormationCommand &, const EngineCommand &command, double t);
     void handle(const MoveFormationCommand &c, const EngineCommand &command, double t);

@@ -32,6 +32,30 @@ void SwarmEngine::handle(const ConnectCommand &c, const EngineCommand &command, 
     }
 }
 
+void SwarmEngine::handle(const DisconnectCommand &c, const EngineCommand &command, double t)
+{
+    raise(t, -1, QStringLiteral("command.disconnect"), selectionText(c.drones));
+    for (std::size_t i : selected(c.drones)) {
+        Drone &d = m_drones[i];
+        if (isAirborne(d.state) || d.state == FlightState::Lost) {
+            refuse(t, static_cast<int>(i), command, QStringLiteral("drone is %1: land or stop it first").arg(QLatin1String(toString(d.state))));
+            continue;
+        }
+        if (d.state == FlightState::Idle)
+            continue;
+        // Disarmed first, while the link still carries it: the next connect starts from a
+        // disarmed drone, as after a landing.
+        if (d.armConfirmed)
+            sendArmingRequest(i, false, t);
+        d.pilot.off();
+        d.armConfirmed = false;
+        d.takeOffWaitsSince = -1.0;
+        d.restartAt = -1.0;
+        transition(i, FlightState::Idle, t, QStringLiteral("disconnected by the operator")); // unauthorised too
+
+    }
+}
+
 void SwarmEngine::connect(std::size_t drone, double t, const QString &reason)
 {
     Drone &d = m_drones[drone];

@@ -43,6 +43,7 @@ public:
         m_boots.assign(n, 0);
         m_armed.assign(n, 0);
         m_estopAt.assign(n, kNever);
+        m_uplinks.assign(n, 0);
         m_lastSpinning.assign(n, kNever);
     }
 
@@ -68,6 +69,10 @@ public:
     {
         if (!up)
             return;
+        {
+            std::lock_guard lock(m_mutex);
+            ++m_uplinks.at(static_cast<std::size_t>(drone));
+        }
         Result<crtp::UplinkMessage> message = crtp::decodeUplink(packet);
         if (!message || !std::holds_alternative<crtp::EmergencyStop>(message.value()))
             return;
@@ -87,6 +92,8 @@ public:
     bool armed(std::size_t drone) const { return read(m_armed, drone) != 0; }
     double emergencyStopAt(std::size_t drone) const { return read(m_estopAt, drone); }
     double lastSpinning(std::size_t drone) const { return read(m_lastSpinning, drone); }
+    /// Packets the station has sent this drone so far: a closed link sends none.
+    long long uplinks(std::size_t drone) const { return read(m_uplinks, drone); }
     std::size_t droneCount() const
     {
         std::lock_guard lock(m_mutex);
@@ -107,6 +114,7 @@ private:
     sim::SimulatedWorld *m_world = nullptr;
     std::vector<double> m_height, m_estopAt, m_lastSpinning;
     std::vector<int> m_motorMax, m_boots, m_armed;
+    std::vector<long long> m_uplinks;
 };
 
 /// The user's saved layout must not shape the test's window, nor the test's the user's: settings

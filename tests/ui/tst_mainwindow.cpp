@@ -27,6 +27,7 @@
 #include <QDoubleSpinBox>
 #include <QApplication>
 #include <QFile>
+#include <QGuiApplication>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLineEdit>
@@ -75,6 +76,37 @@ std::optional<bool> dialogSurvivesEscape(QAction *open)
     inDialog.start(300);
     open->trigger();
     return survived;
+}
+
+/// Triggers the restart and, in its confirmation box (restartConfirmBox), clicks the button of
+/// `answer`; the box's button texts go to `offered`. Nullopt when no box appeared (true when
+/// it did and the button was there).
+std::optional<bool> answerRestart(QAction *restart, const char *answer, QStringList *offered = nullptr)
+{
+    std::optional<bool> answered;
+    QTimer inBox;
+    inBox.setSingleShot(true);
+    inBox.callOnTimeout([&] {
+        auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
+        if (!box || box->objectName() != QLatin1String("restartConfirmBox"))
+            return;
+        if (offered) {
+            // In the order the operator reads them: by their place on the screen.
+            QList<QAbstractButton *> buttons = box->buttons();
+            std::sort(buttons.begin(), buttons.end(), [](QAbstractButton *a, QAbstractButton *b) { return a->x() < b->x(); });
+            for (QAbstractButton *b : buttons)
+                offered->append(b->text().remove(QLatin1Char('&')));
+        }
+        auto *button = box->findChild<QAbstractButton *>(QLatin1String(answer));
+        answered = button != nullptr;
+        if (button)
+            QTest::mouseClick(button, Qt::LeftButton);
+        else
+            box->reject();
+    });
+    inBox.start(300);
+    restart->trigger();
+    return answered;
 }
 
 } // namespace
@@ -245,6 +277,10 @@ void TestMainWindow::fliesTheDefaultMissionAndRecordsIt()
 
     CLICK(s, "landButton");
     WAIT_ALL(s, FlightState::Landed, 15000);
+    // Landed, the links are up: Connect is off and says so, Disconnect is on.
+    QTRY_VERIFY(!s.find("connectButton")->isEnabled());
+    QVERIFY2(s.find("connectButton")->toolTip().contains(QStringLiteral("link up")), qPrintable(s.find("connectButton")->toolTip()));
+    QVERIFY(s.find("disconnectButton")->isEnabled());
     // Every transition reached the event log.
     auto *events = s.find<QTableView>("eventTable");
     QVERIFY(events);
@@ -387,26 +423,83 @@ void TestMainWindow::survivesRestartInFlight()
     OPEN_STATION(s, db());
     CLICK(s, "connectButton");
     WAIT_ALL(s, FlightState::Ready, 5000);
+
+    // Links up: Connect is off and says why; Disconnect closes them, and the station then sends
+    // the drones nothing at all.
+    QAbstractButton *connectButton = s.find("connectButton");
+    QAbstractButton *disconnectButton = s.find("disconnectButton");
+    QVERIFY(disconnectButton);
+    QTRY_VERIFY(!connectButton->isEnabled());
+    QVERIFY2(connectButton->toolTip().contains(QStringLiteral("link up")), qPrintable(connectButton->toolTip()));
+    CLICK(s, "disconnectButton");
+    WAIT_ALL(s, FlightState::Idle, 1000);
+    QTest::qWait(50); // the disconnect's own tick
+    const long long sent = s.truth.uplinks(0);
+    QTest::qWait(300);
+    QCOMPARE(s.truth.uplinks(0), sent);
+    QTRY_VERIFY(!disconnectButton->isEnabled());
+    QVERIFY2(disconnectButton->toolTip().contains(QStringLiteral("No link is open")), qPrintable(disconnectButton->toolTip()));
+    CLICK(s, "connectButton");
+    WAIT_ALL(s, FlightState::Ready, 5000);
+    QVERIFY(s.truth.uplinks(0) > sent);
+
     AUTHORISE_AND_TAKE_OFF(s);
     QTRY_VERIFY2_WITH_TIMEOUT(s.count(FlightState::TakingOff) == 4, qPrintable(s.states()), 2000);
+    QTRY_VERIFY(!disconnectButton->isEnabled());
+    QVERIFY2(disconnectButton->toolTip().contains(QStringLiteral("land them first")), qPrintable(disconnectButton->toolTip()));
     const qint64 firstRun = s.controller->runId();
+    QCOMPARE(s.window->windowTitle(), QStringLiteral("default — run %1 (simulation) — %2").arg(firstRun).arg(QGuiApplication::applicationDisplayName()));
 
+    // In flight a restart asks first; Cancel leaves the flight alone.
     QAction *restart = s.window->findChild<QAction *>(QStringLiteral("restartAction"));
     QVERIFY(restart);
-    restart->trigger();
+    QStringList offered;
+    QCOMPARE(answerRestart(restart, "cancelRestartButton", &offered), std::optional<bool>(true));
+    QCOMPARE(offered, (QStringList{QStringLiteral("Land all, then restart"), QStringLiteral("Restart now"), QStringLiteral("Cancel")}));
+    QCOMPARE(s.controller->runId(), firstRun);
+    QVERIFY2(s.count(FlightState::TakingOff) == 4, qPrintable(s.states()));
+
+    // "Land all, then restart": the same run until every drone is down, then a fresh one.
+    QCOMPARE(answerRestart(restart, "landThenRestartButton"), std::optional<bool>(true));
+    QCOMPARE(s.controller->runId(), firstRun);
+    QTRY_VERIFY2_WITH_TIMEOUT(s.count(FlightState::Landing) == 4, qPrintable(s.states()), 1000);
+    QTRY_VERIFY_WITH_TIMEOUT(s.controller->runId() > firstRun, 10000);
+    const qint64 secondRun = s.controller->runId();
+    WAIT_ALL(s, FlightState::Idle, 1000);
+    for (std::size_t i = 0; i < 4; ++i)
+        QVERIFY2(s.truth.height(i) < 0.05, qPrintable(s.heights()));
+    QCOMPARE(s.window->windowTitle().count(QGuiApplication::applicationDisplayName()), 1);
+    QVERIFY2(s.window->windowTitle().contains(QStringLiteral("run %1").arg(secondRun)), qPrintable(s.window->windowTitle()));
+
+    // The event log keeps the first run's events, under them a separator, then the new run's.
+    auto *events = s.find<QTableView>("eventTable");
+    int separator = -1, firstTakeOff = -1;
+    for (int row = 0; row < events->model()->rowCount(); ++row) {
+        const QString message = events->model()->index(row, 3).data().toString();
+        if (message == QStringLiteral("— new run %1 —").arg(secondRun))
+            separator = row;
+        if (firstTakeOff < 0 && events->model()->index(row, 2).data().toString() == QStringLiteral("command.take_off"))
+            firstTakeOff = row;
+    }
+    QVERIFY2(firstTakeOff >= 0 && separator > firstTakeOff, qPrintable(QStringLiteral("take-off row %1, separator row %2").arg(firstTakeOff).arg(separator)));
+
+    // "Restart now" ends a run in flight at once.
+    CLICK(s, "connectButton");
+    WAIT_ALL(s, FlightState::Ready, 5000);
+    AUTHORISE_AND_TAKE_OFF(s);
+    QTRY_VERIFY2_WITH_TIMEOUT(s.count(FlightState::TakingOff) == 4, qPrintable(s.states()), 2000);
+    QCOMPARE(answerRestart(restart, "restartNowButton"), std::optional<bool>(true));
     QVERIFY(s.controller->running());
-    QVERIFY(s.controller->runId() > firstRun);
-    // A fresh swarm: back on the ground, idle; snapshots keep coming; the old run's events are gone.
+    QVERIFY(s.controller->runId() > secondRun);
+    // A fresh swarm: back on the ground, idle; snapshots keep coming.
     WAIT_ALL(s, FlightState::Idle, 1000);
     const std::uint64_t sequence = s.controller->snapshot().sequence;
     QTRY_VERIFY(s.controller->snapshot().sequence > sequence + 10);
     QCOMPARE(s.cell(0, ui::SwarmTableModel::State), QStringLiteral("idle"));
     QTRY_VERIFY(s.find("connectButton")->isEnabled());
-    CLICK(s, "connectButton");
-    WAIT_ALL(s, FlightState::Ready, 5000);
 
-    // The first run was ended in the store, not left running: aborted, as its drones were
-    // still climbing when the simulation restarted, and its last event says so.
+    // Both runs were ended in the store, not left running: the first finished (landed), the
+    // second aborted, as its drones were still climbing at the restart, and its last event says so.
     s.controller->stop();
     QVERIFY(!s.controller->running());
     QTRY_VERIFY(!s.find("connectButton")->isEnabled()); // stopped: nothing can be commanded
@@ -415,11 +508,14 @@ void TestMainWindow::survivesRestartInFlight()
     QVERIFY(reader);
     Result<log::RunSummary> first = reader.value().run(firstRun);
     QVERIFY(first);
-    QCOMPARE(first->status, log::RunStatus::Aborted);
-    const auto events = reader.value().events(firstRun);
-    QVERIFY(events && !events.value().empty());
-    QCOMPARE(events.value().back().kind, QStringLiteral("run.aborted"));
-    QVERIFY2(events.value().back().message.contains(QStringLiteral("taking_off")), qPrintable(events.value().back().message));
+    QCOMPARE(first->status, log::RunStatus::Finished); // landed before the restart
+    Result<log::RunSummary> second = reader.value().run(secondRun);
+    QVERIFY(second);
+    QCOMPARE(second->status, log::RunStatus::Aborted);
+    const auto stored = reader.value().events(secondRun);
+    QVERIFY(stored && !stored.value().empty());
+    QCOMPARE(stored.value().back().kind, QStringLiteral("run.aborted"));
+    QVERIFY2(stored.value().back().message.contains(QStringLiteral("taking_off")), qPrintable(stored.value().back().message));
 }
 
 void TestMainWindow::formationEditorAppliesInFlight()

@@ -6,6 +6,7 @@ add_library(swarm_ui_main STATIC
     FlightStateStyle.h FlightStateStyle.cpp
     FlightPreconditions.h FlightPreconditions.cpp
     FormationMoves.h FormationMoves.cpp
+    JogKeys.h JogKeys.cpp
     FlightActions.h FlightActions.cpp
     FlightControls.h FlightControls.cpp
     PreflightChecklist.h PreflightChecklist.cpp

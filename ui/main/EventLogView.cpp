@@ -15,7 +15,8 @@
 namespace swarm::ui {
 
 /// Keeps the rows whose kind is in the chosen category and whose time, drone, kind or message
-/// contains the filter text (case-insensitive).
+/// contains the filter text (case-insensitive), and the separators between runs, so a filtered
+/// log still says which run each row is from.
 class EventLogFilter : public QSortFilterProxyModel
 {
 public:
@@ -36,6 +37,8 @@ protected:
     bool filterAcceptsRow(int row, const QModelIndex &parent) const override
     {
         const QAbstractItemModel *source = sourceModel();
+        if (source->index(row, 0, parent).data(EventLogModel::kSeparatorRole).toBool())
+            return true;
         if (!m_category.isEmpty()) {
             const QString kind = source->index(row, EventLogModel::Kind, parent).data(EventLogModel::kKindRole).toString();
             if (EventLogModel::category(kind) != m_category)

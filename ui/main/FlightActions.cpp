@@ -1,6 +1,7 @@
 #include "main/FlightActions.h"
 
 #include "main/FormationMoves.h"
+#include "main/JogKeys.h"
 #include "main/SessionController.h"
 #include "main/SwarmTableModel.h"
 
@@ -20,6 +21,9 @@ FlightActions::FlightActions(SessionController &controller, SwarmTableModel &swa
     m_connect = make(QStringLiteral("&Connect"), QStringLiteral("connectAction"),
         QStringLiteral("Open the radio links and start telemetry; the drones become ready."));
     m_connect->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_K));
+    m_disconnect = make(QStringLiteral("Dis&connect"), QStringLiteral("disconnectAction"),
+        QStringLiteral("Close the radio links of every drone on the ground; Connect opens them again."));
+    m_disconnect->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_K));
     m_authorise = make(QStringLiteral("&Authorise"), QStringLiteral("authoriseAction"),
         QStringLiteral("Authorise the enabled drones whose pre-flight checklist passed; the others stay on the ground."));
     // Ctrl+Shift+A, not Ctrl+A: that selects all in the swarm table and in text fields.
@@ -66,8 +70,15 @@ FlightActions::FlightActions(SessionController &controller, SwarmTableModel &swa
     addStep(QStringLiteral("−y"), QStringLiteral("stepYMinusAction"), -Eigen::Vector3d::UnitY(), QKeySequence(Qt::Key_Down));
     addStep(QStringLiteral("Up"), QStringLiteral("stepZPlusAction"), Eigen::Vector3d::UnitZ(), QKeySequence(Qt::Key_PageUp));
     addStep(QStringLiteral("Down"), QStringLiteral("stepZMinusAction"), -Eigen::Vector3d::UnitZ(), QKeySequence(Qt::Key_PageDown));
+    std::vector<JogKeys::Key> jogKeys;
+    for (std::size_t i = 0; i < m_steps.size(); ++i)
+        jogKeys.push_back({m_steps[i], m_stepDirections[i]});
+    auto *jog = new JogKeys(std::move(jogKeys), this);
+    connect(jog, &JogKeys::held, this, [this](const Eigen::Vector3d &direction) { m_controller.move(formationMoves::heldStep(direction)); });
+    connect(jog, &JogKeys::released, this, [this] { m_controller.move(formationMoves::releasedStep()); });
 
     connect(m_connect, &QAction::triggered, this, [this] { m_controller.connectSwarm(); });
+    connect(m_disconnect, &QAction::triggered, this, [this] { m_controller.disconnectSwarm(); });
     // Authorise, arm, take off and restart name their drones: an empty selection would mean every
     // drone to the engine, the failed and the left-out ones too.
     connect(m_authorise, &QAction::triggered, this, [this] {
@@ -123,15 +134,17 @@ void FlightActions::addStep(const QString &text, const QString &objectName, cons
     QAction *action = make(text, objectName,
         QStringLiteral("Move the formation %1 m (%2).").arg(formationMoves::kStep).arg(key.toString(QKeySequence::NativeText)));
     action->setShortcut(key);
-    // Each press is one step; a held key must not queue dozens of them.
+    // Each press is one step; a held key's repeats are JogKeys' (continuous, stopped at release),
+    // never dozens of steps.
     action->setAutoRepeat(false);
     connect(action, &QAction::triggered, this, [this, direction] { m_controller.move(formationMoves::step(direction)); });
     m_steps.push_back(action);
+    m_stepDirections.push_back(direction);
 }
 
 std::vector<QAction *> FlightActions::all() const
 {
-    std::vector<QAction *> list{m_connect, m_authorise, m_arm, m_disarm, m_takeOff, m_goToFormation, m_hold, m_land, m_stop, m_restart,
+    std::vector<QAction *> list{m_connect, m_disconnect, m_authorise, m_arm, m_disarm, m_takeOff, m_goToFormation, m_hold, m_land, m_stop, m_restart,
         m_circle, m_figureEight, m_goToPoint};
     list.insert(list.end(), m_steps.begin(), m_steps.end());
     return list;
@@ -153,6 +166,7 @@ void FlightActions::update()
 {
     const FlightPreconditions pre = preconditions();
     apply(m_connect, pre.connect());
+    apply(m_disconnect, pre.disconnect());
     apply(m_authorise, pre.authorise());
     apply(m_arm, pre.arm(true));
     apply(m_disarm, pre.arm(false));

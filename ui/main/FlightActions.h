@@ -23,7 +23,10 @@ class FlightActions : public QObject
 public:
     FlightActions(SessionController &controller, SwarmTableModel &swarm, QObject *parent = nullptr);
 
+    /// Connect opens the links that are closed; Disconnect closes them all, on the ground only
+    /// (engine::DisconnectCommand). Each is on according to the links' state, else says why.
     QAction *connectAction() const { return m_connect; }
+    QAction *disconnectAction() const { return m_disconnect; }
     /// Authorise the enabled drones whose pre-flight checklist passed (AuthoriseCommand).
     QAction *authoriseAction() const { return m_authorise; }
     /// Arm the enabled drones on the ground / disarm every drone on the ground (ArmCommand):
@@ -43,7 +46,8 @@ public:
     /// "Go to point": the formation's reference point to the waypoint of setWaypoint().
     QAction *goToPointAction() const { return m_goToPoint; }
     void setWaypoint(const Eigen::Vector3d &point) { m_waypoint = point; }
-    /// Move-pad steps: +x, -x, +y, -y, +z, -z (keys Right, Left, Up, Down, PageUp, PageDown).
+    /// Move-pad steps: +x, -x, +y, -y, +z, -z (keys Right, Left, Up, Down, PageUp, PageDown); a
+    /// press is one step, a held key moves on until it is let go (JogKeys).
     const std::vector<QAction *> &stepActions() const { return m_steps; }
     /// Every action that needs a keyboard shortcut to work while its menu is closed.
     std::vector<QAction *> all() const;
@@ -67,10 +71,11 @@ private:
 
     SessionController &m_controller;
     SwarmTableModel &m_swarm;
-    QAction *m_connect, *m_authorise, *m_arm, *m_disarm, *m_takeOff, *m_goToFormation, *m_hold, *m_land, *m_stop, *m_restart, *m_circle,
+    QAction *m_connect, *m_disconnect, *m_authorise, *m_arm, *m_disarm, *m_takeOff, *m_goToFormation, *m_hold, *m_land, *m_stop, *m_restart, *m_circle,
         *m_figureEight, *m_goToPoint;
     Eigen::Vector3d m_waypoint = Eigen::Vector3d(0.0, 0.0, 1.0);
     std::vector<QAction *> m_steps;
+    std::vector<Eigen::Vector3d> m_stepDirections; ///< of m_steps
     double m_takeOffHeight = 1.0;
 };
 

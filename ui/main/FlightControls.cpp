@@ -41,7 +41,8 @@ QWidget *FlightControls::createSequence()
 {
     auto *box = new QGroupBox(QStringLiteral("Flight"), this);
     auto *layout = new QGridLayout(box);
-    layout->addWidget(button(m_actions.connectAction(), QStringLiteral("connectButton")), 0, 0, 1, 2);
+    layout->addWidget(button(m_actions.connectAction(), QStringLiteral("connectButton")), 0, 0);
+    layout->addWidget(button(m_actions.disconnectAction(), QStringLiteral("disconnectButton")), 0, 1);
     // Arming sits between connect and take off, where cfclient's Arm button is in the flow.
     layout->addWidget(button(m_actions.armAction(), QStringLiteral("armAllButton")), 1, 0);
     layout->addWidget(button(m_actions.disarmAction(), QStringLiteral("disarmAllButton")), 1, 1);

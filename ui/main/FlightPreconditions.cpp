@@ -11,6 +11,12 @@ namespace {
 using S = engine::FlightState;
 
 bool canConnect(S s) { return engine::isCommandTransition(s, S::Connecting); }
+/// Its link is closed (Idle: the engine sends it nothing), or a connect is how it comes back
+/// from a stop, a crash or a loss. A landed drone's link is up: connecting it again does nothing.
+bool needsConnect(S s) { return s == S::Idle || s == S::Emergency || s == S::Crashed || s == S::Lost; }
+/// The engine's DisconnectCommand closes its link: down and not idle.
+bool canDisconnect(S s) { return s != S::Idle && s != S::Lost && !engine::isAirborne(s); }
+bool airborneOrLost(S s) { return engine::isAirborne(s) || s == S::Lost; }
 bool hovering(S s) { return s == S::Hovering; }
 bool inFormation(S s) { return s == S::InFormation; }
 
@@ -49,11 +55,22 @@ Availability FlightPreconditions::connect() const
 {
     if (!m_running)
         return Availability::no(kStopped);
-    if (any(canConnect))
+    if (any(needsConnect))
         return Availability::yes();
     if (any([](S s) { return s == S::Connecting; }))
         return Availability::no(QStringLiteral("Connecting already (%1).").arg(stateSummary()));
-    return Availability::no(QStringLiteral("Every drone is connected (%1).").arg(stateSummary()));
+    return Availability::no(QStringLiteral("Every drone is connected, its link up (%1); Disconnect closes the links.").arg(stateSummary()));
+}
+
+Availability FlightPreconditions::disconnect() const
+{
+    if (!m_running)
+        return Availability::no(kStopped);
+    if (any(airborneOrLost))
+        return Availability::no(QStringLiteral("Drones are in the air: land them first, links close on the ground only (%1).").arg(stateSummary()));
+    if (any(canDisconnect))
+        return Availability::yes();
+    return Availability::no(QStringLiteral("No link is open (%1).").arg(stateSummary()));
 }
 
 const engine::DroneReadiness *FlightPreconditions::readiness(std::size_t drone) const

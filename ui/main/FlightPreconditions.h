@@ -46,7 +46,11 @@ public:
     /// `running`: the session's engine ticks. `enabled[i]`: drone i takes part in take-offs.
     FlightPreconditions(const engine::EngineSnapshot &snapshot, std::vector<bool> enabled, QStringList names, bool running);
 
+    /// Connect: a drone's link is closed (idle), or it is stopped, crashed or lost (a connect
+    /// brings it back). Not for drones whose link is up (ready, landed).
     Availability connect() const;
+    /// Disconnect: every drone is on the ground (none in the air or lost) and a link is open.
+    Availability disconnect() const;
     /// Authorise: an enabled drone on the ground whose checklist passed is not authorised yet.
     Availability authorise() const;
     /// Take off: an enabled, tracked drone on the ground is authorised.

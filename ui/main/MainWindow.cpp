@@ -22,12 +22,15 @@
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QGuiApplication>
 #include <QHBoxLayout>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QScrollArea>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -40,7 +43,7 @@ MainWindow::MainWindow(SessionController &controller, QWidget *parent)
       m_sortie(new SortieWatch(this))
 {
     setObjectName(QStringLiteral("mainWindow"));
-    setWindowTitle(QStringLiteral("SwarmStation"));
+    setWindowTitle(QGuiApplication::applicationDisplayName());
     setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
 
     // The menu bar and the top bar (connection strip, emergency stop) are the menu widget, so
@@ -142,6 +145,7 @@ void MainWindow::wireSession()
         m_sortie->setSnapshot(snapshot);
         m_actions->update();
         updateGroundOnlyActions();
+        restartWhenLanded();
     });
     connect(&m_controller, &SessionController::eventsArrived, m_eventModel, &EventLogModel::append);
     connect(&m_controller, &SessionController::eventsArrived, this, &MainWindow::reportArming);
@@ -181,7 +185,8 @@ void MainWindow::sessionStarted()
 {
     const mission::Mission &mission = m_controller.mission();
     m_swarmModel->setDrones(mission.drones);
-    m_eventModel->reset(m_swarmModel->names());
+    m_restartAfterLanding = false;
+    m_eventModel->startSession(m_swarmModel->names(), QStringLiteral("— new run %1 —").arg(m_controller.runId()));
     m_checklist->setDrones(m_swarmModel->names());
     m_checklist->setSortieSummary({});
     m_sortie->reset();
@@ -190,7 +195,12 @@ void MainWindow::sessionStarted()
     updateGroundOnlyActions();
     const bool hardware = m_controller.backend() == SessionBackend::Hardware;
     m_strip->setHardware(hardware);
-    setWindowTitle(QStringLiteral("SwarmStation — %1 (%2)").arg(mission.name, hardware ? QStringLiteral("hardware") : QStringLiteral("simulation")));
+    // The application's name last and once: Qt appends the display name to a title that does
+    // not end with it (QPlatformWindow::formatWindowTitle), which is where the platforms put it.
+    setWindowTitle(QStringLiteral("%1 — run %2 (%3) — %4")
+                       .arg(mission.name)
+                       .arg(m_controller.runId())
+                       .arg(hardware ? QStringLiteral("hardware") : QStringLiteral("simulation"), QGuiApplication::applicationDisplayName()));
 }
 
 void MainWindow::reportArming(const std::vector<engine::EngineEvent> &events)
@@ -261,6 +271,55 @@ bool MainWindow::openMission(const QString &path)
 }
 
 void MainWindow::restartSimulation()
+{
+    const int flying = airborneCount();
+    if (flying > 0) {
+        // A restart drops the swarm where it is: in flight the operator chooses (docs/gui.md,
+        // "Restart simulation"). Land all itself never asks: it is an abort level.
+        QMessageBox box(QMessageBox::Warning, QStringLiteral("Restart the simulation?"),
+            QStringLiteral("%1 of %2 drones are in the air. Restarting now ends this run with them in flight (it is recorded "
+                           "as aborted) and starts a fresh swarm on the ground.")
+                .arg(flying)
+                .arg(m_controller.snapshot().drones.size()),
+            QMessageBox::NoButton, this);
+        box.setObjectName(QStringLiteral("restartConfirmBox"));
+        QPushButton *landFirst = box.addButton(QStringLiteral("Land all, then restart"), QMessageBox::AcceptRole);
+        landFirst->setObjectName(QStringLiteral("landThenRestartButton"));
+        QPushButton *now = box.addButton(QStringLiteral("Restart now"), QMessageBox::DestructiveRole);
+        now->setObjectName(QStringLiteral("restartNowButton"));
+        box.addButton(QMessageBox::Cancel)->setObjectName(QStringLiteral("cancelRestartButton"));
+        box.setDefaultButton(landFirst);
+        box.exec();
+        if (box.clickedButton() == landFirst) {
+            m_restartAfterLanding = true;
+            m_controller.land();
+            statusBar()->showMessage(QStringLiteral("Landing every drone; the simulation restarts once they are down."));
+            return;
+        }
+        if (box.clickedButton() != now)
+            return;
+    }
+    restartNow();
+}
+
+int MainWindow::airborneCount() const
+{
+    const std::vector<engine::DroneSample> &drones = m_controller.snapshot().drones;
+    return static_cast<int>(std::count_if(drones.begin(), drones.end(), [](const engine::DroneSample &d) {
+        return engine::isAirborne(d.state) || d.state == engine::FlightState::Lost;
+    }));
+}
+
+void MainWindow::restartWhenLanded()
+{
+    if (!m_restartAfterLanding || airborneCount() > 0)
+        return;
+    m_restartAfterLanding = false;
+    // Not from inside the snapshot's signal: the restart replaces the session that emits it.
+    QTimer::singleShot(0, this, &MainWindow::restartNow);
+}
+
+void MainWindow::restartNow()
 {
     if (Status started = m_controller.restart(); !started)
         showError(QStringLiteral("Cannot restart the simulation"), started.error().toString());

@@ -48,7 +48,8 @@ public:
     /// Reads a mission file and restarts the session on it; a bad file is shown in a message box
     /// naming the file and the field, and the current session goes on. True when it started.
     bool openMission(const QString &path);
-    /// Finishes the session and starts a fresh one of the same mission.
+    /// Finishes the session and starts a fresh one of the same mission. While a drone is in the
+    /// air it asks first (restartConfirmBox): land all, then restart; restart now; or cancel.
     void restartSimulation();
     /// Runs the controller settings dialog; accepted settings go to the engine, which applies
     /// them at the next go-to-formation or at once while the formation flies.
@@ -78,6 +79,11 @@ private:
     /// Every drone that flew is down: the run's metrics so far, shown under the checklist and
     /// in the runs browser.
     void sortieEnded(const std::vector<int> &drones);
+    /// Drones in the air or lost there.
+    int airborneCount() const;
+    /// After "Land all, then restart": restarts once every drone is down.
+    void restartWhenLanded();
+    void restartNow();
 
     SessionController &m_controller;
     SwarmTableModel *m_swarmModel;
@@ -99,6 +105,7 @@ private:
     QAction *m_settingsAction = nullptr;
     QAction *m_openAction = nullptr;
     QPointer<HardwareSetupDialog> m_hardwareSetup;
+    bool m_restartAfterLanding = false;
     bool m_firstStart = false; ///< nothing saved: size the docks for the screen when first shown
 };
 

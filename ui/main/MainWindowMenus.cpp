@@ -76,6 +76,7 @@ void MainWindow::createMenus()
     QMenu *run = m_menuBar->addMenu(QStringLiteral("&Run"));
     run->setToolTipsVisible(true); // the "why not" of a disabled command
     run->addAction(m_actions->connectAction());
+    run->addAction(m_actions->disconnectAction());
     run->addAction(m_actions->authoriseAction());
     run->addAction(m_actions->armAction());
     run->addAction(m_actions->disarmAction());
@@ -98,7 +99,8 @@ void MainWindow::createMenus()
     QAction *restart = run->addAction(QStringLiteral("&Restart simulation"));
     restart->setObjectName(QStringLiteral("restartAction"));
     restart->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
-    restart->setStatusTip(QStringLiteral("Finish this run and start the mission again on a fresh simulated swarm."));
+    restart->setStatusTip(QStringLiteral("Finish this run and start the mission again on a fresh simulated swarm "
+                                         "(asks first while drones fly)."));
     connect(restart, &QAction::triggered, this, &MainWindow::restartSimulation);
 
     QMenu *view = m_menuBar->addMenu(QStringLiteral("&View"));

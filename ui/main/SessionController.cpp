@@ -179,6 +179,11 @@ void SessionController::connectSwarm(const engine::DroneSelection &drones)
     push(engine::ConnectCommand{drones});
 }
 
+void SessionController::disconnectSwarm(const engine::DroneSelection &drones)
+{
+    push(engine::DisconnectCommand{drones});
+}
+
 void SessionController::takeOff(const engine::DroneSelection &drones, double height)
 {
     push(engine::TakeOffCommand{drones, height});

@@ -88,6 +88,8 @@ public:
 
 public slots:
     void connectSwarm(const engine::DroneSelection &drones = {});
+    /// Closes the links of the drones on the ground (engine::DisconnectCommand).
+    void disconnectSwarm(const engine::DroneSelection &drones = {});
     void takeOff(const engine::DroneSelection &drones, double height);
     void goToFormation();
     void move(const engine::MoveFormationCommand &move);
