@@ -576,6 +576,26 @@ void TestMainWindow::formationEditorAppliesInFlight()
     QTest::keyClick(s.window.get(), Qt::Key_Right);
     QTRY_VERIFY2_WITH_TIMEOUT(std::abs(centroidX() - beforeX - 0.1) < 0.005, qPrintable(QString::number(centroidX() - beforeX)), 3000);
 
+    // Held down, the key moves the formation on while it repeats (as X11 repeats it: a release
+    // and a press, both marked auto-repeat, every 40 ms) and stops it when it is let go.
+    const double heldFrom = centroidX();
+    QWidget *focus = QApplication::focusWidget() ? QApplication::focusWidget() : s.window.get();
+    QTest::keyPress(focus, Qt::Key_Right);
+    for (int repeat = 0; repeat < 25; ++repeat) {
+        QTest::qWait(40);
+        QTest::simulateEvent(focus, false, Qt::Key_Right, Qt::NoModifier, QString(), true);
+        QTest::simulateEvent(focus, true, Qt::Key_Right, Qt::NoModifier, QString(), true);
+    }
+    QTest::keyRelease(focus, Qt::Key_Right);
+    const double releasedAt = centroidX();
+    QVERIFY2(releasedAt - heldFrom > 0.3, qPrintable(QStringLiteral("%1 m in 1 s held").arg(releasedAt - heldFrom)));
+    QTest::qWait(500);
+    const double stoppedAt = centroidX();
+    QTest::qWait(200);
+    QCOMPARE(centroidX(), stoppedAt);
+    // Braking from the jog speed takes 6 cm; the snapshot lags the engine by up to two polls.
+    QVERIFY2(stoppedAt - releasedAt < 0.12, qPrintable(QStringLiteral("%1 m after the release").arg(stoppedAt - releasedAt)));
+
     // A waypoint: the reference point (the centroid of the references) flies there, and holds.
     const auto centroid = [&] {
         Eigen::Vector3d c = Eigen::Vector3d::Zero();
