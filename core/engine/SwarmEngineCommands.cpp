@@ -32,6 +32,30 @@ void SwarmEngine::handle(const ConnectCommand &c, const EngineCommand &command, 
     }
 }
 
+void SwarmEngine::handle(const DisconnectCommand &c, const EngineCommand &command, double t)
+{
+    raise(t, -1, QStringLiteral("command.disconnect"), selectionText(c.drones));
+    for (std::size_t i : selected(c.drones)) {
+        Drone &d = m_drones[i];
+        if (isAirborne(d.state) || d.state == FlightState::Lost) {
+            refuse(t, static_cast<int>(i), command, QStringLiteral("drone is %1: land or stop it first").arg(QLatin1String(toString(d.state))));
+            continue;
+        }
+        if (d.state == FlightState::Idle)
+            continue;
+        // Disarmed first, while the link still carries it: the next connect starts from a
+        // disarmed drone, as after a landing.
+        if (d.armConfirmed)
+            sendArmingRequest(i, false, t);
+        d.pilot.off();
+        d.armConfirmed = false;
+        d.takeOffWaitsSince = -1.0;
+        d.restartAt = -1.0;
+        transition(i, FlightState::Idle, t, QStringLiteral("disconnected by the operator")); // unauthorised too
+
+    }
+}
+
 void SwarmEngine::connect(std::size_t drone, double t, const QString &reason)
 {
     Drone &d = m_drones[drone];
@@ -141,6 +165,26 @@ void SwarmEngine::handle(const MoveFormationCommand &c, const EngineCommand &com
     case MoveFormationCommand::Kind::Trajectory:
         raise(t, -1, QStringLiteral("command.move_formation"), QStringLiteral("trajectory for %1 s").arg(c.duration));
         motion.follow(c.trajectory, c.duration, t);
+        break;
+    case MoveFormationCommand::Kind::Step:
+    case MoveFormationCommand::Kind::Held: {
+        const bool held = c.kind == MoveFormationCommand::Kind::Held;
+        const Eigen::Vector3d target = held ? motion.heldTarget(c.step, t) : motion.stepTarget(c.step, t);
+        if (m_settings.safety.geofenceEnabled && !m_settings.safety.geofence.contains(target)) {
+            refuse(t, -1, command, QStringLiteral("jog target (%1, %2, %3) m is outside the geofence").arg(target.x()).arg(target.y()).arg(target.z()));
+            return;
+        }
+        // A held key repeats some 30 times a second: its event is raised once, when it starts.
+        if (!held || !motion.jogHeld())
+            raise(t, -1, QStringLiteral("command.move_formation"),
+                QStringLiteral("%1 (%2, %3, %4) m").arg(held ? QStringLiteral("jog held") : QStringLiteral("step")).arg(c.step.x()).arg(c.step.y()).arg(c.step.z()));
+        motion.jogTo(target, held, t);
+        break;
+    }
+    case MoveFormationCommand::Kind::Released:
+        if (motion.jogHeld())
+            raise(t, -1, QStringLiteral("command.move_formation"), QStringLiteral("jog released"));
+        motion.endJog(t);
         break;
     }
 }

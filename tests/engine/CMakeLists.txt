@@ -9,3 +9,4 @@ swarm_add_test(NAME tst_firmwaresupervisor SOURCES tst_firmwaresupervisor.cpp En
     LIBRARIES swarm::engine swarm::sim swarm::vehicle LABELS integration TIMEOUT 300)
 swarm_add_test(NAME tst_batterygauge SOURCES tst_batterygauge.cpp EngineRig.h
     LIBRARIES swarm::engine swarm::sim swarm::vehicle LABELS integration TIMEOUT 120)
+swarm_add_test(NAME tst_formationjog SOURCES tst_formationjog.cpp EngineRig.h LIBRARIES swarm::engine swarm::sim LABELS integration TIMEOUT 120)
