@@ -1,6 +1,7 @@
 // The formation editor driven as a user would: slots added, dragged on the canvas (snapped),
 // presets, validation messages and the Apply button, save and reload, undo and redo by keyboard,
-// the edge tool on a neighbour graph, and applyRequested.
+// the edge tool on a neighbour graph, and applyRequested; the layout at the target sizes of
+// docs/gui.md, the mission's collision radius R_r and its drone names.
 
 #include "editor/FormationCanvas.h"
 #include "editor/FormationEditor.h"
@@ -11,7 +12,10 @@
 #include <QDoubleSpinBox>
 #include <QJsonDocument>
 #include <QListWidget>
+#include <QLabel>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTest>
@@ -77,6 +81,16 @@ private:
         for (int i = 0; i < target; ++i)
             QTest::keyClick(combo, Qt::Key_Down);
         QCOMPARE(combo->currentIndex(), target);
+    }
+    /// Picks entry `index` of a combo with the keyboard.
+    void chooseIndex(const char *comboName, int index)
+    {
+        auto *combo = child<QComboBox>(comboName);
+        combo->setFocus();
+        QTest::keyClick(combo, Qt::Key_Home);
+        for (int i = 0; i < index; ++i)
+            QTest::keyClick(combo, Qt::Key_Down);
+        QCOMPARE(combo->currentIndex(), index);
     }
     void typeInto(const char *spinName, const QString &text)
     {
@@ -212,27 +226,127 @@ private slots:
     {
         auto *apply = child<QPushButton>("applyButton");
         QVERIFY(apply->isEnabled());
-        typeInto("collisionRadius", QStringLiteral("0.6")); // the diamond's slots are 0.5 m apart
+        m_editor->setCollisionRadius(0.6); // the diamond's slots are 0.5 m apart
         QCOMPARE(m_editor->formation().collisionRadius, 0.6);
         const QStringList texts = messages(*m_editor);
-        QVERIFY2(anyContains(texts, QStringLiteral("closer than the collision radius 0.600 m")), qPrintable(texts.join(u'\n')));
+        QVERIFY2(anyContains(texts, QStringLiteral("slot 2 (cf2) is 0.500 m from slot 1 (cf1), closer than the collision "
+                                                   "radius R_r 0.60 m")),
+                 qPrintable(texts.join(u'\n')));
         QVERIFY(!apply->isEnabled());
         QVERIFY(apply->toolTip().startsWith(QStringLiteral("Cannot apply: slot ")));
         QVERIFY(m_editor->check().badSlots.contains(0));
 
         // Dragging one slot onto another: the same message for that pair.
-        typeInto("collisionRadius", QStringLiteral("0.25"));
+        m_editor->setCollisionRadius(0.3);
         QVERIFY(apply->isEnabled());
         const auto p = positions();
         drag(top(), p[1], p[0] + Eigen::Vector3d(0.1, 0.0, 0.0));
-        QVERIFY(anyContains(messages(*m_editor), QStringLiteral("from slot 0, closer than the collision radius 0.250 m")));
+        QVERIFY(anyContains(messages(*m_editor), QStringLiteral("from slot 1 (cf1), closer than the collision radius R_r 0.30 m")));
         QVERIFY(!apply->isEnabled());
+    }
+
+    /// One collision radius per mission: the editor checks with, shows and sends the controller's
+    /// R_r, whatever radius the loaded formation file carried.
+    void usesTheMissionsCollisionRadius()
+    {
+        // The built-in mission's R_r before a mission says otherwise (FormationProblemSettings).
+        QCOMPARE(m_editor->formation().collisionRadius, 0.3);
+        m_editor->setCollisionRadius(0.35);
+        QVERIFY(child<QLabel>("collisionRadius")->text().startsWith(QStringLiteral("0.35 m")));
+
+        // A square of 0.33 m sides: farther apart than the old 0.25 m, closer than R_r.
+        choose("presetCombo", static_cast<int>(ShapeKind::Square));
+        typeInto("spacing", QStringLiteral("0.33"));
+        QVERIFY(!m_editor->check().valid);
+        QVERIFY(!child<QPushButton>("applyButton")->isEnabled());
+        typeInto("spacing", QStringLiteral("0.4"));
+        QVERIFY(m_editor->check().valid);
+
+        QTemporaryDir dir;
+        QFile file(dir.filePath(QStringLiteral("own-radius.json")));
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(R"({"shape": "line", "spacing": 0.6, "collisionRadius": 0.25})");
+        file.close();
+        QVERIFY(m_editor->load(file.fileName()).ok());
+        std::vector<formation::FormationSpec> sent;
+        connect(m_editor.get(), &FormationEditor::applyRequested, this,
+                [&sent](const formation::FormationSpec &spec) { sent.push_back(spec); });
+        QTest::mouseClick(child<QPushButton>("applyButton"), Qt::LeftButton);
+        QCOMPARE(sent.size(), std::size_t{1});
+        QCOMPARE(sent.front().collisionRadius, 0.35);
+        QVERIFY(m_editor->save(file.fileName()).ok());
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QCOMPARE(QJsonDocument::fromJson(file.readAll()).object().value(QStringLiteral("collisionRadius")).toDouble(), 0.35);
+    }
+
+    /// Slots, the leader and the messages speak of the mission's drones.
+    void namesTheMissionsDrones()
+    {
+        m_editor->setDroneNames({QStringLiteral("alpha"), QStringLiteral("bravo"), QStringLiteral("charlie"),
+                                 QStringLiteral("delta")});
+        QCOMPARE(top()->scene().names.value(2), QStringLiteral("charlie"));
+        choose("taxonomyCombo", static_cast<int>(Taxonomy::LeaderReferenced));
+        auto *leader = child<QComboBox>("leaderCombo");
+        QCOMPARE(leader->count(), 4);
+        QCOMPARE(leader->currentText(), QStringLiteral("alpha"));
+        chooseIndex("leaderCombo", 2);
+        QCOMPARE(m_editor->formation().leader, 2);
+        m_editor->setCollisionRadius(0.6);
+        QVERIFY(anyContains(messages(*m_editor), QStringLiteral("slot 2 (bravo) is 0.500 m from slot 1 (alpha)")));
+    }
+
+    /// docs/gui.md, target sizes: Apply, Load, Save, Undo, Redo, the tools and the validation box
+    /// in sight and at their full width in a tab of 680 x 420 and 1100 x 650 px, with no scroll
+    /// bar around the editor (as the main window's workspace holds it) and none sideways inside.
+    void fitsTheTargetSizes_data()
+    {
+        QTest::addColumn<QSize>("size");
+        QTest::newRow("680x420") << QSize(680, 420);
+        QTest::newRow("1100x650") << QSize(1100, 650);
+    }
+    void fitsTheTargetSizes()
+    {
+        QFETCH(QSize, size);
+        m_editor.reset();
+        QScrollArea host;
+        host.setFrameShape(QFrame::NoFrame);
+        host.setWidgetResizable(true);
+        auto *editor = new FormationEditor;
+        host.setWidget(editor);
+        host.resize(size);
+        host.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&host));
+        QVERIFY2(!host.horizontalScrollBar()->isVisible(), "the editor scrolls sideways");
+        QVERIFY2(!host.verticalScrollBar()->isVisible(), "the editor scrolls");
+        const QRect visible = host.viewport()->rect();
+        for (const char *name : {"applyButton", "loadButton", "saveButton", "undoButton", "redoButton", "addSlotButton",
+                                 "removeSlotButton", "messages", "moveTool", "leaderTool", "edgeTool", "snapToGrid",
+                                 "gridSize", "wholeGeofence", "topView", "sideView", "formScroll"}) {
+            auto *widget = editor->findChild<QWidget *>(QLatin1String(name));
+            QVERIFY2(widget && widget->isVisible(), name);
+            const QRect where(widget->mapTo(host.viewport(), QPoint(0, 0)), widget->size());
+            QVERIFY2(visible.contains(where), qPrintable(QStringLiteral("%1 at %2,%3 %4x%5 outside %6x%7").arg(QLatin1String(name))
+                .arg(where.x()).arg(where.y()).arg(where.width()).arg(where.height()).arg(visible.width()).arg(visible.height())));
+            // Buttons show their whole text at their size hint; other widgets need their minimum,
+            // the one the editor sets (a fixed height) where it sets one.
+            const QSize least = qobject_cast<QAbstractButton *>(widget) ? widget->sizeHint()
+                                : widget->minimumSize().isNull()    ? widget->minimumSizeHint()
+                                                                    : widget->minimumSize();
+            QVERIFY2(widget->width() >= least.width() && widget->height() >= least.height(),
+                     qPrintable(QStringLiteral("%1 is %2x%3, needs %4x%5").arg(QLatin1String(name)).arg(widget->width())
+                         .arg(widget->height()).arg(least.width()).arg(least.height())));
+        }
+        // The form column scrolls vertically only, and its fields are not squeezed.
+        auto *formScroll = editor->findChild<QScrollArea *>(QStringLiteral("formScroll"));
+        QVERIFY(formScroll->widget()->width() <= formScroll->viewport()->width());
+        auto *form = editor->findChild<QWidget *>(QStringLiteral("formationForm"));
+        QVERIFY2(form->width() >= form->minimumSizeHint().width(), qPrintable(QString::number(form->width())));
     }
 
     void slotsOutsideTheGeofenceAreReported()
     {
         m_editor->setGeofence(Eigen::AlignedBox3d(Eigen::Vector3d(-0.3, -3.0, 0.0), Eigen::Vector3d(3.0, 3.0, 2.0)));
-        QVERIFY(anyContains(messages(*m_editor), QStringLiteral("slot 3 at (-0.35, 0.00, 1.00) m is outside the geofence")));
+        QVERIFY(anyContains(messages(*m_editor), QStringLiteral("slot 4 (cf4) at (-0.35, 0.00, 1.00) m is outside the geofence")));
         QVERIFY(m_editor->check().badSlots.contains(3));
         QVERIFY(!child<QPushButton>("applyButton")->isEnabled());
     }
@@ -247,7 +361,7 @@ private slots:
         clickSlot(top(), 3); // remove "3 follows 2": drone 3 is cut off
         clickSlot(top(), 2);
         QCOMPARE(m_editor->formation().graph.edgeCount(), 2);
-        QVERIFY(anyContains(messages(*m_editor), QStringLiteral("drone 3 follows nobody")));
+        QVERIFY(anyContains(messages(*m_editor), QStringLiteral("cf4 follows nobody")));
         QVERIFY(m_editor->check().badSlots.contains(3));
         clickSlot(top(), 3); // "3 follows 0": connected again
         clickSlot(top(), 0);
@@ -256,7 +370,7 @@ private slots:
         // Removing "2 follows 1" leaves 3 -> 0 fine but cuts 2; its dangling edge is red too.
         clickSlot(top(), 2);
         clickSlot(top(), 1);
-        QVERIFY(anyContains(messages(*m_editor), QStringLiteral("drone 2 follows nobody")));
+        QVERIFY(anyContains(messages(*m_editor), QStringLiteral("cf3 follows nobody")));
 
         // The leader tool toggles anchors here: drone 2 anchored tracks the mission itself.
         m_editor->setTool(FormationEditor::Tool::Leader);
@@ -269,7 +383,7 @@ private slots:
     {
         QTemporaryDir dir;
         choose("taxonomyCombo", static_cast<int>(Taxonomy::LeaderReferenced));
-        typeInto("leaderSpin", QStringLiteral("2"));
+        chooseIndex("leaderCombo", 2);
         typeInto("rotation", QStringLiteral("30"));
         const auto p = positions();
         drag(top(), p[0], p[0] + Eigen::Vector3d(0.3, 0.2, 0.0));

@@ -4,6 +4,7 @@
 add_library(swarm_ui_editor STATIC
     EditorLogging.h EditorLogging.cpp
     FormationDraft.h FormationDraft.cpp
+    SlotNames.h
     FormationCheck.h FormationCheck.cpp
     FormationFile.h FormationFile.cpp
     DraftCommand.h

@@ -1,5 +1,7 @@
 #include "editor/FormationCanvas.h"
 
+#include "editor/SlotNames.h"
+
 #include <QApplication>
 #include <QHelpEvent>
 #include <QMouseEvent>
@@ -283,8 +285,8 @@ void FormationCanvas::paintSlots(QPainter &painter) const
     const auto &positions = m_scene.positions;
     const double s = scale();
     painter.save();
-    // Collision discs first, under every slot: two discs overlap exactly when the slots are
-    // closer than the collision radius.
+    // Collision discs first, under every slot: discs of diameter R_r overlap exactly when the
+    // slots are closer than R_r.
     const double disc = 0.5 * m_scene.collisionRadius * s;
     for (std::size_t i = 0; i < positions.size(); ++i) {
         const bool bad = m_scene.badSlots.contains(static_cast<int>(i));
@@ -316,7 +318,7 @@ void FormationCanvas::paintSlots(QPainter &painter) const
                 continue;
             drawn[j] = true;
             const int index = static_cast<int>(j);
-            labels << QString::number(index);
+            labels << slotNames::drone(m_scene.names, index);
             bad = bad || m_scene.badSlots.contains(index);
             leader = leader || (index == m_scene.leader && (m_scene.taxonomy == formation::Taxonomy::LeaderReferenced
                                                             || m_scene.taxonomy == formation::Taxonomy::FormationLeader));
@@ -394,8 +396,13 @@ void FormationCanvas::paintFrame(QPainter &painter) const
     titleFont.setBold(true);
     painter.setFont(titleFont);
     painter.setPen(Qt::black);
+    // The long title where it fits, the short one in a narrow view (the editor at 680 px).
     const QString title = m_projection == Projection::Top ? tr("Top view (x–y, from above)") : tr("Side view (x–z)");
-    painter.drawText(QPointF(plot.left(), plot.top() - 8.0), title);
+    const QString shortTitle = m_projection == Projection::Top ? tr("Top view (x–y)") : title;
+    const QFontMetricsF titleMetrics(titleFont);
+    const double room = width() - plot.left() - 4.0;
+    painter.drawText(QPointF(plot.left(), plot.top() - 8.0),
+                     titleMetrics.horizontalAdvance(title) <= room ? title : titleMetrics.elidedText(shortTitle, Qt::ElideRight, room));
     painter.restore();
 }
 

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <QStringList>
 #include <QWidget>
 
 #include <set>
@@ -37,7 +38,9 @@ public:
         std::set<int> badSlots;
         std::set<std::pair<int, int>> badEdges;
         Eigen::AlignedBox3d geofence{Eigen::Vector3d(-3.0, -3.0, -0.1), Eigen::Vector3d(3.0, 3.0, 2.5)};
-        double collisionRadius = 0.25; ///< m, drawn as discs of half this radius that touch at the limit
+        /// The mission's R_r, m: drawn as discs of diameter R_r, which touch when two slots are R_r apart.
+        double collisionRadius = 0.3;
+        QStringList names; ///< the drone drawn at slot i (SlotNames.h)
         double gridSize = 0.1;         ///< m
         bool snap = true;
         int selected = -1;             ///< the first slot of an edge being made
@@ -63,7 +66,8 @@ public:
     /// `world` with the two axes this view shows rounded to the grid, when snapping is on.
     Eigen::Vector3d snapped(const Eigen::Vector3d &world) const;
 
-    QSize minimumSizeHint() const override { return {320, 200}; }
+    /// Small enough for the editor at 680 x 420 px (docs/gui.md): the views shrink, the actions stay.
+    QSize minimumSizeHint() const override { return {180, 120}; }
     QSize sizeHint() const override { return {640, m_projection == Projection::Top ? 480 : 240}; }
 
 signals:

@@ -1,7 +1,11 @@
 #include "editor/FormationCheck.h"
 
+#include "editor/SlotNames.h"
+
 #include "formation/FormationValidator.h"
 #include "formation/ReferenceGeneratorFactory.h"
+
+#include <QRegularExpression>
 
 #include <algorithm>
 #include <cmath>
@@ -30,19 +34,22 @@ QString boxText(const Eigen::AlignedBox3d &box)
 }
 
 /// Every pair closer than the collision radius, not only the first one FormationValidator
-/// reports, so the canvas can paint all of them; the wording is the validator's.
-void addSeparationIssues(FormationCheck &check, const std::vector<Eigen::Vector3d> &positions, double radius)
+/// reports, so the canvas can paint all of them. The radius is the controller's R_r: the MPC's
+/// collision term acts below R_r centre to centre (docs/controller.md), so slots closer than
+/// that could never be held.
+void addSeparationIssues(FormationCheck &check, const std::vector<Eigen::Vector3d> &positions, double radius,
+                         const QStringList &names)
 {
     for (std::size_t j = 1; j < positions.size(); ++j) {
         for (std::size_t i = 0; i < j; ++i) {
             const double distance = (positions[i] - positions[j]).norm();
             if (distance >= radius)
                 continue;
-            check.issues.push_back({QStringLiteral("slot %1 is %2 m from slot %3, closer than the collision radius %4 m")
-                                        .arg(j)
+            check.issues.push_back({QStringLiteral("%1 is %2 m from %3, closer than the collision radius R_r %4 m")
+                                        .arg(slotNames::slot(names, static_cast<int>(j)))
                                         .arg(distance, 0, 'f', 3)
-                                        .arg(i)
-                                        .arg(radius, 0, 'f', 3),
+                                        .arg(slotNames::slot(names, static_cast<int>(i)))
+                                        .arg(radius, 0, 'f', 2),
                                     {static_cast<int>(i), static_cast<int>(j)},
                                     {}});
         }
@@ -50,14 +57,14 @@ void addSeparationIssues(FormationCheck &check, const std::vector<Eigen::Vector3
 }
 
 void addGeofenceIssues(FormationCheck &check, const std::vector<Eigen::Vector3d> &positions,
-                       const Eigen::AlignedBox3d &geofence)
+                       const Eigen::AlignedBox3d &geofence, const QStringList &names)
 {
     for (std::size_t i = 0; i < positions.size(); ++i) {
         const Eigen::Vector3d &p = positions[i];
         if (geofence.contains(p))
             continue;
-        check.issues.push_back({QStringLiteral("slot %1 at (%2, %3, %4) m is outside the geofence %5")
-                                    .arg(i)
+        check.issues.push_back({QStringLiteral("%1 at (%2, %3, %4) m is outside the geofence %5")
+                                    .arg(slotNames::slot(names, static_cast<int>(i)))
                                     .arg(metres(p.x()), metres(p.y()), metres(p.z()), boxText(geofence)),
                                 {static_cast<int>(i)},
                                 {}});
@@ -81,7 +88,26 @@ std::pair<InteractionGraph, std::vector<int>> followGraph(const formation::Forma
     return {InteractionGraph(count, true, std::move(follow)), {spec.leader}};
 }
 
-void addGraphIssues(FormationCheck &check, const FormationDraft &draft)
+/// FormationValidator's graph messages number drones from 0 ("drone 3", "drones 1, 2", "an
+/// anchored drone (0)", its dronesPhrase and joinIndices); the operator reads the mission's names.
+QString withDroneNames(QString text, const QStringList &names)
+{
+    static const QRegularExpression indices(QStringLiteral("\\b(drones? |anchored drone \\()(\\d+(?:, \\d+)*)"));
+    QString named;
+    qsizetype last = 0;
+    for (QRegularExpressionMatchIterator it = indices.globalMatch(text); it.hasNext();) {
+        const QRegularExpressionMatch match = it.next();
+        QStringList list;
+        for (const QString &index : match.captured(2).split(QStringLiteral(", ")))
+            list << slotNames::drone(names, index.toInt());
+        const QString lead = match.captured(1).startsWith(QStringLiteral("anchored")) ? match.captured(1) : QString();
+        named += text.mid(last, match.capturedStart() - last) + lead + list.join(QStringLiteral(", "));
+        last = match.capturedEnd();
+    }
+    return named + text.mid(last);
+}
+
+void addGraphIssues(FormationCheck &check, const FormationDraft &draft, const QStringList &names)
 {
     const formation::FormationSpec &spec = draft.spec;
     if (!usesGraph(spec.taxonomy) || spec.graph.nodeCount() != draft.droneCount)
@@ -92,7 +118,7 @@ void addGraphIssues(FormationCheck &check, const FormationDraft &draft)
     Status status = formation::FormationValidator::checkFollowGraph(graph, roots, draft.droneCount);
     if (status)
         return;
-    FormationIssue issue{status.error().what, {}, {}};
+    FormationIssue issue{withDroneNames(status.error().what, names), {}, {}};
     if (!roots.empty()) {
         issue.slotIndices = graph.nodesNotReaching(roots);
         // The listed edges touching a cut-off drone are the ones that fail to connect it.
@@ -108,7 +134,8 @@ void addGraphIssues(FormationCheck &check, const FormationDraft &draft)
 
 } // namespace
 
-FormationCheck FormationCheck::of(const FormationDraft &draft, const Eigen::AlignedBox3d &geofence)
+FormationCheck FormationCheck::of(const FormationDraft &draft, const Eigen::AlignedBox3d &geofence,
+                                  const QStringList &names)
 {
     FormationCheck check;
     const formation::FormationSpec &spec = draft.spec;
@@ -122,20 +149,16 @@ FormationCheck FormationCheck::of(const FormationDraft &draft, const Eigen::Alig
                                     {},
                                     {}});
         }
-        addSeparationIssues(check, positions, spec.collisionRadius);
-        addGeofenceIssues(check, positions, geofence);
-        addGraphIssues(check, draft);
+        addSeparationIssues(check, positions, spec.collisionRadius, names);
+        addGeofenceIssues(check, positions, geofence, names);
+        addGraphIssues(check, draft, names);
     }
-    // The engine's own gate: whatever it refuses and the checks above did not name (leader out
-    // of range, graph of the wrong size, collision radius, maxLead...) is reported in its words.
+    // The engine's own gate: whatever it refuses when the checks above found nothing (leader
+    // out of range, graph of the wrong size, maxLead...) is reported in its words. While the
+    // checks above name problems, its first refusal is one of them, in 0-based slot numbers.
     auto generator = formation::ReferenceGeneratorFactory::create(spec, draft.droneCount);
-    if (!generator) {
-        const QString what = generator.error().what;
-        const bool known = std::any_of(check.issues.begin(), check.issues.end(),
-                                       [&](const FormationIssue &issue) { return issue.text == what; });
-        if (!known)
-            check.issues.push_back({generator.error().toString(), {}, {}});
-    }
+    if (!generator && check.issues.empty())
+        check.issues.push_back({generator.error().toString(), {}, {}});
 
     for (const FormationIssue &issue : check.issues) {
         check.badSlots.insert(issue.slotIndices.begin(), issue.slotIndices.end());
@@ -153,7 +176,7 @@ FormationCheck FormationCheck::of(const FormationDraft &draft, const Eigen::Alig
             closest = std::min(closest, (positions[i] - positions[j]).norm());
     check.summary = positions.size() < 2
         ? QStringLiteral("Valid: 1 slot inside the geofence")
-        : QStringLiteral("Valid: %1 slots inside the geofence, closest pair %2 m apart (collision radius %3 m)")
+        : QStringLiteral("Valid: %1 slots inside the geofence, closest pair %2 m apart (collision radius R_r %3 m)")
               .arg(positions.size())
               .arg(metres(closest), metres(spec.collisionRadius));
     return check;

@@ -5,6 +5,8 @@
 #include "editor/FormationCanvas.h"
 #include "editor/FormationFile.h"
 #include "editor/FormationForm.h"
+#include "editor/SlotNames.h"
+#include "mission/ControllerSettings.h"
 
 #include <QAction>
 #include <QButtonGroup>
@@ -18,11 +20,14 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QResizeEvent>
+#include <QScrollArea>
 #include <QSplitter>
 #include <QStyle>
 #include <QToolButton>
 #include <QUndoStack>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace swarm::ui {
 
@@ -57,12 +62,11 @@ QToolButton *toolButton(const char *name, const QString &text, const QString &ti
 } // namespace
 
 FormationEditor::FormationEditor(QWidget *parent)
-    : QWidget(parent), m_draft(defaultDraft()), m_geofence(kDefaultGeofence)
+    : QWidget(parent), m_draft(defaultDraft()), m_geofence(kDefaultGeofence),
+      m_collisionRadius(mission::ControllerSettings().problem.collisionRadius)
 {
+    m_draft.spec.collisionRadius = m_collisionRadius;
     m_undo = new QUndoStack(this);
-    m_form = new FormationForm;
-    m_form->setObjectName(QStringLiteral("formationForm"));
-    m_form->setFixedWidth(290);
     m_top = new FormationCanvas(FormationCanvas::Projection::Top);
     m_top->setObjectName(QStringLiteral("topView"));
     m_side = new FormationCanvas(FormationCanvas::Projection::Side);
@@ -75,44 +79,35 @@ FormationEditor::FormationEditor(QWidget *parent)
     m_views->setStretchFactor(0, 3);
     m_views->setStretchFactor(1, 2);
     m_views->setChildrenCollapsible(false);
+    m_views->installEventFilter(this);
 
-    m_hint = new QLabel(tr("Blue: slot · gold: leader · green ring: anchor · arrow A → B: A follows B · red: a problem "
-                           "listed below · discs touch at the collision radius · orange dashes: geofence"));
-    m_hint->setObjectName(QStringLiteral("legend"));
-    m_hint->setWordWrap(true);
+    // The validation box: a few lines tall, outside every scroll area, so the verdict that
+    // decides Apply is always in sight.
     m_messages = new QListWidget;
     m_messages->setObjectName(QStringLiteral("messages"));
-    m_messages->setMaximumHeight(72);
     m_messages->setWordWrap(true);
     m_messages->setIconSize(QSize(16, 16));
+    m_messages->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    m_messages->setFixedHeight(3 * m_messages->fontMetrics().height() + 14);
 
-    auto *right = new QVBoxLayout;
-    right->addWidget(buildToolRow());
-    right->addWidget(m_views, 1);
-    right->addWidget(m_hint);
-    right->addWidget(m_messages);
-    right->addWidget(buildBottomRow());
+    auto *canvasColumn = new QVBoxLayout;
+    canvasColumn->setContentsMargins(0, 0, 0, 0);
+    canvasColumn->addWidget(buildCanvasTools());
+    canvasColumn->addWidget(m_views, 1);
 
-    m_help = new QLabel(tr("<b>Editing</b><br>Move: drag a slot; it snaps to the grid.<br>Leader / anchor: click a "
-                           "slot.<br>Edges: click A, then B, to add or remove \"A follows B\".<br>Ctrl+Z undo, "
-                           "Ctrl+Shift+Z redo.<br>Apply is enabled once the list below the views is green."));
-    m_help->setObjectName(QStringLiteral("editingHelp"));
-    m_help->setWordWrap(true);
-    m_help->setFixedWidth(290);
-    for (FormationCanvas *canvas : {m_top, m_side})
-        canvas->setToolTip(m_help->text());
-    auto *left = new QVBoxLayout;
-    left->addWidget(m_form);
-    left->addWidget(m_help);
-    left->addStretch(1);
+    auto *body = new QHBoxLayout;
+    body->addWidget(buildFormColumn());
+    body->addLayout(canvasColumn, 1);
 
-    auto *layout = new QHBoxLayout(this);
-    layout->addLayout(left);
-    layout->addLayout(right, 1);
+    auto *layout = new QVBoxLayout(this);
+    layout->addWidget(buildActionBar());
+    layout->addLayout(body, 1);
+    layout->addWidget(m_messages);
 
     connect(m_form, &FormationForm::edited, this,
             [this](const FormationDraft &next, const QString &text, int field) { edit(next, text, field); });
     for (FormationCanvas *canvas : {m_top, m_side}) {
+        canvas->setToolTip(m_help->text());
         connect(canvas, &FormationCanvas::slotDragged, this, &FormationEditor::onSlotDragged);
         connect(canvas, &FormationCanvas::slotClicked, this, &FormationEditor::onSlotClicked);
         connect(canvas, &FormationCanvas::backgroundClicked, this, [this] {
@@ -134,18 +129,81 @@ FormationEditor::FormationEditor(QWidget *parent)
     showDraft(m_draft);
 }
 
-QWidget *FormationEditor::buildToolRow()
+QWidget *FormationEditor::buildActionBar()
 {
-    auto *row = new QWidget;
-    auto *layout = new QHBoxLayout(row);
+    auto *bar = new QWidget;
+    bar->setObjectName(QStringLiteral("editorActionBar"));
+    auto *layout = new QHBoxLayout(bar);
     layout->setContentsMargins(0, 0, 0, 0);
+
+    auto *undo = new QToolButton;
+    undo->setObjectName(QStringLiteral("undoButton"));
+    undo->setText(tr("Undo"));
+    undo->setToolTip(tr("Undo (Ctrl+Z)"));
+    connect(undo, &QToolButton::clicked, m_undo, &QUndoStack::undo);
+    connect(m_undo, &QUndoStack::canUndoChanged, undo, &QToolButton::setEnabled);
+    auto *redo = new QToolButton;
+    redo->setObjectName(QStringLiteral("redoButton"));
+    redo->setText(tr("Redo"));
+    redo->setToolTip(tr("Redo (Ctrl+Shift+Z)"));
+    connect(redo, &QToolButton::clicked, m_undo, &QUndoStack::redo);
+    connect(m_undo, &QUndoStack::canRedoChanged, redo, &QToolButton::setEnabled);
+    undo->setEnabled(false);
+    redo->setEnabled(false);
+
+    auto *addSlot = new QPushButton(tr("Add slot"));
+    addSlot->setObjectName(QStringLiteral("addSlotButton"));
+    addSlot->setToolTip(tr("One more drone, in front of the formation (the shape becomes custom)."));
+    connect(addSlot, &QPushButton::clicked, this, [this] { edit(edits::withSlotAdded(m_draft), tr("Add slot")); });
+    auto *removeSlot = new QPushButton(tr("Remove slot"));
+    removeSlot->setObjectName(QStringLiteral("removeSlotButton"));
+    removeSlot->setToolTip(tr("Removes the selected slot (Edges tool), else the last one."));
+    connect(removeSlot, &QPushButton::clicked, this, [this] {
+        const int index = m_selected >= 0 ? m_selected : m_draft.droneCount - 1;
+        m_selected = -1;
+        edit(edits::withSlotRemoved(m_draft, index), tr("Remove %1").arg(slotNames::slot(m_names, index)));
+    });
+
+    auto *load = new QPushButton(tr("Load…"));
+    load->setObjectName(QStringLiteral("loadButton"));
+    load->setToolTip(tr("Open a formation file, or the formation of a mission file."));
+    connect(load, &QPushButton::clicked, this, &FormationEditor::chooseAndLoad);
+    auto *save = new QPushButton(tr("Save…"));
+    save->setObjectName(QStringLiteral("saveButton"));
+    save->setToolTip(tr("Save as a formation object of the mission format (docs/missions.md)."));
+    connect(save, &QPushButton::clicked, this, &FormationEditor::chooseAndSave);
+    m_apply = new QPushButton(tr("Apply to swarm"));
+    m_apply->setObjectName(QStringLiteral("applyButton"));
+    m_apply->setDefault(true);
+    connect(m_apply, &QPushButton::clicked, this, &FormationEditor::onApply);
+
+    layout->addWidget(undo);
+    layout->addWidget(redo);
+    layout->addSpacing(8);
+    layout->addWidget(addSlot);
+    layout->addWidget(removeSlot);
+    layout->addStretch(1);
+    layout->addWidget(load);
+    layout->addWidget(save);
+    layout->addSpacing(8);
+    layout->addWidget(m_apply);
+    return bar;
+}
+
+QWidget *FormationEditor::buildCanvasTools()
+{
+    auto *tools = new QWidget;
+    tools->setObjectName(QStringLiteral("canvasTools"));
+    auto *rows = new QVBoxLayout(tools);
+    rows->setContentsMargins(0, 0, 0, 0);
+    rows->setSpacing(2);
 
     m_tools = new QButtonGroup(this);
     m_tools->setExclusive(true);
     QToolButton *move = toolButton("moveTool", tr("Move"), tr("Drag slots; a dragged preset becomes a custom shape."));
     QToolButton *leader = toolButton("leaderTool", tr("Leader / anchor"),
-                                     tr("Click a slot: the leader (leader-referenced, formation leader) or an anchor "
-                                        "on/off (neighbour-referenced)."));
+                                     tr("Click a slot: its drone becomes the leader (leader-referenced, formation "
+                                        "leader) or an anchor on/off (neighbour-referenced)."));
     QToolButton *edges = toolButton("edgeTool", tr("Edges"),
                                     tr("Click slot A, then slot B: adds or removes the edge \"A follows B\" "
                                        "(neighbour-referenced, formation leader)."));
@@ -172,81 +230,86 @@ QWidget *FormationEditor::buildToolRow()
     connect(m_snap, &QCheckBox::toggled, this, &FormationEditor::refresh);
     connect(m_gridSize, &QDoubleSpinBox::valueChanged, this, &FormationEditor::refresh);
 
-    auto *addSlot = new QPushButton(tr("Add slot"));
-    addSlot->setObjectName(QStringLiteral("addSlotButton"));
-    addSlot->setToolTip(tr("One more drone, in front of the formation (the shape becomes custom)."));
-    connect(addSlot, &QPushButton::clicked, this, [this] { edit(edits::withSlotAdded(m_draft), tr("Add slot")); });
-    auto *removeSlot = new QPushButton(tr("Remove slot"));
-    removeSlot->setObjectName(QStringLiteral("removeSlotButton"));
-    removeSlot->setToolTip(tr("Removes the selected slot (Edges tool), else the last one."));
-    connect(removeSlot, &QPushButton::clicked, this, [this] {
-        const int index = m_selected >= 0 ? m_selected : m_draft.droneCount - 1;
-        m_selected = -1;
-        edit(edits::withSlotRemoved(m_draft, index), tr("Remove slot %1").arg(index));
-    });
-
-    auto *undo = new QToolButton;
-    undo->setObjectName(QStringLiteral("undoButton"));
-    undo->setText(tr("Undo"));
-    undo->setToolTip(tr("Undo (Ctrl+Z)"));
-    connect(undo, &QToolButton::clicked, m_undo, &QUndoStack::undo);
-    connect(m_undo, &QUndoStack::canUndoChanged, undo, &QToolButton::setEnabled);
-    auto *redo = new QToolButton;
-    redo->setObjectName(QStringLiteral("redoButton"));
-    redo->setText(tr("Redo"));
-    redo->setToolTip(tr("Redo (Ctrl+Shift+Z)"));
-    connect(redo, &QToolButton::clicked, m_undo, &QUndoStack::redo);
-    connect(m_undo, &QUndoStack::canRedoChanged, redo, &QToolButton::setEnabled);
-    undo->setEnabled(false);
-    redo->setEnabled(false);
-
-    layout->addWidget(new QLabel(tr("Tool:")));
-    layout->addWidget(move);
-    layout->addWidget(leader);
-    layout->addWidget(edges);
-    layout->addSpacing(12);
-    layout->addWidget(m_snap);
-    layout->addWidget(m_gridSize);
-    layout->addWidget(m_wholeGeofence);
-    layout->addSpacing(12);
-    layout->addWidget(addSlot);
-    layout->addWidget(removeSlot);
-    layout->addStretch(1);
-    layout->addWidget(undo);
-    layout->addWidget(redo);
-    return row;
+    // Two short rows rather than one long one: the canvas column is about 380 px wide when the
+    // editor is 680 px (docs/gui.md, target sizes).
+    auto *toolRow = new QHBoxLayout;
+    toolRow->addWidget(new QLabel(tr("Tool:")));
+    toolRow->addWidget(move);
+    toolRow->addWidget(leader);
+    toolRow->addWidget(edges);
+    toolRow->addStretch(1);
+    auto *gridRow = new QHBoxLayout;
+    gridRow->addWidget(m_snap);
+    gridRow->addWidget(m_gridSize);
+    gridRow->addWidget(m_wholeGeofence);
+    gridRow->addStretch(1);
+    rows->addLayout(toolRow);
+    rows->addLayout(gridRow);
+    return tools;
 }
 
-QWidget *FormationEditor::buildBottomRow()
+QScrollArea *FormationEditor::buildFormColumn()
 {
-    auto *row = new QWidget;
-    auto *layout = new QHBoxLayout(row);
+    m_form = new FormationForm;
+    m_form->setObjectName(QStringLiteral("formationForm"));
+    m_hint = new QLabel(tr("Blue: slot, named for the mission's drone drawn there · gold: leader · green ring: anchor "
+                           "· arrow A → B: A follows B · red: a problem listed below · discs of diameter R_r touch "
+                           "when two slots are R_r apart · orange dashes: geofence"));
+    m_hint->setObjectName(QStringLiteral("legend"));
+    m_hint->setWordWrap(true);
+    m_help = new QLabel(tr("<b>Editing</b><br>Move: drag a slot; it snaps to the grid.<br>Leader / anchor: click a "
+                           "slot.<br>Edges: click A, then B, to add or remove \"A follows B\".<br>Ctrl+Z undo, "
+                           "Ctrl+Shift+Z redo.<br>Apply is enabled once the list at the bottom is green.<br>In flight "
+                           "the engine hands the slots to the drones by least travel; the leader and anchors stay "
+                           "the drones named here."));
+    m_help->setObjectName(QStringLiteral("editingHelp"));
+    m_help->setWordWrap(true);
+
+    auto *column = new QWidget;
+    auto *layout = new QVBoxLayout(column);
     layout->setContentsMargins(0, 0, 0, 0);
-    auto *load = new QPushButton(tr("Load…"));
-    load->setObjectName(QStringLiteral("loadButton"));
-    load->setToolTip(tr("Open a formation file, or the formation of a mission file."));
-    connect(load, &QPushButton::clicked, this, &FormationEditor::chooseAndLoad);
-    auto *save = new QPushButton(tr("Save…"));
-    save->setObjectName(QStringLiteral("saveButton"));
-    save->setToolTip(tr("Save as a formation object of the mission format (docs/missions.md)."));
-    connect(save, &QPushButton::clicked, this, &FormationEditor::chooseAndSave);
-    m_apply = new QPushButton(tr("Apply to swarm"));
-    m_apply->setObjectName(QStringLiteral("applyButton"));
-    m_apply->setDefault(true);
-    connect(m_apply, &QPushButton::clicked, this, &FormationEditor::onApply);
-    layout->addWidget(load);
-    layout->addWidget(save);
+    layout->addWidget(m_form);
+    layout->addWidget(m_hint);
+    layout->addWidget(m_help);
     layout->addStretch(1);
-    layout->addWidget(m_apply);
-    return row;
+
+    // Vertical scrolling only: the column is as wide as the form needs, plus the scroll bar.
+    m_formScroll = new QScrollArea;
+    m_formScroll->setObjectName(QStringLiteral("formScroll"));
+    m_formScroll->setWidget(column);
+    m_formScroll->setWidgetResizable(true);
+    m_formScroll->setFrameShape(QFrame::NoFrame);
+    m_formScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    m_formScroll->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOn);
+    const int scrollBar = m_formScroll->style()->pixelMetric(QStyle::PM_ScrollBarExtent, nullptr, m_formScroll);
+    m_formScroll->setFixedWidth(m_form->sizeHint().width() + scrollBar + 4);
+    m_formScroll->setMinimumHeight(120);
+    return m_formScroll;
 }
 
-void FormationEditor::resizeEvent(QResizeEvent *event)
+bool FormationEditor::eventFilter(QObject *watched, QEvent *event)
 {
-    QWidget::resizeEvent(event);
-    const bool wide = 5 * width() > 8 * height(); // wider than 1.6 : 1
-    m_views->setOrientation(wide ? Qt::Horizontal : Qt::Vertical);
-    m_help->setVisible(!wide);
+    if (watched == m_views && event->type() == QEvent::Resize) {
+        // The views keep equal axis scales, so what limits each is its shorter side: side by side
+        // when that gives each view the longer short side.
+        const QSize size = static_cast<QResizeEvent *>(event)->size();
+        const int besideShortSide = std::min(size.width() / 2, size.height());
+        const int stackedShortSide = std::min(size.width(), size.height() / 2);
+        m_views->setOrientation(besideShortSide >= stackedShortSide ? Qt::Horizontal : Qt::Vertical);
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
+void FormationEditor::setDroneNames(const QStringList &names)
+{
+    m_names = names;
+    showDraft(m_draft);
+}
+
+void FormationEditor::setCollisionRadius(double radius)
+{
+    m_collisionRadius = radius;
+    showDraft(m_draft);
 }
 
 void FormationEditor::setFormation(const formation::FormationSpec &spec)
@@ -307,16 +370,19 @@ void FormationEditor::edit(const FormationDraft &next, const QString &descriptio
 void FormationEditor::showDraft(const FormationDraft &draft)
 {
     m_draft = draft;
+    // One collision radius per mission: a loaded file's own collisionRadius, or an undo step
+    // from before R_r changed, gives way to the controller's R_r.
+    m_draft.spec.collisionRadius = m_collisionRadius;
     if (m_selected >= m_draft.droneCount)
         m_selected = -1;
-    m_form->setDraft(m_draft);
+    m_form->setDraft(m_draft, m_names);
     refresh();
 }
 
 void FormationEditor::refresh()
 {
     const bool wasValid = m_check.valid;
-    m_check = FormationCheck::of(m_draft, m_geofence);
+    m_check = FormationCheck::of(m_draft, m_geofence, m_names);
 
     FormationCanvas::Scene scene;
     scene.positions = m_draft.slotPositions().value_or(std::vector<Eigen::Vector3d>{});
@@ -329,6 +395,7 @@ void FormationEditor::refresh()
     scene.badEdges = m_check.badEdges;
     scene.geofence = m_geofence;
     scene.collisionRadius = m_draft.spec.collisionRadius;
+    scene.names = m_names;
     scene.gridSize = m_gridSize->value();
     scene.snap = m_snap->isChecked();
     scene.selected = m_selected;
@@ -367,7 +434,7 @@ QString FormationEditor::applyBlocker() const
 
 void FormationEditor::onSlotDragged(int index, const Eigen::Vector3d &world)
 {
-    edit(edits::withSlotMoved(m_draft, index, world), tr("Move slot %1").arg(index));
+    edit(edits::withSlotMoved(m_draft, index, world), tr("Move %1").arg(slotNames::slot(m_names, index)));
 }
 
 void FormationEditor::onSlotClicked(int index)
@@ -378,9 +445,9 @@ void FormationEditor::onSlotClicked(int index)
         break;
     case Tool::Leader:
         if (usesLeader(taxonomy))
-            edit(edits::withLeader(m_draft, index), tr("Leader drone %1").arg(index));
+            edit(edits::withLeader(m_draft, index), tr("Leader %1").arg(slotNames::drone(m_names, index)));
         else if (taxonomy == Taxonomy::NeighbourReferenced)
-            edit(edits::withAnchorToggled(m_draft, index), tr("Anchor drone %1").arg(index));
+            edit(edits::withAnchorToggled(m_draft, index), tr("Anchor %1").arg(slotNames::drone(m_names, index)));
         return;
     case Tool::Edges:
         if (!usesGraph(taxonomy))
@@ -393,7 +460,8 @@ void FormationEditor::onSlotClicked(int index)
         {
             const int from = m_selected;
             m_selected = -1;
-            edit(edits::withEdgeToggled(m_draft, from, index), tr("Edge %1 → %2").arg(from).arg(index));
+            edit(edits::withEdgeToggled(m_draft, from, index),
+                 tr("Edge %1 → %2").arg(slotNames::drone(m_names, from), slotNames::drone(m_names, index)));
         }
         return;
     }

@@ -10,6 +10,7 @@
 #include <QWidget>
 
 class QButtonGroup;
+class QScrollArea;
 class QSplitter;
 class QCheckBox;
 class QDoubleSpinBox;
@@ -31,6 +32,10 @@ class FormationForm;
  * as text, undo and redo of every edit, formation files in the mission format, and "Apply to
  * swarm", enabled only for a formation the engine accepts.
  *
+ * Layout (docs/gui.md, "Formation editor"): an action bar on top (undo, redo, slots, load, save,
+ * Apply) and the validation list at the bottom are never scrolled; between them the form scrolls
+ * vertically on the left and the two views share what is left, side by side when wide.
+ *
  * Canvas tools: Move drags slots; Leader / anchor picks the leader (leader-referenced,
  * formation leader) or toggles an anchor (neighbour-referenced); Edges takes two clicks, A then
  * B, and adds or removes "A follows B".
@@ -50,8 +55,14 @@ public:
     /// The swarm size: part of a fresh document (no undo history yet), else an undoable edit.
     void setDroneCount(int count);
     int droneCount() const { return m_draft.droneCount; }
-    /// Names used in formation files for drones 0..n-1 (default cf1..cfN, as the built-in mission).
-    void setDroneNames(const QStringList &names) { m_names = names; }
+    /// The mission's drone names: slot labels, the leader, anchors, messages and formation files
+    /// (default cf1..cfN, as the built-in mission).
+    void setDroneNames(const QStringList &names);
+    /// The mission's controller R_r (mission::ControllerSettings::problem.collisionRadius, m): the
+    /// one collision radius of a mission. Slots closer than it are refused, and the formation
+    /// applied or saved carries it as its collisionRadius.
+    void setCollisionRadius(double radius);
+    double collisionRadius() const { return m_collisionRadius; }
     /// The engine's geofence (engine::SafetySettings::geofence); slots outside it are errors.
     void setGeofence(const Eigen::AlignedBox3d &geofence);
     /// The main window's own condition for applying (e.g. "the swarm is not flying"), on top of
@@ -73,13 +84,13 @@ signals:
     void validityChanged(bool valid);
 
 protected:
-    /// A wide, short editor (a tab of the main window above the swarm table) puts the two views
-    /// side by side and its help into the views' tooltips; a tall one stacks them with the help.
-    void resizeEvent(QResizeEvent *event) override;
+    /// The views sit side by side or one above the other, whichever gives each the larger scale.
+    bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
-    QWidget *buildToolRow();
-    QWidget *buildBottomRow();
+    QWidget *buildActionBar();
+    QWidget *buildCanvasTools();
+    QScrollArea *buildFormColumn();
     /// Pushes an edit onto the undo stack (which shows it).
     void edit(const FormationDraft &next, const QString &description, int mergeId = -1);
     /// Shows a draft: form, canvases, validation, buttons. Used by the undo commands.
@@ -96,6 +107,7 @@ private:
     FormationCheck m_check;
     Eigen::AlignedBox3d m_geofence;
     QStringList m_names;
+    double m_collisionRadius;
     Tool m_tool = Tool::Move;
     int m_selected = -1; ///< first click of the Edges tool
     bool m_applyAllowed = true;
@@ -112,6 +124,7 @@ private:
     QListWidget *m_messages = nullptr;
     QLabel *m_hint = nullptr;
     QLabel *m_help = nullptr;
+    QScrollArea *m_formScroll = nullptr;
     QSplitter *m_views = nullptr;
     QPushButton *m_apply = nullptr;
 };

@@ -1,5 +1,7 @@
 #include "editor/FormationForm.h"
 
+#include "editor/SlotNames.h"
+
 #include "formation/ShapeKind.h"
 #include "formation/Taxonomy.h"
 
@@ -113,9 +115,12 @@ FormationForm::FormationForm(QWidget *parent) : QWidget(parent)
     m_altitude = metresBox("altitude", 0.1, 5.0, 0.1, tr("Height of the formation reference point (docs/missions.md: 0.1 to 5 m)."));
     m_centreX = metresBox("centreX", -50.0, 50.0, 0.1, tr("x of the formation reference point when there is no trajectory."));
     m_centreY = metresBox("centreY", -50.0, 50.0, 0.1, tr("y of the formation reference point when there is no trajectory."));
-    m_collisionRadius = metresBox("collisionRadius", 0.0, 5.0, 0.05,
-                                  tr("Smallest centre-to-centre distance two slots may have. The discs on the canvas "
-                                     "have half this radius: overlapping discs are too close."));
+    m_collisionRadius = new QLabel;
+    m_collisionRadius->setObjectName(QStringLiteral("collisionRadius"));
+    m_collisionRadius->setToolTip(tr("The mission's controller R_r (Run > Controller settings): the MPC pushes two drones "
+                                     "apart when their centres come closer than R_r (docs/controller.md), so slots must "
+                                     "be at least R_r apart. The discs on the canvas have the diameter R_r: overlapping "
+                                     "discs are too close."));
 
     m_taxonomy = new QComboBox;
     m_taxonomy->setObjectName(QStringLiteral("taxonomyCombo"));
@@ -123,10 +128,8 @@ FormationForm::FormationForm(QWidget *parent) : QWidget(parent)
         m_taxonomy->addItem(taxonomyTitle(t), static_cast<int>(t));
         m_taxonomy->setItemData(m_taxonomy->count() - 1, taxonomyHelp(t), Qt::ToolTipRole);
     }
-    m_leader = new QSpinBox;
-    m_leader->setObjectName(QStringLiteral("leaderSpin"));
-    m_leader->setPrefix(tr("drone "));
-    m_leader->setKeyboardTracking(false);
+    m_leader = new QComboBox;
+    m_leader->setObjectName(QStringLiteral("leaderCombo"));
     m_leader->setToolTip(tr("The leader (also: pick it on the canvas with the Leader / anchor tool)."));
     m_directed = new QCheckBox(tr("Directed edges"));
     m_directed->setObjectName(QStringLiteral("directedCheck"));
@@ -145,7 +148,7 @@ FormationForm::FormationForm(QWidget *parent) : QWidget(parent)
     shapeForm->addRow(tr("Altitude"), m_altitude);
     shapeForm->addRow(tr("Centre x"), m_centreX);
     shapeForm->addRow(tr("Centre y"), m_centreY);
-    shapeForm->addRow(tr("Collision radius"), m_collisionRadius);
+    shapeForm->addRow(tr("Collision radius R_r"), m_collisionRadius);
 
     auto *taxonomyBox = new QGroupBox(tr("Taxonomy (thesis §4.1)"));
     auto *taxonomyForm = new QFormLayout(taxonomyBox);
@@ -192,17 +195,12 @@ FormationForm::FormationForm(QWidget *parent) : QWidget(parent)
         next.spec.shape.centre.y() = v;
         propose(next, tr("Centre y %1 m").arg(v), CentreY);
     });
-    connect(m_collisionRadius, &QDoubleSpinBox::valueChanged, this, [this](double v) {
-        FormationDraft next = m_draft;
-        next.spec.collisionRadius = v;
-        propose(next, tr("Collision radius %1 m").arg(v), CollisionRadius);
-    });
     connect(m_taxonomy, &QComboBox::activated, this, [this] {
         const auto t = static_cast<Taxonomy>(m_taxonomy->currentData().toInt());
         propose(edits::withTaxonomy(m_draft, t), tr("Taxonomy %1").arg(formation::taxonomyName(t)), TaxonomyField);
     });
-    connect(m_leader, &QSpinBox::valueChanged, this, [this](int leader) {
-        propose(edits::withLeader(m_draft, leader), tr("Leader drone %1").arg(leader), Leader);
+    connect(m_leader, &QComboBox::activated, this, [this](int leader) {
+        propose(edits::withLeader(m_draft, leader), tr("Leader %1").arg(m_leader->itemText(leader)), Leader);
     });
     connect(m_directed, &QCheckBox::toggled, this, [this](bool on) {
         propose(edits::withDirectedGraph(m_draft, on), on ? tr("Directed graph") : tr("Undirected graph"), Directed);
@@ -219,13 +217,12 @@ void FormationForm::propose(FormationDraft next, const QString &description, Fie
     emit edited(next, description, field);
 }
 
-void FormationForm::setDraft(const FormationDraft &draft)
+void FormationForm::setDraft(const FormationDraft &draft, const QStringList &names)
 {
     m_draft = draft;
     const formation::FormationSpec &spec = draft.spec;
     const QSignalBlocker b1(m_preset), b2(m_droneCount), b3(m_spacing), b4(m_rotation), b5(m_altitude),
-        b6(m_centreX), b7(m_centreY), b8(m_collisionRadius), b9(m_taxonomy), b10(m_leader), b11(m_directed),
-        b12(m_maxLead);
+        b6(m_centreX), b7(m_centreY), b9(m_taxonomy), b10(m_leader), b11(m_directed), b12(m_maxLead);
     m_preset->setCurrentIndex(m_preset->findData(static_cast<int>(spec.shape.kind)));
     m_droneCount->setValue(draft.droneCount);
     m_spacing->setValue(spec.shape.spacing);
@@ -233,16 +230,18 @@ void FormationForm::setDraft(const FormationDraft &draft)
     m_altitude->setValue(spec.shape.altitude);
     m_centreX->setValue(spec.shape.centre.x());
     m_centreY->setValue(spec.shape.centre.y());
-    m_collisionRadius->setValue(spec.collisionRadius);
+    m_collisionRadius->setText(tr("%1 m (controller)").arg(spec.collisionRadius, 0, 'f', 2));
     m_taxonomy->setCurrentIndex(m_taxonomy->findData(static_cast<int>(spec.taxonomy)));
     m_taxonomy->setToolTip(taxonomyHelp(spec.taxonomy));
-    m_leader->setRange(0, std::max(draft.droneCount - 1, 0));
-    m_leader->setValue(spec.leader);
+    m_leader->clear();
+    for (int i = 0; i < draft.droneCount; ++i)
+        m_leader->addItem(slotNames::drone(names, i));
+    m_leader->setCurrentIndex(spec.leader);
     m_directed->setChecked(spec.graph.isDirected());
     m_maxLead->setValue(spec.maxLead);
     QStringList anchors;
     for (const int a : spec.anchors)
-        anchors << QString::number(a);
+        anchors << slotNames::drone(names, a);
     m_anchors->setText(spec.taxonomy == Taxonomy::NeighbourReferenced
                            ? tr("Anchors (track the mission): %1").arg(anchors.isEmpty() ? tr("none") : anchors.join(QStringLiteral(", ")))
                            : QString());

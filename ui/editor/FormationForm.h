@@ -2,6 +2,7 @@
 
 #include "editor/FormationDraft.h"
 
+#include <QStringList>
 #include <QWidget>
 
 class QCheckBox;
@@ -13,22 +14,23 @@ class QSpinBox;
 namespace swarm::ui {
 
 /// The numeric side of the formation editor: preset, drone count, spacing, rotation (degrees
-/// here, radians in the spec), altitude, centre, collision radius and the taxonomy with its
-/// leader, graph direction and maximum lead. It shows a draft and proposes the next one; the
-/// editor decides (undo stack) and shows it back.
+/// here, radians in the spec), altitude, centre and the taxonomy with its leader (by drone
+/// name), graph direction and maximum lead. The collision radius is shown, not edited: it is the
+/// mission's controller R_r (Run > Controller settings). It shows a draft and proposes the next
+/// one; the editor decides (undo stack) and shows it back.
 class FormationForm : public QWidget
 {
     Q_OBJECT
 
 public:
     /// Merge ids of DraftCommand: steps of one field collapse into one undo step.
-    enum Field { Preset = 1, DroneCount, Spacing, Rotation, Altitude, CentreX, CentreY, CollisionRadius,
-                 TaxonomyField, Leader, Directed, MaxLead };
+    enum Field { Preset = 1, DroneCount, Spacing, Rotation, Altitude, CentreX, CentreY, TaxonomyField, Leader,
+                 Directed, MaxLead };
 
     explicit FormationForm(QWidget *parent = nullptr);
 
-    /// Shows `draft` without proposing anything.
-    void setDraft(const FormationDraft &draft);
+    /// Shows `draft` without proposing anything; drones are named from `names` (SlotNames.h).
+    void setDraft(const FormationDraft &draft, const QStringList &names);
 
 signals:
     void edited(const swarm::ui::FormationDraft &draft, const QString &description, int field);
@@ -45,9 +47,9 @@ private:
     QDoubleSpinBox *m_altitude = nullptr;
     QDoubleSpinBox *m_centreX = nullptr;
     QDoubleSpinBox *m_centreY = nullptr;
-    QDoubleSpinBox *m_collisionRadius = nullptr;
+    QLabel *m_collisionRadius = nullptr;
     QComboBox *m_taxonomy = nullptr;
-    QSpinBox *m_leader = nullptr;
+    QComboBox *m_leader = nullptr;
     QCheckBox *m_directed = nullptr;
     QDoubleSpinBox *m_maxLead = nullptr;
     QLabel *m_anchors = nullptr;

@@ -86,6 +86,7 @@ void Workspace::sessionStarted()
 
     m_editor->setDroneNames(names);
     m_editor->setGeofence(mission.safety.geofence);
+    m_editor->setCollisionRadius(mission.controller.problem.collisionRadius);
     m_editor->setFormation(m_controller.formation());
     m_editor->setDroneCount(static_cast<int>(mission.drones.size()));
     m_editor->setApplyAllowed(true);
