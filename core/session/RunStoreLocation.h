@@ -9,4 +9,8 @@ namespace swarm::session {
 /// ~/.local/share/swarmstation/runs.db; $XDG_DATA_HOME moves it).
 QString defaultRunStorePath();
 
+/// Where reports of the runs in the store at `runStorePath` are written: a "reports" folder
+/// beside it, ~/.local/share/swarmstation/reports for the default store.
+QString reportDirectoryFor(const QString &runStorePath);
+
 } // namespace swarm::session

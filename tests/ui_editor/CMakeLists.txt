@@ -7,6 +7,6 @@ swarm_add_test(NAME tst_controllersettings SOURCES tst_controllersettings.cpp
     LIBRARIES swarm::ui_settings swarm::mission Qt6::Widgets LABELS gui)
 find_package(SQLite3 REQUIRED)
 swarm_add_test(NAME tst_runsbrowser SOURCES tst_runsbrowser.cpp
-    LIBRARIES swarm::ui_runs swarm::log SQLite::SQLite3 Qt6::Widgets LABELS gui)
+    LIBRARIES swarm::ui_runs swarm::log swarm::session SQLite::SQLite3 Qt6::Widgets LABELS gui)
 # The synthetic flights of the report tests: written through the real RunStore.
 target_include_directories(tst_runsbrowser PRIVATE ${PROJECT_SOURCE_DIR}/tests/report)

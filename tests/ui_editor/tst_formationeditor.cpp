@@ -341,6 +341,9 @@ private slots:
         QVERIFY(formScroll->widget()->width() <= formScroll->viewport()->width());
         auto *form = editor->findChild<QWidget *>(QStringLiteral("formationForm"));
         QVERIFY2(form->width() >= form->minimumSizeHint().width(), qPrintable(QString::number(form->width())));
+        // For docs/images and a look by eye (SWARM_SCREENSHOT_DIR).
+        const QString shot = QStringLiteral("%1-%2x%3.png").arg(QLatin1String("formation-editor")).arg(size.width()).arg(size.height());
+        QVERIFY(host.grab().save(QDir(qEnvironmentVariable("SWARM_SCREENSHOT_DIR", QDir::tempPath())).filePath(shot)));
     }
 
     void slotsOutsideTheGeofenceAreReported()

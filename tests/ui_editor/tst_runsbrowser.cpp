@@ -1,7 +1,8 @@
 // The runs browser on a store of three synthetic flights written through the real RunStore:
 // the rows and their metrics (against computeRunMetrics), comparing two runs, CSV export, a
-// report, a run being recorded that cannot be deleted, and deleting exactly one run after the
-// confirmation.
+// report written beside the store with its path kept on the report line, a run being recorded
+// that cannot be deleted and whose duration ticks, the newest run's metrics first, the layout at
+// the target sizes of docs/gui.md, and deleting exactly one run after the confirmation.
 
 #include "SyntheticRun.h"
 
@@ -12,6 +13,7 @@
 #include "runs/RunDeleter.h"
 #include "runs/RunMetricsSummary.h"
 #include "runs/RunsBrowser.h"
+#include "session/RunStoreLocation.h"
 
 #include <QAbstractItemModel>
 #include <QApplication>
@@ -20,6 +22,8 @@
 #include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QTableView>
 #include <QTableWidget>
@@ -74,6 +78,8 @@ private:
     QString m_db;
     std::vector<qint64> m_ids;
     std::unique_ptr<RunsBrowser> m_browser;
+    std::vector<QUrl> m_opened;   ///< what the browser asked the desktop to open
+    bool m_desktopOpens = true;   ///< whether the desktop had a handler for it
 
     template <typename T>
     T *child(const char *name)
@@ -157,8 +163,12 @@ private slots:
     {
         m_browser = std::make_unique<RunsBrowser>();
         m_browser->resize(1100, 760);
-        m_browser->setOpenReports(false);
-        m_browser->setReportDirectory(m_dir.filePath(QStringLiteral("reports")));
+        m_opened.clear();
+        m_desktopOpens = true;
+        m_browser->setUrlOpener([this](const QUrl &url) {
+            m_opened.push_back(url);
+            return m_desktopOpens;
+        });
         m_browser->show();
         QVERIFY(QTest::qWaitForWindowExposed(m_browser.get()));
         m_browser->setDatabase(m_db);
@@ -214,7 +224,7 @@ private slots:
         QCOMPARE(compare->horizontalHeaderItem(1)->text(), QStringLiteral("Run %1").arg(m_ids[1]));
         int meanRow = -1, missionRow = -1;
         for (int row = 0; row < compare->rowCount(); ++row) {
-            if (compare->verticalHeaderItem(row)->text() == QStringLiteral("Mean deviation, worst episode [cm]"))
+            if (compare->verticalHeaderItem(row)->text() == QStringLiteral("Mean deviation, worst [cm]"))
                 meanRow = row;
             if (compare->verticalHeaderItem(row)->text() == QStringLiteral("Mission"))
                 missionRow = row;
@@ -265,10 +275,178 @@ private slots:
         QTest::mouseClick(child<QPushButton>("reportButton"), Qt::LeftButton);
         QCOMPARE(written.count(), 1);
         const QString path = written.at(0).at(0).toString();
-        QVERIFY(path.endsWith(QStringLiteral("run-%1.html").arg(m_ids[0])));
+        QCOMPARE(path, m_dir.filePath(QStringLiteral("reports/run-%1.html").arg(m_ids[0])));
         QFile file(path);
         QVERIFY(file.open(QIODevice::ReadOnly));
         QVERIFY(file.readAll().contains("square-a"));
+        QCOMPARE(m_opened.size(), std::size_t{1});
+        QCOMPARE(m_opened.front(), QUrl::fromLocalFile(path));
+    }
+
+    /// The default store (XDG_DATA_HOME/swarmstation/runs.db, as the CLI uses it): its reports go
+    /// to XDG_DATA_HOME/swarmstation/reports. The path stays on a selectable line through the
+    /// refreshes after a sortie; with no browser it says so, and "Show in folder" opens the folder.
+    void writesReportsBesideTheStoreAndKeepsThePath()
+    {
+        QTemporaryDir home;
+        const QByteArray oldDataHome = qgetenv("XDG_DATA_HOME");
+        qputenv("XDG_DATA_HOME", QFile::encodeName(home.path()));
+        const QString store = session::defaultRunStorePath();
+        qputenv("XDG_DATA_HOME", oldDataHome);
+        QCOMPARE(store, home.filePath(QStringLiteral("swarmstation/runs.db")));
+        QVERIFY(QDir().mkpath(QFileInfo(store).path()));
+        QVERIFY(QFile::copy(m_db, store));
+        m_browser->setDatabase(store);
+        QTRY_VERIFY(!m_browser->metricsPending());
+
+        m_desktopOpens = false; // no browser installed
+        clickRun(m_ids[1]);
+        QTest::mouseClick(child<QPushButton>("reportButton"), Qt::LeftButton);
+        const QString report = home.filePath(QStringLiteral("swarmstation/reports/run-%1.html").arg(m_ids[1]));
+        QVERIFY2(QFileInfo::exists(report), qPrintable(report));
+        auto *line = child<QLabel>("reportPathLabel");
+        QVERIFY(line->isVisible());
+        QVERIFY(line->textInteractionFlags() & Qt::TextSelectableByMouse);
+        QVERIFY2(line->text().contains(report), qPrintable(line->text()));
+        QVERIFY2(line->text().contains(QStringLiteral("no browser opened it")), qPrintable(line->text()));
+
+        // What a sortie's end does to the browser: the line keeps the path.
+        m_browser->refresh();
+        m_browser->setDatabase(store);
+        QTRY_VERIFY(!m_browser->metricsPending());
+        QVERIFY(line->isVisible());
+        QVERIFY(line->text().contains(report));
+
+        m_opened.clear();
+        m_desktopOpens = true;
+        QTest::mouseClick(child<QPushButton>("showInFolderButton"), Qt::LeftButton);
+        QCOMPARE(m_opened.size(), std::size_t{1});
+        QCOMPARE(m_opened.front(), QUrl::fromLocalFile(home.filePath(QStringLiteral("swarmstation/reports"))));
+    }
+
+    /// A run written to the store while the browser shows it (a sortie just ended): its metrics
+    /// come first, before the older runs', and match the store's.
+    void theNewestRunGetsItsMetricsFirst()
+    {
+        const QString store = m_dir.filePath(QStringLiteral("newest.db"));
+        QVERIFY(QFile::copy(m_db, store));
+        m_browser->setDatabase(store);
+        QTRY_VERIFY(!m_browser->metricsPending());
+        {
+            log::RunStore writer;
+            QVERIFY(writer.open(store).ok());
+            report::test::SyntheticRunOptions options;
+            options.mission = QStringLiteral("just-landed");
+            options.duration = 15.0;
+            const qint64 id = report::test::writeSyntheticRun(writer, options);
+            QVERIFY(id > 0);
+            writer.close();
+        }
+        m_browser->setDatabase(store); // as MainWindow does at the end of a sortie
+        const qint64 newest = m_ids.back() + 1;
+        QSignalSpy computed(m_browser.get(), &RunsBrowser::metricsComputed);
+        QVERIFY(computed.wait(5000));
+        QCOMPARE(computed.at(0).at(0).toLongLong(), newest);
+        QVERIFY(!m_browser->metrics(m_ids[0]).has_value()); // the older ones still to come
+
+        auto reader = log::RunReader::open(store);
+        QVERIFY(reader.ok());
+        auto expected = log::computeRunMetrics(reader.value(), newest);
+        QVERIFY(expected.ok());
+        const RunMetricsSummary s = RunMetricsSummary::of(expected.value());
+        QCOMPARE(text(newest, MeanDeviation), runtext::number(*s.meanDeviation * 100.0, 2));
+        QCOMPARE(text(newest, Duration), runtext::number(expected.value().duration, 1));
+    }
+
+    /// A run being recorded shows how long it has been going, and the number goes on.
+    void aRunBeingRecordedShowsItsDurationSoFar()
+    {
+        const QString store = m_dir.filePath(QStringLiteral("live.db"));
+        log::RunStore writer;
+        QVERIFY(writer.open(store).ok());
+        log::RunInfo info;
+        info.startedAt = QDateTime::currentDateTimeUtc().addSecs(-100);
+        info.missionName = QStringLiteral("in-flight");
+        auto running = writer.startRun(info, report::test::syntheticDrones(2));
+        QVERIFY(running.ok());
+        QVERIFY(writer.flush().ok());
+        m_browser->setDatabase(store);
+        QTRY_VERIFY(!m_browser->metricsPending());
+
+        auto reader = log::RunReader::open(store);
+        QVERIFY(reader.ok());
+        const QDateTime started = reader.value().run(running.value()).value().info.startedAt;
+        const auto elapsed = [&] { return static_cast<double>(started.msecsTo(QDateTime::currentDateTimeUtc())) / 1000.0; };
+        const double first = text(running.value(), Duration).toDouble();
+        QVERIFY2(std::abs(first - elapsed()) <= 1.5, qPrintable(text(running.value(), Duration)));
+        QTRY_VERIFY_WITH_TIMEOUT(text(running.value(), Duration).toDouble() > first, 3000);
+        QVERIFY2(std::abs(text(running.value(), Duration).toDouble() - elapsed()) <= 1.5,
+                 qPrintable(text(running.value(), Duration)));
+        QVERIFY(writer.finishRun(log::RunStatus::Finished).ok());
+        writer.close();
+    }
+
+    /// docs/gui.md, target sizes: the buttons, the table with columns that fit (no sideways
+    /// scrolling, elided text carries a tooltip) and the whole metrics pane, with no scroll bar
+    /// around the browser (as the main window's workspace holds it).
+    void fitsTheTargetSizes_data()
+    {
+        QTest::addColumn<QSize>("size");
+        QTest::newRow("680x420") << QSize(680, 420);
+        QTest::newRow("1100x650") << QSize(1100, 650);
+    }
+    void fitsTheTargetSizes()
+    {
+        QFETCH(QSize, size);
+        m_browser.reset();
+        QScrollArea host;
+        host.setFrameShape(QFrame::NoFrame);
+        host.setWidgetResizable(true);
+        auto *browser = new RunsBrowser;
+        host.setWidget(browser);
+        host.resize(size);
+        host.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&host));
+        browser->setDatabase(m_db);
+        QTRY_VERIFY(!browser->metricsPending());
+        auto *runs = browser->findChild<QTableView *>(QStringLiteral("runsTable"));
+        runs->selectRow(0);
+        QApplication::processEvents();
+
+        QVERIFY2(!host.horizontalScrollBar()->isVisible(), "the browser scrolls sideways");
+        QVERIFY2(!host.verticalScrollBar()->isVisible(), "the browser scrolls");
+        const QRect visible = host.viewport()->rect();
+        for (const char *name : {"refreshButton", "reportButton", "compareReportButton", "exportButton", "deleteButton",
+                                 "runsTable", "compareTable"}) {
+            auto *widget = browser->findChild<QWidget *>(QLatin1String(name));
+            QVERIFY2(widget && widget->isVisible(), name);
+            const QRect where(widget->mapTo(host.viewport(), QPoint(0, 0)), widget->size());
+            QVERIFY2(visible.contains(where), qPrintable(QStringLiteral("%1 at %2,%3 %4x%5 outside %6x%7").arg(QLatin1String(name))
+                .arg(where.x()).arg(where.y()).arg(where.width()).arg(where.height()).arg(visible.width()).arg(visible.height())));
+            if (auto *button = qobject_cast<QPushButton *>(widget))
+                QVERIFY2(button->width() >= button->sizeHint().width(), name);
+        }
+        // The runs table's visible columns fit its viewport; a cut text is whole in its tooltip.
+        QVERIFY(!runs->horizontalScrollBar()->isVisible());
+        int columns = 0;
+        for (int c = 0; c < runs->model()->columnCount(); ++c)
+            columns += runs->isColumnHidden(c) ? 0 : runs->columnWidth(c);
+        QVERIFY2(columns <= runs->viewport()->width(), qPrintable(QStringLiteral("%1 > %2").arg(columns).arg(runs->viewport()->width())));
+        for (const int c : {RunId, Started, Mission, StatusColumn, Duration})
+            QVERIFY2(!runs->isColumnHidden(c) && runs->columnWidth(c) > 0, qPrintable(QString::number(c)));
+        for (int row = 0; row < runs->model()->rowCount(); ++row) {
+            const QModelIndex mission = runs->model()->index(row, Mission);
+            QCOMPARE(mission.data(Qt::ToolTipRole).toString(), mission.data().toString());
+        }
+        // The metrics pane shows every row without scrolling.
+        auto *compare = browser->findChild<QTableWidget *>(QStringLiteral("compareTable"));
+        QVERIFY(compare->rowCount() > 10);
+        QVERIFY2(compare->verticalHeader()->length() <= compare->viewport()->height(),
+                 qPrintable(QStringLiteral("%1 > %2").arg(compare->verticalHeader()->length()).arg(compare->viewport()->height())));
+        QVERIFY(!compare->horizontalScrollBar()->isVisible());
+        // For docs/images and a look by eye (SWARM_SCREENSHOT_DIR).
+        const QString shot = QStringLiteral("%1-%2x%3.png").arg(QLatin1String("runs-browser")).arg(size.width()).arg(size.height());
+        QVERIFY(host.grab().save(QDir(qEnvironmentVariable("SWARM_SCREENSHOT_DIR", QDir::tempPath())).filePath(shot)));
     }
 
     void aRunBeingRecordedCannotBeDeleted()

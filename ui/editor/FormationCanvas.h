@@ -67,7 +67,7 @@ public:
     Eigen::Vector3d snapped(const Eigen::Vector3d &world) const;
 
     /// Small enough for the editor at 680 x 420 px (docs/gui.md): the views shrink, the actions stay.
-    QSize minimumSizeHint() const override { return {180, 120}; }
+    QSize minimumSizeHint() const override { return {150, 120}; }
     QSize sizeHint() const override { return {640, m_projection == Projection::Top ? 480 : 240}; }
 
 signals:

@@ -4,9 +4,11 @@
 #include "main/ConnectionStrip.h"
 #include "main/EmergencyStopButton.h"
 #include "main/SessionController.h"
+#include "editor/FormationEditor.h"
 #include "settings/ControllerSettingsDialog.h"
 #include "main/FlightActions.h"
 #include "main/MainWindow.h"
+#include "main/Workspace.h"
 
 #include <QApplication>
 #include <QDockWidget>
@@ -48,6 +50,8 @@ void MainWindow::editControllerSettings()
         showError(QStringLiteral("Cannot apply the controller settings"), applied.error().toString());
         return;
     }
+    // The editor checks slots with the mission's one collision radius, R_r.
+    m_workspace->formationEditor()->setCollisionRadius(dialog.settings().problem.collisionRadius);
     // The engine says in the event log whether they apply now or at the next go-to-formation
     // (command.set_controller), or why not (command.refused).
     statusBar()->showMessage(QStringLiteral("Controller settings sent to the engine: see the event log."));

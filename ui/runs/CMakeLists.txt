@@ -9,9 +9,11 @@ add_library(swarm_ui_runs STATIC
     RunCsvExporter.h RunCsvExporter.cpp
     RunMetricsSummary.h RunMetricsSummary.cpp
     RunComparison.h RunComparison.cpp
+    ReportLine.h ReportLine.cpp
+    ColumnFit.h ColumnFit.cpp
     RunsBrowser.h RunsBrowser.cpp)
 add_library(swarm::ui_runs ALIAS swarm_ui_runs)
 target_include_directories(swarm_ui_runs PUBLIC ${PROJECT_SOURCE_DIR}/ui)
 target_link_libraries(swarm_ui_runs
     PUBLIC swarm::log swarm::util Qt6::Widgets
-    PRIVATE swarm::compile_options swarm::report SQLite::SQLite3)
+    PRIVATE swarm::compile_options swarm::report swarm::session SQLite::SQLite3)

@@ -13,8 +13,6 @@ namespace {
 
 enum class Better { None, Lower, Higher };
 
-QString statusText(const log::RunSummary &s) { return QString::fromLatin1(log::runStatusName(s.status)); }
-
 } // namespace
 
 void showComparison(QTableWidget &table, const std::vector<ComparedRun> &runs)
@@ -66,26 +64,23 @@ void showComparison(QTableWidget &table, const std::vector<ComparedRun> &runs)
     auto summary = [](const log::RunMetrics &m) { return RunMetricsSummary::of(m); };
 
     addText(QObject::tr("Mission"), [](const ComparedRun &r) { return r.summary.info.missionName; });
-    addText(QObject::tr("Status"), [](const ComparedRun &r) { return statusText(r.summary); });
-    addText(QObject::tr("Started (UTC)"), [](const ComparedRun &r) {
-        return r.summary.info.startedAt.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm:ss"));
-    });
+    // Status and start time are in the runs table beside the pane (RunsBrowser), not repeated.
     addText(QObject::tr("Controller"), [](const ComparedRun &r) { return r.summary.info.controller; });
     addMetric(QObject::tr("Duration [s]"), 1, Better::None, [](const log::RunMetrics &m) { return m.duration; });
     addMetric(QObject::tr("Drones"), 0, Better::None, [](const log::RunMetrics &m) { return static_cast<double>(m.droneCount); });
     addMetric(QObject::tr("Formation episodes"), 0, Better::None,
               [&](const log::RunMetrics &m) { return static_cast<double>(summary(m).episodes); });
-    addMetric(QObject::tr("T_f, worst episode [s]"), 2, Better::Lower,
+    addMetric(QObject::tr("T_f, worst [s]"), 2, Better::Lower,
               [&](const log::RunMetrics &m) { return summary(m).timeToFormation; });
-    addMetric(QObject::tr("Mean deviation, worst episode [cm]"), 2, Better::Lower, [&](const log::RunMetrics &m) {
+    addMetric(QObject::tr("Mean deviation, worst [cm]"), 2, Better::Lower, [&](const log::RunMetrics &m) {
         const auto d = summary(m).meanDeviation;
         return d ? std::optional<double>(*d * 100.0) : std::nullopt;
     });
-    addMetric(QObject::tr("Max deviation, worst episode [cm]"), 2, Better::Lower, [&](const log::RunMetrics &m) {
+    addMetric(QObject::tr("Max deviation, worst [cm]"), 2, Better::Lower, [&](const log::RunMetrics &m) {
         const auto d = summary(m).maxDeviation;
         return d ? std::optional<double>(*d * 100.0) : std::nullopt;
     });
-    addMetric(QObject::tr("Time in formation, worst episode [%]"), 1, Better::Higher,
+    addMetric(QObject::tr("Time in formation, worst [%]"), 1, Better::Higher,
               [&](const log::RunMetrics &m) { return summary(m).timeInFormation; });
     addMetric(QObject::tr("Closest approach [m]"), 3, Better::Higher,
               [](const log::RunMetrics &m) { return m.minInterDroneDistance; });

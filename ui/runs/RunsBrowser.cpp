@@ -1,13 +1,14 @@
 #include "runs/RunsBrowser.h"
 
 #include "report/Report.h"
+#include "runs/ColumnFit.h"
 #include "runs/RunCsvExporter.h"
 #include "runs/RunDeleter.h"
 #include "runs/RunMetricsSummary.h"
 #include "runs/RunsLogging.h"
+#include "session/RunStoreLocation.h"
 
 #include <QApplication>
-#include <QDesktopServices>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -16,17 +17,18 @@
 #include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QResizeEvent>
+#include <QScrollBar>
 #include <QSortFilterProxyModel>
-#include <QSplitter>
 #include <QStandardItemModel>
-#include <QStandardPaths>
 #include <QTableView>
 #include <QTableWidget>
 #include <QTimer>
-#include <QUrl>
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <array>
+#include <functional>
 
 namespace swarm::ui {
 
@@ -35,12 +37,17 @@ namespace {
 enum Column { RunId, Started, Mission, Status, Duration, Drones, TimeToFormation, MeanDeviation, MinDistance, ColumnCount };
 constexpr int kRunIdRole = Qt::UserRole + 1;
 constexpr int kSortRole = Qt::UserRole + 2;
+// The metric columns repeat what the metrics pane beside the table shows for the selected runs:
+// a narrow table hides them (the last first) before it elides the mission and start time.
+constexpr std::array<int, 4> kMetricColumns{Drones, TimeToFormation, MeanDeviation, MinDistance};
+constexpr std::array<int, 2> kElidedColumns{Mission, Started};
 
 QStandardItem *cell(const QString &text, const QVariant &sortValue)
 {
     auto *item = new QStandardItem(text);
     item->setEditable(false);
     item->setData(sortValue, kSortRole);
+    item->setToolTip(text); // the whole text where a narrow column elides it
     return item;
 }
 
@@ -66,8 +73,6 @@ public:
 
 RunsBrowser::RunsBrowser(QWidget *parent) : QWidget(parent)
 {
-    m_reportDirectory = QDir(QStandardPaths::writableLocation(QStandardPaths::TempLocation))
-                            .filePath(QStringLiteral("swarmstation-reports"));
     m_chooseExportDirectory = [this] {
         return QFileDialog::getExistingDirectory(this, tr("Export the run as CSV into…"));
     };
@@ -101,43 +106,107 @@ RunsBrowser::RunsBrowser(QWidget *parent) : QWidget(parent)
     m_table->sortByColumn(RunId, Qt::DescendingOrder); // newest first
     m_table->verticalHeader()->hide();
     m_table->setAlternatingRowColors(true);
-    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    m_table->horizontalHeader()->setSectionResizeMode(Mission, QHeaderView::Stretch);
+    m_table->horizontalHeader()->setStretchLastSection(false);
+    // One line per run: narrow columns elide (the tooltip is whole), headers too.
+    m_table->setWordWrap(false);
+    m_table->horizontalHeader()->setTextElideMode(Qt::ElideRight);
+    m_table->horizontalHeader()->setMinimumSectionSize(24);
+    m_table->viewport()->installEventFilter(this); // fitRunColumns on every resize
     connect(m_table->selectionModel(), &QItemSelectionModel::selectionChanged, this, &RunsBrowser::updateSelection);
     connect(m_table, &QTableView::doubleClicked, this, &RunsBrowser::onReport);
 
-    m_compareHint = new QLabel(tr("Select runs (Ctrl+click, Shift+click) to compare them side by side. With several "
-                                  "formation episodes the worst one is shown; the best value of a row is bold."));
-    m_compareHint->setObjectName(QStringLiteral("compareHint"));
-    m_compareHint->setWordWrap(true);
     m_compare = new QTableWidget;
     m_compare->setObjectName(QStringLiteral("compareTable"));
+    m_compare->setToolTip(tr("The metrics of the selected runs (Ctrl+click, Shift+click to compare several side by "
+                             "side). With several formation episodes the worst one is shown; the best value of a row "
+                             "is bold."));
     m_compare->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_compare->setSelectionMode(QAbstractItemView::NoSelection);
-    m_compare->verticalHeader()->setDefaultSectionSize(m_compare->fontMetrics().height() + 8);
+    m_compare->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+    m_compare->verticalHeader()->setDefaultSectionSize(m_compare->fontMetrics().height() + 4);
+    m_compare->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff); // fitComparison makes it tall enough
+    m_compare->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
 
-    auto *lower = new QWidget;
-    auto *lowerLayout = new QVBoxLayout(lower);
-    lowerLayout->setContentsMargins(0, 0, 0, 0);
-    lowerLayout->addWidget(m_compareHint);
-    lowerLayout->addWidget(m_compare, 1);
-    auto *split = new QSplitter(Qt::Vertical);
-    split->addWidget(m_table);
-    split->addWidget(lower);
-    split->setStretchFactor(0, 1);
-    split->setStretchFactor(1, 1);
-    split->setChildrenCollapsible(false);
+    // Beside the runs table, as wide as its columns (fitComparison): a layout, not a splitter,
+    // so the table always gives way to it.
+    auto *split = new QHBoxLayout;
+    split->addWidget(m_table, 1);
+    split->addWidget(m_compare, 0, Qt::AlignTop);
+    m_reportLine = new ReportLine;
 
     auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->setSpacing(4);
     layout->addWidget(buildButtons());
     layout->addWidget(m_status);
-    layout->addWidget(split, 1);
+    layout->addWidget(m_reportLine);
+    layout->addLayout(split, 1);
 
     m_computeTimer = new QTimer(this);
     m_computeTimer->setSingleShot(true);
     m_computeTimer->setInterval(0); // one run per event-loop turn: the window stays responsive
     connect(m_computeTimer, &QTimer::timeout, this, &RunsBrowser::computeNext);
+    m_clock = new QTimer(this);
+    m_clock->setInterval(1000);
+    connect(m_clock, &QTimer::timeout, this, &RunsBrowser::showLiveDurations);
     updateSelection();
+}
+
+void RunsBrowser::resizeEvent(QResizeEvent *event)
+{
+    QWidget::resizeEvent(event);
+    fitComparison();
+}
+
+bool RunsBrowser::eventFilter(QObject *watched, QEvent *event)
+{
+    if (watched == m_table->viewport() && event->type() == QEvent::Resize)
+        fitRunColumns();
+    return QWidget::eventFilter(watched, event);
+}
+
+void RunsBrowser::fitRunColumns()
+{
+    ColumnFitRules rules;
+    rules.stretch = Mission;
+    rules.optional = kMetricColumns;
+    rules.elastic = kElidedColumns;
+    rules.elasticMinimum = m_table->fontMetrics().horizontalAdvance(QStringLiteral("Mission…")) + 12;
+    fitColumns(*m_table, rules);
+}
+
+void RunsBrowser::fitComparison()
+{
+    const QHeaderView *rows = m_compare->verticalHeader();
+    const int frame = 2 * m_compare->frameWidth();
+    m_compare->setFixedHeight(m_compare->horizontalHeader()->sizeHint().height() + rows->length() + frame);
+    // As wide as its columns, at most half the browser: many compared runs scroll sideways
+    // inside the pane, not the tab.
+    const int contents = rows->width() + m_compare->horizontalHeader()->length() + frame;
+    m_compare->setFixedWidth(std::min(contents, std::max(width() / 2, 200)));
+}
+
+QString RunsBrowser::reportDirectory() const { return session::reportDirectoryFor(m_path); }
+
+void RunsBrowser::showLiveDurations()
+{
+    const QDateTime now = QDateTime::currentDateTimeUtc();
+    bool anyRunning = false;
+    for (const log::RunSummary &run : m_runs) {
+        const int row = rowOf(run.id);
+        if (run.status != log::RunStatus::Running || row < 0 || !run.info.startedAt.isValid())
+            continue;
+        anyRunning = true;
+        const double elapsed = static_cast<double>(run.info.startedAt.msecsTo(now)) / 1000.0;
+        auto *duration = numberCell(elapsed, 0);
+        duration->setToolTip(tr("Being recorded: %1 since it started (wall clock); the last sample's time once it "
+                                "ends").arg(runtext::duration(elapsed)));
+        m_model->setItem(row, Duration, duration);
+    }
+    if (anyRunning && !m_clock->isActive())
+        m_clock->start();
+    else if (!anyRunning)
+        m_clock->stop();
 }
 
 QWidget *RunsBrowser::buildButtons()
@@ -228,11 +297,16 @@ void RunsBrowser::refresh()
         else
             m_pending.push_back(run.id);
     }
+    // Newest first, as the table lists them: the run just flown gets its metrics at the first
+    // event-loop turn, not after every older run of the store.
+    std::sort(m_pending.begin(), m_pending.end(), std::greater<>());
     m_table->setSortingEnabled(true);
+    showLiveDurations();
     m_status->setText((m_runs.size() == 1 ? tr("1 run in %1") : tr("%1 runs in %2").arg(m_runs.size()))
                           .arg(QDir::toNativeSeparators(m_path)));
     selectRuns(selected);
     updateSelection();
+    fitRunColumns();
     if (!m_pending.empty())
         m_computeTimer->start();
 }
@@ -247,8 +321,11 @@ void RunsBrowser::fillRow(int row, const log::RunSummary &run)
     m_model->setItem(row, Started, cell(started.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")), started));
     m_model->setItem(row, Mission, cell(run.info.missionName, run.info.missionName));
     auto *status = cell(QString::fromLatin1(log::runStatusName(run.status)), static_cast<int>(run.status));
-    if (run.status == log::RunStatus::Running)
+    if (run.status == log::RunStatus::Running) {
         status->setForeground(QColor(43, 108, 176));
+        status->setToolTip(tr("Being recorded: the session goes on after a landing. Its metrics are those at the "
+                              "end of the last sortie; the run finishes when the simulation stops or restarts."));
+    }
     else if (run.status == log::RunStatus::Aborted)
         status->setForeground(QColor(192, 86, 33));
     m_model->setItem(row, Status, status);
@@ -275,8 +352,10 @@ void RunsBrowser::showMetrics(qint64 runId)
     if (row < 0 || found == m_cache.end())
         return;
     const CachedMetrics &cached = found->second;
+    const log::RunSummary *run = summary(runId);
+    const bool running = run && run->status == log::RunStatus::Running; // its duration ticks instead
     if (!cached.metrics) {
-        for (int c = Duration; c < ColumnCount; ++c) {
+        for (int c = running ? Drones : Duration; c < ColumnCount; ++c) {
             auto *none = cell(QStringLiteral("–"), -1.0);
             none->setToolTip(cached.error);
             m_model->setItem(row, c, none);
@@ -285,9 +364,11 @@ void RunsBrowser::showMetrics(qint64 runId)
     }
     const log::RunMetrics &m = *cached.metrics;
     const RunMetricsSummary s = RunMetricsSummary::of(m);
-    auto *duration = numberCell(m.duration, 1);
-    duration->setToolTip(runtext::duration(m.duration));
-    m_model->setItem(row, Duration, duration);
+    if (!running) {
+        auto *duration = numberCell(m.duration, 1);
+        duration->setToolTip(runtext::duration(m.duration));
+        m_model->setItem(row, Duration, duration);
+    }
     m_model->setItem(row, Drones, numberCell(static_cast<double>(m.droneCount), 0));
     auto *tf = numberCell(s.timeToFormation, 2);
     if (s.episodes == 0)
@@ -381,6 +462,7 @@ void RunsBrowser::updateSelection()
         compared.push_back(std::move(c));
     }
     showComparison(*m_compare, compared);
+    fitComparison();
 
     const bool one = ids.size() == 1;
     m_report->setEnabled(one);
@@ -412,8 +494,9 @@ Result<QStringList> RunsBrowser::exportRun(qint64 runId, const QString &director
 
 Result<QString> RunsBrowser::writeReport(qint64 runId, const std::vector<qint64> &compare)
 {
-    if (!QDir().mkpath(m_reportDirectory))
-        return makeError(m_reportDirectory, QStringLiteral("cannot create the report directory"));
+    const QString directory = reportDirectory();
+    if (!QDir().mkpath(directory))
+        return makeError(directory, QStringLiteral("cannot create the report directory"));
     QString name = QStringLiteral("run-%1").arg(runId);
     if (!compare.empty()) {
         name = QStringLiteral("compare-%1").arg(runId);
@@ -421,7 +504,7 @@ Result<QString> RunsBrowser::writeReport(qint64 runId, const std::vector<qint64>
             name += QStringLiteral("-%1").arg(other);
     }
     const BusyCursor busy;
-    return report::writeReport(m_path, runId, compare, QDir(m_reportDirectory).filePath(name + QStringLiteral(".html")));
+    return report::writeReport(m_path, runId, compare, QDir(directory).filePath(name + QStringLiteral(".html")));
 }
 
 void RunsBrowser::openReport(const Result<QString> &written)
@@ -431,10 +514,8 @@ void RunsBrowser::openReport(const Result<QString> &written)
         QMessageBox::warning(this, tr("Report"), written.error().toString());
         return;
     }
-    m_status->setText(tr("Report written to %1").arg(QDir::toNativeSeparators(written.value())));
     emit reportWritten(written.value());
-    if (m_openReports)
-        QDesktopServices::openUrl(QUrl::fromLocalFile(written.value()));
+    m_reportLine->open(written.value());
 }
 
 void RunsBrowser::onReport()

@@ -2,6 +2,7 @@
 
 #include "log/FormationMetrics.h"
 #include "log/RunReader.h"
+#include "runs/ReportLine.h"
 #include "runs/RunComparison.h"
 #include "util/Result.h"
 
@@ -28,6 +29,11 @@ namespace swarm::ui {
  * cached per run id (not for a run still being recorded). Several selected runs are compared
  * side by side; one run can be exported as CSV, opened as a report (ui/report) or deleted after
  * a confirmation. Comparison reports take the selected runs.
+ *
+ * Layout (docs/gui.md, "Runs"): the runs table and the metrics of the selected runs side by side,
+ * the metrics pane as tall as its rows (never scrolled); the table's columns fit its width. A run
+ * being recorded shows its duration so far, ticking once a second. Reports go to the "reports"
+ * folder beside the store (session::reportDirectoryFor) and their path stays on the report line.
  */
 class RunsBrowser : public QWidget
 {
@@ -42,10 +48,10 @@ public:
     /// Lists the runs again (a finished flight, a deleted run); cached metrics are kept.
     void refresh();
 
-    /// Where reports are written (default: a "swarmstation-reports" folder in the temp dir).
-    void setReportDirectory(const QString &directory) { m_reportDirectory = directory; }
-    /// Whether a written report is opened in the desktop's viewer (default on).
-    void setOpenReports(bool open) { m_openReports = open; }
+    /// Where reports are written: the "reports" folder beside the open store.
+    QString reportDirectory() const;
+    /// How reports and their folder are opened (default QDesktopServices::openUrl).
+    void setUrlOpener(ReportLine::UrlOpener opener) { m_reportLine->setUrlOpener(std::move(opener)); }
     /// Asks for the CSV export directory (default: a directory dialog); empty cancels.
     void setExportDirectoryChooser(std::function<QString()> chooser) { m_chooseExportDirectory = std::move(chooser); }
 
@@ -58,6 +64,10 @@ public:
     Result<QStringList> exportRun(qint64 runId, const QString &directory);
     /// Writes the report of `runId` (compared with `compare` if not empty) and returns its path.
     Result<QString> writeReport(qint64 runId, const std::vector<qint64> &compare);
+
+protected:
+    void resizeEvent(QResizeEvent *event) override;
+    bool eventFilter(QObject *watched, QEvent *event) override;
 
 signals:
     void reportWritten(const QString &path);
@@ -83,14 +93,17 @@ private:
     void onExport();
     void onDelete();
     void openReport(const Result<QString> &written);
+    /// The Duration cells of runs being recorded: wall-clock time since they started.
+    void showLiveDurations();
+    void fitRunColumns();
+    /// The metrics pane as tall as its rows, so it never scrolls.
+    void fitComparison();
 
     QString m_path;
     std::optional<log::RunReader> m_reader;
     std::vector<log::RunSummary> m_runs;
     std::map<qint64, CachedMetrics> m_cache;
     std::vector<qint64> m_pending; ///< runs waiting for their metrics, in table order
-    QString m_reportDirectory;
-    bool m_openReports = true;
     std::function<QString()> m_chooseExportDirectory;
 
     QLabel *m_status = nullptr;
@@ -98,8 +111,9 @@ private:
     QSortFilterProxyModel *m_sorted = nullptr;
     QTableView *m_table = nullptr;
     QTableWidget *m_compare = nullptr;
-    QLabel *m_compareHint = nullptr;
     QTimer *m_computeTimer = nullptr;
+    QTimer *m_clock = nullptr;
+    ReportLine *m_reportLine = nullptr;
     QPushButton *m_report = nullptr;
     QPushButton *m_compareReport = nullptr;
     QPushButton *m_export = nullptr;
