@@ -5,9 +5,14 @@ add_library(swarm_ui_scene STATIC
     DroneStyle.h DroneStyle.cpp
     TrailBuffer.h TrailBuffer.cpp
     SceneModel.h SceneModel.cpp
+    ScenePlane.h
+    SceneViewport.h SceneViewport.cpp
+    LabelPlacer.h LabelPlacer.cpp
+    SceneLabels.h SceneLabels.cpp
     SceneProjection.h SceneProjection.cpp
     SceneLegend.h SceneLegend.cpp
     SceneLayout.h SceneLayout.cpp
+    SceneNavigator.h SceneNavigator.cpp
     SceneView.h SceneView.cpp)
 add_library(swarm::ui_scene ALIAS swarm_ui_scene)
 target_include_directories(swarm_ui_scene PUBLIC ${PROJECT_SOURCE_DIR}/ui)

@@ -17,6 +17,10 @@ constexpr double kTitlePixels = 22.0;
 constexpr double kLegendPixels = 60.0;
 /// Grid lines at least this far apart.
 constexpr double kMinTickPixels = 45.0;
+/// Stacked: the top view gets this share of the height at least and at most, in proportion to
+/// the geofence's depth (y) against its height (z) in between.
+constexpr double kMinTopShare = 0.55;
+constexpr double kMaxTopShare = 0.7;
 
 bool sameRange(const QCPRange &a, const QCPRange &b)
 {
@@ -36,7 +40,7 @@ QCPTextElement *title(QCustomPlot &plot, const QString &text)
 
 SceneLayout::SceneLayout(QCustomPlot &plot, QCPAxisRect *top, QCPAxisRect *side, QCPLegend *legend)
     : m_plot(plot), m_top(top), m_side(side), m_legend(legend), m_left(new QCPLayoutGrid),
-      m_right(new QCPLayoutGrid), m_filler(new QCPLayoutElement(&plot)), m_ticker(new QCPAxisTickerFixed)
+      m_right(new QCPLayoutGrid), m_ticker(new QCPAxisTickerFixed)
 {
     m_topTitle = title(plot, QStringLiteral("Top view (x–y, from above)"));
     m_sideTitle = title(plot, QStringLiteral("Side view (x–z, looking along +y)"));
@@ -57,14 +61,30 @@ SceneLayout::SceneLayout(QCustomPlot &plot, QCPAxisRect *top, QCPAxisRect *side,
         }
         rect->axis(QCPAxis::atBottom)->setLabel(QStringLiteral("x [m]"));
     }
+    // Minimum data areas (QCPAxisRect constrains its inner rect): QCustomPlot's minimum size
+    // hint then includes them, and a scroll area around the scene scrolls instead of squashing.
+    m_top->setMinimumSize(kMinTopWidth, kMinTopHeight);
+    m_side->setMinimumSize(kMinTopWidth, kMinSideHeight);
+    // The left margin fits the widest tick label of a zoom (QCPAxis lays out padding, tick
+    // label padding, tick labels, label padding and label from the rect outwards): a margin
+    // that followed each zoom's labels would shift the view under the cursor by a few pixels.
+    const QCPAxis *left = m_top->axis(QCPAxis::atLeft);
+    const int leftMargin = left->padding() + left->offset() + left->tickLabelPadding()
+        + QFontMetrics(tickFont()).horizontalAdvance(QStringLiteral("-88.88")) + left->labelPadding()
+        + QFontMetrics(labelFont()).height();
+    for (QCPAxisRect *rect : {m_top, m_side})
+        rect->setMinimumMargins(QMargins(leftMargin, 0, 0, 0));
+    // The legend wraps to the width it gets (arrange), so its one-row width must not hold the
+    // plot wide: a minimum width here replaces its size hint's.
+    m_legend->setMinimumSize(1, 0);
     m_top->axis(QCPAxis::atLeft)->setLabel(QStringLiteral("y [m]"));
     m_side->axis(QCPAxis::atLeft)->setLabel(QStringLiteral("z [m]"));
     place(Arrangement::Stacked);
 }
 
-void SceneLayout::arrange(QSize size, const Eigen::AlignedBox3d &view)
+void SceneLayout::arrange(QSize size, const Eigen::AlignedBox3d &fence)
 {
-    const Eigen::Vector3d extent = view.sizes().cwiseMax(Eigen::Vector3d::Constant(0.1));
+    const Eigen::Vector3d extent = fence.sizes().cwiseMax(Eigen::Vector3d::Constant(0.1));
     const double w = std::max(1.0, size.width() - kAxisPixels);
     const double h = std::max(1.0, size.height() - kTitlePixels - kAxisPixels);
     // Pixels per metre of each arrangement: stacked shares the height between y and z (and
@@ -75,21 +95,34 @@ void SceneLayout::arrange(QSize size, const Eigen::AlignedBox3d &view)
     if (!m_placed || wanted != m_arrangement)
         place(wanted);
 
-    // Heights in proportion to the extents shown, so equal aspect wastes little space; the
-    // titles and the legend are as tall as their text (tiny stretch, bounded by their size).
+    // The titles and the legend are as tall as their text (tiny stretch, bounded by their size).
     constexpr double kText = 0.001;
+    int legendWidth = size.width();
     if (m_arrangement == Arrangement::Stacked) {
-        m_plot.plotLayout()->setRowStretchFactors({kText, extent.y(), kText, extent.z(), kText});
-        m_legend->setWrap(std::max(1, size.width() / 215));
+        const double topShare = std::clamp(extent.y() / (extent.y() + extent.z()), kMinTopShare, kMaxTopShare);
+        m_plot.plotLayout()->setRowStretchFactors({kText, topShare, kText, 1.0 - topShare, kText});
     } else {
-        m_right->setRowStretchFactors({kText, extent.z(), kText, std::max(0.05, extent.y() - extent.z())});
-        m_legend->setWrap(std::max(1, size.width() / 2 / 215));
+        m_right->setRowStretchFactors({kText, 1.0, kText});
+        legendWidth = size.width() / 2;
+    }
+    // As many columns as the widest entry allows.
+    int column = 1;
+    for (int i = 0; i < m_legend->itemCount(); ++i) {
+        if (const QCPAbstractLegendItem *item = m_legend->item(i)) // a cell may be empty
+            column = std::max(column, item->minimumOuterSizeHint().width() + m_legend->columnSpacing());
+    }
+    const QMargins margins = m_legend->margins();
+    const int legendColumns = std::max(1, (legendWidth - margins.left() - margins.right()) / column);
+    if (legendColumns != m_legend->wrap()) {
+        // A new wrap applies to the entries already there only when they are rearranged.
+        m_legend->setWrap(legendColumns);
+        m_legend->setFillOrder(m_legend->fillOrder(), true);
     }
 }
 
 void SceneLayout::place(Arrangement arrangement)
 {
-    const std::array<QCPLayoutElement *, 8> all = {m_topTitle, m_top, m_sideTitle, m_side, m_legend, m_filler, m_left, m_right};
+    const std::array<QCPLayoutElement *, 7> all = {m_topTitle, m_top, m_sideTitle, m_side, m_legend, m_left, m_right};
     for (QCPLayoutElement *e : all) {
         if (e->layout())
             e->layout()->take(e);
@@ -114,7 +147,6 @@ void SceneLayout::place(Arrangement arrangement)
         m_right->addElement(0, 0, m_sideTitle);
         m_right->addElement(1, 0, m_side);
         m_right->addElement(2, 0, m_legend);
-        m_right->addElement(3, 0, m_filler);
         root->setRowStretchFactors({1.0});
         root->setColumnStretchFactors({1.0, 1.0});
     }
@@ -122,40 +154,24 @@ void SceneLayout::place(Arrangement arrangement)
     m_placed = true;
 }
 
-void SceneLayout::fitRanges(const Eigen::AlignedBox3d &view)
+void SceneLayout::applyViewport(SceneViewport &viewport)
 {
-    const Eigen::Vector3d centre = view.center();
-    const Eigen::Vector3d extent = view.sizes().cwiseMax(Eigen::Vector3d::Constant(0.1));
-    const struct
-    {
-        QCPAxisRect *rect;
-        double vertical; ///< world extent on the rect's vertical axis
-        double middle;
-    } views[] = {{m_top, extent.y(), centre.y()}, {m_side, extent.z(), centre.z()}};
-
-    double scale = 0.0; // metres per pixel: the largest any view needs
-    for (const auto &v : views) {
-        const double w = std::max(1, v.rect->width());
-        const double h = std::max(1, v.rect->height());
-        scale = std::max({scale, extent.x() / w, v.vertical / h});
-    }
+    viewport.layOut(QSizeF(m_top->width(), m_top->height()), QSizeF(m_side->width(), m_side->height()));
     bool moved = false;
-    for (const auto &v : views) {
-        const double halfW = 0.5 * scale * v.rect->width();
-        const double halfH = 0.5 * scale * v.rect->height();
-        const QCPRange x(centre.x() - halfW, centre.x() + halfW);
-        const QCPRange y(v.middle - halfH, v.middle + halfH);
-        QCPAxis *bottom = v.rect->axis(QCPAxis::atBottom);
-        QCPAxis *left = v.rect->axis(QCPAxis::atLeft);
+    for (QCPAxisRect *rect : {m_top, m_side}) {
+        const QCPRange x = viewport.range(0, rect->width());
+        const QCPRange y = viewport.range(rect == m_top ? 1 : 2, rect->height());
+        QCPAxis *bottom = rect->axis(QCPAxis::atBottom);
+        QCPAxis *left = rect->axis(QCPAxis::atLeft);
         moved = moved || !sameRange(bottom->range(), x) || !sameRange(left->range(), y);
         bottom->setRange(x);
         left->setRange(y);
     }
-    m_metresPerPixel = scale;
 
     // One tick step for all four axes, so the grid is made of squares.
-    double step = 5.0;
-    for (double s : {0.1, 0.2, 0.25, 0.5, 1.0, 2.0, 5.0}) {
+    const double scale = viewport.metresPerPixel();
+    double step = 50.0;
+    for (double s : {0.01, 0.02, 0.05, 0.1, 0.2, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0}) {
         if (s / scale >= kMinTickPixels) {
             step = s;
             break;

@@ -90,13 +90,13 @@ void SceneLegend::rebuild(const SceneModel &model)
         QColor trail = droneColor(0);
         trail.setAlpha(150);
         entry(QStringLiteral("trail, last 10 s"), QCPScatterStyle(), QPen(trail, 1.5));
-        entry(QStringLiteral("collision circle, Ø R_r = %1 m").arg(model.collisionRadius(), 0, 'f', 2),
+        entry(QStringLiteral("collision radius R_r = %1 m").arg(model.collisionRadius(), 0, 'f', 2),
               QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(grey, 1.0, Qt::DashLine), Qt::NoBrush, 16.0));
         entry(QStringLiteral("centroid of references"),
               QCPScatterStyle(QCPScatterStyle::ssCrossCircle, QPen(QColor(0x20, 0x20, 0x20), 1.5), Qt::NoBrush, 14.0));
     }
     if (!model.formationSlots().empty())
-        entry(QStringLiteral("formation slot (hover)"),
+        entry(QStringLiteral("formation slot"),
               QCPScatterStyle(QCPScatterStyle::ssSquare, QPen(QColor(0x70, 0x70, 0x70), 1.0), Qt::NoBrush, 9.0));
     if (!model.edges().empty())
         entry(model.edgesDirected() ? QStringLiteral("follows → (interaction graph)") : QStringLiteral("interaction graph"),

@@ -2,6 +2,8 @@
 
 #include "scene/DroneStyle.h"
 
+#include <algorithm>
+
 namespace swarm::ui {
 
 void SceneModel::setDroneNames(const QStringList &names)
@@ -16,7 +18,7 @@ void SceneModel::setDroneNames(const QStringList &names)
 void SceneModel::setFormation(const formation::FormationSpec &spec)
 {
     m_spec = spec;
-    updateFormationSlots();
+    updateHoverSlots();
     updateLeader();
 }
 
@@ -37,6 +39,7 @@ void SceneModel::update(const engine::EngineSnapshot &snapshot)
         if (d.located && d.tracked)
             m_trails[i].append(snapshot.timing.t, d.position);
     }
+    updateFormationSlots();
 }
 
 std::optional<Eigen::Vector3d> SceneModel::centroid() const
@@ -67,9 +70,9 @@ std::vector<formation::GraphEdge> SceneModel::edges() const
     return out;
 }
 
-Eigen::AlignedBox3d SceneModel::contentBox() const
+Eigen::AlignedBox3d SceneModel::swarmBox() const
 {
-    Eigen::AlignedBox3d box = m_geofence;
+    Eigen::AlignedBox3d box; // empty
     for (const SceneDrone &d : m_drones) {
         if (!d.located)
             continue;
@@ -81,23 +84,40 @@ Eigen::AlignedBox3d SceneModel::contentBox() const
     return box;
 }
 
+bool SceneModel::anyLocated() const
+{
+    return std::any_of(m_drones.begin(), m_drones.end(), [](const SceneDrone &d) { return d.located; });
+}
+
 void SceneModel::resize(std::size_t count)
 {
     m_drones.resize(count);
     m_trails.resize(count);
     setDroneNames(m_names);
-    updateFormationSlots();
+    updateHoverSlots();
     updateLeader();
 }
 
 void SceneModel::updateFormationSlots()
 {
     m_formationSlots.clear();
-    if (!m_spec || m_drones.empty())
-        return;
-    auto positions = m_spec->shape.slotPositions(droneCount());
-    if (positions.ok())
-        m_formationSlots = std::move(positions).value();
+    for (const SceneDrone &d : m_drones) {
+        if (d.located && d.state == engine::FlightState::InFormation)
+            m_formationSlots.push_back(d.reference);
+    }
+    if (m_formationSlots.empty())
+        m_formationSlots = m_hoverSlots;
+}
+
+void SceneModel::updateHoverSlots()
+{
+    m_hoverSlots.clear();
+    if (m_spec && !m_drones.empty()) {
+        auto positions = m_spec->shape.slotPositions(droneCount());
+        if (positions.ok())
+            m_hoverSlots = std::move(positions).value();
+    }
+    updateFormationSlots();
 }
 
 void SceneModel::updateLeader()

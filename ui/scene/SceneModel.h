@@ -42,8 +42,13 @@ public:
     const SceneDrone &drone(int i) const { return m_drones[static_cast<std::size_t>(i)]; }
     const TrailBuffer &trail(int i) const { return m_trails[static_cast<std::size_t>(i)]; }
 
-    /// The formation's hover layout (Shape::slotPositions for droneCount() drones); empty
-    /// without a formation or when it does not fit that many drones.
+    /// Where the formation's slots are now. For the drones the formation controller flies, each
+    /// one's reference: the target the engine gives it in the formation at this tick, which
+    /// moves with the formation's reference point (jogs, waypoints, trajectories) and takes the
+    /// new slots at a change of formation (docs/engine.md). While no drone flies in formation,
+    /// the shape's hover layout (Shape::slotPositions for droneCount() drones), where
+    /// go-to-formation takes the swarm; empty then without a formation or when it does not fit
+    /// that many drones.
     const std::vector<Eigen::Vector3d> &formationSlots() const { return m_formationSlots; }
     /// Mean of the references of the located drones; nothing when none is located.
     std::optional<Eigen::Vector3d> centroid() const;
@@ -55,12 +60,15 @@ public:
 
     const Eigen::AlignedBox3d &geofence() const { return m_geofence; }
     double collisionRadius() const { return m_collisionRadius; }
-    /// The geofence and everything drawn (drones, references, slots), one box: what the view
-    /// must contain.
-    Eigen::AlignedBox3d contentBox() const;
+    /// Everything drawn of the swarm (drones, references, slots) in one box; empty (isEmpty())
+    /// before a drone is located and without slots.
+    Eigen::AlignedBox3d swarmBox() const;
+    /// Whether any drone is located: the scene has something to show.
+    bool anyLocated() const;
 
 private:
     void resize(std::size_t count);
+    void updateHoverSlots();
     void updateFormationSlots();
     void updateLeader();
 
@@ -68,6 +76,7 @@ private:
     std::vector<SceneDrone> m_drones;
     std::vector<TrailBuffer> m_trails;
     std::optional<formation::FormationSpec> m_spec;
+    std::vector<Eigen::Vector3d> m_hoverSlots; ///< the shape's layout at its reference point
     std::vector<Eigen::Vector3d> m_formationSlots;
     Eigen::AlignedBox3d m_geofence{Eigen::Vector3d(-3.0, -3.0, -0.1), Eigen::Vector3d(3.0, 3.0, 2.5)};
     double m_collisionRadius = 0.3; ///< R_r, FormationProblemSettings' default

@@ -27,7 +27,8 @@ QColor withAlpha(QColor c, int alpha)
 
 SceneProjection::SceneProjection(QCustomPlot &plot, QCPAxisRect *rect, Plane plane, const QString &backLayer,
                                  const QString &labelLayer)
-    : m_plot(plot), m_rect(rect), m_plane(plane), m_backLayer(backLayer), m_labelLayer(labelLayer)
+    : m_plot(plot), m_rect(rect), m_plane(plane), m_backLayer(backLayer),
+      m_labels(plot, rect, labelLayer, plane == Plane::Top ? QStringLiteral("top.") : QStringLiteral("side."))
 {
     const QString prefix = plane == Plane::Top ? QStringLiteral("top.") : QStringLiteral("side.");
 
@@ -120,17 +121,6 @@ void SceneProjection::ensureDrones(int count)
         m.marker->setObjectName(prefix + QStringLiteral("drone") + suffix);
         m.marker->setLineStyle(QCPGraph::lsNone);
 
-        m.label = new QCPItemText(&m_plot);
-        m.label->setObjectName(prefix + QStringLiteral("label") + suffix);
-        m.label->setLayer(m_labelLayer);
-        m.label->setClipAxisRect(m_rect);
-        m.label->position->setAxes(x, y);
-        m.label->setFont(labelFont());
-        m.label->setColor(colour.darker(135));
-        // Anchored at its bottom-left corner on the drone, pushed up and right past the marker.
-        m.label->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom);
-        m.label->setPadding(QMargins(9, 0, 0, 5));
-
         m_drones.push_back(m);
     }
     for (int i = count; i < droneCount(); ++i) { // fewer drones than before: hide, keep for reuse
@@ -139,18 +129,20 @@ void SceneProjection::ensureDrones(int count)
         m.circle->setVisible(false);
         m.reference->setVisible(false);
         m.marker->setVisible(false);
-        m.label->setVisible(false);
     }
+    m_labels.truncate(count);
 }
 
 void SceneProjection::updateDrone(const SceneModel &model, int i)
 {
     DroneMarks &m = m_drones[static_cast<std::size_t>(i)];
     const SceneDrone &d = model.drone(i);
-    for (QCPLayerable *l : std::initializer_list<QCPLayerable *>{m.trail, m.circle, m.reference, m.marker, m.label})
+    for (QCPLayerable *l : std::initializer_list<QCPLayerable *>{m.trail, m.circle, m.reference, m.marker})
         l->setVisible(d.located);
-    if (!d.located)
+    if (!d.located) {
+        m_labels.set(i, false, {}, {}, {});
         return;
+    }
 
     const QPointF at = project(d.position);
     m.marker->data()->clear();
@@ -165,10 +157,10 @@ void SceneProjection::updateDrone(const SceneModel &model, int i)
     m.reference->data()->clear();
     m.reference->addData(ref.x(), ref.y());
 
-    // The circle's diameter is R_r, the smallest centre-to-centre distance the controller keeps
-    // (thesis §5, FormationProblemSettings::collisionRadius): two circles that overlap are two
-    // drones closer than the constraint allows.
-    const double r = 0.5 * model.collisionRadius();
+    // The circle's radius is R_r, the smallest centre-to-centre distance the controller keeps
+    // (docs/controller.md, |p_i - p_j| >= R_r): another drone inside it is closer than the
+    // constraint allows.
+    const double r = model.collisionRadius();
     m.circle->topLeft->setCoords(at.x() - r, at.y() + r);
     m.circle->bottomRight->setCoords(at.x() + r, at.y() - r);
 
@@ -177,8 +169,7 @@ void SceneProjection::updateDrone(const SceneModel &model, int i)
         text += QStringLiteral(" (leader)");
     if (!d.tracked)
         text += QStringLiteral(" · no mocap");
-    m.label->setText(text);
-    m.label->position->setCoords(at.x(), at.y());
+    m_labels.set(i, true, text, at, droneColor(i));
 
     const TrailBuffer &trail = model.trail(i);
     m_trailBuffer.resize(static_cast<qsizetype>(trail.size()));
@@ -262,10 +253,22 @@ int SceneProjection::trailSize(int i) const
     return trail->visible() ? trail->data()->size() : 0;
 }
 
-QString SceneProjection::labelText(int i) const
+QString SceneProjection::labelText(int i) const { return m_labels.text(i); }
+
+void SceneProjection::placeLabels()
 {
-    const QCPItemText *label = m_drones[static_cast<std::size_t>(i)].label;
-    return label->visible() ? label->text() : QString();
+    // Every marker and reference diamond of the view is a mark the names keep off.
+    std::vector<std::pair<QPointF, double>> marks;
+    QCPAxis *x = m_rect->axis(QCPAxis::atBottom);
+    QCPAxis *y = m_rect->axis(QCPAxis::atLeft);
+    for (int i = 0; i < droneCount(); ++i) {
+        for (const auto &[point, radius] : {std::pair{dronePoint(i), kMarkerSize / 2.0 + 1.0},
+                                            std::pair{referencePoint(i), kReferenceSize / 2.0 - 0.5}}) {
+            if (point)
+                marks.emplace_back(QPointF(x->coordToPixel(point->x()), y->coordToPixel(point->y())), radius);
+        }
+    }
+    m_labels.place(marks);
 }
 
 std::optional<QRectF> SceneProjection::collisionCircle(int i) const

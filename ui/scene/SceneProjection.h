@@ -1,5 +1,8 @@
 #pragma once
 
+#include "scene/SceneLabels.h"
+#include "scene/ScenePlane.h"
+
 #include <Eigen/Geometry>
 #include <QPointF>
 #include <QRectF>
@@ -24,7 +27,7 @@ class SceneModel;
 class SceneProjection
 {
 public:
-    enum class Plane { Top, Side };
+    using Plane = ScenePlane;
 
     /// Layers (created by SceneView): `backLayer` under the markers for fence, trails, edges
     /// and collision circles; `labelLayer` above them for the names.
@@ -37,13 +40,17 @@ public:
     QPointF project(const Eigen::Vector3d &p) const;
 
     void update(const SceneModel &model);
+    /// Places the names apart from each other and from the markers in the rect's current
+    /// ranges: call once they are final for the frame (SceneView does, after the layout pass).
+    void placeLabels();
 
     int droneCount() const { return static_cast<int>(m_drones.size()); }
     std::optional<QPointF> dronePoint(int i) const;
     std::optional<QPointF> referencePoint(int i) const;
     int trailSize(int i) const;
     QString labelText(int i) const;
-    /// The collision circle's bounding square (its side is the collision radius R_r).
+    const SceneLabels &labels() const { return m_labels; }
+    /// The collision circle's bounding square (its radius is the collision radius R_r).
     std::optional<QRectF> collisionCircle(int i) const;
     QRectF geofence() const;
     int edgeCount() const; ///< edges drawn (visible)
@@ -58,7 +65,6 @@ private:
         QCPItemEllipse *circle = nullptr;
         QCPGraph *reference = nullptr;
         QCPGraph *marker = nullptr;
-        QCPItemText *label = nullptr;
         int styledState = -1; ///< flight state the marker was last styled for
     };
 
@@ -71,11 +77,12 @@ private:
     QCustomPlot &m_plot;
     QCPAxisRect *m_rect;
     Plane m_plane;
-    QString m_backLayer, m_labelLayer;
+    QString m_backLayer;
     QCPItemRect *m_fence = nullptr;
     QCPGraph *m_formationSlots = nullptr;
     QCPGraph *m_centroid = nullptr;
     std::vector<DroneMarks> m_drones;
+    SceneLabels m_labels;
     std::vector<QCPItemLine *> m_edges; ///< a pool: grown on demand, extra lines hidden
     QVector<QCPCurveData> m_trailBuffer; ///< reused so a trail update does not allocate
 };
