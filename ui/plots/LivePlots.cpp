@@ -9,7 +9,12 @@
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QMessageBox>
+#include <QResizeEvent>
+#include <QScrollArea>
+#include <QStyle>
 #include <qcustomplot.h>
+
+#include <algorithm>
 
 namespace swarm::ui {
 
@@ -24,15 +29,31 @@ constexpr int kRescaleMilliseconds = 500;
 } // namespace
 
 LivePlots::LivePlots(QWidget *parent)
-    : QWidget(parent), m_plot(new QCustomPlot(this)), m_controls(new PlotControls(this)),
-      m_seriesShown(kPlotSeriesCount, false)
+    : QWidget(parent), m_plot(new QCustomPlot(this)), m_plotScroll(new QScrollArea(this)),
+      m_controls(new PlotControls(this)), m_controlsScroll(new QScrollArea(this)), m_seriesShown(kPlotSeriesCount, false)
 {
+    setObjectName(QStringLiteral("livePlots"));
     m_plot->setObjectName(QStringLiteral("livePlot"));
+    m_plotScroll->setObjectName(QStringLiteral("plotScroll"));
+    m_controlsScroll->setObjectName(QStringLiteral("plotControlsScroll"));
+    // The plot takes the viewport's width (Ignored: its layout's minimum width, the legend's,
+    // never widens it) and at least its minimum height (fitPlotHeight): panels scroll, never
+    // squash, and there is no sideways scrolling.
+    m_plot->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    m_plot->installEventFilter(this);
+    for (QScrollArea *scroll : {m_plotScroll, m_controlsScroll}) {
+        scroll->setWidgetResizable(true);
+        scroll->setFrameShape(QFrame::NoFrame);
+        scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    }
+    m_plotScroll->setWidget(m_plot);
+    m_controlsScroll->setWidget(m_controls);
     auto *layout = new QHBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
-    layout->addWidget(m_controls);
-    layout->addWidget(m_plot, 1);
+    layout->addWidget(m_controlsScroll);
+    layout->addWidget(m_plotScroll, 1);
+    fitControlsWidth();
 
     // Cheap drawing (qt-codebase-style.md §5.4): no antialiasing on plottables, fast
     // polylines, cached tick labels, none while dragging.
@@ -41,14 +62,11 @@ LivePlots::LivePlots(QWidget *parent)
     m_plot->setNoAntialiasingOnDrag(true);
     m_plot->setAutoAddPlottableToLegend(false);
 
-    // One rect per series, created once; relayout() puts the shown ones in the layout.
+    // One rect per series, created once; relayout() puts the shown ones in the layout. The
+    // plot's initial rect goes only after them: a QCPItemPosition made while the plot has no
+    // axis rect complains (the loop period's nominal line is one).
     QCPLayoutGrid *grid = m_plot->plotLayout();
     QCPAxisRect *initial = m_plot->axisRect();
-    m_plot->legend->setVisible(true);
-    initial->insetLayout()->take(m_plot->legend);
-    grid->take(initial);
-    grid->simplify();
-    delete initial;
     auto *margins = new QCPMarginGroup(m_plot);
     for (PlotSeries s : kAllPlotSeries) {
         m_panels.push_back(std::make_unique<SeriesPanel>(*m_plot, s, margins));
@@ -56,6 +74,11 @@ LivePlots::LivePlots(QWidget *parent)
         connect(m_panels.back()->rect()->axis(QCPAxis::atBottom), qOverload<const QCPRange &>(&QCPAxis::rangeChanged), this,
                 &LivePlots::syncKeyAxes);
     }
+    m_plot->legend->setVisible(true);
+    initial->insetLayout()->take(m_plot->legend);
+    grid->take(initial);
+    grid->simplify();
+    delete initial;
 
     QCPLegend *legend = m_plot->legend;
     legend->setFont(labelFont());
@@ -76,6 +99,8 @@ LivePlots::LivePlots(QWidget *parent)
     m_legendRow->setColumnStretchFactors({0.001, 1.0});
     relayout();
     rebuildLegend();
+    // Queued: a layout happens inside a replot, where the widget must not be resized.
+    connect(m_plot, &QCustomPlot::afterLayout, this, &LivePlots::fitPlotHeight, Qt::QueuedConnection);
 
     connect(m_controls, &PlotControls::droneToggled, this, &LivePlots::setDroneShown);
     connect(m_controls, &PlotControls::seriesToggled, this, &LivePlots::setSeriesShown);
@@ -161,6 +186,57 @@ void LivePlots::showEvent(QShowEvent *event)
     advance();
 }
 
+bool LivePlots::eventFilter(QObject *watched, QEvent *event)
+{
+    // Before QCustomPlot's own resize handling, which lays the plot out at once.
+    if (watched == m_plot && event->type() == QEvent::Resize)
+        wrapLegend(static_cast<QResizeEvent *>(event)->size().width());
+    return QWidget::eventFilter(watched, event);
+}
+
+void LivePlots::wrapLegend(int width)
+{
+    QCPLegend *legend = m_plot->legend;
+    const int count = legend->itemCount();
+    if (count == 0)
+        return;
+    const QMargins margins = legend->margins();
+    const int available = width - margins.left() - margins.right();
+    // The most columns whose widest entries, with the spacing, fit (foColumnsFirst: entry i
+    // goes to column i % columns).
+    int columns = count;
+    for (; columns > 1; --columns) {
+        std::vector<int> widths(static_cast<std::size_t>(columns), 0);
+        for (int i = 0; i < count; ++i) {
+            int &w = widths[static_cast<std::size_t>(i % columns)];
+            w = std::max(w, legend->item(i)->minimumOuterSizeHint().width());
+        }
+        int needed = legend->columnSpacing() * (columns - 1);
+        for (int w : widths)
+            needed += w;
+        if (needed <= available)
+            break;
+    }
+    if (columns == legend->wrap() && legend->columnCount() <= columns)
+        return;
+    legend->setWrap(columns);
+    legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true); // re-flows the entries
+}
+
+void LivePlots::fitPlotHeight()
+{
+    const int needed = m_plot->plotLayout()->minimumOuterSizeHint().height();
+    if (needed != m_plot->minimumHeight())
+        m_plot->setMinimumHeight(needed);
+}
+
+void LivePlots::fitControlsWidth()
+{
+    // Room for the controls and a vertical scroll bar, so the bar never covers them.
+    const int bar = m_controlsScroll->style()->pixelMetric(QStyle::PM_ScrollBarExtent, nullptr, m_controlsScroll);
+    m_controlsScroll->setFixedWidth(m_controls->sizeHint().width() + bar);
+}
+
 void LivePlots::setDroneNames(const QStringList &names)
 {
     m_names = names;
@@ -183,6 +259,7 @@ void LivePlots::updateDroneList()
     m_controls->setDrones(droneNames());
     for (int i = 0; i < m_droneCount; ++i)
         m_controls->setDroneChecked(i, isDroneShown(i));
+    fitControlsWidth();
     rebuildLegend();
 }
 
@@ -297,7 +374,7 @@ void LivePlots::relayout()
     for (const auto &p : m_panels) {
         const bool shown = isSeriesShown(p->series());
         // A rect out of the layout keeps its last geometry: it must not draw there.
-        p->rect()->setVisible(shown);
+        p->setShown(shown);
         p->setBottom(false);
         if (!shown)
             continue;
@@ -329,6 +406,7 @@ void LivePlots::rebuildLegend()
         legend->addItem(new LegendLineItem(legend, tr("measured"), QPen(grey, 1.0)));
         legend->addItem(new LegendLineItem(legend, tr("reference"), QPen(grey, 1.0, Qt::DashLine)));
     }
+    wrapLegend(m_plot->width());
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
@@ -336,6 +414,10 @@ QCPGraph *LivePlots::graph(PlotSeries series, int drone, bool reference) const
 {
     return panel(series).graph(drone, reference);
 }
+
+QCPAxisRect *LivePlots::panelRect(PlotSeries series) const { return panel(series).rect(); }
+
+QCPItemStraightLine *LivePlots::nominalLine(PlotSeries series) const { return panel(series).nominalLine(); }
 
 Status LivePlots::exportPlot(const QString &path)
 {

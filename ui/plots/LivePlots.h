@@ -14,9 +14,12 @@
 #include <vector>
 
 class QCustomPlot;
+class QCPAxisRect;
 class QCPGraph;
+class QCPItemStraightLine;
 class QCPLayoutGrid;
 class QCPRange;
+class QScrollArea;
 
 namespace swarm::ui {
 
@@ -24,9 +27,14 @@ class PlotControls;
 class SeriesPanel;
 
 /// The live plots of the main window (issue 5): position against reference per axis and drone,
-/// formation deviation, the commands, controller time, optimality residual and loop period,
-/// stacked on one time axis in one QCustomPlot, with a side panel to choose drones and series,
-/// the sliding window, pause (then zoom and pan) and export.
+/// formation deviation, the commands, battery voltage and link quality, controller time,
+/// optimality residual and loop period (against its nominal), stacked on one time axis in one
+/// QCustomPlot, with a side panel to choose drones and series, the sliding window, pause (then
+/// zoom and pan) and export.
+///
+/// Readable in a small tab (issue 12): every panel keeps SeriesPanel::kMinimumDataHeight, the
+/// plot grows to hold them and scrolls vertically (plotScroll), never sideways; the legend
+/// wraps to the width; the side panel scrolls on its own (plotControlsScroll).
 ///
 /// The QCustomPlot real-time practice of qt-codebase-style.md §5: append() adds the newest
 /// tick to every graph in key order and trims with removeBefore (the graphs' data is the
@@ -67,6 +75,9 @@ public:
 
     QCustomPlot *plot() const { return m_plot; }
     PlotControls *controls() const { return m_controls; }
+    /// The panel (axis rect) of a series; in the plot's layout only while the series is shown.
+    QCPAxisRect *panelRect(PlotSeries series) const;
+    QCPItemStraightLine *nominalLine(PlotSeries series) const;
     /// The graph of a series for `drone` (-1 for the swarm-wide series), or its reference.
     QCPGraph *graph(PlotSeries series, int drone, bool reference = false) const;
     int pendingTicks() const { return static_cast<int>(m_pending.size()); }
@@ -75,6 +86,7 @@ public:
 
 protected:
     void showEvent(QShowEvent *event) override;
+    bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
     SeriesPanel &panel(PlotSeries series) const;
@@ -84,10 +96,17 @@ private:
     void updateDroneList();
     void syncKeyAxes(const QCPRange &range);
     void exportInteractively();
+    /// As many legend columns as fit in `width`.
+    void wrapLegend(int width);
+    /// The plot at least as tall as its layout's minimum (after a layout: margins are known).
+    void fitPlotHeight();
+    void fitControlsWidth();
 
     QCustomPlot *m_plot;
+    QScrollArea *m_plotScroll;
     QCPLayoutGrid *m_legendRow = nullptr; ///< row 0 of the plot layout: legend, filler
     PlotControls *m_controls;
+    QScrollArea *m_controlsScroll;
     std::vector<std::unique_ptr<SeriesPanel>> m_panels; ///< in PlotSeries order
     std::vector<bool> m_seriesShown;
     std::vector<bool> m_droneShown;

@@ -25,13 +25,16 @@ QIcon swatch(const QColor &colour)
     return QIcon(p);
 }
 
-/// A list exactly as tall as its rows, so the panel needs no nested scrolling for the usual
-/// 4 to 10 drones and 11 series.
-void fitHeight(QListWidget *list)
+/// A list exactly as tall as its rows, so the panel (which scrolls as a whole, LivePlots) needs
+/// no nested scrolling for the usual 4 to 10 drones and every series; and as wide as its
+/// widest row, not QAbstractScrollArea's default 256 px, which a small tab cannot spare.
+void fitList(QListWidget *list)
 {
     const int rows = std::max(1, list->count());
     const int row = list->sizeHintForRow(0) > 0 ? list->sizeHintForRow(0) : 20;
-    list->setFixedHeight(std::min(rows, 12) * row + 2 * list->frameWidth() + 2);
+    const int frame = 2 * list->frameWidth();
+    list->setFixedHeight(std::min(rows, 16) * row + frame + 2);
+    list->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
 }
 
 } // namespace
@@ -60,8 +63,8 @@ PlotControls::PlotControls(QWidget *parent)
         item->setCheckState(seriesInfo(s).shownByDefault ? Qt::Checked : Qt::Unchecked);
         item->setData(Qt::UserRole, static_cast<int>(s));
     }
-    fitHeight(m_series);
-    fitHeight(m_drones);
+    fitList(m_series);
+    fitList(m_drones);
 
     auto *form = new QFormLayout;
     form->setContentsMargins(0, 0, 0, 0);
@@ -106,7 +109,7 @@ void PlotControls::setDrones(const QStringList &names)
     }
     while (m_drones->count() > names.size())
         delete m_drones->takeItem(m_drones->count() - 1);
-    fitHeight(m_drones);
+    fitList(m_drones);
 }
 
 void PlotControls::setDroneChecked(int drone, bool checked)

@@ -5,6 +5,7 @@
 #include <QString>
 
 #include <array>
+#include <limits>
 
 namespace swarm::ui {
 
@@ -18,16 +19,19 @@ enum class PlotSeries {
     Pitch,
     YawRate,
     Thrust,
+    BatteryVoltage, ///< onboard telemetry, per drone
+    LinkQuality,    ///< acked share of recent packets, per drone
     ControllerTime, ///< swarm-wide: one formation controller
     Residual,
     LoopPeriod,
 };
 
-constexpr int kPlotSeriesCount = 11;
+constexpr int kPlotSeriesCount = 13;
 constexpr std::array<PlotSeries, kPlotSeriesCount> kAllPlotSeries = {
-    PlotSeries::PositionX, PlotSeries::PositionY, PlotSeries::PositionZ, PlotSeries::Deviation,
-    PlotSeries::Roll,      PlotSeries::Pitch,     PlotSeries::YawRate,   PlotSeries::Thrust,
-    PlotSeries::ControllerTime, PlotSeries::Residual, PlotSeries::LoopPeriod};
+    PlotSeries::PositionX,      PlotSeries::PositionY,   PlotSeries::PositionZ,      PlotSeries::Deviation,
+    PlotSeries::Roll,           PlotSeries::Pitch,       PlotSeries::YawRate,        PlotSeries::Thrust,
+    PlotSeries::BatteryVoltage, PlotSeries::LinkQuality, PlotSeries::ControllerTime, PlotSeries::Residual,
+    PlotSeries::LoopPeriod};
 
 /// How a series is shown.
 struct SeriesInfo
@@ -41,13 +45,15 @@ struct SeriesInfo
     bool includeZero = false;  ///< magnitudes and durations: the axis starts at 0
     double minSpan = 0.0;      ///< smallest value range shown, so noise is not blown up
     bool shownByDefault = false;
+    double nominal = std::numeric_limits<double>::quiet_NaN(); ///< a dashed line at this value, kept in view; NaN: none
 };
 
 const SeriesInfo &seriesInfo(PlotSeries series);
 
-/// The plotted value of a per-drone series, in display units (deg, %, m); NaN for a drone
-/// whose pose is not current, so the line has a gap rather than a stale flat stretch.
-double droneValue(PlotSeries series, const engine::DroneSample &drone);
+/// The plotted value of a per-drone series, in display units (deg, %, m, V); NaN where it is
+/// not known now (a pose that is not current, telemetry of a drone that is not connected or has
+/// not streamed yet), so the line has a gap rather than a stale flat stretch.
+double droneValue(PlotSeries series, const engine::DroneSample &drone, const engine::DroneTelemetry &telemetry);
 /// The reference of a series with one (position axes); NaN otherwise.
 double referenceValue(PlotSeries series, const engine::DroneSample &drone);
 /// A swarm-wide series at one tick, in display units (ms); NaN where there is nothing to show

@@ -12,10 +12,19 @@ SeriesPanel::SeriesPanel(QCustomPlot &plot, PlotSeries series, QCPMarginGroup *m
 {
     m_rect->setObjectName(info().key);
     m_rect->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
-    // Tight vertical margins: a stack of panels shares one time axis, labelled only at the
-    // bottom (setBottom).
+    // The layout may not squash the data area (the constraint is on the inner rect, QCP's
+    // default for layout elements); the plot grows and scrolls instead (LivePlots).
+    m_rect->setMinimumSize(0, kMinimumDataHeight);
+    // Tight vertical margins: a stack of panels shares one time axis, its title only at the
+    // bottom (setBottom); every panel keeps its time tick labels, as the stack scrolls. Above
+    // and below, room for half a value tick label, so one on the edge of the range stays inside
+    // its own panel; on the right, for half a time label (up to four digits) at the newest end.
+    const QFontMetrics ticks(tickFont());
+    const int halfLabel = ticks.height() / 2 + 2;
+    const int halfTime = ticks.horizontalAdvance(QStringLiteral("0000")) / 2 + 2;
     m_rect->setAutoMargins(QCP::msLeft | QCP::msRight | QCP::msBottom);
-    m_rect->setMargins(QMargins(0, 10, 0, 0));
+    m_rect->setMargins(QMargins(0, halfLabel, 0, 0));
+    m_rect->setMinimumMargins(QMargins(0, 0, halfTime, halfLabel));
     // Drag and zoom on the time axis move every panel (LivePlots syncs the key axes); the
     // value axis zooms on its own.
     m_rect->setRangeDrag(Qt::Horizontal | Qt::Vertical);
@@ -34,9 +43,59 @@ SeriesPanel::SeriesPanel(QCustomPlot &plot, PlotSeries series, QCPMarginGroup *m
         values->setNumberPrecision(0);
         values->setRange(1e-4, 1e-1);
     }
+    // Few value ticks (QCPAxisTicker::setTickCount is a target; the readable step may add one
+    // or two): at the minimum height they stay a label's height apart. The time axis is wide.
+    values->ticker()->setTickCount(4);
+    m_rect->axis(QCPAxis::atBottom)->ticker()->setTickCount(6);
     setBottom(false);
     if (!info().perDrone) {
         m_swarm = addGraph(info().key, QPen(QColor(0x33, 0x33, 0x33), 1.0));
+    }
+    if (std::isfinite(info().nominal))
+        addNominal(info().nominal);
+}
+
+void SeriesPanel::addNominal(double value)
+{
+    QCPAxis *keys = m_rect->axis(QCPAxis::atBottom);
+    QCPAxis *values = m_rect->axis(QCPAxis::atLeft);
+    const QColor grey(0x55, 0x55, 0x55);
+    m_nominal = new QCPItemStraightLine(&m_plot);
+    m_nominal->setObjectName(info().key + QStringLiteral(".nominal"));
+    // Explicitly: QCPAbstractItem clips to an axis rect only if the layout had one when it was
+    // made, and the panels join the layout later (LivePlots::relayout).
+    m_nominal->setClipToAxisRect(true);
+    m_nominal->setClipAxisRect(m_rect);
+    m_nominal->setPen(QPen(grey, 1.0, Qt::DashLine));
+    for (QCPItemPosition *p : {m_nominal->point1, m_nominal->point2})
+        p->setAxes(keys, values);
+    m_nominal->point1->setCoords(0.0, value); // horizontal: two points at the same value
+    m_nominal->point2->setCoords(1.0, value);
+
+    m_nominalLabel = new QCPItemText(&m_plot);
+    m_nominalLabel->setObjectName(info().key + QStringLiteral(".nominalLabel"));
+    m_nominalLabel->setClipToAxisRect(true);
+    m_nominalLabel->setClipAxisRect(m_rect);
+    m_nominalLabel->setFont(tickFont());
+    m_nominalLabel->setColor(grey);
+    m_nominalLabel->setText(QStringLiteral("nominal %1 ms").arg(value, 0, 'g', 3));
+    // At the right end of the line, above it, wherever the time axis is.
+    m_nominalLabel->position->setAxes(keys, values);
+    m_nominalLabel->position->setAxisRect(m_rect);
+    m_nominalLabel->position->setTypeX(QCPItemPosition::ptAxisRectRatio);
+    m_nominalLabel->position->setTypeY(QCPItemPosition::ptPlotCoords);
+    m_nominalLabel->position->setCoords(1.0, value);
+    m_nominalLabel->setPositionAlignment(Qt::AlignRight | Qt::AlignBottom);
+    m_nominalLabel->setPadding(QMargins(0, 0, 4, 1));
+}
+
+void SeriesPanel::setShown(bool shown)
+{
+    m_rect->setVisible(shown);
+    // Items are not children of the axis rect: they would draw over another panel's place.
+    if (m_nominal) {
+        m_nominal->setVisible(shown);
+        m_nominalLabel->setVisible(shown);
     }
 }
 
@@ -83,9 +142,11 @@ void SeriesPanel::append(const std::deque<engine::EngineSnapshot> &snapshots)
     if (!info().perDrone) {
         for (qsizetype k = 0; k < n; ++k)
             m_values[k] = timingValue(m_series, snapshots[static_cast<std::size_t>(k)].timing);
-        m_swarm->addData(m_keys, m_values, true); // sorted append (§5)
+        addPoints(m_swarm, m_values);
         return;
     }
+    // A snapshot without a telemetry slot for a drone knows nothing of it.
+    static const engine::DroneTelemetry unknown{std::nan(""), std::nan(""), -1, 0};
     ensureDrones(static_cast<int>(snapshots.back().drones.size()));
     m_refValues.resize(n);
     for (int i = 0; i < droneCount(); ++i) {
@@ -93,13 +154,32 @@ void SeriesPanel::append(const std::deque<engine::EngineSnapshot> &snapshots)
         for (qsizetype k = 0; k < n; ++k) {
             const engine::EngineSnapshot &s = snapshots[static_cast<std::size_t>(k)];
             const bool has = d < s.drones.size();
-            m_values[k] = has ? droneValue(m_series, s.drones[d]) : std::nan("");
+            const engine::DroneTelemetry &telemetry = d < s.telemetry.size() ? s.telemetry[d] : unknown;
+            m_values[k] = has ? droneValue(m_series, s.drones[d], telemetry) : std::nan("");
             m_refValues[k] = has ? referenceValue(m_series, s.drones[d]) : std::nan("");
         }
-        m_measured[d]->addData(m_keys, m_values, true);
+        addPoints(m_measured[d], m_values);
         if (info().hasReference)
-            m_reference[d]->addData(m_keys, m_refValues, true);
+            addPoints(m_reference[d], m_refValues);
     }
+}
+
+void SeriesPanel::addPoints(QCPGraph *graph, const QVector<double> &values)
+{
+    // QCPGraph draws a NaN as a break in the line; one is enough. So a drone that has not
+    // streamed its battery yet, or stays untracked, adds no points at all.
+    bool broken = graph->data()->isEmpty() || std::isnan((graph->data()->constEnd() - 1)->value);
+    m_addKeys.resize(0);
+    m_addValues.resize(0);
+    for (qsizetype k = 0; k < values.size(); ++k) {
+        const bool gap = std::isnan(values[k]);
+        if (gap && broken)
+            continue;
+        broken = gap;
+        m_addKeys.push_back(m_keys[k]);
+        m_addValues.push_back(values[k]);
+    }
+    graph->addData(m_addKeys, m_addValues, true); // sorted append (qt-codebase-style.md §5)
 }
 
 void SeriesPanel::removeBefore(double t)
@@ -138,9 +218,7 @@ void SeriesPanel::setDroneShown(int drone, bool shown)
 
 void SeriesPanel::setBottom(bool bottom)
 {
-    QCPAxis *keys = m_rect->axis(QCPAxis::atBottom);
-    keys->setTickLabels(bottom);
-    keys->setLabel(bottom ? QStringLiteral("t [s]") : QString());
+    m_rect->axis(QCPAxis::atBottom)->setLabel(bottom ? QStringLiteral("t [s]") : QString());
 }
 
 void SeriesPanel::setKeyRange(const QCPRange &range) { m_rect->axis(QCPAxis::atBottom)->setRange(range); }
@@ -166,6 +244,8 @@ void SeriesPanel::rescaleValues(const QCPRange &keys)
         unite(m_swarm);
     if (!found)
         return;
+    if (std::isfinite(info().nominal)) // the nominal line stays in view, as the yardstick
+        range.expand(info().nominal);
 
     QCPAxis *values = m_rect->axis(QCPAxis::atLeft);
     if (info().logScale) { // out to the decades around the data, so the axis has labels
