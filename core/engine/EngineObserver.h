@@ -52,12 +52,12 @@ struct DroneTelemetry
 {
     double batteryVoltage = 0.0; ///< V, NaN until the log block streams
     double linkQuality = 0.0;    ///< %, cflib's link quality of recent acked packets (LinkStatistics)
+    int supervisorState = -1;    ///< supervisor.info, -1 when unknown
+    int supervisorKnown = 0;     ///< the bits of supervisor.info the drone reports (SupervisorInfo::knownBits)
     double ackRate = 1.0;        ///< share of the last 100 exchanges acked: 1 - the recent packet loss
     double meanRetries = 0.0;    ///< retransmissions per acked packet, over the last 100 acked
     std::uint64_t packetsSent = 0; ///< exchanges since the session started ...
     std::uint64_t packetsLost = 0; ///< ... and those never acked
-    int supervisorState = -1;    ///< supervisor.info, -1 when unknown
-    int supervisorKnown = 0;     ///< the bits of supervisor.info the drone reports (SupervisorInfo::knownBits)
 };
 
 /// What an operator needs to see of a drone before it may fly, published a few times a second

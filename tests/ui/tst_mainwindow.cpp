@@ -200,9 +200,9 @@ void TestMainWindow::fitsTheScreen()
     // Connected, the strip shows its longest texts (links, batteries): none is cut.
     CLICK(s, "connectButton");
     WAIT_ALL(s, FlightState::Ready, 5000);
-    QTRY_VERIFY(s.find<QLabel>("batteryStatus")->text().contains(QLatin1String(" V")));
+    QTRY_VERIFY(s.find<QLabel>("batteryStatus")->text().contains(QLatin1String(" %")));
     QTest::qWait(100); // the layout follows the new texts
-    for (const char *name : {"mocapStatus", "loopStatus", "linkStatus", "batteryStatus", "recordingStatus"}) {
+    for (const char *name : {"mocapStatus", "loopStatus", "linkStatus", "batteryStatus", "recordingStatus", "swarmStatusLine"}) {
         auto *label = s.find<QLabel>(name);
         QVERIFY2(label->width() >= label->sizeHint().width(),
             qPrintable(QStringLiteral("%1: %2 px for \"%3\", needs %4").arg(QLatin1String(name)).arg(label->width())

@@ -138,15 +138,18 @@ QString SwarmStatusLine::formationLine(Tone &tone) const
         worst = std::max(worst, FormationConvergence::error(d).value_or(0.0));
     }
     const bool allArrived = arrived == flying;
+    // The engine's per-tick controller status: "ok", "untrusted" or "rejected..." from C/GMRES
+    // (control::CgmresStatus), "pid" when the mission flies the per-drone PID instead.
     const QString solver = QLatin1String(s.timing.solverStatus);
-    const bool solverOk = solver == QStringLiteral("ok");
+    const bool pid = solver == QStringLiteral("pid");
+    const bool solverOk = pid || solver == QStringLiteral("ok");
     tone = !solverOk ? Tone::Bad : allArrived ? Tone::Good : Tone::UnderWay;
     const QString shape = formation::shapeKindName(m_controller.formation().shape.kind);
     QString line = QStringLiteral("%1 formation · %2, max error %3 cm")
                        .arg(shape == QStringLiteral("v") ? QStringLiteral("V") : shape.left(1).toUpper() + shape.mid(1))
                        .arg(allArrived ? QStringLiteral("in formation") : QStringLiteral("converging (%1 of %2 there)").arg(arrived).arg(flying))
                        .arg(worst * 100.0, 0, 'f', 1);
-    line += QStringLiteral(" · MPC %1").arg(solver);
+    line += pid ? QStringLiteral(" · PID control") : QStringLiteral(" · MPC %1").arg(solver);
     if (m_smoothedPeriod > 0.0)
         line += QStringLiteral(" · %1 Hz").arg(1.0 / m_smoothedPeriod, 0, 'f', 0);
     const int others = m_swarm.rowCount() - flying;

@@ -14,6 +14,12 @@ namespace {
 const QColor kWarning(0xff, 0xcc, 0x80);
 const QColor kCritical(0xef, 0x9a, 0x9a);
 
+const QString kBatteryHelp = QStringLiteral("State of charge and hovering time left, from pm.vbat and the battery model "
+                                            "(docs/simulation.md). Orange: below the charge the pre-flight check needs for a "
+                                            "take-off; red: the low-battery rule lands it.");
+const QString kLinkHelp = QStringLiteral("Link quality (cflib: 100 % means no retransmissions) and the share of the last 100 "
+                                         "packets lost; the tooltip of a connected drone adds retries and the session's totals.");
+
 /// What the Error column measures in each state: the reference the engine flies the drone to.
 QString targetOf(engine::FlightState state)
 {
@@ -211,14 +217,9 @@ QVariant SwarmTableModel::toolTip(int row, int column) const
                               "converging again.").arg(thresholdCm).arg(thresholdCm + FormationConvergence::kHysteresis * 100.0);
     case Battery: {
         const std::optional<BatteryReading> b = battery(row);
-        const QString model = QStringLiteral("State of charge and hovering time left, from pm.vbat and the battery model "
-                                             "(docs/simulation.md). Orange: below the charge the pre-flight check needs for a take-off; "
-                                             "red: the low-battery rule lands it.");
-        return b ? b->details() + QStringLiteral("\n") + model : model;
+        return b ? b->details() + QStringLiteral("\n") + kBatteryHelp : kBatteryHelp;
     }
-    case Link:
-        return state == engine::FlightState::Idle ? QStringLiteral("Link quality (retransmissions) and packet loss once connected.")
-                                                  : linkDetails(row);
+    case Link: return state == engine::FlightState::Idle ? kLinkHelp : linkDetails(row);
     case Tracked: return QStringLiteral("A motion-capture pose arrived within the mocap timeout.");
     case TargetError: {
         const QString target = targetOf(state);
@@ -305,6 +306,10 @@ QVariant SwarmTableModel::headerData(int section, Qt::Orientation orientation, i
     if (role == Qt::ToolTipRole) {
         if (section == Fly)
             return QStringLiteral("Ticked drones take off with the swarm; change it while they are on the ground.");
+        if (section == Battery)
+            return kBatteryHelp;
+        if (section == Link)
+            return kLinkHelp;
         if (section == TargetError)
             return QStringLiteral("Distance from each drone's estimate to the reference it flies to now: the take-off climb, the "
                                   "hover spot, its formation slot or the descent (the cell's tooltip says which).");
