@@ -155,6 +155,8 @@ QString SwarmStatusLine::formationLine(Tone &tone) const
     const int others = m_swarm.rowCount() - flying;
     if (others > 0)
         line += QStringLiteral(" · %1 not in it").arg(dronesText(others));
+    if (allArrived && solverOk)
+        line += QStringLiteral(" · next: move, fly a trajectory or land");
     return line;
 }
 
