@@ -1,6 +1,6 @@
 # The main window driven through its real widgets (objectName), offscreen, on the real-time
 # simulated swarm: flights take the seconds they take, so these are the slow GUI tests.
-swarm_add_test(NAME tst_mainwindow SOURCES tst_mainwindow.cpp Station.h
+swarm_add_test(NAME tst_mainwindow SOURCES tst_mainwindow.cpp Station.h LayoutCheck.h
     LIBRARIES swarm::ui_main swarm::ui_scene swarm::ui_plots swarm::ui_editor swarm::ui_settings swarm::ui_runs swarm::log
     swarm_mocap_fake_server Qt6::Widgets LABELS gui TIMEOUT 300)
 swarm_add_test(NAME tst_flightpreconditions SOURCES tst_flightpreconditions.cpp

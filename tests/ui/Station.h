@@ -151,7 +151,10 @@ private:
 /// A session recording into the test's store and the window on it, shown and active.
 struct Station
 {
-    explicit Station(const QString &db, const mission::Mission &mission = mission::Mission::builtInDefault())
+    /// `size`: the window's size when it is first shown, so the first-start layout is the one
+    /// for that screen.
+    explicit Station(const QString &db, const mission::Mission &mission = mission::Mission::builtInDefault(),
+        QSize size = QSize(1600, 1000))
     {
         ui::SessionControllerOptions options;
         options.databasePath = db;
@@ -165,7 +168,7 @@ struct Station
         controller = std::make_unique<ui::SessionController>(options);
         started = controller->start(mission).ok();
         window = std::make_unique<ui::MainWindow>(*controller);
-        window->resize(1600, 1000);
+        window->resize(size);
         window->show();
         window->activateWindow();
     }

@@ -3,6 +3,7 @@
 // goes only as far through the flight as it needs.
 
 #include "FakeMotiveServer.h"
+#include "LayoutCheck.h"
 #include "Station.h"
 
 #include "editor/FormationEditor.h"
@@ -205,41 +206,47 @@ void TestMainWindow::buttonsSayWhyTheyAreOff()
 void TestMainWindow::fitsTheScreen_data()
 {
     QTest::addColumn<QSize>("size");
-    QTest::addRow("1600x1000") << QSize(1600, 1000);
     QTest::addRow("1280x800") << QSize(1280, 800);
+    QTest::addRow("1600x1000") << QSize(1600, 1000);
+    QTest::addRow("1920x1080") << QSize(1920, 1080);
 }
 
 void TestMainWindow::fitsTheScreen()
 {
     QFETCH(QSize, size);
-    Station s(db());
+    // A first start on a screen of this size: the docks are arranged for it.
+    Station s(db(), mission::Mission::builtInDefault(), size);
     QVERIFY(QTest::qWaitForWindowExposed(s.window.get()));
     const QSize minimum = s.window->minimumSizeHint();
     QVERIFY2(minimum.width() <= 1280 && minimum.height() <= 800, qPrintable(QStringLiteral("%1x%2").arg(minimum.width()).arg(minimum.height())));
-    s.window->resize(size);
-    QTest::qWait(50);
     QCOMPARE(s.window->size(), size);
-    // The stop is whole and inside the window; no flight button is squeezed below its text.
-    QAbstractButton *stop = s.find("emergencyStopButton");
-    const QRect stopRect(stop->mapTo(s.window.get(), QPoint(0, 0)), stop->size());
-    QVERIFY(s.window->rect().contains(stopRect));
-    QVERIFY(stop->width() >= stop->sizeHint().width());
-    for (const char *name : {"connectButton", "takeOffButton", "goToFormationButton", "holdButton", "landButton", "circleButton", "figureEightButton"}) {
-        QAbstractButton *b = s.find(name);
-        QVERIFY2(b->isVisible(), name);
-        QVERIFY2(b->width() >= b->sizeHint().width(), name);
-    }
-    // Connected, the strip shows its longest texts (links, batteries): none is cut.
+    // Connected, the strip shows its longest texts (links, batteries).
     CLICK(s, "connectButton");
     WAIT_ALL(s, FlightState::Ready, 5000);
     QTRY_VERIFY(s.find<QLabel>("batteryStatus")->text().contains(QLatin1String(" V")));
     QTest::qWait(100); // the layout follows the new texts
-    for (const char *name : {"mocapStatus", "loopStatus", "linkStatus", "batteryStatus", "recordingStatus"}) {
-        auto *label = s.find<QLabel>(name);
-        QVERIFY2(label->width() >= label->sizeHint().width(),
-            qPrintable(QStringLiteral("%1: %2 px for \"%3\", needs %4").arg(QLatin1String(name)).arg(label->width())
-                           .arg(label->text()).arg(label->sizeHint().width())));
+
+    // Every tab in front in turn, with the docks around it: nothing squeezed, nothing cut, no
+    // sideways scrolling; the stop and the flight buttons whole in view all the while.
+    auto *workspace = s.window->findChild<QTabWidget *>(QStringLiteral("workspace"));
+    QVERIFY(workspace && workspace->count() >= 4);
+    QStringList problems;
+    for (int tab = 0; tab < workspace->count(); ++tab) {
+        workspace->setCurrentIndex(tab);
+        QTest::qWait(50);
+        for (const QString &p : testing::layoutProblems(s.window.get()))
+            problems << QStringLiteral("%1: %2").arg(workspace->tabText(tab), p);
+        for (const char *name : {"emergencyStopButton", "connectButton", "disconnectButton", "takeOffButton", "goToFormationButton",
+                 "holdButton", "landButton", "stopAllButton", "stepXPlusButton", "goToPointButton", "circleButton", "figureEightButton",
+                 "authoriseButton"}) {
+            if (!testing::fullyShown(s.find(name)))
+                problems << QStringLiteral("%1: %2 not wholly in view").arg(workspace->tabText(tab), QLatin1String(name));
+        }
     }
+    problems.removeDuplicates();
+    for (const QString &p : problems) // every one: a failure message would be cut short
+        qWarning().noquote() << p;
+    QVERIFY2(problems.isEmpty(), qPrintable(QStringLiteral("%1 layout problems, listed above").arg(problems.size())));
 }
 
 void TestMainWindow::fliesTheDefaultMissionAndRecordsIt()

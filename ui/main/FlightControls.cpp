@@ -18,6 +18,7 @@ FlightControls::FlightControls(FlightActions &actions, QWidget *parent) : QWidge
 {
     setObjectName(QStringLiteral("flightControls"));
     auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
     layout->addWidget(createSequence());
     layout->addWidget(createAbort());
     layout->addWidget(createMovePad());
@@ -26,6 +27,20 @@ FlightControls::FlightControls(FlightActions &actions, QWidget *parent) : QWidge
     layout->addStretch(1);
 }
 
+namespace {
+
+/// The groups' layouts a little tighter than the style's default, so every group fits a 800 px
+/// high window without scrolling.
+template <typename Layout>
+Layout *compact(Layout *layout)
+{
+    layout->setContentsMargins(6, 4, 6, 4);
+    layout->setSpacing(4);
+    return layout;
+}
+
+} // namespace
+
 QToolButton *FlightControls::button(QAction *action, const QString &objectName)
 {
     auto *b = new QToolButton(this);
@@ -33,14 +48,14 @@ QToolButton *FlightControls::button(QAction *action, const QString &objectName)
     b->setDefaultAction(action);
     b->setToolButtonStyle(Qt::ToolButtonTextOnly);
     b->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
-    b->setMinimumHeight(28);
+    b->setMinimumHeight(26);
     return b;
 }
 
 QWidget *FlightControls::createSequence()
 {
     auto *box = new QGroupBox(QStringLiteral("Flight"), this);
-    auto *layout = new QGridLayout(box);
+    auto *layout = compact(new QGridLayout(box));
     layout->addWidget(button(m_actions.connectAction(), QStringLiteral("connectButton")), 0, 0);
     layout->addWidget(button(m_actions.disconnectAction(), QStringLiteral("disconnectButton")), 0, 1);
     // Arming sits between connect and take off, where cfclient's Arm button is in the flow.
@@ -67,7 +82,7 @@ QWidget *FlightControls::createSequence()
 QWidget *FlightControls::createAbort()
 {
     auto *box = new QGroupBox(QStringLiteral("Abort (all drones)"), this);
-    auto *layout = new QGridLayout(box);
+    auto *layout = compact(new QGridLayout(box));
     layout->addWidget(button(m_actions.holdAction(), QStringLiteral("holdButton")), 0, 0);
     layout->addWidget(button(m_actions.landAction(), QStringLiteral("landButton")), 0, 1);
     // Stop on its own row, apart from hold and land (operator UX §4.2: the level that drops the
@@ -77,8 +92,8 @@ QWidget *FlightControls::createAbort()
     layout->setRowMinimumHeight(1, 8);
     layout->addWidget(stop, 2, 0);
     layout->addWidget(button(m_actions.restartAction(), QStringLiteral("restartDronesButton")), 2, 1);
-    auto *hint = new QLabel(QStringLiteral("Ctrl+H hold · Ctrl+L land · Ctrl+Shift+S stop · Ctrl+B restart; Ctrl+Alt+H / L / S / B "
-                                           "for the drones selected in the swarm table"), box);
+    auto *hint = new QLabel(QStringLiteral("Ctrl+H hold · Ctrl+L land · Ctrl+Shift+S stop · Ctrl+B restart; "
+                                           "with Alt: the drones selected in the swarm table"), box);
     hint->setWordWrap(true);
     hint->setStyleSheet(QStringLiteral("color: #5f6368;"));
     layout->addWidget(hint, 3, 0, 1, 2);
@@ -88,7 +103,7 @@ QWidget *FlightControls::createAbort()
 QWidget *FlightControls::createMovePad()
 {
     auto *box = new QGroupBox(QStringLiteral("Move formation"), this);
-    auto *layout = new QGridLayout(box);
+    auto *layout = compact(new QGridLayout(box));
     const std::vector<QAction *> &steps = m_actions.stepActions(); // +x, -x, +y, -y, +z, -z
     const QStringList names{QStringLiteral("stepXPlusButton"), QStringLiteral("stepXMinusButton"),
         QStringLiteral("stepYPlusButton"), QStringLiteral("stepYMinusButton"), QStringLiteral("stepZPlusButton"),
@@ -101,7 +116,7 @@ QWidget *FlightControls::createMovePad()
         layout->addWidget(b, row[i], column[i]);
     }
     layout->setColumnMinimumWidth(3, 12);
-    auto *hint = new QLabel(QStringLiteral("%1 m per press · keys ← → ↑ ↓ PgUp PgDn").arg(formationMoves::kStep), box);
+    auto *hint = new QLabel(QStringLiteral("%1 m a press, held: on until let go · ← → ↑ ↓ PgUp PgDn").arg(formationMoves::kStep), box);
     hint->setWordWrap(true);
     hint->setStyleSheet(QStringLiteral("color: #5f6368;"));
     layout->addWidget(hint, 3, 0, 1, 5);
@@ -111,7 +126,8 @@ QWidget *FlightControls::createMovePad()
 QWidget *FlightControls::createWaypoint()
 {
     auto *box = new QGroupBox(QStringLiteral("Waypoint"), this);
-    auto *layout = new QHBoxLayout(box);
+    // The fields in a row, the button under them: the dock stays as narrow as two buttons.
+    auto *layout = compact(new QGridLayout(box));
     const Eigen::Vector3d start(0.0, 0.0, 1.0);
     const QString axes[] = {QStringLiteral("x"), QStringLiteral("y"), QStringLiteral("z")};
     for (int axis = 0; axis < 3; ++axis) {
@@ -129,17 +145,17 @@ QWidget *FlightControls::createWaypoint()
             m_actions.setWaypoint(Eigen::Vector3d(m_waypoint[0]->value(), m_waypoint[1]->value(), m_waypoint[2]->value()));
         });
         m_waypoint[axis] = field;
-        layout->addWidget(field);
+        layout->addWidget(field, 0, axis);
     }
     m_actions.setWaypoint(start);
-    layout->addWidget(button(m_actions.goToPointAction(), QStringLiteral("goToPointButton")));
+    layout->addWidget(button(m_actions.goToPointAction(), QStringLiteral("goToPointButton")), 1, 0, 1, 3);
     return box;
 }
 
 QWidget *FlightControls::createTrajectories()
 {
     auto *box = new QGroupBox(QStringLiteral("Trajectory"), this);
-    auto *layout = new QHBoxLayout(box);
+    auto *layout = compact(new QHBoxLayout(box));
     layout->addWidget(button(m_actions.circleAction(), QStringLiteral("circleButton")));
     layout->addWidget(button(m_actions.figureEightAction(), QStringLiteral("figureEightButton")));
     return box;

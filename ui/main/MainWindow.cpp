@@ -28,6 +28,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTimer>
@@ -110,14 +111,21 @@ void MainWindow::createDocks()
 {
     m_flightControls = new FlightControls(*m_actions, this);
     auto *scroll = new QScrollArea(this);
+    scroll->setObjectName(QStringLiteral("flightControlsScroll"));
     scroll->setWidget(m_flightControls);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
+    // Never sideways: wide enough for the buttons' texts and a vertical scroll bar, which only
+    // a window lower than 800 px needs.
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     m_flightDock = new QDockWidget(QStringLiteral("Flight controls"), this);
     m_flightDock->setObjectName(QStringLiteral("flightControlsDock"));
     m_flightDock->setWidget(scroll);
-    m_flightDock->setMinimumWidth(m_flightControls->sizeHint().width() + 24);
+    m_flightDock->setMinimumWidth(m_flightControls->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width() + 4);
     addDockWidget(Qt::RightDockWidgetArea, m_flightDock);
+    // The flight controls take the right side from the top bar to the status bar: every flight
+    // button in view at 800 px high, the event log under the workspace only.
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
 
     m_checklist = new PreflightChecklist(m_actions->authoriseAction(), this);
     m_checklistDock = new QDockWidget(QStringLiteral("Pre-flight checklist"), this);
@@ -372,11 +380,31 @@ void MainWindow::showEvent(QShowEvent *event)
     if (!m_firstStart)
         return;
     m_firstStart = false;
-    // First start, at the size the window really got: the event log takes a fifth of the height
-    // (a 1280 x 800 screen keeps room for the scene), the swarm table what shows every drone,
-    // the workspace the rest.
-    resizeDocks({m_eventDock}, {std::clamp(height() / 5, 120, 220)}, Qt::Vertical);
-    resizeDocks({m_checklistDock}, {std::clamp(width() / 4, 300, 480)}, Qt::Horizontal);
+    arrangeDocksForSize();
+}
+
+void MainWindow::arrangeDocksForSize()
+{
+    // First start, at the size the window really got (docs/gui.md, "Layout"). The flight
+    // controls keep the right side at the width of their buttons. A window as wide as 1600 px
+    // has room for three columns: the checklist on the left, a quarter of the width. Narrower
+    // (1280 x 800), the checklist's measured values and limits would be cut there and the
+    // workspace squeezed, and side by side with the event log under the workspace both would
+    // cut their texts: it shares the event log's place as a tab, in front (a session starts on
+    // the ground, with connect, checklist and authorise), the event log one click away. Both
+    // are read rather than clicked in flight; the flight buttons stay in view.
+    const int controls = m_flightDock->minimumWidth();
+    resizeDocks({m_flightDock}, {controls}, Qt::Horizontal);
+    if (width() < kThreeColumnWidth) {
+        addDockWidget(Qt::BottomDockWidgetArea, m_checklistDock);
+        tabifyDockWidget(m_eventDock, m_checklistDock);
+        m_checklistDock->raise();
+    } else {
+        resizeDocks({m_checklistDock}, {std::clamp(width() / 4, 300, 480)}, Qt::Horizontal);
+    }
+    // The event log a fifth of the height, the swarm table what shows every drone, the
+    // workspace the rest.
+    resizeDocks({m_eventDock}, {std::clamp(height() / 5, 140, 220)}, Qt::Vertical);
     m_splitter->setSizes({m_splitter->height(), 0});
 }
 

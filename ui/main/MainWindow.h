@@ -84,6 +84,10 @@ private:
     /// After "Land all, then restart": restarts once every drone is down.
     void restartWhenLanded();
     void restartNow();
+    /// The docks' places and sizes for the window's size, at the first start.
+    void arrangeDocksForSize();
+    /// From this width the pre-flight checklist has a column of its own on the left.
+    static constexpr int kThreeColumnWidth = 1500;
 
     SessionController &m_controller;
     SwarmTableModel *m_swarmModel;

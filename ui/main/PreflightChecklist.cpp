@@ -8,7 +8,10 @@
 #include <QLabel>
 #include <QToolButton>
 #include <QTreeWidget>
+#include <QResizeEvent>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace swarm::ui {
 
@@ -80,12 +83,32 @@ PreflightChecklist::PreflightChecklist(QAction *authorise, QWidget *parent) : QW
     m_sortie->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_sortie->hide();
 
-    auto *layout = new QVBoxLayout(this);
-    layout->setContentsMargins(4, 4, 4, 4);
-    layout->addWidget(m_tree, 1);
-    layout->addWidget(button);
-    layout->addWidget(hint);
-    layout->addWidget(m_sortie);
+    // The tree, and beside or under it the button, the hint and the sortie's summary: beside it
+    // when the dock is wide and low (under the workspace on a 1280 x 800 screen), so the tree keeps
+    // the height for its lines.
+    auto *side = new QWidget(this);
+    auto *sideLayout = new QVBoxLayout(side);
+    sideLayout->setContentsMargins(0, 0, 0, 0);
+    sideLayout->addWidget(button);
+    sideLayout->addWidget(hint);
+    sideLayout->addWidget(m_sortie);
+    sideLayout->addStretch(1);
+    m_side = side;
+    m_layout = new QBoxLayout(QBoxLayout::TopToBottom, this);
+    m_layout->setContentsMargins(4, 4, 4, 4);
+    m_layout->addWidget(m_tree, 1);
+    m_layout->addWidget(side);
+}
+
+void PreflightChecklist::resizeEvent(QResizeEvent *event)
+{
+    QWidget::resizeEvent(event);
+    const bool wide = width() > 3 * height();
+    m_layout->setDirection(wide ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom);
+    // Beside the tree the column is as wide as the button's text wants, and a bit more for the hint.
+    m_side->setFixedWidth(wide ? std::max(240, m_side->minimumSizeHint().width()) : QWIDGETSIZE_MAX);
+    if (!wide)
+        m_side->setMinimumWidth(0);
 }
 
 void PreflightChecklist::setSortieSummary(const QString &text)

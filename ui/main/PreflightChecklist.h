@@ -6,6 +6,7 @@
 #include <QWidget>
 
 class QAction;
+class QBoxLayout;
 class QLabel;
 class QTreeWidget;
 class QTreeWidgetItem;
@@ -36,6 +37,9 @@ public:
 
     QTreeWidget *tree() const { return m_tree; }
 
+protected:
+    void resizeEvent(QResizeEvent *event) override;
+
 private:
     /// Rebuilds the tree only when its shape changed (rows per drone); otherwise updates the texts
     /// in place, so the measured values refresh without resetting the operator's collapsed rows.
@@ -43,6 +47,8 @@ private:
 
     QTreeWidget *m_tree;
     QLabel *m_sortie;
+    QBoxLayout *m_layout;
+    QWidget *m_side; ///< the button, the hint and the sortie's summary
     QStringList m_names;
     std::vector<QStringList> m_shown;
     std::vector<QTreeWidgetItem *> m_items; ///< one per row of m_shown, owned by the tree
