@@ -51,18 +51,19 @@ void TestFlightPreconditions::commandsFollowTheStates_data()
 {
     using S = FlightState;
     QTest::addColumn<std::vector<FlightState>>("states");
-    // c t f m l h s r a d: connect, take off, formation, move, land, hold, stop, restart, arm all, disarm all
+    // c t f m l h s r a d x: connect, take off, formation, move, land, hold, stop, restart, arm all, disarm all,
+    // disconnect
     QTest::addColumn<QString>("available");
     QTest::addColumn<QString>("summary");
     QTest::addRow("idle") << std::vector<S>{S::Idle, S::Idle, S::Idle} << QStringLiteral("c") << QStringLiteral("3 idle");
-    QTest::addRow("connecting") << std::vector<S>{S::Connecting, S::Connecting, S::Ready} << QStringLiteral("trad") << QStringLiteral("2 connecting, 1 ready");
-    QTest::addRow("ready") << std::vector<S>{S::Ready, S::Ready, S::Ready} << QStringLiteral("trad") << QStringLiteral("3 ready");
+    QTest::addRow("connecting") << std::vector<S>{S::Connecting, S::Connecting, S::Ready} << QStringLiteral("tradx") << QStringLiteral("2 connecting, 1 ready");
+    QTest::addRow("ready") << std::vector<S>{S::Ready, S::Ready, S::Ready} << QStringLiteral("tradx") << QStringLiteral("3 ready");
     QTest::addRow("taking off") << std::vector<S>{S::TakingOff, S::TakingOff, S::TakingOff} << QStringLiteral("lhs") << QStringLiteral("3 taking off");
     QTest::addRow("hovering") << std::vector<S>{S::Hovering, S::Hovering, S::Hovering} << QStringLiteral("fls") << QStringLiteral("3 hovering");
     QTest::addRow("in formation") << std::vector<S>{S::InFormation, S::InFormation, S::InFormation} << QStringLiteral("mlhs") << QStringLiteral("3 in formation");
     QTest::addRow("one left hovering") << std::vector<S>{S::InFormation, S::InFormation, S::Hovering} << QStringLiteral("fmlhs") << QStringLiteral("1 hovering, 2 in formation");
     QTest::addRow("landing") << std::vector<S>{S::Landing, S::Landing, S::Landing} << QStringLiteral("s") << QStringLiteral("3 landing");
-    QTest::addRow("landed") << std::vector<S>{S::Landed, S::Landed, S::Landed} << QStringLiteral("ctrad") << QStringLiteral("3 landed");
+    QTest::addRow("landed") << std::vector<S>{S::Landed, S::Landed, S::Landed} << QStringLiteral("tradx") << QStringLiteral("3 landed");
     QTest::addRow("stopped") << std::vector<S>{S::Emergency, S::Emergency, S::Lost} << QStringLiteral("csr") << QStringLiteral("2 emergency stop, 1 lost");
 }
 
@@ -78,7 +79,7 @@ void TestFlightPreconditions::commandsFollowTheStates()
         {QLatin1Char('c'), pre.connect()}, {QLatin1Char('t'), pre.takeOff()}, {QLatin1Char('f'), pre.goToFormation()},
         {QLatin1Char('m'), pre.moveFormation()}, {QLatin1Char('l'), pre.land()}, {QLatin1Char('h'), pre.hold()},
         {QLatin1Char('s'), pre.stop()}, {QLatin1Char('r'), pre.restart()}, {QLatin1Char('a'), pre.arm(true)},
-        {QLatin1Char('d'), pre.arm(false)}};
+        {QLatin1Char('d'), pre.arm(false)}, {QLatin1Char('x'), pre.disconnect()}};
     for (const auto &[letter, a] : checks) {
         QCOMPARE(a.available, available.contains(letter));
         // Off always says why, and names the states it saw.
@@ -149,7 +150,7 @@ void TestFlightPreconditions::nothingWhileStopped()
     const engine::EngineSnapshot snapshot = snapshotOf({FlightState::Hovering, FlightState::Ready, FlightState::Idle});
     const ui::FlightPreconditions pre(snapshot, {true, true, true}, kNames, false);
     for (const ui::Availability &a : {pre.connect(), pre.authorise(), pre.takeOff(), pre.goToFormation(), pre.moveFormation(),
-             pre.land(), pre.hold(), pre.stop(), pre.restart(), pre.arm(true), pre.arm(false)}) {
+             pre.land(), pre.hold(), pre.stop(), pre.restart(), pre.arm(true), pre.arm(false), pre.disconnect()}) {
         QVERIFY(!a.available);
         QVERIFY2(a.reason.contains(QStringLiteral("Restart simulation")), qPrintable(a.reason));
     }

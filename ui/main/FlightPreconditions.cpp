@@ -67,7 +67,7 @@ Availability FlightPreconditions::disconnect() const
     if (!m_running)
         return Availability::no(kStopped);
     if (any(airborneOrLost))
-        return Availability::no(QStringLiteral("Drones are in the air: land them first, links close on the ground only (%1).").arg(stateSummary()));
+        return Availability::no(QStringLiteral("A drone is in the air or lost: land them first, links close on the ground only (%1).").arg(stateSummary()));
     if (any(canDisconnect))
         return Availability::yes();
     return Availability::no(QStringLiteral("No link is open (%1).").arg(stateSummary()));
