@@ -327,6 +327,9 @@ private slots:
             const QRect where(widget->mapTo(host.viewport(), QPoint(0, 0)), widget->size());
             QVERIFY2(visible.contains(where), qPrintable(QStringLiteral("%1 at %2,%3 %4x%5 outside %6x%7").arg(QLatin1String(name))
                 .arg(where.x()).arg(where.y()).arg(where.width()).arg(where.height()).arg(visible.width()).arg(visible.height())));
+            // Nothing scrolls it out of sight: no scroll area inside the editor holds it.
+            for (QWidget *above = widget->parentWidget(); above && above != editor; above = above->parentWidget())
+                QVERIFY2(!qobject_cast<QAbstractScrollArea *>(above), qPrintable(QStringLiteral("%1 is in a scroll area").arg(QLatin1String(name))));
             // Buttons show their whole text at their size hint; other widgets need their minimum,
             // the one the editor sets (a fixed height) where it sets one.
             const QSize least = qobject_cast<QAbstractButton *>(widget) ? widget->sizeHint()

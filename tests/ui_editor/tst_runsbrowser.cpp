@@ -268,23 +268,8 @@ private slots:
         QVERIFY(child<QLabel>("storeStatus")->text().startsWith(QStringLiteral("Exported run %1").arg(m_ids[1])));
     }
 
-    void opensTheReportOfOneRun()
-    {
-        QSignalSpy written(m_browser.get(), &RunsBrowser::reportWritten);
-        clickRun(m_ids[0]);
-        QTest::mouseClick(child<QPushButton>("reportButton"), Qt::LeftButton);
-        QCOMPARE(written.count(), 1);
-        const QString path = written.at(0).at(0).toString();
-        QCOMPARE(path, m_dir.filePath(QStringLiteral("reports/run-%1.html").arg(m_ids[0])));
-        QFile file(path);
-        QVERIFY(file.open(QIODevice::ReadOnly));
-        QVERIFY(file.readAll().contains("square-a"));
-        QCOMPARE(m_opened.size(), std::size_t{1});
-        QCOMPARE(m_opened.front(), QUrl::fromLocalFile(path));
-    }
-
-    /// The default store (XDG_DATA_HOME/swarmstation/runs.db, as the CLI uses it): its reports go
-    /// to XDG_DATA_HOME/swarmstation/reports. The path stays on a selectable line through the
+    /// A run's report from the default store (XDG_DATA_HOME/swarmstation/runs.db, as the CLI uses
+    /// it) goes to XDG_DATA_HOME/swarmstation/reports and is handed to the desktop to open. The path stays on a selectable line through the
     /// refreshes after a sortie; with no browser it says so, and "Show in folder" opens the folder.
     void writesReportsBesideTheStoreAndKeepsThePath()
     {
@@ -303,7 +288,11 @@ private slots:
         clickRun(m_ids[1]);
         QTest::mouseClick(child<QPushButton>("reportButton"), Qt::LeftButton);
         const QString report = home.filePath(QStringLiteral("swarmstation/reports/run-%1.html").arg(m_ids[1]));
-        QVERIFY2(QFileInfo::exists(report), qPrintable(report));
+        QFile file(report);
+        QVERIFY2(file.open(QIODevice::ReadOnly), qPrintable(report));
+        QVERIFY(file.readAll().contains("square-slow"));
+        QCOMPARE(m_opened.size(), std::size_t{1});
+        QCOMPARE(m_opened.front(), QUrl::fromLocalFile(report));
         auto *line = child<QLabel>("reportPathLabel");
         QVERIFY(line->isVisible());
         QVERIFY(line->textInteractionFlags() & Qt::TextSelectableByMouse);

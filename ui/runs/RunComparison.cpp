@@ -66,7 +66,14 @@ void showComparison(QTableWidget &table, const std::vector<ComparedRun> &runs)
     addText(QObject::tr("Mission"), [](const ComparedRun &r) { return r.summary.info.missionName; });
     // Status and start time are in the runs table beside the pane (RunsBrowser), not repeated.
     addText(QObject::tr("Controller"), [](const ComparedRun &r) { return r.summary.info.controller; });
+    const int durationRow = table.rowCount();
     addMetric(QObject::tr("Duration [s]"), 1, Better::None, [](const log::RunMetrics &m) { return m.duration; });
+    for (std::size_t c = 0; c < runs.size(); ++c) {
+        if (runs[c].summary.status == log::RunStatus::Running && runs[c].metrics)
+            table.item(durationRow, static_cast<int>(c))
+                ->setToolTip(QObject::tr("The last sample when the metrics were computed, at the end of the last "
+                                         "sortie; the runs table counts the time since the run started."));
+    }
     addMetric(QObject::tr("Drones"), 0, Better::None, [](const log::RunMetrics &m) { return static_cast<double>(m.droneCount); });
     addMetric(QObject::tr("Formation episodes"), 0, Better::None,
               [&](const log::RunMetrics &m) { return static_cast<double>(summary(m).episodes); });

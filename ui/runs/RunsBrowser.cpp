@@ -110,6 +110,9 @@ RunsBrowser::RunsBrowser(QWidget *parent) : QWidget(parent)
     // One line per run: narrow columns elide (the tooltip is whole), headers too.
     m_table->setWordWrap(false);
     m_table->horizontalHeader()->setTextElideMode(Qt::ElideRight);
+    // Headers of selected columns turn bold by default, wider than the width they were fitted
+    // and elided for: clipped on both sides instead of elided.
+    m_table->horizontalHeader()->setHighlightSections(false);
     m_table->horizontalHeader()->setMinimumSectionSize(24);
     m_table->viewport()->installEventFilter(this); // fitRunColumns on every resize
     connect(m_table->selectionModel(), &QItemSelectionModel::selectionChanged, this, &RunsBrowser::updateSelection);
@@ -514,7 +517,6 @@ void RunsBrowser::openReport(const Result<QString> &written)
         QMessageBox::warning(this, tr("Report"), written.error().toString());
         return;
     }
-    emit reportWritten(written.value());
     m_reportLine->open(written.value());
 }
 

@@ -70,7 +70,6 @@ protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
 
 signals:
-    void reportWritten(const QString &path);
     void runDeleted(qint64 runId);
     void metricsComputed(qint64 runId);
 
