@@ -35,11 +35,11 @@ namespace {
 constexpr double kRate = 30.0; // the main window's snapshot rate
 
 /// Appends ticks first..last (inclusive) at 30 Hz; returns the last snapshot.
-engine::EngineSnapshot feed(LivePlots &plots, int first, int last)
+engine::EngineSnapshot feed(LivePlots &plots, int first, int last, int droneCount = 4)
 {
     engine::EngineSnapshot s;
     for (int k = first; k <= last; ++k) {
-        s = test::syntheticSnapshot(k / kRate, static_cast<std::uint64_t>(k + 1));
+        s = test::syntheticSnapshot(k / kRate, static_cast<std::uint64_t>(k + 1), droneCount);
         plots.append(s);
     }
     return s;
@@ -524,16 +524,19 @@ void TestLivePlots::panelsKeepTheirHeightAndLabelsFit_data()
 {
     QTest::addColumn<QSize>("size");
     QTest::addColumn<bool>("everySeries");
+    QTest::addColumn<int>("drones");
     // The workspace tab at 1280x800 (about 700 x 450) and at 1920x1080.
-    QTest::newRow("680x420") << QSize(680, 420) << false;
-    QTest::newRow("1100x650") << QSize(1100, 650) << false;
-    QTest::newRow("680x420, every series") << QSize(680, 420) << true;
+    QTest::newRow("680x420") << QSize(680, 420) << false << 4;
+    QTest::newRow("1100x650") << QSize(1100, 650) << false << 4;
+    QTest::newRow("680x420, every series") << QSize(680, 420) << true << 4;
+    QTest::newRow("680x420, 8 drones: the legend wraps") << QSize(680, 420) << false << 8;
 }
 
 void TestLivePlots::panelsKeepTheirHeightAndLabelsFit()
 {
     QFETCH(QSize, size);
     QFETCH(bool, everySeries);
+    QFETCH(int, drones);
     LivePlots plots;
     plots.setDroneNames(test::syntheticNames());
     if (everySeries) {
@@ -542,7 +545,7 @@ void TestLivePlots::panelsKeepTheirHeightAndLabelsFit()
     }
     plots.resize(size);
     plots.show();
-    feed(plots, 0, 20 * 30);
+    feed(plots, 0, 20 * 30, drones);
     settle(plots);
 
     // The tab's scroll area never has to scroll the view itself.
@@ -595,13 +598,17 @@ void TestLivePlots::panelsKeepTheirHeightAndLabelsFit()
 
     // Every legend entry whole: its line and text inside the plot.
     const QCPLegend *legend = plot->legend;
-    QVERIFY(legend->itemCount() >= 6);
-    for (int i = 0; i < legend->itemCount(); ++i) {
+    int entries = 0;
+    for (int i = 0; i < legend->itemCount(); ++i) { // cells: a wrapped last row has empty ones
+        if (!legend->item(i))
+            continue;
+        ++entries;
         auto *item = qobject_cast<LegendLineItem *>(legend->item(i));
         QVERIFY(item);
         const int width = legend->iconSize().width() + legend->iconTextPadding() + QFontMetrics(item->font()).horizontalAdvance(item->text());
         QVERIFY2(item->rect().width() >= width && plot->rect().contains(item->outerRect()), qPrintable(item->text()));
     }
+    QCOMPARE(entries, drones + 2); // the drones, "measured", "reference"
 }
 
 void TestLivePlots::pauseStopsUpdates()

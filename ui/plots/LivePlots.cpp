@@ -197,7 +197,13 @@ bool LivePlots::eventFilter(QObject *watched, QEvent *event)
 void LivePlots::wrapLegend(int width)
 {
     QCPLegend *legend = m_plot->legend;
-    const int count = legend->itemCount();
+    // itemCount() counts the grid's cells, and a wrapped last row has empty ones.
+    std::vector<int> entries;
+    for (int i = 0; i < legend->itemCount(); ++i) {
+        if (const QCPAbstractLegendItem *item = legend->item(i))
+            entries.push_back(item->minimumOuterSizeHint().width());
+    }
+    const int count = static_cast<int>(entries.size());
     if (count == 0)
         return;
     const QMargins margins = legend->margins();
@@ -209,7 +215,7 @@ void LivePlots::wrapLegend(int width)
         std::vector<int> widths(static_cast<std::size_t>(columns), 0);
         for (int i = 0; i < count; ++i) {
             int &w = widths[static_cast<std::size_t>(i % columns)];
-            w = std::max(w, legend->item(i)->minimumOuterSizeHint().width());
+            w = std::max(w, entries[static_cast<std::size_t>(i)]);
         }
         int needed = legend->columnSpacing() * (columns - 1);
         for (int w : widths)
