@@ -22,7 +22,7 @@ namespace {
 
 /// ~30 Hz: the main window's snapshot rate; drawing faster would repeat frames.
 constexpr int kFrameMilliseconds = 33;
-/// Value axes follow the data this often at most (qt-codebase-style.md §5: never rescale many
+/// Value axes follow the data this often at most (qcustomplot.com, "Performance improvement": never rescale many
 /// graphs every frame).
 constexpr int kRescaleMilliseconds = 500;
 
@@ -55,7 +55,7 @@ LivePlots::LivePlots(QWidget *parent)
     layout->addWidget(m_plotScroll, 1);
     fitControlsWidth();
 
-    // Cheap drawing (qt-codebase-style.md §5.4): no antialiasing on plottables, fast
+    // Cheap drawing (qcustomplot.com, "Performance improvement"): no antialiasing on plottables, fast
     // polylines, cached tick labels, none while dragging.
     m_plot->setNotAntialiasedElements(QCP::aePlottables);
     m_plot->setPlottingHints(QCP::phFastPolylines | QCP::phCacheLabels);

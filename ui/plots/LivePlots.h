@@ -36,7 +36,7 @@ class SeriesPanel;
 /// plot grows to hold them and scrolls vertically (plotScroll), never sideways; the legend
 /// wraps to the width; the side panel scrolls on its own (plotControlsScroll).
 ///
-/// The QCustomPlot real-time practice of qt-codebase-style.md §5: append() adds the newest
+/// QCustomPlot's real-time practice (qcustomplot.com, "Performance improvement"): append() adds the newest
 /// tick to every graph in key order and trims with removeBefore (the graphs' data is the
 /// window); one QTimer (advance(), ~30 Hz) slides the time axis, rescales value axes at most
 /// twice a second and queues one replot (rpQueuedReplot); no antialiasing on plottables,

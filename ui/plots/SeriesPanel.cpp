@@ -105,7 +105,7 @@ QCPGraph *SeriesPanel::addGraph(const QString &name, const QPen &pen)
     g->setObjectName(name);
     g->setName(name);
     // Width-1 pens, no scatter, adaptive sampling (the default, kept explicit): the cheap
-    // drawing of qt-codebase-style.md §5; antialiasing is off for all plottables (LivePlots).
+    // drawing of qcustomplot.com's "Performance improvement"; antialiasing is off for all plottables (LivePlots).
     g->setPen(pen);
     g->setLineStyle(QCPGraph::lsLine);
     g->setAdaptiveSampling(true);
@@ -179,7 +179,7 @@ void SeriesPanel::addPoints(QCPGraph *graph, const QVector<double> &values)
         m_addKeys.push_back(m_keys[k]);
         m_addValues.push_back(values[k]);
     }
-    graph->addData(m_addKeys, m_addValues, true); // sorted append (qt-codebase-style.md §5)
+    graph->addData(m_addKeys, m_addValues, true); // sorted: appended in O(1) (QCPDataContainer::add)
 }
 
 void SeriesPanel::removeBefore(double t)

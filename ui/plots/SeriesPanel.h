@@ -12,7 +12,7 @@ namespace swarm::ui {
 
 /// One series of the live plots in its own axis rect: a graph per drone (plus a dashed
 /// reference graph for the position axes) or one swarm-wide graph. It owns the data, which is
-/// the sliding window itself (qt-codebase-style.md §5: the graph's data container appends in
+/// the sliding window itself (QCPDataContainer, qcustomplot.com: the graph's data container appends in
 /// O(1) when keys arrive in order and removeBefore trims in O(log n)).
 class SeriesPanel
 {
