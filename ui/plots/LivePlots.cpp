@@ -22,7 +22,7 @@ namespace {
 
 /// ~30 Hz: the main window's snapshot rate; drawing faster would repeat frames.
 constexpr int kFrameMilliseconds = 33;
-/// Value axes follow the data this often at most (qt-codebase-style.md §5: never rescale many
+/// Value axes follow the data this often at most (qcustomplot.com, "Performance improvement": never rescale many
 /// graphs every frame).
 constexpr int kRescaleMilliseconds = 500;
 
@@ -55,7 +55,7 @@ LivePlots::LivePlots(QWidget *parent)
     layout->addWidget(m_plotScroll, 1);
     fitControlsWidth();
 
-    // Cheap drawing (qt-codebase-style.md §5.4): no antialiasing on plottables, fast
+    // Cheap drawing (qcustomplot.com, "Performance improvement"): no antialiasing on plottables, fast
     // polylines, cached tick labels, none while dragging.
     m_plot->setNotAntialiasedElements(QCP::aePlottables);
     m_plot->setPlottingHints(QCP::phFastPolylines | QCP::phCacheLabels);
@@ -197,7 +197,13 @@ bool LivePlots::eventFilter(QObject *watched, QEvent *event)
 void LivePlots::wrapLegend(int width)
 {
     QCPLegend *legend = m_plot->legend;
-    const int count = legend->itemCount();
+    // itemCount() counts the grid's cells, and a wrapped last row has empty ones.
+    std::vector<int> entries;
+    for (int i = 0; i < legend->itemCount(); ++i) {
+        if (const QCPAbstractLegendItem *item = legend->item(i))
+            entries.push_back(item->minimumOuterSizeHint().width());
+    }
+    const int count = static_cast<int>(entries.size());
     if (count == 0)
         return;
     const QMargins margins = legend->margins();
@@ -209,7 +215,7 @@ void LivePlots::wrapLegend(int width)
         std::vector<int> widths(static_cast<std::size_t>(columns), 0);
         for (int i = 0; i < count; ++i) {
             int &w = widths[static_cast<std::size_t>(i % columns)];
-            w = std::max(w, legend->item(i)->minimumOuterSizeHint().width());
+            w = std::max(w, entries[static_cast<std::size_t>(i)]);
         }
         int needed = legend->columnSpacing() * (columns - 1);
         for (int w : widths)
