@@ -159,6 +159,21 @@ private slots:
         QCOMPARE(m_editor->droneCount(), 6);
     }
 
+    /// The main window sets the session's formation, then the swarm's size: a mission's neighbour
+    /// graph for three drones survives both.
+    void aMissionsGraphSurvivesTheSetUp()
+    {
+        formation::FormationSpec chain;
+        chain.shape = formation::Shape::builtIn(ShapeKind::Column, 0.5);
+        chain.taxonomy = Taxonomy::NeighbourReferenced;
+        chain.graph = formation::InteractionGraph(3, true, {{1, 0, 1.0}, {2, 1, 1.0}});
+        chain.anchors = {0};
+        m_editor->setFormation(chain);
+        m_editor->setDroneCount(3);
+        QCOMPARE(m_editor->formation().graph.edgeCount(), 2);
+        QVERIFY2(m_editor->check().valid, qPrintable(messages(*m_editor).join(u'\n')));
+    }
+
     void addSlotAppendsACustomSlotAndKeepsTheOthers()
     {
         const auto before = positions();

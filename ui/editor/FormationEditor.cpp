@@ -316,9 +316,11 @@ void FormationEditor::setFormation(const formation::FormationSpec &spec)
 {
     FormationDraft draft;
     draft.spec = spec;
-    draft.droneCount = spec.shape.kind == formation::ShapeKind::Custom
-                           ? std::max(static_cast<int>(spec.shape.customSlots.size()), 1)
-                           : m_draft.droneCount;
+    // A custom shape and a neighbour graph each say how many drones they place; a built-in
+    // shape without a graph keeps the editor's count (setDroneCount sets the swarm's).
+    draft.droneCount = spec.shape.kind == formation::ShapeKind::Custom ? std::max(static_cast<int>(spec.shape.customSlots.size()), 1)
+                       : spec.graph.nodeCount() > 0                     ? spec.graph.nodeCount()
+                                                                        : m_draft.droneCount;
     if (draft.spec.graph.nodeCount() != draft.droneCount)
         draft.spec.graph = formation::InteractionGraph(draft.droneCount, true, {});
     m_undo->clear();

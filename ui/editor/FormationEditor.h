@@ -49,7 +49,8 @@ public:
 
     explicit FormationEditor(QWidget *parent = nullptr);
 
-    /// A new document: the undo history is cleared. A custom shape brings its own drone count.
+    /// A new document: the undo history is cleared. A custom shape or an interaction graph
+    /// brings its own drone count.
     void setFormation(const formation::FormationSpec &spec);
     formation::FormationSpec formation() const { return m_draft.spec; }
     /// The swarm size: part of a fresh document (no undo history yet), else an undoable edit.
