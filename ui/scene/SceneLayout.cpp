@@ -92,7 +92,8 @@ void SceneLayout::arrange(QSize size, const Eigen::AlignedBox3d &fence)
     const double stacked = std::min(w / extent.x(), (h - kTitlePixels - kAxisPixels - kLegendPixels) / (extent.y() + extent.z()));
     const double sideBySide = std::min((w - kAxisPixels) / (2.0 * extent.x()), h / extent.y());
     const Arrangement wanted = sideBySide > stacked ? Arrangement::SideBySide : Arrangement::Stacked;
-    if (!m_placed || wanted != m_arrangement)
+    bool changed = !m_placed || wanted != m_arrangement;
+    if (changed)
         place(wanted);
 
     // The titles and the legend are as tall as their text (tiny stretch, bounded by their size).
@@ -117,7 +118,12 @@ void SceneLayout::arrange(QSize size, const Eigen::AlignedBox3d &fence)
         // A new wrap applies to the entries already there only when they are rearranged.
         m_legend->setWrap(legendColumns);
         m_legend->setFillOrder(m_legend->fillOrder(), true);
+        changed = true;
     }
+    // QCustomPlot's minimum size hint is its layout's, which just changed; a Qt layout caches
+    // a widget's hint until the widget says it changed.
+    if (changed)
+        m_plot.updateGeometry();
 }
 
 void SceneLayout::place(Arrangement arrangement)
