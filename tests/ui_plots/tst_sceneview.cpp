@@ -758,10 +758,14 @@ void TestSceneView::namesOfClosePairsDoNotOverlap()
 void TestSceneView::fitsTheTabSizes_data()
 {
     QTest::addColumn<QSize>("size");
-    QTest::newRow("smallest tab, 680x420") << QSize(680, 420);
-    QTest::newRow("1280x800 tab, 700x450") << QSize(700, 450);
-    QTest::newRow("1100x650") << QSize(1100, 650);
-    QTest::newRow("1920x1080 tab, 1300x830") << QSize(1300, 830);
+    QTest::addColumn<bool>("scrolls"); // vertically: too short for both views
+    QTest::newRow("smallest tab, 680x420") << QSize(680, 420) << false;
+    QTest::newRow("1280x800 tab, 700x450") << QSize(700, 450) << false;
+    QTest::newRow("1100x650") << QSize(1100, 650) << false;
+    QTest::newRow("1920x1080 tab, 1300x830") << QSize(1300, 830) << false;
+    QTest::newRow("1280x800 with wide docks, 720x340") << QSize(720, 340) << true;
+    QTest::newRow("short, 700x280") << QSize(700, 280) << true;
+    QTest::newRow("tall dock, 520x700: stacked") << QSize(520, 700) << false;
 }
 
 void TestSceneView::fitsTheTabSizes()
@@ -769,21 +773,27 @@ void TestSceneView::fitsTheTabSizes()
     // In a scroll area as the workspace tab has it: no horizontal scroll bar, and each view
     // keeps a data area it can be read in (the side view was a 50 px strip at 1280x800).
     QFETCH(QSize, size);
+    QFETCH(bool, scrolls);
     QScrollArea scroll;
     scroll.setWidgetResizable(true);
     scroll.setFrameShape(QFrame::NoFrame);
     auto *view = new SceneView;
     scroll.setWidget(view);
-    scroll.resize(size);
     view->setDroneNames(test::syntheticNames());
     view->setFormation(test::syntheticFormation());
     view->setGeofence(Eigen::AlignedBox3d(Eigen::Vector3d(-3.0, -3.0, 0.0), Eigen::Vector3d(3.0, 3.0, 2.5)));
     view->setSnapshot(test::syntheticSnapshot(1.0, 1));
+    // Wide first, as after a dock is closed, then the size under test: the view must shrink
+    // back (a legend laid out for the wide view must not hold it wide).
+    scroll.resize(1800, 900);
     scroll.show();
+    layOut(*view);
+    scroll.resize(size);
     for (int pass = 0; pass < 3; ++pass) // the arrangement and margins settle over two layouts
         layOut(*view);
     QVERIFY(!scroll.horizontalScrollBar()->isVisible());
     QVERIFY(view->width() <= scroll.viewport()->width());
+    QCOMPARE(scroll.verticalScrollBar()->isVisible(), scrolls);
     QVERIFY2(view->topView().rect()->height() >= SceneLayout::kMinTopHeight && view->topView().rect()->width() >= SceneLayout::kMinTopWidth,
              qPrintable(QStringLiteral("top view %1x%2").arg(view->topView().rect()->width()).arg(view->topView().rect()->height())));
     QVERIFY2(view->sideView().rect()->height() >= SceneLayout::kMinSideHeight,
