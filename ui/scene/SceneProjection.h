@@ -30,7 +30,7 @@ public:
     using Plane = ScenePlane;
 
     /// Layers (created by SceneView): `backLayer` under the markers for fence, trails, edges
-    /// and collision circles; `labelLayer` above them for the names.
+    /// and collision circles; `labelLayer` above them for the names and their leader lines.
     SceneProjection(QCustomPlot &plot, QCPAxisRect *rect, Plane plane, const QString &backLayer,
                     const QString &labelLayer);
 
