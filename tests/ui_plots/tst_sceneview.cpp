@@ -794,6 +794,14 @@ void TestSceneView::fitsTheTabSizes()
     QVERIFY(!scroll.horizontalScrollBar()->isVisible());
     QVERIFY(view->width() <= scroll.viewport()->width());
     QCOMPARE(scroll.verticalScrollBar()->isVisible(), scrolls);
+    if (scrolls) {
+        // The wheel over a view zooms it and leaves the scroll area where it is.
+        const int scrolled = scroll.verticalScrollBar()->value();
+        const double scale = metresPerPixel(view->topView());
+        wheel(*view, QRectF(view->topView().rect()->rect()).center(), -1);
+        QCOMPARE(scroll.verticalScrollBar()->value(), scrolled);
+        QVERIFY(metresPerPixel(view->topView()) > scale);
+    }
     QVERIFY2(view->topView().rect()->height() >= SceneLayout::kMinTopHeight && view->topView().rect()->width() >= SceneLayout::kMinTopWidth,
              qPrintable(QStringLiteral("top view %1x%2").arg(view->topView().rect()->width()).arg(view->topView().rect()->height())));
     QVERIFY2(view->sideView().rect()->height() >= SceneLayout::kMinSideHeight,
