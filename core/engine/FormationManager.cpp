@@ -60,6 +60,9 @@ Status FormationManager::assign(std::vector<int> members, std::span<const DroneE
         return slotOfMember.error();
     // The members' slots as a custom shape of exactly n slots (already turned: rotation 0).
     formation::FormationSpec flown = std::move(forMembers).value();
+    // One collision radius per mission (docs/missions.md): the slots are checked against the R_r
+    // the controller flies with, also after Controller settings changed it.
+    flown.collisionRadius = m_settings.problem.collisionRadius;
     if (shrunk) {
         flown.shape = formation::Shape::custom(formation::SlotAssigner::slotsForDrones(offsets.value(), slotOfMember.value()));
         flown.shape.altitude = m_spec.shape.altitude;

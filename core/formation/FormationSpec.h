@@ -18,9 +18,10 @@ struct FormationSpec
     int leader = 0;           ///< LeaderReferenced and FormationLeader
     InteractionGraph graph;   ///< NeighbourReferenced and FormationLeader
     std::vector<int> anchors; ///< NeighbourReferenced: the drones that also track the mission
-    /// [m] smallest centre-to-centre distance two slots may have; 0.25 m is twice the 0.125 m
-    /// horizontal radius of the Crazyswarm collision ellipsoid (crazyflie-simulation.md).
-    double collisionRadius = 0.25;
+    /// [m] smallest centre-to-centre distance two slots may have: the mission's controller R_r
+    /// (docs/missions.md), which the mission reader and the engine set; not a key of its own.
+    /// 0.3 m is R_r's default (control::FormationProblemSettings).
+    double collisionRadius = 0.3;
     double maxLead = UnitCentred::kDefaultMaxLead; ///< [m] UnitCentred
 };
 

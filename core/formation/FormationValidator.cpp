@@ -63,7 +63,7 @@ Status FormationValidator::checkSeparation(std::span<const Eigen::Vector3d> offs
 {
     if (!(std::isfinite(collisionRadius) && collisionRadius >= 0.0)) {
         return makeError(
-            context + QStringLiteral(".collisionRadius"),
+            QStringLiteral("controller.problem.collisionRadius"),
             QStringLiteral("must be a finite distance >= 0 m, got %1").arg(collisionRadius));
     }
     if (Status finite = checkFinite(offsets, context); !finite)

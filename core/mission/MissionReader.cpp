@@ -179,7 +179,7 @@ formation::FormationSpec readFormation(JsonContext &ctx, const QJsonValue &value
     spec.shape.kind = *kind;
 
     QStringList allowed{QStringLiteral("shape"), QStringLiteral("rotation"), QStringLiteral("altitude"),
-        QStringLiteral("centre"), QStringLiteral("taxonomy"), QStringLiteral("collisionRadius")};
+        QStringLiteral("centre"), QStringLiteral("taxonomy")};
     allowed << (*kind == formation::ShapeKind::Custom ? QStringLiteral("slots") : QStringLiteral("spacing"));
     const bool hasLeader = spec.taxonomy == Taxonomy::LeaderReferenced || spec.taxonomy == Taxonomy::FormationLeader;
     const bool hasGraph = spec.taxonomy == Taxonomy::NeighbourReferenced || spec.taxonomy == Taxonomy::FormationLeader;
@@ -191,13 +191,18 @@ formation::FormationSpec readFormation(JsonContext &ctx, const QJsonValue &value
         allowed << QStringLiteral("anchors");
     if (spec.taxonomy == Taxonomy::UnitCentred)
         allowed << QStringLiteral("maxLead");
+    if (r.has(QStringLiteral("collisionRadius"))) {
+        ctx.fail(r.path(QStringLiteral("collisionRadius")),
+            QStringLiteral("a mission has one collision radius, controller.problem.collisionRadius (R_r): the slots are "
+                           "checked against it; remove this key"));
+        return spec;
+    }
     r.allowOnly(allowed, QStringLiteral("for shape '%1' and taxonomy '%2'").arg(shapeName, taxonomyName));
 
     spec.shape.spacing = r.number(QStringLiteral("spacing"), spec.shape.spacing);
     spec.shape.rotation = r.number(QStringLiteral("rotation"), 0.0);
     spec.shape.altitude = r.number(QStringLiteral("altitude"), spec.shape.altitude);
     spec.shape.centre = r.vector2(QStringLiteral("centre"), Eigen::Vector2d::Zero());
-    spec.collisionRadius = r.number(QStringLiteral("collisionRadius"), spec.collisionRadius);
     spec.maxLead = r.number(QStringLiteral("maxLead"), spec.maxLead);
     if (*kind == formation::ShapeKind::Custom) {
         const QJsonArray slotArray = r.array(QStringLiteral("slots"), true);
@@ -615,6 +620,11 @@ Result<Mission> MissionReader::read(const QByteArray &json, const QString &sourc
 
     if (ctx.failed())
         return ctx.error();
+    // One collision radius per mission (docs/missions.md): every formation's slots are checked
+    // against the controller's R_r.
+    mission.formation.collisionRadius = mission.controller.problem.collisionRadius;
+    for (Phase &phase : mission.phases)
+        phase.formation.collisionRadius = mission.controller.problem.collisionRadius;
     return mission;
 }
 

@@ -122,7 +122,6 @@ void checkDrones(Checker &c, const Mission &m)
 void checkFormation(Checker &c, const formation::FormationSpec &spec, int droneCount, const QString &path)
 {
     c.range(path + QStringLiteral(".altitude"), spec.shape.altitude, kMinHeight, kMaxHeight, QStringLiteral("m"));
-    c.range(path + QStringLiteral(".collisionRadius"), spec.collisionRadius, 0.0, 5.0, QStringLiteral("m"));
     c.range(path + QStringLiteral(".rotation"), spec.shape.rotation, -2.0 * std::numbers::pi, 2.0 * std::numbers::pi, QStringLiteral("rad"));
     c.finite(path + QStringLiteral(".centre"), spec.shape.centre, QStringLiteral("[x, y] in metres"));
     if (spec.taxonomy == formation::Taxonomy::UnitCentred)

@@ -43,8 +43,7 @@ QJsonObject writeFormation(const formation::FormationSpec &f, const std::vector<
     QJsonObject o{{QStringLiteral("shape"), formation::shapeKindName(f.shape.kind)},
         {QStringLiteral("rotation"), f.shape.rotation}, {QStringLiteral("altitude"), f.shape.altitude},
         {QStringLiteral("centre"), array2(f.shape.centre)},
-        {QStringLiteral("taxonomy"), formation::taxonomyName(f.taxonomy)},
-        {QStringLiteral("collisionRadius"), f.collisionRadius}};
+        {QStringLiteral("taxonomy"), formation::taxonomyName(f.taxonomy)}};
     if (f.shape.kind == formation::ShapeKind::Custom) {
         QJsonArray slotArray;
         for (const Eigen::Vector3d &slot : f.shape.customSlots)

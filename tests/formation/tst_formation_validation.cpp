@@ -43,7 +43,7 @@ void TestFormationValidation::slotsCloserThanCollisionRadius()
 
     const auto badRadius = FormationValidator::checkSeparation(points, -1.0);
     QVERIFY(!badRadius.ok());
-    QCOMPARE(badRadius.error().where, QStringLiteral("formation.collisionRadius"));
+    QCOMPARE(badRadius.error().where, QStringLiteral("controller.problem.collisionRadius"));
 }
 
 void TestFormationValidation::nonFiniteSlot()

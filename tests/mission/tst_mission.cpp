@@ -110,6 +110,14 @@ void TstMission::rejectsMistakes_data()
         << QStringLiteral("default.json: formation");
     QTest::newRow("custom slots do not match the count") << edited("\"shape\": \"diamond\",\n    \"spacing\": 0.5,", "\"shape\": \"custom\", \"slots\": [[0, 0, 0], [1, 0, 0]],") << QStringLiteral("formation.slots");
     QTest::newRow("slots too close") << edited("\"spacing\": 0.5", "\"spacing\": 0.1") << QStringLiteral("default.json: formation.slots");
+    // One collision radius per mission, the controller's R_r: the 0.5 m diamond is too close for
+    // R_r = 0.6 m, and a formation may not bring a radius of its own.
+    QTest::newRow("slots closer than the controller's R_r")
+        << edited("\"kind\": \"centralized_mpc\" }", "\"kind\": \"centralized_mpc\", \"problem\": { \"collisionRadius\": 0.6 } }")
+        << QStringLiteral("default.json: formation.slots[1]: slot 1 is 0.500 m from slot 0, closer than the collision radius 0.600 m");
+    QTest::newRow("a formation's radius of its own")
+        << edited("\"spacing\": 0.5", "\"spacing\": 0.5, \"collisionRadius\": 0.25")
+        << QStringLiteral("formation.collisionRadius: a mission has one collision radius, controller.problem.collisionRadius");
     QTest::newRow("unknown taxonomy") << edited("\"virtual-structure\"", "\"swarm-intelligence\"") << QStringLiteral("formation.taxonomy");
     QTest::newRow("unknown leader") << edited("\"taxonomy\": \"virtual-structure\"", "\"taxonomy\": \"leader-referenced\", \"leader\": \"cf9\"") << QStringLiteral("formation.leader");
     QTest::newRow("missing leader") << edited("\"taxonomy\": \"virtual-structure\"", "\"taxonomy\": \"leader-referenced\"") << QStringLiteral("formation.leader");

@@ -261,7 +261,7 @@ private slots:
     }
 
     /// One collision radius per mission: the editor checks with, shows and sends the controller's
-    /// R_r, whatever radius the loaded formation file carried.
+    /// R_r; a formation file has no radius of its own.
     void usesTheMissionsCollisionRadius()
     {
         // The built-in mission's R_r before a mission says otherwise (FormationProblemSettings).
@@ -280,7 +280,14 @@ private slots:
         QTemporaryDir dir;
         QFile file(dir.filePath(QStringLiteral("own-radius.json")));
         QVERIFY(file.open(QIODevice::WriteOnly));
+        // A file's radius of its own is refused by name: the mission has one, the controller's.
         file.write(R"({"shape": "line", "spacing": 0.6, "collisionRadius": 0.25})");
+        file.close();
+        const Status ownRadius = m_editor->load(file.fileName());
+        QVERIFY(!ownRadius.ok());
+        QVERIFY2(ownRadius.error().toString().contains(QStringLiteral("controller.problem.collisionRadius")), qPrintable(ownRadius.error().toString()));
+        QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        file.write(R"({"shape": "line", "spacing": 0.6})");
         file.close();
         QVERIFY(m_editor->load(file.fileName()).ok());
         std::vector<formation::FormationSpec> sent;
@@ -291,7 +298,8 @@ private slots:
         QCOMPARE(sent.front().collisionRadius, 0.35);
         QVERIFY(m_editor->save(file.fileName()).ok());
         QVERIFY(file.open(QIODevice::ReadOnly));
-        QCOMPARE(QJsonDocument::fromJson(file.readAll()).object().value(QStringLiteral("collisionRadius")).toDouble(), 0.35);
+        // The saved file carries no radius: loaded into another mission, that mission's R_r holds.
+        QVERIFY(!QJsonDocument::fromJson(file.readAll()).object().contains(QStringLiteral("collisionRadius")));
     }
 
     /// Slots, the leader and the messages speak of the mission's drones.

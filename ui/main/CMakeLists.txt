@@ -17,7 +17,7 @@ add_library(swarm_ui_main STATIC
     FormationConvergence.h FormationConvergence.cpp
     BatteryHealth.h BatteryHealth.cpp
     SwarmTableModel.h SwarmTableModel.cpp
-    SwarmStatusLine.h SwarmStatusLine.cpp
+    SwarmStatusLine.h SwarmStatusLine.cpp LoopRate.h
     SwarmPanel.h SwarmPanel.cpp
     EventLogModel.h EventLogModel.cpp
     EventLogView.h EventLogView.cpp

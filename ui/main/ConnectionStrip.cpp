@@ -17,9 +17,6 @@ namespace swarm::ui {
 
 namespace {
 
-/// Weight of the newest loop period in the displayed average: about a second of 30 Hz reads.
-constexpr double kPeriodSmoothing = 0.05;
-
 /// Small grey headings over the values, dark enough to read on a light or a dark theme's grey.
 const QString kHeadingStyle = QStringLiteral("color: #5f6368; font-size: 8pt;");
 
@@ -114,7 +111,7 @@ void ConnectionStrip::setSession(const mission::Mission &mission, const QString 
     for (const mission::DroneEntry &d : mission.drones)
         m_names << d.name;
     m_batteries.setMission(mission);
-    m_smoothedPeriod = 0.0;
+    m_loopRate.reset();
     m_databasePath = databasePath;
     if (databasePath.isEmpty()) {
         m_recording->setText(coloured(QStringLiteral("not recording"), true));
@@ -148,11 +145,9 @@ void ConnectionStrip::setSnapshot(const engine::EngineSnapshot &snapshot)
                          .arg(coloured(QStringLiteral("%1/%2").arg(tracked).arg(count), tracked < count))
                          .arg(age));
 
-    if (timing.loopPeriod > 0.0)
-        m_smoothedPeriod = m_smoothedPeriod <= 0.0 ? timing.loopPeriod
-                                                   : (1.0 - kPeriodSmoothing) * m_smoothedPeriod + kPeriodSmoothing * timing.loopPeriod;
-    if (m_smoothedPeriod > 0.0) {
-        const double rate = 1.0 / m_smoothedPeriod;
+    m_loopRate.add(timing.loopPeriod);
+    if (m_loopRate.known()) {
+        const double rate = m_loopRate.hz();
         // Nominal 100 Hz; more than 10 % slow means ticks are being missed.
         m_loop->setText(QStringLiteral("%1 · MPC %2 ms")
                             .arg(coloured(QStringLiteral("%1 Hz").arg(rate, 0, 'f', 0), rate < 90.0))

@@ -2,6 +2,7 @@
 
 #include "engine/EngineSnapshot.h"
 #include "main/BatteryHealth.h"
+#include "main/LoopRate.h"
 #include "mission/Mission.h"
 
 #include <QStringList>
@@ -49,7 +50,7 @@ private:
     double m_minAckRate = 0.0;
     QStringList m_names;
     BatteryHealth m_batteries;
-    double m_smoothedPeriod = 0.0; ///< s, exponential average of the loop period
+    LoopRate m_loopRate;
     QString m_databasePath;
 };
 

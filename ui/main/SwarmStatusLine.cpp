@@ -11,9 +11,6 @@ namespace swarm::ui {
 
 namespace {
 
-/// Weight of the newest loop period in the displayed rate: about a second of 30 Hz snapshots.
-constexpr double kPeriodSmoothing = 0.05;
-
 QString dronesText(int n)
 {
     return n == 1 ? QStringLiteral("1 drone") : QStringLiteral("%1 drones").arg(n);
@@ -54,10 +51,9 @@ void SwarmStatusLine::present(const QString &text, Tone tone)
 void SwarmStatusLine::refresh()
 {
     const engine::EngineSnapshot &s = m_swarm.snapshot();
-    if (s.sequence != m_lastTick && s.timing.loopPeriod > 0.0) {
+    if (s.sequence != m_lastTick) {
         m_lastTick = s.sequence;
-        m_smoothedPeriod = m_smoothedPeriod <= 0.0 ? s.timing.loopPeriod
-                                                   : (1.0 - kPeriodSmoothing) * m_smoothedPeriod + kPeriodSmoothing * s.timing.loopPeriod;
+        m_loopRate.add(s.timing.loopPeriod);
     }
     Tone tone = Tone::Neutral;
     const QString text = describe(tone);
@@ -150,8 +146,8 @@ QString SwarmStatusLine::formationLine(Tone &tone) const
                        .arg(allArrived ? QStringLiteral("in formation") : QStringLiteral("converging (%1 of %2 there)").arg(arrived).arg(flying))
                        .arg(worst * 100.0, 0, 'f', 1);
     line += pid ? QStringLiteral(" · PID control") : QStringLiteral(" · MPC %1").arg(solver);
-    if (m_smoothedPeriod > 0.0)
-        line += QStringLiteral(" · %1 Hz").arg(1.0 / m_smoothedPeriod, 0, 'f', 0);
+    if (m_loopRate.known())
+        line += QStringLiteral(" · %1 Hz").arg(m_loopRate.hz(), 0, 'f', 0);
     const int others = m_swarm.rowCount() - flying;
     if (others > 0)
         line += QStringLiteral(" · %1 not in it").arg(dronesText(others));

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "main/LoopRate.h"
+
 #include <QLabel>
 
 #include <cstdint>
@@ -33,7 +35,7 @@ private:
 
     const SessionController &m_controller;
     const SwarmTableModel &m_swarm;
-    double m_smoothedPeriod = 0.0; ///< s, exponential average of the loop period
+    LoopRate m_loopRate;
     std::uint64_t m_lastTick = 0;
 };
 
