@@ -372,8 +372,8 @@ void FormationEditor::edit(const FormationDraft &next, const QString &descriptio
 void FormationEditor::showDraft(const FormationDraft &draft)
 {
     m_draft = draft;
-    // One collision radius per mission: a loaded file's own collisionRadius, or an undo step
-    // from before R_r changed, gives way to the controller's R_r.
+    // One collision radius per mission: a loaded file (read with the built-in mission's R_r), or
+    // an undo step from before R_r changed, gives way to the controller's R_r.
     m_draft.spec.collisionRadius = m_collisionRadius;
     if (m_selected >= m_draft.droneCount)
         m_selected = -1;
