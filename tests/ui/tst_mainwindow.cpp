@@ -44,6 +44,8 @@
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QTimer>
+#include <QTreeWidget>
+#include <QHeaderView>
 
 #include <qcustomplot.h>
 
@@ -225,6 +227,22 @@ void TestMainWindow::fitsTheScreen()
     WAIT_ALL(s, FlightState::Ready, 5000);
     QTRY_VERIFY(s.find<QLabel>("batteryStatus")->text().contains(QLatin1String(" %")));
     QTest::qWait(100); // the layout follows the new texts
+
+    // The checklist's measured values and limits wrap, never end in "...": each row is as tall as
+    // its whole text at the column's width.
+    auto *checklist = s.find<QTreeWidget>("preflightTree");
+    QTRY_VERIFY(checklist->topLevelItemCount() == 4 && checklist->topLevelItem(0)->childCount() > 1);
+    QVERIFY(checklist->wordWrap());
+    const int detailWidth = checklist->header()->sectionSize(2) - 8; // the style's text margins
+    for (int d = 0; d < checklist->topLevelItemCount(); ++d) {
+        for (int line = 0; line < checklist->topLevelItem(d)->childCount(); ++line) {
+            const QTreeWidgetItem *item = checklist->topLevelItem(d)->child(line);
+            const int needed = checklist->fontMetrics().boundingRect(QRect(0, 0, detailWidth, 10000), Qt::TextWordWrap, item->text(2)).height();
+            QVERIFY2(checklist->visualItemRect(item).height() >= needed,
+                qPrintable(QStringLiteral("%1 row %2 px for %3 px of \"%4\"").arg(item->text(0)).arg(checklist->visualItemRect(item).height())
+                               .arg(needed).arg(item->text(2))));
+        }
+    }
 
     // Every tab in front in turn, with the docks around it: nothing squeezed, nothing cut, no
     // sideways scrolling; the stop and the flight buttons whole in view all the while.

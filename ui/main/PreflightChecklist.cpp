@@ -9,6 +9,7 @@
 #include <QToolButton>
 #include <QTreeWidget>
 #include <QResizeEvent>
+#include <QStyledItemDelegate>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -51,6 +52,32 @@ QString whyNoChecklist(FlightState state)
     }
 }
 
+/// Rows as tall as their wrapped "Measured, limit" text at the column's width now: QTreeView
+/// sizes a row from its delegate's hint, which by itself does not know the column's width.
+class WrappedDetailDelegate : public QStyledItemDelegate
+{
+public:
+    explicit WrappedDetailDelegate(QTreeWidget *tree) : QStyledItemDelegate(tree), m_tree(tree) {}
+
+    QSize sizeHint(const QStyleOptionViewItem &option, const QModelIndex &index) const override
+    {
+        QSize hint = QStyledItemDelegate::sizeHint(option, index);
+        if (index.column() != PreflightChecklist::Detail)
+            return hint;
+        const int width = m_tree->header()->sectionSize(PreflightChecklist::Detail) - 2 * kTextMargin;
+        if (width <= 0)
+            return hint;
+        const QRect text = option.fontMetrics.boundingRect(QRect(0, 0, width, 10000), Qt::TextWordWrap, index.data().toString());
+        hint.setHeight(std::max(hint.height(), text.height() + 2));
+        return hint;
+    }
+
+private:
+    /// px the style keeps free on either side of an item's text (QCommonStyle's focus frame margin + 1).
+    static constexpr int kTextMargin = 4;
+    QTreeWidget *m_tree;
+};
+
 } // namespace
 
 PreflightChecklist::PreflightChecklist(QAction *authorise, QWidget *parent) : QWidget(parent)
@@ -63,6 +90,12 @@ PreflightChecklist::PreflightChecklist(QAction *authorise, QWidget *parent) : QW
     m_tree->header()->setSectionResizeMode(Check, QHeaderView::ResizeToContents);
     m_tree->header()->setSectionResizeMode(Result, QHeaderView::ResizeToContents);
     m_tree->header()->setStretchLastSection(true);
+    // A measured value and its limit wrap onto a second line rather than end in "...": the rows
+    // take their height from the column's width, so they are laid out again when it changes.
+    m_tree->setWordWrap(true);
+    m_tree->setTextElideMode(Qt::ElideNone);
+    m_tree->setItemDelegate(new WrappedDetailDelegate(m_tree));
+    connect(m_tree->header(), &QHeaderView::sectionResized, m_tree, [this] { m_tree->doItemsLayout(); });
     m_tree->setRootIsDecorated(true);
     m_tree->setSelectionMode(QAbstractItemView::NoSelection);
 
