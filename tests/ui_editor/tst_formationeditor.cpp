@@ -7,6 +7,8 @@
 #include "editor/FormationEditor.h"
 #include "editor/FormationFile.h"
 
+#include "WorkspaceHost.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -331,14 +333,10 @@ private slots:
     {
         QFETCH(QSize, size);
         m_editor.reset();
-        QScrollArea host;
-        host.setFrameShape(QFrame::NoFrame);
-        host.setWidgetResizable(true);
         auto *editor = new FormationEditor;
-        host.setWidget(editor);
-        host.resize(size);
-        host.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&host));
+        testing::WorkspaceHost workspace(editor, size);
+        QVERIFY(workspace.exposed());
+        QScrollArea &host = workspace.area;
         QVERIFY2(!host.horizontalScrollBar()->isVisible(), "the editor scrolls sideways");
         QVERIFY2(!host.verticalScrollBar()->isVisible(), "the editor scrolls");
         const QRect visible = host.viewport()->rect();

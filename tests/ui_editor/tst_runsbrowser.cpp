@@ -15,6 +15,8 @@
 #include "runs/RunsBrowser.h"
 #include "session/RunStoreLocation.h"
 
+#include "WorkspaceHost.h"
+
 #include <QAbstractItemModel>
 #include <QApplication>
 #include <QFile>
@@ -388,14 +390,10 @@ private slots:
     {
         QFETCH(QSize, size);
         m_browser.reset();
-        QScrollArea host;
-        host.setFrameShape(QFrame::NoFrame);
-        host.setWidgetResizable(true);
         auto *browser = new RunsBrowser;
-        host.setWidget(browser);
-        host.resize(size);
-        host.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&host));
+        testing::WorkspaceHost workspace(browser, size);
+        QVERIFY(workspace.exposed());
+        QScrollArea &host = workspace.area;
         browser->setDatabase(m_db);
         QTRY_VERIFY(!browser->metricsPending());
         auto *runs = browser->findChild<QTableView *>(QStringLiteral("runsTable"));
