@@ -21,7 +21,6 @@ public:
     static constexpr double kJogSpeed = 0.5;        ///< m/s
     static constexpr double kJogAcceleration = 2.0; ///< m/s^2
 
-
     /// Holds at `point` from now on; drops the queued segments.
     void holdAt(const formation::MissionReference &point);
     /// Stops where the reference is at time t.

@@ -150,6 +150,9 @@ private:
     void handle(const StopCommand &c, const EngineCommand &command, double t);
     void handle(const EmergencyStopCommand &c, const EngineCommand &command, double t);
     void refuse(double t, int drone, const EngineCommand &command, const QString &why);
+    /// Refuses `command` for drone i when it is in the air or lost (restart, disconnect: they
+    /// act on drones that are down) and says so; false when the drone is down.
+    bool refusedInTheAir(double t, std::size_t i, const EngineCommand &command);
     /// The drone's supervisor.info from its telemetry: an event for every change, and a drone
     /// that the firmware locked, or found tumbled or crashed, in flight leaves its flight.
     void readSupervisor(std::size_t drone, double t);

@@ -13,6 +13,15 @@ void SwarmEngine::refuse(double t, int drone, const EngineCommand &command, cons
     raise(t, drone, QStringLiteral("command.refused"), QStringLiteral("%1: %2").arg(QLatin1String(commandName(command)), why));
 }
 
+bool SwarmEngine::refusedInTheAir(double t, std::size_t i, const EngineCommand &command)
+{
+    const FlightState state = m_drones[i].state;
+    if (!isAirborne(state) && state != FlightState::Lost)
+        return false;
+    refuse(t, static_cast<int>(i), command, QStringLiteral("drone is %1: land or stop it first").arg(QLatin1String(toString(state))));
+    return true;
+}
+
 void SwarmEngine::apply(const EngineCommand &command, double t)
 {
     std::visit([&](const auto &c) { handle(c, command, t); }, command);
@@ -36,11 +45,9 @@ void SwarmEngine::handle(const DisconnectCommand &c, const EngineCommand &comman
 {
     raise(t, -1, QStringLiteral("command.disconnect"), selectionText(c.drones));
     for (std::size_t i : selected(c.drones)) {
-        Drone &d = m_drones[i];
-        if (isAirborne(d.state) || d.state == FlightState::Lost) {
-            refuse(t, static_cast<int>(i), command, QStringLiteral("drone is %1: land or stop it first").arg(QLatin1String(toString(d.state))));
+        if (refusedInTheAir(t, i, command))
             continue;
-        }
+        Drone &d = m_drones[i];
         if (d.state == FlightState::Idle)
             continue;
         // Disarmed first, while the link still carries it: the next connect starts from a

@@ -176,11 +176,9 @@ void SwarmEngine::handle(const RestartCommand &c, const EngineCommand &command, 
 {
     raise(t, -1, QStringLiteral("command.restart"), selectionText(c.drones));
     for (std::size_t i : selected(c.drones)) {
-        Drone &d = m_drones[i];
-        if (isAirborne(d.state) || d.state == FlightState::Lost) {
-            refuse(t, static_cast<int>(i), command, QStringLiteral("drone is %1: land or stop it first").arg(QLatin1String(toString(d.state))));
+        if (refusedInTheAir(t, i, command))
             continue;
-        }
+        Drone &d = m_drones[i];
         // cflib utils/power_switch.py reboot_to_fw: reset-init, then reset into the firmware.
         sendNow(i, crtp::encode(crtp::UplinkMessage{crtp::NrfBootloaderCommand{crtp::NrfCommand::ResetInit}}), t);
         sendNow(i, crtp::encode(crtp::UplinkMessage{crtp::NrfBootloaderCommand{crtp::NrfCommand::Reset, true}}), t);

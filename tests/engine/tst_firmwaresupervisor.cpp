@@ -126,6 +126,7 @@ class TestFirmwareSupervisor : public QObject
 private slots:
     void emergencyStopLocksUntilRestart();
     void lockedDroneStaysDownOthersFly();
+    void restartAndDisconnectWaitForTheGround();
     void stopDoesNotLock();
     void brushlessSpinsOnlyWhenArmed();
     void tippedOverCannotArm();
@@ -196,6 +197,28 @@ void TestFirmwareSupervisor::lockedDroneStaysDownOthersFly()
         QCOMPARE(m, std::uint16_t{0});
     for (std::size_t i : {0u, 1u, 3u})
         QVERIFY2(rig.world.drone(i).state().body.position.z() > 0.9, qPrintable(QString::number(i)));
+}
+
+void TestFirmwareSupervisor::restartAndDisconnectWaitForTheGround()
+{
+    Rig rig;
+    QVERIFY(upAndHovering(rig));
+    // A reboot or a closed link in flight would drop the swarm: both are refused for every drone
+    // in the air, with the reason, and the drones fly on, firmware not rebooted.
+    rig.engine->commands().push(engine::RestartCommand{});
+    rig.engine->commands().push(engine::DisconnectCommand{});
+    rig.runUntil([] { return false; }, 2.0);
+    int refusals = 0;
+    for (const engine::EngineEvent &e : rig.log.events) {
+        if (e.kind == QStringLiteral("command.refused") && e.message.contains(QStringLiteral("land or stop it first")))
+            ++refusals;
+    }
+    QCOMPARE(refusals, 2 * static_cast<int>(rig.setups.size()));
+    for (std::size_t i = 0; i < rig.setups.size(); ++i) {
+        QCOMPARE(rig.world.drone(i).boots(), 1);
+        QVERIFY2(rig.world.drone(i).state().body.position.z() > 0.9, qPrintable(QString::number(i)));
+    }
+    QVERIFY(!allMotorsOff(rig.world));
 }
 
 void TestFirmwareSupervisor::stopDoesNotLock()

@@ -36,6 +36,11 @@ SwarmStatusLine::SwarmStatusLine(const SessionController &controller, const Swar
 
 void SwarmStatusLine::present(const QString &text, Tone tone)
 {
+    setText(text);
+    // A new style sheet re-polishes the label: only when the tone changes, not at every refresh.
+    if (m_tone == tone)
+        return;
+    m_tone = tone;
     // Text stays black on the pale tones, so the line reads on a dark desktop theme too.
     QString background;
     switch (tone) {
@@ -45,7 +50,6 @@ void SwarmStatusLine::present(const QString &text, Tone tone)
     case Tone::Bad: background = QStringLiteral("#ef9a9a"); break;
     }
     setStyleSheet(QStringLiteral("QLabel { color: black; background: %1; border-radius: 3px; }").arg(background));
-    setText(text);
 }
 
 void SwarmStatusLine::refresh()

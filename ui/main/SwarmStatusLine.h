@@ -5,6 +5,7 @@
 #include <QLabel>
 
 #include <cstdint>
+#include <optional>
 
 namespace swarm::ui {
 
@@ -37,6 +38,7 @@ private:
     const SwarmTableModel &m_swarm;
     LoopRate m_loopRate;
     std::uint64_t m_lastTick = 0;
+    std::optional<Tone> m_tone; ///< the one its style sheet shows
 };
 
 } // namespace swarm::ui
