@@ -84,7 +84,7 @@ void TestFlightPreconditions::commandsFollowTheStates()
         QCOMPARE(a.available, available.contains(letter));
         // Off always says why, and names the states it saw.
         if (!a.available)
-            QVERIFY2(a.reason.contains(summary) || a.reason.contains(QStringLiteral("tick")), qPrintable(a.reason));
+            QVERIFY2(a.reason.contains(summary), qPrintable(a.reason));
         else
             QVERIFY(a.reason.isEmpty());
     }
