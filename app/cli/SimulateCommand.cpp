@@ -172,9 +172,9 @@ QStringList headline(const mission::Mission &mission, const session::SessionResu
                 .arg(realTime ? QStringLiteral("real time") : QStringLiteral("virtual time"))
                 .arg(seed),
             QStringLiteral("Simulated %1 s in %2 s of wall time (%3x); %4 records written, %5 dropped")
-                .arg(r.simulatedSeconds, 0, 'f', 2)
+                .arg(r.runSeconds, 0, 'f', 2)
                 .arg(r.wallSeconds, 0, 'f', 2)
-                .arg(r.wallSeconds > 0.0 ? r.simulatedSeconds / r.wallSeconds : 0.0, 0, 'f', 1)
+                .arg(r.wallSeconds > 0.0 ? r.runSeconds / r.wallSeconds : 0.0, 0, 'f', 1)
                 .arg(r.storeStats.written)
                 .arg(r.storeStats.dropped)};
 }

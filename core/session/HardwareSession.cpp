@@ -130,8 +130,8 @@ SessionResult HardwareSession::finish()
     r.completed = m_script.finished() && !m_script.failed();
     r.endedEarly = m_script.endedEarly();
     r.failure = m_script.failure();
-    r.simulatedSeconds = m_runner->time();
-    m_record.conclude(*m_engine, r.simulatedSeconds, m_abortReason, m_playScript, r);
+    r.runSeconds = m_runner->time();
+    m_record.conclude(*m_engine, r.runSeconds, m_abortReason, m_playScript, r);
     const auto since = m_started == std::chrono::steady_clock::time_point{} ? m_epoch : m_started;
     r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
     return r;

@@ -17,7 +17,7 @@ QJsonObject SessionResult::toJson() const
         {QStringLiteral("flew"), flew},
         {QStringLiteral("ended_early"), endedEarly},
         {QStringLiteral("failure"), failure.isEmpty() ? QJsonValue() : QJsonValue(failure)},
-        {QStringLiteral("simulated_s"), simulatedSeconds},
+        {QStringLiteral("simulated_s"), runSeconds},
         {QStringLiteral("wall_s"), wallSeconds},
         {QStringLiteral("final_states"), states},
         {QStringLiteral("records_written"), static_cast<double>(storeStats.written)},

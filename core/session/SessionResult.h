@@ -25,7 +25,7 @@ struct SessionResult
     /// the script has failed then, with the reason in `failure`.
     bool endedEarly = false;
     QString failure;               ///< why the script failed, if it did
-    double simulatedSeconds = 0.0; ///< run-clock seconds at the last tick (real seconds on hardware)
+    double runSeconds = 0.0;       ///< run-clock seconds at the last tick: virtual in simulation, real on hardware
     double wallSeconds = 0.0;
     log::RunStoreStats storeStats;
     std::vector<engine::FlightState> finalStates;

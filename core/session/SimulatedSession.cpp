@@ -107,8 +107,8 @@ SessionResult SimulatedSession::finish()
     r.completed = m_script.finished() && !m_script.failed();
     r.failure = m_script.failure();
     r.endedEarly = m_script.endedEarly();
-    r.simulatedSeconds = m_runner->time();
-    m_record.conclude(*m_engine, r.simulatedSeconds, m_abortReason, m_playScript, r);
+    r.runSeconds = m_runner->time();
+    m_record.conclude(*m_engine, r.runSeconds, m_abortReason, m_playScript, r);
     r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_started).count();
     return r;
 }

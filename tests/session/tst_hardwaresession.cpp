@@ -240,7 +240,7 @@ void TestHardwareSession::emulatedSwarmTicksOnOneClock()
     QVERIFY(!session->running());
     QCOMPARE(result.runId, session->runId());
     QVERIFY(result.allLanded);
-    QVERIFY(result.simulatedSeconds > 1.5);
+    QVERIFY(result.runSeconds > 1.5);
     QCOMPARE(result.storeStats.dropped, quint64{0});
     session.reset();
     QTRY_COMPARE_WITH_TIMEOUT(server.disconnectsReceived(), 1, 2000);

@@ -43,7 +43,7 @@ void TestMissionFlight::defaultMissionLandsAndMeetsTheClosedLoopNumbers()
     for (engine::FlightState s : result.finalStates)
         QCOMPARE(s, engine::FlightState::Landed);
     QCOMPARE(result.storeStats.dropped, quint64{0});
-    qInfo("simulated %.1f s in %.2f s wall", result.simulatedSeconds, result.wallSeconds);
+    qInfo("simulated %.1f s in %.2f s wall", result.runSeconds, result.wallSeconds);
 
     auto reader = log::RunReader::open(db);
     QVERIFY(reader);

@@ -152,7 +152,7 @@ void TestSafetyRules::ruleFiresAndTheSwarmEndsDown()
     hard.max().array() += safety.geofenceHardMargin;
     for (const log::SampleRecord &s : samples.value())
         QVERIFY(hard.contains(Eigen::Vector3d(s.position[0], s.position[1], s.position[2])));
-    QVERIFY2(result.simulatedSeconds < 80.0, "the mission ended");
+    QVERIFY2(result.runSeconds < 80.0, "the mission ended");
 }
 
 QTEST_GUILESS_MAIN(TestSafetyRules)
