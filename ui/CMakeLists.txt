@@ -1,4 +1,5 @@
-# Qt Widgets code (design.md, Layers): reports now; the main window, panels and plots later.
+# Qt Widgets code, above core/ (docs/architecture.md, Libraries and their order): reports, the 3D scene,
+# the formation editor, the main window and its panels, live plots, settings dialogs and the run browser.
 add_subdirectory(report)
 add_subdirectory(scene)
 add_subdirectory(editor)

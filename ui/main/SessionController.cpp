@@ -13,7 +13,8 @@ namespace swarm::ui {
 
 namespace {
 
-/// 30 Hz: fast enough for a smooth table and strip, far below the engine's 100 Hz (design.md).
+/// 30 Hz: fast enough for a smooth table and strip, far below the engine's 100 Hz (docs/architecture.md,
+/// Threads: the GUI reads snapshots at 30-60 Hz).
 constexpr int kPollIntervalMs = 33;
 
 } // namespace

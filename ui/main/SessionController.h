@@ -37,8 +37,9 @@ struct SessionControllerOptions
 };
 
 /**
- * The GUI's side of one flight session: a SimulatedSession of a mission on real time, read by a
- * 30 Hz timer on the GUI thread (design.md, Threads). The engine never waits on the GUI: the
+ * The GUI's side of one flight session: a session::FlightSession of a mission on real time, the
+ * simulated swarm (SimulatedSession) or the hardware (HardwareSession), read by a 30 Hz timer on
+ * the GUI thread (docs/architecture.md, Threads). The engine never waits on the GUI: the
  * snapshot is copied out of the SnapshotPublisher, commands go through the engine's queue, and
  * the emergency stop additionally sets the engine's atomic flag. The only blocking call is the
  * bounded finish() at restart() and stop().
