@@ -7,7 +7,8 @@
 
 namespace swarm::cli {
 
-/// Exit code of a command that could not do its job (design.md: non-zero, one line on stderr).
+/// Exit code of a command that could not do its job (docs/architecture.md, Contracts: non-zero,
+/// one line on stderr).
 constexpr int kExitFailure = 2;
 
 /// Prints "swarmstation-cli: <reason>" on stderr and returns kExitFailure.

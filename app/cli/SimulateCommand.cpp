@@ -75,7 +75,7 @@ private:
 
 /// Draws the progress bar (when stderr is a terminal) and the interrupt notices from its own
 /// thread: in real time the progress callback runs on the engine thread, which must never wait
-/// on a terminal (design.md, Threads). The callback only stores an atomic.
+/// on a terminal (docs/architecture.md, Threads). The callback only stores an atomic.
 class ProgressReporter
 {
 public:

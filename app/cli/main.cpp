@@ -1,5 +1,5 @@
-// swarmstation-cli: the headless face of SwarmStation (design.md, Contracts). Each subcommand
-// lives in its own file; this main only dispatches.
+// swarmstation-cli: the headless face of SwarmStation (docs/architecture.md, Contracts). Each
+// subcommand lives in its own file; this main only dispatches.
 
 #include "CliSupport.h"
 #include "ExportCommand.h"

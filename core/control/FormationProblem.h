@@ -11,8 +11,8 @@
 namespace swarm::control {
 
 /**
- * The centralized formation OCP of thesis §4.4, in the z-up world frame (design.md; the thesis
- * writes z down, so its hover thrust +m g along z-down becomes +m g along +z here).
+ * The centralized formation OCP of thesis §4.4, in the z-up world frame (docs/architecture.md,
+ * Frames and units; the thesis writes z down, so its hover thrust +m g along z-down becomes +m g along +z here).
  *
  * Per drone i (7 states, 4 inputs, stacked drone after drone):
  *     x_i = [p (3), v (3), psi],  u_i = [a_x, a_y, a_z, r]   (a = f / m, specific force [m/s^2])

@@ -49,7 +49,7 @@ void DronePilot::descend(const DroneEstimate &from, double speed, double t)
     m_target = from.position;
     m_rampStart = t;
     m_rampFrom = from.position.z();
-    m_rampTo = 0.0; // the floor of the world frame (design.md: z up from the floor)
+    m_rampTo = 0.0; // the floor of the world frame (docs/architecture.md: z up from the floor)
     m_rampSpeed = speed;
     m_floorSince = -1.0;
 }

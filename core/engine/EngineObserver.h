@@ -35,7 +35,8 @@ struct DroneSample
     bool tracked = false;        ///< a tracked pose within the mocap timeout
 };
 
-/// The engine's own timing at one tick (design.md: every tick is measured and logged).
+/// The engine's own timing at one tick (docs/architecture.md, Data flow of one control tick: every
+/// tick is measured and logged).
 struct TickTiming
 {
     std::int64_t tick = 0;

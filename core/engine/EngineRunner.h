@@ -12,7 +12,7 @@
 
 namespace swarm::engine {
 
-/// Runs a SwarmEngine at its control rate (design.md, Threads), either
+/// Runs a SwarmEngine at its control rate (docs/architecture.md, Threads), either
 ///  - on virtual time, as fast as the machine goes (runVirtual: the calling thread, for the CLI,
 ///    tests and benchmarks), or
 ///  - on real time, on its own thread with sleep_until on the steady clock (startRealTime).
@@ -40,7 +40,7 @@ public:
     /// With an `epoch` the run clock is instead seconds since that epoch: tick k is due at
     /// epoch + k * period, the first one at the next such grid point after now. Hardware sessions
     /// pass the epoch their radio link and mocap client stamp arrivals with, so mocap ages and
-    /// latencies compare times on one clock (design.md, Frames and units: one clock per run).
+    /// latencies compare times on one clock (docs/architecture.md, Frames and units: one clock per run).
     void startRealTime(AfterTick afterTick, std::optional<SteadyTime> epoch = std::nullopt);
     /// Asks the thread to stop and joins it, waiting at most `timeout`; false if it did not
     /// stop in time (it is then detached: it only holds the engine, which must outlive it).

@@ -20,10 +20,10 @@ struct EngineSnapshot
     std::uint64_t sequence = 0; ///< increases with every tick; equal means nothing new
 };
 
-/// An EngineObserver that keeps the latest tick for readers on other threads (design.md,
-/// Threads: the GUI reads snapshots on a timer and never makes the engine wait). The engine side
-/// copies into preallocated storage under a mutex held for a few microseconds; readers copy
-/// out. Events are kept in a bounded queue (oldest dropped and counted) until taken.
+/// An EngineObserver that keeps the latest tick for readers on other threads
+/// (docs/architecture.md, Threads: the GUI reads snapshots on a timer and never makes the engine
+/// wait). The engine side copies into preallocated storage under a mutex held for a few
+/// microseconds; readers copy out. Events are kept in a bounded queue (oldest dropped and counted) until taken.
 class SnapshotPublisher : public EngineObserver
 {
 public:

@@ -22,8 +22,8 @@
 namespace swarm::engine {
 
 /**
- * The controller engine (design.md, "Data flow of one control tick"). One tick: newest mocap
- * frame -> per-drone estimates -> replies from the radio (acks, telemetry) -> queued commands ->
+ * The controller engine (docs/architecture.md, Data flow of one control tick). One tick: newest
+ * mocap frame -> per-drone estimates -> replies from the radio (acks, telemetry) -> queued commands ->
  * safety supervisor -> per-drone flight state machine -> setpoints (the formation controller for
  * the drones in formation, a per-drone pilot for the others) -> one packet per drone on the
  * RadioLink -> observers (run store, UI snapshot).

@@ -10,7 +10,8 @@
 namespace swarm::formation {
 
 /// Turns the measured swarm and the mission reference into one reference per drone, every control
-/// tick (thesis §4.1; the data flow of design.md). One implementation per taxonomy.
+/// tick (thesis §4.1; docs/architecture.md, Data flow of one control tick). One implementation
+/// per taxonomy.
 ///
 /// Drone i flies slot offset i: the offsets are given per drone at construction, already permuted
 /// by the slot assignment (SlotAssigner). In every taxonomy the offsets are turned by the mission

@@ -64,7 +64,7 @@ struct ControlTimingMetrics
 };
 
 /// Everything docs/metrics.md defines for one run, computed from the run store alone, so it is
-/// the same for simulated and real flights (design.md, Contracts).
+/// the same for simulated and real flights (docs/architecture.md, Contracts).
 struct RunMetrics
 {
     qint64 runId = 0;

@@ -38,7 +38,7 @@ struct RunStoreStats
 };
 
 /// The run store writer (docs/run-store.md). One SQLite file in WAL mode, owned by a logger
-/// thread (design.md, Threads). record() never blocks: it pushes into a bounded lock-free queue
+/// thread (docs/architecture.md, Threads). record() never blocks: it pushes into a bounded lock-free queue
 /// and a full queue drops and counts. The thread commits batches at most maxBatchLatency apart,
 /// so a crash loses at most ~maxBatchLatency of data. Failures (full disk, locked or read-only
 /// file) are counted, kept in lastError() and written as 'log.*' events when the file recovers.

@@ -49,7 +49,7 @@ private:
     sqlite3_stmt *m_stmt = nullptr;
 };
 
-/// RAII connection. Not thread-safe by design: one owner thread (design.md, Threads).
+/// RAII connection. Not thread-safe by design: one owner thread (docs/architecture.md, Threads).
 class SqliteConnection
 {
 public:

@@ -1,7 +1,7 @@
 #pragma once
 
 // Motive streams in a right-handed y-up frame (natnet-protocol.md §5.1); SwarmStation's world is
-// right-handed z-up (design.md, Frames and units). This is the only place the two meet.
+// right-handed z-up (docs/architecture.md, Frames and units). This is the only place the two meet.
 
 #include "mocap/MocapFrame.h"
 #include "mocap/NatNetMessages.h"

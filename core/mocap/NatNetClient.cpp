@@ -62,7 +62,7 @@ struct NatNetClient::Shared
     std::condition_variable finished;
     bool running = false;
 
-    // The keep-latest slot (design.md, Threads): one frame, overwritten, never a backlog.
+    // The keep-latest slot (docs/architecture.md, Threads): one frame, overwritten, never a backlog.
     std::mutex slotMutex;
     MocapFrame latest;
     bool fresh = false;

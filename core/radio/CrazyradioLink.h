@@ -28,7 +28,7 @@ struct CrazyradioLinkSettings
 
 /**
  * The RadioLink over real Crazyradios: N drones, each a radio URI, on one or more dongles
- * (design.md, Threads). One radio thread per dongle serves that dongle's drones round-robin from
+ * (docs/architecture.md, Threads). One radio thread per dongle serves that dongle's drones round-robin from
  * bounded per-drone queues, broadcasts first (as crazyflie-link-cpp does); per exchange it
  * switches the address (and acks/ARC after a broadcast) only when needed, then does the bulk OUT
  * and IN of §1.3. Replies go to one bounded queue that poll() empties.

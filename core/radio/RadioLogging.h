@@ -2,5 +2,5 @@
 
 #include <QLoggingCategory>
 
-// The one logging category of core/radio (design.md, Style).
+// The one logging category of core/radio (docs/architecture.md, Style).
 Q_DECLARE_LOGGING_CATEGORY(lcRadio)

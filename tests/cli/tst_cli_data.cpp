@@ -1,5 +1,5 @@
 // swarmstation-cli runs / metrics / export, run as a user would: the real binary through
-// QProcess on a store written by the real RunStore (design.md, Contracts: --help, --json, exit
+// QProcess on a store written by the real RunStore (docs/architecture.md, Contracts: --help, --json, exit
 // code 0 or non-zero with one line on stderr).
 
 #include "RunStoreTestSupport.h"

@@ -3,7 +3,7 @@
 // A test stand-in for the formation problem, shaped like it (reference/cgmres-mpc.md §2.2):
 // per drone the state [p(3), v(3), psi] and the input [a(3), r], with
 //   p' = v,  v' = a - g e_z,  psi' = r   (a is specific force, so inputs stay well scaled,
-//                                         reference §6.6; z up as in design.md)
+//                                         reference §6.6; z up as in docs/architecture.md)
 //   L  = 1/2 q_p |p - p_ref|^2 + 1/2 q_v |v|^2 + 1/2 q_psi (psi - psi_ref)^2
 //      + 1/2 r_a |a - g e_z|^2 + 1/2 r_r r^2
 //      + 1/2 w_c sum_pairs max(0, d_s^2 - |p_i - p_j|^2)^2                 (collision, thesis §4.4)

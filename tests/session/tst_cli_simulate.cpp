@@ -1,5 +1,5 @@
-// swarmstation-cli simulate run as a user would: the real binary through QProcess (design.md,
-// Contracts: --help, --json, exit code 0 or non-zero with one line on stderr; a bad mission file
+// swarmstation-cli simulate run as a user would: the real binary through QProcess
+// (docs/architecture.md, Contracts: --help, --json, exit code 0 or non-zero with one line on stderr; a bad mission file
 // names the file, the field and what was expected, and nothing flies).
 
 #include "log/RunReader.h"

@@ -1,5 +1,5 @@
-// A real-time run killed with SIGKILL (design.md, Threads: the logger commits batches at most
-// RunStoreOptions::maxBatchLatency apart, so a crash loses at most that much): the file passes
+// A real-time run killed with SIGKILL (docs/architecture.md, Threads: the logger commits batches at
+// most RunStoreOptions::maxBatchLatency apart, so a crash loses at most that much): the file passes
 // PRAGMA integrity_check, the samples reach to within 1 s of the kill, and the next RunStore to
 // open the file marks the run 'aborted'.
 
