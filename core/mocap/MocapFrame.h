@@ -9,7 +9,7 @@
 namespace swarm::mocap {
 
 /// One rigid body in a frame, already in the world frame (z up, metres): the NatNet client
-/// converts from Motive's y-up frame once, at the boundary (natnet-protocol.md §5).
+/// converts from Motive's y-up frame once, at the boundary (docs/mocap.md, Frame conversion).
 struct RigidBodyPose
 {
     int id = 0; ///< the rigid-body id of the mocap system (the mission maps it to a drone)

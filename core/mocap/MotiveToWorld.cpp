@@ -20,7 +20,7 @@ RigidBodyPose toWorldPose(const natnet::RigidBodyRecord &record)
     RigidBodyPose pose;
     pose.id = record.id;
     pose.position = motiveToWorld(Eigen::Vector3d(record.position[0], record.position[1], record.position[2]));
-    // Wire order x, y, z, w (§3.2); Eigen's constructor takes w first.
+    // Wire order x, y, z, w (NatNet SDK NatNetTypes.h sRigidBodyData); Eigen's constructor takes w first.
     pose.orientation = motiveToWorld(Eigen::Quaterniond(record.quaternion[3], record.quaternion[0], record.quaternion[1], record.quaternion[2]));
     pose.tracked = record.trackingValid();
     pose.meanMarkerError = record.meanError;

@@ -1,6 +1,6 @@
 #pragma once
 
-// A bounds-checked little-endian reader over one NatNet datagram (natnet-protocol.md §2: every
+// A bounds-checked little-endian reader over one NatNet datagram (NatNet SDK NatNetTypes.h: every
 // multi-byte field is little-endian). Every read names its field; the first failure is kept
 // (later reads return zero and do nothing), so a decoder reads a whole section and checks once.
 // The Error names the message, the field and the byte offset from the start of the datagram.
@@ -70,8 +70,9 @@ public:
         return text;
     }
 
-    /// An element count: >= 0, and count * minimumRecordSize bytes must remain (a misaligned
-    /// parse reads counts like -1097420973, §3.5). Returns 0 on failure so loops do not run.
+    /// An element count: >= 0, and count * minimumRecordSize bytes must remain (a misaligned parse
+    /// reads counts like -1097420973, USC-ACTLab/libmotioncapture#6). Returns 0 on failure so loops
+    /// do not run.
     int readCount(const QString &field, std::size_t minimumRecordSize)
     {
         const std::size_t at = m_offset;

@@ -24,7 +24,7 @@ namespace {
 
 using SteadyClock = std::chrono::steady_clock;
 
-constexpr std::size_t kReceiveBufferSize = 65536; // above NT MAX_PACKETSIZE 65503 (§1.1)
+constexpr std::size_t kReceiveBufferSize = 65536; // above NatNetTypes.h MAX_PACKETSIZE 65503
 constexpr auto kPollInterval = std::chrono::milliseconds(20); // bounds how long stop() waits
 constexpr auto kConnectRetry = std::chrono::milliseconds(500); // NAT_CONNECT again if the reply is lost
 constexpr std::size_t kArrivalRing = 4096; // arrivals kept for the one-second rate
@@ -89,7 +89,7 @@ struct NatNetClient::Shared
 
 Result<natnet::ServerInfo> NatNetClient::Shared::handshake(std::chrono::milliseconds timeout)
 {
-    // §1.2: NAT_CONNECT to the command port; the reply comes back to our ephemeral source port.
+    // NAT_CONNECT to the command port (PacketClient.cpp); the reply comes back to our ephemeral source port.
     const auto deadline = SteadyClock::now() + timeout;
     auto nextConnect = SteadyClock::now();
     const UdpSocket *sockets[] = {&commandSocket};
@@ -127,10 +127,10 @@ void NatNetClient::Shared::run()
     auto lastKeepAlive = SteadyClock::now();
     while (!stopRequested.load(std::memory_order_acquire)) {
         if (waitReadable(sockets, kPollInterval)) {
-            drain(commandSocket); // unicast frames arrive here (§1.2)
+            drain(commandSocket); // unicast frames arrive here (PacketClient.cpp)
             drain(dataSocket); // multicast frames (and unicast on servers that use the data port)
         }
-        // §1.2: a unicast server forgets a client that has not sent a keep-alive for a while.
+        // PacketClient.cpp: a unicast server forgets a client that has not sent a keep-alive for a while.
         if (unicast && SteadyClock::now() - lastKeepAlive >= keepAliveInterval) {
             lastKeepAlive = SteadyClock::now();
             if (Status sent = commandSocket.sendTo(natnet::encodeKeepAlive(), server); !sent) {
@@ -295,7 +295,8 @@ Status NatNetClient::start()
     shared->version = version;
     shared->clockFrequency = info->highResClockFrequency;
 
-    // The server's advertised transport wins over ours (§1.3, §10 item 1): otherwise nothing arrives.
+    // The server's advertised transport (NAT_SERVERINFO, docs/mocap.md) wins over ours: otherwise
+    // nothing arrives.
     bool unicast = m_settings.transport == NatNetTransport::Unicast;
     if (info->hasConnectionInfo && info->multicast == unicast) {
         qCWarning(lcMocap).noquote() << QStringLiteral("Motive streams %1 but the settings ask for %2; following the server")
@@ -320,7 +321,7 @@ Status NatNetClient::start()
             return joined.error();
         shared->dataSocket = std::move(data).value();
     } else if (m_settings.dataPort != 0) {
-        // Unicast frames normally come on the command socket (§1.2); some servers use the data
+        // Unicast frames normally come on the command socket (PacketClient.cpp); some servers use the data
         // port instead, so listen there too when it is free.
         if (Result<UdpSocket> data = UdpSocket::bound(local, m_settings.dataPort, true); data)
             shared->dataSocket = std::move(data).value();

@@ -11,7 +11,7 @@
 
 namespace swarm::mocap {
 
-/// The NatNet (OptiTrack Motive) client (natnet-protocol.md §10 items 1, 2, 4, 5): start()
+/// The NatNet (OptiTrack Motive) client (docs/mocap.md): start()
 /// connects and reads NAT_SERVERINFO; a receive thread then decodes every NAT_FRAMEOFDATA, converts
 /// it to the z-up world frame and leaves only the newest in a keep-latest slot for takeLatest().
 /// Bad datagrams are counted and logged once per kind (category swarm.mocap), never fatal.

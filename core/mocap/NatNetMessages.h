@@ -1,8 +1,8 @@
 #pragma once
 
-// The NatNet wire vocabulary (natnet-protocol.md §2): message ids, versions, and the decoded
+// The NatNet wire vocabulary (NatNet SDK include/NatNetTypes.h): message ids, versions, and the decoded
 // contents of NAT_SERVERINFO and NAT_FRAMEOFDATA, still in Motive's y-up frame. Conversion to the
-// world frame happens once, in MotiveToWorld.h (§5.1).
+// world frame happens once, in MotiveToWorld.h (docs/mocap.md, Frame conversion).
 
 #include <QString>
 
@@ -12,7 +12,7 @@
 
 namespace swarm::mocap::natnet {
 
-/// Message ids (§2 table). Only the ones this client sends or reads are named.
+/// Message ids (NatNetTypes.h NAT_*). Only the ones this client sends or reads are named.
 enum class MessageId : std::uint16_t {
     Connect = 0, ///< old name NAT_PING
     ServerInfo = 1, ///< old name NAT_PINGRESPONSE
@@ -29,17 +29,17 @@ enum class MessageId : std::uint16_t {
     EchoRequest = 12,
     EchoResponse = 13,
     Discovery = 14,
-    UnrecognizedRequest = 100, ///< 0x64 on the wire (§2)
+    UnrecognizedRequest = 100, ///< 0x64 on the wire (mje-nz/python_natnet test_data/raw/traffic.pcapng)
 };
 
-/// "major.minor.build.revision", one byte each (§1.3).
+/// "major.minor.build.revision", one byte each (NatNetTypes.h sSender).
 struct Version
 {
     std::array<std::uint8_t, 4> parts{};
 
     int major() const { return parts[0]; }
     int minor() const { return parts[1]; }
-    /// (major, minor) >= (maj, min). NatNet major 0 is the samples' wildcard for "latest" (§3).
+    /// (major, minor) >= (maj, min). NatNet major 0 is the samples' wildcard for "latest" (PacketClient.cpp).
     bool atLeast(int maj, int min) const
     {
         if (parts[0] == 0)
@@ -53,7 +53,7 @@ struct Version
     friend bool operator==(const Version &, const Version &) = default;
 };
 
-/// The 4-byte header of every datagram (§2): little-endian id and payload length.
+/// The 4-byte header of every datagram (NatNetTypes.h sPacket): little-endian id and payload length.
 struct Header
 {
     std::uint16_t messageId = 0;
@@ -61,7 +61,7 @@ struct Header
 };
 constexpr std::size_t kHeaderSize = 4;
 
-/// NAT_SERVERINFO payload, sSender_Server (§1.3). The connection fields exist from NatNet 3.0.
+/// NAT_SERVERINFO payload, sSender_Server (NatNetTypes.h). The connection fields exist from NatNet 3.0.
 struct ServerInfo
 {
     QString applicationName;
@@ -79,7 +79,7 @@ struct ServerInfo
     }
 };
 
-/// One rigid-body record of a frame (§3.2), Motive frame (y up), metres.
+/// One rigid-body record of a frame (NatNetTypes.h sRigidBodyData), Motive frame (y up), metres.
 struct RigidBodyRecord
 {
     std::int32_t id = 0;
@@ -88,10 +88,10 @@ struct RigidBodyRecord
     float meanError = 0.0f;
     std::int16_t params = 0;
 
-    bool trackingValid() const { return (params & 0x01) != 0; } // §3.2 bit0
+    bool trackingValid() const { return (params & 0x01) != 0; } // NatNetTypes.h: bit 0
 };
 
-/// The frame suffix (§3.1 row 9, §3.4).
+/// The frame suffix (PacketClient.cpp UnpackFrameSuffixData, NatNetTypes.h sFrameOfMocapData).
 struct FrameTiming
 {
     std::uint32_t timecode = 0;

@@ -9,10 +9,10 @@ namespace swarm::mocap::natnet {
 
 namespace {
 
-constexpr std::size_t kRigidBodyRecordSize = 38; // §3.2: NatNet 3.0-4.x
-constexpr std::size_t kLabeledMarkerSize = 26; // §3.1 row 6 (3.x/4.x)
+constexpr std::size_t kRigidBodyRecordSize = 38; // NatNetTypes.h sRigidBodyData, NatNet 3.0-4.x
+constexpr std::size_t kLabeledMarkerSize = 26; // PacketClient.cpp labeled marker (3.x/4.x)
 constexpr std::size_t kMarkerSize = 12; // 3 floats
-constexpr std::size_t kServerNameSize = 256; // §1.3
+constexpr std::size_t kServerNameSize = 256; // NatNetTypes.h sSender_Server
 
 QByteArray emptyMessage(MessageId id)
 {
@@ -34,7 +34,8 @@ Result<std::span<const std::uint8_t>> messageBytes(std::span<const std::uint8_t>
     return datagram.first(kHeaderSize + header->dataBytes);
 }
 
-/// v >= 4.1 puts an int32 byte count after each section's element count (§3.1, §3.5).
+/// v >= 4.1 puts an int32 byte count after each section's element count (PacketClient.cpp
+/// UnpackDataSize).
 int readSectionByteCount(ByteReader &r, const QString &section)
 {
     const std::size_t at = r.offset();
@@ -48,7 +49,7 @@ int readSectionByteCount(ByteReader &r, const QString &section)
     return bytes;
 }
 
-/// A section a 4.1+ parser jumps over by its byte count (§3.5); returns the element count.
+/// A section a 4.1+ parser jumps over by its byte count (PacketClient.cpp); returns the element count.
 int skipSection(ByteReader &r, const QString &section)
 {
     const int count = r.readCount(section + QStringLiteral(" count"), 0);
@@ -56,7 +57,7 @@ int skipSection(ByteReader &r, const QString &section)
     return count;
 }
 
-// --- NatNet 3.0-4.0: every section before the suffix is walked (§3.5) ----------------------------
+// --- NatNet 3.0-4.0: every section before the suffix is walked (PacketClient.cpp) -------------------
 
 int walkMarkerSets(ByteReader &r)
 {
@@ -79,7 +80,7 @@ void walkSkeletons(ByteReader &r)
     }
 }
 
-/// Force plates and devices share one shape (§3.1 rows 7, 8).
+/// Force plates and devices share one shape (PacketClient.cpp).
 void walkChannelSection(ByteReader &r, const QString &section)
 {
     const int items = r.readCount(section + QStringLiteral(" count"), 8);
@@ -117,7 +118,7 @@ void readRigidBodies(ByteReader &r, bool byteCounts, std::vector<RigidBodyRecord
     }
 }
 
-/// §3.1 row 9 for v >= 3.0, §3.4.
+/// The frame suffix for v >= 3.0 (PacketClient.cpp UnpackFrameSuffixData, NatNetTypes.h).
 void readSuffix(ByteReader &r, bool precisionTimestamps, FrameTiming &t)
 {
     t.timecode = r.read<std::uint32_t>(QStringLiteral("timecode"));
@@ -167,13 +168,14 @@ Result<ServerInfo> decodeServerInfo(std::span<const std::uint8_t> datagram)
     const std::size_t nameAt = r.offset();
     r.skip(kServerNameSize, QStringLiteral("application name"));
     if (!r.failed()) {
-        // Bytes after the first NUL are stale garbage (§1.3): stop there.
+        // Bytes after the first NUL are stale garbage (python_natnet serverinfo_packet_v3.bin): stop there.
         const auto *name = reinterpret_cast<const char *>(bytes->data() + nameAt);
         info.applicationName = QString::fromUtf8(name, static_cast<qsizetype>(qstrnlen(name, kServerNameSize)));
     }
     info.applicationVersion.parts = r.read<std::array<std::uint8_t, 4>>(QStringLiteral("application version"));
     info.natNetVersion.parts = r.read<std::array<std::uint8_t, 4>>(QStringLiteral("NatNet version"));
-    // The connection fields exist from NatNet 3.0 (§1.3); an older server may stop here.
+    // The connection fields exist from NatNet 3.0 (NatNetTypes.h sServerDescription); an older
+    // server may stop here.
     if (!r.failed() && (info.natNetVersion.major() >= 3 || r.remaining() > 0)) {
         info.highResClockFrequency = r.read<std::uint64_t>(QStringLiteral("high-resolution clock frequency"));
         info.dataPort = r.read<std::uint16_t>(QStringLiteral("data port"));
@@ -194,7 +196,7 @@ Status decodeFrameOfData(std::span<const std::uint8_t> datagram, const Version &
     if (!version.atLeast(3, 0))
         return makeError(QStringLiteral("NAT_FRAMEOFDATA"),
                          QStringLiteral("NatNet %1 frames are not supported (3.0 or newer; Motive 2.0+)").arg(version.toString()));
-    const bool v41 = version.atLeast(4, 1); // byte counts, assets, precision timestamps (§3.1)
+    const bool v41 = version.atLeast(4, 1); // byte counts, assets, precision timestamps (PacketClient.cpp)
     ByteReader r(*bytes, "NAT_FRAMEOFDATA");
     r.skip(kHeaderSize, QStringLiteral("header"));
     out.rigidBodies.clear();

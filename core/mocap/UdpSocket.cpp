@@ -95,7 +95,7 @@ Result<UdpSocket> UdpSocket::bound(in_addr address, std::uint16_t port, bool reu
     const int on = 1;
     if (reuseAddress)
         ::setsockopt(socket.m_fd, SOL_SOCKET, SO_REUSEADDR, &on, sizeof on);
-    // Large frames arrive in bursts (§1.1: samples ask for 64 KiB to 1 MiB); the kernel may cap it.
+    // Large frames arrive in bursts (the SDK samples ask for 64 KiB to 1 MiB); the kernel may cap it.
     const int receiveBuffer = 1 << 20;
     ::setsockopt(socket.m_fd, SOL_SOCKET, SO_RCVBUF, &receiveBuffer, sizeof receiveBuffer);
     const sockaddr_in a = toSockaddr(local);

@@ -44,7 +44,7 @@ public:
     /// listeners share a multicast data port (Motive's own clients do the same).
     static Result<UdpSocket> bound(in_addr address, std::uint16_t port, bool reuseAddress);
 
-    /// IP_ADD_MEMBERSHIP on the given interface (§1.1: join on a specific NIC).
+    /// IP_ADD_MEMBERSHIP on the given interface (PacketClient.cpp CreateDataSocket: join on a specific NIC).
     Status joinMulticast(in_addr group, in_addr interfaceAddress);
     Status sendTo(const QByteArray &datagram, const Ipv4Endpoint &to);
     /// One datagram if one is waiting (never blocks); 0 bytes when none. `from` gets the sender.

@@ -2,8 +2,9 @@
 
 // An emulated Motive server on 127.0.0.1 for the client tests: a command socket on an ephemeral
 // port that answers NAT_CONNECT with NAT_SERVERINFO and then streams NAT_FRAMEOFDATA to the
-// client's source port, as Motive does in unicast (natnet-protocol.md §1.2). QUdpSocket from its
-// own thread (waitForReadyRead), so it shares no code with the client under test.
+// client's source port, as Motive does in unicast (NatNet SDK PacketClient.cpp; the
+// mje-nz/python_natnet capture). QUdpSocket from its own thread (waitForReadyRead), so it shares no
+// code with the client under test.
 
 #include "NatNetTestWriter.h"
 
@@ -32,7 +33,7 @@ public:
         int frameCount = 0;
         std::function<TestFrame(std::int32_t frameNumber)> makeFrame = defaultFrame;
         /// Frames to info.group:info.dataPort over the loopback interface instead of back to the
-        /// client (Motive's multicast mode, §1.1); set info.multicast to match.
+        /// client (Motive's multicast mode); set info.multicast to match.
         bool multicastFrames = false;
     };
 

@@ -1,6 +1,6 @@
 #pragma once
 
-// Test-side NatNet encoder, written from the byte tables of natnet-protocol.md (§1.3, §2, §3)
+// Test-side NatNet encoder, written from the layouts of the NatNet SDK (NatNetTypes.h, PacketClient.cpp)
 // independently of core/mocap's decoder: QDataStream little-endian, one function per message.
 // It exists so the decoder and the client are tested against bytes they did not produce.
 
@@ -84,7 +84,7 @@ private:
     QDataStream m_stream;
 };
 
-/// Header (§2): uint16 id, uint16 payload length, then the payload.
+/// Header (NatNetTypes.h sPacket): uint16 id, uint16 payload length, then the payload.
 inline QByteArray message(std::uint16_t id, const QByteArray &payload)
 {
     LittleEndianWriter w;
@@ -103,7 +103,7 @@ struct TestServerInfo
     std::array<std::uint8_t, 4> group{239, 255, 42, 99};
 };
 
-/// NAT_SERVERINFO (§1.3): 256-byte name field (stale bytes after the NUL, as Motive sends),
+/// NAT_SERVERINFO (sSender_Server): 256-byte name field (stale bytes after the NUL, as Motive sends),
 /// versions, then the 3.0+ connection fields. 279 bytes of payload.
 inline QByteArray serverInfoMessage(const TestServerInfo &s)
 {
@@ -122,7 +122,7 @@ inline QByteArray serverInfoMessage(const TestServerInfo &s)
     return message(1, w.bytes());
 }
 
-/// NAT_FRAMEOFDATA (§3.1) for NatNet 3.0-4.0 or, with byteCounts, 4.1+.
+/// NAT_FRAMEOFDATA (PacketClient.cpp UnpackFrameData) for NatNet 3.0-4.0 or, with byteCounts, 4.1+.
 inline QByteArray frameMessage(const TestFrame &f, bool v41)
 {
     // Each section: count, [4.1+: byte count of what follows], the records.
@@ -208,7 +208,8 @@ inline QByteArray frameMessage(const TestFrame &f, bool v41)
     return message(7, out.bytes());
 }
 
-/// The PN fixture's rigid body (natnet-protocol.md §8, frame 162734, Motive 2.1 / NatNet 3.0).
+/// The fixture's rigid body (mje-nz/python_natnet test_data/mocapframe_packet_v3.bin, frame
+/// 162734, Motive 2.1 / NatNet 3.0).
 inline TestRigidBody fixtureRigidBody()
 {
     return TestRigidBody{2, {0.1744466f, 1.4471314f, -0.7343040f}, {-0.0545942f, 0.5099482f, 0.0437036f, -0.8573577f}, 0.000515f, true};

@@ -1,4 +1,4 @@
-// core/mocap/MotiveToWorld: Motive's y-up frame to the z-up world (natnet-protocol.md §5.1), on
+// core/mocap/MotiveToWorld: Motive's y-up frame to the z-up world (docs/mocap.md, Frame conversion), on
 // positions, attitudes and whole frames, with the fixture's real numbers.
 
 #include "NatNetTestWriter.h"
@@ -41,7 +41,7 @@ private slots:
         QTest::newRow("up is up") << Eigen::Vector3d(0, 1, 0) << Eigen::Vector3d(0, 0, 1);
         QTest::newRow("x stays") << Eigen::Vector3d(1, 0, 0) << Eigen::Vector3d(1, 0, 0);
         QTest::newRow("long leg +z becomes -y") << Eigen::Vector3d(0, 0, 1) << Eigen::Vector3d(0, -1, 0);
-        // PN fixture rigid body 2 (§8), as the float32 the wire carries.
+        // python_natnet fixture rigid body 2 (mocapframe_packet_v3.bin), as the float32 the wire carries.
         QTest::newRow("fixture body 2")
             << Eigen::Vector3d(double(0.1744466f), double(1.4471314f), double(-0.7343040f))
             << Eigen::Vector3d(double(0.1744466f), double(0.7343040f), double(1.4471314f));
@@ -105,7 +105,8 @@ private slots:
         b.meanError = fixture.meanError;
         b.params = 1;
         frame.rigidBodies = {b};
-        // §5.2 fixture: mid-exposure -> transmit = 15 290 + 2 914 ticks = 5.50 ms at 3 312 787 Hz.
+        // python_natnet SampleClient_output.txt: mid-exposure -> transmit = 15 290 + 2 914 ticks
+        // = 5.50 ms at 3 312 787 Hz.
         frame.timing.cameraMidExposure = 1416497730518;
         frame.timing.cameraDataReceived = 1416497745808;
         frame.timing.transmit = 1416497748722;
@@ -129,7 +130,7 @@ private slots:
         QVERIFY(std::abs(pose.orientation.y() - expected.y()) < kTolerance);
         QVERIFY(std::abs(pose.orientation.z() - expected.z()) < kTolerance);
 
-        // No mid-exposure (USB cameras, playback, §3.4): capture time falls back to arrival.
+        // No mid-exposure (USB cameras, playback: SampleClient.cpp): capture time falls back to arrival.
         frame.timing.cameraMidExposure = 0;
         toMocapFrame(frame, 11.0, 3312787, out);
         QCOMPARE(out.captureTime, 11.0);

@@ -212,7 +212,7 @@ private slots:
 
     void multicastOnLoopback()
     {
-        // Motive's default transport (§1.1): the server advertises group and data port in
+        // Motive's default transport: the server advertises group and data port in
         // NAT_SERVERINFO, the client joins the group on its local interface. A free port and a
         // group of its own per run keep parallel test runs apart.
         quint16 port = 0;

@@ -1,5 +1,5 @@
 // core/mocap/NatNetPacket: NAT_SERVERINFO and NAT_FRAMEOFDATA (3.0 and 4.1) decoded from bytes
-// written by the test's own encoder (NatNetTestWriter.h, from natnet-protocol.md's tables);
+// written by the test's own encoder (NatNetTestWriter.h, from the NatNet SDK's layouts);
 // truncated, inconsistent and random datagrams give errors that name the field and offset.
 
 #include "NatNetTestWriter.h"
@@ -21,8 +21,8 @@ natnet::Version version(int major, int minor)
     return v;
 }
 
-/// The PN fixture frame's shape (natnet-protocol.md §8): 5 legacy markers, 1 rigid body, 6
-/// labeled markers, frame 162734, its timing.
+/// The python_natnet fixture frame's shape (test_data/mocapframe_packet_v3.bin): 5 legacy markers,
+/// 1 rigid body, 6 labeled markers, frame 162734, its timing.
 TestFrame fixtureFrame()
 {
     TestFrame f;
@@ -89,7 +89,8 @@ class TestNatNetPacket : public QObject
 private slots:
     void serverInfoVector()
     {
-        // §1.3 / §8 test vector: Motive 2.1.0.0, NatNet 3.0.0.0, 3 312 787 Hz, port 1511, multicast.
+        // python_natnet serverinfo_packet_v3.bin: Motive 2.1.0.0, NatNet 3.0.0.0, 3 312 787 Hz,
+        // port 1511, multicast.
         const QByteArray datagram = serverInfoMessage(TestServerInfo{});
         QCOMPARE(datagram.size(), 283);
         const auto info = natnet::decodeServerInfo(bytes(datagram));
@@ -127,7 +128,7 @@ private slots:
 
     void frameSizesMatchTheFactSheet()
     {
-        // §6: rigid-bodies-only 82 + 38 N (3.0-4.0), 126 + 38 N (4.1+); §8: the fixture is 336 B.
+        // Rigid-bodies-only 82 + 38 N (3.0-4.0), 126 + 38 N (4.1+) (docs/mocap.md); the fixture is 336 B.
         TestFrame f;
         f.bodies = {fixtureRigidBody(), fixtureRigidBody(), fixtureRigidBody(), fixtureRigidBody()};
         QCOMPARE(frameMessage(f, false).size(), 82 + 38 * 4); // the UDP payload: NatNet header included
@@ -193,7 +194,8 @@ private slots:
         QTest::addColumn<QString>("expected");
         const QByteArray v30 = frameMessage(fixtureFrame(), false);
         const QByteArray v41 = frameMessage(fixtureFrame(), true);
-        // 3.0 offsets as in §8: nRB@76, RB id@80, pos@84, quat@96, labeled count@122, timecode@290, eod@332.
+        // 3.0 offsets as in the python_natnet fixture: nRB@76, RB id@80, pos@84, quat@96, labeled
+        // count@122, timecode@290, eod@332.
         QTest::newRow("3.0 header only") << v30.left(4) << 3 << 0 << QStringLiteral("NatNet header offset 2 (nDataBytes)");
         QTest::newRow("3.0 no frame number") << cutTo(v30, 6) << 3 << 0 << QStringLiteral("NAT_FRAMEOFDATA offset 4 (frame number)");
         QTest::newRow("3.0 cut in rigid body position") << cutTo(v30, 90) << 3 << 0
@@ -279,7 +281,7 @@ private slots:
 
     void clientMessages()
     {
-        // §1.2: NAT_CONNECT (0) and NAT_KEEPALIVE (10) with empty payloads.
+        // NatNetTypes.h: NAT_CONNECT (0) and NAT_KEEPALIVE (10) with empty payloads.
         QCOMPARE(natnet::encodeConnect(), QByteArray("\x00\x00\x00\x00", 4));
         QCOMPARE(natnet::encodeKeepAlive(), QByteArray("\x0a\x00\x00\x00", 4));
         QCOMPARE(natnet::encodeDisconnect(), QByteArray("\x09\x00\x00\x00", 4));

@@ -19,7 +19,7 @@ private slots:
     void defaultsMatchMotive()
     {
         const NatNetSettings s;
-        QCOMPARE(s.commandPort, std::uint16_t{1510}); // §1.1
+        QCOMPARE(s.commandPort, std::uint16_t{1510}); // NATNET_DEFAULT_PORT_COMMAND
         QCOMPARE(s.dataPort, std::uint16_t{1511});
         QCOMPARE(s.multicastGroup, QStringLiteral("239.255.42.99"));
         QVERIFY(s.transport == NatNetTransport::Multicast);

@@ -100,7 +100,7 @@ std::optional<mission::Mission> allFourMission(const QTemporaryDir &dir, QString
 }
 
 /// Motive streaming every rigid body of the mission but `untracked`, where the mission puts the
-/// drones (Motive is y-up: world (x, y, z) = Motive (x, -z, y), natnet-protocol.md §5.1).
+/// drones (Motive is y-up: world (x, y, z) = Motive (x, -z, y), docs/mocap.md).
 FakeMotiveServer::Options motiveFor(const mission::Mission &mission, int untracked)
 {
     FakeMotiveServer::Options serverOptions;

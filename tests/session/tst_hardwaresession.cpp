@@ -35,7 +35,7 @@ std::array<float, 3> motivePosition(std::int32_t id)
     return {0.5f * static_cast<float>(id), 0.03f, -0.25f * static_cast<float>(id)};
 }
 
-/// The same point in the world frame, written out from natnet-protocol.md §5.1 rather than
+/// The same point in the world frame, written out from docs/mocap.md, Frame conversion rather than
 /// through core/mocap: world (x, y, z) = Motive (x, -z, y).
 Eigen::Vector3d expectedWorld(std::int32_t id)
 {

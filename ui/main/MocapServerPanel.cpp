@@ -54,7 +54,7 @@ MocapServerPanel::MocapServerPanel(QWidget *parent) : QGroupBox(QStringLiteral("
     m_transport->setToolTip(QStringLiteral("As Motive's streaming pane sets it (Transmission Type)."));
     m_commandPort = portBox(1510, QStringLiteral("mocapCommandPort"));
     m_dataPort = portBox(1511, QStringLiteral("mocapDataPort"));
-    // Unicast frames come back on the command socket (natnet-protocol.md §1.2): no data port.
+    // Unicast frames come back on the command socket (NatNet SDK PacketClient.cpp): no data port.
     m_dataPort->setMinimum(0);
     m_dataPort->setSpecialValueText(QStringLiteral("none (unicast)"));
     m_test = new QPushButton(QStringLiteral("Test server"));
