@@ -25,9 +25,10 @@ Attitude attitudeForForce(const Eigen::Vector3d &force, double yaw);
 /// The forward model: the world force of a collective thrust at an attitude.
 Eigen::Vector3d forceForAttitude(const Attitude &attitude, double yaw);
 
-/// The RPYT values that go on the wire for an attitude (crazyflie-radio-protocol.md §3.1): roll in
-/// degrees as is, pitch negated (the firmware's legacy frame is pitch-inverted), yaw rate negated
-/// (the RPYT decoder inverts it), thrust through the inverse thrust map of the firmware version.
+/// The RPYT values that go on the wire for an attitude (firmware crtp_commander_rpyt.c, cflib
+/// commander.py): roll in degrees as is, pitch negated (the firmware's legacy frame is
+/// pitch-inverted), yaw rate negated (the RPYT decoder inverts it), thrust through the inverse
+/// thrust map of the firmware version.
 struct RpytValues
 {
     float rollDeg = 0.0f;

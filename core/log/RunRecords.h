@@ -121,7 +121,7 @@ struct TelemetryRecord
 enum class PacketDirection { Up, Down }; ///< up = PC to drone, down = drone to PC (acks)
 
 /// Raw radio packet bytes; fixed storage so recording does not allocate. A Crazyradio payload is
-/// at most 32 bytes (reference/crazyflie-radio-protocol.md); longer input is truncated.
+/// at most 32 bytes (crazyradio-firmware usb_radio_protocol.md); longer input is truncated.
 struct RadioPacketRecord
 {
     static constexpr std::size_t maxBytes = 64;

@@ -8,10 +8,10 @@ namespace swarm::radio {
 
 namespace {
 
-// A reply is at most 33 bytes (§1.3); cflib reads 64, the endpoint's max packet, so that a
-// longer answer shows up as an error instead of an overflow.
+// A reply is at most 33 bytes (crazyradio-firmware main.c: 1 status + 32); cflib reads 64, the
+// endpoint's max packet, so that a longer answer shows up as an error instead of an overflow.
 constexpr std::size_t kInBufferSize = 64;
-// The firmware's power-on ARC (§1.2), which stays in force below 0.4.
+// The firmware's power-on ARC (crazyradio-firmware usb_radio_protocol.md), which stays in force below 0.4.
 constexpr int kFirmwareDefaultArc = 3;
 
 } // namespace
@@ -65,7 +65,7 @@ Status CrazyradioDongle::configure(const DongleSettings &settings)
     if (auto valid = validate(settings); !valid)
         return valid;
     if (!m_firmware.usable())
-        return error(QStringLiteral("firmware %1 is too old (below 0.3, §1.6); flash a newer one").arg(m_firmware.text));
+        return error(QStringLiteral("firmware %1 is too old (below 0.3); flash a newer one").arg(m_firmware.text));
     m_known = {};
     m_settings = settings;
     if (auto s = setDataRate(settings.rate); !s)
@@ -80,7 +80,7 @@ Status CrazyradioDongle::configure(const DongleSettings &settings)
         return s;
     if (!m_firmware.configurable()) {
         // cflib skips power, ARC, ARD and ack enable below 0.4: the dongle keeps its defaults
-        // (ARC 3, acks on, §1.2), which is what the exchanges then assume.
+        // (ARC 3, acks on, usb_radio_protocol.md), which is what the exchanges then assume.
         m_known.arc = kFirmwareDefaultArc;
         m_known.ack = true;
         m_settings.arc = kFirmwareDefaultArc;
@@ -185,7 +185,8 @@ Result<RadioAck> CrazyradioDongle::sendPacket(std::span<const std::uint8_t> payl
     auto ack = parseAckReply(std::span<const std::uint8_t>(in.data(), read.value()));
     if (!ack)
         return error(ack.error().toString());
-    // The PA reports a bare 0x00 without ack: every retransmission was spent (§1.3, cflib).
+    // The PA reports a bare 0x00 without ack: every retransmission was spent (crazyradio-firmware
+    // main.c, cflib drivers/crazyradio.py).
     if (!ack.value().acked && m_known.arc)
         ack.value().retries = static_cast<std::uint8_t>(*m_known.arc);
     return ack;
@@ -204,8 +205,9 @@ Result<RadioAck> CrazyradioDongle::sendPacketTo(const RadioAddress &address, std
 
 Status CrazyradioDongle::sendNoAck(std::span<const std::uint8_t> payload)
 {
-    // A longer transfer would be split into two radio packets by 99.55+ firmware (§1.5); the
-    // driver does not use that yet, so it is refused rather than silently split.
+    // A longer transfer would be split into two radio packets by 99.55+ firmware
+    // (crazyradio-firmware main.c); the driver does not use that yet, so it is refused rather than
+    // silently split.
     if (payload.empty() || payload.size() > kMaxRadioPayload)
         return error(QStringLiteral("radio payload of %1 bytes, expected 1-%2").arg(payload.size()).arg(kMaxRadioPayload));
     if (m_known.ack != false)

@@ -10,7 +10,8 @@
 
 namespace swarm::radio {
 
-/// Radio settings of a dongle (crazyflie-radio-protocol.md §1.2). The defaults are cflib's
+/// Radio settings of a dongle (bitcraze/crazyradio-firmware
+/// docs/functional-areas/usb_radio_protocol.md). The defaults are cflib's
 /// dongle init: channel 2, 2M, E7E7E7E7E7, 0 dBm, ARC 3, ARD sized for a 32-byte ack, acks on.
 struct DongleSettings
 {
@@ -25,7 +26,7 @@ struct DongleSettings
     bool operator==(const DongleSettings &) const = default;
 };
 
-/// Transfer timeouts. crazyflie_cpp uses 100 ms for writes and 10 ms for the IN read (§1.3);
+/// Transfer timeouts. crazyflie_cpp uses 100 ms for writes and 10 ms for the IN read (src/Crazyradio.cpp);
 /// the read gets 20 ms here because the ground station shares its cores with the solver.
 struct DongleTimeouts
 {
@@ -35,9 +36,10 @@ struct DongleTimeouts
 };
 
 /// One Crazyradio: configures its nRF24 through the vendor requests and exchanges radio packets
-/// (§1.2, §1.3, §1.5). Remembers what it last set so that switching between drones only sends the
-/// requests that change something (usually just SET_RADIO_ADDRESS): each control transfer costs at
-/// least one 1 ms USB frame (§7). Not thread-safe; one radio thread owns it.
+/// (crazyradio-firmware usb_radio_protocol.md, firmware/src/main.c). Remembers what it last set so that
+/// switching between drones only sends the requests that change something (usually just
+/// SET_RADIO_ADDRESS): each control transfer costs at least one 1 ms USB frame
+/// (bitcraze.io/2016/08/crazyswarm). Not thread-safe; one radio thread owns it.
 class CrazyradioDongle
 {
 public:
@@ -58,17 +60,17 @@ public:
     Status setArc(int retries);
     Status setAckEnabled(bool enabled);
 
-    /// One unicast exchange (§1.3): bulk OUT of the 1–32-byte payload, then the IN reply decoded.
-    /// Acks must be on. When the Crazyflie did not ack, retries is the configured ARC (the PA does
-    /// not report it; cflib does the same).
+    /// One unicast exchange (crazyradio-firmware usb_radio_protocol.md): bulk OUT of the 1–32-byte
+    /// payload, then the IN reply decoded. Acks must be on. When the Crazyflie did not ack, retries
+    /// is the configured ARC (the PA does not report it; cflib does the same).
     Result<RadioAck> sendPacket(std::span<const std::uint8_t> payload);
     /// setAddress, then sendPacket.
     Result<RadioAck> sendPacketTo(const RadioAddress &address, std::span<const std::uint8_t> payload);
-    /// Sends once without ack; no IN transfer follows (§1.5). Acks must be off.
+    /// Sends once without ack; no IN transfer follows (crazyradio-firmware main.c). Acks must be off.
     Status sendNoAck(std::span<const std::uint8_t> payload);
     /// Broadcast mode as crazyflie_cpp's broadcaster does it: broadcast address FFE7E7E7E7, ARC 0,
     /// acks off, then sendNoAck. The next sendPacketTo switches acks and ARC back on. Refused when
-    /// the firmware cannot broadcast (PA below 99.54, §1.6).
+    /// the firmware cannot broadcast (PA below 99.54, CrazyradioFirmware.h).
     Status broadcast(std::span<const std::uint8_t> payload);
 
     /// The settings as last configured (unicast ones; broadcast switches are temporary).

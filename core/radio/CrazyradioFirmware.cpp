@@ -5,7 +5,7 @@
 namespace swarm::radio {
 
 namespace {
-constexpr double kPaDevelopmentMajor = 99.0; // PA builds after 0.53 (§1.6)
+constexpr double kPaDevelopmentMajor = 99.0; // PA builds after 0.53 (crazyradio-firmware history)
 constexpr double kPaBroadcast = 99.54;
 constexpr double kCr2Broadcast = 3.2;
 } // namespace

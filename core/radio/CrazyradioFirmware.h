@@ -1,10 +1,10 @@
 #pragma once
 
-// What a Crazyradio's firmware version (bcdDevice) tells the driver, crazyflie-radio-protocol.md
-// §1.6: the Crazyradio PA reports 0.x for numbered releases (0.4 ... 0.53) and 99.xx for the later
-// development builds (99.54 makes no-ack broadcast work, 99.55 sends two packets per transfer);
-// Crazyradio 2.0 in its legacy-protocol build reports its app version (5.0 and later; before 5.0
-// Zephyr put its kernel version there).
+// What a Crazyradio's firmware version (bcdDevice) tells the driver (cflib drivers/crazyradio.py reads
+// it; the releases are in bitcraze/crazyradio-firmware's history): the Crazyradio PA reports 0.x for
+// numbered releases (0.4 ... 0.53) and 99.xx for the later development builds (99.54 makes no-ack
+// broadcast work, 99.55 sends two packets per transfer); Crazyradio 2.0 in its legacy-protocol build
+// reports its app version (5.0 and later; before 5.0 Zephyr put its kernel version there).
 
 #include <QString>
 
@@ -31,7 +31,7 @@ struct CrazyradioFirmware
     bool configurable() const { return number >= 0.4; }
     /// No-ack broadcast works on PA 99.54+ and, as crazyflie-link-cpp checks, Crazyradio 2.0 3.2+.
     bool broadcasts() const;
-    /// Crazyradio 2.0 does not transmit at 250 kbps (§1.2).
+    /// Crazyradio 2.0 does not transmit at 250 kbps (crazyradio2-firmware src/legacy_usb.c).
     bool supports250K() const { return model == CrazyradioModel::CrazyradioPA; }
 
     /// "0.53 (Crazyradio PA)", and what is missing when it is not everything the driver uses.

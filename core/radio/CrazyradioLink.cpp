@@ -91,7 +91,8 @@ bool CrazyradioLink::DongleThread::takeNext(int &slot, crtp::Packet &packet)
     if (stopRequested)
         return false;
     // Broadcasts first: they carry what every drone needs at once (crazyflie-link-cpp gives them
-    // priority, §1.5). Then the next drone after the last one served that has something queued.
+    // priority, src/CrazyradioThread.cpp). Then the next drone after the last one served that has
+    // something queued.
     if (!broadcasts.empty()) {
         slot = -1;
         packet = broadcasts.pop();
@@ -184,7 +185,7 @@ Result<std::unique_ptr<CrazyradioLink>> CrazyradioLink::create(const std::vector
     if (uris.empty())
         return makeError(QStringLiteral("Crazyradio link"), QStringLiteral("no drones to connect"));
     // Group the drones by dongle index, in order of first use. Drones on one dongle share its
-    // channel and rate (§7); two drones with one address would be one Crazyflie.
+    // channel and rate (cflib sbs_swarm_interface.md); two drones with one address would be one Crazyflie.
     std::map<int, std::size_t> dongleOfIndex;
     std::vector<const RadioUri *> firstOnDongle;
     std::vector<Drone> drones;

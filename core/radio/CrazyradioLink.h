@@ -31,12 +31,13 @@ struct CrazyradioLinkSettings
  * (docs/architecture.md, Threads). One radio thread per dongle serves that dongle's drones round-robin from
  * bounded per-drone queues, broadcasts first (as crazyflie-link-cpp does); per exchange it
  * switches the address (and acks/ARC after a broadcast) only when needed, then does the bulk OUT
- * and IN of §1.3. Replies go to one bounded queue that poll() empties.
+ * and IN of crazyradio-firmware usb_radio_protocol.md. Replies go to one bounded queue that poll() empties.
  *
  * Threading: send, broadcast, poll and statistics belong to one thread (the engine's); the
  * statistics are updated in poll() from the replies, so they need no lock. Drones sharing a dongle
- * must share its channel and data rate (cflib's swarm rule, §7): create() refuses otherwise.
- * Without traffic nothing is sent (no idle null-packet polling yet).
+ * must share its channel and data rate (cflib's swarm rule,
+ * docs/user-guides/sbs_swarm_interface.md): create() refuses otherwise. Without traffic nothing is
+ * sent (no idle null-packet polling yet).
  */
 class CrazyradioLink final : public RadioLink
 {

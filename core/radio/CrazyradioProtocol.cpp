@@ -7,7 +7,7 @@ namespace swarm::radio {
 
 namespace {
 
-// Status byte of the IN reply (crazyradio-firmware usb_radio_protocol.md, §1.3).
+// Status byte of the IN reply (crazyradio-firmware usb_radio_protocol.md).
 constexpr std::uint8_t kStatusAck = 0x01;
 constexpr std::uint8_t kStatusPowerDetector = 0x02;
 constexpr int kStatusRetriesShift = 4;
@@ -60,8 +60,9 @@ UsbSetup UsbSetup::setDataRate(DataRate rate)
 
 UsbSetup UsbSetup::setAddress(const RadioAddress &address)
 {
-    // The data stage carries the address in URI order, most significant byte first; the PA
-    // firmware writes it to TX_ADDR and RX_ADDR_P0 as given (§1.2, cflib radiodriver.py).
+    // The data stage carries the address in URI order, most significant byte first; the PA firmware
+    // writes it to TX_ADDR and RX_ADDR_P0 as given (crazyradio-firmware main.c, cflib
+    // radiodriver.py).
     UsbSetup setup = vendorSetup(VendorRequest::SetRadioAddress, 0);
     setup.data = address;
     setup.length = static_cast<std::uint16_t>(address.size());
@@ -143,7 +144,7 @@ AckReplyBytes buildAckReply(const RadioAck &ack)
     AckReplyBytes reply;
     reply.size = 1;
     if (!ack.acked)
-        return reply; // PA firmware: a bare 0x00, retries and power detector unreported (§1.3)
+        return reply; // PA firmware: a bare 0x00, retries and power detector unreported (main.c)
     assert(ack.retries <= kMaxArc);
     reply.data[0] = static_cast<std::uint8_t>((ack.retries << kStatusRetriesShift)
         | (ack.powerDetector ? kStatusPowerDetector : 0) | kStatusAck);

@@ -1,6 +1,6 @@
 #pragma once
 
-// The Crazyradio PA USB interface (crazyflie-radio-protocol.md §1; crazyradio-firmware
+// The Crazyradio PA USB interface (bitcraze/crazyradio-firmware
 // docs/functional-areas/usb_radio_protocol.md, firmware/src/main.c): vendor control requests on
 // EP0 that configure the nRF24 radio, and the bulk IN reply that follows every radio packet sent on
 // EP1 OUT. Pure byte layouts, no libusb: the driver and the simulated dongle both build on these.
@@ -35,7 +35,7 @@ inline constexpr int kMaxArc = 15;
 /// Radio address, most significant byte first, as written in a URI (…E701 -> E7 E7 E7 E7 01).
 using RadioAddress = std::array<std::uint8_t, 5>;
 inline constexpr RadioAddress kDefaultAddress{0xE7, 0xE7, 0xE7, 0xE7, 0xE7};
-/// Every Crazyflie's nRF also listens, never acking, on this address (§1.5, nrf esb.c).
+/// Every Crazyflie's nRF also listens, never acking, on this address (crazyflie2-nrf-firmware src/esb.c).
 inline constexpr RadioAddress kBroadcastAddress{0xFF, 0xE7, 0xE7, 0xE7, 0xE7};
 
 /// bRequest values of the vendor requests (crazyradio-firmware inc/usb.h).
@@ -52,7 +52,8 @@ enum class VendorRequest : std::uint8_t {
     LaunchBootloader = 0xFF,
 };
 
-/// wValue of SET_DATA_RATE. Crazyradio 2.0 does not transmit at 250 kbps (§1.2).
+/// wValue of SET_DATA_RATE. Crazyradio 2.0 does not transmit at 250 kbps (crazyradio2-firmware
+/// src/legacy_usb.c).
 enum class DataRate : std::uint8_t {
     Rate250K = 0,
     Rate1M = 1,
@@ -60,7 +61,8 @@ enum class DataRate : std::uint8_t {
 };
 
 /// wValue of SET_RADIO_POWER: nRF24 chip output. On the PA the amplifier follows, so Plus0dBm is
-/// roughly +20 dBm at the antenna (§1.1).
+/// roughly +20 dBm at the antenna (crazyradio2-firmware src/legacy_usb.c maps the four steps to
+/// about +2/+8/+12/+20 dBm for the PA).
 enum class RadioPower : std::uint8_t {
     Minus18dBm = 0,
     Minus12dBm = 1,
@@ -100,13 +102,13 @@ struct UsbSetup
     static Result<UsbSetup> setArdDelay(std::chrono::microseconds delay);
     /// Retransmissions 0–15.
     static Result<UsbSetup> setArc(int retries);
-    /// With acks off each packet goes out once and no IN reply follows (broadcast, §1.5).
+    /// With acks off each packet goes out once and no IN reply follows (broadcast, firmware/src/main.c).
     static UsbSetup setAckEnable(bool enabled);
     static UsbSetup setContinuousCarrier(bool enabled);
 };
 
-/// The bulk IN reply after a radio packet (§1.3). Status byte: bit 0 ack received, bit 1 power
-/// detector (ack stronger than about -64 dBm), bits 7..4 retransmissions used.
+/// The bulk IN reply after a radio packet (usb_radio_protocol.md). Status byte: bit 0 ack received,
+/// bit 1 power detector (ack stronger than about -64 dBm), bits 7..4 retransmissions used.
 struct RadioAck
 {
     bool acked = false;

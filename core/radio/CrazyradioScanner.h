@@ -1,6 +1,7 @@
 #pragma once
 
-// Finding Crazyradio dongles on the USB buses (crazyflie-radio-protocol.md §1.1, §1.6).
+// Finding Crazyradio dongles on the USB buses (VID/PID 1915:7777, crazyradio-firmware usb_radio_protocol.md;
+// firmware version from bcdDevice as cflib drivers/crazyradio.py reads it).
 
 #include "util/Result.h"
 
@@ -23,7 +24,7 @@ struct CrazyradioInfo
     QString problem;    ///< why it is not usable, with what to do about it; empty when usable
 
     std::uint16_t bcdDevice = 0;
-    /// "99.55 (Crazyradio PA)", plus what this firmware lacks that the driver uses (§1.6).
+    /// "99.55 (Crazyradio PA)", plus what this firmware lacks that the driver uses (CrazyradioFirmware.h).
     QString firmwareDetails;
 };
 

@@ -1,6 +1,6 @@
 // Downlink half of the CRTP codec (CrtpMessages.h): what the simulated Crazyflie answers in ack
-// payloads and the ground station receives. Layouts and ids come from crazyflie-radio-protocol.md
-// §3–§6 (firmware param_logic.c, log.c, platformservice.c, console.c).
+// payloads and the ground station receives. Layouts and ids come from the firmware
+// (bitcraze/crazyflie-firmware param_logic.c, log.c, platformservice.c, console.c).
 
 #include "radio/CrtpMessages.h"
 #include "radio/CrtpPayload.h"

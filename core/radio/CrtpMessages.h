@@ -2,8 +2,8 @@
 
 // Typed CRTP messages and their byte codec, shared by the ground side (encodes uplink, decodes
 // downlink) and the simulated Crazyflie (decodes uplink, encodes downlink), so both speak exactly
-// the same bytes. Layouts: crazyflie-radio-protocol.md §3–§6 and firmware crtp_*.c; all
-// little-endian, packed. Values are on-wire values (degrees, the firmware's sign conventions);
+// the same bytes. Layouts: bitcraze/crazyflie-firmware src/modules/src/crtp_*.c, param_logic.c,
+// log.c (and cflib's matching encoders); all little-endian, packed. Values are on-wire values (degrees, the firmware's sign conventions);
 // converting from SI and the world frame is the caller's job. Every message compares field by
 // field (defaulted operator==), so round trips can be checked directly.
 
@@ -21,9 +21,10 @@ namespace swarm::crtp {
 
 /// Null/poll packet (port 15 channel 3), also the "empty" ack payload byte 0xF3 from the nRF.
 /// Decoding maps every port-15-channel-3 packet to this, whatever its link bits and payload, except
-/// the nRF power/reset commands of NrfCommand: the payload forms (safelink FF 05 01, scan probe
-/// FF FF FF, other bootloader commands FF FE .., the RSSI ack F3 01 rssi) are link-layer traffic
-/// that the radio chips consume (nrf esb.c, §2.3, §2.5), so they never reach a CRTP port.
+/// the nRF power/reset commands of NrfCommand: the payload forms (safelink FF 05 01, scan probe FF
+/// FF FF, other bootloader commands FF FE .., the RSSI ack F3 01 rssi) are link-layer traffic that
+/// the radio chips consume (crazyflie2-nrf-firmware src/esb.c; firmware
+/// docs/functional-areas/crtp/crtp_link.md), so they never reach a CRTP port.
 struct NullPacket
 {
     bool operator==(const NullPacket &) const = default;
@@ -371,7 +372,7 @@ using UplinkMessage = std::variant<NullPacket, EchoRequest, RpytSetpoint, StopSe
     ParamSetByNameRequest, LogCreateBlock, LogStartBlock, LogStopBlock, LogDeleteBlock, LogReset,
     GetProtocolVersion, ArmingRequest, NrfBootloaderCommand>;
 
-/// Encodes one uplink message. Every alternative has a byte-exact form (§9 test vectors).
+/// Encodes one uplink message. Every alternative has a byte-exact form (tests/radio/tst_crtpcodec.cpp).
 /// Floats quantised to int16 (full state: mm, mm/s, mm/s^2, mrad/s) round to nearest and saturate
 /// at the int16 range. A message that cannot fit a packet (strings or item lists too long) or a
 /// non-finite value to quantise is a programming error and asserted.
@@ -511,11 +512,11 @@ Result<DownlinkMessage> decodeDownlink(const Packet &packet);
 
 // ---------------------------------------------------------------- helpers
 
-/// Compressed quaternion (§4.4): 2 bits index of the largest component (x, y, z, w = 0..3), then
-/// for each other component 1 sign bit + 9 bits round(511 |q_i| sqrt 2). Input is a unit
-/// quaternion x, y, z, w; q and -q give the same code. Decompression returns the largest component
-/// positive; a code whose three small components exceed unit length yields 0 for the largest
-/// (decodeUplink rejects such codes).
+/// Compressed quaternion (cflib utils/encoding.py, firmware quatcompress.h): 2 bits index of the
+/// largest component (x, y, z, w = 0..3), then for each other component 1 sign bit + 9 bits
+/// round(511 |q_i| sqrt 2). Input is a unit quaternion x, y, z, w; q and -q give the same code.
+/// Decompression returns the largest component positive; a code whose three small components exceed
+/// unit length yields 0 for the largest (decodeUplink rejects such codes).
 std::uint32_t compressQuaternion(const std::array<float, 4> &q);
 std::array<float, 4> decompressQuaternion(std::uint32_t packed);
 

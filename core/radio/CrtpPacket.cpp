@@ -8,7 +8,8 @@ namespace swarm::crtp {
 namespace {
 
 // cflib's crtpstack.py sets both link bits (3..2) on every header it builds; the firmware ignores
-// them unless safelink toggles them (crazyflie-radio-protocol.md §2.1, §2.5).
+// them unless safelink toggles them (firmware src/modules/interface/crtp.h; crazyflie2-nrf-firmware
+// src/esb.c).
 constexpr std::uint8_t kLegacyLinkBits = 0x0C;
 constexpr std::uint8_t kNullHeader = 0xFF;
 

@@ -8,7 +8,7 @@
 
 namespace swarm::crtp {
 
-/// CRTP ports (crazyflie-radio-protocol.md §2.2, firmware src/modules/interface/crtp.h).
+/// CRTP ports (firmware src/modules/interface/crtp.h).
 enum class Port : std::uint8_t {
     Console = 0,
     Param = 2,

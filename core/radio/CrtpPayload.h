@@ -2,7 +2,7 @@
 
 // Internal to core/radio: bounded little-endian access to a CRTP payload, used by the uplink and
 // downlink codecs alike. Everything on the wire is little-endian and packed (the firmware's packed
-// structs on a Cortex-M, crazyflie-radio-protocol.md §2).
+// structs on a Cortex-M, firmware src/modules/interface/crtp.h).
 //
 // Decoding never trusts the packet: PayloadReader bounds every read and records the first problem
 // (field, payload offset, what was expected) as an Error; the decoders check the exact payload

@@ -1,5 +1,5 @@
 // Uplink half of the CRTP codec (CrtpMessages.h): what the ground station sends and the simulated
-// Crazyflie receives. Layouts and ids come from crazyflie-radio-protocol.md §3–§6 (firmware
+// Crazyflie receives. Layouts and ids come from the firmware (bitcraze/crazyflie-firmware
 // crtp_commander_*.c, crtp_localization_service.c, param_logic.c, log.c, platformservice.c).
 
 #include "radio/CrtpMessages.h"
@@ -474,8 +474,9 @@ UplinkResult decodeExternalPosition(PayloadReader &r)
     return r.finish<UplinkMessage>(m);
 }
 
-// Packed items have no count field: the firmware loops size / item size times (§4.3), so the
-// payload must be a whole, non-zero number of items within the item array.
+// Packed items have no count field: the firmware loops size / item size times
+// (crtp_localization_service.c), so the payload must be a whole, non-zero number of items within
+// the item array.
 bool expectItems(PayloadReader &r, std::size_t headerSize, std::size_t itemSize, std::size_t maxItems)
 {
     const std::size_t body = r.size() - std::min(r.size(), headerSize);

@@ -1,8 +1,8 @@
 #pragma once
 
 // Internal to core/radio: the port, channel, command and type numbers of every CRTP message the
-// codec knows, shared by the uplink and downlink codecs. Ids come from crazyflie-radio-protocol.md
-// §2–§6 and the firmware files named per group.
+// codec knows, shared by the uplink and downlink codecs. Ids come from the firmware files named per
+// group (bitcraze/crazyflie-firmware src/modules/).
 
 #include "radio/CrtpPacket.h"
 

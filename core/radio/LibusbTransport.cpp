@@ -58,8 +58,8 @@ Result<std::unique_ptr<LibusbTransport>> LibusbTransport::open(std::shared_ptr<L
     // From here the transport owns the handle: its destructor releases and closes it.
     std::unique_ptr<LibusbTransport> transport(new LibusbTransport(std::move(context), handle, name,
                                                                    descriptor.bcdDevice));
-    // One configuration, value 1 (§1.1). Setting the active configuration again makes the device
-    // reset its endpoints, so only set it when it differs.
+    // One configuration, value 1 (usbDescriptor.c; cflib sets it). Setting the active configuration
+    // again makes the device reset its endpoints, so only set it when it differs.
     int active = 0;
     if (const int rc = libusb_get_configuration(handle, &active); rc != LIBUSB_SUCCESS)
         return transport->error(QStringLiteral("get configuration"), rc);

@@ -9,8 +9,9 @@ struct libusb_device_handle;
 
 namespace swarm::radio {
 
-/// A Crazyradio opened through libusb-1.0 (crazyflie-radio-protocol.md §1.1): configuration 1,
-/// interface 0 claimed for as long as the object lives; released and closed in the destructor.
+/// A Crazyradio opened through libusb-1.0 (crazyradio-firmware firmware/src/usbDescriptor.c):
+/// configuration 1, interface 0 claimed for as long as the object lives; released and closed in the
+/// destructor.
 class LibusbTransport final : public UsbTransport
 {
 public:

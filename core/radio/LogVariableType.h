@@ -1,7 +1,7 @@
 #pragma once
 
 // Log variable types as the log TOC and log data carry them (firmware src/modules/interface/log.h,
-// crazyflie-radio-protocol.md §6.3): 1 u8, 2 u16, 3 u32, 4 i8, 5 i16, 6 i32, 7 float, 8 fp16,
+// cflib crazyflie/log.py): 1 u8, 2 u16, 3 u32, 4 i8, 5 i16, 6 i32, 7 float, 8 fp16,
 // little-endian and packed in a LogData payload.
 
 #include <cstddef>

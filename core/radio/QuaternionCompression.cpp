@@ -1,4 +1,4 @@
-// Compressed quaternion of crazyflie-radio-protocol.md §4.4 (cflib utils/encoding.py): 2 bits for
+// Compressed quaternion of cflib utils/encoding.py (firmware quatcompress.h): 2 bits for
 // the index of the largest component, then 1 sign + 9 magnitude bits for each of the other three.
 
 #include "radio/QuaternionCompression.h"
@@ -20,7 +20,7 @@ constexpr std::uint32_t kQuatMagnitudeMax = 511; // 9 bits
 constexpr std::uint32_t kQuatSignBit = 1u << 9;
 constexpr int kQuatComponentBits = 10;
 // Non-largest components of a unit quaternion are at most 1/sqrt(2), so the magnitude is scaled
-// by sqrt(2) to use the full 9 bits (§4.4, cflib utils/encoding.py).
+// by sqrt(2) to use the full 9 bits (cflib utils/encoding.py).
 constexpr float kSqrt2 = std::numbers::sqrt2_v<float>;
 
 std::size_t largestQuatIndex(std::uint32_t packed)

@@ -10,7 +10,7 @@
 namespace swarm::radio {
 
 /// A cflib radio URI, radio://<dongle index>/<channel>/<250K|1M|2M>/<address hex>
-/// (crazyflie-radio-protocol.md §7, cflib crtp/radiodriver.py). Trailing parts may be left out and
+/// (cflib crtp/radiodriver.py parse_uri). Trailing parts may be left out and
 /// take cflib's defaults: channel 2, 2M, address E7E7E7E7E7. The address is left-padded with zeros to
 /// 10 hex digits. Dongle serials, the "*" wildcard and query options (?rate_limit=, ?safelink=) are
 /// not supported and are reported as errors rather than ignored.

@@ -24,7 +24,7 @@ struct Wanted
 constexpr std::array<Wanted, 3> kWanted{{
     {"pm", "vbat", true},
     {"supervisor", "info", true},
-    {"pm", "state", false}, // cfclient shows it next to the voltage (§6.3); a firmware may lack it
+    {"pm", "state", false}, // cfclient ui/main.py shows it next to the voltage; a firmware may lack it
 }};
 
 QString nameOf(const Wanted &w)

@@ -66,8 +66,9 @@ struct Telemetry
 };
 
 /// The telemetry log block: which TOC variables it holds (pm.vbat and supervisor.info, pm.state
-/// when the firmware has it), the CREATE_BLOCK_V2 request for them and the decoding of its
-/// LogData values (crazyflie-radio-protocol.md §6.3). Filled from the TOC one entry at a time.
+/// when the firmware has it), the CREATE_BLOCK_V2 request for them and the decoding of its LogData
+/// values (firmware docs/functional-areas/crtp/crtp_log.md, src/modules/src/log.c). Filled from the
+/// TOC one entry at a time.
 class TelemetryBlock
 {
 public:

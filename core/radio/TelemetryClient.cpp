@@ -18,7 +18,8 @@ Q_LOGGING_CATEGORY(lcTelemetry, "swarm.radio")
 using namespace crtp::detail;
 
 // The legacy START (period in 10 ms units, u8) works on every firmware; START_BLOCK_V2 (period in
-// ms, u16) only on firmware 2024.10+ (§6.3). So use the legacy form whenever it can say the period.
+// ms, u16) only on firmware 2024.10+ (firmware log.c, crtp_log.md). So use the legacy form whenever
+// it can say the period.
 bool useLegacyStart(std::uint16_t periodMs)
 {
     return periodMs % logging::kLegacyPeriodUnitMs == 0 && periodMs <= 255 * logging::kLegacyPeriodUnitMs;

@@ -23,10 +23,11 @@ struct TelemetrySettings
     QString tocCacheDirectory;
 };
 
-/// The ground side of the Crazyflie log subsystem for one drone (crazyflie-radio-protocol.md
-/// §6.1, §6.3): reset the drone's log blocks, read the log TOC (V2) until pm.vbat, supervisor.info
-/// and, if present, pm.state are found, create one block with them, start it, then decode its
-/// LogData packets into telemetry().
+/// The ground side of the Crazyflie log subsystem for one drone (firmware
+/// docs/functional-areas/crtp/crtp_log.md, src/modules/src/log.c; cflib crazyflie/log.py, toc.py):
+/// reset the drone's log blocks, read the log TOC (V2) until pm.vbat, supervisor.info and, if
+/// present, pm.state are found, create one block with them, start it, then decode its LogData
+/// packets into telemetry().
 ///
 /// With settings.tocCacheDirectory set, the TOC info reply's CRC and count are looked up in the
 /// TocCache first (as cflib's toc.py does): a hit takes the items from the file and goes straight

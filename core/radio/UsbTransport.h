@@ -3,8 +3,8 @@
 // The USB transfers the Crazyradio driver needs, behind an interface so the driver's own logic
 // (CrazyradioDongle, CrazyradioLink) runs unchanged against libusb (LibusbTransport) and against an
 // emulated dongle in the tests (tests/radio/EmulatedCrazyradio.h). The transfers are the ones of
-// crazyflie-radio-protocol.md §1.1: vendor control requests on EP0, radio packets on EP1 OUT (0x01)
-// and the ack reply on EP1 IN (0x81).
+// crazyradio-firmware docs/functional-areas/usb_radio_protocol.md: vendor control requests on EP0,
+// radio packets on EP1 OUT (0x01) and the ack reply on EP1 IN (0x81).
 
 #include "radio/CrazyradioProtocol.h"
 #include "util/Result.h"
@@ -27,7 +27,7 @@ public:
 
     /// "Crazyradio on bus 1 address 5", for error messages and logs.
     virtual QString deviceName() const = 0;
-    /// bcdDevice of the device descriptor: the firmware version (§1.6, CrazyradioFirmware.h).
+    /// bcdDevice of the device descriptor: the firmware version (CrazyradioFirmware.h).
     virtual std::uint16_t deviceVersion() const = 0;
 
     /// A host-to-device control transfer: setup.requestType (0x40 for the vendor requests),

@@ -100,7 +100,7 @@ void SimulatedRadio::startExchange(Dongle &dongle, double start)
     double occupied = 1.0 / m_settings.packetBudget;
 
     if (out.drone < 0) {
-        // Broadcast: sent once, no ack, each drone hears it or not (radio-protocol §1.5).
+        // Broadcast: sent once, no ack, each drone hears it or not (crazyradio-firmware main.c, nrf esb.c).
         for (int drone : dongle.drones) {
             if (!attemptSucceeds(dongle))
                 continue;

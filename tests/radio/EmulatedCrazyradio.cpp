@@ -7,7 +7,8 @@ namespace swarm::radio::test {
 
 namespace {
 
-// The request table of §1.2, written out here rather than taken from the code under test.
+// The request table of crazyradio-firmware usb_radio_protocol.md, written out here rather than
+// taken from the code under test.
 constexpr std::uint8_t kVendorOut = 0x40;
 constexpr std::uint8_t kSetChannel = 0x01, kSetAddress = 0x02, kSetRate = 0x03, kSetPower = 0x04,
                        kSetArd = 0x05, kSetArc = 0x06, kAckEnable = 0x10, kSetCarrier = 0x20;
@@ -170,7 +171,7 @@ Status EmulatedCrazyradio::controlOut(const UsbSetup &setup, std::chrono::millis
     if (setup.requestType != kVendorOut)
         return usbError(QStringLiteral("control request"), "LIBUSB_ERROR_PIPE"); // the firmware stalls
     const int value = setup.value;
-    // Out-of-range values are ignored by the firmware, not refused (§1.2): the state stays.
+    // Out-of-range values are ignored by the firmware, not refused (usb_radio_protocol.md): the state stays.
     switch (setup.request) {
     case kSetChannel:
         if (value <= kLastChannel)
@@ -221,11 +222,11 @@ AckReplyBytes EmulatedCrazyradio::transmit(const QByteArray &packet)
 {
     m_transmissions.push_back({packet, m_address, m_channel, m_rate, m_ack, m_arc});
     AckReplyBytes reply;
-    reply.size = 1; // a bare 0x00: no ack (§1.3)
+    reply.size = 1; // a bare 0x00: no ack (crazyradio-firmware main.c)
     for (Drone &drone : m_drones) {
         if (drone.channel != m_channel || drone.rate != m_rate)
             continue;
-        if (m_address == kBroadcastAddress) { // heard by all, never acked (§1.5)
+        if (m_address == kBroadcastAddress) { // heard by all, never acked (nrf esb.c)
             drone.received.push_back(packet);
             continue;
         }
@@ -258,7 +259,7 @@ Result<std::size_t> EmulatedCrazyradio::bulkOut(std::uint8_t endpoint, std::span
         // With acks the firmware sends at most 32 bytes and answers on EP1 IN.
         m_pendingIn.push_back(transmit(all.left(static_cast<qsizetype>(kRadioPayload))));
     } else if (static_cast<std::size_t>(all.size()) > kRadioPayload && m_bcdDevice >= 0x9955) {
-        // 99.55+: a long no-ack transfer is two radio packets, the two halves (§1.5).
+        // 99.55+: a long no-ack transfer is two radio packets, the two halves (crazyradio-firmware main.c).
         const qsizetype half = all.size() / 2;
         transmit(all.left(half));
         transmit(all.mid(half));

@@ -2,8 +2,9 @@
 
 // A Crazyradio PA emulated at the USB-transfer level, for the driver's tests: it answers the same
 // control requests, bulk OUT and bulk IN transfers with the byte layouts of the dongle firmware
-// (crazyflie-radio-protocol.md §1.2 request table, §1.3 IN reply, §1.5 no-ack mode), and has
-// Crazyflies in "the air" that ack when the dongle's channel, rate and address match theirs.
+// (crazyradio-firmware docs/functional-areas/usb_radio_protocol.md request table and IN reply,
+// firmware/src/main.c no-ack mode), and has Crazyflies in "the air" that ack when the dongle's
+// channel, rate and address match theirs.
 
 #include "radio/CrazyradioProtocol.h"
 #include "radio/UsbTransport.h"
@@ -31,7 +32,7 @@ public:
         DataRate rate = DataRate::Rate2M;
         int retries = 0;
         bool dropAcks = false;
-        QByteArray ackPayload = QByteArray::fromHex("F3"); // the nRF's empty ack (§1.3)
+        QByteArray ackPayload = QByteArray::fromHex("F3"); // the nRF's empty ack (nrf esb.c)
         std::vector<QByteArray> received;                   // every radio packet it heard
         /// A Crazyflie behind the emulation (e.g. sim::SimulatedCrazyflie): given each unicast
         /// packet it acks, returns that ack's payload instead of `ackPayload`. Called on the
@@ -55,7 +56,7 @@ public:
         QByteArray data;
     };
 
-    /// bcdDevice 0x9955: Crazyswarm's PA build (broadcast and two-packet mode, §1.6).
+    /// bcdDevice 0x9955: Crazyswarm's PA build (broadcast and two-packet mode).
     static std::shared_ptr<EmulatedCrazyradio> create(std::uint16_t bcdDevice = 0x9955,
                                                       QString name = QStringLiteral("emulated Crazyradio"));
 
@@ -105,7 +106,7 @@ private:
     mutable std::mutex m_mutex;
     std::uint16_t m_bcdDevice;
     QString m_name;
-    // nRF24 state, at the firmware's power-on defaults (§1.2).
+    // nRF24 state, at the firmware's power-on defaults (usb_radio_protocol.md).
     int m_channel = 2;
     DataRate m_rate = DataRate::Rate2M;
     RadioAddress m_address = kDefaultAddress;

@@ -1,6 +1,6 @@
-// CrazyradioDongle against the emulated dongle: the control requests configure() sends (§1.2,
-// §9 vectors 28-29), range checks that send nothing, the ack exchange and its reply (§1.3,
-// vector 30), per-address switching, broadcast mode (§1.5) and USB errors.
+// CrazyradioDongle against the emulated dongle: the control requests configure() sends
+// (crazyradio-firmware usb_radio_protocol.md, in cflib's order), range checks that send nothing,
+// the ack exchange and its reply, per-address switching, broadcast mode and USB errors.
 
 #include "EmulatedCrazyradio.h"
 
@@ -67,7 +67,8 @@ private slots:
     {
         QTest::addColumn<DongleSettings>("settings");
         QTest::addColumn<QStringList>("expected");
-        // cflib's init order: rate, channel, carrier off, address, power, ARC, ARD, ack (§1.2).
+        // cflib's init order: rate, channel, carrier off, address, power, ARC, ARD, ack (cflib
+        // drivers/crazyradio.py).
         QTest::newRow("cflib defaults") << DongleSettings{} << QStringList{
             QStringLiteral("40 03 02 00 00 00 00 00"),
             QStringLiteral("40 01 02 00 00 00 00 00"),
@@ -188,7 +189,7 @@ private slots:
         f.radio->addDrone(d);
         QVERIFY(f.dongle.configure(channel80()).ok());
 
-        const QByteArray packet = hex("3C 00 00 00 00 00 00 00 00 00 00 00 00 30 75"); // §9 vector 5
+        const QByteArray packet = hex("3C 00 00 00 00 00 00 00 00 00 00 00 00 30 75"); // RPYT, thrust 30000
         auto ack = f.dongle.sendPacket(asBytes(packet));
         QVERIFY2(ack.ok(), qPrintable(ack.ok() ? QString() : ack.error().toString()));
         QCOMPARE(ack->acked, acked);
@@ -250,7 +251,7 @@ private slots:
         QVERIFY(f.dongle.configure(channel80()).ok());
         f.radio->clearRecords();
 
-        const QByteArray packed = hex("6E 01 E8 03 D0 07 B8 0B"); // packed position, drone 1 (§4.3)
+        const QByteArray packed = hex("6E 01 E8 03 D0 07 B8 0B"); // packed position, drone 1
         const Status sent = f.dongle.broadcast(asBytes(packed));
         QVERIFY2(sent.ok(), qPrintable(sent.ok() ? QString() : sent.error().toString()));
         // crazyflie_cpp's broadcaster: broadcast address, ARC 0, acks off; then one OUT, no IN.
@@ -284,7 +285,8 @@ private slots:
 
     void firmwareBelow04KeepsDefaults()
     {
-        // cflib sets only rate, channel and address below 0.4 (§1.6); acks stay on, ARC at 3.
+        // cflib sets only rate, channel and address below 0.4 (cflib drivers/crazyradio.py); acks
+        // stay on, ARC at 3.
         Fixture f(0x0003);
         EmulatedCrazyradio::Drone d;
         d.address = drone(0x01);

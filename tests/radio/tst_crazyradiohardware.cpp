@@ -1,5 +1,5 @@
 // Hardware check (label hardware, never run in CI): pings a real Crazyflie through a real
-// Crazyradio with null packets (0xFF, §9 vector 1), which a Crazyflie acks with its empty ack.
+// Crazyradio with null packets (0xFF, firmware crtp_link.md), which a Crazyflie acks with its empty ack.
 // Nothing flies: no setpoint is sent. The URI comes from SWARM_HARDWARE_URI (default: the
 // factory radio://0/80/2M/E7E7E7E7E7); without an accessible dongle the test skips.
 

@@ -184,7 +184,7 @@ private slots:
         crtp::RpytSetpoint setpoint;
         setpoint.thrust = 30000;
         const crtp::Packet packet = crtp::encode(crtp::UplinkMessage{setpoint});
-        QCOMPARE(toBytes(packet.bytes()), hex("3C 00 00 00 00 00 00 00 00 00 00 00 00 30 75")); // §9 vector 5
+        QCOMPARE(toBytes(packet.bytes()), hex("3C 00 00 00 00 00 00 00 00 00 00 00 00 30 75")); // RPYT thrust 30000
         bench.radio(0).clearRecords();
         link->start();
         QVERIFY(link->send(0, packet));
@@ -296,7 +296,7 @@ private slots:
         QCOMPARE(sent.size(), std::size_t(2));
         QCOMPARE(sent[0].address, kBroadcastAddress);
         QVERIFY(!sent[0].ack);
-        QCOMPARE(sent[0].bytes, hex("7C 00")); // §9 vector 7
+        QCOMPARE(sent[0].bytes, hex("7C 00")); // generic stop
         QCOMPARE(sent[1].address, (RadioAddress{0xE7, 0xE7, 0xE7, 0xE7, 0x01}));
         QVERIFY(sent[1].ack);
         for (int d = 0; d < 3; ++d)

@@ -1,5 +1,5 @@
-// Crazyradio PA USB protocol: vendor SETUP packets (§9 vectors 28, 29) and the bulk IN ack reply
-// (vector 30), crazyflie-radio-protocol.md §1.
+// Crazyradio PA USB protocol: vendor SETUP packets and the bulk IN ack reply, from the
+// layouts of crazyradio-firmware docs/functional-areas/usb_radio_protocol.md.
 
 #include "radio/CrazyradioProtocol.h"
 #include "radio/CrtpMessages.h"
@@ -69,7 +69,7 @@ private slots:
         QTest::newRow("v28 ARD 32 bytes") << UsbSetup::setArdForAckPayload(32).value() << hex("40 05 A0 00 00 00 00 00");
         QTest::newRow("v28 ARC 3") << UsbSetup::setArc(3).value() << hex("40 06 03 00 00 00 00 00");
         QTest::newRow("v28 ACK off") << UsbSetup::setAckEnable(false) << hex("40 10 00 00 00 00 00 00");
-        // The rest follow the §1.2 request table.
+        // The rest follow usb_radio_protocol.md's request table.
         QTest::newRow("ACK on") << UsbSetup::setAckEnable(true) << hex("40 10 01 00 00 00 00 00");
         QTest::newRow("channel 0") << UsbSetup::setChannel(0).value() << hex("40 01 00 00 00 00 00 00");
         QTest::newRow("channel 125") << UsbSetup::setChannel(125).value() << hex("40 01 7D 00 00 00 00 00");
@@ -166,7 +166,8 @@ private slots:
         QCOMPARE(toByteArray(buildAckReply(expected).bytes()), reply);
     }
 
-    // The PA firmware reports neither retries nor the power detector when nothing acked (§1.3).
+    // The PA firmware reports neither retries nor the power detector when nothing acked
+    // (crazyradio-firmware main.c).
     void unackedReplyIsBareZero()
     {
         RadioAck lost;

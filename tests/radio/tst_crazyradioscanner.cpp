@@ -1,5 +1,5 @@
 // scanCrazyradios() on this machine, for real: it must succeed whether or not a dongle or a USB
-// bus is present (CI has neither: an empty list). What the firmware version says (§1.6) is
+// bus is present (CI has neither: an empty list). What the firmware version says (CrazyradioFirmware.h) is
 // checked on fixed bcdDevice values.
 
 #include "radio/CrazyradioFirmware.h"

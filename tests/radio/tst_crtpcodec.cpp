@@ -1,6 +1,9 @@
-// CRTP message codec against crazyflie-radio-protocol.md: every CRTP test vector of §9 encodes
-// byte-exact and decodes back to the same fields; malformed packets are rejected with an error that
-// names the port, the field and what was expected; the compressed quaternion of §4.4 round-trips.
+// CRTP message codec against byte vectors written out from the firmware's packet layouts
+// (bitcraze/crazyflie-firmware crtp_commander_rpyt.c, crtp_commander_generic.c,
+// crtp_localization_service.c, crtp_commander_high_level.c, param_logic.c, log.c; rows v1-v30):
+// every vector encodes byte-exact and decodes back to the same fields; malformed packets are
+// rejected with an error that names the port, the field and what was expected; the compressed
+// quaternion (cflib utils/encoding.py) round-trips.
 
 #include "radio/CrtpMessages.h"
 
@@ -162,7 +165,7 @@ private slots:
             << UplinkMessage{HighLevelStartTrajectory{.trajectoryId = 1, .timescale = 1.0f}};
         QTest::newRow("v21 e-stop supervisor") << hex("9D 03") << UplinkMessage{EmergencyStop{}};
         QTest::newRow("v21 e-stop legacy") << hex("6D 03") << UplinkMessage{EmergencyStop{.legacy = true}};
-        // §4.5 layouts, not §9 vectors: the watchdog sits next to the stop command.
+        // Supervisor layouts (firmware crtp_supervisor.md): the watchdog sits next to the stop command.
         QTest::newRow("e-stop watchdog supervisor") << hex("9D 04") << UplinkMessage{EmergencyStopWatchdog{}};
         QTest::newRow("e-stop watchdog legacy") << hex("6D 04")
                                                 << UplinkMessage{EmergencyStopWatchdog{.legacy = true}};
@@ -174,7 +177,7 @@ private slots:
             << hex("2F 00 6B 61 6C 6D 61 6E 00 72 65 73 65 74 45 73 74 69 6D 61 74 69 6F 6E 00 08 01")
             << UplinkMessage{ParamSetByNameRequest{
                    .group = "kalman", .name = "resetEstimation", .value = paramValueU8(1)}};
-        QTest::newRow("set-by-name float") // §6.2 layout with a 4-byte value
+        QTest::newRow("set-by-name float") // param_logic.c layout with a 4-byte value
             << hex("2F 00 61 00 62 00 06 00 00 80 3F")
             << UplinkMessage{ParamSetByNameRequest{.group = "a", .name = "b", .value = paramValueFloat(1.0f)}};
         QTest::newRow("v24 param TOC info") << hex("2C 03") << UplinkMessage{TocInfoRequest{.port = Port::Param}};
@@ -279,7 +282,7 @@ private slots:
         EchoReply echo;
         echo.size = 9;
         QTest::newRow("v27 echo reply") << withZeros("FC 00", 8) << DownlinkMessage{echo};
-        // The replies below follow the §6 layouts; §9 has no vectors for them.
+        // The replies below follow the layouts of param_logic.c and log.c.
         QTest::newRow("param TOC info")
             << hex("2C 03 50 01 EF BE AD DE")
             << DownlinkMessage{TocInfoReply{.port = Port::Param, .count = 0x0150, .crc = 0xDEADBEEF}};
@@ -336,7 +339,8 @@ private slots:
                            .arg(QString::fromLatin1(toByteArray(encode(*decoded).bytes()).toHex(' ')))));
     }
 
-    // §1.3 / vector 30: the nRF's empty ack byte is a null-port header with the safelink down bit.
+    // The nRF's empty ack byte (crazyflie2-nrf-firmware src/esb.c) is a null-port header with the
+    // safelink down bit.
     void downlinkNullForms_data()
     {
         QTest::addColumn<QByteArray>("bytes");

@@ -1,5 +1,5 @@
 // CRTP packet framing: header convention, null packet and raw-byte validation
-// (crazyflie-radio-protocol.md §2.1, §2.3).
+// (firmware src/modules/interface/crtp.h, docs/functional-areas/crtp/crtp_link.md).
 
 #include "radio/CrtpPacket.h"
 

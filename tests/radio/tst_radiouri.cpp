@@ -1,4 +1,4 @@
-// cflib radio URIs (crazyflie-radio-protocol.md §7): parts, defaults, padding, errors.
+// cflib radio URIs (cflib crtp/radiodriver.py parse_uri): parts, defaults, padding, errors.
 
 #include "radio/RadioUri.h"
 
@@ -87,7 +87,7 @@ private slots:
         QCOMPARE(value.toString(), text);
     }
 
-    // The packed-broadcast id is the last address byte (firmware locSrvInit, §4.3).
+    // The packed-broadcast id is the last address byte (firmware crtp_localization_service.c locSrvInit).
     void lastAddressByte()
     {
         QCOMPARE(RadioUri::parse(QStringLiteral("radio://0/80/2M/E7E7E7E70A"))->lastAddressByte(), std::uint8_t{0x0A});

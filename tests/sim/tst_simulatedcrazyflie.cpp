@@ -117,12 +117,12 @@ private slots:
     void thrustLockThroughCrtpBytes()
     {
         SimulatedCrazyflie cf(setupFor(vehicle::FirmwareVersion::Fw2026_04), {}, 1);
-        // §9 vector 5: RPYT thrust 30000 before any zero-thrust packet: motors stay off.
+        // RPYT thrust 30000 (crtp_commander_rpyt.c) before any zero-thrust packet: motors stay off.
         cf.receive(bytes({0x3C, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0x30, 0x75}), 0.0);
         run(cf, 0.0, 0.1);
         QCOMPARE(cf.firmware().motorCommands(), (vehicle::MotorCommands{0, 0, 0, 0}));
         QVERIFY(cf.firmware().commander().thrustLocked());
-        // §9 vector 4 (all zero) unlocks; vector 5 then spins the motors.
+        // An all-zero RPYT packet unlocks; thrust 30000 then spins the motors.
         cf.receive(bytes({0x3C, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}), 0.1);
         cf.receive(bytes({0x3C, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0x30, 0x75}), 0.11);
         run(cf, 0.11, 0.2);
@@ -149,7 +149,7 @@ private slots:
         QTest::addColumn<int>("version");
         QTest::addColumn<QByteArray>("packet");
         QTest::addColumn<bool>("locks");
-        // §9 vector 21: supervisor port (protocol >= 12) and the legacy localization form.
+        // Emergency stop: supervisor port (protocol >= 12) and the legacy localization form.
         QTest::newRow("2026.04 supervisor") << int(vehicle::FirmwareVersion::Fw2026_04) << QByteArray("\x9D\x03", 2) << true;
         QTest::newRow("2026.04 legacy") << int(vehicle::FirmwareVersion::Fw2026_04) << QByteArray("\x6D\x03", 2) << true;
         QTest::newRow("2023.06 supervisor ignored") << int(vehicle::FirmwareVersion::Fw2023_06) << QByteArray("\x9D\x03", 2) << false;
