@@ -5,7 +5,7 @@
 namespace swarm::sim {
 
 /// Simulated motion capture (defaults: the thesis' OptiTrack, §2.2: 240 FPS, 4.2 ms latency;
-/// noise from reference crazyflie-simulation.md §4.3).
+/// noise of the order of a Vicon's static error, 0.15 mm: Merriaux et al., Sensors 17(7), 2017).
 struct MocapSettings
 {
     double rate = 240.0;             ///< frames per second
@@ -15,7 +15,8 @@ struct MocapSettings
     double dropoutProbability = 0.001; ///< per body per frame
 };
 
-/// Simulated Crazyradio link (defaults: reference §4.4 "suggested simulation model").
+/// Simulated Crazyradio link (defaults from IMRCLab/crazyswarm2#392: about 1300
+/// packets/s per radio, a few ms one way).
 struct RadioSettings
 {
     double uplinkLatency = 0.0015;   ///< s from leaving the queue to reaching the Crazyflie
@@ -30,7 +31,7 @@ struct RadioSettings
 /// Sensor noise seen by the onboard estimator.
 struct OnboardSensorSettings
 {
-    double gyroNoise = 0.15; ///< deg/s per sample, white (reference §4.1 order of magnitude)
+    double gyroNoise = 0.15; ///< deg/s per sample, white (CrazyS MPU-9250 model: 1.75e-4 rad/s/sqrt(Hz))
 };
 
 struct SimulationSettings

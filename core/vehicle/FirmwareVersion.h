@@ -9,7 +9,9 @@
 namespace swarm::vehicle {
 
 /// The Crazyflie firmware releases whose ground-facing behaviour differs
-/// (reference/crazyflie-simulation.md §2.3, §3.4, §3.5; crazyflie-radio-protocol.md §3.1, §3.3).
+/// (bitcraze/crazyflie-firmware at those tags: src/drivers/src/motors.c battery compensation,
+/// src/modules/src/crtp_commander_rpyt.c thrust lock, commander.c and, from 2023.06 (commit
+/// d9fc6f99), supervisor.c watchdog; docs/simulation.md).
 enum class FirmwareVersion {
     Fw2017,   ///< the thesis era: raw duty, no battery compensation, commander.c watchdog
     Fw2021_06, ///< battery compensated, command = total thrust c/65536 x 60 g; commander.c watchdog

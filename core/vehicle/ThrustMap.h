@@ -8,14 +8,17 @@
 namespace swarm::vehicle {
 
 /// Maps between the 16-bit motor command, PWM duty, rotor speed and rotor thrust, for one
-/// parameter set and firmware version. The physical side is Förster's fit (reference
-/// crazyflie-simulation.md §2.3) scaled by supply voltage; the firmware side is what the command
-/// means to the firmware's battery compensation (§2.3, rows "Firmware ≤ 2025.0x" and "2025.09+").
+/// parameter set and firmware version. The physical side is Förster's fit (J. Förster,
+/// "System Identification of the Crazyflie 2.0 Nano Quadrocopter", ETH Zurich, 2015) scaled by
+/// supply voltage; the firmware side is what the command means to the firmware's battery
+/// compensation (crazyflie-firmware src/drivers/src/motors.c: total thrust c/65536 x 60 g up to
+/// 2025.0x, per-motor c/65535 x THRUST_MAX from 2025.09).
 ///
 /// The thesis formula F_i = m (0.409e-3 p^2 + 140.5e-6 p - 0.099) (§6.1) has a unit error: its
-/// linear coefficient is 140.5e-3 and its factor is g/1000/4, not m (reference §2.2). SwarmStation
-/// uses Förster's per-motor map instead; bitcrazeThrust2015() gives the corrected thesis formula
-/// for comparison.
+/// linear coefficient is 140.5e-3 and its factor is g/1000/4, not m (checked against the 2015
+/// table of crazyflie-firmware docs/functional-areas/pwm-to-thrust.md; docs/simulation.md, Thrust
+/// maps). SwarmStation uses Förster's per-motor map instead; bitcrazeThrust2015() gives the
+/// corrected thesis formula for comparison.
 class ThrustMap
 {
 public:

@@ -14,7 +14,8 @@ namespace swarm::vehicle {
 enum class MotorConfiguration { Plus, Cross };
 
 /// Physical parameters of one quadrotor, SI units. Defaults are the Crazyflie 2.x set of
-/// reference/crazyflie-simulation.md §1.2 (Förster 2015 maps and inertia, firmware arm length).
+/// docs/simulation.md, Parameters (Förster 2015 maps and inertia; CF_MASS and ARM_LENGTH of
+/// crazyflie-firmware src/platform/interface/platform_defaults_cf2.h).
 struct VehicleParameters
 {
     QString name = QStringLiteral("crazyflie-2.x");
@@ -40,16 +41,17 @@ struct VehicleParameters
     /// not readable): 3.5 V makes Förster and the firmware's 2015 voltage model agree at hover
     /// within 1.5 % (docs/simulation.md).
     double mapVoltage = 3.5;
-    /// First-order rotor-speed lag [s] (reference §1.1 recommends 50-70 ms for brushed motors).
+    /// First-order rotor-speed lag [s] (brushed motors: RotorPy's Crazyflie uses 72 ms,
+    /// rotorpy/vehicles/crazyflie_params.py).
     double motorTimeConstant = 0.05;
     /// Rotor drag, body frame: F = -K (sum of rotor speeds) v_body [kg/rad] (Förster eq. 4.2).
     double dragXY = 9.1785e-7;
     double dragZ = 10.311e-7;
 
     /// 1S LiPo: capacity [Ah], internal resistance [ohm], electronics current [A], and the
-    /// coefficient of the momentum-theory load model I = idle + k sum(F_i^1.5) [A/N^1.5], fitted
-    /// so a 29 g Crazyflie hovers about 7 minutes (reference §6); it puts the 2015 full-power point
-    /// at 5.6 A against 4.4 A measured on a sagging bench supply.
+    /// coefficient of the momentum-theory load model I = idle + k sum(F_i^1.5) [A/N^1.5], fitted so
+    /// a 29 g Crazyflie hovers about 7 minutes (Bitcraze's Crazyflie 2.1 flight time); it puts the
+    /// 2015 full-power point at 5.6 A against 4.4 A measured on a sagging bench supply.
     double batteryCapacity = 0.250;
     double batteryResistance = 0.20;
     double batteryIdleCurrent = 0.10;

@@ -54,7 +54,7 @@ private slots:
         QVERIFY(std::abs(v.rollDeg - 5.7296f) < 1e-3f);
         QVERIFY(std::abs(v.pitchDeg + 2.8648f) < 1e-3f);      // legacy frame: pitch inverted
         QVERIFY(std::abs(v.yawRateDegPerS + 11.459f) < 1e-3f); // the decoder negates yaw rate
-        QVERIFY(std::abs(v.thrust - 38842) <= 1);              // hover, reference §2.4
+        QVERIFY(std::abs(v.thrust - 38842) <= 1);              // hover at 29 g, firmware 2026.04
         // Combined tilt saturates, keeping the direction.
         const control::RpytValues s = control::toRpyt({0.3, 0.4, 0.3}, 0.0, 0.25, map);
         QVERIFY(std::abs(std::hypot(s.rollDeg, s.pitchDeg) - 0.25 * 180 / M_PI) < 1e-3);

@@ -16,7 +16,8 @@ private slots:
         QTest::addColumn<FirmwareVersion>("version");
         QTest::addColumn<double>("mass");
         QTest::addColumn<double>("expected");
-        // reference/crazyflie-simulation.md §2.4, hover command table.
+        // Hover commands c = m g / 4 / THRUST_MAX x 65535 (crazyflie-firmware 2026.04
+        // platform_defaults_cf2.h, motors.c); 2021.06: c = m g / (60 g) x 65536.
         QTest::newRow("2026.04 27 g") << FirmwareVersion::Fw2026_04 << 0.027 << 36163.0;
         QTest::newRow("2026.04 29 g") << FirmwareVersion::Fw2026_04 << 0.029 << 38842.0;
         QTest::newRow("2026.04 34 g") << FirmwareVersion::Fw2026_04 << 0.034 << 45539.0;
@@ -44,7 +45,8 @@ private slots:
 
     void defaultHoverInsideReferenceRange()
     {
-        // §2.4 and §6: hover commands of 36-45 k for 27-34 g vehicles.
+        // Hover commands of 36-45 k for 27-34 g vehicles (firmware thrustBase 36000 in
+        // position_controller_pid.c; Förster's fit gives 36.3 k at 27 g, 42.7 k at 34 g).
         const VehicleParameters p;
         const double command = ThrustMap(p, kDefaultFirmwareVersion).commandForThrust(p.mass * 9.81 / 4.0);
         QVERIFY(command >= 36000.0 && command <= 45000.0);
@@ -54,7 +56,7 @@ private slots:
     {
         const VehicleParameters p;
         const ThrustMap map(p, FirmwareVersion::Fw2017);
-        // 0.1597 N per motor at c = 65535 (reference §1.1, derived from Förster's fit).
+        // 0.1597 N per motor at c = 65535 (Förster's fit evaluated at full command).
         QVERIFY(std::abs(map.thrustForCommand(65535) - 0.1597) < 0.0005);
         // Rotor speed map: 3052 rad/s at full command and the map voltage.
         QVERIFY(std::abs(map.steadyRotorSpeed(1.0, p.mapVoltage) - 3052.0) < 1.0);
@@ -64,8 +66,9 @@ private slots:
     {
         QTest::addColumn<double>("p");
         QTest::addColumn<double>("totalGrams");
-        // Bitcraze 2015 (reference §2.2): 93.75 % -> 57.9 g measured, 56.9 g from the corrected
-        // formula; 50 % -> 24.4 g measured, 24.5 g from the formula.
+        // Bitcraze 2015 (crazyflie-firmware docs/functional-areas/pwm-to-thrust.md): 93.75 % ->
+        // 57.9 g measured, 56.9 g from the corrected formula; 50 % -> 24.4 g measured, 24.5 g from
+        // the formula.
         QTest::newRow("93.75%") << 239.0 << 56.9;
         QTest::newRow("50%") << 127.5 << 24.5;
     }

@@ -85,7 +85,7 @@ private slots:
         QVERIFY(current > 1.5 && current < 2.5);
         QVERIFY(battery.terminalVoltage(current) < battery.openCircuitVoltage() - 0.2); // sag
         // Hover until the loaded voltage reaches the 3.0 V critical level: the Crazyflie's
-        // "about 7 minutes" flight time (reference §6), within a minute.
+        // "about 7 minutes" flight time (Bitcraze's Crazyflie 2.1 specification), within a minute.
         double t = 0.0;
         while (battery.terminalVoltage(current) > 3.0 && t < 1200.0) {
             battery.discharge(current, 1.0);
