@@ -32,7 +32,8 @@ Status validate(const CgmresSettings &s)
     if (!positiveFinite(s.zeta))
         return settingError("zeta", "expected a positive, finite gain");
     // dF/dt = -zeta F integrated by explicit Euler gives F <- (1 - zeta dt_s) F; it diverges for
-    // zeta dt_s >= 2 (reference/cgmres-mpc.md §1.7 and §6.2: NaN at zeta = 250 for 100 Hz).
+    // zeta dt_s >= 2 (the NaN for large zeta dt_s reported in autogenu-jupyter
+    // issue #15).
     if (!(s.zeta * s.samplingTime < 2.0))
         return settingError("zeta", "expected zeta * samplingTime < 2 (1 is deadbeat)");
     if (!positiveFinite(s.finiteDifferenceStep) || s.finiteDifferenceStep >= 1.0)

@@ -17,7 +17,9 @@ enum class WarmStart {
                      ///< last block held: the profile as seen one sample later
 };
 
-/// Parameters of CgmresSolver; defaults follow reference/cgmres-mpc.md §1.7 and §7 for 100 Hz.
+/// Parameters of CgmresSolver; defaults follow the cgmres library's (ohtsukalab/autogenu-jupyter
+/// include/cgmres/solver_settings.hpp) rescaled to 100 Hz as its maintainer advises (zeta ~ 1/dt_s,
+/// autogenu-jupyter issue #15); docs/controller.md, 3. Parameters that work.
 struct CgmresSettings
 {
     int horizonSteps = 20;            ///< N, grid points of the horizon
@@ -26,7 +28,7 @@ struct CgmresSettings
     double samplingTime = 0.01;       ///< dt_s [s], the Euler step of U (the control period)
     double zeta = 100.0;              ///< continuation gain, dF/dt = -zeta F; needs 0 < zeta dt_s < 2
     double finiteDifferenceStep = 1e-6; ///< h of the forward differences; 1e-6 beat the 1e-8 default
-                                        ///< by 100x on this problem shape (reference §6.7)
+                                        ///< by 100x on this problem shape (docs/controller.md)
     int kmax = 5;                     ///< GMRES iterations per update
     WarmStart warmStart = WarmStart::Previous;
 

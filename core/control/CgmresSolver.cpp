@@ -224,7 +224,8 @@ CgmresReport CgmresSolver::step(double t, const ConstVectorRef &x, const ConstVe
                                shiftedTime, shiftedLength, m_stateShifted, m_solution);
 
     // r0 = b - A U-dot_guess with b = -zeta F - F_x x-dot - F_t and A = F_U, all by forward
-    // differences; the F(U, x + h x-dot, t + h) terms cancel (reference §1.4 step 2).
+    // differences; the F(U, x + h x-dot, t + h) terms cancel (as in autogenu-jupyter
+    // detail/continuation_gmres.hpp).
     prepareRateGuess(horizonLength);
     m_trialSolution = m_solution + h * m_trialRate;
     m_residual.evaluate(shiftedTime, shiftedLength, m_stateShifted, m_trialSolution, m_residualTrial,

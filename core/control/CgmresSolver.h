@@ -13,8 +13,9 @@
 namespace swarm::control {
 
 /**
- * Single-shooting C/GMRES (Ohtsuka, Automatica 40(4), 2004; thesis §4.4;
- * reference/cgmres-mpc.md §1.3-1.4) for an OptimalControlProblem.
+ * Single-shooting C/GMRES (Ohtsuka, Automatica 40(4), 2004; thesis §4.4; the update as in
+ * ohtsukalab/autogenu-jupyter include/cgmres/detail/continuation_gmres.hpp) for an
+ * OptimalControlProblem.
  *
  * Unknown: U = [u_0; ...; u_{N-1}], dimension N nu. Optimality residual F(U, x, t): see
  * SingleShootingResidual (Euler over N steps of T(t) / N, costate by the backward sweep).
@@ -51,10 +52,11 @@ namespace swarm::control {
  *
  * Why single shooting only. Multiple shooting (X and Lambda as condensed unknowns) pays for
  * unstable or strongly nonlinear dynamics over long horizons. The formation model is a double
- * integrator plus yaw (marginally stable, linear), for which the reference measured the same
- * convergence and a 0-20 % higher cost for multiple shooting on exactly this problem shape
- * (reference/cgmres-mpc.md §1.5, §2.2, §6.11). It was therefore not implemented; revisit if the
- * model gains unstable internal dynamics or T grows past a few seconds.
+ * integrator plus yaw (marginally stable, linear), for which a prototype of exactly this problem
+ * shape in the cgmres library (autogenu-jupyter) converged the same with multiple shooting at a
+ * 0-20 % higher cost (unpublished; multiple shooting after Shimizu, Ohtsuka & Diehl, IJRNC
+ * 19(8), 2009). It was therefore not implemented; revisit if the model gains unstable internal
+ * dynamics or T grows past a few seconds.
  *
  * Safety. Every call returns a CgmresReport. NaN/Inf in the state, in any problem output, in
  * the GMRES vectors or in the new solution, a GMRES breakdown (0/0) and ||F|| above
@@ -89,7 +91,8 @@ public:
     /// dH/du(t0, x0, u, phi_x(t0, x0)) = 0 by Newton-GMRES from `inputGuess` (nu values), then
     /// sets every u_i to the result and U-dot to 0. With a growing horizon (alpha > 0) this
     /// makes F(U, x0, t0) = 0 to the Newton tolerance; with a fixed horizon it is only a guess
-    /// (follow with initializeNewton()). An exactly optimal guess (the 0/0 of reference §6.1)
+    /// (follow with initializeNewton()). An exactly optimal guess (the 0/0 of autogenu-jupyter's
+    /// detail/matrixfree_gmres.hpp, which divides b by |b| unguarded)
     /// is fine: no Newton step, status Ok. Scale phi against L: the zero-horizon input answers
     /// phi_x alone, and a large terminal weight gives a large u(t0) that the growing horizon
     /// then changes fast (large ||F|| in the first updates).

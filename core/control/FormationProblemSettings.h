@@ -8,7 +8,7 @@ namespace swarm::control {
  * Parameters of FormationProblem (thesis §4.4 "Constraints" and "Cost Function"; docs/controller.md).
  *
  * Units and scaling. The thesis writes its cost in forces [N]. Internally the problem's input is
- * the specific force a = f / m [m/s^2] (reference/cgmres-mpc.md §6.6: in newtons, lambda_v / m
+ * the specific force a = f / m [m/s^2] (docs/controller.md, Scaling: in newtons, lambda_v / m
  * multiplies every residual by 1/m ~ 34 and the loop diverged), so the input weights below are in
  * acceleration units:
  *     accelerationWeight * |a - g e_z|^2  ==  (accelerationWeight / m^2) * |f - m g e_z|^2,
@@ -40,7 +40,7 @@ struct FormationProblemSettings
     /// gamma_r [1/m^4 per s] of gamma_r max(0, R_r^2 - |p_i - p_j|^2)^2. At 0.25 m separation
     /// the default gives a penalty gradient of about 4 gamma_r (R_r^2 - d^2) d = 28 per metre,
     /// comparable with the tracking terms; 10x stiffer made the continuation lose the active set
-    /// (reference §6.8).
+    /// (docs/controller.md, 3. Parameters that work).
     double collisionWeight = 1.0e3;
     double maxTilt = 0.35;           ///< alpha_max [rad], small-angle bound on |a_xy| <= g alpha_max
     /// gamma_u, in acceleration units (see above): the excess is in (m/s^2)^2, ~100 at full tilt.

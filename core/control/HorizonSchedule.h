@@ -6,7 +6,7 @@ namespace swarm::control {
 
 /**
  * Horizon length of the receding-horizon problem, T(t) = Tf (1 - exp(-alpha (t - t0))) for
- * alpha > 0, or the constant Tf for alpha <= 0 (reference/cgmres-mpc.md §1.2).
+ * alpha > 0, or the constant Tf for alpha <= 0 (autogenu-jupyter include/cgmres/horizon.hpp).
  *
  * T(t0) = 0 is what makes the zero-horizon initialisation exact: with no horizon the optimality
  * conditions reduce to dH/du(t0, x0, u, phi_x(x0)) = 0 at one point. Before t0 the length is 0.

@@ -36,16 +36,17 @@ struct GmresResult
 };
 
 /**
- * Restart-free GMRES with a fixed iteration budget for a matrix-free operator (Kelley 1995;
- * the variant C/GMRES uses, reference/cgmres-mpc.md §1.4 step 3): modified Gram-Schmidt
- * Arnoldi, Givens rotations for the small least-squares problem, no tolerance test.
+ * Restart-free GMRES with a fixed iteration budget for a matrix-free operator (Kelley 1995; the
+ * variant C/GMRES uses, autogenu-jupyter include/cgmres/detail/matrixfree_gmres.hpp): modified
+ * Gram-Schmidt Arnoldi, Givens rotations for the small least-squares problem, no tolerance test.
  *
  * All storage is sized at construction; solve() never allocates. The operator is any callable
  * `void(const ConstVectorRef &v, VectorRef out)` writing A v into out (which never aliases v).
  *
- * Guards that the reference implementation lacks (its 0/0 on an exactly optimal guess,
- * reference §6.1): a zero initial residual returns immediately, a zero subdiagonal entry ends
- * the iteration without dividing by it, and non-finite operator output is reported, never used.
+ * Guards that the reference implementation lacks (its 0/0 on an exactly optimal guess: it
+ * divides b by |b| unguarded): a zero initial residual returns immediately, a zero subdiagonal
+ * entry ends the iteration without dividing by it, and non-finite operator output is reported,
+ * never used.
  */
 class MatrixFreeGmres
 {

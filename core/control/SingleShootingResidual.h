@@ -8,7 +8,7 @@ namespace swarm::control {
 
 /**
  * The single-shooting optimality residual F(U, x, t) of C/GMRES (Ohtsuka 2004; thesis §4.4;
- * reference/cgmres-mpc.md §1.4 step 5).
+ * as autogenu-jupyter include/cgmres/detail/single_shooting_nlp.hpp evaluates it).
  *
  * The horizon [t, t + T] is cut into N steps of dtau = T / N, t_i = t + i dtau. With
  * U = [u_0; ...; u_{N-1}] (nu values per grid point, contiguous):

@@ -25,7 +25,7 @@ struct Assignment
 /// mirror-image optima, because the mirror maps the problem onto itself; the drone and slot
 /// indices are not symmetric, so a rule on indices always picks one, and the same one every
 /// tick: measurement noise smaller than the tolerance cannot flip it. See
-/// SlotAssigner for why that matters (symmetric crossings deadlock, cgmres-mpc.md §6.9).
+/// SlotAssigner for why that matters (symmetric crossings deadlock, docs/controller.md, 5.).
 ///
 /// The tie search uses the dual potentials: every optimal assignment uses only edges of zero
 /// reduced cost c_ij - u_i - v_j (complementary slackness), so the lexicographic choice is a

@@ -17,7 +17,7 @@ enum class AssignmentMetric {
     /// collinear) |a x| + |b y| <= |a X| + |X x| + |b X| + |X y| = |a y| + |b x|, so swapping the
     /// two goals would be shorter. Drones flying straight to their slots therefore never head
     /// through a common point from different sides, the symmetric crossing in which the MPC's
-    /// collision terms cancel and the swarm stalls (cgmres-mpc.md §6, pitfall 9).
+    /// collision terms cancel and the swarm stalls (docs/controller.md, 5. Formation taxonomy).
     Distance,
     /// |p - s|^2: minimises the sum of squares (CAPT, Turpin et al.). Its guarantee is different:
     /// synchronised straight-line motions (all start and arrive together) keep the drones apart,

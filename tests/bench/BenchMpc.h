@@ -18,8 +18,8 @@ struct MpcBenchmarkOptions
 
 /**
  * Closed loop of the formation OCP (control::FormationProblem) on its own model: drones start at
- * rest on a line 0.6 m apart at z = 0.5 and fly to a 1 m grid at z = 1 (reference/cgmres-mpc.md
- * §5) along slot references ramping at 0.5 m/s, 100 Hz, the plant integrated exactly
+ * rest on a line 0.6 m apart at z = 0.5 and fly to a 1 m grid at z = 1 (docs/controller.md,
+ * 4. Measured) along slot references ramping at 0.5 m/s, 100 Hz, the plant integrated exactly
  * (zero-order hold). Each tick times the neighbour-list
  * rebuild plus the solver call: C/GMRES update(), or Ipopt solving the same discretised OCP
  * (same N and horizon schedule T(t)) from the previous solution. Returns median_us, p99_us,

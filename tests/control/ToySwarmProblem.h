@@ -1,9 +1,9 @@
 #pragma once
 
-// A test stand-in for the formation problem, shaped like it (reference/cgmres-mpc.md §2.2):
+// A test stand-in for the formation problem, shaped like it (docs/controller.md, 1.):
 // per drone the state [p(3), v(3), psi] and the input [a(3), r], with
 //   p' = v,  v' = a - g e_z,  psi' = r   (a is specific force, so inputs stay well scaled,
-//                                         reference §6.6; z up as in docs/architecture.md)
+//                                         docs/controller.md; z up as in docs/architecture.md)
 //   L  = 1/2 q_p |p - p_ref|^2 + 1/2 q_v |v|^2 + 1/2 q_psi (psi - psi_ref)^2
 //      + 1/2 r_a |a - g e_z|^2 + 1/2 r_r r^2
 //      + 1/2 w_c sum_pairs max(0, d_s^2 - |p_i - p_j|^2)^2                 (collision, thesis §4.4)
@@ -43,7 +43,7 @@ public:
     Eigen::VectorXd &reference() { return m_reference; }
     const Eigen::VectorXd &reference() const { return m_reference; }
 
-    /// Drones on a line 0.6 m apart at z = 0.5, references on a 1 m grid at z = 1 (reference §5).
+    /// Drones on a line 0.6 m apart at z = 0.5, references on a 1 m grid at z = 1 (docs/controller.md).
     void setLineToGrid()
     {
         const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(m_drones))));

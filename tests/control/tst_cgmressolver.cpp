@@ -469,7 +469,8 @@ void TestCgmresSolver::gmresBreakdownIsRejected()
 
 void TestCgmresSolver::exactlyOptimalGuessIsNotABreakdown()
 {
-    // At x = 0, U = 0 is exactly optimal: F = 0 and b = 0, the 0/0 of reference §6.1.
+    // At x = 0, U = 0 is exactly optimal: F = 0 and b = 0, the 0/0 that autogenu-jupyter's
+    // matrixfree_gmres.hpp would divide.
     const LinearQuadraticProblem problem = LinearQuadraticProblem::doubleIntegrator();
     CgmresSolver solver = makeSolver(problem, fixedHorizonSettings(10, 5));
     const Eigen::VectorXd origin = Eigen::VectorXd::Zero(4);

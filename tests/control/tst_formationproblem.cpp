@@ -50,7 +50,7 @@ void setGridReferences(FormationProblem &problem, double t0)
                              0.3, t0);
 }
 
-/// Drones on a line 0.6 m apart at z = 0.5 (reference/cgmres-mpc.md §5), at rest.
+/// Drones on a line 0.6 m apart at z = 0.5 (docs/controller.md, 4. Measured), at rest.
 Eigen::VectorXd lineState(int drones, double spacing)
 {
     Eigen::VectorXd x = Eigen::VectorXd::Zero(kNx * drones);

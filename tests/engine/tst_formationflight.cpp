@@ -58,7 +58,7 @@ private slots:
     {
         // Every corner of the square is equally far from two vertices of the diamond: two optimal
         // assignments (all turn left or all turn right) that a symmetric MPC could fight over
-        // (reference cgmres-mpc.md §6 pitfall 9). The assignment's tie rule picks one, the same
+        // (docs/controller.md, 5. Formation taxonomy). The assignment's tie rule picks one, the same
         // every time, and the drones rotate together without meeting.
         const double collisionRadius = engine::FormationLoop::Settings{}.problem.collisionRadius;
         const double half = 0.5;

@@ -1,5 +1,5 @@
 // Slot assignment: the Hungarian solver against brute force over all permutations, the
-// lexicographic tie rule, and the symmetric crossing that deadlocks the MPC (cgmres-mpc.md §6.9).
+// lexicographic tie rule, and the symmetric crossing that deadlocks the MPC (docs/controller.md, 5.).
 
 #include "FormationTestSupport.h"
 

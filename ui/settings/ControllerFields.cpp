@@ -38,7 +38,7 @@ std::vector<ControllerField> makeFields()
 {
     const double degrees = 180.0 / std::numbers::pi;
     std::vector<ControllerField> f;
-    // C/GMRES (control/CgmresSettings.h, reference/cgmres-mpc.md §1.7).
+    // C/GMRES (control/CgmresSettings.h, docs/controller.md).
     f.push_back(integer(Group::Horizon, "cgmres.horizonSteps", "horizonSteps", tr("N  horizon grid points"), tr("1 … 100000"),
                         tr("Points of the prediction grid over the horizon; the work per update grows with N."),
                         [](auto &s) -> auto & { return s.cgmres.horizonSteps; }));
