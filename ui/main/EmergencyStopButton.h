@@ -6,9 +6,9 @@ namespace swarm::ui {
 
 class StopKeys;
 
-/// The big red stop: one click, Space or Esc stops every drone's motors at once (operator UX
-/// §4.2: one deliberate gesture, no dialog). The keys are caught application-wide before any
-/// widget or dialog (StopKeys). It lives in the main window itself, never in a dock that could
+/// The big red stop: one click, Space or Esc stops every drone's motors at once (one deliberate
+/// gesture, no dialog: mavlink/qgroundcontrol#2669). The keys are caught application-wide before
+/// any widget or dialog (StopKeys). It lives in the main window itself, never in a dock that could
 /// be closed.
 class EmergencyStopButton : public QPushButton
 {

@@ -85,8 +85,8 @@ QWidget *FlightControls::createAbort()
     auto *layout = compact(new QGridLayout(box));
     layout->addWidget(button(m_actions.holdAction(), QStringLiteral("holdButton")), 0, 0);
     layout->addWidget(button(m_actions.landAction(), QStringLiteral("landButton")), 0, 1);
-    // Stop on its own row, apart from hold and land (operator UX §4.2: the level that drops the
-    // drones is never next to the routine ones).
+    // Stop on its own row, apart from hold and land (mavlink/qgroundcontrol#3024: the level that
+    // drops the drones is never next to the routine ones).
     QToolButton *stop = button(m_actions.stopAction(), QStringLiteral("stopAllButton"));
     stop->setStyleSheet(QStringLiteral("QToolButton:enabled { color: #b71c1c; font-weight: bold; }"));
     layout->setRowMinimumHeight(1, 8);

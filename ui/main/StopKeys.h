@@ -8,7 +8,8 @@ namespace swarm::ui {
 
 /**
  * Space and Esc as the emergency stop, seen by an application-wide event filter before any
- * widget, dialog or shortcut gets the key (operator UX §4.2: the stop is one gesture, always).
+ * widget, dialog or shortcut gets the key (the stop is one gesture, always:
+ * mavlink/qgroundcontrol#2669).
  *
  * - While any drone is in the air, both keys stop from anywhere in the
  *   application, even from a text field or a modal dialog: a panic key must never type a space

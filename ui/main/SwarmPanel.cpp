@@ -68,7 +68,7 @@ SwarmPanel::SwarmPanel(SwarmTableModel &model, QWidget *parent) : QWidget(parent
     buttons->addWidget(makeButton(m_takeOff, QStringLiteral("takeOffSelectedButton")));
     buttons->addWidget(makeButton(m_hold, QStringLiteral("holdSelectedButton")));
     buttons->addWidget(makeButton(m_land, QStringLiteral("landSelectedButton")));
-    // Stop kept apart from the routine actions (operator UX §4.2), restart after it.
+    // Stop kept apart from the routine actions (mavlink/qgroundcontrol#3024), restart after it.
     buttons->addStretch(1);
     QPushButton *stop = makeButton(m_stop, QStringLiteral("stopSelectedButton"));
     stop->setStyleSheet(QStringLiteral("QPushButton:enabled { color: #b71c1c; font-weight: bold; }"));

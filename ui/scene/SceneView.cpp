@@ -74,8 +74,8 @@ SceneView::SceneView(QWidget *parent) : QWidget(parent), m_plot(new QCustomPlot(
     connect(fitFenceButton, &QToolButton::clicked, this, &SceneView::fitGeofence);
     connect(fitFenceKey, &QShortcut::activated, this, &SceneView::fitGeofence);
 
-    // Real-time drawing (qt-codebase-style.md §5): no antialiasing on plottables, cached tick
-    // labels, fast polylines. Zoom and pan are SceneNavigator's, not QCustomPlot's interactions.
+    // Real-time drawing (QCustomPlot's "Performance improvement" page): no antialiasing on
+    // plottables, cached tick labels, fast polylines. Zoom and pan are SceneNavigator's, not QCustomPlot's interactions.
     m_plot->setNotAntialiasedElements(QCP::aePlottables);
     m_plot->setPlottingHints(QCP::phFastPolylines | QCP::phCacheLabels);
     m_plot->setAutoAddPlottableToLegend(false);

@@ -33,7 +33,7 @@ class SceneNavigator;
 ///
 /// The main window calls setSnapshot at its 30 Hz snapshot rate on the GUI thread. Each call
 /// moves a few dozen plottables and items and queues one replot (rpQueuedReplot), with
-/// antialiasing off for plottables: qt-codebase-style.md §5, "Keep drawing cheap".
+/// antialiasing off for plottables (QCustomPlot's "Performance improvement" documentation page).
 class SceneView : public QWidget
 {
     Q_OBJECT
