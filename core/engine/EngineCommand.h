@@ -73,7 +73,7 @@ struct ChangeFormationCommand
 /// New formation controller settings (MPC parameters, or per-drone PID). On the ground or while
 /// hovering they take effect at the next go-to-formation; while the formation flies the engine
 /// rebuilds its controller at once, from the drones' current states, exactly as it does when a
-/// drone leaves the formation (the solver restarts from a zero horizon, C/GMRES §3.4).
+/// drone leaves the formation (the solver restarts from a zero horizon, docs/controller.md, 2.).
 struct SetControllerCommand
 {
     FormationLoop::Settings settings;
