@@ -1,10 +1,12 @@
-// The safety supervisor's rules on hand-made inputs: each fires once per incident with the
-// response and a reason that names the numbers, and re-arms when the condition clears.
+// The safety supervisor's rules on hand-made inputs: each fires just past its threshold (read
+// from SafetySettings) and not just before it, once per incident with the response and a reason
+// that names the limit, and re-arms when the condition clears.
 
 #include "engine/SafetySupervisor.h"
 
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -25,6 +27,10 @@ private slots:
 
 namespace {
 
+/// How far from a threshold "just below" and "just above" are: far below anything a rule could
+/// round to, far above the double precision of the values compared.
+constexpr double kMargin = 1e-6;
+
 std::vector<DroneSafetyInput> hovering(std::size_t n)
 {
     std::vector<DroneSafetyInput> d(n);
@@ -34,6 +40,32 @@ std::vector<DroneSafetyInput> hovering(std::size_t n)
         d[i].batteryVoltage = 3.9;
     }
     return d;
+}
+
+/// Puts the row's quantity at its threshold offset by `offset` (kMargin past it when positive,
+/// kMargin short of it when negative). False for a tag no rule knows, so a mistyped row fails
+/// instead of testing another rule.
+bool placeAtThreshold(const QString &change, const SafetySettings &s, double offset, std::vector<DroneSafetyInput> &d, int &rejections)
+{
+    if (change == QLatin1String("mocap")) {
+        d[0].mocapAge = s.mocapTimeout + offset;
+    } else if (change == QLatin1String("radio")) {
+        d[0].ackAge = s.radioTimeout + offset;
+    } else if (change == QLatin1String("fence")) {
+        d[0].position.x() = s.geofence.max().x() + offset;
+    } else if (change == QLatin1String("fence floor")) {
+        d[0].position.z() = s.geofence.min().z() - offset;
+    } else if (change == QLatin1String("hard")) {
+        d[0].position.x() = s.geofence.max().x() + s.geofenceHardMargin + offset;
+    } else if (change == QLatin1String("close")) {
+        d[1].position = d[0].position + Eigen::Vector3d(s.minDistance - offset, 0.0, 0.0);
+    } else if (change == QLatin1String("controller")) {
+        // Whole steps: the threshold itself fires, one fewer does not.
+        rejections = s.maxConsecutiveRejections - (offset > 0.0 ? 0 : 1);
+    } else {
+        return false;
+    }
+    return true;
 }
 
 } // namespace
@@ -48,12 +80,18 @@ void TestSafetySupervisor::rules_data()
     QTest::addColumn<SafetyResponse>("response");
     QTest::addColumn<QString>("reasonContains");
 
-    QTest::newRow("mocap lost") << QStringLiteral("mocap") << SafetyRule::MocapLost << SafetyResponse::Land << QStringLiteral("no tracked pose for 0.30 s");
-    QTest::newRow("radio lost") << QStringLiteral("radio") << SafetyRule::RadioLost << SafetyResponse::Stop << QStringLiteral("no ack for 0.60 s");
-    QTest::newRow("geofence") << QStringLiteral("fence") << SafetyRule::Geofence << SafetyResponse::Land << QStringLiteral("at (3.10, 0.00, 1.00) m");
-    QTest::newRow("hard geofence") << QStringLiteral("hard") << SafetyRule::GeofenceHard << SafetyResponse::Stop << QStringLiteral("more than 0.3 m outside");
-    QTest::newRow("too close") << QStringLiteral("close") << SafetyRule::MinDistance << SafetyResponse::Stop << QStringLiteral("0.100 m apart");
-    QTest::newRow("controller") << QStringLiteral("controller") << SafetyRule::ControllerFailure << SafetyResponse::LandAll << QStringLiteral("50 consecutive");
+    const SafetySettings s;
+    const QString limit = QStringLiteral("(limit %1");
+    QTest::newRow("mocap lost") << QStringLiteral("mocap") << SafetyRule::MocapLost << SafetyResponse::Land << limit.arg(s.mocapTimeout);
+    QTest::newRow("radio lost") << QStringLiteral("radio") << SafetyRule::RadioLost << SafetyResponse::Stop << limit.arg(s.radioTimeout);
+    QTest::newRow("geofence") << QStringLiteral("fence") << SafetyRule::Geofence << SafetyResponse::Land << QStringLiteral("outside the geofence");
+    QTest::newRow("geofence floor") << QStringLiteral("fence floor") << SafetyRule::Geofence << SafetyResponse::Land << QStringLiteral("outside the geofence");
+    QTest::newRow("hard geofence") << QStringLiteral("hard") << SafetyRule::GeofenceHard << SafetyResponse::Stop
+                                   << QStringLiteral("more than %1 m outside").arg(s.geofenceHardMargin);
+    QTest::newRow("too close") << QStringLiteral("close") << SafetyRule::MinDistance << SafetyResponse::Stop
+                               << QStringLiteral("(minimum %1 m)").arg(s.minDistance);
+    QTest::newRow("controller") << QStringLiteral("controller") << SafetyRule::ControllerFailure << SafetyResponse::LandAll
+                                << QStringLiteral("%1 consecutive").arg(s.maxConsecutiveRejections);
 }
 
 void TestSafetySupervisor::rules()
@@ -63,30 +101,31 @@ void TestSafetySupervisor::rules()
     QFETCH(SafetyResponse, response);
     QFETCH(QString, reasonContains);
 
-    SafetySupervisor supervisor(SafetySettings{}, 2);
-    std::vector<DroneSafetyInput> d = hovering(2);
+    const SafetySettings settings;
+    SafetySupervisor supervisor(settings, 2);
     std::vector<SafetyAction> actions;
-    supervisor.evaluate(0.0, d, 0, actions);
-    QVERIFY(actions.empty());
+    const auto fires = [&](const std::vector<SafetyAction> &list) {
+        return std::any_of(list.begin(), list.end(), [&](const SafetyAction &a) { return a.rule == rule; });
+    };
 
+    // Just short of the threshold: this rule stays silent.
+    std::vector<DroneSafetyInput> d = hovering(2);
     int rejections = 0;
-    if (change == QLatin1String("mocap"))
-        d[0].mocapAge = 0.3;
-    else if (change == QLatin1String("radio"))
-        d[0].ackAge = 0.6;
-    else if (change == QLatin1String("fence"))
-        d[0].position.x() = 3.1;
-    else if (change == QLatin1String("hard"))
-        d[0].position.x() = 3.5;
-    else if (change == QLatin1String("close"))
-        d[1].position = d[0].position + Eigen::Vector3d(0.1, 0.0, 0.0);
-    else
-        rejections = 50;
+    if (!placeAtThreshold(change, settings, -kMargin, d, rejections))
+        QFAIL(qPrintable(QStringLiteral("no rule for the data tag's change \"%1\"").arg(change)));
+    supervisor.evaluate(0.0, d, rejections, actions);
+    QVERIFY2(!fires(actions), qPrintable(QStringLiteral("fired %1 short of the threshold: %2").arg(kMargin).arg(actions.empty() ? QString() : actions.front().reason)));
+
+    // Just past it: the rule fires with its response and names the limit.
+    d = hovering(2);
+    rejections = 0;
+    placeAtThreshold(change, settings, kMargin, d, rejections);
+    actions.clear();
     supervisor.evaluate(0.01, d, rejections, actions);
-    QVERIFY(!actions.empty());
-    QCOMPARE(actions.front().rule, rule);
-    QCOMPARE(actions.front().response, response);
-    QVERIFY2(actions.front().reason.contains(reasonContains), qPrintable(actions.front().reason));
+    QVERIFY2(fires(actions), qPrintable(QStringLiteral("silent %1 past the threshold").arg(kMargin)));
+    const SafetyAction &fired = *std::find_if(actions.begin(), actions.end(), [&](const SafetyAction &a) { return a.rule == rule; });
+    QCOMPARE(fired.response, response);
+    QVERIFY2(fired.reason.contains(reasonContains), qPrintable(fired.reason));
     QCOMPARE(QString::fromLatin1(eventKind(rule)).left(7), QStringLiteral("safety."));
 }
 
@@ -108,20 +147,22 @@ void TestSafetySupervisor::firesOncePerIncidentAndReArms()
 
 void TestSafetySupervisor::lowBatteryNeedsTheHoldTime()
 {
-    SafetySettings s;
+    const SafetySettings s;
     SafetySupervisor supervisor(s, 1);
     std::vector<DroneSafetyInput> d = hovering(1);
     std::vector<SafetyAction> actions;
-    d[0].batteryVoltage = 3.1;
+    const double low = s.lowBatteryVoltage - kMargin, hold = s.lowBatteryHoldTime;
+    d[0].batteryVoltage = low;
     supervisor.evaluate(10.0, d, 0, actions);
-    supervisor.evaluate(10.5, d, 0, actions);
-    d[0].batteryVoltage = 3.3; // a sag that recovers is not a low battery
-    supervisor.evaluate(10.6, d, 0, actions);
-    d[0].batteryVoltage = 3.1;
-    supervisor.evaluate(10.7, d, 0, actions);
-    supervisor.evaluate(11.6, d, 0, actions);
-    QVERIFY(actions.empty());
-    supervisor.evaluate(11.7, d, 0, actions);
+    supervisor.evaluate(10.0 + hold / 2.0, d, 0, actions);
+    d[0].batteryVoltage = s.lowBatteryVoltage; // at the threshold is not low: the sag recovered
+    supervisor.evaluate(10.0 + hold / 2.0 + 0.01, d, 0, actions);
+    d[0].batteryVoltage = low; // the hold time starts again here
+    const double since = 11.0;
+    supervisor.evaluate(since, d, 0, actions);
+    supervisor.evaluate(since + hold - kMargin, d, 0, actions);
+    QVERIFY2(actions.empty(), qPrintable(actions.empty() ? QString() : actions.front().reason));
+    supervisor.evaluate(since + hold + kMargin, d, 0, actions);
     QCOMPARE(actions.size(), std::size_t{1});
     QCOMPARE(actions[0].rule, SafetyRule::LowBattery);
     QCOMPARE(actions[0].drone, 0);
@@ -141,9 +182,9 @@ void TestSafetySupervisor::unreadableBatteryIsTakenAsLow()
     d[1].batteryUnreadable = true;
     std::vector<SafetyAction> actions;
     supervisor.evaluate(10.0, d, 0, actions);
-    supervisor.evaluate(10.0 + s.lowBatteryHoldTime - 0.01, d, 0, actions);
+    supervisor.evaluate(10.0 + s.lowBatteryHoldTime - kMargin, d, 0, actions);
     QVERIFY(actions.empty());
-    supervisor.evaluate(10.0 + s.lowBatteryHoldTime + 0.01, d, 0, actions);
+    supervisor.evaluate(10.0 + s.lowBatteryHoldTime + kMargin, d, 0, actions);
     QCOMPARE(actions.size(), std::size_t{1});
     QCOMPARE(actions[0].rule, SafetyRule::LowBattery);
     QCOMPARE(actions[0].response, SafetyResponse::Land);
