@@ -3,6 +3,8 @@
 // The engine on the simulated world for the engine's integration tests: an event log and a rig
 // that ticks the engine and the world together.
 
+#include "UplinkTap.h"
+
 #include "engine/EngineRunner.h"
 #include "engine/SwarmEngine.h"
 #include "formation/Shape.h"
@@ -49,12 +51,12 @@ public:
 };
 
 /// Drones on the simulated world's floor (by default four 0.5 m apart on one dongle), the
-/// engine ticking the world at 100 Hz through its radio and mocap.
+/// engine ticking the world at 100 Hz through its radio (tapped: `uplink`) and mocap.
 struct Rig
 {
     explicit Rig(std::vector<sim::DroneSetup> drones = sim::droneGrid({4, 4, 0.5, 4}),
         const std::function<void(engine::EngineSettings &)> &adjust = {})
-        : setups(std::move(drones)), world(setups, sim::SimulationSettings{})
+        : setups(std::move(drones)), world(setups, sim::SimulationSettings{}), uplink(world.radio(), world.clock())
     {
         engine::EngineSettings s;
         for (const sim::DroneSetup &d : setups)
@@ -66,7 +68,7 @@ struct Rig
         s.controller.problem.speedReference = true;
         if (adjust)
             adjust(s);
-        engine = engine::SwarmEngine::create(s, world.radio(), world.mocap()).value();
+        engine = engine::SwarmEngine::create(s, uplink, world.mocap()).value();
         engine->addObserver(&log);
         runner = std::make_unique<engine::EngineRunner>(*engine, [this](double t) { world.advanceTo(t); });
     }
@@ -104,6 +106,7 @@ struct Rig
 
     std::vector<sim::DroneSetup> setups;
     sim::SimulatedWorld world;
+    UplinkTap uplink;
     std::unique_ptr<engine::SwarmEngine> engine;
     std::unique_ptr<engine::EngineRunner> runner;
     EventLog log;

@@ -1,10 +1,12 @@
 // The engine's flight state machine and commands, driven through the simulated world's radio
 // and mocap (the real boundaries): connect, take off, formation, moves, change of formation,
-// land; emergency stop from every flight state; refused commands say why.
+// land; emergency stop from every flight state (judged on the uplink packets and the simulated
+// motors); refused commands say why.
 
 #include "EngineRig.h"
 
 #include "formation/Shape.h"
+#include "radio/CrtpMessages.h"
 
 #include <QTest>
 
@@ -52,7 +54,7 @@ void TestSwarmEngine::connectsTakesOffFliesAndLands()
     rig.runUntil([] { return false; }, 4.0);
     double worst = 0.0;
     for (std::size_t i = 0; i < 4; ++i)
-        worst = std::max(worst, (rig.engine->sample(i).estimate.position - rig.engine->sample(i).referencePosition).norm());
+        worst = std::max(worst, (rig.world.drone(i).state().body.position - rig.engine->sample(i).referencePosition).norm());
     QVERIFY2(worst < 0.05, qPrintable(QString::number(worst)));
 
     // Waypoints: the reference point goes there and stops.
@@ -70,7 +72,7 @@ void TestSwarmEngine::connectsTakesOffFliesAndLands()
     QVERIFY(rig.reach(FlightState::Landed, 12.0));
     for (std::size_t i = 0; i < 4; ++i) {
         QVERIFY(rig.world.drone(i).state().body.position.z() < 0.02);
-        QCOMPARE(rig.engine->sample(i).setpoint.thrust, std::uint16_t{0});
+        QVERIFY(rig.world.drone(i).motorDuty().isZero(0.0));
     }
     QVERIFY(rig.engine->allDown());
     QCOMPARE(rig.log.count(QStringLiteral("state.landed")), 4);
@@ -93,6 +95,31 @@ void TestSwarmEngine::emergencyStopFromEveryState_data()
     }
 }
 
+namespace {
+
+/// A packet that can make a Crazyflie's motors turn: a setpoint with thrust or a position to
+/// fly to, a high-level flight command, an arming request.
+bool commandsFlight(const crtp::UplinkMessage &m)
+{
+    if (const auto *rpyt = std::get_if<crtp::RpytSetpoint>(&m))
+        return rpyt->thrust != 0;
+    if (const auto *arming = std::get_if<crtp::ArmingRequest>(&m))
+        return arming->arm;
+    return std::holds_alternative<crtp::HoverSetpoint>(m) || std::holds_alternative<crtp::PositionSetpoint>(m)
+        || std::holds_alternative<crtp::FullStateSetpoint>(m) || std::holds_alternative<crtp::HighLevelTakeoffLand>(m)
+        || std::holds_alternative<crtp::HighLevelGoTo>(m) || std::holds_alternative<crtp::HighLevelStartTrajectory>(m);
+}
+
+bool stops(const crtp::UplinkMessage &m)
+{
+    return std::holds_alternative<crtp::StopSetpoint>(m) || std::holds_alternative<crtp::EmergencyStop>(m);
+}
+
+} // namespace
+
+// Judged on the wire and on the motors: the first packet each drone gets after the request is a
+// stop, none after it commands flight, and one control period after the stop went out every
+// motor of every drone has a duty of exactly 0, and stays so; airborne drones end on the floor.
 void TestSwarmEngine::emergencyStopFromEveryState()
 {
     QFETCH(int, state);
@@ -116,20 +143,77 @@ void TestSwarmEngine::emergencyStopFromEveryState()
         command();
         QVERIFY2(rig.reach(s, 12.0), engine::toString(s));
     }
+    const std::size_t n = rig.setups.size();
+    const auto lifted = [&] {
+        for (std::size_t i = 0; i < n; ++i) {
+            if (rig.world.drone(i).state().body.position.z() < 0.05)
+                return false;
+        }
+        return true;
+    };
+    if (target == FlightState::TakingOff) // off the floor, the motors driving the climb
+        QVERIFY(rig.runUntil(lifted, 2.0));
     QVERIFY(rig.all(target));
+    QCOMPARE(lifted(), engine::isAirborne(target)); // the row flies what its name says
+
+    const double requested = rig.world.time();
+    rig.uplink.recording = true;
     if (byFlag)
         rig.engine->requestEmergencyStop();
     else
         rig.engine->commands().push(engine::EmergencyStopCommand{});
-    rig.runUntil([] { return false; }, 0.011); // one tick
-    QVERIFY(rig.all(FlightState::Emergency));
-    rig.runUntil([] { return false; }, 3.0);
-    for (std::size_t i = 0; i < 4; ++i) {
-        // The motors stopped and the drone is on the floor (it falls at most 1 m in 3 s).
-        QVERIFY(rig.world.drone(i).state().body.position.z() < 0.02);
-        QCOMPARE(rig.engine->state(i), FlightState::Emergency);
+    const double period = rig.engine->settings().controlPeriod;
+    std::vector<double> stopSent(n, -1.0);
+    QString failure;
+    std::size_t judged = 0; // uplink packets already looked at
+    rig.runUntil([&] {
+        for (; judged < rig.uplink.sent.size(); ++judged) {
+            const testing::UplinkTap::Sent &p = rig.uplink.sent[judged];
+            if (p.drone < 0)
+                continue;
+            auto message = crtp::decodeUplink(p.packet);
+            if (!message) {
+                failure = QStringLiteral("undecodable uplink to drone %1: %2").arg(p.drone).arg(message.error().toString());
+                return true;
+            }
+            double &sent = stopSent[static_cast<std::size_t>(p.drone)];
+            if (sent < 0.0 && !stops(message.value())) {
+                failure = QStringLiteral("drone %1's first packet after the stop (%2 s) is not a stop (port %3)")
+                              .arg(p.drone).arg(p.t).arg(static_cast<int>(p.packet.port()));
+                return true;
+            }
+            if (sent < 0.0)
+                sent = p.t;
+            if (commandsFlight(message.value())) {
+                failure = QStringLiteral("drone %1 was sent a flight command at %2 s, after its stop").arg(p.drone).arg(p.t);
+                return true;
+            }
+        }
+        const double now = rig.world.time();
+        for (std::size_t i = 0; i < n; ++i) {
+            if (stopSent[i] < 0.0) {
+                if (now > requested + 2.0 * period + 1e-9) {
+                    failure = QStringLiteral("no stop sent to drone %1 by %2 s (requested at %3 s)").arg(i).arg(now).arg(requested);
+                    return true;
+                }
+                continue;
+            }
+            const Eigen::Vector4d &duty = rig.world.drone(i).motorDuty();
+            if (now >= stopSent[i] + period - 1e-9 && !duty.isZero(0.0)) {
+                failure = QStringLiteral("drone %1's motor duty (%2, %3, %4, %5) at %6 s, %7 s after its stop went out")
+                              .arg(i).arg(duty[0]).arg(duty[1]).arg(duty[2]).arg(duty[3]).arg(now).arg(now - stopSent[i]);
+                return true;
+            }
+        }
+        return false;
+    }, 1.5);
+    QVERIFY2(failure.isEmpty(), qPrintable(failure));
+    for (std::size_t i = 0; i < n; ++i) {
+        QVERIFY2(stopSent[i] >= 0.0, qPrintable(QStringLiteral("no stop sent to drone %1").arg(i)));
+        // Motors off since at most 1 m up: on the floor after the 0.45 s fall.
+        QVERIFY2(rig.world.drone(i).state().body.position.z() < 0.02,
+            qPrintable(QStringLiteral("drone %1 at z = %2 m").arg(i).arg(rig.world.drone(i).state().body.position.z())));
     }
-    QVERIFY(rig.engine->allDown());
 }
 
 void TestSwarmEngine::refusedCommandsSayWhy()
