@@ -1,5 +1,6 @@
 // Each safety rule of the engine fires in a scripted fault during the default mission, and the
-// swarm ends on the ground (landed, crashed with its motors off, or stopped), never flying away.
+// swarm ends on the ground (landed, crashed with its motors off, or stopped), never flying away:
+// judged on the simulator's true positions and motors, not on the engine's estimates.
 // tests/session/tst_faultmatrix.cpp flies every fault in hover and in formation on two vehicles.
 
 #include "log/RunReader.h"
@@ -10,6 +11,7 @@
 #include <QTest>
 
 #include <algorithm>
+#include <optional>
 #include <set>
 
 using namespace swarm;
@@ -44,6 +46,34 @@ sim::Fault fault(sim::Fault::Kind kind, int target, double start, double end, do
     f.value = value;
     return f;
 }
+
+/// Watches the simulator's true positions after every engine tick (on the ticking thread) and
+/// keeps the first moment a drone was outside `box`.
+class TrueFence final : public engine::EngineObserver
+{
+public:
+    TrueFence(const sim::SimulatedWorld &world, const Eigen::AlignedBox3d &box) : m_world(world), m_box(box) {}
+
+    void tickCompleted(const engine::TickTiming &, std::span<const engine::DroneSample>) override
+    {
+        ++ticks;
+        for (std::size_t i = 0; i < m_world.droneCount() && firstEscape.isEmpty(); ++i) {
+            const Eigen::Vector3d p = m_world.drone(i).state().body.position;
+            if (!m_box.contains(p))
+                firstEscape = QStringLiteral("drone %1 at (%2, %3, %4) m at %5 s, outside the hard geofence")
+                                  .arg(i).arg(p.x()).arg(p.y()).arg(p.z()).arg(m_world.time());
+        }
+    }
+    void eventRaised(const engine::EngineEvent &) override {}
+    void telemetryReceived(double, int, const engine::DroneTelemetry &) override {}
+    void packetExchanged(double, int, bool, const crtp::Packet &) override {}
+
+    int ticks = 0;
+    QString firstEscape; ///< empty: never
+private:
+    const sim::SimulatedWorld &m_world;
+    Eigen::AlignedBox3d m_box;
+};
 
 } // namespace
 
@@ -99,8 +129,14 @@ void TestSafetyRules::ruleFiresAndTheSwarmEndsDown()
     options.injectedRejections = rejections;
     options.rejectAt = kFaultTime;
     options.recordPackets = false;
+    std::optional<TrueFence> truth; // outlives the session, whose engine calls it
     auto session = session::SimulatedSession::create(m, options);
     QVERIFY2(session, qPrintable(session ? QString() : session.error().toString()));
+    Eigen::AlignedBox3d hard = safety.geofence;
+    hard.min().array() -= safety.geofenceHardMargin;
+    hard.max().array() += safety.geofenceHardMargin;
+    truth.emplace(session.value()->world(), hard);
+    session.value()->engine().addObserver(&*truth);
     const session::SessionResult result = session.value()->run();
 
     // The rule fired, and for the drone expected.
@@ -136,22 +172,18 @@ void TestSafetyRules::ruleFiresAndTheSwarmEndsDown()
     }
 
     // Never flying away: every drone ends on the floor with its motors off, and no drone ever
-    // left the geofence grown by its hard margin (true positions from the simulator's samples).
+    // left the geofence grown by its hard margin, judged on the simulator's true positions at
+    // every tick (the engine's estimate freezes while the mocap has lost a drone).
+    QVERIFY2(truth->ticks > 1000, qPrintable(QStringLiteral("%1 ticks watched").arg(truth->ticks)));
+    QVERIFY2(truth->firstEscape.isEmpty(), qPrintable(truth->firstEscape));
     for (std::size_t i = 0; i < session.value()->world().droneCount(); ++i) {
         const sim::SimulatedCrazyflie &cf = session.value()->world().drone(i);
         QVERIFY2(cf.state().body.position.z() < 0.05, qPrintable(QStringLiteral("drone %1 still at z = %2").arg(i).arg(cf.state().body.position.z())));
-        QVERIFY(!engine::isAirborne(result.finalStates[i]));
+        QVERIFY2(cf.motorDuty().isZero(0.0), qPrintable(QStringLiteral("drone %1's motors still driven").arg(i)));
     }
     // Finished only when the script played to its end and every drone landed under control.
     const bool everyoneLanded = std::all_of(result.finalStates.begin(), result.finalStates.end(), [](FlightState s) { return s == FlightState::Landed; });
     QCOMPARE(result.finished, result.completed && everyoneLanded);
-    const auto samples = reader.value().samples(result.runId);
-    QVERIFY(samples);
-    Eigen::AlignedBox3d hard = safety.geofence;
-    hard.min().array() -= safety.geofenceHardMargin;
-    hard.max().array() += safety.geofenceHardMargin;
-    for (const log::SampleRecord &s : samples.value())
-        QVERIFY(hard.contains(Eigen::Vector3d(s.position[0], s.position[1], s.position[2])));
     QVERIFY2(result.simulatedSeconds < 80.0, "the mission ended");
 }
 
