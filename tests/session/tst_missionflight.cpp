@@ -1,5 +1,5 @@
 // The default mission end to end on virtual time: every drone lands, the run is in the store,
-// and its formation metrics meet the MPC issue's closed-loop numbers. The thesis vehicle set
+// and the formation meets the MPC issue's closed-loop numbers on the simulator's true positions. The thesis vehicle set
 // (Crazyflie 2.0, firmware 2017: raw duty, no battery compensation) holds its altitude, judged on
 // the simulator's true state rather than the engine's estimate.
 
@@ -14,6 +14,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 
 using namespace swarm;
 
@@ -30,21 +32,91 @@ private:
     QTemporaryDir m_dir;
 };
 
+namespace {
+
+/// The first formation episode judged on the simulator's true positions against the engine's
+/// references, with the thresholds and windows of docs/metrics.md (log::MetricsSettings), and
+/// the closest true approach of two airborne drones over the whole flight. Runs after every
+/// engine tick, on the ticking thread.
+class TrueFormation final : public engine::EngineObserver
+{
+public:
+    explicit TrueFormation(const sim::SimulatedWorld &world) : m_world(world) {}
+
+    void tickCompleted(const engine::TickTiming &timing, std::span<const engine::DroneSample> drones) override
+    {
+        const log::MetricsSettings metrics;
+        std::vector<Eigen::Vector3d> airborne;
+        bool allInFormation = !drones.empty(), allWithin = true;
+        double deviation = 0.0;
+        for (std::size_t i = 0; i < drones.size(); ++i) {
+            const Eigen::Vector3d truth = m_world.drone(i).state().body.position;
+            if (engine::isAirborne(drones[i].state))
+                airborne.push_back(truth);
+            allInFormation = allInFormation && drones[i].state == engine::FlightState::InFormation;
+            const double error = (truth - drones[i].referencePosition).norm();
+            allWithin = allWithin && error <= metrics.formationThreshold;
+            deviation += error / static_cast<double>(drones.size());
+        }
+        for (std::size_t i = 0; i < airborne.size(); ++i) {
+            for (std::size_t j = i + 1; j < airborne.size(); ++j)
+                minDistance = std::min(minDistance, (airborne[i] - airborne[j]).norm());
+        }
+        if (!allInFormation) {
+            m_episodeOver = m_episodeOver || m_start >= 0.0;
+            return;
+        }
+        if (m_episodeOver)
+            return;
+        if (m_start < 0.0)
+            m_start = timing.t;
+        if (!timeToFormation && allWithin)
+            timeToFormation = timing.t - m_start;
+        if (timeToFormation && timing.t - m_start <= *timeToFormation + metrics.deviationWindow) {
+            m_deviationSum += deviation;
+            ++deviationTicks;
+        }
+    }
+    void eventRaised(const engine::EngineEvent &) override {}
+    void telemetryReceived(double, int, const engine::DroneTelemetry &) override {}
+    void packetExchanged(double, int, bool, const crtp::Packet &) override {}
+
+    double meanDeviation() const { return deviationTicks > 0 ? m_deviationSum / deviationTicks : std::nan(""); }
+
+    std::optional<double> timeToFormation; ///< s from the episode's start
+    int deviationTicks = 0;
+    double minDistance = std::numeric_limits<double>::infinity(); ///< m
+
+private:
+    const sim::SimulatedWorld &m_world;
+    double m_start = -1.0, m_deviationSum = 0.0;
+    bool m_episodeOver = false;
+};
+
+} // namespace
+
 void TestMissionFlight::defaultMissionLandsAndMeetsTheClosedLoopNumbers()
 {
     const QString db = m_dir.filePath(QStringLiteral("runs.db"));
     session::SessionOptions options;
     options.databasePath = db;
-    auto session = session::SimulatedSession::create(mission::Mission::builtInDefault(), options);
+    const mission::Mission mission = mission::Mission::builtInDefault();
+    std::optional<TrueFormation> truth; // outlives the session, whose engine calls it
+    auto session = session::SimulatedSession::create(mission, options);
     QVERIFY2(session, qPrintable(session ? QString() : session.error().toString()));
+    truth.emplace(session.value()->world());
+    session.value()->engine().addObserver(&*truth);
     const session::SessionResult result = session.value()->run();
     QVERIFY2(result.completed, qPrintable(result.failure));
     QVERIFY(result.allLanded);
-    for (engine::FlightState s : result.finalStates)
-        QCOMPARE(s, engine::FlightState::Landed);
+    for (std::size_t i = 0; i < session.value()->world().droneCount(); ++i) {
+        QVERIFY(session.value()->world().drone(i).state().body.position.z() < 0.02);
+        QVERIFY(session.value()->world().drone(i).motorDuty().isZero(0.0));
+    }
     QCOMPARE(result.storeStats.dropped, quint64{0});
     qInfo("simulated %.1f s in %.2f s wall", result.simulatedSeconds, result.wallSeconds);
 
+    // The run is in the store with its events: four drones, all landed, no safety rule fired.
     auto reader = log::RunReader::open(db);
     QVERIFY(reader);
     auto metrics = log::computeRunMetrics(reader.value(), result.runId);
@@ -54,13 +126,16 @@ void TestMissionFlight::defaultMissionLandsAndMeetsTheClosedLoopNumbers()
     QVERIFY(m.allLanded);
     QCOMPARE(m.safetyEvents, 0);
     QVERIFY(!m.episodes.empty());
-    const log::FormationEpisode &e = m.episodes.front();
-    QVERIFY(e.timeToFormation);
-    qInfo("T_f %.2f s, mean deviation %.1f mm, max %.1f mm, in formation %.1f %%, min distance %.3f m",
-        *e.timeToFormation, e.meanDeviation * 1e3, e.maxDeviation * 1e3, e.timeInFormationPercent, *m.minInterDroneDistance);
-    QVERIFY(*e.timeToFormation <= 6.0);       // issue 3: time to formation <= 6 s
-    QVERIFY(e.meanDeviation < 0.02);          // mean deviation after formation < 2 cm
-    QVERIFY(*m.minInterDroneDistance >= 0.9 * 0.3); // >= 0.9 R_r
+
+    // The closed-loop numbers on the true positions.
+    QVERIFY2(truth->timeToFormation, "the true positions never were all within the formation threshold");
+    const double radius = mission.controller.problem.collisionRadius;
+    qInfo("true: T_f %.2f s, mean deviation %.1f mm over %d ticks, min distance %.3f m (R_r %.2f m)",
+        *truth->timeToFormation, truth->meanDeviation() * 1e3, truth->deviationTicks, truth->minDistance, radius);
+    QVERIFY(truth->deviationTicks > 100);
+    QVERIFY(*truth->timeToFormation <= 6.0);     // issue 3: time to formation <= 6 s
+    QVERIFY(truth->meanDeviation() < 0.02);      // mean deviation after formation < 2 cm
+    QVERIFY(truth->minDistance >= 0.9 * radius); // >= 0.9 R_r
 }
 
 void TestMissionFlight::thesisVehicleHoldsItsAltitude_data()
