@@ -7,6 +7,7 @@ add_library(swarm_engine STATIC
     HoverLoop.h HoverLoop.cpp
     FormationLoop.h FormationLoop.cpp
     FlightState.h FlightState.cpp
+    DroneFlight.h DroneFlight.cpp
     EngineCommand.h CommandQueue.h CommandQueue.cpp
     EngineObserver.h
     EngineSettings.h EngineSettings.cpp

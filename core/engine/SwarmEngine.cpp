@@ -31,6 +31,17 @@ radio::TelemetrySettings telemetrySettingsOf(const EngineSettings &settings)
     return t;
 }
 
+FlightTimeouts flightTimeoutsOf(const EngineSettings &settings)
+{
+    FlightTimeouts f;
+    f.connect = settings.connectTimeout;
+    f.disarm = settings.disarmTime;
+    f.arm = settings.armTimeout;
+    f.restart = settings.restartTime;
+    f.recovery = settings.safety.recoveryTime;
+    return f;
+}
+
 } // namespace
 
 Result<std::unique_ptr<SwarmEngine>> SwarmEngine::create(EngineSettings settings, radio::RadioLink &radio,
@@ -57,8 +68,9 @@ SwarmEngine::SwarmEngine(EngineSettings settings, radio::RadioLink &radio, mocap
     m_formation.setSpec(m_settings.formation);
     m_drones.reserve(m_settings.drones.size());
     const radio::TelemetrySettings telemetry = telemetrySettingsOf(m_settings);
+    const FlightTimeouts timeouts = flightTimeoutsOf(m_settings);
     for (std::size_t i = 0; i < m_settings.drones.size(); ++i) {
-        m_drones.emplace_back(m_settings.drones[i], m_settings.hoverMaxTilt, static_cast<int>(i), telemetry, m_settings.safety);
+        m_drones.emplace_back(m_settings.drones[i], m_settings.hoverMaxTilt, static_cast<int>(i), telemetry, m_settings.safety, timeouts);
         const vehicle::FirmwareTraits traits = vehicle::traitsOf(m_settings.drones[i].firmware);
         m_drones.back().legacySupervisorPort = !traits.hasSupervisorPort;
         m_drones.back().supervisorMask = traits.supervisorInfoMask;
@@ -73,7 +85,7 @@ SwarmEngine::SwarmEngine(EngineSettings settings, radio::RadioLink &radio, mocap
 bool SwarmEngine::allDown() const
 {
     for (const Drone &d : m_drones) {
-        if (isAirborne(d.state) || d.state == FlightState::Lost)
+        if (isAirborne(d.flight.state()) || d.flight.state() == FlightState::Lost)
             return false;
     }
     return true;
@@ -162,7 +174,7 @@ void SwarmEngine::pollRadio(double t)
         d.telemetry.meanRetries = link.meanRetries();
         d.telemetry.packetsSent = link.acked() + link.lost();
         d.telemetry.packetsLost = link.lost();
-        if (d.state != FlightState::Idle && t - d.lastTelemetryRecord >= m_settings.telemetryPeriod - 1e-9) {
+        if (d.flight.state() != FlightState::Idle && t - d.lastTelemetryRecord >= m_settings.telemetryPeriod - 1e-9) {
             d.lastTelemetryRecord = t;
             for (EngineObserver *o : m_observers)
                 o->telemetryReceived(t, static_cast<int>(i), d.telemetry);
@@ -205,13 +217,16 @@ void SwarmEngine::raise(double t, int drone, const QString &kind, const QString 
 void SwarmEngine::transition(std::size_t drone, FlightState to, double t, const QString &reason)
 {
     Drone &d = m_drones[drone];
-    if (d.state == to)
+    const FlightState from = d.flight.state();
+    if (from == to)
         return;
-    const FlightState from = d.state;
+    if (Status moved = d.flight.enter(to, t); !moved) {
+        raise(t, static_cast<int>(drone), QStringLiteral("engine.transition_refused"),
+            QStringLiteral("%1 (%2)").arg(moved.error().what, reason));
+        return;
+    }
     if (from == FlightState::InFormation)
         m_formationDirty = true;
-    d.state = to;
-    d.stateSince = t;
     // An authorisation is for one sortie, from the ground to the ground.
     if (to != FlightState::Ready && !isAirborne(to))
         d.authorised = false;
@@ -226,8 +241,6 @@ void SwarmEngine::emergencyStop(std::size_t drone, double t, const QString &reas
 {
     Drone &d = m_drones[drone];
     d.pilot.off();
-    d.disarmUntil = -1.0;
-    d.takeOffWaitsSince = -1.0;
     d.stoppedByOperator = false;
     d.cutThrustFirst = true;
     transition(drone, FlightState::Emergency, t, reason);
@@ -236,10 +249,9 @@ void SwarmEngine::emergencyStop(std::size_t drone, double t, const QString &reas
 void SwarmEngine::land(std::size_t drone, double t, const QString &reason)
 {
     Drone &d = m_drones[drone];
-    if (!isAirborne(d.state) || d.state == FlightState::Landing)
+    if (!isAirborne(d.flight.state()) || d.flight.state() == FlightState::Landing)
         return;
     d.pilot.descend(m_tracker.estimate(drone), m_settings.landingSpeed, t);
-    d.disarmUntil = -1.0;
     d.landingFromZ = m_tracker.estimate(drone).position.z();
     d.landingOverdue = false;
     transition(drone, FlightState::Landing, t, reason);
@@ -251,13 +263,13 @@ void SwarmEngine::advanceStates(double t)
         Drone &d = m_drones[i];
         const DroneEstimate &e = m_tracker.estimate(i);
         const bool tracked = m_tracker.age(i, t) <= m_settings.safety.mocapTimeout;
-        switch (d.state) {
+        switch (d.flight.state()) {
         case FlightState::Connecting:
             if (d.telemetryClient.isStreaming() && tracked && trackedLongEnough(i, t)) {
                 transition(i, FlightState::Ready, t, QStringLiteral("link up, telemetry streaming, tracked by mocap"));
             } else if (d.telemetryClient.isFailed()) {
                 transition(i, FlightState::Idle, t, QStringLiteral("connect failed: %1").arg(d.telemetryClient.lastError().toString()));
-            } else if (t - d.stateSince > m_settings.connectTimeout) {
+            } else if (d.flight.connectTimedOut(t)) {
                 transition(i, FlightState::Idle, t, QStringLiteral("connect timed out after %1 s (telemetry %2, %3)")
                     .arg(m_settings.connectTimeout)
                     .arg(QLatin1String(radio::toString(d.telemetryClient.state())),
@@ -272,12 +284,8 @@ void SwarmEngine::advanceStates(double t)
             break;
         case FlightState::Landing:
             watchLanding(i, t);
-            if (d.pilot.motorsOff()) {
-                if (d.disarmUntil < 0.0)
-                    d.disarmUntil = t + m_settings.disarmTime;
-                else if (t >= d.disarmUntil)
-                    transition(i, FlightState::Landed, t, QStringLiteral("touched down, motors off"));
-            }
+            if (d.pilot.motorsOff() && d.flight.touchdownStreamed(t))
+                transition(i, FlightState::Landed, t, QStringLiteral("touched down, motors off"));
             break;
         default:
             break;
@@ -292,7 +300,8 @@ void SwarmEngine::joinFormation(double t)
 {
     std::vector<int> members;
     for (std::size_t i = 0; i < m_drones.size(); ++i) {
-        if (m_drones[i].state == FlightState::Hovering || m_drones[i].state == FlightState::InFormation)
+        const FlightState state = m_drones[i].flight.state();
+        if (state == FlightState::Hovering || state == FlightState::InFormation)
             members.push_back(static_cast<int>(i));
     }
     if (members.empty()) {
@@ -313,7 +322,7 @@ void SwarmEngine::refreshFormation(double t, const QString &why)
     m_formationDirty = false;
     std::vector<int> members;
     for (std::size_t i = 0; i < m_drones.size(); ++i) {
-        if (m_drones[i].state == FlightState::InFormation)
+        if (m_drones[i].flight.state() == FlightState::InFormation)
             members.push_back(static_cast<int>(i));
     }
     if (members == m_formation.members())
@@ -369,12 +378,12 @@ void SwarmEngine::computeSetpoints(double t, double dt)
         Drone &d = m_drones[i];
         DroneSample &s = m_samples[i];
         s.estimate = m_tracker.estimate(i);
-        s.state = d.state;
+        s.state = d.flight.state();
         s.tracked = m_tracker.age(i, t) <= m_settings.safety.mocapTimeout;
-        if (d.state == FlightState::InFormation)
+        if (s.state == FlightState::InFormation)
             continue;
         s.setpoint = d.pilot.update(t, dt, s.estimate);
-        const bool piloted = isAirborne(d.state) || d.state == FlightState::Lost;
+        const bool piloted = isAirborne(s.state) || s.state == FlightState::Lost;
         s.referencePosition = piloted ? d.pilot.target() : s.estimate.position;
         s.referenceVelocity = piloted ? d.pilot.targetVelocity() : Eigen::Vector3d::Zero();
     }
@@ -386,7 +395,7 @@ void SwarmEngine::send(double t)
         Drone &d = m_drones[i];
         const int index = static_cast<int>(i);
         crtp::Packet packet;
-        switch (d.state) {
+        switch (d.flight.state()) {
         case FlightState::Idle:
             continue;
         case FlightState::Connecting:
@@ -397,7 +406,7 @@ void SwarmEngine::send(double t)
             // before a take-off, and keeps old firmware from re-arming it after a gap.
             if (std::optional<crtp::Packet> request = d.telemetryClient.nextRequest(t))
                 packet = *request;
-            else if (d.state != FlightState::Connecting)
+            else if (d.flight.state() != FlightState::Connecting)
                 packet = crtp::encode(crtp::UplinkMessage{crtp::RpytSetpoint{}});
             break;
         case FlightState::Emergency:

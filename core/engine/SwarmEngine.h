@@ -1,6 +1,7 @@
 #pragma once
 
 #include "engine/CommandQueue.h"
+#include "engine/DroneFlight.h"
 #include "engine/DronePilot.h"
 #include "engine/EngineObserver.h"
 #include "engine/EngineSettings.h"
@@ -22,7 +23,7 @@
 namespace swarm::engine {
 
 /**
- * The controller engine (design.md, "Data flow of one control tick"). One tick: newest mocap
+ * The controller engine (docs/engine.md, "One tick"). One tick: newest mocap
  * frame -> per-drone estimates -> replies from the radio (acks, telemetry) -> queued commands ->
  * safety supervisor -> per-drone flight state machine -> setpoints (the formation controller for
  * the drones in formation, a per-drone pilot for the others) -> one packet per drone on the
@@ -49,7 +50,7 @@ public:
 
     const EngineSettings &settings() const { return m_settings; }
     std::size_t droneCount() const { return m_drones.size(); }
-    FlightState state(std::size_t drone) const { return m_drones.at(drone).state; }
+    FlightState state(std::size_t drone) const { return m_drones.at(drone).flight.state(); }
     const DroneSample &sample(std::size_t drone) const { return m_samples.at(drone); }
     const DroneTelemetry &telemetry(std::size_t drone) const { return m_drones.at(drone).telemetry; }
     const radio::SupervisorInfo &supervisor(std::size_t drone) const { return m_drones.at(drone).supervisor; }
@@ -73,19 +74,15 @@ public:
     void injectControllerRejections(int count) { m_formation.injectRejections(count); }
 
 private:
-    /// Why a drone is Lost, and what is known since.
-    enum class LostCause { None, Mocap, Radio };
-
     struct Drone
     {
         Drone(const EngineDrone &d, double maxTilt, int index, const radio::TelemetrySettings &telemetrySettings,
-            const SafetySettings &safety)
-            : pilot(d.vehicle, d.firmware, maxTilt), thrustMap(d.vehicle, d.firmware), telemetryClient(index, telemetrySettings),
+            const SafetySettings &safety, const FlightTimeouts &timeouts)
+            : flight(timeouts), pilot(d.vehicle, d.firmware, maxTilt), thrustMap(d.vehicle, d.firmware), telemetryClient(index, telemetrySettings),
               failures(safety)
         {
         }
-        FlightState state = FlightState::Idle;
-        double stateSince = 0.0;
+        DroneFlight flight; ///< its state, the legal transitions and their timers
         DronePilot pilot;
         vehicle::ThrustMap thrustMap; ///< what its firmware makes of a thrust command
         HoverThrustLearner hoverThrust;
@@ -97,17 +94,8 @@ private:
         double lastTelemetryRecord = -1.0;
         std::uint16_t intendedThrust = 0; ///< of this tick's setpoint, before battery compensation
         std::uint64_t rejectedTelemetry = 0; ///< telemetry samples with a rejected value, seen so far
-        double disarmUntil = -1.0; ///< s: stream zero thrust until then after touchdown
         double takeOffHeight = 1.0;
         double takeOffFromZ = 0.0; ///< m, its height when the take-off began
-        LostCause lostCause = LostCause::None;
-        double lostAt = -1.0;      ///< s, when it became lost
-        double lostHeight = 0.0;   ///< m, its height then
-        double silentSince = 0.0;  ///< s, radio lost: its last ack before the silence
-        double freshSince = -1.0;  ///< s, mocap lost: fresh poses since then (-1: none)
-        /// Radio lost: when it must be on the floor (after the firmware watchdog and the fall).
-        double downAfter = -1.0;
-        double recoveredAt = -1.0; ///< s, back under control after being lost (-1: not pending)
         /// Firmware before CRTP protocol 12 has no supervisor port: its emergency stop goes to
         /// the localization port and its arming request to the platform port (cflib).
         bool legacySupervisorPort = false;
@@ -115,13 +103,11 @@ private:
         radio::SupervisorInfo supervisor; ///< as last reported
         bool authorised = false;          ///< for its next take-off (AuthoriseCommand)
         bool armConfirmed = false;        ///< the firmware answered an arming request with "armed"
-        double takeOffWaitsSince = -1.0;  ///< s: a take-off waits for the drone to arm (-1: none)
         bool stoppedByOperator = false;   ///< Emergency by StopCommand: stop setpoints, no lock
         /// Emergency just begun: a stop setpoint goes out before the emergency stop. The firmware
         /// zeroes the motors on the next 1 kHz step for a zero setpoint, while the supervisor's
         /// lock gates them only at its next 25 Hz tick (stabilizer.c, supervisor.c).
         bool cutThrustFirst = false;
-        double restartAt = -1.0;          ///< s: connect again then, after a restart (-1: none)
         double landingFromZ = 0.0;        ///< m, its height when the landing began
         bool landingOverdue = false;      ///< reported once per landing
         /// Firmware before 2023.06 re-arms the RPYT thrust lock after 0.5 s without setpoints:
@@ -197,6 +183,8 @@ private:
     void send(double t);
     void publish(double t);
 
+    /// Moves the drone's flight to `to` (DroneFlight::enter) with the event state.<to>; a move
+    /// the state machine has no transition for changes nothing and raises engine.transition_refused.
     void transition(std::size_t drone, FlightState to, double t, const QString &reason);
     void connect(std::size_t drone, double t, const QString &reason);
     void emergencyStop(std::size_t drone, double t, const QString &reason);

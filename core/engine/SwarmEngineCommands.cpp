@@ -15,7 +15,7 @@ void SwarmEngine::refuse(double t, int drone, const EngineCommand &command, cons
 
 bool SwarmEngine::refusedInTheAir(double t, std::size_t i, const EngineCommand &command)
 {
-    const FlightState state = m_drones[i].state;
+    const FlightState state = m_drones[i].flight.state();
     if (!isAirborne(state) && state != FlightState::Lost)
         return false;
     refuse(t, static_cast<int>(i), command, QStringLiteral("drone is %1: land or stop it first").arg(QLatin1String(toString(state))));
@@ -31,10 +31,10 @@ void SwarmEngine::handle(const ConnectCommand &c, const EngineCommand &command, 
 {
     raise(t, -1, QStringLiteral("command.connect"), selectionText(c.drones));
     for (std::size_t i : selected(c.drones)) {
-        Drone &d = m_drones[i];
-        if (!isCommandTransition(d.state, FlightState::Connecting)) {
-            if (d.state != FlightState::Ready)
-                refuse(t, static_cast<int>(i), command, QStringLiteral("drone is %1").arg(QLatin1String(toString(d.state))));
+        const FlightState state = m_drones[i].flight.state();
+        if (!isCommandTransition(state, FlightState::Connecting)) {
+            if (state != FlightState::Ready)
+                refuse(t, static_cast<int>(i), command, QStringLiteral("drone is %1").arg(QLatin1String(toString(state))));
             continue;
         }
         connect(i, t, QStringLiteral("connect"));
@@ -48,7 +48,7 @@ void SwarmEngine::handle(const DisconnectCommand &c, const EngineCommand &comman
         if (refusedInTheAir(t, i, command))
             continue;
         Drone &d = m_drones[i];
-        if (d.state == FlightState::Idle)
+        if (d.flight.state() == FlightState::Idle)
             continue;
         // Disarmed first, while the link still carries it: the next connect starts from a
         // disarmed drone, as after a landing.
@@ -56,8 +56,6 @@ void SwarmEngine::handle(const DisconnectCommand &c, const EngineCommand &comman
             sendArmingRequest(i, false, t);
         d.pilot.off();
         d.armConfirmed = false;
-        d.takeOffWaitsSince = -1.0;
-        d.restartAt = -1.0;
         transition(i, FlightState::Idle, t, QStringLiteral("disconnected by the operator")); // unauthorised too
 
     }
@@ -67,9 +65,6 @@ void SwarmEngine::connect(std::size_t drone, double t, const QString &reason)
 {
     Drone &d = m_drones[drone];
     d.telemetryClient.restart();
-    d.lostCause = LostCause::None;
-    d.recoveredAt = -1.0;
-    d.restartAt = -1.0;
     d.stoppedByOperator = false;
     d.armConfirmed = false;
     d.lastAck = t; // the radio timeout counts from the first packet
@@ -90,12 +85,12 @@ void SwarmEngine::handle(const TakeOffCommand &c, const EngineCommand &command, 
     const std::vector<std::size_t> asked = selected(c.drones);
     for (std::size_t i : asked) {
         const Drone &d = m_drones[i];
-        if (!isCommandTransition(d.state, FlightState::TakingOff)) {
+        if (!isCommandTransition(d.flight.state(), FlightState::TakingOff)) {
             refuse(t, static_cast<int>(i), command,
-                QStringLiteral("drone is %1, expected ready or landed").arg(QLatin1String(toString(d.state))));
+                QStringLiteral("drone is %1, expected ready or landed").arg(QLatin1String(toString(d.flight.state()))));
             continue;
         }
-        if (d.takeOffWaitsSince >= 0.0)
+        if (d.flight.awaitingArming())
             continue; // already taking off, waiting for its arming
         const PreflightReport report = preflight(i, t);
         if (!report.passed()) {
@@ -123,7 +118,7 @@ void SwarmEngine::handle(const TakeOffCommand &c, const EngineCommand &command, 
         }
         // Its firmware spins no motor before it is armed: arm, and climb once it says so.
         sendArmingRequest(i, true, t);
-        d.takeOffWaitsSince = t;
+        d.flight.awaitArming(t);
         raise(t, static_cast<int>(i), QStringLiteral("command.take_off"), QStringLiteral("arming first: its firmware does not arm by itself"));
     }
 }
@@ -131,7 +126,6 @@ void SwarmEngine::handle(const TakeOffCommand &c, const EngineCommand &command, 
 void SwarmEngine::startTakeOff(std::size_t drone, double t)
 {
     Drone &d = m_drones[drone];
-    d.takeOffWaitsSince = -1.0;
     d.takeOffFromZ = m_tracker.estimate(drone).position.z();
     d.hoverThrust.reset(); // a new flight: another battery, perhaps another payload
     d.pilot.climb(m_tracker.estimate(drone), d.takeOffHeight, m_settings.takeOffSpeed, t);
@@ -245,7 +239,8 @@ void SwarmEngine::handle(const HoldCommand &c, const EngineCommand &, double t)
         // With everyone, the formation's drones hold as a formation; the drones taking off (and
         // the drones named) freeze where they are under the hover controller. A landing goes on:
         // the abort levels only escalate (Hold < Land < Stop), and a safety rule may have begun it.
-        const bool freeze = d.state == FlightState::TakingOff || (!everyone && d.state == FlightState::InFormation);
+        const FlightState state = d.flight.state();
+        const bool freeze = state == FlightState::TakingOff || (!everyone && state == FlightState::InFormation);
         if (!freeze)
             continue;
         d.pilot.hold(m_tracker.estimate(i).position);
@@ -257,7 +252,7 @@ void SwarmEngine::handle(const LandCommand &c, const EngineCommand &, double t)
 {
     raise(t, -1, QStringLiteral("command.land"), selectionText(c.drones));
     for (std::size_t i : selected(c.drones)) {
-        if (isCommandTransition(m_drones[i].state, FlightState::Landing))
+        if (isCommandTransition(m_drones[i].flight.state(), FlightState::Landing))
             land(i, t, QStringLiteral("land"));
     }
 }
@@ -267,7 +262,8 @@ void SwarmEngine::handle(const StopCommand &c, const EngineCommand &, double t)
     raise(t, -1, QStringLiteral("command.stop"), selectionText(c.drones));
     for (std::size_t i : selected(c.drones)) {
         Drone &d = m_drones[i];
-        if (!isAirborne(d.state) && d.state != FlightState::Lost && d.takeOffWaitsSince < 0.0)
+        const FlightState state = d.flight.state();
+        if (!isAirborne(state) && state != FlightState::Lost && !d.flight.awaitingArming())
             continue;
         emergencyStop(i, t, QStringLiteral("stopped by the operator: motors off, the supervisor not locked"));
         d.stoppedByOperator = true;

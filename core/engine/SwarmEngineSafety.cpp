@@ -4,8 +4,6 @@
 
 #include "engine/SwarmEngine.h"
 
-#include "vehicle/StandardGravity.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -15,15 +13,6 @@ namespace swarm::engine {
 
 namespace {
 
-/// commander.c COMMANDER_WDT_TIMEOUT_SHUTDOWN: the firmware stops its motors this long after the
-/// last setpoint it received (and levels out after COMMANDER_WDT_TIMEOUT_STABILIZE, 0.5 s).
-constexpr double kFirmwareStopTimeout = 2.0;  ///< s
-constexpr double kFirmwareLevelTimeout = 0.5; ///< s, COMMANDER_WDT_TIMEOUT_STABILIZE
-/// A link that answers again this much before the firmware's cut takes the drone back: the
-/// setpoint that answers it reaches the firmware in time.
-constexpr double kFirmwareStopMargin = 0.1; ///< s
-/// A recovered drone hovers this long before it rejoins the formation or lands.
-constexpr double kRecoveryHover = 1.0; ///< s
 /// On the floor, as mocap sees it: below this height and nearly still.
 constexpr double kOnTheFloor = 0.1;    ///< m
 constexpr double kStill = 0.2;         ///< m/s
@@ -51,7 +40,8 @@ void SwarmEngine::learnHoverThrust(double dt)
     for (std::size_t i = 0; i < m_drones.size(); ++i) {
         Drone &d = m_drones[i];
         const DroneSample &s = m_samples[i];
-        if ((d.state == FlightState::Hovering || d.state == FlightState::InFormation) && s.tracked)
+        const FlightState state = d.flight.state();
+        if ((state == FlightState::Hovering || state == FlightState::InFormation) && s.tracked)
             d.hoverThrust.observe(s.setpoint, s.estimate, d.thrustMap, dt);
     }
 }
@@ -72,7 +62,7 @@ void SwarmEngine::applySafety(double t)
     for (std::size_t i = 0; i < m_drones.size(); ++i) {
         const Drone &d = m_drones[i];
         DroneSafetyInput &in = m_safetyInputs[i];
-        in.state = d.state;
+        in.state = d.flight.state();
         in.position = m_tracker.estimate(i).position;
         in.velocity = m_tracker.estimate(i).velocity;
         in.mocapAge = m_tracker.age(i, t);
@@ -101,18 +91,14 @@ void SwarmEngine::respond(const SafetyAction &a, double t)
         const bool learned = d.hoverThrust.hoverForce().has_value();
         const double hover = hoverForce(drone);
         d.pilot.blindDescent(e, hover, m_settings.safety.blindDescentThrustRatio, t);
-        d.lostCause = LostCause::Mocap;
-        d.lostAt = t;
-        d.lostHeight = e.position.z();
-        d.freshSince = -1.0;
-        d.recoveredAt = -1.0;
         transition(drone, FlightState::Lost, t,
             QStringLiteral("%1; from z = %2 m at %3 % of its %4 hover thrust (%5 N)")
                 .arg(a.reason)
-                .arg(d.lostHeight, 0, 'f', 2)
+                .arg(e.position.z(), 0, 'f', 2)
                 .arg(100.0 * m_settings.safety.blindDescentThrustRatio, 0, 'f', 0)
                 .arg(learned ? QStringLiteral("learned") : QStringLiteral("nominal (less 10 %)"))
                 .arg(hover, 0, 'f', 3));
+        d.flight.recordLoss(LostCause::Mocap, e.position.z(), d.lastAck);
         return;
     }
     case SafetyRule::RadioLost: {
@@ -122,14 +108,8 @@ void SwarmEngine::respond(const SafetyAction &a, double t)
         Drone &d = m_drones[drone];
         const DroneEstimate &e = m_tracker.estimate(drone);
         d.pilot.hold(e.position);
-        d.lostCause = LostCause::Radio;
-        d.lostAt = t;
-        d.lostHeight = e.position.z();
-        d.silentSince = d.lastAck;
-        d.recoveredAt = -1.0;
-        const double height = std::max(0.0, e.position.z());
-        d.downAfter = d.silentSince + kFirmwareStopTimeout + std::sqrt(2.0 * height / vehicle::kStandardGravity) + 0.5;
         transition(drone, FlightState::Lost, t, a.reason);
+        d.flight.recordLoss(LostCause::Radio, e.position.z(), d.lastAck);
         return;
     }
     default:
@@ -158,51 +138,46 @@ void SwarmEngine::superviseLost(double t)
     const SafetySettings &s = m_settings.safety;
     for (std::size_t i = 0; i < m_drones.size(); ++i) {
         Drone &d = m_drones[i];
-        if (d.state != FlightState::Lost)
+        if (d.flight.state() != FlightState::Lost)
             continue;
+        const DroneFlight::Loss &loss = d.flight.loss();
         const DroneEstimate &e = m_tracker.estimate(i);
         const bool fresh = m_tracker.age(i, t) <= SwarmTracker::kFreshPose;
-        if (d.lostCause == LostCause::Mocap) {
+        if (loss.cause == LostCause::Mocap) {
             if (d.pilot.motorsOff()) {
                 transition(i, FlightState::Crashed, t,
                     QStringLiteral("blind descent ended at the dead-reckoned floor after %1 s; motors off (not a controlled landing)")
-                        .arg(t - d.lostAt, 0, 'f', 2));
-                continue;
-            }
-            if (!fresh) {
-                d.freshSince = -1.0;
+                        .arg(t - loss.at, 0, 'f', 2));
                 continue;
             }
             // A glimpse of the drone above where it was lost: the descent is not descending
             // (a hover thrust learned wrong, a gust, a payload dropped). Nothing can fly it blind.
-            if (e.position.z() > d.lostHeight + s.blindClimbTolerance) {
+            if (fresh && e.position.z() > loss.height + s.blindClimbTolerance) {
                 const QString why = QStringLiteral("seen at z = %1 m while blind, %2 m above its height at the loss; motors stopped")
-                                        .arg(e.position.z(), 0, 'f', 2).arg(e.position.z() - d.lostHeight, 0, 'f', 2);
+                                        .arg(e.position.z(), 0, 'f', 2).arg(e.position.z() - loss.height, 0, 'f', 2);
                 raise(t, static_cast<int>(i), QStringLiteral("safety.blind_climb"), why);
                 emergencyStop(i, t, why);
                 continue;
             }
-            if (d.freshSince < 0.0)
-                d.freshSince = t;
-            if (t - d.freshSince >= s.recoveryTime - 1e-9)
-                recoverLost(i, t, QStringLiteral("tracking returned after %1 s blind").arg(d.freshSince - d.lostAt, 0, 'f', 2));
+            if (d.flight.trackedAgain(t, fresh))
+                recoverLost(i, t, QStringLiteral("tracking returned after %1 s blind").arg(loss.freshSince - loss.at, 0, 'f', 2));
             continue;
         }
         // Radio lost: its acks are back before its firmware cut the motors, or they are not.
-        const double silence = d.lastAck - d.silentSince;
-        if (d.lastAck > d.silentSince && silence < kFirmwareStopTimeout - kFirmwareStopMargin) {
-            d.releaseThrustLock = d.gapRearmsThrustLock && silence > kFirmwareLevelTimeout;
+        if (d.flight.radioBackInTime(d.lastAck)) {
+            const double silence = d.lastAck - loss.silentSince;
+            d.releaseThrustLock = d.gapRearmsThrustLock && silence > DroneFlight::kFirmwareLevelTimeout;
             recoverLost(i, t, QStringLiteral("the radio answered again after %1 s, before the firmware's %2 s watchdog")
-                                  .arg(silence, 0, 'f', 2).arg(kFirmwareStopTimeout));
+                                  .arg(silence, 0, 'f', 2).arg(DroneFlight::kFirmwareStopTimeout));
             continue;
         }
-        if (t - d.silentSince >= kFirmwareStopTimeout - kFirmwareStopMargin && !d.pilot.motorsOff())
+        if (d.flight.firmwareStoppedMotors(t) && !d.pilot.motorsOff())
             d.pilot.off(); // its firmware has stopped (or is stopping) the motors: nothing to resume
         const bool seenDown = fresh && e.position.z() < kOnTheFloor && e.velocity.norm() < kStill;
-        if (d.pilot.motorsOff() && (seenDown || t >= d.downAfter)) {
+        if (d.pilot.motorsOff() && (seenDown || d.flight.mustBeDown(t))) {
             transition(i, FlightState::Crashed, t,
                 QStringLiteral("radio silent for %1 s: its firmware's watchdog stopped the motors; %2")
-                    .arg(t - d.silentSince, 0, 'f', 2)
+                    .arg(t - loss.silentSince, 0, 'f', 2)
                     .arg(seenDown ? QStringLiteral("on the floor at z = %1 m").arg(e.position.z(), 0, 'f', 2)
                                   : QStringLiteral("it must have reached the floor")));
         }
@@ -211,10 +186,7 @@ void SwarmEngine::superviseLost(double t)
 
 void SwarmEngine::recoverLost(std::size_t drone, double t, const QString &why)
 {
-    Drone &d = m_drones[drone];
-    d.pilot.hold(m_tracker.estimate(drone).position);
-    d.lostCause = LostCause::None;
-    d.recoveredAt = t;
+    m_drones[drone].pilot.hold(m_tracker.estimate(drone).position);
     const QString next = m_settings.safety.mocapRecovery == MocapRecovery::Land ? QStringLiteral("then it lands")
                                                                                : QStringLiteral("then it rejoins the formation");
     transition(drone, FlightState::Hovering, t, QStringLiteral("%1; hovering where it is, %2").arg(why, next));
@@ -223,12 +195,8 @@ void SwarmEngine::recoverLost(std::size_t drone, double t, const QString &why)
 void SwarmEngine::finishRecoveries(double t)
 {
     for (std::size_t i = 0; i < m_drones.size(); ++i) {
-        Drone &d = m_drones[i];
-        if (d.recoveredAt < 0.0 || t - d.recoveredAt < kRecoveryHover)
-            continue;
-        d.recoveredAt = -1.0;
-        if (d.state != FlightState::Hovering)
-            continue; // the operator or a rule has decided already
+        if (!m_drones[i].flight.recoveryHoverEnded(t))
+            continue; // no recovery, still hovering to recover, or the operator or a rule has decided already
         if (m_settings.safety.mocapRecovery == MocapRecovery::Land) {
             land(i, t, QStringLiteral("recovered after a loss; landing (safety.mocapRecovery)"));
         } else if (m_formation.flying()) {
@@ -244,7 +212,7 @@ void SwarmEngine::checkFailures(double t)
         return;
     for (std::size_t i = 0; i < m_drones.size(); ++i) {
         Drone &d = m_drones[i];
-        if (!isAirborne(d.state))
+        if (!isAirborne(d.flight.state()))
             continue;
         if (m_tracker.age(i, t) > SwarmTracker::kFreshPose) {
             d.failures.reset(); // nothing measured: the mocap rule judges an untracked drone
@@ -252,8 +220,8 @@ void SwarmEngine::checkFailures(double t)
         }
         const DroneEstimate &e = m_tracker.estimate(i);
         FlightCheckInput in;
-        in.state = d.state;
-        in.stateSince = d.stateSince;
+        in.state = d.flight.state();
+        in.stateSince = d.flight.since();
         in.position = e.position;
         in.velocity = e.velocity;
         in.tilt = e.tilt;
@@ -271,7 +239,6 @@ void SwarmEngine::checkFailures(double t)
             emergencyStop(i, t, QStringLiteral("take-off failed: %1").arg(failure->reason));
         } else {
             d.pilot.off();
-            d.disarmUntil = -1.0;
             transition(i, FlightState::Crashed, t, QStringLiteral("failed: %1; motors stopped").arg(failure->reason));
         }
     }

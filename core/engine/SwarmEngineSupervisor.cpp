@@ -41,7 +41,7 @@ void SwarmEngine::readSupervisor(std::size_t drone, double t)
     // A lock the engine's own emergency stop caused is expected; any other lock, tumble or crash
     // is a safety event, whichever rule brought the drone down first.
     const auto newly = [&](SupervisorFlag f) { return now.isSet(f) && !before.isSet(f); };
-    const bool ownStop = d.state == FlightState::Emergency && !d.stoppedByOperator;
+    const bool ownStop = d.flight.state() == FlightState::Emergency && !d.stoppedByOperator;
     const bool locked = newly(SupervisorFlag::Locked) && !ownStop;
     const bool down = !locked && (newly(SupervisorFlag::Crashed) || newly(SupervisorFlag::Tumbled));
     if (locked) {
@@ -53,7 +53,7 @@ void SwarmEngine::readSupervisor(std::size_t drone, double t)
             crashed ? QStringLiteral("its firmware reports a crash (supervisor.info bit 7)")
                     : QStringLiteral("its firmware reports it tumbled (supervisor.info bit 5)"));
     }
-    if (!isAirborne(d.state))
+    if (!isAirborne(d.flight.state()))
         return;
     // In flight the firmware has the last word: locked means its motors are already off (an
     // emergency stop or a setpoint timeout, supervisor.c), tumbled or crashed that it is down.
@@ -62,7 +62,6 @@ void SwarmEngine::readSupervisor(std::size_t drone, double t)
         emergencyStop(drone, t, QStringLiteral("the firmware supervisor locked"));
     } else if (down) {
         d.pilot.off();
-        d.takeOffWaitsSince = -1.0;
         transition(drone, FlightState::Crashed, t, QStringLiteral("the firmware supervisor reports %1").arg(now.summaryText()));
     }
 }
@@ -95,8 +94,8 @@ void SwarmEngine::handleArmingReply(std::size_t drone, const crtp::ArmingReply &
         // supervisorRequestArming refuses unless its own pre-flight checks passed.
         raise(t, index, QStringLiteral("supervisor.arming_refused"),
             QStringLiteral("its firmware refused the arming request (supervisor: %1)").arg(d.supervisor.summaryText()));
-        if (d.takeOffWaitsSince >= 0.0) {
-            d.takeOffWaitsSince = -1.0;
+        if (d.flight.awaitingArming()) {
+            d.flight.endArmingWait();
             raise(t, index, QStringLiteral("command.refused"), QStringLiteral("take_off: the drone refused to arm; it stays on the ground"));
         }
         return;
@@ -110,14 +109,13 @@ void SwarmEngine::startArmedTakeOffs(double t)
 {
     for (std::size_t i = 0; i < m_drones.size(); ++i) {
         Drone &d = m_drones[i];
-        if (d.takeOffWaitsSince < 0.0)
+        // A take-off waits only on the ground: any transition ends the wait (DroneFlight::enter).
+        if (!d.flight.awaitingArming())
             continue;
-        if (!onTheGround(d.state)) {
-            d.takeOffWaitsSince = -1.0;
-        } else if (!needsArming(i)) {
+        if (!needsArming(i)) {
             startTakeOff(i, t);
-        } else if (t - d.takeOffWaitsSince > m_settings.armTimeout) {
-            d.takeOffWaitsSince = -1.0;
+        } else if (d.flight.armingTimedOut(t)) {
+            d.flight.endArmingWait();
             raise(t, static_cast<int>(i), QStringLiteral("command.refused"),
                 QStringLiteral("take_off: the drone did not confirm its arming within %1 s (supervisor: %2); it stays on the ground")
                     .arg(m_settings.armTimeout).arg(d.supervisor.summaryText()));
@@ -131,8 +129,8 @@ void SwarmEngine::handle(const AuthoriseCommand &c, const EngineCommand &command
     for (std::size_t i : selected(c.drones)) {
         Drone &d = m_drones[i];
         const int index = static_cast<int>(i);
-        if (!onTheGround(d.state)) {
-            refuse(t, index, command, notOnTheGround(d.state));
+        if (!onTheGround(d.flight.state())) {
+            refuse(t, index, command, notOnTheGround(d.flight.state()));
             continue;
         }
         const PreflightReport report = preflight(i, t);
@@ -155,8 +153,8 @@ void SwarmEngine::handle(const ArmCommand &c, const EngineCommand &command, doub
     for (std::size_t i : selected(c.drones)) {
         Drone &d = m_drones[i];
         const int index = static_cast<int>(i);
-        if (!onTheGround(d.state)) {
-            refuse(t, index, command, notOnTheGround(d.state));
+        if (!onTheGround(d.flight.state())) {
+            refuse(t, index, command, notOnTheGround(d.flight.state()));
             continue;
         }
         if (c.arm && d.supervisor.flag(SupervisorFlag::CanBeArmed) == false && !d.supervisor.isSet(SupervisorFlag::Armed)) {
@@ -166,7 +164,7 @@ void SwarmEngine::handle(const ArmCommand &c, const EngineCommand &command, doub
         if (!c.arm) {
             d.authorised = false;
             d.armConfirmed = false;
-            d.takeOffWaitsSince = -1.0;
+            d.flight.endArmingWait();
         }
         sendArmingRequest(i, c.arm, t);
     }
@@ -183,17 +181,16 @@ void SwarmEngine::handle(const RestartCommand &c, const EngineCommand &command, 
         sendNow(i, crtp::encode(crtp::UplinkMessage{crtp::NrfBootloaderCommand{crtp::NrfCommand::ResetInit}}), t);
         sendNow(i, crtp::encode(crtp::UplinkMessage{crtp::NrfBootloaderCommand{crtp::NrfCommand::Reset, true}}), t);
         d.pilot.off();
-        d.takeOffWaitsSince = -1.0;
         d.supervisor = radio::SupervisorInfo(); // a new boot reports afresh
         transition(i, FlightState::Idle, t, QStringLiteral("restarting over the radio; connects again in %1 s").arg(m_settings.restartTime));
-        d.restartAt = t + m_settings.restartTime;
+        d.flight.scheduleReconnect(t);
     }
 }
 
 void SwarmEngine::reconnectRestarted(double t)
 {
     for (std::size_t i = 0; i < m_drones.size(); ++i) {
-        if (m_drones[i].restartAt >= 0.0 && t >= m_drones[i].restartAt && m_drones[i].state == FlightState::Idle)
+        if (m_drones[i].flight.reconnectDue(t))
             connect(i, t, QStringLiteral("restarted"));
     }
 }
@@ -202,12 +199,12 @@ void SwarmEngine::watchLanding(std::size_t drone, double t)
 {
     Drone &d = m_drones[drone];
     const double expected = std::max(0.0, d.landingFromZ) / m_settings.landingSpeed + m_settings.landingMargin;
-    if (d.landingOverdue || t - d.stateSince <= expected)
+    if (d.landingOverdue || t - d.flight.since() <= expected)
         return;
     d.landingOverdue = true;
     raise(t, static_cast<int>(drone), QStringLiteral("safety.landing_overdue"),
         QStringLiteral("landing for %1 s from %2 m, expected on the floor within %3 s; now at %4 m")
-            .arg(t - d.stateSince, 0, 'f', 1).arg(d.landingFromZ, 0, 'f', 2).arg(expected, 0, 'f', 1)
+            .arg(t - d.flight.since(), 0, 'f', 1).arg(d.landingFromZ, 0, 'f', 2).arg(expected, 0, 'f', 1)
             .arg(m_tracker.estimate(drone).position.z(), 0, 'f', 2));
 }
 
@@ -221,7 +218,7 @@ void SwarmEngine::publishReadiness(double t)
         DroneReadiness &r = m_readiness[i];
         r.supervisor = d.supervisor;
         r.authorised = d.authorised;
-        r.preflight = onTheGround(d.state) ? preflight(i, t) : PreflightReport{};
+        r.preflight = onTheGround(d.flight.state()) ? preflight(i, t) : PreflightReport{};
     }
     for (EngineObserver *o : m_observers)
         o->readinessUpdated(t, m_readiness);
