@@ -1,6 +1,6 @@
 # swarmstation-bench: benchmarks with JSON output (docs/benchmarks.md). Not a ctest test.
 add_executable(swarmstation-bench main.cpp BenchSim.h BenchSim.cpp BenchMpc.h BenchMpc.cpp BenchEngine.h BenchEngine.cpp
-    BenchConnect.h BenchConnect.cpp)
+    BenchConnect.h BenchConnect.cpp BenchSoak.h BenchSoak.cpp)
 target_link_libraries(swarmstation-bench PRIVATE swarm::sim swarm::engine swarm::control swarm::log swarm::session
     Qt6::Core swarm::compile_options)
 
@@ -20,6 +20,9 @@ set_tests_properties(bench_engine_realtime_smoke PROPERTIES LABELS bench TIMEOUT
     PASS_REGULAR_EXPRESSION "\"period_deviation_p99_ms\":")
 add_test(NAME bench_connect_smoke COMMAND swarmstation-bench connect --drones 1,2 --json)
 set_tests_properties(bench_connect_smoke PROPERTIES LABELS bench PASS_REGULAR_EXPRESSION "\"toc_item_requests\":0")
+# Two minutes of the soak (the hour takes about 80 s, too long for every test run: docs/benchmarks.md).
+add_test(NAME bench_soak_smoke COMMAND swarmstation-bench soak --minutes 2 --json)
+set_tests_properties(bench_soak_smoke PROPERTIES LABELS bench PASS_REGULAR_EXPRESSION "\"non_finite_commands\":0")
 # The engine benches connect through the engine, which uses the per-user log TOC cache: keep the
 # smoke runs off ~/.cache, as swarm_add_test does for the tests.
-set_tests_properties(bench_engine_smoke bench_engine_realtime_smoke PROPERTIES ENVIRONMENT "SWARMSTATION_TOC_CACHE=off")
+set_tests_properties(bench_engine_smoke bench_engine_realtime_smoke bench_soak_smoke PROPERTIES ENVIRONMENT "SWARMSTATION_TOC_CACHE=off")

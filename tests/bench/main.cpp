@@ -5,11 +5,13 @@
 //   swarmstation-bench log [--rows N] [--db FILE] [--json]
 //   swarmstation-bench engine [--realtime] [--seconds S] [--seed N] [--json]
 //   swarmstation-bench connect [--drones 1,4,10] [--per-dongle K] [--seed N] [--json]
+//   swarmstation-bench soak [--minutes M] [--seed N] [--json]
 
 #include "BenchConnect.h"
 #include "BenchEngine.h"
 #include "BenchMpc.h"
 #include "BenchSim.h"
+#include "BenchSoak.h"
 #include "log/IngestBenchmark.h"
 
 #include <QCommandLineParser>
@@ -237,6 +239,36 @@ int runConnect(const QStringList &arguments)
     return 0;
 }
 
+int runSoak(const QStringList &arguments)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Flies the default mission stretched to M minutes through the engine on virtual time, with mocap dropouts and "
+        "radio blackouts every simulated minute; reports the peak resident set every 10 minutes, non-finite values "
+        "and rejected controller steps. Progress on stderr."));
+    parser.addHelpOption();
+    const QCommandLineOption minutes(QStringLiteral("minutes"), QStringLiteral("Simulated flight in minutes, 1-60."), QStringLiteral("M"), QStringLiteral("60"));
+    const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Random seed."), QStringLiteral("N"), QStringLiteral("1"));
+    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print one JSON object."));
+    parser.addOptions({minutes, seed, json});
+    parser.process(arguments);
+
+    swarm::bench::SoakBenchmarkOptions o;
+    bool ok = false;
+    o.minutes = parser.value(minutes).toDouble(&ok);
+    if (!ok || !(o.minutes >= 1.0) || o.minutes > 60.0)
+        return fail(QStringLiteral("--minutes: expected a number 1-60, got \"%1\"").arg(parser.value(minutes)));
+    o.seed = parser.value(seed).toULongLong(&ok);
+    if (!ok)
+        return fail(QStringLiteral("--seed: expected a whole number, got \"%1\"").arg(parser.value(seed)));
+    QLoggingCategory::setFilterRules(QStringLiteral("swarm.*.debug=false\nswarm.*.info=false"));
+    const auto result = swarm::bench::runSoakBenchmark(o);
+    if (!result)
+        return fail(result.error().toString());
+    print(result.value(), parser.isSet(json));
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char *argv[])
@@ -244,13 +276,14 @@ int main(int argc, char *argv[])
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("swarmstation-bench"));
     QStringList arguments = QCoreApplication::arguments();
-    const QString usage = QStringLiteral("usage: swarmstation-bench sim|mpc|log|engine|connect [--help] [options]");
+    const QString usage = QStringLiteral("usage: swarmstation-bench sim|mpc|log|engine|connect|soak [--help] [options]");
     if (arguments.size() < 2 || arguments.at(1) == QStringLiteral("--help") || arguments.at(1) == QStringLiteral("-h")) {
         QTextStream(stdout) << usage << "\n  sim    real-time factor of the simulated swarm"
                                  "\n  mpc    update time of the formation MPC (C/GMRES or Ipopt)"
                                  "\n  log    sample rows per second into the SQLite run store"
                                  "\n  engine the default mission through the engine: real-time factor, loop jitter"
-                                 "\n  connect connect time of 1, 4, 10 simulated drones, cold and warm log TOC cache\n";
+                                 "\n  connect connect time of 1, 4, 10 simulated drones, cold and warm log TOC cache"
+                                 "\n  soak   an hour of flight with faults: peak memory, non-finite values, rejected steps\n";
         return arguments.size() < 2 ? 2 : 0;
     }
     const QString command = arguments.takeAt(1);
@@ -264,5 +297,7 @@ int main(int argc, char *argv[])
         return runEngine(arguments);
     if (command == QStringLiteral("connect"))
         return runConnect(arguments);
+    if (command == QStringLiteral("soak"))
+        return runSoak(arguments);
     return fail(QStringLiteral("unknown benchmark \"%1\"; %2").arg(command, usage));
 }
