@@ -1,7 +1,7 @@
 # core/mocap: the NatNet decoder and frame conversion (unit), the client and the probe against an
 # emulated Motive server on loopback UDP (integration, ephemeral ports: safe under ctest -j).
 foreach(unit natnetpacket motivetoworld natnetsettings)
-    swarm_add_test(NAME tst_${unit} SOURCES tst_${unit}.cpp NatNetTestWriter.h LIBRARIES swarm::mocap LABELS unit)
+    swarm_add_test(NAME tst_${unit} SOURCES tst_${unit}.cpp NatNetTestWriter.h NatNetSdkFrames.h LIBRARIES swarm::mocap LABELS unit)
 endforeach()
 
 add_library(swarm_mocap_fake_server STATIC FakeMotiveServer.h FakeMotiveServer.cpp FakeMotiveSettings.h NatNetTestWriter.h)

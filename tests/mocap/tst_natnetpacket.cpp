@@ -1,7 +1,9 @@
-// core/mocap/NatNetPacket: NAT_SERVERINFO and NAT_FRAMEOFDATA (3.0 and 4.1) decoded from bytes
-// written by the test's own encoder (NatNetTestWriter.h, from natnet-protocol.md's tables);
+// core/mocap/NatNetPacket: NAT_SERVERINFO and NAT_FRAMEOFDATA (3.0 and 4.1) decoded from fixed
+// byte vectors written out from the NatNet SDK's layouts (NatNetSdkFrames.h, every decoded field
+// asserted), and from bytes of the test's own encoder (NatNetTestWriter.h) for the many shapes;
 // truncated, inconsistent and random datagrams give errors that name the field and offset.
 
+#include "NatNetSdkFrames.h"
 #include "NatNetTestWriter.h"
 
 #include "mocap/NatNetPacket.h"
@@ -123,6 +125,77 @@ private slots:
         const auto info = natnet::decodeServerInfo(bytes(datagram));
         QVERIFY(!info.ok());
         QVERIFY2(info.error().toString().contains(expected), qPrintable(info.error().toString()));
+    }
+
+    void sdkFrame30()
+    {
+        // NatNetSdkFrames.h: the values below are the ones its rows name, not the encoder's.
+        const auto frame = natnet::decodeFrameOfData(kSdkFrame30, version(3, 0));
+        QVERIFY2(frame.ok(), qPrintable(frame.ok() ? QString() : frame.error().toString()));
+        QCOMPARE(frame->frameNumber, 162735);
+        QCOMPARE(frame->markerSetCount, 1);
+        QCOMPARE(frame->labeledMarkerCount, 2);
+        QCOMPARE(frame->rigidBodies.size(), std::size_t{1});
+        const natnet::RigidBodyRecord &body = frame->rigidBodies[0];
+        QCOMPARE(body.id, 7);
+        QCOMPARE(body.position, (std::array<float, 3>{0.25f, 1.5f, -0.5f}));
+        QCOMPARE(body.quaternion, (std::array<float, 4>{0.5f, -0.5f, 0.5f, 0.5f}));
+        QCOMPARE(body.meanError, 0.0078125f);
+        QCOMPARE(body.params, std::int16_t{0x0001});
+        QVERIFY(body.trackingValid());
+        const natnet::FrameTiming &t = frame->timing;
+        QCOMPARE(t.timecode, 0x0a0b0c0du);
+        QCOMPARE(t.timecodeSubframe, 3u);
+        QCOMPARE(t.timestamp, 1356.125);
+        QCOMPARE(t.cameraMidExposure, std::uint64_t{1416497730518});
+        QCOMPARE(t.cameraDataReceived, std::uint64_t{1416497745808});
+        QCOMPARE(t.transmit, std::uint64_t{1416497748722});
+        QCOMPARE(t.precisionSeconds, 0u); // not in a 3.0 suffix
+        QCOMPARE(t.precisionFractionalSeconds, 0u);
+        QCOMPARE(t.params, std::int16_t{0x0003});
+    }
+
+    void sdkFrame41()
+    {
+        const auto frame = natnet::decodeFrameOfData(kSdkFrame41, version(4, 1));
+        QVERIFY2(frame.ok(), qPrintable(frame.ok() ? QString() : frame.error().toString()));
+        QCOMPARE(frame->frameNumber, 918273);
+        QCOMPARE(frame->markerSetCount, 1);
+        QCOMPARE(frame->labeledMarkerCount, 2);
+        QCOMPARE(frame->rigidBodies.size(), std::size_t{2});
+        const natnet::RigidBodyRecord &first = frame->rigidBodies[0];
+        QCOMPARE(first.id, 7);
+        QCOMPARE(first.position, (std::array<float, 3>{0.25f, 1.5f, -0.5f}));
+        QCOMPARE(first.quaternion, (std::array<float, 4>{0.5f, -0.5f, 0.5f, 0.5f}));
+        QCOMPARE(first.meanError, 0.0078125f);
+        QCOMPARE(first.params, std::int16_t{0x0001});
+        QVERIFY(first.trackingValid());
+        const natnet::RigidBodyRecord &second = frame->rigidBodies[1];
+        QCOMPARE(second.id, 9);
+        QCOMPARE(second.position, (std::array<float, 3>{-1.25f, 0.125f, 3.0f}));
+        QCOMPARE(second.quaternion, (std::array<float, 4>{-0.5f, 0.5f, 0.5f, 0.5f}));
+        QCOMPARE(second.meanError, 0.001953125f);
+        QCOMPARE(second.params, std::int16_t{0x0002});
+        QVERIFY(!second.trackingValid()); // bit 0 clear
+        const natnet::FrameTiming &t = frame->timing;
+        QCOMPARE(t.timecode, 0x0a0b0c0du);
+        QCOMPARE(t.timecodeSubframe, 3u);
+        QCOMPARE(t.timestamp, 2712.25);
+        QCOMPARE(t.cameraMidExposure, std::uint64_t{1416497730518});
+        QCOMPARE(t.cameraDataReceived, std::uint64_t{1416497745808});
+        QCOMPARE(t.transmit, std::uint64_t{1416497748722});
+        QCOMPARE(t.precisionSeconds, 1765000000u);
+        QCOMPARE(t.precisionFractionalSeconds, 0x80000000u);
+        QCOMPARE(t.params, std::int16_t{0x0003});
+    }
+
+    void sdkFramesReadWithTheOtherLayoutFail()
+    {
+        // The byte counts and the asset section are what tell 4.1 from 3.0: each read as the
+        // other misaligns and is refused, never decoded into plausible numbers.
+        QVERIFY(!natnet::decodeFrameOfData(kSdkFrame30, version(4, 1)).ok());
+        QVERIFY(!natnet::decodeFrameOfData(kSdkFrame41, version(3, 0)).ok());
+        QVERIFY(!natnet::decodeFrameOfData(kSdkFrame41, version(4, 0)).ok());
     }
 
     void frameSizesMatchTheFactSheet()
