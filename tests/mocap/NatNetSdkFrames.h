@@ -10,8 +10,9 @@
 //    uint64 camera timestamps after the double timestamp.
 //  - 4.1 and later (UnpackDataSize): an int32 byte count after every section's element count; the
 //    asset section (Motive 3.1) between skeletons and labeled markers; the suffix's uint32
-//    precision timestamp seconds and fractional seconds after the transmit timestamp (NatNet SDK
-//    4.1 Samples/PythonClient/NatNetClient.py, __unpack_frame_suffix_data).
+//    precision timestamp seconds and fractional seconds after the transmit timestamp
+//    (UnpackFrameSuffixData, "precision timestamps (optionally present) (NatNet 4.1 and later)";
+//    sFrameOfMocapData in the SDK's NatNetTypes.h carries them in the same order).
 // All multi-byte fields are little-endian (the SDK memcpy()s them on x86). Every field the decoder
 // reports is non-zero, so a field read from the wrong offset or left at its default shows up; the
 // sections the decoder only walks or skips carry non-zero filler so a wrong stride misaligns.
