@@ -25,6 +25,9 @@
 #include <QTest>
 #include <qcustomplot.h>
 
+#include <cmath>
+#include <functional>
+
 using namespace swarm;
 using namespace swarm::ui;
 
@@ -43,6 +46,63 @@ engine::EngineSnapshot feed(LivePlots &plots, int first, int last, int droneCoun
         plots.append(s);
     }
     return s;
+}
+
+/// What a per-drone series must plot for drone i of snapshot s, written out from the snapshot's
+/// fields and the units docs/gui.md (Live plots) gives, not through ui/plots' droneValue(): the
+/// estimate in m, |estimate - reference| in m, the commands as the setpoint carries them (deg,
+/// deg/s), thrust as a percentage of the CRTP 16-bit full scale, battery in V, link quality in %.
+/// Only for snapshots where every pose is current and every drone connected (the synthetic swarm's).
+double plottedDroneValue(PlotSeries series, const engine::EngineSnapshot &s, int i)
+{
+    const engine::DroneSample &d = s.drones[static_cast<std::size_t>(i)];
+    const engine::DroneTelemetry &telemetry = s.telemetry[static_cast<std::size_t>(i)];
+    switch (series) {
+    case PlotSeries::PositionX: return d.estimate.position.x();
+    case PlotSeries::PositionY: return d.estimate.position.y();
+    case PlotSeries::PositionZ: return d.estimate.position.z();
+    case PlotSeries::Deviation: {
+        const Eigen::Vector3d e = d.estimate.position - d.referencePosition;
+        return std::sqrt(e.x() * e.x() + e.y() * e.y() + e.z() * e.z());
+    }
+    case PlotSeries::Roll: return double(d.setpoint.roll);
+    case PlotSeries::Pitch: return double(d.setpoint.pitch);
+    case PlotSeries::YawRate: return double(d.setpoint.yawRate);
+    case PlotSeries::Thrust: return double(d.setpoint.thrust) / 655.35;
+    case PlotSeries::BatteryVoltage: return telemetry.batteryVoltage;
+    case PlotSeries::LinkQuality: return telemetry.linkQuality;
+    default: qFatal("not a per-drone series");
+    }
+}
+
+/// The reference a position series draws dashed (m).
+double plottedReference(PlotSeries series, const engine::EngineSnapshot &s, int i)
+{
+    const Eigen::Vector3d &r = s.drones[static_cast<std::size_t>(i)].referencePosition;
+    return series == PlotSeries::PositionX ? r.x() : series == PlotSeries::PositionY ? r.y() : r.z();
+}
+
+/// A swarm-wide series for snapshot s: controller time and loop period in ms, the residual as
+/// is (the synthetic swarm's residual is always > 0, so no gap).
+double plottedTimingValue(PlotSeries series, const engine::EngineSnapshot &s)
+{
+    switch (series) {
+    case PlotSeries::ControllerTime: return 1000.0 * s.timing.controllerTime;
+    case PlotSeries::Residual: return s.timing.residual;
+    case PlotSeries::LoopPeriod: return 1000.0 * s.timing.loopPeriod;
+    default: qFatal("not a swarm-wide series");
+    }
+}
+
+/// Every point of g against the snapshot fed at that tick (feed(): tick k at k / kRate s).
+void checkEveryPoint(const QCPGraph *g, const std::function<double(const engine::EngineSnapshot &)> &expected)
+{
+    int k = 0;
+    for (auto it = g->data()->constBegin(); it != g->data()->constEnd(); ++it, ++k) {
+        const engine::EngineSnapshot s = test::syntheticSnapshot(k / kRate, static_cast<std::uint64_t>(k + 1));
+        QCOMPARE(it->key, s.timing.t);
+        QCOMPARE(it->value, expected(s));
+    }
 }
 
 template <typename T>
@@ -210,43 +270,32 @@ void TestLivePlots::graphsHoldEveryTick()
         QVERIFY(g);
         QCOMPARE(g->data()->size(), 300);
         QCOMPARE(lastPoint(g).key, last.timing.t);
-        QCOMPARE(lastPoint(g).value, timingValue(series, last.timing));
+        checkEveryPoint(g, [series](const engine::EngineSnapshot &s) { return plottedTimingValue(series, s); });
+        if (QTest::currentTestFailed())
+            return;
         QVERIFY(!plots.graph(series, 0));
         return;
     }
     for (int i = 0; i < 4; ++i) {
-        const engine::DroneSample &d = last.drones[static_cast<std::size_t>(i)];
         const QCPGraph *g = plots.graph(series, i);
         QVERIFY(g);
         QCOMPARE(g->data()->size(), 300);
         QCOMPARE(lastPoint(g).key, last.timing.t);
-        QCOMPARE(lastPoint(g).value, droneValue(series, d, last.telemetry[static_cast<std::size_t>(i)]));
+        checkEveryPoint(g, [series, i](const engine::EngineSnapshot &s) { return plottedDroneValue(series, s, i); });
+        if (QTest::currentTestFailed())
+            return;
         QCOMPARE(g->pen().color(), droneColor(i));
         QCOMPARE(g->objectName(), info.key + QLatin1Char('.') + QString::number(i));
         const QCPGraph *ref = plots.graph(series, i, true);
         QCOMPARE(ref != nullptr, info.hasReference);
         if (ref) {
             QCOMPARE(ref->data()->size(), 300);
-            QCOMPARE(lastPoint(ref).value, referenceValue(series, d));
+            checkEveryPoint(ref, [series, i](const engine::EngineSnapshot &s) { return plottedReference(series, s, i); });
+            if (QTest::currentTestFailed())
+                return;
             QCOMPARE(ref->pen().style(), Qt::DashLine);
         }
     }
-    // Spot checks of the display units against the snapshot itself.
-    const engine::DroneSample &d0 = last.drones[0];
-    if (series == PlotSeries::PositionZ)
-        QCOMPARE(lastPoint(plots.graph(series, 0)).value, d0.estimate.position.z());
-    if (series == PlotSeries::Deviation)
-        QCOMPARE(lastPoint(plots.graph(series, 0)).value, (d0.estimate.position - d0.referencePosition).norm());
-    if (series == PlotSeries::Thrust)
-        QCOMPARE(lastPoint(plots.graph(series, 0)).value, 100.0 * d0.setpoint.thrust / 65535.0);
-    if (series == PlotSeries::Roll)
-        QCOMPARE(lastPoint(plots.graph(series, 0)).value, double(d0.setpoint.roll));
-    if (series == PlotSeries::BatteryVoltage)
-        QCOMPARE(lastPoint(plots.graph(series, 0)).value, last.telemetry[0].batteryVoltage);
-    if (series == PlotSeries::LinkQuality)
-        QCOMPARE(lastPoint(plots.graph(series, 0)).value, last.telemetry[0].linkQuality);
-    if (series == PlotSeries::LoopPeriod)
-        QCOMPARE(lastPoint(plots.graph(series, -1)).value, 1e3 * last.timing.loopPeriod);
 }
 
 void TestLivePlots::repeatedTickIgnoredNewRunClears()
