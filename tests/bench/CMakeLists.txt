@@ -1,6 +1,6 @@
 # swarmstation-bench: benchmarks with JSON output (docs/benchmarks.md). Not a ctest test.
 add_executable(swarmstation-bench main.cpp BenchSim.h BenchSim.cpp BenchMpc.h BenchMpc.cpp BenchEngine.h BenchEngine.cpp
-    BenchConnect.h BenchConnect.cpp)
+    BenchConnect.h BenchConnect.cpp BenchLog.h BenchLog.cpp)
 target_link_libraries(swarmstation-bench PRIVATE swarm::sim swarm::engine swarm::control swarm::log swarm::session
     Qt6::Core swarm::compile_options)
 
@@ -11,6 +11,8 @@ add_test(NAME bench_mpc_smoke COMMAND swarmstation-bench mpc --drones 4 --horizo
 set_tests_properties(bench_mpc_smoke PROPERTIES LABELS bench PASS_REGULAR_EXPRESSION "\"median_us\":")
 add_test(NAME bench_log_smoke COMMAND swarmstation-bench log --rows 20000 --db ${CMAKE_CURRENT_BINARY_DIR}/bench-log.db --json)
 set_tests_properties(bench_log_smoke PROPERTIES LABELS bench PASS_REGULAR_EXPRESSION "\"rows_per_second\":")
+add_test(NAME bench_store_smoke COMMAND swarmstation-bench store --repeats 2 --json)
+set_tests_properties(bench_store_smoke PROPERTIES LABELS bench PASS_REGULAR_EXPRESSION "\"visible_after_max_ms\":")
 # The whole default mission on virtual time (about 1 s), and a short one paced by the wall clock
 # (about 29 s: the figure-eight cut to 1 s; every other phase as in the default mission).
 add_test(NAME bench_engine_smoke COMMAND swarmstation-bench engine --json)

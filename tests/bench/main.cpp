@@ -8,6 +8,7 @@
 
 #include "BenchConnect.h"
 #include "BenchEngine.h"
+#include "BenchLog.h"
 #include "BenchMpc.h"
 #include "BenchSim.h"
 #include "log/IngestBenchmark.h"
@@ -258,6 +259,8 @@ int main(int argc, char *argv[])
         return runSim(arguments);
     if (command == QStringLiteral("log"))
         return runLog(arguments);
+    if (command == QStringLiteral("store"))
+        return swarm::bench::runStoreBenchmark(arguments); // metrics time, rows visible without a flush
     if (command == QStringLiteral("mpc"))
         return runMpc(arguments);
     if (command == QStringLiteral("engine"))

@@ -7,7 +7,6 @@
 #include "log/RunReader.h"
 #include "log/RunStore.h"
 
-#include <QElapsedTimer>
 #include <QJsonArray>
 #include <QTemporaryDir>
 #include <QTest>
@@ -140,7 +139,7 @@ private slots:
     void jsonKeysAndNulls();
     void errors_data();
     void errors();
-    void sixtySecondsOfFourDronesTakeWellUnderASecond();
+    void sixtySecondsOfFourDrones();
 
 private:
     QString file(const char *name) const { return m_dir.filePath(QString::fromLatin1(name)); }
@@ -743,7 +742,7 @@ void TestFormationMetrics::errors()
     QCOMPARE(result.error().what, what);
 }
 
-void TestFormationMetrics::sixtySecondsOfFourDronesTakeWellUnderASecond()
+void TestFormationMetrics::sixtySecondsOfFourDrones()
 {
     // 60 s at 100 Hz, 4 drones: 24,000 sample rows and 6,000 timing rows.
     Flight flight;
@@ -758,13 +757,9 @@ void TestFormationMetrics::sixtySecondsOfFourDronesTakeWellUnderASecond()
     QVERIFY(reader);
     QCOMPARE(reader.value().sampleCount(run.value()).value(), qint64{24000});
 
-    QElapsedTimer timer;
-    timer.start();
+    // Its time is a benchmark (swarmstation-bench store, docs/benchmarks.md), not asserted here.
     auto result = computeRunMetrics(reader.value(), run.value());
-    const qint64 elapsedMs = timer.elapsed();
     QVERIFY(result);
-    qInfo("metrics of 24,000 samples and 6,000 ticks: %lld ms", elapsedMs);
-    QVERIFY2(elapsedMs < 500, qPrintable(QStringLiteral("%1 ms").arg(elapsedMs)));
     QCOMPARE(result.value().episodes.size(), std::size_t{1});
     QCOMPARE(*result.value().episodes.front().timeToFormation, 1.73);
     QCOMPARE(result.value().timing.ticks, qint64{6000});

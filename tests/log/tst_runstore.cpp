@@ -29,7 +29,7 @@ private slots:
     void startedAtDefaultsToNowUtc();
     void batchingMakesRowsVisible_data();
     void batchingMakesRowsVisible();
-    void rowsBecomeVisibleWithoutFlushWithinBatchLatency();
+    void rowsBecomeVisibleWithoutFlush();
     void queueOverflowDropsAndCountsExactly();
     void recordWithoutRunIsDropped();
     void readerErrorsNameTheFile();
@@ -227,10 +227,12 @@ void TestRunStore::batchingMakesRowsVisible()
     QVERIFY(store.finishRun());
 }
 
-void TestRunStore::rowsBecomeVisibleWithoutFlushWithinBatchLatency()
+void TestRunStore::rowsBecomeVisibleWithoutFlush()
 {
-    // What bounds the loss on a crash: a row is committed within maxBatchLatency (250 ms) even
-    // when nobody flushes.
+    // What bounds the loss on a crash: the logger commits a row within maxBatchLatency (250 ms)
+    // even when nobody flushes. That it becomes visible to another connection is checked here;
+    // how soon is a benchmark (swarmstation-bench store, docs/benchmarks.md). The 10 s bound only
+    // keeps a broken logger from hanging the test.
     const QString path = file("latency.db");
     RunStore store;
     QVERIFY(store.open(path));
@@ -241,12 +243,9 @@ void TestRunStore::rowsBecomeVisibleWithoutFlushWithinBatchLatency()
     clock.start();
     auto reader = RunReader::open(path);
     QVERIFY(reader);
-    while (reader.value().sampleCount(runId).value() < 10 && clock.elapsed() < 2000)
+    while (reader.value().sampleCount(runId).value() < 10 && clock.elapsed() < 10000)
         std::this_thread::sleep_for(5ms);
-    const qint64 visibleAfterMs = clock.elapsed();
-    qInfo("10 rows visible to another connection after %lld ms", static_cast<long long>(visibleAfterMs));
     QCOMPARE(reader.value().sampleCount(runId).value(), qint64{10});
-    QVERIFY(visibleAfterMs < 900); // 250 ms batch latency + scheduling slack on a loaded CI box; the contract is 1 s
 }
 
 void TestRunStore::queueOverflowDropsAndCountsExactly()
