@@ -3,12 +3,14 @@
 //   swarmstation-bench mpc --drones N --horizon N_grid --kmax k [--solver cgmres|ipopt] [--updates U]
 //                          [--speed-reference] [--json]
 //   swarmstation-bench log [--rows N] [--db FILE] [--json]
+//   swarmstation-bench store [--repeats N] [--json]
 //   swarmstation-bench engine [--realtime] [--seconds S] [--seed N] [--json]
 //   swarmstation-bench connect [--drones 1,4,10] [--per-dongle K] [--seed N] [--json]
 //   swarmstation-bench soak [--minutes M] [--seed N] [--json]
 
 #include "BenchConnect.h"
 #include "BenchEngine.h"
+#include "BenchLog.h"
 #include "BenchMpc.h"
 #include "BenchSim.h"
 #include "BenchSoak.h"
@@ -276,11 +278,12 @@ int main(int argc, char *argv[])
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("swarmstation-bench"));
     QStringList arguments = QCoreApplication::arguments();
-    const QString usage = QStringLiteral("usage: swarmstation-bench sim|mpc|log|engine|connect|soak [--help] [options]");
+    const QString usage = QStringLiteral("usage: swarmstation-bench sim|mpc|log|store|engine|connect|soak [--help] [options]");
     if (arguments.size() < 2 || arguments.at(1) == QStringLiteral("--help") || arguments.at(1) == QStringLiteral("-h")) {
         QTextStream(stdout) << usage << "\n  sim    real-time factor of the simulated swarm"
                                  "\n  mpc    update time of the formation MPC (C/GMRES or Ipopt)"
                                  "\n  log    sample rows per second into the SQLite run store"
+                                 "\n  store  time of a run's metrics, and rows visible without a flush"
                                  "\n  engine the default mission through the engine: real-time factor, loop jitter"
                                  "\n  connect connect time of 1, 4, 10 simulated drones, cold and warm log TOC cache"
                                  "\n  soak   an hour of flight with faults: peak memory, non-finite values, rejected steps\n";
@@ -291,6 +294,8 @@ int main(int argc, char *argv[])
         return runSim(arguments);
     if (command == QStringLiteral("log"))
         return runLog(arguments);
+    if (command == QStringLiteral("store"))
+        return swarm::bench::runStoreBenchmark(arguments); // metrics time, rows visible without a flush
     if (command == QStringLiteral("mpc"))
         return runMpc(arguments);
     if (command == QStringLiteral("engine"))
