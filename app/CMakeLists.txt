@@ -22,9 +22,8 @@ add_executable(swarmstation-cli cli/main.cpp
     cli/MocapCommand.h cli/MocapCommand.cpp
     cli/ReportCommand.h cli/ReportCommand.cpp
     cli/ImportCrazyswarmCommand.h cli/ImportCrazyswarmCommand.cpp)
-find_package(SQLite3 REQUIRED)
 target_compile_definitions(swarmstation-cli PRIVATE SWARM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(swarmstation-cli PRIVATE swarm_cli_flight swarm::session swarm::sim swarm::engine swarm::log Qt6::Core SQLite::SQLite3
+target_link_libraries(swarmstation-cli PRIVATE swarm_cli_flight swarm::session swarm::sim swarm::engine swarm::log Qt6::Core
     swarm::compile_options)
 target_link_libraries(swarmstation-cli PRIVATE swarm::mocap) # mocap listen: the NatNet client
 target_link_libraries(swarmstation-cli PRIVATE swarm::report Qt6::Widgets)

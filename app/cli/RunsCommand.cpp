@@ -3,14 +3,10 @@
 #include "CliSupport.h"
 #include "RunStoreArguments.h"
 
-#include "log/SqliteConnection.h"
-
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTextStream>
-
-#include <sqlite3.h>
 
 #include <algorithm>
 #include <optional>
@@ -26,30 +22,11 @@ struct RunRow
     std::optional<double> duration; ///< s, t of the last sample; none without samples
 };
 
-/// Flight time is the last sample's t (virtual time in simulation), not ended_at - started_at,
-/// which is wall time. MAX(t) is one lookup in the (run_id, t) index.
-Result<std::optional<double>> lastSampleTime(log::SqliteConnection &db, qint64 runId)
-{
-    const QString what = QStringLiteral("reading the duration of run %1").arg(runId);
-    auto query = db.prepare("SELECT MAX(t) FROM samples WHERE run_id = ?1", what);
-    if (!query)
-        return query.error();
-    query.value().bind(1, static_cast<std::int64_t>(runId));
-    if (query.value().step() != SQLITE_ROW)
-        return db.lastError(what);
-    if (query.value().columnIsNull(0))
-        return std::optional<double>();
-    return std::optional<double>(query.value().columnDouble(0));
-}
-
 Result<std::vector<RunRow>> readRuns(log::RunReader &reader)
 {
     auto runs = reader.listRuns();
     if (!runs)
         return runs.error();
-    auto db = log::SqliteConnection::open(reader.path(), log::SqliteConnection::Mode::ReadOnly);
-    if (!db)
-        return db.error();
     std::vector<RunRow> rows;
     for (const log::RunSummary &run : runs.value()) {
         RunRow row{run, 0, std::nullopt};
@@ -57,7 +34,9 @@ Result<std::vector<RunRow>> readRuns(log::RunReader &reader)
         if (!drones)
             return drones.error();
         row.drones = static_cast<int>(drones.value().size());
-        auto duration = lastSampleTime(db.value(), run.id);
+        // Flight time is the last sample's t (virtual time in simulation), not ended_at -
+        // started_at, which is wall time.
+        auto duration = reader.lastSampleTime(run.id);
         if (!duration)
             return duration.error();
         row.duration = duration.value();

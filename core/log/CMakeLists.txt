@@ -1,15 +1,19 @@
-# The SQLite run store (docs/run-store.md): schema and migrations, the writer thread, the reader;
-# the formation metrics computed from it (docs/metrics.md).
+# The SQLite run store (docs/run-store.md): schema and migrations, the tables of a run, the writer
+# thread, the reader, the CSV export and deleting a run; the formation metrics computed from it
+# (docs/metrics.md). The only library that talks to SQLite.
 find_package(SQLite3 REQUIRED)
 
 add_library(swarm_log STATIC
     RunRecords.h RunRecords.cpp
     SqliteConnection.h SqliteConnection.cpp
     Schema.h Schema.cpp
+    RunTables.h RunTables.cpp
     RecordQueue.h
     RunStoreWriter.h RunStoreWriter.cpp
     RunStore.h RunStore.cpp
     RunReader.h RunReader.cpp
+    RunCsvExporter.h RunCsvExporter.cpp
+    RunDeleter.h RunDeleter.cpp
     IngestBenchmark.h IngestBenchmark.cpp
     MetricsTicks.h MetricsTicks.cpp
     FormationEpisodes.h FormationEpisodes.cpp
@@ -18,5 +22,5 @@ add_library(swarm_log STATIC
 add_library(swarm::log ALIAS swarm_log)
 target_include_directories(swarm_log PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(swarm_log
-    PUBLIC swarm::util Qt6::Core
+    PUBLIC swarm::engine swarm::util Qt6::Core
     PRIVATE swarm::compile_options SQLite::SQLite3)

@@ -4,8 +4,6 @@
 #include "log/MetricsTicks.h"
 #include "log/TimingSummary.h"
 
-#include <sqlite3.h>
-
 #include <algorithm>
 #include <cmath>
 
@@ -99,13 +97,6 @@ Result<RunMetrics> computeRunMetrics(RunReader &reader, qint64 runId, const Metr
     if (!events)
         return events.error();
 
-    // A second read-only connection for the two big tables, read column by column so that NULL
-    // cells are skipped instead of read as 0 (RunReader has no such query). WAL: never blocks.
-    auto db = SqliteConnection::open(reader.path(), SqliteConnection::Mode::ReadOnly);
-    if (!db)
-        return db.error();
-    sqlite3_busy_timeout(db.value().get(), 1000);
-
     RunMetrics m;
     m.runId = runId;
     m.missionName = run->info.missionName;
@@ -120,7 +111,7 @@ Result<RunMetrics> computeRunMetrics(RunReader &reader, qint64 runId, const Metr
     DroneSlots droneSlots(std::move(drones).value());
     metrics::EpisodeTracker episodes(settings, metrics::episodeSplitTimes(events.value(), settings.nominalPeriod));
     std::vector<LastSample> lastSample;
-    auto rows = metrics::scanTicks(db.value(), runId, droneSlots, [&](const MetricsTick &tick) {
+    auto rows = metrics::scanTicks(reader, runId, droneSlots, [&](const MetricsTick &tick) {
         episodes.addTick(tick, droneSlots);
         updateClosestApproach(tick, droneSlots, m);
         lastSample.resize(tick.drones.size());
@@ -143,7 +134,7 @@ Result<RunMetrics> computeRunMetrics(RunReader &reader, qint64 runId, const Metr
     for (const LastSample &last : lastSample)
         m.allLanded = m.allLanded && last.onTheGround();
 
-    auto timing = metrics::readControlTiming(db.value(), runId, settings.nominalPeriod);
+    auto timing = metrics::readControlTiming(reader, runId, settings.nominalPeriod);
     if (!timing)
         return timing.error();
     m.timing = timing.value();

@@ -46,7 +46,7 @@ Result<IngestFigure> measureIngest(const QString &path, qint64 rows)
         sample.pitchDeg = -2.0;
         sample.yawRateDegPerS = 0.0;
         sample.thrust = 38000;
-        sample.flightState = FlightState::Formation;
+        sample.flightState = FlightState::InFormation;
         (void)store.record(sample);
     }
     if (Status flushed = store.flush(std::chrono::milliseconds(60000)); !flushed)

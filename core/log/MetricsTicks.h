@@ -4,7 +4,7 @@
 // ticks, one entry per drone, in a single ordered pass.
 
 #include "log/RunRecords.h"
-#include "log/SqliteConnection.h"
+#include "log/RunReader.h"
 #include "util/Result.h"
 
 #include <array>
@@ -39,13 +39,13 @@ struct TickDrone
     bool present = false;      ///< the drone has a sample at this tick
     bool stateKnown = false;   ///< flight_state was not NULL
     FlightState state = FlightState::Idle;
-    bool hasPosition = false;  ///< x, y, z and ref_x, ref_y, ref_z all non-NULL
+    bool hasPosition = false;  ///< x, y, z and ref_x, ref_y, ref_z all non-NULL and finite
     std::array<double, 3> position{};
     double deviation = std::numeric_limits<double>::quiet_NaN(); ///< |p - r| in m when hasPosition
 
     /// taking_off, hovering, formation or landing (docs/metrics.md, "airborne").
     bool airborne() const;
-    bool inFormation() const { return present && stateKnown && state == FlightState::Formation; }
+    bool inFormation() const { return present && stateKnown && state == FlightState::InFormation; }
 };
 
 struct MetricsTick
@@ -57,11 +57,11 @@ struct MetricsTick
 /// Samples of different drones belong to the same tick when their t agree within this (s).
 constexpr double kSameTickTolerance = 1e-6;
 
-/// Reads the samples of `runId` ordered by t and calls `onTick` once per tick, in order. NULL
-/// cells never fail: a NULL position or reference leaves hasPosition false, a NULL state leaves
-/// stateKnown false (SQLite stores a NaN written by the engine as NULL). Returns the number of
-/// sample rows read.
-Result<qint64> scanTicks(SqliteConnection &db, qint64 runId, DroneSlots &droneSlots,
+/// Reads the samples of `runId` ordered by t (RunReader::forEachSample) and calls `onTick` once
+/// per tick, in order. NULL cells never fail: a NULL (NaN) or infinite position or reference
+/// leaves hasPosition false, a NULL state leaves stateKnown false. Returns the number of sample
+/// rows read.
+Result<qint64> scanTicks(RunReader &reader, qint64 runId, DroneSlots &droneSlots,
                          const std::function<void(const MetricsTick &)> &onTick);
 
 } // namespace swarm::log::metrics

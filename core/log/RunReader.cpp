@@ -11,6 +11,13 @@
 namespace swarm::log {
 
 namespace {
+
+/// The reader's NULL policy for REAL columns (RunReader.h): absent is NaN.
+double realOrNaN(const SqliteStatement &st, int column)
+{
+    return st.columnIsNull(column) ? std::numeric_limits<double>::quiet_NaN() : st.columnDouble(column);
+}
+
 constexpr const char *runColumns =
     "SELECT id, started_at, mission_name, mission_json, controller, parameters_json, software_version, "
     "status, ended_at FROM runs ";
@@ -138,6 +145,15 @@ Result<std::vector<DroneInfo>> RunReader::drones(qint64 runId)
 
 Result<std::vector<SampleRecord>> RunReader::samples(qint64 runId, std::optional<int> drone)
 {
+    std::vector<SampleRecord> out;
+    if (Status read = forEachSample(runId, [&out](const SampleRecord &s) { out.push_back(s); }, drone); !read)
+        return read.error();
+    return out;
+}
+
+Status RunReader::forEachSample(qint64 runId, const std::function<void(const SampleRecord &)> &visit,
+                                std::optional<int> drone)
+{
     const QString what = QStringLiteral("reading the samples of run %1").arg(runId);
     auto query = m_db.prepare(
         "SELECT drone, t, x, y, z, vx, vy, vz, yaw, ref_x, ref_y, ref_z, ref_vx, ref_vy, ref_vz, cmd_roll_deg, "
@@ -152,30 +168,46 @@ Result<std::vector<SampleRecord>> RunReader::samples(qint64 runId, std::optional
         st.bind(2, *drone);
     else
         st.bindNull(2);
-    std::vector<SampleRecord> out;
+    SampleRecord s;
     int rc = SQLITE_ROW;
     while ((rc = st.step()) == SQLITE_ROW) {
-        SampleRecord s;
         s.drone = static_cast<int>(st.columnInt(0));
         s.t = st.columnDouble(1);
         for (int i = 0; i < 3; ++i) {
             const auto k = static_cast<std::size_t>(i);
-            s.position[k] = st.columnDouble(2 + i);
-            s.velocity[k] = st.columnDouble(5 + i);
-            s.referencePosition[k] = st.columnDouble(9 + i);
-            s.referenceVelocity[k] = st.columnDouble(12 + i);
+            s.position[k] = realOrNaN(st, 2 + i);
+            s.velocity[k] = realOrNaN(st, 5 + i);
+            s.referencePosition[k] = realOrNaN(st, 9 + i);
+            s.referenceVelocity[k] = realOrNaN(st, 12 + i);
         }
-        s.yaw = st.columnDouble(8);
-        s.rollDeg = st.columnDouble(15);
-        s.pitchDeg = st.columnDouble(16);
-        s.yawRateDegPerS = st.columnDouble(17);
-        s.thrust = static_cast<std::uint16_t>(st.columnInt(18));
-        s.flightState = static_cast<FlightState>(st.columnInt(19));
-        out.push_back(s);
+        s.yaw = realOrNaN(st, 8);
+        s.rollDeg = realOrNaN(st, 15);
+        s.pitchDeg = realOrNaN(st, 16);
+        s.yawRateDegPerS = realOrNaN(st, 17);
+        s.thrust = static_cast<std::uint16_t>(st.columnInt(18)); // NULL reads as 0: no thrust sent
+        const std::optional<FlightState> state =
+            st.columnIsNull(19) ? std::nullopt : flightStateFromCode(st.columnInt(19));
+        s.flightStateKnown = state.has_value();
+        s.flightState = state.value_or(FlightState::Idle);
+        visit(s);
     }
     if (rc != SQLITE_DONE)
         return m_db.lastError(what);
-    return out;
+    return Done{};
+}
+
+Result<std::optional<double>> RunReader::lastSampleTime(qint64 runId)
+{
+    const QString what = QStringLiteral("reading the duration of run %1").arg(runId);
+    auto query = m_db.prepare("SELECT MAX(t) FROM samples WHERE run_id = ?1", what);
+    if (!query)
+        return query.error();
+    query.value().bind(1, static_cast<std::int64_t>(runId));
+    if (query.value().step() != SQLITE_ROW)
+        return m_db.lastError(what);
+    if (query.value().columnIsNull(0))
+        return std::optional<double>();
+    return std::optional<double>(query.value().columnDouble(0));
 }
 
 Result<qint64> RunReader::sampleCount(qint64 runId)
@@ -213,11 +245,11 @@ Status RunReader::forEachTiming(qint64 runId, const std::function<void(const Tim
     while ((rc = st.step()) == SQLITE_ROW) {
         r.tick = st.columnInt(0);
         r.t = st.columnDouble(1);
-        r.loopPeriodS = st.columnDouble(2);
-        r.controllerS = st.columnDouble(3);
-        r.latencyS = st.columnDouble(4);
-        r.residual = st.columnDouble(5);
-        r.status = st.columnText(6);
+        r.loopPeriodS = realOrNaN(st, 2);
+        r.controllerS = realOrNaN(st, 3);
+        r.latencyS = realOrNaN(st, 4);
+        r.residual = realOrNaN(st, 5);
+        r.status = st.columnText(6); // a null QString for NULL
         visit(r);
     }
     if (rc != SQLITE_DONE)
@@ -296,8 +328,8 @@ Result<std::vector<TelemetryRecord>> RunReader::telemetry(qint64 runId)
         TelemetryRecord r;
         r.drone = static_cast<int>(st.columnInt(0));
         r.t = st.columnDouble(1);
-        r.batteryVoltage = st.columnIsNull(2) ? std::numeric_limits<double>::quiet_NaN() : st.columnDouble(2);
-        r.linkQuality = st.columnDouble(3);
+        r.batteryVoltage = realOrNaN(st, 2);
+        r.linkQuality = realOrNaN(st, 3);
         r.supervisorState = st.columnIsNull(4) ? -1 : static_cast<int>(st.columnInt(4));
         r.supervisorKnown = r.supervisorState < 0 || st.columnIsNull(5) ? 0 : static_cast<int>(st.columnInt(5));
         out.push_back(r);

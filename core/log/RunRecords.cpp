@@ -1,27 +1,67 @@
 #include "log/RunRecords.h"
 
 #include <algorithm>
+#include <array>
 #include <cstring>
 
 namespace swarm::log {
 
+namespace {
+
+struct StoredFlightState
+{
+    FlightState state;
+    const char *name;
+};
+
+// Indexed by stored code. Codes 0-7 came with schema v1 (1 was "armed"), 8 and 9 with v2, 10 with
+// v3; the flight_states rows of core/log/Schema.cpp hold the same names (tests/log/tst_runschema).
+constexpr std::array<StoredFlightState, 11> storedFlightStates{{
+    {FlightState::Idle, "idle"},
+    {FlightState::Ready, "ready"},
+    {FlightState::TakingOff, "taking_off"},
+    {FlightState::Hovering, "hovering"},
+    {FlightState::InFormation, "formation"},
+    {FlightState::Landing, "landing"},
+    {FlightState::Landed, "landed"},
+    {FlightState::Emergency, "emergency"},
+    {FlightState::Connecting, "connecting"},
+    {FlightState::Lost, "lost"},
+    {FlightState::Crashed, "crashed"},
+}};
+
+constexpr std::array<FlightState, storedFlightStates.size()> statesByCode = [] {
+    std::array<FlightState, storedFlightStates.size()> states{};
+    for (std::size_t code = 0; code < storedFlightStates.size(); ++code)
+        states[code] = storedFlightStates[code].state;
+    return states;
+}();
+
+} // namespace
+
+int flightStateCode(FlightState state)
+{
+    for (std::size_t code = 0; code < storedFlightStates.size(); ++code) {
+        if (storedFlightStates[code].state == state)
+            return static_cast<int>(code);
+    }
+    return -1; // unreachable: every enumerator has a row (tests/log/tst_runschema)
+}
+
+std::optional<FlightState> flightStateFromCode(std::int64_t code)
+{
+    if (code < 0 || code >= static_cast<std::int64_t>(storedFlightStates.size()))
+        return std::nullopt;
+    return storedFlightStates[static_cast<std::size_t>(code)].state;
+}
+
 const char *flightStateName(FlightState state)
 {
-    switch (state) {
-    case FlightState::Idle: return "idle";
-    case FlightState::Ready: return "ready";
-    case FlightState::TakingOff: return "taking_off";
-    case FlightState::Hovering: return "hovering";
-    case FlightState::Formation: return "formation";
-    case FlightState::Landing: return "landing";
-    case FlightState::Landed: return "landed";
-    case FlightState::Emergency: return "emergency";
-    case FlightState::Connecting: return "connecting";
-    case FlightState::Lost: return "lost";
-    case FlightState::Crashed: return "crashed";
-    }
-    return "unknown";
+    const int code = flightStateCode(state);
+    return code < 0 ? "unknown" : storedFlightStates[static_cast<std::size_t>(code)].name;
 }
+
+std::span<const FlightState> flightStatesByCode() { return statesByCode; }
 
 bool EventRecord::isSafety() const
 {

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "engine/FlightState.h"
+
 #include <QByteArray>
 #include <QDateTime>
 #include <QString>
@@ -7,27 +9,23 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 
 namespace swarm::log {
 
-/// Flight state as stored in samples.flight_state; the table flight_states maps the code to its
-/// name, so the codes below are part of the file format (docs/run-store.md). Never renumber.
-enum class FlightState : int {
-    Idle = 0,
-    Ready = 1, ///< connected, telemetry streaming, on the ground (was "armed" in schema v1)
-    TakingOff = 2,
-    Hovering = 3,
-    Formation = 4,
-    Landing = 5,
-    Landed = 6,
-    Emergency = 7,
-    Connecting = 8, ///< schema v2
-    Lost = 9,       ///< schema v2: no mocap or no radio beyond the supervisor's timeout
-    Crashed = 10,   ///< schema v3: came down without a controlled landing
-};
+using engine::FlightState;
 
-/// Name written to flight_states.name for a code.
+/// The code samples.flight_state stores for a state. The codes are part of the file format
+/// (docs/run-store.md, "flight_states"): existing stores must read the same, so a code is never
+/// reused or renumbered, and a new state gets a new code in a migration (core/log/Schema.cpp).
+/// They differ from the engine enum's declaration order, which the engine may change freely.
+int flightStateCode(FlightState state);
+/// The state a stored code stands for; none for a code this build does not know.
+std::optional<FlightState> flightStateFromCode(std::int64_t code);
+/// Name in flight_states.name for a state (e.g. "formation" for InFormation).
 const char *flightStateName(FlightState state);
+/// Every state, in the order of its stored code (0, 1, 2, ...).
+std::span<const FlightState> flightStatesByCode();
 
 enum class RunStatus { Running, Finished, Aborted };
 const char *runStatusName(RunStatus status);
@@ -63,6 +61,7 @@ struct RunSummary
 
 /// One drone at one control tick. SI units except the commands, which are stored exactly as sent
 /// over CRTP (commander setpoint: roll/pitch in degrees, yaw rate in deg/s, thrust 0..65535).
+/// A value not known is NaN: stored as NULL, read back as NaN (RunReader).
 struct SampleRecord
 {
     int drone = 0;
@@ -77,9 +76,12 @@ struct SampleRecord
     double yawRateDegPerS = 0.0;
     std::uint16_t thrust = 0;
     FlightState flightState = FlightState::Idle;
+    /// False when the store holds no known state (NULL, or a code of a newer build): then
+    /// flightState is meaningless. The writer stores NULL for false.
+    bool flightStateKnown = true;
 };
 
-/// One control tick of the engine loop.
+/// One control tick of the engine loop; a value not known is NaN (NULL in the store).
 struct TimingRecord
 {
     qint64 tick = 0;

@@ -174,7 +174,10 @@ Status RunStoreWriter::insert(const QueuedRecord &record)
                 st.bind(18, s.pitchDeg);
                 st.bind(19, s.yawRateDegPerS);
                 st.bind(20, static_cast<int>(s.thrust));
-                st.bind(21, static_cast<int>(s.flightState));
+                if (s.flightStateKnown)
+                    st.bind(21, flightStateCode(s.flightState));
+                else
+                    st.bindNull(21);
                 return stepDone(st, QStringLiteral("writing a sample"));
             },
             [&](const TimingRecord &r) {

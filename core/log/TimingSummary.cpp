@@ -1,7 +1,5 @@
 #include "log/TimingSummary.h"
 
-#include <sqlite3.h>
-
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -42,38 +40,27 @@ bool isSolverFailure(const QString &status)
            status != QLatin1String("pid");
 }
 
-Result<ControlTimingMetrics> readControlTiming(SqliteConnection &db, qint64 runId, double nominalPeriod)
+Result<ControlTimingMetrics> readControlTiming(RunReader &reader, qint64 runId, double nominalPeriod)
 {
-    const QString what = QStringLiteral("reading the timing of run %1").arg(runId);
-    auto query = db.prepare("SELECT tick, loop_period_s, controller_s, latency_s, status FROM timing "
-                            "WHERE run_id = ?1 ORDER BY t, tick",
-                            what);
-    if (!query)
-        return query.error();
-    SqliteStatement &st = query.value();
-    st.bind(1, static_cast<std::int64_t>(runId));
-
     ControlTimingMetrics timing;
     std::vector<double> controller, period, jitter, latency;
-    int rc = SQLITE_ROW;
-    while ((rc = st.step()) == SQLITE_ROW) {
+    // A NULL cell reads as NaN (RunReader's policy) and is skipped.
+    const Status read = reader.forEachTiming(runId, [&](const TimingRecord &r) {
         ++timing.ticks;
-        if (!st.columnIsNull(1) && st.columnInt(0) != 0) {
-            const double p = st.columnDouble(1);
-            period.push_back(p);
-            jitter.push_back(std::abs(p - nominalPeriod));
+        if (!std::isnan(r.loopPeriodS) && r.tick != 0) {
+            period.push_back(r.loopPeriodS);
+            jitter.push_back(std::abs(r.loopPeriodS - nominalPeriod));
         }
-        const QString status = st.columnText(4); // null QString for NULL
-        const bool controllerRan = status != QLatin1String(kStatusIdle);
-        if (!st.columnIsNull(2) && controllerRan)
-            controller.push_back(st.columnDouble(2));
-        if (!st.columnIsNull(3))
-            latency.push_back(st.columnDouble(3));
-        if (isSolverFailure(status))
+        const bool controllerRan = r.status != QLatin1String(kStatusIdle);
+        if (!std::isnan(r.controllerS) && controllerRan)
+            controller.push_back(r.controllerS);
+        if (!std::isnan(r.latencyS))
+            latency.push_back(r.latencyS);
+        if (isSolverFailure(r.status))
             ++timing.solverNotOk;
-    }
-    if (rc != SQLITE_DONE)
-        return db.lastError(what);
+    });
+    if (!read)
+        return read.error();
     timing.controller = summarize(controller);
     timing.loopPeriod = summarize(period);
     timing.jitter = summarize(jitter);

@@ -4,7 +4,7 @@
 // (docs/metrics.md, "Controller timing").
 
 #include "log/FormationMetrics.h"
-#include "log/SqliteConnection.h"
+#include "log/RunReader.h"
 
 #include <vector>
 
@@ -26,8 +26,8 @@ constexpr const char *kStatusIdle = "idle";
 /// (the MPC is switched off and the per-drone PID ran); e.g. "rejected", "max_iter".
 bool isSolverFailure(const QString &status);
 
-/// Reads the timing table of `runId`. NULL cells are skipped; tick 0's period is skipped (no
+/// Reads the timing table of `runId` (RunReader::forEachTiming). NULL cells are skipped; tick 0's period is skipped (no
 /// previous tick); "idle" ticks are left out of the controller statistics.
-Result<ControlTimingMetrics> readControlTiming(SqliteConnection &db, qint64 runId, double nominalPeriod);
+Result<ControlTimingMetrics> readControlTiming(RunReader &reader, qint64 runId, double nominalPeriod);
 
 } // namespace swarm::log::metrics

@@ -2,26 +2,6 @@
 
 namespace swarm::session {
 
-log::FlightState RunRecorder::storedState(engine::FlightState state)
-{
-    using E = engine::FlightState;
-    using L = log::FlightState;
-    switch (state) {
-    case E::Idle: return L::Idle;
-    case E::Connecting: return L::Connecting;
-    case E::Ready: return L::Ready;
-    case E::TakingOff: return L::TakingOff;
-    case E::Hovering: return L::Hovering;
-    case E::InFormation: return L::Formation;
-    case E::Landing: return L::Landing;
-    case E::Landed: return L::Landed;
-    case E::Emergency: return L::Emergency;
-    case E::Lost: return L::Lost;
-    case E::Crashed: return L::Crashed;
-    }
-    return L::Idle;
-}
-
 void RunRecorder::tickCompleted(const engine::TickTiming &timing, std::span<const engine::DroneSample> drones)
 {
     for (const engine::DroneSample &d : drones) {
@@ -40,7 +20,7 @@ void RunRecorder::tickCompleted(const engine::TickTiming &timing, std::span<cons
         s.pitchDeg = d.setpoint.pitch;
         s.yawRateDegPerS = d.setpoint.yawRate;
         s.thrust = d.setpoint.thrust;
-        s.flightState = storedState(d.state);
+        s.flightState = d.state; // stored as its code (log::flightStateCode)
         m_store.record(s);
     }
     m_timing.tick = timing.tick;

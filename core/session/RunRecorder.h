@@ -19,8 +19,6 @@ public:
     void telemetryReceived(double t, int drone, const engine::DroneTelemetry &telemetry) override;
     void packetExchanged(double t, int drone, bool up, const crtp::Packet &packet) override;
 
-    static log::FlightState storedState(engine::FlightState state);
-
 private:
     log::RunStore &m_store;
     log::SampleRecord m_sample;

@@ -103,7 +103,7 @@ void TestCliData::initTestCase()
             s.position[0] = xOf(d, k);
             s.referencePosition = s.position;
             s.referencePosition[0] += 0.012 * d; // drone d is 1.2 d cm from its slot
-            s.flightState = k < 50 ? FlightState::TakingOff : (k < 250 ? FlightState::Formation : FlightState::Landed);
+            s.flightState = k < 50 ? FlightState::TakingOff : (k < 250 ? FlightState::InFormation : FlightState::Landed);
             if (k == 100 && d == 2)
                 s.velocity[1] = std::numeric_limits<double>::quiet_NaN(); // stored as NULL
             QVERIFY(store.record(s));
@@ -250,8 +250,8 @@ void TestCliData::exportWritesOneCsvPerTable()
          "cmd_yaw_rate_dps,cmd_thrust,flight_state"},
         {"timing.csv", kTicks, "run_id,tick,t,loop_period_s,controller_s,latency_s,residual,status"},
         {"events.csv", 2, "id,run_id,t,drone,kind,message"},
-        {"radio_packets.csv", 1, "run_id,drone,t,direction,bytes"},
-        {"telemetry.csv", 2, "run_id,drone,t,battery_v,link_quality_pct,supervisor_state"},
+        {"radio_packets.csv", 1, "run_id,t,drone,direction,bytes"},
+        {"telemetry.csv", 2, "run_id,drone,t,battery_v,link_quality_pct,supervisor_state,supervisor_known"},
     };
     for (const Expected &e : expected) {
         const QStringList lines = readLines(e.file);
@@ -275,7 +275,7 @@ void TestCliData::exportWritesOneCsvPerTable()
     QVERIFY(ok);
     QVERIFY2(x == xOf(2, 100), qPrintable(row.at(3)));
     QVERIFY(row.at(7).isEmpty()); // vy
-    QCOMPARE(row.at(20), QString::number(static_cast<int>(FlightState::Formation)));
+    QCOMPARE(row.at(20), QStringLiteral("4")); // formation's code in flight_states (docs/run-store.md)
     for (qsizetype i = 1; i < samples.size(); i += 97) {
         const QStringList cells = samples.at(i).split(QLatin1Char(','));
         const int k = static_cast<int>((i - 1) / kDrones), d = static_cast<int>((i - 1) % kDrones);
@@ -285,9 +285,9 @@ void TestCliData::exportWritesOneCsvPerTable()
     // Quoting, hex bytes, NULL telemetry.
     QVERIFY2(readLines("events.csv").at(2).endsWith(QStringLiteral(",safety.geofence,\"cf1 at 2.1 m, \"\"outside\"\"\"")),
              qPrintable(readLines("events.csv").at(2)));
-    QVERIFY2(readLines("radio_packets.csv").at(1).endsWith(QStringLiteral(",0.01,up,3000ff7f")), qPrintable(readLines("radio_packets.csv").at(1)));
-    QCOMPARE(readLines("telemetry.csv").at(1), QStringLiteral("%1,1,0.1,,100,").arg(m_run));
-    QCOMPARE(readLines("telemetry.csv").at(2), QStringLiteral("%1,1,0.2,4.05,96.5,3").arg(m_run));
+    QVERIFY2(readLines("radio_packets.csv").at(1).endsWith(QStringLiteral(",0.01,0,up,3000ff7f")), qPrintable(readLines("radio_packets.csv").at(1)));
+    QCOMPARE(readLines("telemetry.csv").at(1), QStringLiteral("%1,1,0.1,,100,,").arg(m_run));
+    QCOMPARE(readLines("telemetry.csv").at(2), QStringLiteral("%1,1,0.2,4.05,96.5,3,0").arg(m_run));
     QVERIFY(readLines("runs.csv").at(1).startsWith(QStringLiteral("%1,%2,cli-square,\"{\"\"formation\"\"").arg(m_run).arg(m_startedAt)));
 
     const QString readme = readLines("README.txt").join(QLatin1Char('\n'));

@@ -5,6 +5,8 @@ swarm_add_test(NAME tst_runschema SOURCES tst_runschema.cpp RunStoreTestSupport.
     LIBRARIES swarm::log SQLite::SQLite3 LABELS unit)
 swarm_add_test(NAME tst_runstore SOURCES tst_runstore.cpp RunStoreTestSupport.h
     LIBRARIES swarm::log SQLite::SQLite3 LABELS unit)
+swarm_add_test(NAME tst_runexport SOURCES tst_runexport.cpp RunStoreTestSupport.h
+    LIBRARIES swarm::log SQLite::SQLite3 LABELS unit)
 swarm_add_test(NAME tst_runstorefailures SOURCES tst_runstorefailures.cpp RunStoreTestSupport.h
     LIBRARIES swarm::log SQLite::SQLite3 LABELS unit)
 

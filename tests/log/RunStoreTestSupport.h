@@ -29,7 +29,7 @@ inline SampleRecord makeSample(int drone, double t)
     s.pitchDeg = -1.25;
     s.yawRateDegPerS = 12.0;
     s.thrust = static_cast<std::uint16_t>(36000 + drone);
-    s.flightState = FlightState::Formation;
+    s.flightState = FlightState::InFormation;
     return s;
 }
 

@@ -36,7 +36,7 @@ FlightState standardState(int /*drone*/, int k)
     if (k < kFormationStart)
         return FlightState::TakingOff;
     if (k < kFormationEnd)
-        return FlightState::Formation;
+        return FlightState::InFormation;
     return k < 1150 ? FlightState::Landing : FlightState::Landed;
 }
 
@@ -355,7 +355,7 @@ void TestFormationMetrics::closestApproach()
             return static_cast<FlightState>(otherState);
         if (drone == 1 && k >= lostFrom && k <= lostTo)
             return FlightState::Lost;
-        return FlightState::Formation;
+        return FlightState::InFormation;
     };
     flight.position = [](int drone, int k) -> std::array<double, 3> {
         switch (drone) {
@@ -748,7 +748,7 @@ void TestFormationMetrics::sixtySecondsOfFourDronesTakeWellUnderASecond()
     // 60 s at 100 Hz, 4 drones: 24,000 sample rows and 6,000 timing rows.
     Flight flight;
     flight.ticks = 6000;
-    flight.state = [](int, int k) { return k < 100 ? FlightState::TakingOff : (k < 5900 ? FlightState::Formation : FlightState::Landed); };
+    flight.state = [](int, int k) { return k < 100 ? FlightState::TakingOff : (k < 5900 ? FlightState::InFormation : FlightState::Landed); };
     for (int k = 0; k < 6000; ++k)
         flight.timing.push_back(TimingRecord{k, kPeriod * k, kPeriod, 0.002, 0.004, 0.0, QStringLiteral("ok")});
     const QString path = file("sixty.db");

@@ -55,7 +55,7 @@ void TestRunStore::roundTripEveryTable()
         for (int k = 0; k < 50; ++k) {
             for (int d = 0; d < 2; ++d) {
                 SampleRecord s = makeSample(d, 0.01 * k);
-                s.flightState = k < 10 ? FlightState::TakingOff : FlightState::Formation;
+                s.flightState = k < 10 ? FlightState::TakingOff : FlightState::InFormation;
                 QVERIFY(store.record(s));
                 written.push_back(s);
             }

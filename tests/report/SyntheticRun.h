@@ -90,7 +90,7 @@ inline qint64 writeSyntheticRun(log::RunStore &store, const SyntheticRunOptions 
                 const double a = std::min((t - landing) / (3.0 * s), 1.0);
                 ref = {d.pad[0], d.pad[1], 1.0 * (1.0 - a)};
             } else if (t >= formation) {
-                state = FlightState::Formation;
+                state = FlightState::InFormation;
                 // Square slots (side 0.8 m) around a centre flying a figure-eight.
                 const double phase = 2.0 * std::numbers::pi * (t - formation) / (landing - formation);
                 const double cx = 0.6 * std::sin(phase), cy = 0.3 * std::sin(2.0 * phase);

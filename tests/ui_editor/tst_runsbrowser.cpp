@@ -10,7 +10,7 @@
 #include "log/RunReader.h"
 #include "log/RunStore.h"
 #include "log/SqliteConnection.h"
-#include "runs/RunDeleter.h"
+#include "log/RunDeleter.h"
 #include "runs/RunMetricsSummary.h"
 #include "runs/RunsBrowser.h"
 #include "session/RunStoreLocation.h"
@@ -450,7 +450,7 @@ private slots:
         clickRun(running.value());
         QVERIFY(!child<QPushButton>("deleteButton")->isEnabled());
         QVERIFY(child<QPushButton>("deleteButton")->toolTip().contains(QStringLiteral("still being recorded")));
-        Result<qint64> refused = RunDeleter::deleteRun(m_db, running.value());
+        Result<qint64> refused = log::RunDeleter::deleteRun(m_db, running.value());
         QVERIFY(!refused.ok());
         QVERIFY(refused.error().what.contains(QStringLiteral("still being recorded")));
         QVERIFY(store.finishRun(log::RunStatus::Aborted).ok());

@@ -20,7 +20,7 @@ QColor flightStateColor(log::FlightState state)
     case FlightState::Ready: return QColor(0xb0, 0xc4, 0xde);
     case FlightState::TakingOff: return QColor(0xa6, 0xd8, 0x54);
     case FlightState::Hovering: return QColor(0x4a, 0x90, 0xd9);
-    case FlightState::Formation: return QColor(0x2c, 0xa0, 0x2c);
+    case FlightState::InFormation: return QColor(0x2c, 0xa0, 0x2c);
     case FlightState::Landing: return QColor(0xff, 0xb1, 0x4e);
     case FlightState::Landed: return QColor(0x99, 0x99, 0x99);
     case FlightState::Emergency: return QColor(0xd6, 0x27, 0x28);

@@ -21,27 +21,6 @@ QString RunData::label() const
     return QStringLiteral("run %1 (%2)").arg(run.id).arg(mission);
 }
 
-bool isAirborne(log::FlightState state)
-{
-    using log::FlightState;
-    switch (state) {
-    case FlightState::TakingOff:
-    case FlightState::Hovering:
-    case FlightState::Formation:
-    case FlightState::Landing:
-        return true;
-    case FlightState::Lost: // as in docs/metrics.md: a lost drone's estimate is stale
-    case FlightState::Idle:
-    case FlightState::Ready:
-    case FlightState::Landed:
-    case FlightState::Emergency:
-    case FlightState::Crashed:
-    case FlightState::Connecting:
-        return false;
-    }
-    return false;
-}
-
 namespace {
 
 template <typename T>

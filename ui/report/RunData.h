@@ -45,8 +45,4 @@ struct RunData
 /// Error names the file and what failed); metrics that cannot be computed are noted instead.
 Result<RunData> loadRunData(log::RunReader &reader, qint64 runId);
 
-/// True for the states in which a drone is in the air: taking off, hovering, formation, landing
-/// (the same definition as the metrics, docs/metrics.md; lost and emergency are not).
-bool isAirborne(log::FlightState state);
-
 } // namespace swarm::report

@@ -1,12 +1,7 @@
 # The runs browser (issue 5): the runs of the run store with their formation metrics, comparison,
-# CSV export, reports (ui/report) and deleting a run.
-find_package(SQLite3 REQUIRED)
-
+# CSV export and deleting a run (both core/log's), reports (ui/report).
 add_library(swarm_ui_runs STATIC
     RunsLogging.h RunsLogging.cpp
-    RunStoreTables.h
-    RunDeleter.h RunDeleter.cpp
-    RunCsvExporter.h RunCsvExporter.cpp
     RunMetricsSummary.h RunMetricsSummary.cpp
     RunComparison.h RunComparison.cpp
     ReportLine.h ReportLine.cpp
@@ -16,4 +11,4 @@ add_library(swarm::ui_runs ALIAS swarm_ui_runs)
 target_include_directories(swarm_ui_runs PUBLIC ${PROJECT_SOURCE_DIR}/ui)
 target_link_libraries(swarm_ui_runs
     PUBLIC swarm::log swarm::util Qt6::Widgets
-    PRIVATE swarm::compile_options swarm::report swarm::session SQLite::SQLite3)
+    PRIVATE swarm::compile_options swarm::report swarm::session)

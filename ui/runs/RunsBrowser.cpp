@@ -1,9 +1,9 @@
 #include "runs/RunsBrowser.h"
 
+#include "log/RunCsvExporter.h"
+#include "log/RunDeleter.h"
 #include "report/Report.h"
 #include "runs/ColumnFit.h"
-#include "runs/RunCsvExporter.h"
-#include "runs/RunDeleter.h"
 #include "runs/RunMetricsSummary.h"
 #include "runs/RunsLogging.h"
 #include "session/RunStoreLocation.h"
@@ -484,14 +484,18 @@ void RunsBrowser::updateSelection()
 
 Result<QStringList> RunsBrowser::exportRun(qint64 runId, const QString &directory)
 {
-    Result<QStringList> written = RunCsvExporter::exportRun(m_path, runId, directory);
-    if (written) {
-        m_status->setText(tr("Exported run %1 to %2 (%3 files)")
-                              .arg(runId)
-                              .arg(QDir::toNativeSeparators(directory))
-                              .arg(written.value().size()));
-        qCInfo(lcRuns) << "exported run" << runId << "to" << directory;
-    }
+    auto exported = log::RunCsvExporter::exportRun(m_path, runId, directory);
+    if (!exported)
+        return exported.error();
+    QStringList written;
+    for (const log::ExportedFile &file : exported.value())
+        written << QDir(directory).filePath(file.fileName);
+    written << QDir(directory).filePath(log::RunCsvExporter::fileNames().constLast()); // README.txt
+    m_status->setText(tr("Exported run %1 to %2 (%3 files)")
+                          .arg(runId)
+                          .arg(QDir::toNativeSeparators(directory))
+                          .arg(written.size()));
+    qCInfo(lcRuns) << "exported run" << runId << "to" << directory;
     return written;
 }
 
@@ -544,7 +548,7 @@ void RunsBrowser::onExport()
         return;
     // A folder per run, so exporting several runs into one place keeps them apart.
     const QString directory = QDir(chosen).filePath(QStringLiteral("run-%1").arg(ids.front()));
-    const QStringList names = RunCsvExporter::fileNames();
+    const QStringList names = log::RunCsvExporter::fileNames();
     const bool exists = std::any_of(names.begin(), names.end(),
                                     [&](const QString &n) { return QFileInfo::exists(QDir(directory).filePath(n)); });
     if (exists && QMessageBox::question(this, tr("Export CSV"), tr("%1 already holds an export. Replace its files?").arg(directory))
@@ -578,7 +582,7 @@ void RunsBrowser::onDelete()
         return;
 
     m_reader.reset(); // reopened by refresh(); no statement of ours spans the delete
-    Result<qint64> deleted = RunDeleter::deleteRun(m_path, runId);
+    Result<qint64> deleted = log::RunDeleter::deleteRun(m_path, runId);
     if (!deleted) {
         qCWarning(lcRuns) << deleted.error().toString();
         QMessageBox::warning(this, tr("Delete run %1").arg(runId), deleted.error().toString());

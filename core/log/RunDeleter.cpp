@@ -1,30 +1,27 @@
-#include "runs/RunDeleter.h"
+#include "log/RunDeleter.h"
 
+#include "log/RunTables.h"
+#include "log/Schema.h"
 #include "log/SqliteConnection.h"
-#include "runs/RunStoreTables.h"
 
 #include <QFileInfo>
 
 #include <sqlite3.h>
 
-namespace swarm::ui {
+#include <ranges>
+
+namespace swarm::log {
 
 namespace {
 
-constexpr int kBusyTimeoutMs = 2000; // longer than the logger's batch latency (250 ms)
+constexpr int kDeleteBusyTimeoutMs = 2000; // longer than the logger's batch latency (250 ms)
 
-bool tableExists(log::SqliteConnection &db, const char *table)
-{
-    auto query = db.prepare("SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = ?1", QString());
-    if (!query)
-        return false;
-    query.value().bindText(1, table);
-    return query.value().step() == SQLITE_ROW;
-}
-
-Result<qint64> deleteRows(log::SqliteConnection &db, qint64 runId)
+Result<qint64> deleteRunRows(SqliteConnection &db, qint64 runId)
 {
     const QString what = QStringLiteral("deleting run %1").arg(runId);
+    auto version = schemaVersion(db);
+    if (!version)
+        return version.error();
     auto status = db.prepare("SELECT status FROM runs WHERE id = ?1", what);
     if (!status)
         return status.error();
@@ -38,9 +35,10 @@ Result<qint64> deleteRows(log::SqliteConnection &db, qint64 runId)
         return makeError(db.path(), QStringLiteral("run %1 is still being recorded; delete it once it has finished").arg(runId));
 
     qint64 deleted = 0;
-    for (const RunTable &table : kRunTables) {
-        if (!tableExists(db, table.name))
-            continue; // a schema v1 file has no telemetry table
+    // Children first, the runs row last, so a delete never leaves rows pointing at no run.
+    for (const RunTable &table : runTables() | std::views::reverse) {
+        if (table.sinceVersion > version.value())
+            continue; // an older file has no such table (telemetry before version 2)
         const QByteArray sql = QByteArray("DELETE FROM ") + table.name + " WHERE " + table.runColumn + " = ?1";
         auto statement = db.prepare(sql.constData(), what);
         if (!statement)
@@ -59,17 +57,17 @@ Result<qint64> RunDeleter::deleteRun(const QString &dbPath, qint64 runId)
 {
     if (!QFileInfo::exists(dbPath))
         return makeError(dbPath, QStringLiteral("no run store here"));
-    auto opened = log::SqliteConnection::open(dbPath, log::SqliteConnection::Mode::ReadWriteCreate);
+    auto opened = SqliteConnection::open(dbPath, SqliteConnection::Mode::ReadWriteCreate);
     if (!opened)
         return opened.error();
-    log::SqliteConnection &db = opened.value();
-    sqlite3_busy_timeout(db.get(), kBusyTimeoutMs);
+    SqliteConnection &db = opened.value();
+    sqlite3_busy_timeout(db.get(), kDeleteBusyTimeoutMs);
     const QString what = QStringLiteral("deleting run %1").arg(runId);
     // IMMEDIATE takes the write lock before the status check, so the check and the deletes see
     // the same file.
     if (Status begun = db.exec("BEGIN IMMEDIATE", what); !begun)
         return begun.error();
-    Result<qint64> deleted = deleteRows(db, runId);
+    Result<qint64> deleted = deleteRunRows(db, runId);
     if (!deleted) {
         (void)db.exec("ROLLBACK", what);
         return deleted;
@@ -81,4 +79,4 @@ Result<qint64> RunDeleter::deleteRun(const QString &dbPath, qint64 runId)
     return deleted;
 }
 
-} // namespace swarm::ui
+} // namespace swarm::log
