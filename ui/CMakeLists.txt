@@ -1,4 +1,5 @@
 # Qt Widgets code (design.md, Layers): reports now; the main window, panels and plots later.
+add_subdirectory(style)
 add_subdirectory(report)
 add_subdirectory(scene)
 add_subdirectory(editor)

@@ -9,7 +9,7 @@
 
 #include "plots/LivePlots.h"
 #include "plots/PlotControls.h"
-#include "scene/DroneStyle.h"
+#include "style/DroneStyle.h"
 
 #include "plots/LegendLineItem.h"
 

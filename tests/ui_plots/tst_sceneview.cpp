@@ -7,7 +7,7 @@
 
 #include "SyntheticSwarm.h"
 
-#include "scene/DroneStyle.h"
+#include "style/DroneStyle.h"
 #include "scene/SceneNavigator.h"
 #include "scene/SceneView.h"
 

@@ -34,5 +34,5 @@ target_include_directories(swarm_ui_main PUBLIC ${PROJECT_SOURCE_DIR}/ui)
 target_link_libraries(swarm_ui_main
     PUBLIC swarm::session swarm::engine swarm::mission swarm::mocap Qt6::Widgets
     PRIVATE swarm::crazyradio
-    PRIVATE swarm::ui_scene swarm::ui_plots swarm::ui_editor swarm::ui_settings swarm::ui_runs swarm::log
+    PRIVATE swarm::ui_style swarm::ui_scene swarm::ui_plots swarm::ui_editor swarm::ui_settings swarm::ui_runs swarm::log
     PRIVATE swarm::compile_options)

@@ -1,6 +1,6 @@
 #include "main/FlightStateStyle.h"
 
-#include "scene/DroneStyle.h"
+#include "style/DroneStyle.h"
 
 namespace swarm::ui {
 

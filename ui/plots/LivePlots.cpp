@@ -3,7 +3,7 @@
 #include "plots/LegendLineItem.h"
 #include "plots/PlotControls.h"
 #include "plots/SeriesPanel.h"
-#include "scene/DroneStyle.h"
+#include "style/DroneStyle.h"
 
 #include <QFileDialog>
 #include <QFileInfo>

@@ -1,6 +1,6 @@
 #include "plots/PlotControls.h"
 
-#include "scene/DroneStyle.h"
+#include "style/DroneStyle.h"
 
 #include <QFormLayout>
 #include <QHBoxLayout>

@@ -1,6 +1,6 @@
 #include "plots/SeriesPanel.h"
 
-#include "scene/DroneStyle.h"
+#include "style/DroneStyle.h"
 
 #include <algorithm>
 #include <cmath>

@@ -32,4 +32,5 @@ add_library(swarm::report ALIAS swarm_report)
 target_include_directories(swarm_report PUBLIC ${PROJECT_SOURCE_DIR}/ui)
 target_link_libraries(swarm_report
     PUBLIC swarm::log swarm::util Qt6::Core
+    PRIVATE swarm::ui_style
     PRIVATE swarm::compile_options Qt6::Gui Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6)

@@ -3,6 +3,7 @@
 #include "report/Figures.h"
 #include "report/Html.h"
 #include "report/RunSections.h"
+#include "style/DroneStyle.h"
 
 #include <algorithm>
 #include <functional>
@@ -161,7 +162,7 @@ std::optional<Figure> overlay(const std::vector<const RunData *> &runs, const st
         const double origin = aligned ? r.metrics->episodes.front().start : 0.0;
         for (double &t : s.t)
             t -= origin;
-        series.push_back({name(r), style::seriesColor(colours[i]), std::move(s)});
+        series.push_back({name(r), ui::droneColor(colours[i]), std::move(s)});
     }
     const QString xLabel = aligned ? QStringLiteral("t − start of first formation episode [s]") : QStringLiteral("t [s]");
     const QString caption = captionStart
@@ -257,7 +258,7 @@ ReportSection timingCompareSection(const std::vector<RunData> &runs)
             if (t.tick > 0)
                 p.push_back(t.loopPeriodS * kMs);
         }
-        const QColor colour = style::seriesColor(static_cast<int>(i));
+        const QColor colour = ui::droneColor(static_cast<int>(i));
         controller.series.push_back({legendName(r), colour, std::move(c)});
         period.series.push_back({legendName(r), colour, std::move(p)});
         latency.series.push_back({legendName(r), colour, std::move(l)});

@@ -3,6 +3,7 @@
 #include "report/Figures.h"
 #include "report/Html.h"
 #include "report/ReportPlot.h"
+#include "style/DroneStyle.h"
 
 #include <cmath>
 #include <limits>
@@ -36,7 +37,7 @@ std::optional<Figure> yawFigure(const RunData &run)
     QCPAxisRect *rate = plot.addRect(QStringLiteral("t [s]"), QStringLiteral("cmd. yaw rate [deg/s]"));
     int colour = 0;
     for (const DroneSeries &d : run.drones) {
-        const QColor c = style::seriesColor(colour++);
+        const QColor c = ui::droneColor(colour++);
         std::vector<double> t, deg, rateT, rateV;
         double previous = kNaN;
         for (const log::SampleRecord &s : d.samples) {
@@ -74,7 +75,7 @@ std::optional<Figure> positionFigure(const RunData &run, int axis)
     QCPAxisRect *rect = plot.addRect(QStringLiteral("t [s]"), QStringLiteral("%1 [m]").arg(name));
     int colour = 0;
     for (const DroneSeries &d : run.drones) {
-        const QColor c = style::seriesColor(colour++);
+        const QColor c = ui::droneColor(colour++);
         std::vector<double> t, actual, reference;
         for (const log::SampleRecord &s : d.samples) {
             t.push_back(s.t);
@@ -103,7 +104,7 @@ std::optional<Figure> trajectoryFigure(const RunData &run, TrajectoryView view)
     bool any = false, downsampled = false;
     int colour = 0;
     for (const DroneSeries &d : run.drones) {
-        const QColor c = style::seriesColor(colour++);
+        const QColor c = ui::droneColor(colour++);
         // Airborne samples with the number of the airborne stretch they belong to: a drone that
         // lands and takes off again gets a gap, not a line along the ground between the two.
         std::vector<const log::SampleRecord *> airborne;

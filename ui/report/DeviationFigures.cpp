@@ -3,6 +3,7 @@
 #include "report/Figures.h"
 #include "report/Html.h"
 #include "report/ReportPlot.h"
+#include "style/DroneStyle.h"
 
 #include <cmath>
 
@@ -48,7 +49,7 @@ std::optional<Figure> deviationFigure(const RunData &run)
     int colour = 0;
     for (const DroneSeries &d : run.drones) {
         const Series s = droneDeviation(d);
-        const QColor c = style::seriesColor(colour++);
+        const QColor c = ui::droneColor(colour++);
         std::vector<double> cm = scaled(s.value, kCm);
         bool airborne = false;
         for (double v : cm)

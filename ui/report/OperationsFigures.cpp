@@ -3,6 +3,7 @@
 #include "report/Figures.h"
 #include "report/Html.h"
 #include "report/ReportPlot.h"
+#include "style/DroneStyle.h"
 
 #include <cmath>
 #include <map>
@@ -23,7 +24,7 @@ std::optional<Figure> timingSeriesFigure(const RunData &run)
         latency.push_back(r.latencyS * kMs);
     }
     ReportPlot plot(style::kStacked3);
-    const QColor c = style::seriesColor(0);
+    const QColor c = ui::droneColor(0);
     QCPAxisRect *a = plot.addRect(QString(), QStringLiteral("controller [ms]"));
     QCPAxisRect *b = plot.addRect(QString(), QStringLiteral("loop period [ms]"));
     QCPAxisRect *l = plot.addRect(QStringLiteral("t [s]"), QStringLiteral("frame age [ms]"));
@@ -71,7 +72,7 @@ std::optional<Figure> telemetryFigure(const RunData &run)
                 colour = static_cast<int>(i);
             }
         }
-        const QColor c = style::seriesColor(colour);
+        const QColor c = ui::droneColor(colour);
         std::vector<double> bt, bv, lt, lv;
         for (const log::TelemetryRecord *r : records) {
             if (std::isfinite(r->batteryVoltage)) { // NULL until the log block streams
@@ -122,7 +123,7 @@ std::optional<Figure> flightStateFigure(const RunData &run)
                 continue;
             const double end = i < s.size() ? s[i].t : s.back().t;
             plot.shadeRect(rect, s[begin].t, row - 0.35, std::max(end, s[begin].t + 1e-3), row + 0.35,
-                           style::flightStateColor(s[begin].flightState));
+                           ui::flightStateColor(s[begin].flightState));
             present.insert(static_cast<int>(s[begin].flightState));
             begin = i;
         }
@@ -130,7 +131,7 @@ std::optional<Figure> flightStateFigure(const RunData &run)
     for (int state : present) {
         const auto fs = static_cast<log::FlightState>(state);
         plot.addLegendSwatch(QString::fromLatin1(log::flightStateName(fs)).replace(QLatin1Char('_'), QLatin1Char(' ')),
-                             style::flightStateColor(fs));
+                             ui::flightStateColor(fs));
     }
     // Safety events: a marker on the drone's row, or a line across all rows for the swarm.
     std::vector<double> ex, ey;

@@ -1,7 +1,5 @@
 #pragma once
 
-#include "log/RunRecords.h"
-
 #include <QColor>
 #include <QFont>
 #include <QSize>
@@ -19,16 +17,12 @@ constexpr QSize kSide{kFigureWidth, 340};
 /// Images are rendered at twice the logical size so text stays crisp when zoomed or printed.
 constexpr double kRenderScale = 2.0;
 
-/// Colour of drone `index` (and of run `index` in a comparison): the Tableau 10 palette, which
-/// stays distinguishable for the common colour-vision deficiencies.
-QColor seriesColor(int index);
-/// Colour of a flight state in the timeline.
-QColor flightStateColor(log::FlightState state);
+// The drone and run colours and the flight-state colours are ui/style's (droneColor,
+// flightStateColor): one look in the reports and the live views.
 QColor shadeColor(); ///< formation episodes
 QColor alertColor(); ///< thresholds, nominal lines, safety events
 
-/// Fonts in pixels, not points, so the figures look the same whatever DPI the platform claims
-/// (the offscreen platform and a desktop differ). 12 px at 96 dpi is 9 pt.
+/// The figures' fonts (ui::pixelFont, a size of their own: printed, not on a screen).
 QFont tickFont();
 QFont labelFont();
 QFont legendFont();

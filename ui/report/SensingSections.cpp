@@ -6,6 +6,7 @@
 #include "report/RestNoise.h"
 #include "report/RunSections.h"
 #include "report/Statistics.h"
+#include "style/DroneStyle.h"
 
 namespace swarm::report {
 
@@ -47,7 +48,7 @@ ReportSection radioDelaySection(const RunData &run)
                       QString::number(d.unanswered), any ? html::number(st.median * kMs, 2) : QStringLiteral("–"),
                       any ? html::number(st.p99 * kMs, 2) : QStringLiteral("–"),
                       any ? html::number(st.max * kMs, 2) : QStringLiteral("–")});
-        spec.series.push_back({name, style::seriesColor(colour), milliseconds(d.delays)});
+        spec.series.push_back({name, ui::droneColor(colour), milliseconds(d.delays)});
     }
     s.addHtml(table.toHtml());
     const auto figure = histogramFigure(spec, QStringLiteral(
@@ -76,7 +77,7 @@ ReportSection mocapSection(const RunData &run)
         const SampleStatistics st = summarize(latency);
         HistogramSpec spec;
         spec.xLabel = QStringLiteral("mocap frame age at setpoint send [ms]");
-        spec.series.push_back({QStringLiteral("frame age"), style::seriesColor(0), latency});
+        spec.series.push_back({QStringLiteral("frame age"), ui::droneColor(0), latency});
         figure = histogramFigure(spec, QStringLiteral(
             "Age of the newest motion-capture frame when the tick's setpoints left (timing.latency_s), one value "
             "per control tick: median %1 ms, 99th percentile %2 ms, maximum %3 ms over %4 ticks. It adds to the "

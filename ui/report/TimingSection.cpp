@@ -4,6 +4,7 @@
 #include "report/Html.h"
 #include "report/RunSections.h"
 #include "report/Statistics.h"
+#include "style/DroneStyle.h"
 
 #include <cmath>
 
@@ -86,8 +87,8 @@ ReportSection timingSection(const RunData &run)
         if (r.tick > 0)
             p.push_back(r.loopPeriodS * kMs);
     }
-    controller.series.push_back({QStringLiteral("controller step"), style::seriesColor(0), c});
-    period.series.push_back({QStringLiteral("loop period"), style::seriesColor(0), p});
+    controller.series.push_back({QStringLiteral("controller step"), ui::droneColor(0), c});
+    period.series.push_back({QStringLiteral("loop period"), ui::droneColor(0), p});
     if (auto f = histogramFigure(controller, QStringLiteral(
             "Wall time of the controller step of every tick (timing.controller_s): state estimate to setpoints, "
             "the centralized MPC update included. Values beyond the right edge (99.9th percentile) are in the last bin.")))

@@ -1,8 +1,6 @@
 # The live scene of the main window (issue 5, "Scene view"): top and side views of the swarm
-# drawn with QCustomPlot. DroneStyle (the drone palette and flight-state colours) is shared
-# with the live plots.
+# drawn with QCustomPlot, in the colours of ui/style.
 add_library(swarm_ui_scene STATIC
-    DroneStyle.h DroneStyle.cpp
     TrailBuffer.h TrailBuffer.cpp
     SceneModel.h SceneModel.cpp
     ScenePlane.h
@@ -17,5 +15,5 @@ add_library(swarm_ui_scene STATIC
 add_library(swarm::ui_scene ALIAS swarm_ui_scene)
 target_include_directories(swarm_ui_scene PUBLIC ${PROJECT_SOURCE_DIR}/ui)
 target_link_libraries(swarm_ui_scene
-    PUBLIC swarm::engine swarm::formation Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6
+    PUBLIC swarm::engine swarm::formation swarm::ui_style Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6
     PRIVATE swarm::compile_options)

@@ -1,6 +1,6 @@
 #include "scene/SceneLabels.h"
 
-#include "scene/DroneStyle.h"
+#include "style/DroneStyle.h"
 #include "scene/LabelPlacer.h"
 
 #include <algorithm>

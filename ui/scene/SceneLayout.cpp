@@ -1,6 +1,6 @@
 #include "scene/SceneLayout.h"
 
-#include "scene/DroneStyle.h"
+#include "style/DroneStyle.h"
 
 #include <algorithm>
 #include <array>

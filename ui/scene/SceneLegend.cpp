@@ -1,6 +1,6 @@
 #include "scene/SceneLegend.h"
 
-#include "scene/DroneStyle.h"
+#include "style/DroneStyle.h"
 #include "scene/SceneModel.h"
 
 #include <set>

@@ -1,6 +1,6 @@
 #include "scene/SceneModel.h"
 
-#include "scene/DroneStyle.h"
+#include "style/DroneStyle.h"
 
 #include <algorithm>
 

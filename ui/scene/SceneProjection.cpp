@@ -1,6 +1,6 @@
 #include "scene/SceneProjection.h"
 
-#include "scene/DroneStyle.h"
+#include "style/DroneStyle.h"
 #include "scene/SceneModel.h"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "scene/DroneStyle.h"
+#include "style/DroneStyle.h"
 
 #include <array>
 
@@ -6,7 +6,6 @@ namespace swarm::ui {
 
 QColor droneColor(int index)
 {
-    // Same values as report::style::seriesColor (ui/report/ReportStyle.cpp).
     static const std::array<QRgb, 10> palette = {0x1f77b4, 0xff7f0e, 0x2ca02c, 0xd62728, 0x9467bd,
                                                  0x8c564b, 0xe377c2, 0x7f7f7f, 0xbcbd22, 0x17becf};
     const auto i = static_cast<std::size_t>(index < 0 ? 0 : index) % palette.size();
@@ -39,8 +38,7 @@ QString flightStateLabel(engine::FlightState state)
 
 QString fallbackDroneName(int index) { return QStringLiteral("drone %1").arg(index); }
 
-namespace {
-QFont font(int pixels, bool bold = false)
+QFont pixelFont(int pixels, bool bold)
 {
     QFont f(QStringLiteral("DejaVu Sans"));
     f.setStyleHint(QFont::SansSerif);
@@ -48,10 +46,9 @@ QFont font(int pixels, bool bold = false)
     f.setBold(bold);
     return f;
 }
-} // namespace
 
-QFont tickFont() { return font(11); }
-QFont labelFont() { return font(12); }
-QFont titleFont() { return font(13, true); }
+QFont tickFont() { return pixelFont(11); }
+QFont labelFont() { return pixelFont(12); }
+QFont titleFont() { return pixelFont(13, true); }
 
 } // namespace swarm::ui
