@@ -15,10 +15,25 @@ target_compile_definitions(swarm_compile_options INTERFACE
     EIGEN_MPL2_ONLY)
 
 if(SWARM_SANITIZE)
+    # -fsanitize=float-cast-overflow is part of "undefined" in clang but not in g++; name it so both
+    # compilers catch a float converted to an integer it does not fit (C++20 [conv.fpint]).
     target_compile_options(swarm_compile_options INTERFACE
-        -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-    target_link_options(swarm_compile_options INTERFACE -fsanitize=address,undefined)
+        -fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
+        -fno-sanitize-recover=all
+        # The sanitizer stage is a Debug build so that every assert and Q_ASSERT runs (no NDEBUG, no
+        # QT_NO_DEBUG); -O1 keeps the numeric tests (C/GMRES, simulated flights) from running
+        # several times slower than optimised code would.
+        $<$<CONFIG:Debug>:-O1>)
+    target_link_options(swarm_compile_options INTERFACE -fsanitize=address,undefined,float-cast-overflow)
 endif()
+
+# libFuzzer targets (tests/fuzz, docs/building.md): clang only, part of the sanitizer build.
+if(SWARM_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    set(swarm_fuzz_default ON)
+else()
+    set(swarm_fuzz_default OFF)
+endif()
+option(SWARM_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" ${swarm_fuzz_default})
 
 # Everything the sanitizer stage of scripts/test runs: the unit and integration tests that are not
 # GUI tests (ctest -L 'unit|integration' -LE gui). That stage builds only this target, so it does
