@@ -23,6 +23,9 @@ struct Overloaded : Ts...
 {
     using Ts::operator()...;
 };
+// Aggregate deduction (C++20) is not in clang 14, which builds the sanitizer stage.
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
 
 } // namespace
 

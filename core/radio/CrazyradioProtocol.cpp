@@ -122,8 +122,12 @@ Result<RadioAck> parseAckReply(std::span<const std::uint8_t> in)
 
     RadioAck ack;
     ack.acked = (status & kStatusAck) != 0;
-    ack.powerDetector = (status & kStatusPowerDetector) != 0;
-    ack.retries = static_cast<std::uint8_t>(status >> kStatusRetriesShift);
+    // The PA reports retries and the power detector only for an acked packet (RadioAck): in an
+    // unacked status those bits count nothing, and the caller counts the configured ARC.
+    if (ack.acked) {
+        ack.powerDetector = (status & kStatusPowerDetector) != 0;
+        ack.retries = static_cast<std::uint8_t>(status >> kStatusRetriesShift);
+    }
     if (!ack.acked && !payload.empty())
         return replyError(QStringLiteral("status 0x%1 says no ack, yet a %2-byte payload follows")
                               .arg(status, 2, 16, QLatin1Char('0')).arg(payload.size()));

@@ -175,6 +175,28 @@ private slots:
         QCOMPARE(toByteArray(buildAckReply(lost).bytes()), hex("00"));
     }
 
+    // fuzz_crazyradio_ack: a status without the ack bit whose other bits are set (0x02 parsed as
+    // "power detector", 0x30 as "3 retries") must say nothing but "not acked", as RadioAck
+    // documents: those bits are not reported for a lost packet, and buildAckReply writes 0x00.
+    void unackedStatusReportsNoRetriesNorPowerDetector_data()
+    {
+        QTest::addColumn<QByteArray>("reply");
+        QTest::newRow("power detector bit, no ack") << hex("02");
+        QTest::newRow("3 retries, no ack") << hex("30");
+        QTest::newRow("every bit but the ack") << hex("FE");
+    }
+
+    void unackedStatusReportsNoRetriesNorPowerDetector()
+    {
+        QFETCH(QByteArray, reply);
+        const auto parsed = parseAckReply(asBytes(reply));
+        QVERIFY2(parsed.ok(), qPrintable(parsed.ok() ? QString() : parsed.error().toString()));
+        QCOMPARE(parsed->acked, false);
+        QCOMPARE(parsed->retries, std::uint8_t{0});
+        QCOMPARE(parsed->powerDetector, false);
+        QVERIFY(*parsed == RadioAck{});
+    }
+
     void emptyAckPayloadDecodesAsNullPacket()
     {
         const auto parsed = parseAckReply(asBytes(hex("01 F7")));
