@@ -55,7 +55,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         std::abort();
     out.close();
     readEverything(path);
-    RunStore store;
+    // A small queue and short waits: the defaults (a 65536-record queue, 250 ms batches) made an
+    // input take a quarter of a second, and what is fuzzed here is the open, not the writing.
+    RunStoreOptions options;
+    options.queueCapacity = 16;
+    options.maxBatchLatency = std::chrono::milliseconds(1);
+    options.busyTimeout = std::chrono::milliseconds(1);
+    options.retryDelay = std::chrono::milliseconds(1);
+    RunStore store(options);
     if (store.open(path))
         store.close();
     return 0;

@@ -5,8 +5,10 @@
 // supervisor.info keeps all 16 bits of current firmware (supervisor.c logs it as u16) and says
 // when a TOC gave only 8 (older firmware's u8).
 
+#include "radio/CrtpMessages.h"
 #include "radio/LogVariableType.h"
 #include "radio/TelemetryBlock.h"
+#include "radio/TelemetryClient.h"
 
 #include <QByteArray>
 #include <QRandomGenerator>
@@ -380,6 +382,37 @@ private slots:
         }
         qInfo("%llu samples decoded, %llu rejected", static_cast<unsigned long long>(decoded), static_cast<unsigned long long>(rejected));
         QVERIFY(rejected > 0 && rejected < decoded);
+    }
+
+    // fuzz_telemetry's finding with TelemetryBlock's old cast restored (static_cast<std::int64_t>
+    // of any finite value): a drone whose TOC declares pm.vbat u8 and supervisor.info float, then
+    // logs 9.94e34 (bits 0x79992B9A), the fuzzer's bytes replayed through the client. UBSan
+    // stopped the old code here; the value must be rejected, the stream go on.
+    void floatSupervisorInfoFromTheFuzzer()
+    {
+        using namespace swarm::crtp;
+        swarm::radio::TelemetryClient client(0);
+        const auto reply = [&](const DownlinkMessage &message) {
+            QVERIFY(client.nextRequest(0.0).has_value());
+            client.handleReply(encode(message), 0.0);
+        };
+        reply(LogControlReply{.command = 0x05, .blockId = 1}); // RESET
+        reply(TocInfoReply{.port = Port::Log, .count = 2, .crc = 0x8F1A22C3, .maxBlocks = 16, .maxOps = 128});
+        reply(TocItemReply{.port = Port::Log, .id = 0, .type = kU8, .group = "pm", .name = "vbat"});
+        reply(TocItemReply{.port = Port::Log, .id = 1, .type = kFloat, .group = "supervisor", .name = "info"});
+        reply(LogControlReply{.command = 0x06, .blockId = 1}); // CREATE_BLOCK_V2
+        reply(LogControlReply{.command = 0x03, .blockId = 1}); // START
+        QVERIFY2(client.isStreaming(), qPrintable(client.lastError().toString()));
+        client.handleReply(encode(LogData{.blockId = 1, .timestampMs = 0x3210, .values = {0x00, 0x9A, 0x2B, 0x99, 0x79}, .size = 5}), 0.1);
+
+        const Telemetry &t = client.telemetry();
+        QCOMPARE(t.updates, std::uint64_t{1});
+        QVERIFY(t.supervisorRejected);
+        QCOMPARE(t.supervisorState, std::uint16_t{0});
+        QCOMPARE(int(t.supervisorBits), 0);
+        QVERIFY2(t.problem.contains(QLatin1String("supervisor.info: float 9.941322e+34 in LogData of block 1 is not a 16-bit integer")),
+            qPrintable(t.problem));
+        QVERIFY(client.isStreaming());
     }
 };
 
