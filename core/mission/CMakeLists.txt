@@ -4,7 +4,7 @@
 find_package(yaml-cpp REQUIRED)
 add_library(swarm_mission STATIC
     JsonReader.h JsonReader.cpp
-    DroneEntry.h ControllerSettings.h Phase.h
+    DroneEntry.h FaultEntry.h SimulationEntry.h ControllerSettings.h Phase.h
     MissionNames.h MissionNames.cpp
     MissionReader.h MissionReader.cpp
     MissionValidator.h MissionValidator.cpp
@@ -14,7 +14,7 @@ add_library(swarm_mission STATIC
 add_library(swarm::mission ALIAS swarm_mission)
 target_include_directories(swarm_mission PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(swarm_mission
-    PUBLIC swarm::util swarm::vehicle swarm::formation swarm::control swarm::radio swarm::sim swarm::engine Qt6::Core
+    PUBLIC swarm::util swarm::vehicle swarm::formation swarm::control swarm::radio swarm::engine Qt6::Core
     PRIVATE swarm::compile_options yaml-cpp)
 # Its own translation unit: yaml-cpp's headers stay out of the other files, and its file-scope
 # helpers (describe, joinPath, Importer) cannot clash with theirs in a unity build.

@@ -1,7 +1,6 @@
 #pragma once
 
 #include "radio/RadioUri.h"
-#include "sim/SimulatedCrazyflie.h"
 #include "vehicle/FirmwareVersion.h"
 #include "vehicle/VehicleParameters.h"
 
@@ -24,9 +23,6 @@ struct DroneEntry
     QString vehicle;
     vehicle::VehicleParameters vehicleParameters; ///< what `vehicle` resolved to
     vehicle::FirmwareVersion firmware = vehicle::kDefaultFirmwareVersion;
-
-    /// The simulated Crazyflie this entry describes (full charge, default attitude gains).
-    sim::DroneSetup toDroneSetup() const;
 };
 
 } // namespace swarm::mission

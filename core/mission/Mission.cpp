@@ -9,20 +9,6 @@
 
 namespace swarm::mission {
 
-sim::DroneSetup DroneEntry::toDroneSetup() const
-{
-    sim::DroneSetup setup;
-    setup.name = name;
-    setup.radioId = uri.lastAddressByte();
-    setup.dongle = uri.dongleIndex;
-    setup.rigidBodyId = rigidBodyId;
-    setup.initialPosition = initialPosition;
-    setup.initialYaw = initialYaw;
-    setup.vehicle = vehicleParameters;
-    setup.firmware.version = firmware;
-    return setup;
-}
-
 Result<Mission> Mission::fromJsonFile(const QString &path)
 {
     QFile file(path);
@@ -109,15 +95,6 @@ std::vector<QString> Mission::droneNames() const
     for (const DroneEntry &drone : drones)
         names.push_back(drone.name);
     return names;
-}
-
-std::vector<sim::DroneSetup> Mission::droneSetups() const
-{
-    std::vector<sim::DroneSetup> setups;
-    setups.reserve(drones.size());
-    for (const DroneEntry &drone : drones)
-        setups.push_back(drone.toDroneSetup());
-    return setups;
 }
 
 bool operator==(const Mission &a, const Mission &b)

@@ -5,9 +5,9 @@
 #include "formation/FormationSpec.h"
 #include "mission/ControllerSettings.h"
 #include "mission/DroneEntry.h"
+#include "mission/FaultEntry.h"
 #include "mission/Phase.h"
-#include "sim/Fault.h"
-#include "sim/SimulationSettings.h"
+#include "mission/SimulationEntry.h"
 #include "util/Result.h"
 
 #include <QByteArray>
@@ -38,8 +38,8 @@ struct Mission
     engine::SafetySettings safety;      ///< the engine's safety rules ("safety")
     engine::PreflightSettings preflight; ///< checked before every take-off ("preflight")
     std::vector<Phase> phases;
-    sim::SimulationSettings simulation;
-    std::vector<sim::Fault> faults;     ///< targets are drone indices (dongle index for blackouts)
+    SimulationEntry simulation;         ///< the world asked for when simulated (core/session builds it)
+    std::vector<FaultEntry> faults;     ///< targets are drone indices (dongle index for blackouts)
 
     /// Reads and validates a mission file; Error.where starts with `path`.
     static Result<Mission> fromJsonFile(const QString &path);
@@ -60,7 +60,6 @@ struct Mission
     Status validate(const QString &sourceName = QStringLiteral("mission")) const;
 
     std::vector<QString> droneNames() const;
-    std::vector<sim::DroneSetup> droneSetups() const;
 };
 
 /// Same canonical JSON (vehicle parameters compare by their reference, not their values).

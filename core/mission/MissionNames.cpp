@@ -48,7 +48,7 @@ constexpr std::array<std::pair<TrajectoryKind, const char *>, 3> kTrajectories{{
 constexpr std::array<std::pair<ControllerKind, const char *>, 2> kControllers{{
     {ControllerKind::CentralizedMpc, "centralized_mpc"}, {ControllerKind::HoverPid, "hover_pid"}}};
 
-using FK = sim::Fault::Kind;
+using FK = FaultEntry::Kind;
 constexpr std::array<std::pair<FK, const char *>, 6> kFaults{{{FK::MocapLoss, "mocap_loss"},
     {FK::RadioBlackout, "radio_blackout"}, {FK::MotorFailure, "motor_failure"},
     {FK::BatteryDrop, "battery_drop"}, {FK::TipOver, "tip_over"}, {FK::Displaced, "displaced"}}};
@@ -79,8 +79,8 @@ QString safetyResponseName(SR response) { return nameOf(kResponses, response); }
 std::optional<SR> safetyResponseFromName(const QString &name) { return valueOf(kResponses, name); }
 QStringList safetyResponseNames() { return namesOf(kResponses); }
 
-QString faultKindName(sim::Fault::Kind kind) { return nameOf(kFaults, kind); }
-std::optional<sim::Fault::Kind> faultKindFromName(const QString &name) { return valueOf(kFaults, name); }
+QString faultKindName(FaultEntry::Kind kind) { return nameOf(kFaults, kind); }
+std::optional<FaultEntry::Kind> faultKindFromName(const QString &name) { return valueOf(kFaults, name); }
 QStringList faultKindNames() { return namesOf(kFaults); }
 
 QString warmStartName(control::WarmStart warmStart) { return nameOf(kWarmStarts, warmStart); }

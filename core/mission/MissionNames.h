@@ -2,8 +2,8 @@
 
 #include "engine/SafetySettings.h"
 #include "mission/ControllerSettings.h"
+#include "mission/FaultEntry.h"
 #include "mission/Phase.h"
-#include "sim/Fault.h"
 
 #include <QString>
 #include <QStringList>
@@ -27,8 +27,8 @@ QString controllerKindName(ControllerKind kind);
 std::optional<ControllerKind> controllerKindFromName(const QString &name);
 QStringList controllerKindNames();
 
-QString faultKindName(sim::Fault::Kind kind);
-std::optional<sim::Fault::Kind> faultKindFromName(const QString &name);
+QString faultKindName(FaultEntry::Kind kind);
+std::optional<FaultEntry::Kind> faultKindFromName(const QString &name);
 QStringList faultKindNames();
 
 QString safetyResponseName(engine::SafetyResponse response);

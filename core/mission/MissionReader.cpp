@@ -483,9 +483,9 @@ engine::PreflightSettings readPreflight(JsonContext &ctx, const QJsonValue &valu
     return s;
 }
 
-sim::SimulationSettings readSimulation(JsonContext &ctx, const QJsonValue &value, const QString &path)
+SimulationEntry readSimulation(JsonContext &ctx, const QJsonValue &value, const QString &path)
 {
-    sim::SimulationSettings s;
+    SimulationEntry s;
     JsonObjectReader r(ctx, value, path);
     r.allowOnly({QStringLiteral("seed"), QStringLiteral("physicsRate"), QStringLiteral("mocap"),
         QStringLiteral("radio"), QStringLiteral("sensors")});
@@ -520,12 +520,12 @@ sim::SimulationSettings readSimulation(JsonContext &ctx, const QJsonValue &value
     return s;
 }
 
-sim::Fault readFault(JsonContext &ctx, const QJsonValue &value, const QString &path, std::span<const QString> names)
+FaultEntry readFault(JsonContext &ctx, const QJsonValue &value, const QString &path, std::span<const QString> names)
 {
-    sim::Fault f;
+    FaultEntry f;
     JsonObjectReader r(ctx, value, path);
     const QString kind = r.requiredString(QStringLiteral("kind"));
-    const std::optional<sim::Fault::Kind> parsed = parseKind(ctx, r, kind, faultKindFromName, faultKindNames(), "fault");
+    const std::optional<FaultEntry::Kind> parsed = parseKind(ctx, r, kind, faultKindFromName, faultKindNames(), "fault");
     if (!parsed)
         return f;
     f.kind = *parsed;
@@ -535,29 +535,29 @@ sim::Fault readFault(JsonContext &ctx, const QJsonValue &value, const QString &p
     const QString drone = QStringLiteral("drone");
     const QString value_ = QStringLiteral("value");
     switch (f.kind) {
-    case sim::Fault::Kind::MocapLoss:
-    case sim::Fault::Kind::TipOver:
+    case FaultEntry::Kind::MocapLoss:
+    case FaultEntry::Kind::TipOver:
         r.allowOnly({QStringLiteral("kind"), start, end, drone}, note);
         break;
-    case sim::Fault::Kind::RadioBlackout:
+    case FaultEntry::Kind::RadioBlackout:
         r.allowOnly({QStringLiteral("kind"), start, end, QStringLiteral("dongle")}, note);
         break;
-    case sim::Fault::Kind::MotorFailure:
+    case FaultEntry::Kind::MotorFailure:
         r.allowOnly({QStringLiteral("kind"), start, drone, QStringLiteral("motor"), value_}, note);
         break;
-    case sim::Fault::Kind::BatteryDrop:
-    case sim::Fault::Kind::Displaced:
+    case FaultEntry::Kind::BatteryDrop:
+    case FaultEntry::Kind::Displaced:
         r.allowOnly({QStringLiteral("kind"), start, drone, value_}, note);
         break;
     }
     f.start = r.requiredNumber(start);
     if (f.hasEnd())
         f.end = r.requiredNumber(end);
-    if (f.kind == sim::Fault::Kind::RadioBlackout)
+    if (f.kind == FaultEntry::Kind::RadioBlackout)
         f.target = static_cast<int>(r.integer(QStringLiteral("dongle"), -1, std::numeric_limits<int>::min(), kMaxInt));
     else
         f.target = resolveDrone(r, drone, names, r.path(drone));
-    if (f.kind == sim::Fault::Kind::MotorFailure) {
+    if (f.kind == FaultEntry::Kind::MotorFailure) {
         if (!r.has(QStringLiteral("motor")))
             ctx.fail(r.path(QStringLiteral("motor")), QStringLiteral("missing required field; expected 1..4 (M1..M4)"));
         // Files number the motors M1..M4 as the firmware does; Fault counts from 0.

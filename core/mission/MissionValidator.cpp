@@ -259,7 +259,7 @@ void checkPhases(Checker &c, const Mission &m)
     }
 }
 
-void checkSimulation(Checker &c, const sim::SimulationSettings &s)
+void checkSimulation(Checker &c, const SimulationEntry &s)
 {
     const QString p = QStringLiteral("simulation.");
     c.range(p + QStringLiteral("physicsRate"), s.physicsRate, 100.0, 100000.0, QStringLiteral("Hz"));
@@ -290,32 +290,32 @@ void checkFaults(Checker &c, const Mission &m)
         dongles.insert(d.uri.dongleIndex);
     const int n = static_cast<int>(m.drones.size());
     for (std::size_t i = 0; i < m.faults.size() && !c.failed(); ++i) {
-        const sim::Fault &f = m.faults[i];
+        const FaultEntry &f = m.faults[i];
         const QString path = elementPath(QStringLiteral("faults"), static_cast<qsizetype>(i));
         c.range(path + QStringLiteral(".start"), f.start, 0.0, kMaxDuration, QStringLiteral("s"));
         switch (f.kind) {
-        case sim::Fault::Kind::MocapLoss:
-        case sim::Fault::Kind::RadioBlackout:
-        case sim::Fault::Kind::TipOver:
+        case FaultEntry::Kind::MocapLoss:
+        case FaultEntry::Kind::RadioBlackout:
+        case FaultEntry::Kind::TipOver:
             if (!c.failed() && !(std::isfinite(f.end) && f.end > f.start && f.end <= kMaxDuration))
                 c.fail(path + QStringLiteral(".end"), QStringLiteral("expected a time after start (%1 s) and at most %2 s, got %3")
                                                      .arg(f.start).arg(kMaxDuration).arg(f.end));
             break;
-        case sim::Fault::Kind::MotorFailure:
+        case FaultEntry::Kind::MotorFailure:
             c.intRange(path + QStringLiteral(".motor"), f.motor + 1, 1, 4);
             c.range(path + QStringLiteral(".value"), f.value, 0.0, 1.0, QStringLiteral("(remaining thrust share)"));
             break;
-        case sim::Fault::Kind::BatteryDrop:
+        case FaultEntry::Kind::BatteryDrop:
             c.range(path + QStringLiteral(".value"), f.value, 0.0, 1.0, QStringLiteral("(charge fraction lost)"));
             break;
-        case sim::Fault::Kind::Displaced:
-            c.range(path + QStringLiteral(".value"), f.value, -sim::Fault::kMaxDisplacement, sim::Fault::kMaxDisplacement,
+        case FaultEntry::Kind::Displaced:
+            c.range(path + QStringLiteral(".value"), f.value, -FaultEntry::kMaxDisplacement, FaultEntry::kMaxDisplacement,
                 QStringLiteral("m (along +x)"));
             break;
         }
         if (c.failed())
             return;
-        if (f.kind == sim::Fault::Kind::RadioBlackout) {
+        if (f.kind == FaultEntry::Kind::RadioBlackout) {
             if (f.target != -1 && !dongles.contains(f.target))
                 c.fail(path + QStringLiteral(".dongle"), QStringLiteral("no drone uses dongle %1; expected one of the swarm's dongles or no field (all)").arg(f.target));
         } else if (f.target < 0 || f.target >= n) {

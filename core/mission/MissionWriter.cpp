@@ -136,7 +136,7 @@ QJsonObject writePhase(const Phase &p, const std::vector<QString> &names)
     return o;
 }
 
-QJsonObject writeSimulation(const sim::SimulationSettings &s)
+QJsonObject writeSimulation(const SimulationEntry &s)
 {
     const QJsonObject mocap{{QStringLiteral("rate"), s.mocap.rate}, {QStringLiteral("latency"), s.mocap.latency},
         {QStringLiteral("positionNoise"), s.mocap.positionNoise}, {QStringLiteral("attitudeNoise"), s.mocap.attitudeNoise},
@@ -170,27 +170,27 @@ QJsonObject writeSafety(const engine::SafetySettings &s)
         {QStringLiteral("minDistance"), s.minDistance}, {QStringLiteral("minDistanceResponse"), safetyResponseName(s.minDistanceResponse)}};
 }
 
-QJsonObject writeFault(const sim::Fault &f, const std::vector<QString> &names)
+QJsonObject writeFault(const FaultEntry &f, const std::vector<QString> &names)
 {
     QJsonObject o{{QStringLiteral("kind"), faultKindName(f.kind)}, {QStringLiteral("start"), f.start}};
     switch (f.kind) {
-    case sim::Fault::Kind::MocapLoss:
-    case sim::Fault::Kind::TipOver:
+    case FaultEntry::Kind::MocapLoss:
+    case FaultEntry::Kind::TipOver:
         o.insert(QStringLiteral("end"), f.end);
         o.insert(QStringLiteral("drone"), droneName(names, f.target));
         break;
-    case sim::Fault::Kind::RadioBlackout:
+    case FaultEntry::Kind::RadioBlackout:
         o.insert(QStringLiteral("end"), f.end);
         if (f.target >= 0)
             o.insert(QStringLiteral("dongle"), f.target);
         break;
-    case sim::Fault::Kind::MotorFailure:
+    case FaultEntry::Kind::MotorFailure:
         o.insert(QStringLiteral("drone"), droneName(names, f.target));
         o.insert(QStringLiteral("motor"), f.motor + 1); // M1..M4 in files
         o.insert(QStringLiteral("value"), f.value);
         break;
-    case sim::Fault::Kind::BatteryDrop:
-    case sim::Fault::Kind::Displaced:
+    case FaultEntry::Kind::BatteryDrop:
+    case FaultEntry::Kind::Displaced:
         o.insert(QStringLiteral("drone"), droneName(names, f.target));
         o.insert(QStringLiteral("value"), f.value);
         break;
@@ -210,7 +210,7 @@ QJsonObject MissionWriter::write(const Mission &m)
     for (const Phase &p : m.phases)
         phases.append(writePhase(p, names));
     QJsonArray faults;
-    for (const sim::Fault &f : m.faults)
+    for (const FaultEntry &f : m.faults)
         faults.append(writeFault(f, names));
     QJsonObject o{{QStringLiteral("name"), m.name}, {QStringLiteral("swarm"), QJsonObject{{QStringLiteral("drones"), drones}}},
         {QStringLiteral("formation"), writeFormation(m.formation, names)},

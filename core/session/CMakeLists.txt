@@ -9,6 +9,7 @@ add_library(swarm_session STATIC
     RecordedRun.h RecordedRun.cpp
     TakeOffGate.h TakeOffGate.cpp
     MissionScript.h MissionScript.cpp
+    WorldSetup.h WorldSetup.cpp
     SimulatedSession.h SimulatedSession.cpp
     HardwareOptions.h
     HardwareSession.h HardwareSession.cpp

@@ -1,6 +1,7 @@
 #include "session/SimulatedSession.h"
 
 #include "session/EngineConfiguration.h"
+#include "session/WorldSetup.h"
 
 #include <chrono>
 
@@ -28,10 +29,10 @@ Result<std::unique_ptr<SimulatedSession>> SimulatedSession::create(const mission
     if (Status valid = mission.validate(mission.name); !valid)
         return valid.error();
     std::unique_ptr<SimulatedSession> s(new SimulatedSession(mission, options));
-    const sim::SimulationSettings &world = mission.simulation;
-    s->m_world = std::make_unique<sim::SimulatedWorld>(mission.droneSetups(), world);
+    const sim::SimulationSettings world = simulationSettings(mission.simulation);
+    s->m_world = std::make_unique<sim::SimulatedWorld>(droneSetups(mission), world);
     for (std::size_t i = 0; i < mission.faults.size(); ++i) {
-        if (Status scheduled = s->m_world->schedule(mission.faults[i]); !scheduled)
+        if (Status scheduled = s->m_world->schedule(simulatedFault(mission.faults[i])); !scheduled)
             return Error{QStringLiteral("%1: faults[%2]").arg(mission.name).arg(i), scheduled.error().toString()};
     }
     engine::EngineSettings settings = engineSettingsFor(mission);

@@ -63,7 +63,7 @@ private slots:
     void roundTrips();
     void builtInDefaultEqualsDefaultFile();
     void builtInDefaultIsValid();
-    void droneSetupsCarryTheSwarm();
+    void droneEntriesCarryTheSwarm();
     void missingFileNamesTheFile();
 };
 
@@ -205,8 +205,8 @@ void TstMission::rejectsNonFiniteValuesBuiltInCode()
     case 4: m.controller.problem.mass = nan; break;
     case 5: m.phases[2].trajectory.width = nan; break;
     case 6: {
-        swarm::sim::Fault fault;
-        fault.kind = swarm::sim::Fault::Kind::BatteryDrop;
+        swarm::mission::FaultEntry fault;
+        fault.kind = swarm::mission::FaultEntry::Kind::BatteryDrop;
         fault.target = 4;
         fault.value = 0.5;
         m.faults.push_back(fault);
@@ -305,18 +305,18 @@ void TstMission::builtInDefaultIsValid()
     QCOMPARE(m.phases[3].kind, swarm::mission::Phase::Kind::Hold);
 }
 
-void TstMission::droneSetupsCarryTheSwarm()
+void TstMission::droneEntriesCarryTheSwarm()
 {
     const auto mission = Mission::fromJsonFile(QDir(resourceDir()).filePath(QStringLiteral("missions/thesis-two-dongles-faults.json")));
     QVERIFY2(mission.ok(), mission.ok() ? "" : qPrintable(mission.error().toString()));
-    const auto setups = mission->droneSetups();
-    QCOMPARE(setups.size(), std::size_t{4});
-    QCOMPARE(setups[2].name, QStringLiteral("cf3"));
-    QCOMPARE(setups[2].dongle, 1);
-    QCOMPARE(int{setups[2].radioId}, 1);
-    QCOMPARE(setups[2].rigidBodyId, 3);
-    QCOMPARE(setups[2].vehicle.mass, 0.027); // crazyflie-2.0-thesis preset
-    QVERIFY(setups[2].firmware.version == swarm::vehicle::FirmwareVersion::Fw2017);
+    const std::vector<swarm::mission::DroneEntry> &drones = mission->drones;
+    QCOMPARE(drones.size(), std::size_t{4});
+    QCOMPARE(drones[2].name, QStringLiteral("cf3"));
+    QCOMPARE(drones[2].uri.dongleIndex, 1);
+    QCOMPARE(int{drones[2].uri.lastAddressByte()}, 1);
+    QCOMPARE(drones[2].rigidBodyId, 3);
+    QCOMPARE(drones[2].vehicleParameters.mass, 0.027); // crazyflie-2.0-thesis preset
+    QVERIFY(drones[2].firmware == swarm::vehicle::FirmwareVersion::Fw2017);
     QCOMPARE(mission->faults.size(), std::size_t{3});
     QCOMPARE(mission->faults[0].target, 2);
     QCOMPARE(mission->faults[1].target, 1);

@@ -13,6 +13,7 @@
 #include "FlyCommand.h"
 
 #include "mission/Mission.h"
+#include "session/WorldSetup.h"
 #include "radio/CrtpMessages.h"
 
 #include <QFile>
@@ -269,7 +270,7 @@ void TestCliFlyHardware::failedCheckIsNamedAndNothingTakesOff()
     const std::optional<mission::Mission> loaded = allFourMission(dir, missionFile);
     QVERIFY(loaded);
     const mission::Mission &mission = *loaded;
-    std::vector<sim::DroneSetup> setups = mission.droneSetups();
+    std::vector<sim::DroneSetup> setups = session::droneSetups(mission);
     if (lowBattery >= 0)
         setups[static_cast<std::size_t>(lowBattery)].initialCharge = 0.0;
     session::test::EmulatedCrazyflies crazyflies(mission, setups);
@@ -303,7 +304,7 @@ void TestCliFlyHardware::dongleUnpluggedBeforeTheAuthorisation()
     const std::optional<mission::Mission> loaded = allFourMission(dir, missionFile);
     QVERIFY(loaded);
     const mission::Mission &mission = *loaded;
-    session::test::EmulatedCrazyflies crazyflies(mission, mission.droneSetups());
+    session::test::EmulatedCrazyflies crazyflies(mission, session::droneSetups(mission));
     FakeMotiveServer server(motiveFor(mission, -1));
     const mocap::NatNetSettings motive = mocap::test::unicastSettingsFor(server, 1000ms);
 
@@ -351,7 +352,7 @@ void TestCliFlyHardware::motiveStoppedBeforeTheAuthorisation()
     const std::optional<mission::Mission> loaded = allFourMission(dir, missionFile);
     QVERIFY(loaded);
     const mission::Mission &mission = *loaded;
-    session::test::EmulatedCrazyflies crazyflies(mission, mission.droneSetups());
+    session::test::EmulatedCrazyflies crazyflies(mission, session::droneSetups(mission));
     FakeMotiveServer server(motiveFor(mission, -1));
     const mocap::NatNetSettings motive = mocap::test::unicastSettingsFor(server, 1000ms);
 

@@ -321,8 +321,8 @@ void TestFaultMatrix::shippedFaultMissionFliesItsScript()
     auto created = session::SimulatedSession::create(mission.value(), options);
     QVERIFY(created);
     session::SimulatedSession &session = *created.value();
-    const sim::Fault &loss = mission.value().faults.front();
-    QCOMPARE(loss.kind, sim::Fault::Kind::MocapLoss);
+    const mission::FaultEntry &loss = mission.value().faults.front();
+    QCOMPARE(loss.kind, mission::FaultEntry::Kind::MocapLoss);
     TruthObserver truth(session.world(), mission.value().safety.geofence, loss.target, loss.start, loss.end + 0.3);
     session.engine().addObserver(&truth);
     const session::SessionResult result = session.run();

@@ -285,8 +285,8 @@ void TestHardwareSession::silentMocapServerIsNamed()
 void TestHardwareSession::faultsAreRefused()
 {
     mission::Mission mission = mission::Mission::builtInDefault();
-    sim::Fault fault;
-    fault.kind = sim::Fault::Kind::MocapLoss;
+    mission::FaultEntry fault;
+    fault.kind = mission::FaultEntry::Kind::MocapLoss;
     fault.start = 1.0;
     fault.end = 2.0;
     fault.target = 0;

@@ -16,7 +16,7 @@ using namespace swarm;
 using engine::FlightState;
 
 Q_DECLARE_METATYPE(engine::SafetySettings)
-Q_DECLARE_METATYPE(std::vector<sim::Fault>)
+Q_DECLARE_METATYPE(std::vector<mission::FaultEntry>)
 
 class TestSafetyRules : public QObject
 {
@@ -34,9 +34,9 @@ namespace {
 
 constexpr double kFaultTime = 16.0; // s: mid figure-eight in the default mission
 
-sim::Fault fault(sim::Fault::Kind kind, int target, double start, double end, double value = 0.0)
+mission::FaultEntry fault(mission::FaultEntry::Kind kind, int target, double start, double end, double value = 0.0)
 {
-    sim::Fault f;
+    mission::FaultEntry f;
     f.kind = kind;
     f.target = target;
     f.start = start;
@@ -49,7 +49,7 @@ sim::Fault fault(sim::Fault::Kind kind, int target, double start, double end, do
 
 void TestSafetyRules::ruleFiresAndTheSwarmEndsDown_data()
 {
-    QTest::addColumn<std::vector<sim::Fault>>("faults");
+    QTest::addColumn<std::vector<mission::FaultEntry>>("faults");
     QTest::addColumn<engine::SafetySettings>("safety");
     QTest::addColumn<int>("rejections");
     QTest::addColumn<QString>("eventKind");
@@ -58,32 +58,32 @@ void TestSafetyRules::ruleFiresAndTheSwarmEndsDown_data()
     QTest::addColumn<QString>("followUp");  // another event the response must cause ("" none)
 
     const engine::SafetySettings defaults;
-    using K = sim::Fault::Kind;
+    using K = mission::FaultEntry::Kind;
 
-    QTest::newRow("mocap loss") << std::vector<sim::Fault>{fault(K::MocapLoss, 1, kFaultTime, kFaultTime + 4.0)}
+    QTest::newRow("mocap loss") << std::vector<mission::FaultEntry>{fault(K::MocapLoss, 1, kFaultTime, kFaultTime + 4.0)}
                                 << defaults << 0 << QStringLiteral("safety.mocap_lost") << 1 << QStringLiteral("crashed")
                                 << QStringLiteral("formation.reassigned");
-    QTest::newRow("low battery") << std::vector<sim::Fault>{fault(K::BatteryDrop, 2, kFaultTime, kFaultTime, 0.97)}
+    QTest::newRow("low battery") << std::vector<mission::FaultEntry>{fault(K::BatteryDrop, 2, kFaultTime, kFaultTime, 0.97)}
                                  << defaults << 0 << QStringLiteral("safety.low_battery") << 2 << QStringLiteral("landed")
                                  << QStringLiteral("formation.reassigned");
     engine::SafetySettings fence = defaults;
     fence.geofence.max().x() = 0.9; // the figure-eight is 2 m wide: the swarm's +x side crosses x = 0.9
-    QTest::newRow("geofence") << std::vector<sim::Fault>{} << fence << 0 << QStringLiteral("safety.geofence") << -1
+    QTest::newRow("geofence") << std::vector<mission::FaultEntry>{} << fence << 0 << QStringLiteral("safety.geofence") << -1
                               << QStringLiteral("landed") << QStringLiteral("state.landing");
-    QTest::newRow("radio blackout") << std::vector<sim::Fault>{fault(K::RadioBlackout, 0, kFaultTime, kFaultTime + 5.0)}
+    QTest::newRow("radio blackout") << std::vector<mission::FaultEntry>{fault(K::RadioBlackout, 0, kFaultTime, kFaultTime + 5.0)}
                                     << defaults << 0 << QStringLiteral("safety.radio_lost") << -1 << QStringLiteral("crashed") << QString();
-    QTest::newRow("forced controller failure") << std::vector<sim::Fault>{} << defaults << 200
+    QTest::newRow("forced controller failure") << std::vector<mission::FaultEntry>{} << defaults << 200
                                                << QStringLiteral("safety.controller_failure") << -1 << QStringLiteral("landed")
                                                << QStringLiteral("state.landing");
     engine::SafetySettings close = defaults;
     close.minDistance = 0.45; // the default mission's closest approach is ~0.41 m
-    QTest::newRow("minimum distance") << std::vector<sim::Fault>{} << close << 0 << QStringLiteral("safety.min_distance") << -1
+    QTest::newRow("minimum distance") << std::vector<mission::FaultEntry>{} << close << 0 << QStringLiteral("safety.min_distance") << -1
                                       << QStringLiteral("emergency") << QStringLiteral("state.emergency");
 }
 
 void TestSafetyRules::ruleFiresAndTheSwarmEndsDown()
 {
-    QFETCH(std::vector<sim::Fault>, faults);
+    QFETCH(std::vector<mission::FaultEntry>, faults);
     QFETCH(engine::SafetySettings, safety);
     QFETCH(int, rejections);
     QFETCH(QString, eventKind);

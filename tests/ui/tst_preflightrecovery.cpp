@@ -304,8 +304,8 @@ void TestPreflightRecovery::failedDroneStaysDownBrushlessArms()
     // cf4 is a Crazyflie 2.1 Brushless, whose firmware spins its motors only once armed.
     constexpr std::size_t failed = 1, brushless = 3;
     mission::Mission mission = mission::Mission::builtInDefault();
-    sim::Fault drop;
-    drop.kind = sim::Fault::Kind::BatteryDrop;
+    mission::FaultEntry drop;
+    drop.kind = mission::FaultEntry::Kind::BatteryDrop;
     drop.target = static_cast<int>(failed);
     drop.start = 0.05;
     drop.value = 0.9;
