@@ -22,8 +22,6 @@ Q_LOGGING_CATEGORY(lcMocap, "swarm.mocap")
 
 namespace {
 
-using SteadyClock = std::chrono::steady_clock;
-
 constexpr std::size_t kReceiveBufferSize = 65536; // above NT MAX_PACKETSIZE 65503 (§1.1)
 constexpr auto kPollInterval = std::chrono::milliseconds(20); // bounds how long stop() waits
 constexpr auto kConnectRetry = std::chrono::milliseconds(500); // NAT_CONNECT again if the reply is lost
@@ -48,7 +46,7 @@ bool isKnownMessage(std::uint16_t id)
 
 struct NatNetClient::Shared
 {
-    NatNetClient::ClockFunction clock;
+    std::shared_ptr<const Clock> clock;
     UdpSocket commandSocket;
     UdpSocket dataSocket;
     Ipv4Endpoint server;
@@ -90,11 +88,11 @@ struct NatNetClient::Shared
 Result<natnet::ServerInfo> NatNetClient::Shared::handshake(std::chrono::milliseconds timeout)
 {
     // §1.2: NAT_CONNECT to the command port; the reply comes back to our ephemeral source port.
-    const auto deadline = SteadyClock::now() + timeout;
-    auto nextConnect = SteadyClock::now();
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    auto nextConnect = std::chrono::steady_clock::now();
     const UdpSocket *sockets[] = {&commandSocket};
     for (;;) {
-        const auto now = SteadyClock::now();
+        const auto now = std::chrono::steady_clock::now();
         if (now >= deadline)
             break;
         if (now >= nextConnect) {
@@ -124,15 +122,15 @@ Result<natnet::ServerInfo> NatNetClient::Shared::handshake(std::chrono::millisec
 void NatNetClient::Shared::run()
 {
     const UdpSocket *sockets[] = {&commandSocket, &dataSocket};
-    auto lastKeepAlive = SteadyClock::now();
+    auto lastKeepAlive = std::chrono::steady_clock::now();
     while (!stopRequested.load(std::memory_order_acquire)) {
         if (waitReadable(sockets, kPollInterval)) {
             drain(commandSocket); // unicast frames arrive here (§1.2)
             drain(dataSocket); // multicast frames (and unicast on servers that use the data port)
         }
         // §1.2: a unicast server forgets a client that has not sent a keep-alive for a while.
-        if (unicast && SteadyClock::now() - lastKeepAlive >= keepAliveInterval) {
-            lastKeepAlive = SteadyClock::now();
+        if (unicast && std::chrono::steady_clock::now() - lastKeepAlive >= keepAliveInterval) {
+            lastKeepAlive = std::chrono::steady_clock::now();
             if (Status sent = commandSocket.sendTo(natnet::encodeKeepAlive(), server); !sent) {
                 countError(sent.error());
             } else {
@@ -161,7 +159,7 @@ void NatNetClient::Shared::drain(UdpSocket &socket)
         }
         if (*received == 0)
             return;
-        handle(std::span<const std::uint8_t>(buffer.data(), *received), clock());
+        handle(std::span<const std::uint8_t>(buffer.data(), *received), clock->now());
     }
 }
 
@@ -243,12 +241,9 @@ void NatNetClient::Shared::countError(const Error &e)
         qCWarning(lcMocap).noquote() << "dropped a datagram:" << e.toString() << "(further errors of this kind are only counted)";
 }
 
-NatNetClient::NatNetClient(NatNetSettings settings, ClockFunction clock) : m_settings(std::move(settings)), m_clock(std::move(clock))
+NatNetClient::NatNetClient(NatNetSettings settings, std::shared_ptr<const Clock> clock)
+    : m_settings(std::move(settings)), m_clock(clock ? std::move(clock) : std::make_shared<const SteadyClock>())
 {
-    if (!m_clock) {
-        const auto start = SteadyClock::now();
-        m_clock = [start] { return std::chrono::duration<double>(SteadyClock::now() - start).count(); };
-    }
 }
 
 NatNetClient::~NatNetClient()
@@ -385,7 +380,7 @@ NatNetStatistics NatNetClient::statistics() const
 {
     if (!m_shared)
         return {};
-    const double now = m_clock();
+    const double now = m_clock->now();
     const std::lock_guard lock(m_shared->statsMutex);
     NatNetStatistics s = m_shared->stats;
     s.rigidBodyIdsSeen.assign(m_shared->idsSeen.begin(), m_shared->idsSeen.end());

@@ -3,9 +3,9 @@
 #include "mocap/MocapFrame.h"
 #include "mocap/NatNetSettings.h"
 #include "mocap/NatNetStatistics.h"
+#include "util/Clock.h"
 #include "util/Result.h"
 
-#include <functional>
 #include <memory>
 #include <thread>
 
@@ -18,10 +18,9 @@ namespace swarm::mocap {
 class NatNetClient final : public MocapSource
 {
 public:
-    /// Seconds on the run clock; the default is a steady clock starting at construction.
-    using ClockFunction = std::function<double()>;
-
-    explicit NatNetClient(NatNetSettings settings, ClockFunction clock = {});
+    /// `clock` stamps each frame's arrival (the receive thread reads it); without one, steady time
+    /// since construction.
+    explicit NatNetClient(NatNetSettings settings, std::shared_ptr<const Clock> clock = {});
     ~NatNetClient() override;
     NatNetClient(const NatNetClient &) = delete;
     NatNetClient &operator=(const NatNetClient &) = delete;
@@ -45,7 +44,7 @@ private:
     struct Shared;
 
     NatNetSettings m_settings;
-    ClockFunction m_clock;
+    std::shared_ptr<const Clock> m_clock;
     std::shared_ptr<Shared> m_shared; // owned jointly with the receive thread (see stop())
     std::thread m_thread;
 };

@@ -10,6 +10,7 @@ add_library(swarm_radio STATIC
     RadioLink.h
     LogVariableType.h LogVariableType.cpp
     TelemetryBlock.h TelemetryBlock.cpp
+    TelemetryLogging.h TelemetryLogging.cpp
     TocCache.h TocCache.cpp
     SupervisorInfo.h SupervisorInfo.cpp
     TelemetryClient.h TelemetryClient.cpp TelemetryClientReplies.cpp)

@@ -41,7 +41,7 @@ struct CrazyradioLink::DongleThread
     };
 
     DongleThread(std::unique_ptr<CrazyradioDongle> d, std::size_t broadcastCapacity, std::shared_ptr<Replies> r,
-                 Clock c)
+                 std::shared_ptr<const Clock> c)
         : dongle(std::move(d)), broadcasts(broadcastCapacity), replies(std::move(r)), clock(std::move(c))
     {
     }
@@ -72,7 +72,7 @@ struct CrazyradioLink::DongleThread
     QString lastError; // under errorMutex
     std::atomic<std::uint64_t> broadcastsSent{0};
     std::shared_ptr<Replies> replies;
-    Clock clock;
+    std::shared_ptr<const Clock> clock;
     std::thread thread;
 };
 
@@ -150,9 +150,9 @@ void CrazyradioLink::DongleThread::exchange(int slot, const crtp::Packet &packet
 {
     LinkReply reply;
     reply.drone = drones[static_cast<std::size_t>(slot)];
-    reply.sentAt = clock();
+    reply.sentAt = clock->now();
     auto ack = dongle->sendPacketTo(addresses[static_cast<std::size_t>(slot)], packet.bytes());
-    reply.receivedAt = clock();
+    reply.receivedAt = clock->now();
     if (ack) {
         reply.acked = ack.value().acked;
         reply.retries = ack.value().retries;
@@ -171,7 +171,8 @@ void CrazyradioLink::DongleThread::exchange(int slot, const crtp::Packet &packet
 
 // ---------------------------------------------------------------- the link
 
-CrazyradioLink::CrazyradioLink(std::vector<Drone> drones, Clock clock, const CrazyradioLinkSettings &settings)
+CrazyradioLink::CrazyradioLink(std::vector<Drone> drones, std::shared_ptr<const Clock> clock,
+                               const CrazyradioLinkSettings &settings)
     : m_drones(std::move(drones)), m_statistics(m_drones.size()),
       m_replies(std::make_shared<Replies>(settings.replyCapacity)), m_clock(std::move(clock)), m_settings(settings)
 {
@@ -179,7 +180,7 @@ CrazyradioLink::CrazyradioLink(std::vector<Drone> drones, Clock clock, const Cra
 
 Result<std::unique_ptr<CrazyradioLink>> CrazyradioLink::create(const std::vector<RadioUri> &uris,
                                                                 const TransportFactory &factory,
-                                                                const CrazyradioLinkSettings &settings, Clock clock)
+                                                                const CrazyradioLinkSettings &settings, std::shared_ptr<const Clock> clock)
 {
     if (uris.empty())
         return makeError(QStringLiteral("Crazyradio link"), QStringLiteral("no drones to connect"));
@@ -204,13 +205,9 @@ Result<std::unique_ptr<CrazyradioLink>> CrazyradioLink::create(const std::vector
         drones.push_back(Drone{uri, static_cast<int>(it->second), 0});
     }
 
-    std::unique_ptr<CrazyradioLink> link(new CrazyradioLink(drones, clock, settings));
-    if (!link->m_clock) {
-        const auto origin = std::chrono::steady_clock::now();
-        link->m_clock = [origin] {
-            return std::chrono::duration<double>(std::chrono::steady_clock::now() - origin).count();
-        };
-    }
+    if (!clock)
+        clock = std::make_shared<const SteadyClock>();
+    std::unique_ptr<CrazyradioLink> link(new CrazyradioLink(drones, std::move(clock), settings));
     for (const RadioUri *first : firstOnDongle) {
         auto transport = factory(first->dongleIndex);
         if (!transport)
@@ -242,7 +239,7 @@ Result<std::unique_ptr<CrazyradioLink>> CrazyradioLink::create(const std::vector
 }
 
 Result<std::unique_ptr<CrazyradioLink>> CrazyradioLink::open(const std::vector<RadioUri> &drones,
-                                                              const CrazyradioLinkSettings &settings, Clock clock)
+                                                              const CrazyradioLinkSettings &settings, std::shared_ptr<const Clock> clock)
 {
     auto scan = scanCrazyradios();
     if (!scan)

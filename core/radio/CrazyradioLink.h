@@ -3,6 +3,7 @@
 #include "radio/CrazyradioDongle.h"
 #include "radio/RadioLink.h"
 #include "radio/RadioUri.h"
+#include "util/Clock.h"
 
 #include <chrono>
 #include <functional>
@@ -43,20 +44,19 @@ class CrazyradioLink final : public RadioLink
 public:
     /// Opens dongle `index`: the real one (open) or an emulation (tests).
     using TransportFactory = std::function<Result<std::unique_ptr<UsbTransport>>(int dongleIndex)>;
-    /// The run clock [s]; by default steady time since create().
-    using Clock = std::function<double()>;
 
     /// Opens the dongles through libusb: index i is the i-th Crazyradio of scanCrazyradios() that
     /// is not in its bootloader. Configures them and starts the radio threads.
     static Result<std::unique_ptr<CrazyradioLink>> open(const std::vector<RadioUri> &drones,
                                                         const CrazyradioLinkSettings &settings = {},
-                                                        Clock clock = {});
+                                                        std::shared_ptr<const Clock> clock = {});
     /// Opens each dongle through `factory` and configures it; the threads start with start().
-    /// Errors name the URI or the dongle and the field.
+    /// Errors name the URI or the dongle and the field. `clock` stamps every exchange (the radio
+    /// threads read it); without one, steady time since create().
     static Result<std::unique_ptr<CrazyradioLink>> create(const std::vector<RadioUri> &drones,
                                                           const TransportFactory &factory,
                                                           const CrazyradioLinkSettings &settings = {},
-                                                          Clock clock = {});
+                                                          std::shared_ptr<const Clock> clock = {});
     ~CrazyradioLink() override;
     CrazyradioLink(const CrazyradioLink &) = delete;
     CrazyradioLink &operator=(const CrazyradioLink &) = delete;
@@ -99,13 +99,13 @@ private:
         int slot = 0;   ///< index among that dongle's drones
     };
 
-    CrazyradioLink(std::vector<Drone> drones, Clock clock, const CrazyradioLinkSettings &settings);
+    CrazyradioLink(std::vector<Drone> drones, std::shared_ptr<const Clock> clock, const CrazyradioLinkSettings &settings);
 
     std::vector<Drone> m_drones;
     std::vector<LinkStatistics> m_statistics;
     std::vector<std::shared_ptr<DongleThread>> m_dongles;
     std::shared_ptr<Replies> m_replies;
-    Clock m_clock;
+    std::shared_ptr<const Clock> m_clock;
     CrazyradioLinkSettings m_settings;
     bool m_started = false;
 };

@@ -2,5 +2,6 @@
 
 #include <QLoggingCategory>
 
-// The one logging category of core/radio (design.md, Style).
-Q_DECLARE_LOGGING_CATEGORY(lcRadio)
+// The logging category of the Crazyradio driver library (swarm_crazyradio: scanner, dongle, link);
+// the list of all categories is in docs/architecture.md, "Logging categories".
+Q_DECLARE_LOGGING_CATEGORY(lcRadio) ///< "swarm.radio"

@@ -2,6 +2,7 @@
 
 #include "radio/CrtpMessages.h"
 #include "radio/CrtpWireIds.h"
+#include "radio/TelemetryLogging.h"
 
 #include <QLoggingCategory>
 
@@ -12,8 +13,6 @@
 namespace swarm::radio {
 
 namespace {
-
-Q_LOGGING_CATEGORY(lcTelemetry, "swarm.radio")
 
 using namespace crtp::detail;
 

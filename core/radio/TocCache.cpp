@@ -1,5 +1,7 @@
 #include "radio/TocCache.h"
 
+#include "radio/TelemetryLogging.h"
+
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -18,8 +20,6 @@
 namespace swarm::radio {
 
 namespace {
-
-Q_LOGGING_CATEGORY(lcTocCache, "swarm.radio")
 
 const QString kFormat = QStringLiteral("swarmstation-log-toc");
 // The TOC commands the items came from: GET_INFO_V2 / GET_ITEM_V2 (ids u16; log.c). A TOC read

@@ -62,7 +62,7 @@ public:
     /// file is an Error too (what: "no such file"); lookup() tells the two apart.
     Result<CachedToc> read(std::uint32_t crc, std::uint16_t count) const;
     /// read() for a client: the cached TOC, or nullopt on a miss. A file that exists but fails
-    /// validation is a miss with a warning (swarm.radio) and is replaced by the next store().
+    /// validation is a miss with a warning (swarm.radio.toc) and is replaced by the next store().
     std::optional<CachedToc> lookup(std::uint32_t crc, std::uint16_t count) const;
     /// Writes toc to fileFor(toc.crc), atomically, creating the directory. Error names the file.
     Status store(const CachedToc &toc) const;

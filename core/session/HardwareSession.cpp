@@ -19,7 +19,7 @@ HardwareSession::~HardwareSession()
 
 Result<std::unique_ptr<radio::CrazyradioLink>> HardwareSession::openRadio(const mission::Mission &mission,
                                                                           const HardwareOptions &options,
-                                                                          radio::CrazyradioLink::Clock clock)
+                                                                          std::shared_ptr<const Clock> clock)
 {
     std::vector<radio::RadioUri> uris;
     for (const mission::DroneEntry &d : mission.drones)
@@ -69,8 +69,7 @@ Result<std::unique_ptr<HardwareSession>> HardwareSession::create(const mission::
                              .arg(mission.faults.size()));
 
     std::unique_ptr<HardwareSession> s(new HardwareSession(mission, options));
-    const auto epoch = s->m_epoch;
-    const auto clock = [epoch] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch).count(); };
+    const auto clock = std::make_shared<const SteadyClock>(s->m_epoch);
 
     auto link = openRadio(mission, options, clock);
     if (!link)

@@ -20,8 +20,9 @@ namespace swarm::session {
  * "hardware"). Real time only: the world moves by itself, so the runner's catch-up is empty and
  * there is no virtual-time run().
  *
- * One clock: the session fixes a steady-clock epoch before it opens the link and the client;
- * radio replies, mocap arrivals and engine ticks are all seconds since that epoch
+ * One clock: the session fixes a steady-clock epoch before it opens the link and the client and
+ * hands both one SteadyClock from it (util/Clock.h); radio replies, mocap arrivals and engine
+ * ticks are all seconds since that epoch
  * (EngineRunner::startRealTime with the epoch), so the safety supervisor's mocap age and the
  * logged latencies subtract times of one clock.
  */
@@ -56,7 +57,7 @@ private:
     HardwareSession(const mission::Mission &mission, const HardwareOptions &options);
     static Result<std::unique_ptr<radio::CrazyradioLink>> openRadio(const mission::Mission &mission,
                                                                     const HardwareOptions &options,
-                                                                    radio::CrazyradioLink::Clock clock);
+                                                                    std::shared_ptr<const Clock> clock);
     void stopAll();
 
     mission::Mission m_mission;

@@ -1,7 +1,7 @@
 # The simulated world: drones that speak CRTP, simulated mocap and radio, faults, clocks.
 find_package(ZLIB REQUIRED)
 add_library(swarm_sim STATIC
-    Clock.h SimulationSettings.h Fault.h
+    SimulationSettings.h Fault.h
     DownlinkQueue.h DownlinkQueue.cpp
     OnboardParameters.h OnboardParameters.cpp
     FirmwareErrno.h

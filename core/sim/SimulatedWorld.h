@@ -1,11 +1,11 @@
 #pragma once
 
-#include "sim/Clock.h"
 #include "sim/Fault.h"
 #include "sim/SimulatedCrazyflie.h"
 #include "sim/SimulatedMocap.h"
 #include "sim/SimulatedRadio.h"
 #include "sim/SimulationSettings.h"
+#include "util/Clock.h"
 #include "util/Result.h"
 
 #include <memory>

@@ -2,10 +2,12 @@
 
 #include <chrono>
 
-namespace swarm::sim {
+namespace swarm {
 
-/// The run clock: seconds as double since the run started, monotonic. Injected everywhere time
-/// matters so that tests and fast simulation run on virtual time.
+/// The run clock: seconds as double since the run started, monotonic. The one clock type of the
+/// project, injected everywhere time matters (the simulated world, the Crazyradio link, the NatNet
+/// client) so that tests and fast simulation run on virtual time and a hardware session stamps
+/// radio and mocap times on one time base. now() may be called from several threads.
 class Clock
 {
 public:
@@ -13,7 +15,7 @@ public:
     virtual double now() const = 0;
 };
 
-/// Virtual time, advanced explicitly by whoever drives the simulation.
+/// Virtual time, advanced explicitly by whoever drives the simulation (one thread).
 class VirtualClock final : public Clock
 {
 public:
@@ -24,11 +26,12 @@ private:
     double m_now = 0.0;
 };
 
-/// Wall time from std::chrono::steady_clock, zero at construction.
+/// Wall time from std::chrono::steady_clock, zero at construction or at the given epoch.
 class SteadyClock final : public Clock
 {
 public:
     SteadyClock() : m_start(std::chrono::steady_clock::now()) {}
+    explicit SteadyClock(std::chrono::steady_clock::time_point epoch) : m_start(epoch) {}
     double now() const override
     {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
@@ -38,4 +41,4 @@ private:
     std::chrono::steady_clock::time_point m_start;
 };
 
-} // namespace swarm::sim
+} // namespace swarm

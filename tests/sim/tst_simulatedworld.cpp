@@ -114,7 +114,7 @@ private slots:
         // pacer waits for the wall clock (a lower bound only; an upper one would be a timing test).
         sim::SimulatedWorld world(lineOfDrones(2), {});
         sim::RealTimePacer pacer(world, 10.0);
-        const sim::SteadyClock wall;
+        const SteadyClock wall;
         for (int i = 1; i <= 50; ++i)
             pacer.advanceTo(0.01 * i);
         QVERIFY(std::abs(world.time() - 0.5) < 1e-9);
