@@ -20,6 +20,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 qt_standard_project_setup()
 
 include(cmake/SwarmCompileOptions.cmake)
+include(cmake/SwarmIncludeRoot.cmake)
 if(SWARM_BUILD_TESTS)
     enable_testing()
 endif()

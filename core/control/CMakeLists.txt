@@ -15,7 +15,7 @@ add_library(swarm_control STATIC
     FormationProblemSettings.h FormationProblemSettings.cpp
     FormationProblem.h FormationProblem.cpp)
 add_library(swarm::control ALIAS swarm_control)
-target_include_directories(swarm_control PUBLIC ${PROJECT_SOURCE_DIR}/core)
+swarm_include_root(swarm_control control)
 target_link_libraries(swarm_control
     PUBLIC swarm::util swarm::vehicle Eigen3::Eigen Qt6::Core
     PRIVATE swarm::compile_options)

@@ -22,7 +22,7 @@ add_library(swarm_engine STATIC
     EngineRunner.h EngineRunner.cpp
     EngineSnapshot.h EngineSnapshot.cpp)
 add_library(swarm::engine ALIAS swarm_engine)
-target_include_directories(swarm_engine PUBLIC ${PROJECT_SOURCE_DIR}/core)
+swarm_include_root(swarm_engine engine)
 target_link_libraries(swarm_engine
     PUBLIC swarm::control swarm::formation swarm::radio swarm::mocap swarm::vehicle
     PRIVATE swarm::compile_options)

@@ -24,7 +24,7 @@ add_library(swarm_formation STATIC
     FormationSpec.h
     ReferenceGeneratorFactory.h ReferenceGeneratorFactory.cpp)
 add_library(swarm::formation ALIAS swarm_formation)
-target_include_directories(swarm_formation PUBLIC ${PROJECT_SOURCE_DIR}/core)
+swarm_include_root(swarm_formation formation)
 target_link_libraries(swarm_formation
     PUBLIC swarm::util Eigen3::Eigen Qt6::Core
     PRIVATE swarm::compile_options)

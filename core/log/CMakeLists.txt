@@ -16,7 +16,7 @@ add_library(swarm_log STATIC
     TimingSummary.h TimingSummary.cpp
     FormationMetrics.h FormationMetrics.cpp FormationMetricsJson.cpp)
 add_library(swarm::log ALIAS swarm_log)
-target_include_directories(swarm_log PUBLIC ${PROJECT_SOURCE_DIR}/core)
+swarm_include_root(swarm_log log)
 target_link_libraries(swarm_log
     PUBLIC swarm::util Qt6::Core
     PRIVATE swarm::compile_options SQLite::SQLite3)

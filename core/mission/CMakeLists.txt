@@ -12,7 +12,7 @@ add_library(swarm_mission STATIC
     CrazyswarmImport.h CrazyswarmImport.cpp
     Mission.h Mission.cpp)
 add_library(swarm::mission ALIAS swarm_mission)
-target_include_directories(swarm_mission PUBLIC ${PROJECT_SOURCE_DIR}/core)
+swarm_include_root(swarm_mission mission)
 target_link_libraries(swarm_mission
     PUBLIC swarm::util swarm::vehicle swarm::formation swarm::control swarm::radio swarm::engine Qt6::Core
     PRIVATE swarm::compile_options yaml-cpp)

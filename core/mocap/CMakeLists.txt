@@ -12,5 +12,5 @@ add_library(swarm_mocap STATIC
     NatNetClient.h NatNetClient.cpp
     NatNetProbe.h NatNetProbe.cpp)
 add_library(swarm::mocap ALIAS swarm_mocap)
-target_include_directories(swarm_mocap PUBLIC ${PROJECT_SOURCE_DIR}/core)
+swarm_include_root(swarm_mocap mocap)
 target_link_libraries(swarm_mocap PUBLIC swarm::util Qt6::Core Eigen3::Eigen PRIVATE swarm::compile_options)

@@ -15,7 +15,7 @@ add_library(swarm_radio STATIC
     SupervisorInfo.h SupervisorInfo.cpp
     TelemetryClient.h TelemetryClient.cpp TelemetryClientReplies.cpp)
 add_library(swarm::radio ALIAS swarm_radio)
-target_include_directories(swarm_radio PUBLIC ${PROJECT_SOURCE_DIR}/core)
+swarm_include_root(swarm_radio radio)
 target_link_libraries(swarm_radio PUBLIC swarm::util Qt6::Core PRIVATE swarm::compile_options)
 
 # The Crazyradio PA driver on libusb-1.0 (docs/radio.md): scanner, dongle, the RadioLink over real

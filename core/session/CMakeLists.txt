@@ -15,7 +15,7 @@ add_library(swarm_session STATIC
     HardwareSession.h HardwareSession.cpp
     RunStoreLocation.h RunStoreLocation.cpp)
 add_library(swarm::session ALIAS swarm_session)
-target_include_directories(swarm_session PUBLIC ${PROJECT_SOURCE_DIR}/core)
+swarm_include_root(swarm_session session)
 target_compile_definitions(swarm_session PRIVATE SWARM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(swarm_session
     PUBLIC swarm::engine swarm::mission swarm::log swarm::sim swarm::crazyradio swarm::mocap

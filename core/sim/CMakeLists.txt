@@ -12,7 +12,7 @@ add_library(swarm_sim STATIC
     SimulatedWorld.h SimulatedWorld.cpp
     SwarmLayout.h SwarmLayout.cpp)
 add_library(swarm::sim ALIAS swarm_sim)
-target_include_directories(swarm_sim PUBLIC ${PROJECT_SOURCE_DIR}/core)
+swarm_include_root(swarm_sim sim)
 target_link_libraries(swarm_sim
     PUBLIC swarm::vehicle swarm::radio swarm::mocap swarm::util
     PRIVATE swarm::compile_options ZLIB::ZLIB)

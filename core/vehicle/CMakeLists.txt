@@ -14,5 +14,5 @@ add_library(swarm_vehicle STATIC
     BatteryGauge.h BatteryGauge.cpp
     OnboardFirmware.h OnboardFirmware.cpp)
 add_library(swarm::vehicle ALIAS swarm_vehicle)
-target_include_directories(swarm_vehicle PUBLIC ${PROJECT_SOURCE_DIR}/core)
+swarm_include_root(swarm_vehicle vehicle)
 target_link_libraries(swarm_vehicle PUBLIC swarm::util Eigen3::Eigen Qt6::Core PRIVATE swarm::compile_options)

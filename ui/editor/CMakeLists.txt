@@ -12,7 +12,7 @@ add_library(swarm_ui_editor STATIC
     FormationForm.h FormationForm.cpp
     FormationEditor.h FormationEditor.cpp)
 add_library(swarm::ui_editor ALIAS swarm_ui_editor)
-target_include_directories(swarm_ui_editor PUBLIC ${PROJECT_SOURCE_DIR}/ui)
+swarm_include_root(swarm_ui_editor editor)
 target_link_libraries(swarm_ui_editor
     PUBLIC swarm::formation swarm::util Qt6::Widgets Eigen3::Eigen
     PRIVATE swarm::compile_options swarm::mission)

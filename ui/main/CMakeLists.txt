@@ -30,7 +30,7 @@ add_library(swarm_ui_main STATIC
     WindowSettings.h WindowSettings.cpp
     MainWindow.h MainWindow.cpp MainWindowMenus.cpp)
 add_library(swarm::ui_main ALIAS swarm_ui_main)
-target_include_directories(swarm_ui_main PUBLIC ${PROJECT_SOURCE_DIR}/ui)
+swarm_include_root(swarm_ui_main main)
 target_link_libraries(swarm_ui_main
     PUBLIC swarm::session swarm::engine swarm::mission swarm::mocap Qt6::Widgets
     PRIVATE swarm::crazyradio

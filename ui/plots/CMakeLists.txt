@@ -8,7 +8,7 @@ add_library(swarm_ui_plots STATIC
     PlotControls.h PlotControls.cpp
     LivePlots.h LivePlots.cpp)
 add_library(swarm::ui_plots ALIAS swarm_ui_plots)
-target_include_directories(swarm_ui_plots PUBLIC ${PROJECT_SOURCE_DIR}/ui)
+swarm_include_root(swarm_ui_plots plots)
 target_link_libraries(swarm_ui_plots
     PUBLIC swarm::engine swarm::util Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6
     PRIVATE swarm::ui_scene swarm::compile_options)

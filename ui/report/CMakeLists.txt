@@ -29,7 +29,7 @@ add_library(swarm_report STATIC
     ReportDocument.h ReportDocument.cpp
     ReportWriter.h ReportWriter.cpp)
 add_library(swarm::report ALIAS swarm_report)
-target_include_directories(swarm_report PUBLIC ${PROJECT_SOURCE_DIR}/ui)
+swarm_include_root(swarm_report report)
 target_link_libraries(swarm_report
     PUBLIC swarm::log swarm::util Qt6::Core
     PRIVATE swarm::compile_options Qt6::Gui Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6)

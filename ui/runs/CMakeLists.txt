@@ -13,7 +13,7 @@ add_library(swarm_ui_runs STATIC
     ColumnFit.h ColumnFit.cpp
     RunsBrowser.h RunsBrowser.cpp)
 add_library(swarm::ui_runs ALIAS swarm_ui_runs)
-target_include_directories(swarm_ui_runs PUBLIC ${PROJECT_SOURCE_DIR}/ui)
+swarm_include_root(swarm_ui_runs runs)
 target_link_libraries(swarm_ui_runs
     PUBLIC swarm::log swarm::util Qt6::Widgets
     PRIVATE swarm::compile_options swarm::report swarm::session SQLite::SQLite3)

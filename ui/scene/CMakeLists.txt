@@ -15,7 +15,7 @@ add_library(swarm_ui_scene STATIC
     SceneNavigator.h SceneNavigator.cpp
     SceneView.h SceneView.cpp)
 add_library(swarm::ui_scene ALIAS swarm_ui_scene)
-target_include_directories(swarm_ui_scene PUBLIC ${PROJECT_SOURCE_DIR}/ui)
+swarm_include_root(swarm_ui_scene scene)
 target_link_libraries(swarm_ui_scene
     PUBLIC swarm::engine swarm::formation Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6
     PRIVATE swarm::compile_options)

@@ -5,7 +5,7 @@ add_library(swarm_ui_settings STATIC
     ControllerFields.h ControllerFields.cpp
     ControllerSettingsDialog.h ControllerSettingsDialog.cpp)
 add_library(swarm::ui_settings ALIAS swarm_ui_settings)
-target_include_directories(swarm_ui_settings PUBLIC ${PROJECT_SOURCE_DIR}/ui)
+swarm_include_root(swarm_ui_settings settings)
 target_link_libraries(swarm_ui_settings
     PUBLIC swarm::mission swarm::formation swarm::util Qt6::Widgets
     PRIVATE swarm::compile_options)
