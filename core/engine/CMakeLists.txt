@@ -4,7 +4,7 @@ add_library(swarm_engine STATIC
     SwarmTracker.h SwarmTracker.cpp
     RpytOutput.h RpytOutput.cpp
     ForceBiasEstimator.h ForceBiasEstimator.cpp
-    HoverLoop.h HoverLoop.cpp
+    ControlStep.h
     FormationLoop.h FormationLoop.cpp
     FlightState.h FlightState.cpp
     EngineCommand.h CommandQueue.h CommandQueue.cpp

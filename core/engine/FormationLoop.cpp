@@ -7,15 +7,11 @@
 
 namespace swarm::engine {
 
-namespace {
-constexpr double kDefaultPeriod = 0.01;
-}
-
-Result<std::unique_ptr<FormationLoop>> FormationLoop::create(std::vector<int> rigidBodyIds,
+Result<std::unique_ptr<FormationLoop>> FormationLoop::create(std::size_t droneCount,
     const vehicle::VehicleParameters &vehicle, vehicle::FirmwareVersion firmware, const Settings &settings,
     std::unique_ptr<formation::ReferenceGenerator> formation)
 {
-    const int drones = static_cast<int>(rigidBodyIds.size());
+    const int drones = static_cast<int>(droneCount);
     if (!formation || formation->droneCount() != drones)
         return makeError(QStringLiteral("formation"),
             QStringLiteral("expected a formation for %1 drones").arg(drones));
@@ -23,7 +19,7 @@ Result<std::unique_ptr<FormationLoop>> FormationLoop::create(std::vector<int> ri
     if (!problem)
         return problem.error();
     std::unique_ptr<FormationLoop> loop(
-        new FormationLoop(std::move(rigidBodyIds), vehicle, firmware, settings, std::move(problem).value(), std::move(formation)));
+        new FormationLoop(droneCount, vehicle, firmware, settings, std::move(problem).value(), std::move(formation)));
     Result<control::CgmresSolver> solver = control::CgmresSolver::create(loop->m_problem, settings.solver);
     if (!solver)
         return solver.error();
@@ -31,13 +27,13 @@ Result<std::unique_ptr<FormationLoop>> FormationLoop::create(std::vector<int> ri
     return loop;
 }
 
-FormationLoop::FormationLoop(std::vector<int> rigidBodyIds, const vehicle::VehicleParameters &vehicle,
+FormationLoop::FormationLoop(std::size_t droneCount, const vehicle::VehicleParameters &vehicle,
     vehicle::FirmwareVersion firmware, const Settings &settings, control::FormationProblem problem,
     std::unique_ptr<formation::ReferenceGenerator> formation)
-    : m_tracker(std::move(rigidBodyIds)), m_thrustMap(vehicle, firmware), m_problem(std::move(problem)),
-      m_formation(std::move(formation)), m_swarm(m_tracker.droneCount()), m_references(m_tracker.droneCount()),
-      m_fallback(m_tracker.droneCount(), control::HoverPidController(vehicle.mass)),
-      m_bias(m_tracker.droneCount(), ForceBiasEstimator(vehicle.mass, settings.biasGain, ForceBiasEstimator::kDefaultLimit, settings.biasRadius)), m_last(m_tracker.droneCount()),
+    : m_thrustMap(vehicle, firmware), m_problem(std::move(problem)),
+      m_formation(std::move(formation)), m_swarm(droneCount), m_references(droneCount),
+      m_fallback(droneCount, control::HoverPidController(vehicle.mass)),
+      m_bias(droneCount, ForceBiasEstimator(vehicle.mass, settings.biasGain, ForceBiasEstimator::kDefaultLimit, settings.biasRadius)), m_last(droneCount),
       m_state(m_problem.nx()), m_useMpc(settings.useMpc)
 {
 }
@@ -59,27 +55,16 @@ void FormationLoop::measure()
     }
 }
 
-const FormationTick &FormationLoop::tick(double t, mocap::MocapSource &mocap, radio::RadioLink &link)
-{
-    m_tracker.refresh(mocap);
-    const FormationTick &result = step(t, m_tracker.estimates());
-    for (std::size_t i = 0; i < m_last.size(); ++i)
-        link.send(static_cast<int>(i), crtp::encode(crtp::UplinkMessage{m_last[i]}));
-    return result;
-}
-
-const FormationTick &FormationLoop::step(double t, std::span<const DroneEstimate> estimates)
+const FormationTick &FormationLoop::step(double t, double dt, std::span<const DroneEstimate> estimates)
 {
     Q_ASSERT(estimates.size() == m_last.size());
     m_estimates = estimates;
-    compute(t);
+    compute(t, dt);
     return m_tick;
 }
 
-void FormationLoop::compute(double t)
+void FormationLoop::compute(double t, double dt)
 {
-    const double dt = m_lastTick < 0.0 ? kDefaultPeriod : t - m_lastTick;
-    m_lastTick = t;
     measure();
     for (std::size_t i = 0; i < m_references.size(); ++i)
         m_problem.setReference(static_cast<int>(i), m_references[i].position, m_references[i].velocity, m_mission.yaw, t);

@@ -3,11 +3,10 @@
 #include "control/CgmresSolver.h"
 #include "control/FormationProblem.h"
 #include "control/HoverPidController.h"
+#include "engine/DroneStateEstimator.h"
 #include "engine/ForceBiasEstimator.h"
-#include "engine/SwarmTracker.h"
 #include "formation/ReferenceGenerator.h"
 #include "radio/CrtpMessages.h"
-#include "radio/RadioLink.h"
 #include "vehicle/ThrustMap.h"
 
 #include <memory>
@@ -26,12 +25,13 @@ struct FormationTick
     double solveMicroseconds = 0.0;
 };
 
-/// The centralized formation controller in the loop (thesis §4.2, §4.4, §5.2): newest mocap
-/// frame -> per-drone estimates -> formation references (taxonomy) -> one C/GMRES update for the
-/// whole swarm -> forces -> RPYT per drone over the RadioLink. The drones must already fly (take
-/// off happens with the hover loop). A slow per-drone integral (ForceBiasEstimator) makes the
-/// tracking offset-free. When the solver rejects a step, that tick falls back to a
-/// per-drone PID towards each reference and the solver is re-initialised from the measured state.
+/// The centralized formation controller of the engine's tick (thesis §4.2, §4.4, §5.2): the
+/// members' estimates (SwarmEngine tracks every drone once) -> formation references (taxonomy) ->
+/// one C/GMRES update for the whole swarm -> forces -> one RPYT setpoint per drone, which the
+/// engine sends. The drones must already fly (they take off on their DronePilot). A slow
+/// per-drone integral (ForceBiasEstimator) makes the tracking offset-free. When the solver
+/// rejects a step, that tick falls back to a per-drone PID towards each reference and the solver
+/// is re-initialised from the measured state.
 class FormationLoop
 {
 public:
@@ -52,7 +52,7 @@ public:
     };
 
     /// The loop keeps references into itself (the solver into the problem), hence a unique_ptr.
-    static Result<std::unique_ptr<FormationLoop>> create(std::vector<int> rigidBodyIds,
+    static Result<std::unique_ptr<FormationLoop>> create(std::size_t droneCount,
         const vehicle::VehicleParameters &vehicle, vehicle::FirmwareVersion firmware, const Settings &settings,
         std::unique_ptr<formation::ReferenceGenerator> formation);
 
@@ -60,12 +60,10 @@ public:
     void setFormation(std::unique_ptr<formation::ReferenceGenerator> formation) { m_formation = std::move(formation); }
     void setMission(const formation::MissionReference &mission) { m_mission = mission; }
 
-    /// Reads the newest mocap frame, steps, and sends one RPYT packet per drone over `link`.
-    const FormationTick &tick(double t, mocap::MocapSource &mocap, radio::RadioLink &link);
-    /// One control step on estimates made elsewhere (the engine tracks every drone once and flies
-    /// a subset in formation); estimates[i] is drone i of this loop. The setpoints are in
+    /// One control step at run time t over dt seconds (the engine's controlStep, ControlStep.h)
+    /// on the members' estimates: estimates[i] is drone i of this loop. The setpoints are in
     /// lastSetpoint(); nothing is sent.
-    const FormationTick &step(double t, std::span<const DroneEstimate> estimates);
+    const FormationTick &step(double t, double dt, std::span<const DroneEstimate> estimates);
     std::size_t droneCount() const { return m_last.size(); }
     /// Consecutive rejected steps up to the last one (0 after an accepted step).
     int consecutiveRejections() const { return m_consecutiveRejections; }
@@ -79,14 +77,13 @@ public:
     std::uint64_t untrustedSteps() const { return m_untrusted; }
 
 private:
-    FormationLoop(std::vector<int> rigidBodyIds, const vehicle::VehicleParameters &vehicle,
+    FormationLoop(std::size_t droneCount, const vehicle::VehicleParameters &vehicle,
         vehicle::FirmwareVersion firmware, const Settings &settings, control::FormationProblem problem,
         std::unique_ptr<formation::ReferenceGenerator> formation);
 
     void measure();
-    void compute(double t);
+    void compute(double t, double dt);
 
-    SwarmTracker m_tracker;
     vehicle::ThrustMap m_thrustMap;
     control::FormationProblem m_problem;
     std::unique_ptr<control::CgmresSolver> m_solver;
@@ -102,7 +99,6 @@ private:
     FormationTick m_tick;
     bool m_initialised = false;
     bool m_useMpc = true;
-    double m_lastTick = -1.0;
     std::uint64_t m_rejected = 0, m_untrusted = 0;
     int m_consecutiveRejections = 0;
     int m_injectedRejections = 0;

@@ -74,11 +74,8 @@ Status FormationManager::assign(std::vector<int> members, std::span<const DroneE
     if (!generator)
         return generator.error();
 
-    std::vector<int> rigidBodies;
-    for (int drone : members)
-        rigidBodies.push_back(m_rigidBodyIds[static_cast<std::size_t>(drone)]);
     Result<std::unique_ptr<FormationLoop>> loop =
-        FormationLoop::create(std::move(rigidBodies), m_vehicle, m_firmware, m_settings, std::move(generator).value());
+        FormationLoop::create(members.size(), m_vehicle, m_firmware, m_settings, std::move(generator).value());
     if (!loop)
         return loop.error();
     m_loop = std::move(loop).value();
@@ -108,13 +105,13 @@ void FormationManager::injectRejections(int count)
         m_loop->injectRejections(count);
 }
 
-const FormationTick &FormationManager::step(double t, std::span<const DroneEstimate> all)
+const FormationTick &FormationManager::step(double t, double dt, std::span<const DroneEstimate> all)
 {
     Q_ASSERT(m_loop);
     for (std::size_t k = 0; k < m_members.size(); ++k)
         m_memberEstimates[k] = all[static_cast<std::size_t>(m_members[k])];
     m_loop->setMission(m_motion.at(t));
-    return m_loop->step(t, m_memberEstimates);
+    return m_loop->step(t, dt, m_memberEstimates);
 }
 
 } // namespace swarm::engine

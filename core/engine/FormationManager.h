@@ -44,8 +44,8 @@ public:
     /// No drone in formation any more.
     void clear();
 
-    /// One step for the members; setpoint(k)/reference(k) are then valid for members()[k].
-    const FormationTick &step(double t, std::span<const DroneEstimate> all);
+    /// One step over dt [s] for the members; setpoint(k)/reference(k) are then valid for members()[k].
+    const FormationTick &step(double t, double dt, std::span<const DroneEstimate> all);
 
     const std::vector<int> &members() const { return m_members; }
     /// The drone that leads the formation as flown (leader-referenced, formation leader); -1 for

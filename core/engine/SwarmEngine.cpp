@@ -1,5 +1,7 @@
 #include "engine/SwarmEngine.h"
 
+#include "engine/ControlStep.h"
+
 #include <QLoggingCategory>
 
 #include <chrono>
@@ -82,8 +84,8 @@ bool SwarmEngine::allDown() const
 void SwarmEngine::tick(double t)
 {
     const auto wallStart = std::chrono::steady_clock::now();
-    const double dt = m_lastTick < 0.0 ? m_settings.controlPeriod : t - m_lastTick;
-    m_timing.loopPeriod = m_lastTick < 0.0 ? 0.0 : dt;
+    m_timing.loopPeriod = m_lastTick < 0.0 ? 0.0 : t - m_lastTick;
+    const double controlDt = controlStep(m_lastTick, t, m_settings.controlPeriod);
     m_lastTick = t;
     if (m_timing.loopPeriod > kLoopStall * m_settings.controlPeriod && !allDown()) {
         raise(t, -1, QStringLiteral("engine.loop_stall"), QStringLiteral("no control tick for %1 ms (period %2 ms) while drones fly")
@@ -98,7 +100,6 @@ void SwarmEngine::tick(double t)
     advanceStates(t);
     startArmedTakeOffs(t);
     reconnectRestarted(t);
-    const double controlDt = std::clamp(dt, 0.25 * m_settings.controlPeriod, 4.0 * m_settings.controlPeriod);
     computeSetpoints(t, controlDt);
     learnHoverThrust(controlDt);
     compensateBattery();
@@ -351,7 +352,7 @@ void SwarmEngine::computeSetpoints(double t, double dt)
     m_timing.residual = 0.0;
     m_timing.solverStatus = "idle";
     if (m_formation.flying()) {
-        const FormationTick &tick = m_formation.step(t, m_tracker.estimates());
+        const FormationTick &tick = m_formation.step(t, dt, m_tracker.estimates());
         m_timing.controllerTime = tick.solveMicroseconds * 1e-6;
         m_timing.residual = tick.report.optimalityResidual;
         m_timing.solverStatus = tick.fallback ? "rejected" : control::toString(tick.report.status);

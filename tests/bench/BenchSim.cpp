@@ -1,6 +1,6 @@
 #include "BenchSim.h"
 
-#include "engine/HoverLoop.h"
+#include "../support/HoverStation.h"
 #include "sim/SimulatedWorld.h"
 #include "sim/SwarmLayout.h"
 
@@ -20,7 +20,7 @@ QJsonObject runSimBenchmark(int drones, double seconds, std::uint64_t seed)
     sim::SimulationSettings settings;
     settings.seed = seed;
     sim::SimulatedWorld world(setups, settings);
-    engine::HoverLoop controller(rigidBodies, setups.front().vehicle, setups.front().firmware.version);
+    testsupport::HoverStation controller(rigidBodies, setups.front().vehicle, setups.front().firmware.version);
     for (int i = 0; i < drones; ++i)
         controller.setTarget(static_cast<std::size_t>(i), {setups[static_cast<std::size_t>(i)].initialPosition + Eigen::Vector3d(0, 0, 1), true});
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "engine/HoverLoop.h"
+#include "../support/HoverStation.h"
 #include "sim/SimulatedWorld.h"
 #include "sim/SwarmLayout.h"
 
@@ -15,7 +15,7 @@ inline std::vector<sim::DroneSetup> lineOfDrones(int n)
     return sim::droneGrid({n, n, 0.5, 4});
 }
 
-/// A world plus the hover loop closing the loop at 100 Hz through mocap and radio.
+/// A world plus a bare hover station (HoverStation) closing the loop at 100 Hz through mocap and radio.
 struct ClosedLoop
 {
     explicit ClosedLoop(std::vector<sim::DroneSetup> setups, const sim::SimulationSettings &settings = {})
@@ -46,7 +46,7 @@ struct ClosedLoop
     }
 
     sim::SimulatedWorld world;
-    engine::HoverLoop controller;
+    HoverStation controller;
     bool controlling = true;
 };
 

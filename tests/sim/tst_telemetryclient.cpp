@@ -160,7 +160,7 @@ struct Reported
 
 /// A swarm in the simulated lab with one TelemetryClient per drone, ticked like the engine does:
 /// every 10 ms, replies to the clients first, then per drone the client's request (if any)
-/// followed by the tick's setpoint (HoverLoop) or a null packet.
+/// followed by the tick's setpoint (HoverStation) or a null packet.
 struct Station
 {
     Station(std::vector<sim::DroneSetup> setups, const sim::SimulationSettings &settings,
