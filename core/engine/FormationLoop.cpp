@@ -3,7 +3,6 @@
 #include "engine/RpytOutput.h"
 
 #include <chrono>
-#include <limits>
 
 namespace swarm::engine {
 
@@ -40,19 +39,12 @@ FormationLoop::FormationLoop(std::size_t droneCount, const vehicle::VehicleParam
 
 void FormationLoop::measure()
 {
-    m_tick.maxSlotError = 0.0;
-    m_tick.minPairDistance = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < m_swarm.size(); ++i) {
         const DroneEstimate &e = m_estimates[i];
         m_swarm[i] = {e.position, e.velocity, e.yaw};
         control::FormationProblem::packState(static_cast<int>(i), e.position, e.velocity, e.yaw, m_state);
     }
     m_formation->references(m_swarm, m_mission, m_references);
-    for (std::size_t i = 0; i < m_swarm.size(); ++i) {
-        m_tick.maxSlotError = std::max(m_tick.maxSlotError, (m_swarm[i].position - m_references[i].position).norm());
-        for (std::size_t j = i + 1; j < m_swarm.size(); ++j)
-            m_tick.minPairDistance = std::min(m_tick.minPairDistance, (m_swarm[i].position - m_swarm[j].position).norm());
-    }
 }
 
 const FormationTick &FormationLoop::step(double t, double dt, std::span<const DroneEstimate> estimates)
@@ -93,13 +85,10 @@ void FormationLoop::compute(double t, double dt)
     if (m_injectedRejections > 0)
         --m_injectedRejections;
     if (m_tick.fallback) {
-        ++m_rejected;
         ++m_consecutiveRejections;
         m_initialised = false; // start again from the measured state on the next tick
     } else {
         m_consecutiveRejections = 0;
-        if (!m_tick.report.trusted())
-            ++m_untrusted;
     }
 
     const control::ConstVectorRef u = m_solver->input();

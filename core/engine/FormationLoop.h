@@ -15,13 +15,11 @@
 
 namespace swarm::engine {
 
-/// What one tick of the formation loop did, for logging and tests.
+/// What one step of the formation controller did, for the engine's timing record.
 struct FormationTick
 {
     control::CgmresReport report;
     bool fallback = false;       ///< the solver's step was rejected: per-drone PID this tick
-    double maxSlotError = 0.0;   ///< m, largest distance of a drone from its reference
-    double minPairDistance = 0.0; ///< m, smallest distance between two drones (measured)
     double solveMicroseconds = 0.0;
 };
 
@@ -56,25 +54,19 @@ public:
         const vehicle::VehicleParameters &vehicle, vehicle::FirmwareVersion firmware, const Settings &settings,
         std::unique_ptr<formation::ReferenceGenerator> formation);
 
-    /// Changes the formation in flight; the collision penalty keeps the drones apart on the way.
-    void setFormation(std::unique_ptr<formation::ReferenceGenerator> formation) { m_formation = std::move(formation); }
     void setMission(const formation::MissionReference &mission) { m_mission = mission; }
 
     /// One control step at run time t over dt seconds (the engine's controlStep, ControlStep.h)
     /// on the members' estimates: estimates[i] is drone i of this loop. The setpoints are in
     /// lastSetpoint(); nothing is sent.
     const FormationTick &step(double t, double dt, std::span<const DroneEstimate> estimates);
-    std::size_t droneCount() const { return m_last.size(); }
     /// Consecutive rejected steps up to the last one (0 after an accepted step).
     int consecutiveRejections() const { return m_consecutiveRejections; }
     /// Forces the next `count` steps to be rejected (tests and fault drills of the supervisor).
     void injectRejections(int count) { m_injectedRejections = count; }
 
     const formation::SlotReference &reference(std::size_t drone) const { return m_references.at(drone); }
-    const DroneEstimate &estimate(std::size_t drone) const { return m_estimates[drone]; }
     const crtp::RpytSetpoint &lastSetpoint(std::size_t drone) const { return m_last.at(drone); }
-    std::uint64_t rejectedSteps() const { return m_rejected; }
-    std::uint64_t untrustedSteps() const { return m_untrusted; }
 
 private:
     FormationLoop(std::size_t droneCount, const vehicle::VehicleParameters &vehicle,
@@ -99,7 +91,6 @@ private:
     FormationTick m_tick;
     bool m_initialised = false;
     bool m_useMpc = true;
-    std::uint64_t m_rejected = 0, m_untrusted = 0;
     int m_consecutiveRejections = 0;
     int m_injectedRejections = 0;
 };

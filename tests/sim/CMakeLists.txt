@@ -1,3 +1,3 @@
 foreach(unit attitudestep simulatedcrazyflie simulatedradio simulatedmocap simulatedworld telemetryclient telemetrycache)
-    swarm_add_test(NAME tst_${unit} SOURCES tst_${unit}.cpp SimFixture.h LIBRARIES swarm::sim swarm::engine LABELS integration)
+    swarm_add_test(NAME tst_${unit} SOURCES tst_${unit}.cpp SimFixture.h ../support/HoverStation.h LIBRARIES swarm::sim swarm::engine LABELS integration)
 endforeach()
