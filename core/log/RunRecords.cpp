@@ -67,7 +67,8 @@ bool EventRecord::isSafety() const
 {
     static const QLatin1String kinds[] = {QLatin1String("command.emergency_stop"), QLatin1String("command.stop"),
         QLatin1String("supervisor.locked"), QLatin1String("supervisor.tumbled"), QLatin1String("supervisor.crashed"),
-        QLatin1String("supervisor.arming_refused"), QLatin1String("engine.loop_stall")};
+        QLatin1String("supervisor.arming_refused"), QLatin1String("engine.loop_stall"),
+        QLatin1String("engine.transition_refused")};
     if (kind.startsWith(QLatin1String("safety.")))
         return true;
     for (QLatin1String k : kinds) {
