@@ -30,11 +30,12 @@ swarm_install_packages() {
 # swarm_build DIR [cmake options...]: configures (a no-op when nothing changed), then builds
 # everything incrementally. SWARM_BUILD_TARGET=name builds only that target.
 # Unity builds (CMake joins up to 8 .cpp files of a target into one translation unit): most of a
-# build's time is parsing Qt and Eigen headers again for every file, and CI has two cores.
+# build's time is parsing Qt and Eigen headers again for every file, and CI has two cores; they beat
+# precompiled headers (docs/building.md).
 swarm_build() {
     local dir="$1"; shift
     swarm_log "Configuring $dir"
-    cmake -S "$SWARM_ROOT" -B "$dir" -G Ninja -DCMAKE_UNITY_BUILD=ON "$@" >/dev/null
+    cmake -S "$SWARM_ROOT" -B "$dir" -G Ninja -DCMAKE_UNITY_BUILD=ON -DSWARM_PRECOMPILE_HEADERS=OFF "$@" >/dev/null
     swarm_log "Building $dir${SWARM_BUILD_TARGET:+ (target $SWARM_BUILD_TARGET)}"
     cmake --build "$dir" -j"$(nproc)" ${SWARM_BUILD_TARGET:+--target "$SWARM_BUILD_TARGET"}
 }
