@@ -3,7 +3,7 @@
 namespace swarm::mission {
 
 /// A fault the mission schedules in the simulated world (docs/missions.md, "faults[i]"): what the
-/// operator asks to be drilled. core/session turns it into the simulator's FaultEntry.
+/// operator asks to be drilled. core/session turns it into a sim::Fault (WorldSetup.h).
 struct FaultEntry
 {
     enum class Kind {
