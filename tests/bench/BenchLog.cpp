@@ -60,7 +60,7 @@ Result<qint64> writeSixtySeconds(const QString &path)
     if (!run)
         return run.error();
     for (int k = 0; k < kTicks; ++k) {
-        const log::FlightState state = k < 100 ? log::FlightState::TakingOff : k < 5900 ? log::FlightState::Formation : log::FlightState::Landed;
+        const log::FlightState state = k < 100 ? log::FlightState::TakingOff : k < 5900 ? log::FlightState::InFormation : log::FlightState::Landed;
         const int j = k - 100;
         const double deviation = k < 100 ? 0.5 : j < 200 ? 0.3 - 0.00145 * j : 0.01;
         for (int d = 0; d < kDrones; ++d) {

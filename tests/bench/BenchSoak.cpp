@@ -48,9 +48,9 @@ Memory readMemory()
     return m;
 }
 
-sim::Fault soakFault(sim::Fault::Kind kind, int target, double start, double length)
+mission::FaultEntry soakFault(mission::FaultEntry::Kind kind, int target, double start, double length)
 {
-    sim::Fault f;
+    mission::FaultEntry f;
     f.kind = kind;
     f.target = target;
     f.start = start;
@@ -108,12 +108,12 @@ Result<SoakMission> soakMission(double minutes)
     for (int k = 0; first + 60.0 * k + 45.0 < last; ++k) {
         const double slot = first + 60.0 * k;
         const int drone = k % static_cast<int>(m.drones.size());
-        m.faults.push_back(soakFault(sim::Fault::Kind::MocapLoss, drone, slot, 0.15));
+        m.faults.push_back(soakFault(mission::FaultEntry::Kind::MocapLoss, drone, slot, 0.15));
         ++soak.mocapDropouts;
-        m.faults.push_back(soakFault(sim::Fault::Kind::RadioBlackout, -1, slot + 20.0, 0.3));
+        m.faults.push_back(soakFault(mission::FaultEntry::Kind::RadioBlackout, -1, slot + 20.0, 0.3));
         ++soak.radioBursts;
         if (k % 5 == 4) {
-            m.faults.push_back(soakFault(sim::Fault::Kind::MocapLoss, (drone + 1) % static_cast<int>(m.drones.size()), slot + 40.0, 0.5));
+            m.faults.push_back(soakFault(mission::FaultEntry::Kind::MocapLoss, (drone + 1) % static_cast<int>(m.drones.size()), slot + 40.0, 0.5));
             ++soak.mocapLosses;
         }
     }
@@ -216,7 +216,7 @@ Result<QJsonObject> runSoakBenchmark(const SoakBenchmarkOptions &options)
     const Memory before = readMemory();
     const session::SessionResult result = session.value()->run();
     const Memory after = readMemory();
-    watch->checkpoints.push_back({result.simulatedSeconds, after.peakMb});
+    watch->checkpoints.push_back({result.runSeconds, after.peakMb});
 
     QJsonArray checkpoints;
     for (const SoakWatch::Checkpoint &c : watch->checkpoints)
@@ -232,7 +232,7 @@ Result<QJsonObject> runSoakBenchmark(const SoakBenchmarkOptions &options)
     return QJsonObject{
         {QStringLiteral("benchmark"), QStringLiteral("soak")},
         {QStringLiteral("seed"), static_cast<double>(options.seed)},
-        {QStringLiteral("simulated_seconds"), result.simulatedSeconds},
+        {QStringLiteral("simulated_seconds"), result.runSeconds},
         {QStringLiteral("wall_seconds"), result.wallSeconds},
         {QStringLiteral("ticks"), static_cast<double>(watch->ticks)},
         {QStringLiteral("completed"), result.completed},

@@ -5,7 +5,7 @@
 // to its observers.
 
 #include "radio/RadioLink.h"
-#include "sim/Clock.h"
+#include "util/Clock.h"
 
 #include <vector>
 
@@ -21,7 +21,7 @@ public:
         crtp::Packet packet;
     };
 
-    UplinkTap(radio::RadioLink &link, const sim::Clock &clock) : m_link(link), m_clock(clock) {}
+    UplinkTap(radio::RadioLink &link, const Clock &clock) : m_link(link), m_clock(clock) {}
 
     std::size_t droneCount() const override { return m_link.droneCount(); }
     bool send(int drone, const crtp::Packet &packet) override
@@ -46,7 +46,7 @@ public:
 
 private:
     radio::RadioLink &m_link;
-    const sim::Clock &m_clock;
+    const Clock &m_clock;
 };
 
 } // namespace swarm::testing
