@@ -10,7 +10,7 @@ SWARM_PACKAGES=(
     libqcustomplot-dev libeigen3-dev libusb-1.0-0-dev libsqlite3-dev sqlite3 zlib1g-dev
     coinor-libipopt-dev libyaml-cpp-dev
     xvfb xauth poppler-utils
-    clang libclang-rt-14-dev
+    clang libclang-rt-14-dev clang-format git
 )
 
 swarm_log() { printf '\033[1m==> %s\033[0m\n' "$*"; }
