@@ -8,7 +8,7 @@
 
 #include <sqlite3.h>
 
-#include <ranges>
+#include <span>
 
 namespace swarm::log {
 
@@ -36,7 +36,11 @@ Result<qint64> deleteRunRows(SqliteConnection &db, qint64 runId)
 
     qint64 deleted = 0;
     // Children first, the runs row last, so a delete never leaves rows pointing at no run.
-    for (const RunTable &table : runTables() | std::views::reverse) {
+    // Reverse iterators, not std::views::reverse: clang 14 with libstdc++ 12 cannot take a reverse
+    // view of a std::span (the sanitizer build compiles with clang).
+    const std::span<const RunTable> tables = runTables();
+    for (auto it = tables.rbegin(); it != tables.rend(); ++it) {
+        const RunTable &table = *it;
         if (table.sinceVersion > version.value())
             continue; // an older file has no such table (telemetry before version 2)
         const QByteArray sql = QByteArray("DELETE FROM ") + table.name + " WHERE " + table.runColumn + " = ?1";
