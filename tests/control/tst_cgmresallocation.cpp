@@ -8,13 +8,15 @@
 
 #include "TestProblems.h"
 
+#include "../support/AddressSanitizer.h"
+
 #include <QTest>
 
 #include <atomic>
 #include <cstddef>
 #include <cstdlib>
 
-#if defined(__SANITIZE_ADDRESS__)
+#if SWARM_ADDRESS_SANITIZER
 #define SWARM_COUNT_MALLOC 0 // ASan owns malloc; the counting test is skipped
 #else
 #define SWARM_COUNT_MALLOC 1

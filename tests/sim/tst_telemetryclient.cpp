@@ -20,8 +20,10 @@
 // the executable (glibc lets a program interpose them) counts every allocation, in Qt too, while
 // counting is on; it is switched on only around calls into the client.
 
+#include "../support/AddressSanitizer.h"
+
 #include <cstdlib> // glibc's declarations, which the definitions below must match
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+#if defined(__GLIBC__) && !SWARM_ADDRESS_SANITIZER
 #define SWARM_COUNT_ALLOCATIONS 1
 namespace {
 std::atomic<bool> g_counting{false};
