@@ -19,4 +19,4 @@ add_subdirectory(fuzz)
 
 # The commit hook's format check (scripts/hooks/pre-commit) judges staged lines only.
 add_test(NAME tst_formathook COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/tst_formathook.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(tst_formathook PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "^PASS")
+set_tests_properties(tst_formathook PROPERTIES LABELS unit)
