@@ -63,14 +63,3 @@ function(swarm_add_test)
         # what an earlier run left there. Tests of the cache pass their own temporary folder.
         ENVIRONMENT "QT_QPA_PLATFORM=offscreen;SWARM_RESOURCE_DIR=${PROJECT_SOURCE_DIR}/resources;SWARMSTATION_TOC_CACHE=off")
 endfunction()
-
-# Precompiled headers, off by default (docs/building.md: unity builds measured cheaper): every static
-# library precompiles cmake/SwarmPrecompiledHeaders.h once and each of its files starts from it,
-# without joining files (no name in an anonymous namespace has to be unique across files).
-# Executables are left out: a test is one or two files, and its own precompiled header would cost
-# more than it saves.
-option(SWARM_PRECOMPILE_HEADERS "Precompile the common Qt and Eigen headers of each library" OFF)
-if(SWARM_PRECOMPILE_HEADERS)
-    target_precompile_headers(swarm_compile_options INTERFACE
-        "$<$<AND:$<COMPILE_LANGUAGE:CXX>,$<STREQUAL:$<TARGET_PROPERTY:TYPE>,STATIC_LIBRARY>>:${PROJECT_SOURCE_DIR}/cmake/SwarmPrecompiledHeaders.h>")
-endif()

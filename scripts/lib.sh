@@ -36,7 +36,7 @@ swarm_install_packages() {
 swarm_build() {
     local dir="$1"; shift
     swarm_log "Configuring $dir"
-    cmake -S "$SWARM_ROOT" -B "$dir" -G Ninja -DCMAKE_UNITY_BUILD=ON -DSWARM_PRECOMPILE_HEADERS=OFF "$@" >/dev/null
+    cmake -S "$SWARM_ROOT" -B "$dir" -G Ninja -DCMAKE_UNITY_BUILD=ON "$@" >/dev/null
     swarm_log "Building $dir${SWARM_BUILD_TARGET:+ (target $SWARM_BUILD_TARGET)}"
     cmake --build "$dir" -j"$(nproc)" ${SWARM_BUILD_TARGET:+--target "$SWARM_BUILD_TARGET"}
 }
