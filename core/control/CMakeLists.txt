@@ -12,6 +12,8 @@ add_library(swarm_control STATIC
     UpdateBenchmark.h UpdateBenchmark.cpp
     ForceToAttitude.h ForceToAttitude.cpp
     HoverPidController.h HoverPidController.cpp
+    FormationController.h
+    DecentralizedMpcSettings.h
     FormationProblemSettings.h FormationProblemSettings.cpp
     FormationProblem.h FormationProblem.cpp)
 add_library(swarm::control ALIAS swarm_control)

@@ -21,6 +21,8 @@ struct FormationTick
     control::CgmresReport report;
     bool fallback = false;       ///< the solver's step was rejected: per-drone PID this tick
     double solveMicroseconds = 0.0;
+    int shareMessages = 0;       ///< decentralized MPC: control::ControllerTick::shareMessages
+    int sharesLost = 0;          ///< decentralized MPC: control::ControllerTick::sharesLost
 };
 
 /// The centralized formation controller of the engine's tick (thesis §4.2, §4.4, §5.2): the

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "control/CgmresSettings.h"
+#include "control/DecentralizedMpcSettings.h"
 #include "control/FormationProblemSettings.h"
 
 #include <Eigen/Core>
@@ -8,8 +9,11 @@
 namespace swarm::mission {
 
 enum class ControllerKind {
-    CentralizedMpc, ///< one C/GMRES formation MPC for the whole swarm (thesis §4.4), the default
-    HoverPid,       ///< per-drone position PID towards each slot, no coupling (fallback, tests)
+    CentralizedMpc,   ///< one C/GMRES formation MPC for the whole swarm (thesis §4.4), the default
+    HoverPid,         ///< per-drone position PID towards each slot, no coupling (fallback, tests)
+    DecentralizedMpc, ///< one C/GMRES MPC per drone, local perception and shared predictions (§4.2)
+    PotentialField,   ///< attraction to the slot with the dead zone of figure 8b, repulsion (§4.3)
+    Consensus,        ///< Laplacian feedback on the interaction graph (§4.3)
 };
 
 /// The formation controller of a mission and its parameters ("controller" in docs/missions.md).
@@ -26,6 +30,7 @@ struct ControllerSettings
 
     ControllerKind kind = ControllerKind::CentralizedMpc;
     control::CgmresSettings cgmres;
+    control::DecentralizedMpcSettings decentralized;
     /// Missions fly with the speed reference on (thesis §6.9: the trajectory's velocity is part
     /// of the reference); the problem's own default stays off, the §6.8 variant.
     control::FormationProblemSettings problem = withSpeedReference();

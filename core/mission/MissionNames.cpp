@@ -45,8 +45,10 @@ constexpr std::array<std::pair<TrajectoryKind, const char *>, 3> kTrajectories{{
     {TrajectoryKind::Line, "line"}, {TrajectoryKind::Circle, "circle"},
     {TrajectoryKind::FigureEight, "figure_eight"}}};
 
-constexpr std::array<std::pair<ControllerKind, const char *>, 2> kControllers{{
-    {ControllerKind::CentralizedMpc, "centralized_mpc"}, {ControllerKind::HoverPid, "hover_pid"}}};
+constexpr std::array<std::pair<ControllerKind, const char *>, 5> kControllers{{
+    {ControllerKind::CentralizedMpc, "centralized_mpc"}, {ControllerKind::HoverPid, "hover_pid"},
+    {ControllerKind::DecentralizedMpc, "decentralized_mpc"}, {ControllerKind::PotentialField, "potential_field"},
+    {ControllerKind::Consensus, "consensus"}}};
 
 using FK = FaultEntry::Kind;
 constexpr std::array<std::pair<FK, const char *>, 6> kFaults{{{FK::MocapLoss, "mocap_loss"},
