@@ -94,8 +94,10 @@ QStringList headline(const FlyRequest &r, const session::SessionResult &result)
                                    : QStringLiteral("the simulated world in real time, seed %1").arg(r.mission.simulation.seed);
     return {QStringLiteral("Mission \"%1\": %2 drones, %3").arg(r.mission.name).arg(r.mission.drones.size()).arg(where),
             QStringLiteral("Flew %1 s of run time in %2 s of wall time; %3 records written, %4 dropped")
-                .arg(result.runSeconds, 0, 'f', 2).arg(result.wallSeconds, 0, 'f', 2)
-                .arg(result.storeStats.written).arg(result.storeStats.dropped)};
+                .arg(result.runSeconds, 0, 'f', 2)
+                .arg(result.wallSeconds, 0, 'f', 2)
+                .arg(result.storeStats.written)
+                .arg(result.storeStats.dropped)};
 }
 
 /// What the hardware itself says when the swarm stayed on the ground: the engine's refusals

@@ -36,8 +36,9 @@ bool DroneFlight::isTransition(FlightState from, FlightState to)
 Status DroneFlight::enter(FlightState to, double t)
 {
     if (!isTransition(m_state, to)) {
-        return makeError(QStringLiteral("engine.flight"), QStringLiteral("no transition %1 -> %2")
-            .arg(QLatin1String(toString(m_state)), QLatin1String(toString(to))));
+        return makeError(QStringLiteral("engine.flight"),
+                         QStringLiteral("no transition %1 -> %2")
+                             .arg(QLatin1String(toString(m_state)), QLatin1String(toString(to))));
     }
     const FlightState from = m_state;
     m_state = to;
@@ -45,23 +46,18 @@ Status DroneFlight::enter(FlightState to, double t)
     m_armingSince = -1.0;
     m_reconnectAt = -1.0;
     switch (to) {
-    case FlightState::Landing:
-        m_disarmUntil = -1.0;
-        break;
+    case FlightState::Landing: m_disarmUntil = -1.0; break;
     case FlightState::Lost:
         m_loss = Loss{};
         m_loss.at = t;
         m_recoveredAt = -1.0;
         break;
-    case FlightState::Connecting:
-        m_recoveredAt = -1.0;
-        break;
+    case FlightState::Connecting: m_recoveredAt = -1.0; break;
     case FlightState::Hovering:
         if (from == FlightState::Lost)
             m_recoveredAt = t;
         break;
-    default:
-        break;
+    default: break;
     }
     return Done{};
 }
@@ -85,7 +81,8 @@ void DroneFlight::recordLoss(LostCause cause, double height, double lastAck)
     m_loss.height = height;
     m_loss.silentSince = lastAck;
     // The firmware's watchdog, then the fall from its height, then half a second to settle.
-    m_loss.downAfter = lastAck + kFirmwareStopTimeout + std::sqrt(2.0 * std::max(0.0, height) / vehicle::kStandardGravity) + 0.5;
+    m_loss.downAfter =
+        lastAck + kFirmwareStopTimeout + std::sqrt(2.0 * std::max(0.0, height) / vehicle::kStandardGravity) + 0.5;
 }
 
 bool DroneFlight::trackedAgain(double t, bool fresh)

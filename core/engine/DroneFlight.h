@@ -6,16 +6,21 @@
 namespace swarm::engine {
 
 /// Why a drone is Lost.
-enum class LostCause { None, Mocap, Radio };
+enum class LostCause {
+    None,
+    Mocap,
+    Radio
+};
 
 /// The timers of a drone's flight, from EngineSettings and SafetySettings.
 struct FlightTimeouts
 {
-    double connect = 5.0;  ///< s, connecting -> idle after this (EngineSettings::connectTimeout)
-    double disarm = 2.5;   ///< s of zero thrust after touchdown before landed (EngineSettings::disarmTime)
-    double arm = 1.0;      ///< s a take-off waits for the drone to arm (EngineSettings::armTimeout)
-    double restart = 1.5;  ///< s from a restart to the next connect (EngineSettings::restartTime)
-    double recovery = 0.2; ///< s of fresh poses before a drone lost by mocap is flown again (SafetySettings::recoveryTime)
+    double connect = 5.0; ///< s, connecting -> idle after this (EngineSettings::connectTimeout)
+    double disarm = 2.5;  ///< s of zero thrust after touchdown before landed (EngineSettings::disarmTime)
+    double arm = 1.0;     ///< s a take-off waits for the drone to arm (EngineSettings::armTimeout)
+    double restart = 1.5; ///< s from a restart to the next connect (EngineSettings::restartTime)
+    double recovery =
+        0.2; ///< s of fresh poses before a drone lost by mocap is flown again (SafetySettings::recoveryTime)
 };
 
 /// The flight state machine of one drone (docs/engine.md, "Flight states" has the transition
@@ -40,11 +45,11 @@ public:
     struct Loss
     {
         LostCause cause = LostCause::None;
-        double at = -1.0;          ///< s, when it became lost
-        double height = 0.0;       ///< m, its height then
-        double silentSince = 0.0;  ///< s, radio lost: its last ack before the silence
-        double freshSince = -1.0;  ///< s, mocap lost: fresh poses since then (-1: none)
-        double downAfter = -1.0;   ///< s, radio lost: when it must be on the floor
+        double at = -1.0;         ///< s, when it became lost
+        double height = 0.0;      ///< m, its height then
+        double silentSince = 0.0; ///< s, radio lost: its last ack before the silence
+        double freshSince = -1.0; ///< s, mocap lost: fresh poses since then (-1: none)
+        double downAfter = -1.0;  ///< s, radio lost: when it must be on the floor
     };
 
     explicit DroneFlight(const FlightTimeouts &timeouts) : m_timeouts(timeouts) {}
@@ -63,7 +68,10 @@ public:
     Status enter(FlightState to, double t);
 
     /// connecting for longer than the connect timeout.
-    bool connectTimedOut(double t) const { return m_state == FlightState::Connecting && t - m_since > m_timeouts.connect; }
+    bool connectTimedOut(double t) const
+    {
+        return m_state == FlightState::Connecting && t - m_since > m_timeouts.connect;
+    }
 
     /// Landing with its motors off: the zero-thrust stream began at the first such call; true
     /// once it has lasted the disarm time.
@@ -78,7 +86,10 @@ public:
 
     /// Restarted at t (idle): it connects again after the restart time.
     void scheduleReconnect(double t) { m_reconnectAt = t + m_timeouts.restart; }
-    bool reconnectDue(double t) const { return m_state == FlightState::Idle && m_reconnectAt >= 0.0 && t >= m_reconnectAt; }
+    bool reconnectDue(double t) const
+    {
+        return m_state == FlightState::Idle && m_reconnectAt >= 0.0 && t >= m_reconnectAt;
+    }
 
     /// The loss just entered (lost): its cause, its height and, for the radio, the last ack
     /// before the silence. No effect in any other state.
@@ -90,7 +101,10 @@ public:
     /// Lost by radio: its acks came back (last ack `lastAck`) early enough to fly it on.
     bool radioBackInTime(double lastAck) const;
     /// Lost by radio: its firmware has stopped (or is stopping) the motors by now.
-    bool firmwareStoppedMotors(double t) const { return t - m_loss.silentSince >= kFirmwareStopTimeout - kFirmwareStopMargin; }
+    bool firmwareStoppedMotors(double t) const
+    {
+        return t - m_loss.silentSince >= kFirmwareStopTimeout - kFirmwareStopMargin;
+    }
     /// Lost by radio: by now it must have fallen to the floor.
     bool mustBeDown(double t) const { return t >= m_loss.downAfter; }
 

@@ -7,8 +7,10 @@
 namespace swarm::engine {
 
 Result<std::unique_ptr<FormationLoop>> FormationLoop::create(std::size_t droneCount,
-    const vehicle::VehicleParameters &vehicle, vehicle::FirmwareVersion firmware, const Settings &settings,
-    std::unique_ptr<formation::ReferenceGenerator> formation)
+                                                             const vehicle::VehicleParameters &vehicle,
+                                                             vehicle::FirmwareVersion firmware,
+                                                             const Settings &settings,
+                                                             std::unique_ptr<formation::ReferenceGenerator> formation)
 {
     const int drones = static_cast<int>(droneCount);
     if (!formation || formation->droneCount() != drones)
@@ -27,13 +29,15 @@ Result<std::unique_ptr<FormationLoop>> FormationLoop::create(std::size_t droneCo
 }
 
 FormationLoop::FormationLoop(std::size_t droneCount, const vehicle::VehicleParameters &vehicle,
-    vehicle::FirmwareVersion firmware, const Settings &settings, control::FormationProblem problem,
-    std::unique_ptr<formation::ReferenceGenerator> formation)
-    : m_thrustMap(vehicle, firmware), m_problem(std::move(problem)),
-      m_formation(std::move(formation)), m_swarm(droneCount), m_references(droneCount),
-      m_fallback(droneCount, control::HoverPidController(vehicle.mass)),
-      m_bias(droneCount, ForceBiasEstimator(vehicle.mass, settings.biasGain, ForceBiasEstimator::kDefaultLimit, settings.biasRadius)), m_last(droneCount),
-      m_state(m_problem.nx()), m_useMpc(settings.useMpc)
+                             vehicle::FirmwareVersion firmware, const Settings &settings,
+                             control::FormationProblem problem,
+                             std::unique_ptr<formation::ReferenceGenerator> formation)
+    : m_thrustMap(vehicle, firmware), m_problem(std::move(problem)), m_formation(std::move(formation)),
+      m_swarm(droneCount), m_references(droneCount), m_fallback(droneCount, control::HoverPidController(vehicle.mass)),
+      m_bias(
+          droneCount,
+          ForceBiasEstimator(vehicle.mass, settings.biasGain, ForceBiasEstimator::kDefaultLimit, settings.biasRadius)),
+      m_last(droneCount), m_state(m_problem.nx()), m_useMpc(settings.useMpc)
 {
 }
 

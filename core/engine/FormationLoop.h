@@ -19,10 +19,10 @@ namespace swarm::engine {
 struct FormationTick
 {
     control::CgmresReport report;
-    bool fallback = false;       ///< the solver's step was rejected: per-drone PID this tick
+    bool fallback = false; ///< the solver's step was rejected: per-drone PID this tick
     double solveMicroseconds = 0.0;
-    int shareMessages = 0;       ///< decentralized MPC: control::ControllerTick::shareMessages
-    int sharesLost = 0;          ///< decentralized MPC: control::ControllerTick::sharesLost
+    int shareMessages = 0; ///< decentralized MPC: control::ControllerTick::shareMessages
+    int sharesLost = 0;    ///< decentralized MPC: control::ControllerTick::sharesLost
 };
 
 /// The centralized formation controller of the engine's tick (thesis §4.2, §4.4, §5.2): the
@@ -53,8 +53,9 @@ public:
 
     /// The loop keeps references into itself (the solver into the problem), hence a unique_ptr.
     static Result<std::unique_ptr<FormationLoop>> create(std::size_t droneCount,
-        const vehicle::VehicleParameters &vehicle, vehicle::FirmwareVersion firmware, const Settings &settings,
-        std::unique_ptr<formation::ReferenceGenerator> formation);
+                                                         const vehicle::VehicleParameters &vehicle,
+                                                         vehicle::FirmwareVersion firmware, const Settings &settings,
+                                                         std::unique_ptr<formation::ReferenceGenerator> formation);
 
     void setMission(const formation::MissionReference &mission) { m_mission = mission; }
 
@@ -71,9 +72,9 @@ public:
     const crtp::RpytSetpoint &lastSetpoint(std::size_t drone) const { return m_last.at(drone); }
 
 private:
-    FormationLoop(std::size_t droneCount, const vehicle::VehicleParameters &vehicle,
-        vehicle::FirmwareVersion firmware, const Settings &settings, control::FormationProblem problem,
-        std::unique_ptr<formation::ReferenceGenerator> formation);
+    FormationLoop(std::size_t droneCount, const vehicle::VehicleParameters &vehicle, vehicle::FirmwareVersion firmware,
+                  const Settings &settings, control::FormationProblem problem,
+                  std::unique_ptr<formation::ReferenceGenerator> formation);
 
     void measure();
     void compute(double t, double dt);

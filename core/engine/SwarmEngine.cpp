@@ -72,7 +72,8 @@ SwarmEngine::SwarmEngine(EngineSettings settings, radio::RadioLink &radio, mocap
     const radio::TelemetrySettings telemetry = telemetrySettingsOf(m_settings);
     const FlightTimeouts timeouts = flightTimeoutsOf(m_settings);
     for (std::size_t i = 0; i < m_settings.drones.size(); ++i) {
-        m_drones.emplace_back(m_settings.drones[i], m_settings.hoverMaxTilt, static_cast<int>(i), telemetry, m_settings.safety, timeouts);
+        m_drones.emplace_back(m_settings.drones[i], m_settings.hoverMaxTilt, static_cast<int>(i), telemetry,
+                              m_settings.safety, timeouts);
         const vehicle::FirmwareTraits traits = vehicle::traitsOf(m_settings.drones[i].firmware);
         m_drones.back().legacySupervisorPort = !traits.hasSupervisorPort;
         m_drones.back().supervisorMask = traits.supervisorInfoMask;
@@ -223,7 +224,7 @@ void SwarmEngine::transition(std::size_t drone, FlightState to, double t, const 
         return;
     if (Status moved = d.flight.enter(to, t); !moved) {
         raise(t, static_cast<int>(drone), QStringLiteral("engine.transition_refused"),
-            QStringLiteral("%1 (%2)").arg(moved.error().what, reason));
+              QStringLiteral("%1 (%2)").arg(moved.error().what, reason));
         return;
     }
     if (from == FlightState::InFormation)

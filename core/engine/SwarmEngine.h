@@ -77,9 +77,9 @@ private:
     struct Drone
     {
         Drone(const EngineDrone &d, double maxTilt, int index, const radio::TelemetrySettings &telemetrySettings,
-            const SafetySettings &safety, const FlightTimeouts &timeouts)
-            : flight(timeouts), pilot(d.vehicle, d.firmware, maxTilt), thrustMap(d.vehicle, d.firmware), telemetryClient(index, telemetrySettings),
-              failures(safety)
+              const SafetySettings &safety, const FlightTimeouts &timeouts)
+            : flight(timeouts), pilot(d.vehicle, d.firmware, maxTilt), thrustMap(d.vehicle, d.firmware),
+              telemetryClient(index, telemetrySettings), failures(safety)
         {
         }
         DroneFlight flight; ///< its state, the legal transitions and their timers

@@ -18,7 +18,8 @@ bool SwarmEngine::refusedInTheAir(double t, std::size_t i, const EngineCommand &
     const FlightState state = m_drones[i].flight.state();
     if (!isAirborne(state) && state != FlightState::Lost)
         return false;
-    refuse(t, static_cast<int>(i), command, QStringLiteral("drone is %1: land or stop it first").arg(QLatin1String(toString(state))));
+    refuse(t, static_cast<int>(i), command,
+           QStringLiteral("drone is %1: land or stop it first").arg(QLatin1String(toString(state))));
     return true;
 }
 
@@ -34,7 +35,8 @@ void SwarmEngine::handle(const ConnectCommand &c, const EngineCommand &command, 
         const FlightState state = m_drones[i].flight.state();
         if (!isCommandTransition(state, FlightState::Connecting)) {
             if (state != FlightState::Ready)
-                refuse(t, static_cast<int>(i), command, QStringLiteral("drone is %1").arg(QLatin1String(toString(state))));
+                refuse(t, static_cast<int>(i), command,
+                       QStringLiteral("drone is %1").arg(QLatin1String(toString(state))));
             continue;
         }
         connect(i, t, QStringLiteral("connect"));
@@ -86,7 +88,8 @@ void SwarmEngine::handle(const TakeOffCommand &c, const EngineCommand &command, 
     for (std::size_t i : asked) {
         const Drone &d = m_drones[i];
         if (!isCommandTransition(d.flight.state(), FlightState::TakingOff)) {
-            refuse(t, static_cast<int>(i), command,
+            refuse(
+                t, static_cast<int>(i), command,
                 QStringLiteral("drone is %1, expected ready or landed").arg(QLatin1String(toString(d.flight.state()))));
             continue;
         }

@@ -12,7 +12,8 @@ void SwarmEngine::watchGround(double t)
     for (std::size_t i = 0; i < m_drones.size(); ++i) {
         Drone &d = m_drones[i];
         const FlightState state = d.flight.state();
-        const bool onTheGround = state == FlightState::Connecting || state == FlightState::Ready || state == FlightState::Landed;
+        const bool onTheGround =
+            state == FlightState::Connecting || state == FlightState::Ready || state == FlightState::Landed;
         if (!onTheGround || m_tracker.age(i, t) > SwarmTracker::kFreshPose) {
             if (!onTheGround)
                 d.restPoses.clear();

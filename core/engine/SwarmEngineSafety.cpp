@@ -92,12 +92,12 @@ void SwarmEngine::respond(const SafetyAction &a, double t)
         const double hover = hoverForce(drone);
         d.pilot.blindDescent(e, hover, m_settings.safety.blindDescentThrustRatio, t);
         transition(drone, FlightState::Lost, t,
-            QStringLiteral("%1; from z = %2 m at %3 % of its %4 hover thrust (%5 N)")
-                .arg(a.reason)
-                .arg(e.position.z(), 0, 'f', 2)
-                .arg(100.0 * m_settings.safety.blindDescentThrustRatio, 0, 'f', 0)
-                .arg(learned ? QStringLiteral("learned") : QStringLiteral("nominal (less 10 %)"))
-                .arg(hover, 0, 'f', 3));
+                   QStringLiteral("%1; from z = %2 m at %3 % of its %4 hover thrust (%5 N)")
+                       .arg(a.reason)
+                       .arg(e.position.z(), 0, 'f', 2)
+                       .arg(100.0 * m_settings.safety.blindDescentThrustRatio, 0, 'f', 0)
+                       .arg(learned ? QStringLiteral("learned") : QStringLiteral("nominal (less 10 %)"))
+                       .arg(hover, 0, 'f', 3));
         d.flight.recordLoss(LostCause::Mocap, e.position.z(), d.lastAck);
         return;
     }
@@ -146,29 +146,36 @@ void SwarmEngine::superviseLost(double t)
         if (loss.cause == LostCause::Mocap) {
             if (d.pilot.motorsOff()) {
                 transition(i, FlightState::Crashed, t,
-                    QStringLiteral("blind descent ended at the dead-reckoned floor after %1 s; motors off (not a controlled landing)")
-                        .arg(t - loss.at, 0, 'f', 2));
+                           QStringLiteral("blind descent ended at the dead-reckoned floor after %1 s; motors off (not "
+                                          "a controlled landing)")
+                               .arg(t - loss.at, 0, 'f', 2));
                 continue;
             }
             // A glimpse of the drone above where it was lost: the descent is not descending
             // (a hover thrust learned wrong, a gust, a payload dropped). Nothing can fly it blind.
             if (fresh && e.position.z() > loss.height + s.blindClimbTolerance) {
-                const QString why = QStringLiteral("seen at z = %1 m while blind, %2 m above its height at the loss; motors stopped")
-                                        .arg(e.position.z(), 0, 'f', 2).arg(e.position.z() - loss.height, 0, 'f', 2);
+                const QString why =
+                    QStringLiteral("seen at z = %1 m while blind, %2 m above its height at the loss; motors stopped")
+                        .arg(e.position.z(), 0, 'f', 2)
+                        .arg(e.position.z() - loss.height, 0, 'f', 2);
                 raise(t, static_cast<int>(i), QStringLiteral("safety.blind_climb"), why);
                 emergencyStop(i, t, why);
                 continue;
             }
             if (d.flight.trackedAgain(t, fresh))
-                recoverLost(i, t, QStringLiteral("tracking returned after %1 s blind").arg(loss.freshSince - loss.at, 0, 'f', 2));
+                recoverLost(
+                    i, t,
+                    QStringLiteral("tracking returned after %1 s blind").arg(loss.freshSince - loss.at, 0, 'f', 2));
             continue;
         }
         // Radio lost: its acks are back before its firmware cut the motors, or they are not.
         if (d.flight.radioBackInTime(d.lastAck)) {
             const double silence = d.lastAck - loss.silentSince;
             d.releaseThrustLock = d.gapRearmsThrustLock && silence > DroneFlight::kFirmwareLevelTimeout;
-            recoverLost(i, t, QStringLiteral("the radio answered again after %1 s, before the firmware's %2 s watchdog")
-                                  .arg(silence, 0, 'f', 2).arg(DroneFlight::kFirmwareStopTimeout));
+            recoverLost(i, t,
+                        QStringLiteral("the radio answered again after %1 s, before the firmware's %2 s watchdog")
+                            .arg(silence, 0, 'f', 2)
+                            .arg(DroneFlight::kFirmwareStopTimeout));
             continue;
         }
         if (d.flight.firmwareStoppedMotors(t) && !d.pilot.motorsOff())
@@ -176,10 +183,10 @@ void SwarmEngine::superviseLost(double t)
         const bool seenDown = fresh && e.position.z() < kOnTheFloor && e.velocity.norm() < kStill;
         if (d.pilot.motorsOff() && (seenDown || d.flight.mustBeDown(t))) {
             transition(i, FlightState::Crashed, t,
-                QStringLiteral("radio silent for %1 s: its firmware's watchdog stopped the motors; %2")
-                    .arg(t - loss.silentSince, 0, 'f', 2)
-                    .arg(seenDown ? QStringLiteral("on the floor at z = %1 m").arg(e.position.z(), 0, 'f', 2)
-                                  : QStringLiteral("it must have reached the floor")));
+                       QStringLiteral("radio silent for %1 s: its firmware's watchdog stopped the motors; %2")
+                           .arg(t - loss.silentSince, 0, 'f', 2)
+                           .arg(seenDown ? QStringLiteral("on the floor at z = %1 m").arg(e.position.z(), 0, 'f', 2)
+                                         : QStringLiteral("it must have reached the floor")));
         }
     }
 }

@@ -203,9 +203,11 @@ void SwarmEngine::watchLanding(std::size_t drone, double t)
         return;
     d.landingOverdue = true;
     raise(t, static_cast<int>(drone), QStringLiteral("safety.landing_overdue"),
-        QStringLiteral("landing for %1 s from %2 m, expected on the floor within %3 s; now at %4 m")
-            .arg(t - d.flight.since(), 0, 'f', 1).arg(d.landingFromZ, 0, 'f', 2).arg(expected, 0, 'f', 1)
-            .arg(m_tracker.estimate(drone).position.z(), 0, 'f', 2));
+          QStringLiteral("landing for %1 s from %2 m, expected on the floor within %3 s; now at %4 m")
+              .arg(t - d.flight.since(), 0, 'f', 1)
+              .arg(d.landingFromZ, 0, 'f', 2)
+              .arg(expected, 0, 'f', 1)
+              .arg(m_tracker.estimate(drone).position.z(), 0, 'f', 2));
 }
 
 void SwarmEngine::publishReadiness(double t)

@@ -3,8 +3,8 @@
 // Internal to the formation metrics (docs/metrics.md): the samples table read back as control
 // ticks, one entry per drone, in a single ordered pass.
 
-#include "log/RunRecords.h"
 #include "log/RunReader.h"
+#include "log/RunRecords.h"
 #include "util/Result.h"
 
 #include <array>
@@ -39,7 +39,7 @@ struct TickDrone
     bool present = false;      ///< the drone has a sample at this tick
     bool stateKnown = false;   ///< flight_state was not NULL
     FlightState state = FlightState::Idle;
-    bool hasPosition = false;  ///< x, y, z and ref_x, ref_y, ref_z all non-NULL and finite
+    bool hasPosition = false; ///< x, y, z and ref_x, ref_y, ref_z all non-NULL and finite
     std::array<double, 3> position{};
     double deviation = std::numeric_limits<double>::quiet_NaN(); ///< |p - r| in m when hasPosition
 

@@ -17,7 +17,10 @@ namespace {
 
 const QString kReadme = QStringLiteral("README.txt");
 
-QString csvFileName(const RunTable &table) { return QLatin1String(table.name) + QStringLiteral(".csv"); }
+QString csvFileName(const RunTable &table)
+{
+    return QLatin1String(table.name) + QStringLiteral(".csv");
+}
 
 /// RFC 4180: quote a field holding a separator, a quote or a line break; double the quotes.
 void appendCsvText(QByteArray &line, const QByteArray &utf8)
@@ -44,15 +47,9 @@ void appendCsvCell(QByteArray &line, const SqliteStatement &st, int column, Colu
         // Shortest text that reads back to the same double ('.' decimal, any locale).
         line += QByteArray::number(st.columnDouble(column), 'g', QLocale::FloatingPointShortest);
         return;
-    case ColumnKind::Integer:
-        line += QByteArray::number(static_cast<qint64>(st.columnInt(column)));
-        return;
-    case ColumnKind::Text:
-        appendCsvText(line, st.columnText(column).toUtf8());
-        return;
-    case ColumnKind::Blob:
-        line += st.columnBlob(column).toHex();
-        return;
+    case ColumnKind::Integer: line += QByteArray::number(static_cast<qint64>(st.columnInt(column))); return;
+    case ColumnKind::Text: appendCsvText(line, st.columnText(column).toUtf8()); return;
+    case ColumnKind::Blob: line += st.columnBlob(column).toHex(); return;
     }
 }
 
@@ -114,19 +111,19 @@ Result<qint64> exportCsvTable(SqliteConnection &db, int fileVersion, const RunTa
 
 QByteArray readme(qint64 runId, const QString &dbPath)
 {
-    QString text = QStringLiteral(
-        "Run %1 of the SwarmStation run store %2, one CSV file per table.\n"
-        "The tables, units and conventions are those of docs/run-store.md.\n\n"
-        "Format: comma-separated, UTF-8, one header line with the column names, '.' as decimal\n"
-        "separator, numbers with enough digits to read back the stored double exactly; an empty\n"
-        "field is NULL (no value). Text with commas, quotes or line breaks is in double quotes,\n"
-        "quotes doubled (RFC 4180). Times t are s since the run start (virtual time in\n"
-        "simulation); the world frame is right-handed, z up, in metres; SI units except the\n"
-        "cmd_* columns, which are as sent to the Crazyflie.\n\n"
-        "  pandas:  pd.read_csv(\"samples.csv\")\n"
-        "  Matlab:  readtable(\"samples.csv\")\n")
-                       .arg(runId)
-                       .arg(dbPath);
+    QString text =
+        QStringLiteral("Run %1 of the SwarmStation run store %2, one CSV file per table.\n"
+                       "The tables, units and conventions are those of docs/run-store.md.\n\n"
+                       "Format: comma-separated, UTF-8, one header line with the column names, '.' as decimal\n"
+                       "separator, numbers with enough digits to read back the stored double exactly; an empty\n"
+                       "field is NULL (no value). Text with commas, quotes or line breaks is in double quotes,\n"
+                       "quotes doubled (RFC 4180). Times t are s since the run start (virtual time in\n"
+                       "simulation); the world frame is right-handed, z up, in metres; SI units except the\n"
+                       "cmd_* columns, which are as sent to the Crazyflie.\n\n"
+                       "  pandas:  pd.read_csv(\"samples.csv\")\n"
+                       "  Matlab:  readtable(\"samples.csv\")\n")
+            .arg(runId)
+            .arg(dbPath);
     for (const RunTable &table : runTables()) {
         text += QStringLiteral("\n%1: %2\n").arg(csvFileName(table), QLatin1String(table.about));
         for (const RunColumn &c : table.columns) {
@@ -152,7 +149,8 @@ QStringList RunCsvExporter::fileNames()
     return names;
 }
 
-Result<std::vector<ExportedFile>> RunCsvExporter::exportRun(const QString &dbPath, qint64 runId, const QString &directory)
+Result<std::vector<ExportedFile>> RunCsvExporter::exportRun(const QString &dbPath, qint64 runId,
+                                                            const QString &directory)
 {
     auto opened = SqliteConnection::open(dbPath, SqliteConnection::Mode::ReadOnly);
     if (!opened)
@@ -163,7 +161,8 @@ Result<std::vector<ExportedFile>> RunCsvExporter::exportRun(const QString &dbPat
     if (!version)
         return version.error();
     if (version.value() < 1 || version.value() > currentSchemaVersion())
-        return makeError(dbPath, QStringLiteral("schema version %1 is not one this build can export").arg(version.value()));
+        return makeError(dbPath,
+                         QStringLiteral("schema version %1 is not one this build can export").arg(version.value()));
     auto exists = db.prepare("SELECT 1 FROM runs WHERE id = ?1", QStringLiteral("finding run %1").arg(runId));
     if (!exists)
         return exists.error();

@@ -32,7 +32,8 @@ Result<qint64> deleteRunRows(SqliteConnection &db, qint64 runId)
     if (rc != SQLITE_ROW)
         return db.lastError(what);
     if (status.value().columnText(0) == QLatin1String("running"))
-        return makeError(db.path(), QStringLiteral("run %1 is still being recorded; delete it once it has finished").arg(runId));
+        return makeError(db.path(),
+                         QStringLiteral("run %1 is still being recorded; delete it once it has finished").arg(runId));
 
     qint64 deleted = 0;
     // Children first, the runs row last, so a delete never leaves rows pointing at no run.

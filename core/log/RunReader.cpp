@@ -146,7 +146,9 @@ Result<std::vector<DroneInfo>> RunReader::drones(qint64 runId)
 Result<std::vector<SampleRecord>> RunReader::samples(qint64 runId, std::optional<int> drone)
 {
     std::vector<SampleRecord> out;
-    if (Status read = forEachSample(runId, [&out](const SampleRecord &s) { out.push_back(s); }, drone); !read)
+    if (Status read = forEachSample(
+            runId, [&out](const SampleRecord &s) { out.push_back(s); }, drone);
+        !read)
         return read.error();
     return out;
 }

@@ -61,14 +61,18 @@ const char *flightStateName(FlightState state)
     return code < 0 ? "unknown" : storedFlightStates[static_cast<std::size_t>(code)].name;
 }
 
-std::span<const FlightState> flightStatesByCode() { return statesByCode; }
+std::span<const FlightState> flightStatesByCode()
+{
+    return statesByCode;
+}
 
 bool EventRecord::isSafety() const
 {
-    static const QLatin1String kinds[] = {QLatin1String("command.emergency_stop"), QLatin1String("command.stop"),
-        QLatin1String("supervisor.locked"), QLatin1String("supervisor.tumbled"), QLatin1String("supervisor.crashed"),
-        QLatin1String("supervisor.arming_refused"), QLatin1String("engine.loop_stall"),
-        QLatin1String("engine.transition_refused")};
+    static const QLatin1String kinds[] = {
+        QLatin1String("command.emergency_stop"), QLatin1String("command.stop"),
+        QLatin1String("supervisor.locked"),      QLatin1String("supervisor.tumbled"),
+        QLatin1String("supervisor.crashed"),     QLatin1String("supervisor.arming_refused"),
+        QLatin1String("engine.loop_stall"),      QLatin1String("engine.transition_refused")};
     if (kind.startsWith(QLatin1String("safety.")))
         return true;
     for (QLatin1String k : kinds) {

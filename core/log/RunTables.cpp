@@ -102,6 +102,9 @@ constexpr std::array<RunTable, 7> tables{{
 
 } // namespace
 
-std::span<const RunTable> runTables() { return tables; }
+std::span<const RunTable> runTables()
+{
+    return tables;
+}
 
 } // namespace swarm::log

@@ -5,14 +5,19 @@
 namespace swarm::log {
 
 /// How a column's value is written out (CSV export): the SQLite storage class it holds.
-enum class ColumnKind { Real, Integer, Text, Blob };
+enum class ColumnKind {
+    Real,
+    Integer,
+    Text,
+    Blob
+};
 
 /// A column of a table that holds a run's rows, with the unit a reader needs.
 struct RunColumn
 {
     const char *name;
     ColumnKind kind;
-    const char *meaning; ///< unit and values, as docs/run-store.md gives them; "" for the obvious
+    const char *meaning;  ///< unit and values, as docs/run-store.md gives them; "" for the obvious
     int sinceVersion = 1; ///< schema version that added it (core/log/Schema.cpp)
 };
 

@@ -38,8 +38,8 @@ struct Mission
     engine::SafetySettings safety;      ///< the engine's safety rules ("safety")
     engine::PreflightSettings preflight; ///< checked before every take-off ("preflight")
     std::vector<Phase> phases;
-    SimulationEntry simulation;         ///< the world asked for when simulated (core/session builds it)
-    std::vector<FaultEntry> faults;     ///< targets are drone indices (dongle index for blackouts)
+    SimulationEntry simulation;     ///< the world asked for when simulated (core/session builds it)
+    std::vector<FaultEntry> faults; ///< targets are drone indices (dongle index for blackouts)
 
     /// Reads and validates a mission file; Error.where starts with `path`.
     static Result<Mission> fromJsonFile(const QString &path);

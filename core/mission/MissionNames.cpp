@@ -45,10 +45,12 @@ constexpr std::array<std::pair<TrajectoryKind, const char *>, 3> kTrajectories{{
     {TrajectoryKind::Line, "line"}, {TrajectoryKind::Circle, "circle"},
     {TrajectoryKind::FigureEight, "figure_eight"}}};
 
-constexpr std::array<std::pair<ControllerKind, const char *>, 5> kControllers{{
-    {ControllerKind::CentralizedMpc, "centralized_mpc"}, {ControllerKind::HoverPid, "hover_pid"},
-    {ControllerKind::DecentralizedMpc, "decentralized_mpc"}, {ControllerKind::PotentialField, "potential_field"},
-    {ControllerKind::Consensus, "consensus"}}};
+constexpr std::array<std::pair<ControllerKind, const char *>, 5> kControllers{
+    {{ControllerKind::CentralizedMpc, "centralized_mpc"},
+     {ControllerKind::HoverPid, "hover_pid"},
+     {ControllerKind::DecentralizedMpc, "decentralized_mpc"},
+     {ControllerKind::PotentialField, "potential_field"},
+     {ControllerKind::Consensus, "consensus"}}};
 
 using FK = FaultEntry::Kind;
 constexpr std::array<std::pair<FK, const char *>, 6> kFaults{{{FK::MocapLoss, "mocap_loss"},
@@ -81,8 +83,14 @@ QString safetyResponseName(SR response) { return nameOf(kResponses, response); }
 std::optional<SR> safetyResponseFromName(const QString &name) { return valueOf(kResponses, name); }
 QStringList safetyResponseNames() { return namesOf(kResponses); }
 
-QString faultKindName(FaultEntry::Kind kind) { return nameOf(kFaults, kind); }
-std::optional<FaultEntry::Kind> faultKindFromName(const QString &name) { return valueOf(kFaults, name); }
+QString faultKindName(FaultEntry::Kind kind)
+{
+    return nameOf(kFaults, kind);
+}
+std::optional<FaultEntry::Kind> faultKindFromName(const QString &name)
+{
+    return valueOf(kFaults, name);
+}
 QStringList faultKindNames() { return namesOf(kFaults); }
 
 QString warmStartName(control::WarmStart warmStart) { return nameOf(kWarmStarts, warmStart); }

@@ -525,7 +525,8 @@ FaultEntry readFault(JsonContext &ctx, const QJsonValue &value, const QString &p
     FaultEntry f;
     JsonObjectReader r(ctx, value, path);
     const QString kind = r.requiredString(QStringLiteral("kind"));
-    const std::optional<FaultEntry::Kind> parsed = parseKind(ctx, r, kind, faultKindFromName, faultKindNames(), "fault");
+    const std::optional<FaultEntry::Kind> parsed =
+        parseKind(ctx, r, kind, faultKindFromName, faultKindNames(), "fault");
     if (!parsed)
         return f;
     f.kind = *parsed;
@@ -536,9 +537,7 @@ FaultEntry readFault(JsonContext &ctx, const QJsonValue &value, const QString &p
     const QString value_ = QStringLiteral("value");
     switch (f.kind) {
     case FaultEntry::Kind::MocapLoss:
-    case FaultEntry::Kind::TipOver:
-        r.allowOnly({QStringLiteral("kind"), start, end, drone}, note);
-        break;
+    case FaultEntry::Kind::TipOver: r.allowOnly({QStringLiteral("kind"), start, end, drone}, note); break;
     case FaultEntry::Kind::RadioBlackout:
         r.allowOnly({QStringLiteral("kind"), start, end, QStringLiteral("dongle")}, note);
         break;
@@ -546,9 +545,7 @@ FaultEntry readFault(JsonContext &ctx, const QJsonValue &value, const QString &p
         r.allowOnly({QStringLiteral("kind"), start, drone, QStringLiteral("motor"), value_}, note);
         break;
     case FaultEntry::Kind::BatteryDrop:
-    case FaultEntry::Kind::Displaced:
-        r.allowOnly({QStringLiteral("kind"), start, drone, value_}, note);
-        break;
+    case FaultEntry::Kind::Displaced: r.allowOnly({QStringLiteral("kind"), start, drone, value_}, note); break;
     }
     f.start = r.requiredNumber(start);
     if (f.hasEnd())

@@ -309,8 +309,8 @@ void checkFaults(Checker &c, const Mission &m)
             c.range(path + QStringLiteral(".value"), f.value, 0.0, 1.0, QStringLiteral("(charge fraction lost)"));
             break;
         case FaultEntry::Kind::Displaced:
-            c.range(path + QStringLiteral(".value"), f.value, -FaultEntry::kMaxDisplacement, FaultEntry::kMaxDisplacement,
-                QStringLiteral("m (along +x)"));
+            c.range(path + QStringLiteral(".value"), f.value, -FaultEntry::kMaxDisplacement,
+                    FaultEntry::kMaxDisplacement, QStringLiteral("m (along +x)"));
             break;
         }
         if (c.failed())

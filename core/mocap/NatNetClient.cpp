@@ -22,7 +22,7 @@ Q_LOGGING_CATEGORY(lcMocap, "swarm.mocap")
 
 namespace {
 
-constexpr std::size_t kReceiveBufferSize = 65536; // above NatNetTypes.h MAX_PACKETSIZE 65503
+constexpr std::size_t kReceiveBufferSize = 65536;             // above NatNetTypes.h MAX_PACKETSIZE 65503
 constexpr auto kPollInterval = std::chrono::milliseconds(20); // bounds how long stop() waits
 constexpr auto kConnectRetry = std::chrono::milliseconds(500); // NAT_CONNECT again if the reply is lost
 constexpr std::size_t kArrivalRing = 4096; // arrivals kept for the one-second rate
@@ -243,8 +243,7 @@ void NatNetClient::Shared::countError(const Error &e)
 
 NatNetClient::NatNetClient(NatNetSettings settings, std::shared_ptr<const Clock> clock)
     : m_settings(std::move(settings)), m_clock(clock ? std::move(clock) : std::make_shared<const SteadyClock>())
-{
-}
+{}
 
 NatNetClient::~NatNetClient()
 {

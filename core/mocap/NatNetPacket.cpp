@@ -10,7 +10,7 @@ namespace swarm::mocap::natnet {
 namespace {
 
 constexpr std::size_t kRigidBodyRecordSize = 38; // NatNetTypes.h sRigidBodyData, NatNet 3.0-4.x
-constexpr std::size_t kLabeledMarkerSize = 26; // PacketClient.cpp labeled marker (3.x/4.x)
+constexpr std::size_t kLabeledMarkerSize = 26;   // PacketClient.cpp labeled marker (3.x/4.x)
 constexpr std::size_t kMarkerSize = 12; // 3 floats
 constexpr std::size_t kServerNameSize = 256; // NatNetTypes.h sSender_Server
 

@@ -38,7 +38,8 @@ Status NatNetSettings::validate() const
     if (serverInfoTimeout.count() <= 0)
         return makeError(QStringLiteral("server info timeout"), QStringLiteral("expected > 0 ms"));
     if (keepAliveInterval.count() <= 0 || keepAliveInterval > std::chrono::milliseconds(2000))
-        return makeError(QStringLiteral("keep-alive interval"), QStringLiteral("expected 1-2000 ms (unicast servers drop clients after about 2 s)"));
+        return makeError(QStringLiteral("keep-alive interval"),
+                         QStringLiteral("expected 1-2000 ms (unicast servers drop clients after about 2 s)"));
     if (stopTimeout.count() <= 0)
         return makeError(QStringLiteral("stop timeout"), QStringLiteral("expected > 0 ms"));
     return Done{};

@@ -180,8 +180,9 @@ CrazyradioLink::CrazyradioLink(std::vector<Drone> drones, std::shared_ptr<const 
 }
 
 Result<std::unique_ptr<CrazyradioLink>> CrazyradioLink::create(const std::vector<RadioUri> &uris,
-                                                                const TransportFactory &factory,
-                                                                const CrazyradioLinkSettings &settings, std::shared_ptr<const Clock> clock)
+                                                               const TransportFactory &factory,
+                                                               const CrazyradioLinkSettings &settings,
+                                                               std::shared_ptr<const Clock> clock)
 {
     if (uris.empty())
         return makeError(QStringLiteral("Crazyradio link"), QStringLiteral("no drones to connect"));
@@ -240,7 +241,8 @@ Result<std::unique_ptr<CrazyradioLink>> CrazyradioLink::create(const std::vector
 }
 
 Result<std::unique_ptr<CrazyradioLink>> CrazyradioLink::open(const std::vector<RadioUri> &drones,
-                                                              const CrazyradioLinkSettings &settings, std::shared_ptr<const Clock> clock)
+                                                             const CrazyradioLinkSettings &settings,
+                                                             std::shared_ptr<const Clock> clock)
 {
     auto scan = scanCrazyradios();
     if (!scan)

@@ -100,7 +100,8 @@ private:
         int slot = 0;   ///< index among that dongle's drones
     };
 
-    CrazyradioLink(std::vector<Drone> drones, std::shared_ptr<const Clock> clock, const CrazyradioLinkSettings &settings);
+    CrazyradioLink(std::vector<Drone> drones, std::shared_ptr<const Clock> clock,
+                   const CrazyradioLinkSettings &settings);
 
     std::vector<Drone> m_drones;
     std::vector<LinkStatistics> m_statistics;

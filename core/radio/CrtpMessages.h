@@ -3,9 +3,9 @@
 // Typed CRTP messages and their byte codec, shared by the ground side (encodes uplink, decodes
 // downlink) and the simulated Crazyflie (decodes uplink, encodes downlink), so both speak exactly
 // the same bytes. Layouts: bitcraze/crazyflie-firmware src/modules/src/crtp_*.c, param_logic.c,
-// log.c (and cflib's matching encoders); all little-endian, packed. Values are on-wire values (degrees, the firmware's sign conventions);
-// converting from SI and the world frame is the caller's job. Every message compares field by
-// field (defaulted operator==), so round trips can be checked directly.
+// log.c (and cflib's matching encoders); all little-endian, packed. Values are on-wire values (degrees, the firmware's
+// sign conventions); converting from SI and the world frame is the caller's job. Every message compares field by field
+// (defaulted operator==), so round trips can be checked directly.
 
 #include "radio/CrtpPacket.h"
 

@@ -45,7 +45,8 @@ std::vector<log::DroneInfo> benchDrones(int count)
 {
     std::vector<log::DroneInfo> drones;
     for (int i = 0; i < count; ++i)
-        drones.push_back(log::DroneInfo{i, QStringLiteral("cf%1").arg(i), QStringLiteral("radio://0/80/2M/E7E7E7E70%1").arg(i), 10 + i});
+        drones.push_back(log::DroneInfo{i, QStringLiteral("cf%1").arg(i),
+                                        QStringLiteral("radio://0/80/2M/E7E7E7E70%1").arg(i), 10 + i});
     return drones;
 }
 
@@ -60,7 +61,9 @@ Result<qint64> writeSixtySeconds(const QString &path)
     if (!run)
         return run.error();
     for (int k = 0; k < kTicks; ++k) {
-        const log::FlightState state = k < 100 ? log::FlightState::TakingOff : k < 5900 ? log::FlightState::InFormation : log::FlightState::Landed;
+        const log::FlightState state = k < 100 ? log::FlightState::TakingOff
+            : k < 5900                         ? log::FlightState::InFormation
+                                               : log::FlightState::Landed;
         const int j = k - 100;
         const double deviation = k < 100 ? 0.5 : j < 200 ? 0.3 - 0.00145 * j : 0.01;
         for (int d = 0; d < kDrones; ++d) {
@@ -159,7 +162,8 @@ int runStoreBenchmark(const QStringList &arguments)
         "Times computeRunMetrics over a 60 s, 4-drone run and how long rows recorded without a flush take to become "
         "visible to another connection (the run store's batch latency)."));
     parser.addHelpOption();
-    const QCommandLineOption repeats(QStringLiteral("repeats"), QStringLiteral("Measurements of each kind (1-1000)."), QStringLiteral("N"), QStringLiteral("20"));
+    const QCommandLineOption repeats(QStringLiteral("repeats"), QStringLiteral("Measurements of each kind (1-1000)."),
+                                     QStringLiteral("N"), QStringLiteral("20"));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print one JSON object."));
     parser.addOptions({repeats, json});
     parser.process(arguments);

@@ -74,7 +74,8 @@ Result<SoakMission> soakMission(double minutes)
     mission::Mission &m = soak.mission;
     m = mission::Mission::builtInDefault();
     m.name += QStringLiteral("-soak");
-    const auto eight = std::find_if(m.phases.begin(), m.phases.end(), [](const mission::Phase &p) { return p.kind == mission::Phase::Kind::Trajectory; });
+    const auto eight = std::find_if(m.phases.begin(), m.phases.end(),
+                                    [](const mission::Phase &p) { return p.kind == mission::Phase::Kind::Trajectory; });
     if (eight == m.phases.end())
         return makeError(m.name, QStringLiteral("the default mission has no trajectory phase to stretch"));
     double others = 0.0, before = 0.0;
@@ -86,7 +87,9 @@ Result<SoakMission> soakMission(double minutes)
     }
     const double total = minutes * 60.0;
     if (total <= others)
-        return makeError(m.name, QStringLiteral("%1 min is shorter than the mission's other phases (%2 s)").arg(minutes).arg(others));
+        return makeError(
+            m.name,
+            QStringLiteral("%1 min is shorter than the mission's other phases (%2 s)").arg(minutes).arg(others));
     // Ten-minute legs of whole loops (each ends where the next starts), the rest in the last: a
     // phase flies at most 100 loops (MissionValidator).
     const mission::Phase prototype = *eight;
@@ -113,7 +116,8 @@ Result<SoakMission> soakMission(double minutes)
         m.faults.push_back(soakFault(mission::FaultEntry::Kind::RadioBlackout, -1, slot + 20.0, 0.3));
         ++soak.radioBursts;
         if (k % 5 == 4) {
-            m.faults.push_back(soakFault(mission::FaultEntry::Kind::MocapLoss, (drone + 1) % static_cast<int>(m.drones.size()), slot + 40.0, 0.5));
+            m.faults.push_back(soakFault(mission::FaultEntry::Kind::MocapLoss,
+                                         (drone + 1) % static_cast<int>(m.drones.size()), slot + 40.0, 0.5));
             ++soak.mocapLosses;
         }
     }
@@ -136,7 +140,9 @@ bool finite(const Eigen::Vector3d &v)
 class SoakWatch final : public engine::EngineObserver
 {
 public:
-    SoakWatch(const sim::SimulatedWorld &world, double minutes) : m_world(world), m_minutes(minutes), m_wallStart(std::chrono::steady_clock::now()) {}
+    SoakWatch(const sim::SimulatedWorld &world, double minutes)
+        : m_world(world), m_minutes(minutes), m_wallStart(std::chrono::steady_clock::now())
+    {}
 
     void tickCompleted(const engine::TickTiming &timing, std::span<const engine::DroneSample> drones) override
     {
@@ -144,7 +150,8 @@ public:
         if (std::string_view(timing.solverStatus) == "rejected")
             ++rejectedSteps;
         for (const engine::DroneSample &d : drones) {
-            if (!std::isfinite(d.setpoint.roll) || !std::isfinite(d.setpoint.pitch) || !std::isfinite(d.setpoint.yawRate))
+            if (!std::isfinite(d.setpoint.roll) || !std::isfinite(d.setpoint.pitch)
+                || !std::isfinite(d.setpoint.yawRate))
                 ++nonFiniteCommands;
             if (!finite(d.estimate.position) || !finite(d.estimate.velocity) || !std::isfinite(d.estimate.yaw)
                 || !finite(d.referencePosition) || !finite(d.referenceVelocity))
@@ -163,10 +170,15 @@ public:
                 m_nextCheckpoint += kCheckpointSeconds;
             }
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_wallStart).count();
-            QTextStream(stderr) << QStringLiteral("soak: %1/%2 min simulated, %3 s wall, RSS %4 MB (peak %5 MB), non-finite %6, rejected steps %7\n")
-                                       .arg(timing.t / 60.0, 0, 'f', 0).arg(m_minutes).arg(wall, 0, 'f', 0)
-                                       .arg(memory.currentMb, 0, 'f', 1).arg(memory.peakMb, 0, 'f', 1)
-                                       .arg(nonFiniteCommands + nonFiniteEstimates + nonFiniteTruth).arg(rejectedSteps);
+            QTextStream(stderr) << QStringLiteral("soak: %1/%2 min simulated, %3 s wall, RSS %4 MB (peak %5 MB), "
+                                                  "non-finite %6, rejected steps %7\n")
+                                       .arg(timing.t / 60.0, 0, 'f', 0)
+                                       .arg(m_minutes)
+                                       .arg(wall, 0, 'f', 0)
+                                       .arg(memory.currentMb, 0, 'f', 1)
+                                       .arg(memory.peakMb, 0, 'f', 1)
+                                       .arg(nonFiniteCommands + nonFiniteEstimates + nonFiniteTruth)
+                                       .arg(rejectedSteps);
             m_nextMinute += 60.0;
         }
     }
@@ -220,7 +232,8 @@ Result<QJsonObject> runSoakBenchmark(const SoakBenchmarkOptions &options)
 
     QJsonArray checkpoints;
     for (const SoakWatch::Checkpoint &c : watch->checkpoints)
-        checkpoints.append(QJsonObject{{QStringLiteral("simulated_minutes"), c.t / 60.0}, {QStringLiteral("max_rss_mb"), c.peakMb}});
+        checkpoints.append(
+            QJsonObject{{QStringLiteral("simulated_minutes"), c.t / 60.0}, {QStringLiteral("max_rss_mb"), c.peakMb}});
     QJsonObject safety;
     for (const auto &[kind, count] : watch->safetyEvents)
         safety[kind] = count;
@@ -228,7 +241,8 @@ Result<QJsonObject> runSoakBenchmark(const SoakBenchmarkOptions &options)
     for (engine::FlightState s : result.finalStates)
         landed += s == engine::FlightState::Landed ? 1 : 0;
     session.value().reset(); // closes the run store: its file holds the whole run now
-    const QJsonValue atTen = watch->checkpoints.size() > 1 ? QJsonValue(watch->checkpoints.front().peakMb) : QJsonValue();
+    const QJsonValue atTen =
+        watch->checkpoints.size() > 1 ? QJsonValue(watch->checkpoints.front().peakMb) : QJsonValue();
     return QJsonObject{
         {QStringLiteral("benchmark"), QStringLiteral("soak")},
         {QStringLiteral("seed"), static_cast<double>(options.seed)},

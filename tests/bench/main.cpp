@@ -249,8 +249,10 @@ int runSoak(const QStringList &arguments)
         "radio blackouts every simulated minute; reports the peak resident set every 10 minutes, non-finite values "
         "and rejected controller steps. Progress on stderr."));
     parser.addHelpOption();
-    const QCommandLineOption minutes(QStringLiteral("minutes"), QStringLiteral("Simulated flight in minutes, 1-60."), QStringLiteral("M"), QStringLiteral("60"));
-    const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Random seed."), QStringLiteral("N"), QStringLiteral("1"));
+    const QCommandLineOption minutes(QStringLiteral("minutes"), QStringLiteral("Simulated flight in minutes, 1-60."),
+                                     QStringLiteral("M"), QStringLiteral("60"));
+    const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Random seed."), QStringLiteral("N"),
+                                  QStringLiteral("1"));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print one JSON object."));
     parser.addOptions({minutes, seed, json});
     parser.process(arguments);
@@ -278,15 +280,18 @@ int main(int argc, char *argv[])
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("swarmstation-bench"));
     QStringList arguments = QCoreApplication::arguments();
-    const QString usage = QStringLiteral("usage: swarmstation-bench sim|mpc|log|store|engine|connect|soak [--help] [options]");
+    const QString usage =
+        QStringLiteral("usage: swarmstation-bench sim|mpc|log|store|engine|connect|soak [--help] [options]");
     if (arguments.size() < 2 || arguments.at(1) == QStringLiteral("--help") || arguments.at(1) == QStringLiteral("-h")) {
-        QTextStream(stdout) << usage << "\n  sim    real-time factor of the simulated swarm"
-                                 "\n  mpc    update time of the formation MPC (C/GMRES or Ipopt)"
-                                 "\n  log    sample rows per second into the SQLite run store"
-                                 "\n  store  time of a run's metrics, and rows visible without a flush"
-                                 "\n  engine the default mission through the engine: real-time factor, loop jitter"
-                                 "\n  connect connect time of 1, 4, 10 simulated drones, cold and warm log TOC cache"
-                                 "\n  soak   an hour of flight with faults: peak memory, non-finite values, rejected steps\n";
+        QTextStream(stdout)
+            << usage
+            << "\n  sim    real-time factor of the simulated swarm"
+               "\n  mpc    update time of the formation MPC (C/GMRES or Ipopt)"
+               "\n  log    sample rows per second into the SQLite run store"
+               "\n  store  time of a run's metrics, and rows visible without a flush"
+               "\n  engine the default mission through the engine: real-time factor, loop jitter"
+               "\n  connect connect time of 1, 4, 10 simulated drones, cold and warm log TOC cache"
+               "\n  soak   an hour of flight with faults: peak memory, non-finite values, rejected steps\n";
         return arguments.size() < 2 ? 2 : 0;
     }
     const QString command = arguments.takeAt(1);

@@ -103,7 +103,8 @@ void TestCliData::initTestCase()
             s.position[0] = xOf(d, k);
             s.referencePosition = s.position;
             s.referencePosition[0] += 0.012 * d; // drone d is 1.2 d cm from its slot
-            s.flightState = k < 50 ? FlightState::TakingOff : (k < 250 ? FlightState::InFormation : FlightState::Landed);
+            s.flightState =
+                k < 50 ? FlightState::TakingOff : (k < 250 ? FlightState::InFormation : FlightState::Landed);
             if (k == 100 && d == 2)
                 s.velocity[1] = std::numeric_limits<double>::quiet_NaN(); // stored as NULL
             QVERIFY(store.record(s));
@@ -243,7 +244,8 @@ void TestCliData::exportWritesOneCsvPerTable()
         const char *header;
     };
     const Expected expected[] = {
-        {"runs.csv", 1, "id,started_at,mission_name,mission_json,controller,parameters_json,software_version,status,ended_at"},
+        {"runs.csv", 1,
+         "id,started_at,mission_name,mission_json,controller,parameters_json,software_version,status,ended_at"},
         {"drones.csv", kDrones, "run_id,drone,name,uri,rigid_body_id"},
         {"samples.csv", kTicks * kDrones,
          "run_id,drone,t,x,y,z,vx,vy,vz,yaw,ref_x,ref_y,ref_z,ref_vx,ref_vy,ref_vz,cmd_roll_deg,cmd_pitch_deg,"
@@ -285,7 +287,8 @@ void TestCliData::exportWritesOneCsvPerTable()
     // Quoting, hex bytes, NULL telemetry.
     QVERIFY2(readLines("events.csv").at(2).endsWith(QStringLiteral(",safety.geofence,\"cf1 at 2.1 m, \"\"outside\"\"\"")),
              qPrintable(readLines("events.csv").at(2)));
-    QVERIFY2(readLines("radio_packets.csv").at(1).endsWith(QStringLiteral(",0.01,0,up,3000ff7f")), qPrintable(readLines("radio_packets.csv").at(1)));
+    QVERIFY2(readLines("radio_packets.csv").at(1).endsWith(QStringLiteral(",0.01,0,up,3000ff7f")),
+             qPrintable(readLines("radio_packets.csv").at(1)));
     QCOMPARE(readLines("telemetry.csv").at(1), QStringLiteral("%1,1,0.1,,100,,").arg(m_run));
     QCOMPARE(readLines("telemetry.csv").at(2), QStringLiteral("%1,1,0.2,4.05,96.5,3,0").arg(m_run));
     QVERIFY(readLines("runs.csv").at(1).startsWith(QStringLiteral("%1,%2,cli-square,\"{\"\"formation\"\"").arg(m_run).arg(m_startedAt)));

@@ -55,7 +55,7 @@ public:
 struct Rig
 {
     explicit Rig(std::vector<sim::DroneSetup> drones = sim::droneGrid({4, 4, 0.5, 4}),
-        const std::function<void(engine::EngineSettings &)> &adjust = {})
+                 const std::function<void(engine::EngineSettings &)> &adjust = {})
         : setups(std::move(drones)), world(setups, sim::SimulationSettings{}), uplink(world.radio(), world.clock())
     {
         engine::EngineSettings s;

@@ -21,7 +21,7 @@ struct FlightFigures
     std::uint64_t formationTicks = 0; ///< control ticks from the formation command to the end
     std::uint64_t rejected = 0;       ///< of those, ticks whose C/GMRES step was rejected
     std::uint64_t untrusted = 0;      ///< of those, ticks with a step taken but not trusted
-    QString failure; ///< empty when the drones connected, took off and stayed in formation
+    QString failure;                  ///< empty when the drones connected, took off and stayed in formation
 };
 
 /// Counts the ticks by the formation controller's status (TickTiming::solverStatus).
@@ -97,29 +97,32 @@ inline FlightFigures fly(const FormationFlight &flight)
     double sum = 0.0;
     long samples = 0;
     bool moved = false;
-    rig.runUntil([&] {
-        const double since = rig.runner->time() - commandTime;
-        if (!moved && flight.moveAt >= 0.0 && since >= flight.moveAt - 1e-9) {
-            rig.engine->commands().push(flight.move);
-            moved = true;
-        }
-        double maxError = 0.0;
-        for (std::size_t i = 0; i < rig.setups.size(); ++i) {
-            const Eigen::Vector3d p = rig.world.drone(i).state().body.position;
-            const double error = (p - rig.engine->sample(i).referencePosition).norm();
-            maxError = std::max(maxError, error);
-            if (std::isfinite(figures.timeToFormation) && since <= figures.timeToFormation + flight.window) {
-                sum += error;
-                ++samples;
-                figures.maxDeviationAfter = std::max(figures.maxDeviationAfter, error);
+    rig.runUntil(
+        [&] {
+            const double since = rig.runner->time() - commandTime;
+            if (!moved && flight.moveAt >= 0.0 && since >= flight.moveAt - 1e-9) {
+                rig.engine->commands().push(flight.move);
+                moved = true;
             }
-            for (std::size_t j = i + 1; j < rig.setups.size(); ++j)
-                figures.minPairDistance = std::min(figures.minPairDistance, (p - rig.world.drone(j).state().body.position).norm());
-        }
-        if (!std::isfinite(figures.timeToFormation) && maxError < 0.05)
-            figures.timeToFormation = since;
-        return false;
-    }, flight.seconds);
+            double maxError = 0.0;
+            for (std::size_t i = 0; i < rig.setups.size(); ++i) {
+                const Eigen::Vector3d p = rig.world.drone(i).state().body.position;
+                const double error = (p - rig.engine->sample(i).referencePosition).norm();
+                maxError = std::max(maxError, error);
+                if (std::isfinite(figures.timeToFormation) && since <= figures.timeToFormation + flight.window) {
+                    sum += error;
+                    ++samples;
+                    figures.maxDeviationAfter = std::max(figures.maxDeviationAfter, error);
+                }
+                for (std::size_t j = i + 1; j < rig.setups.size(); ++j)
+                    figures.minPairDistance =
+                        std::min(figures.minPairDistance, (p - rig.world.drone(j).state().body.position).norm());
+            }
+            if (!std::isfinite(figures.timeToFormation) && maxError < 0.05)
+                figures.timeToFormation = since;
+            return false;
+        },
+        flight.seconds);
     if (!rig.all(engine::FlightState::InFormation))
         figures.failure = QStringLiteral("a drone left the formation");
     figures.meanDeviationAfter = samples > 0 ? sum / static_cast<double>(samples) : std::numeric_limits<double>::infinity();

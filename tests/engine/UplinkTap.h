@@ -16,8 +16,8 @@ class UplinkTap final : public radio::RadioLink
 public:
     struct Sent
     {
-        double t = 0.0;   ///< s on the world's clock
-        int drone = -1;   ///< -1: broadcast
+        double t = 0.0; ///< s on the world's clock
+        int drone = -1; ///< -1: broadcast
         crtp::Packet packet;
     };
 

@@ -36,8 +36,8 @@ private slots:
 
 namespace {
 
-const std::vector<S> kStates = {S::Idle, S::Connecting, S::Ready, S::TakingOff, S::Hovering, S::InFormation,
-    S::Landing, S::Landed, S::Emergency, S::Lost, S::Crashed};
+const std::vector<S> kStates = {S::Idle,    S::Connecting, S::Ready,     S::TakingOff, S::Hovering, S::InFormation,
+                                S::Landing, S::Landed,     S::Emergency, S::Lost,      S::Crashed};
 
 /// docs/engine.md, "Flight states", the transition table, written out here once more: where each
 /// state may go. Emergency is reachable from every other state (an emergency stop).
@@ -104,7 +104,9 @@ void TestDroneFlight::everyPairOfStates_data()
     QTest::addColumn<S>("to");
     for (S from : kStates) {
         for (S to : kStates)
-            QTest::newRow(qPrintable(QStringLiteral("%1 -> %2").arg(QLatin1String(toString(from)), QLatin1String(toString(to))))) << from << to;
+            QTest::newRow(
+                qPrintable(QStringLiteral("%1 -> %2").arg(QLatin1String(toString(from)), QLatin1String(toString(to)))))
+                << from << to;
     }
 }
 
@@ -128,7 +130,8 @@ void TestDroneFlight::everyPairOfStates()
     QVERIFY(!moved.ok());
     QCOMPARE(flight.state(), from);
     QCOMPARE(flight.since(), from == S::Idle ? 0.0 : 10.0);
-    const QString expected = QStringLiteral("no transition %1 -> %2").arg(QLatin1String(toString(from)), QLatin1String(toString(to)));
+    const QString expected =
+        QStringLiteral("no transition %1 -> %2").arg(QLatin1String(toString(from)), QLatin1String(toString(to)));
     QCOMPARE(moved.error().what, expected);
 }
 
@@ -138,8 +141,10 @@ void TestDroneFlight::operatorCommandsAreTransitions()
     for (S from : kStates) {
         for (S to : kStates) {
             if (isCommandTransition(from, to))
-                QVERIFY2(DroneFlight::isTransition(from, to), qPrintable(QStringLiteral("%1 -> %2")
-                    .arg(QLatin1String(toString(from)), QLatin1String(toString(to)))));
+                QVERIFY2(
+                    DroneFlight::isTransition(from, to),
+                    qPrintable(
+                        QStringLiteral("%1 -> %2").arg(QLatin1String(toString(from)), QLatin1String(toString(to)))));
         }
     }
 }

@@ -56,9 +56,9 @@ void report(const char *name, const FlightFigures &f)
 {
     qInfo("%s: time to formation %.2f s, mean deviation %.1f mm, max %.1f mm, min distance %.3f m, "
           "rejected %llu, untrusted %llu of %llu ticks",
-        name, f.timeToFormation, f.meanDeviationAfter * 1000, f.maxDeviationAfter * 1000, f.minPairDistance,
-        static_cast<unsigned long long>(f.rejected), static_cast<unsigned long long>(f.untrusted),
-        static_cast<unsigned long long>(f.formationTicks));
+          name, f.timeToFormation, f.meanDeviationAfter * 1000, f.maxDeviationAfter * 1000, f.minPairDistance,
+          static_cast<unsigned long long>(f.rejected), static_cast<unsigned long long>(f.untrusted),
+          static_cast<unsigned long long>(f.formationTicks));
 }
 
 const double kCollisionRadius = engine::FormationLoop::Settings{}.problem.collisionRadius;
@@ -96,7 +96,7 @@ private slots:
         const double r = half * std::sqrt(2.0);
         FormationFlight flight;
         for (const Eigen::Vector2d &corner : {Eigen::Vector2d(-half, -half), Eigen::Vector2d(half, -half),
-                 Eigen::Vector2d(half, half), Eigen::Vector2d(-half, half)})
+                                              Eigen::Vector2d(half, half), Eigen::Vector2d(-half, half)})
             flight.start.emplace_back(centre.x() + corner.x(), centre.y() + corner.y(), 0.0);
         flight.shape = shapeAt(formation::Shape::custom({{r, 0, 0}, {0, r, 0}, {-r, 0, 0}, {0, -r, 0}}), centre);
         const FlightFigures f = fly(flight);

@@ -45,7 +45,8 @@ std::vector<DroneSafetyInput> hovering(std::size_t n)
 /// Puts the row's quantity at its threshold offset by `offset` (kMargin past it when positive,
 /// kMargin short of it when negative). False for a tag no rule knows, so a mistyped row fails
 /// instead of testing another rule.
-bool placeAtThreshold(const QString &change, const SafetySettings &s, double offset, std::vector<DroneSafetyInput> &d, int &rejections)
+bool placeAtThreshold(const QString &change, const SafetySettings &s, double offset, std::vector<DroneSafetyInput> &d,
+                      int &rejections)
 {
     if (change == QLatin1String("mocap")) {
         d[0].mocapAge = s.mocapTimeout + offset;
@@ -82,15 +83,20 @@ void TestSafetySupervisor::rules_data()
 
     const SafetySettings s;
     const QString limit = QStringLiteral("(limit %1");
-    QTest::newRow("mocap lost") << QStringLiteral("mocap") << SafetyRule::MocapLost << SafetyResponse::Land << limit.arg(s.mocapTimeout);
-    QTest::newRow("radio lost") << QStringLiteral("radio") << SafetyRule::RadioLost << SafetyResponse::Stop << limit.arg(s.radioTimeout);
-    QTest::newRow("geofence") << QStringLiteral("fence") << SafetyRule::Geofence << SafetyResponse::Land << QStringLiteral("outside the geofence");
-    QTest::newRow("geofence floor") << QStringLiteral("fence floor") << SafetyRule::Geofence << SafetyResponse::Land << QStringLiteral("outside the geofence");
+    QTest::newRow("mocap lost") << QStringLiteral("mocap") << SafetyRule::MocapLost << SafetyResponse::Land
+                                << limit.arg(s.mocapTimeout);
+    QTest::newRow("radio lost") << QStringLiteral("radio") << SafetyRule::RadioLost << SafetyResponse::Stop
+                                << limit.arg(s.radioTimeout);
+    QTest::newRow("geofence") << QStringLiteral("fence") << SafetyRule::Geofence << SafetyResponse::Land
+                              << QStringLiteral("outside the geofence");
+    QTest::newRow("geofence floor") << QStringLiteral("fence floor") << SafetyRule::Geofence << SafetyResponse::Land
+                                    << QStringLiteral("outside the geofence");
     QTest::newRow("hard geofence") << QStringLiteral("hard") << SafetyRule::GeofenceHard << SafetyResponse::Stop
                                    << QStringLiteral("more than %1 m outside").arg(s.geofenceHardMargin);
     QTest::newRow("too close") << QStringLiteral("close") << SafetyRule::MinDistance << SafetyResponse::Stop
                                << QStringLiteral("(minimum %1 m)").arg(s.minDistance);
-    QTest::newRow("controller") << QStringLiteral("controller") << SafetyRule::ControllerFailure << SafetyResponse::LandAll
+    QTest::newRow("controller") << QStringLiteral("controller") << SafetyRule::ControllerFailure
+                                << SafetyResponse::LandAll
                                 << QStringLiteral("%1 consecutive").arg(s.maxConsecutiveRejections);
 }
 
@@ -114,7 +120,10 @@ void TestSafetySupervisor::rules()
     if (!placeAtThreshold(change, settings, -kMargin, d, rejections))
         QFAIL(qPrintable(QStringLiteral("no rule for the data tag's change \"%1\"").arg(change)));
     supervisor.evaluate(0.0, d, rejections, actions);
-    QVERIFY2(!fires(actions), qPrintable(QStringLiteral("fired %1 short of the threshold: %2").arg(kMargin).arg(actions.empty() ? QString() : actions.front().reason)));
+    QVERIFY2(!fires(actions),
+             qPrintable(QStringLiteral("fired %1 short of the threshold: %2")
+                            .arg(kMargin)
+                            .arg(actions.empty() ? QString() : actions.front().reason)));
 
     // Just past it: the rule fires with its response and names the limit.
     d = hovering(2);
@@ -123,7 +132,8 @@ void TestSafetySupervisor::rules()
     actions.clear();
     supervisor.evaluate(0.01, d, rejections, actions);
     QVERIFY2(fires(actions), qPrintable(QStringLiteral("silent %1 past the threshold").arg(kMargin)));
-    const SafetyAction &fired = *std::find_if(actions.begin(), actions.end(), [&](const SafetyAction &a) { return a.rule == rule; });
+    const SafetyAction &fired =
+        *std::find_if(actions.begin(), actions.end(), [&](const SafetyAction &a) { return a.rule == rule; });
     QCOMPARE(fired.response, response);
     QVERIFY2(fired.reason.contains(reasonContains), qPrintable(fired.reason));
     QCOMPARE(QString::fromLatin1(eventKind(rule)).left(7), QStringLiteral("safety."));

@@ -54,7 +54,8 @@ void TestSwarmEngine::connectsTakesOffFliesAndLands()
     rig.runUntil([] { return false; }, 4.0);
     double worst = 0.0;
     for (std::size_t i = 0; i < 4; ++i)
-        worst = std::max(worst, (rig.world.drone(i).state().body.position - rig.engine->sample(i).referencePosition).norm());
+        worst = std::max(worst,
+                         (rig.world.drone(i).state().body.position - rig.engine->sample(i).referencePosition).norm());
     QVERIFY2(worst < 0.05, qPrintable(QString::number(worst)));
 
     // Waypoints: the reference point goes there and stops.
@@ -166,53 +167,72 @@ void TestSwarmEngine::emergencyStopFromEveryState()
     std::vector<double> stopSent(n, -1.0);
     QString failure;
     std::size_t judged = 0; // uplink packets already looked at
-    rig.runUntil([&] {
-        for (; judged < rig.uplink.sent.size(); ++judged) {
-            const testing::UplinkTap::Sent &p = rig.uplink.sent[judged];
-            if (p.drone < 0)
-                continue;
-            auto message = crtp::decodeUplink(p.packet);
-            if (!message) {
-                failure = QStringLiteral("undecodable uplink to drone %1: %2").arg(p.drone).arg(message.error().toString());
-                return true;
-            }
-            double &sent = stopSent[static_cast<std::size_t>(p.drone)];
-            if (sent < 0.0 && !stops(message.value())) {
-                failure = QStringLiteral("drone %1's first packet after the stop (%2 s) is not a stop (port %3)")
-                              .arg(p.drone).arg(p.t).arg(static_cast<int>(p.packet.port()));
-                return true;
-            }
-            if (sent < 0.0)
-                sent = p.t;
-            if (commandsFlight(message.value())) {
-                failure = QStringLiteral("drone %1 was sent a flight command at %2 s, after its stop").arg(p.drone).arg(p.t);
-                return true;
-            }
-        }
-        const double now = rig.world.time();
-        for (std::size_t i = 0; i < n; ++i) {
-            if (stopSent[i] < 0.0) {
-                if (now > requested + 2.0 * period + 1e-9) {
-                    failure = QStringLiteral("no stop sent to drone %1 by %2 s (requested at %3 s)").arg(i).arg(now).arg(requested);
+    rig.runUntil(
+        [&] {
+            for (; judged < rig.uplink.sent.size(); ++judged) {
+                const testing::UplinkTap::Sent &p = rig.uplink.sent[judged];
+                if (p.drone < 0)
+                    continue;
+                auto message = crtp::decodeUplink(p.packet);
+                if (!message) {
+                    failure = QStringLiteral("undecodable uplink to drone %1: %2")
+                                  .arg(p.drone)
+                                  .arg(message.error().toString());
                     return true;
                 }
-                continue;
+                double &sent = stopSent[static_cast<std::size_t>(p.drone)];
+                if (sent < 0.0 && !stops(message.value())) {
+                    failure = QStringLiteral("drone %1's first packet after the stop (%2 s) is not a stop (port %3)")
+                                  .arg(p.drone)
+                                  .arg(p.t)
+                                  .arg(static_cast<int>(p.packet.port()));
+                    return true;
+                }
+                if (sent < 0.0)
+                    sent = p.t;
+                if (commandsFlight(message.value())) {
+                    failure = QStringLiteral("drone %1 was sent a flight command at %2 s, after its stop")
+                                  .arg(p.drone)
+                                  .arg(p.t);
+                    return true;
+                }
             }
-            const Eigen::Vector4d &duty = rig.world.drone(i).motorDuty();
-            if (now >= stopSent[i] + period - 1e-9 && !duty.isZero(0.0)) {
-                failure = QStringLiteral("drone %1's motor duty (%2, %3, %4, %5) at %6 s, %7 s after its stop went out")
-                              .arg(i).arg(duty[0]).arg(duty[1]).arg(duty[2]).arg(duty[3]).arg(now).arg(now - stopSent[i]);
-                return true;
+            const double now = rig.world.time();
+            for (std::size_t i = 0; i < n; ++i) {
+                if (stopSent[i] < 0.0) {
+                    if (now > requested + 2.0 * period + 1e-9) {
+                        failure = QStringLiteral("no stop sent to drone %1 by %2 s (requested at %3 s)")
+                                      .arg(i)
+                                      .arg(now)
+                                      .arg(requested);
+                        return true;
+                    }
+                    continue;
+                }
+                const Eigen::Vector4d &duty = rig.world.drone(i).motorDuty();
+                if (now >= stopSent[i] + period - 1e-9 && !duty.isZero(0.0)) {
+                    failure =
+                        QStringLiteral("drone %1's motor duty (%2, %3, %4, %5) at %6 s, %7 s after its stop went out")
+                            .arg(i)
+                            .arg(duty[0])
+                            .arg(duty[1])
+                            .arg(duty[2])
+                            .arg(duty[3])
+                            .arg(now)
+                            .arg(now - stopSent[i]);
+                    return true;
+                }
             }
-        }
-        return false;
-    }, 1.5);
+            return false;
+        },
+        1.5);
     QVERIFY2(failure.isEmpty(), qPrintable(failure));
     for (std::size_t i = 0; i < n; ++i) {
         QVERIFY2(stopSent[i] >= 0.0, qPrintable(QStringLiteral("no stop sent to drone %1").arg(i)));
         // Motors off since at most 1 m up: on the floor after the 0.45 s fall.
         QVERIFY2(rig.world.drone(i).state().body.position.z() < 0.02,
-            qPrintable(QStringLiteral("drone %1 at z = %2 m").arg(i).arg(rig.world.drone(i).state().body.position.z())));
+                 qPrintable(
+                     QStringLiteral("drone %1 at z = %2 m").arg(i).arg(rig.world.drone(i).state().body.position.z())));
     }
 }
 

@@ -33,8 +33,8 @@ struct Variable
     const char *group;
     const char *name;
 };
-constexpr std::array<Variable, 4> kVariables{{
-    {"pm", "vbat"}, {"supervisor", "info"}, {"pm", "state"}, {"stabilizer", "roll"}}};
+constexpr std::array<Variable, 4> kVariables{
+    {{"pm", "vbat"}, {"supervisor", "info"}, {"pm", "state"}, {"stabilizer", "roll"}}};
 constexpr std::uint32_t kTocCrc = 0x8F1A22C3;
 
 // The drone's answer to request, shaped by the input.
@@ -45,22 +45,29 @@ std::optional<crtp::Packet> answer(const crtp::Packet &request, fuzz::FuzzInput 
         return std::nullopt;
     if (request.channel() == logging::kControlChannel) {
         const std::uint8_t code = in.byte();
-        return crtp::encode(crtp::DownlinkMessage{crtp::LogControlReply{
-            .command = payload[0], .blockId = blockId, .errorCode = static_cast<std::uint8_t>(code < 0xE0 ? 0 : code & 0x1F)}});
+        return crtp::encode(crtp::DownlinkMessage{
+            crtp::LogControlReply{.command = payload[0],
+                                  .blockId = blockId,
+                                  .errorCode = static_cast<std::uint8_t>(code < 0xE0 ? 0 : code & 0x1F)}});
     }
     if (request.channel() != toc::kChannel)
         return std::nullopt;
     if (payload[0] == toc::kGetInfoV2) {
-        return crtp::encode(crtp::DownlinkMessage{crtp::TocInfoReply{
-            .port = crtp::Port::Log, .count = static_cast<std::uint16_t>(in.byte() % 9), .crc = kTocCrc,
-            .maxBlocks = 16, .maxOps = 128}});
+        return crtp::encode(crtp::DownlinkMessage{crtp::TocInfoReply{.port = crtp::Port::Log,
+                                                                     .count = static_cast<std::uint16_t>(in.byte() % 9),
+                                                                     .crc = kTocCrc,
+                                                                     .maxBlocks = 16,
+                                                                     .maxOps = 128}});
     }
     if (payload[0] == toc::kGetItemV2 && payload.size() >= 3) {
         const std::uint8_t type = in.byte();
         const Variable &variable = kVariables[in.byte() % kVariables.size()];
-        return crtp::encode(crtp::DownlinkMessage{crtp::TocItemReply{
-            .port = crtp::Port::Log, .id = static_cast<std::uint16_t>(payload[1] | payload[2] << 8), .type = type,
-            .group = variable.group, .name = variable.name}});
+        return crtp::encode(
+            crtp::DownlinkMessage{crtp::TocItemReply{.port = crtp::Port::Log,
+                                                     .id = static_cast<std::uint16_t>(payload[1] | payload[2] << 8),
+                                                     .type = type,
+                                                     .group = variable.group,
+                                                     .name = variable.name}});
     }
     return std::nullopt;
 }
@@ -105,12 +112,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
             if (const std::optional<crtp::Packet> reply = answer(lastRequest, in, client.settings().blockId))
                 client.handleReply(*reply, t);
             break;
-        case 2:
-            client.handleReply(logData(client, in), t);
-            break;
-        case 3:
-            t += 1.0;
-            break;
+        case 2: client.handleReply(logData(client, in), t); break;
+        case 3: t += 1.0; break;
         }
         const radio::Telemetry &telemetry = client.telemetry();
         if (telemetry.valid)

@@ -40,7 +40,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     const std::span<const std::uint8_t> file = in.rest();
     QFile out(fuzzed.fileFor(kCrc));
     if (!out.open(QIODevice::WriteOnly | QIODevice::Truncate)
-        || out.write(reinterpret_cast<const char *>(file.data()), static_cast<qint64>(file.size())) != static_cast<qint64>(file.size()))
+        || out.write(reinterpret_cast<const char *>(file.data()), static_cast<qint64>(file.size()))
+            != static_cast<qint64>(file.size()))
         std::abort();
     out.close();
 

@@ -747,7 +747,9 @@ void TestFormationMetrics::sixtySecondsOfFourDrones()
     // 60 s at 100 Hz, 4 drones: 24,000 sample rows and 6,000 timing rows.
     Flight flight;
     flight.ticks = 6000;
-    flight.state = [](int, int k) { return k < 100 ? FlightState::TakingOff : (k < 5900 ? FlightState::InFormation : FlightState::Landed); };
+    flight.state = [](int, int k) {
+        return k < 100 ? FlightState::TakingOff : (k < 5900 ? FlightState::InFormation : FlightState::Landed);
+    };
     for (int k = 0; k < 6000; ++k)
         flight.timing.push_back(TimingRecord{k, kPeriod * k, kPeriod, 0.002, 0.004, 0.0, QStringLiteral("ok")});
     const QString path = file("sixty.db");

@@ -27,13 +27,14 @@ constexpr int kTicks = 40;
 constexpr int kDrones = 2;
 
 /// The tables of a run and the column naming the run in each (docs/run-store.md).
-const char *const kTables[][2] = {{"runs", "id"},          {"drones", "run_id"}, {"samples", "run_id"},
-                                  {"timing", "run_id"},    {"events", "run_id"}, {"radio_packets", "run_id"},
+const char *const kTables[][2] = {{"runs", "id"},         {"drones", "run_id"}, {"samples", "run_id"},
+                                  {"timing", "run_id"},   {"events", "run_id"}, {"radio_packets", "run_id"},
                                   {"telemetry", "run_id"}};
 
 qint64 rowsOf(RawDb &raw, const char *table, const char *runColumn, qint64 run)
 {
-    const QByteArray sql = QByteArray("SELECT COUNT(*) FROM ") + table + " WHERE " + runColumn + " = " + QByteArray::number(run);
+    const QByteArray sql =
+        QByteArray("SELECT COUNT(*) FROM ") + table + " WHERE " + runColumn + " = " + QByteArray::number(run);
     return raw.scalar(sql.constData());
 }
 
@@ -114,8 +115,9 @@ void TestRunExport::exportWritesEveryColumnOfTheRun()
     const char *const headers[][2] = {
         {"runs", "id,started_at,mission_name,mission_json,controller,parameters_json,software_version,status,ended_at"},
         {"drones", "run_id,drone,name,uri,rigid_body_id"},
-        {"samples", "run_id,drone,t,x,y,z,vx,vy,vz,yaw,ref_x,ref_y,ref_z,ref_vx,ref_vy,ref_vz,cmd_roll_deg,"
-                    "cmd_pitch_deg,cmd_yaw_rate_dps,cmd_thrust,flight_state"},
+        {"samples",
+         "run_id,drone,t,x,y,z,vx,vy,vz,yaw,ref_x,ref_y,ref_z,ref_vx,ref_vy,ref_vz,cmd_roll_deg,"
+         "cmd_pitch_deg,cmd_yaw_rate_dps,cmd_thrust,flight_state"},
         {"timing", "run_id,tick,t,loop_period_s,controller_s,latency_s,residual,status"},
         {"events", "id,run_id,t,drone,kind,message"},
         {"radio_packets", "run_id,t,drone,direction,bytes"},
@@ -143,14 +145,17 @@ void TestRunExport::exportWritesEveryColumnOfTheRun()
     QCOMPARE(row.size(), 21);
     QCOMPARE(row.at(1), QStringLiteral("1"));
     QCOMPARE(row.at(3).toDouble(), 0.1 + 1.0 / (3.0 + 7 + 1));
-    QVERIFY(row.at(8).isEmpty()); // vz
+    QVERIFY(row.at(8).isEmpty());              // vz
     QCOMPARE(row.at(20), QStringLiteral("4")); // formation
     const QStringList telemetry = linesOf(QDir(dir).filePath(QStringLiteral("telemetry.csv")));
     QCOMPARE(telemetry.at(1), QStringLiteral("%1,0,0.1,,100,,").arg(m_first));
     QCOMPARE(telemetry.at(2), QStringLiteral("%1,0,0.2,4.05,96.5,3,7").arg(m_first));
-    QVERIFY(linesOf(QDir(dir).filePath(QStringLiteral("events.csv"))).at(1).endsWith(
-        QStringLiteral(",safety.geofence,\"cf1 at 2.1 m, \"\"outside\"\"\"")));
-    QVERIFY(linesOf(QDir(dir).filePath(QStringLiteral("radio_packets.csv"))).at(1).endsWith(QStringLiteral(",0.01,1,up,3000ff01")));
+    QVERIFY(linesOf(QDir(dir).filePath(QStringLiteral("events.csv")))
+                .at(1)
+                .endsWith(QStringLiteral(",safety.geofence,\"cf1 at 2.1 m, \"\"outside\"\"\"")));
+    QVERIFY(linesOf(QDir(dir).filePath(QStringLiteral("radio_packets.csv")))
+                .at(1)
+                .endsWith(QStringLiteral(",0.01,1,up,3000ff01")));
 
     // README.txt names every column with its unit, and the flight state codes.
     const QString readme = linesOf(QDir(dir).filePath(QStringLiteral("README.txt"))).join(QLatin1Char('\n'));
@@ -177,14 +182,18 @@ void TestRunExport::exportOfAnOlderSchemaHasTheSameColumns()
         const std::vector<Migration> v1(builtInMigrations().begin(), builtInMigrations().begin() + 1);
         QVERIFY(migrate(db.value(), v1));
     }
-    QCOMPARE(RawDb(path).exec("INSERT INTO runs (started_at, mission_name, status) VALUES ('2026-01-01T00:00:00Z', 'old', 'finished');"
-                              "INSERT INTO samples (run_id, drone, t, x, flight_state) VALUES (1, 0, 0.5, 0.25, 1);"),
-             SQLITE_OK);
+    QCOMPARE(
+        RawDb(path).exec(
+            "INSERT INTO runs (started_at, mission_name, status) VALUES ('2026-01-01T00:00:00Z', 'old', 'finished');"
+            "INSERT INTO samples (run_id, drone, t, x, flight_state) VALUES (1, 0, 0.5, 0.25, 1);"),
+        SQLITE_OK);
     const QString dir = file(QStringLiteral("export/v1"));
     auto exported = RunCsvExporter::exportRun(path, 1, dir);
     QVERIFY2(exported, qPrintable(exported ? QString() : exported.error().toString()));
     const QStringList telemetry = linesOf(QDir(dir).filePath(QStringLiteral("telemetry.csv")));
-    QCOMPARE(telemetry, QStringList{QStringLiteral("run_id,drone,t,battery_v,link_quality_pct,supervisor_state,supervisor_known")});
+    QCOMPARE(
+        telemetry,
+        QStringList{QStringLiteral("run_id,drone,t,battery_v,link_quality_pct,supervisor_state,supervisor_known")});
     QCOMPARE(linesOf(QDir(dir).filePath(QStringLiteral("samples.csv"))).at(1),
              QStringLiteral("1,0,0.5,0.25,,,,,,,,,,,,,,,,,1"));
 
@@ -220,7 +229,8 @@ void TestRunExport::deleteRemovesEveryRowOfThatRunOnly()
     auto again = RunDeleter::deleteRun(path, m_first);
     QVERIFY(!again);
     QCOMPARE(again.error().where, path);
-    QVERIFY2(again.error().what.contains(QStringLiteral("no run %1").arg(m_first)), qPrintable(again.error().toString()));
+    QVERIFY2(again.error().what.contains(QStringLiteral("no run %1").arg(m_first)),
+             qPrintable(again.error().toString()));
 }
 
 void TestRunExport::deleteRefusesARunBeingRecorded()
@@ -234,7 +244,8 @@ void TestRunExport::deleteRefusesARunBeingRecorded()
     QVERIFY(store.flush());
     auto refused = RunDeleter::deleteRun(path, running.value());
     QVERIFY(!refused);
-    QVERIFY2(refused.error().what.contains(QStringLiteral("still being recorded")), qPrintable(refused.error().toString()));
+    QVERIFY2(refused.error().what.contains(QStringLiteral("still being recorded")),
+             qPrintable(refused.error().toString()));
     RawDb raw(path);
     QCOMPARE(rowsOf(raw, "runs", "id", running.value()), qint64{1});
     QCOMPARE(rowsOf(raw, "samples", "run_id", running.value()), qint64{1});

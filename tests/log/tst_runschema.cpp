@@ -63,7 +63,8 @@ void TestRunSchema::freshFileIsCurrentVersion()
         QVERIFY(state);
         QCOMPARE(raw.text(sql.constData()), QString::fromLatin1(flightStateName(*state)));
     }
-    QCOMPARE(raw.text("SELECT name FROM flight_states WHERE id = 4"), QString::fromLatin1(flightStateName(FlightState::InFormation)));
+    QCOMPARE(raw.text("SELECT name FROM flight_states WHERE id = 4"),
+             QString::fromLatin1(flightStateName(FlightState::InFormation)));
     auto reader = RunReader::open(path);
     QVERIFY(reader);
     QCOMPARE(reader.value().schemaVersion().value(), 4);
@@ -166,7 +167,6 @@ void TestRunSchema::newerFileIsRefused()
     QVERIFY(reader.error().what.contains(QStringLiteral("99")));
 }
 
-
 void TestRunSchema::runTablesAreTheSchemasTables()
 {
     // The export and the deleter know the tables only from runTables(): every table of a fresh
@@ -185,13 +185,13 @@ void TestRunSchema::runTablesAreTheSchemasTables()
             expected << QLatin1String(c.name);
         const QByteArray count = QByteArray("SELECT COUNT(*) FROM pragma_table_info('") + table.name + "')";
         for (qint64 i = 0; i < raw.scalar(count.constData()); ++i) {
-            const QByteArray name = QByteArray("SELECT name FROM pragma_table_info('") + table.name + "') WHERE cid = "
-                                    + QByteArray::number(i);
+            const QByteArray name = QByteArray("SELECT name FROM pragma_table_info('") + table.name
+                + "') WHERE cid = " + QByteArray::number(i);
             actual << raw.text(name.constData());
         }
         QCOMPARE(actual, expected);
         const QByteArray runColumn = QByteArray("SELECT COUNT(*) FROM pragma_table_info('") + table.name
-                                     + "') WHERE name = '" + table.runColumn + "'";
+            + "') WHERE name = '" + table.runColumn + "'";
         QVERIFY2(raw.scalar(runColumn.constData()) == 1, table.name);
     }
     const qint64 withRunId = raw.scalar("SELECT COUNT(*) FROM sqlite_master m WHERE m.type = 'table' AND "
@@ -211,10 +211,11 @@ void TestRunSchema::flightStatesAreStoredAsTheirCodes()
         int code;
         const char *name;
     };
-    const Stored stored[] = {{S::Idle, 0, "idle"},         {S::Ready, 1, "ready"},     {S::TakingOff, 2, "taking_off"},
-                             {S::Hovering, 3, "hovering"}, {S::InFormation, 4, "formation"}, {S::Landing, 5, "landing"},
-                             {S::Landed, 6, "landed"},     {S::Emergency, 7, "emergency"}, {S::Connecting, 8, "connecting"},
-                             {S::Lost, 9, "lost"},         {S::Crashed, 10, "crashed"}};
+    const Stored stored[] = {
+        {S::Idle, 0, "idle"},         {S::Ready, 1, "ready"},           {S::TakingOff, 2, "taking_off"},
+        {S::Hovering, 3, "hovering"}, {S::InFormation, 4, "formation"}, {S::Landing, 5, "landing"},
+        {S::Landed, 6, "landed"},     {S::Emergency, 7, "emergency"},   {S::Connecting, 8, "connecting"},
+        {S::Lost, 9, "lost"},         {S::Crashed, 10, "crashed"}};
     const QString path = file("states.db");
     qint64 run = 0;
     {
@@ -233,7 +234,7 @@ void TestRunSchema::flightStatesAreStoredAsTheirCodes()
     RawDb raw(path);
     for (std::size_t i = 0; i < std::size(stored); ++i) {
         const QByteArray at = " FROM samples s JOIN flight_states f ON f.id = s.flight_state WHERE s.t = "
-                              + QByteArray::number(0.01 * static_cast<double>(i), 'g', 17);
+            + QByteArray::number(0.01 * static_cast<double>(i), 'g', 17);
         QCOMPARE(raw.scalar(("SELECT s.flight_state" + at).constData()), qint64{stored[i].code});
         QCOMPARE(raw.text(("SELECT f.name" + at).constData()), QLatin1String(stored[i].name));
     }
@@ -257,11 +258,13 @@ void TestRunSchema::nullReadsAsAbsent()
         RunStore store;
         QVERIFY(store.open(path));
     }
-    QCOMPARE(RawDb(path).exec("INSERT INTO runs (started_at, mission_name, status) VALUES ('2026-01-01T00:00:00Z', 'nulls', 'finished');"
-                              "INSERT INTO samples (run_id, drone, t, x, flight_state) VALUES (1, 0, 0.5, NULL, NULL);"
-                              "INSERT INTO samples (run_id, drone, t, x, flight_state) VALUES (1, 0, 0.6, 0.25, 42);"
-                              "INSERT INTO timing (run_id, tick, t, loop_period_s, status) VALUES (1, 0, 0.5, NULL, NULL);"),
-             SQLITE_OK);
+    QCOMPARE(
+        RawDb(path).exec(
+            "INSERT INTO runs (started_at, mission_name, status) VALUES ('2026-01-01T00:00:00Z', 'nulls', 'finished');"
+            "INSERT INTO samples (run_id, drone, t, x, flight_state) VALUES (1, 0, 0.5, NULL, NULL);"
+            "INSERT INTO samples (run_id, drone, t, x, flight_state) VALUES (1, 0, 0.6, 0.25, 42);"
+            "INSERT INTO timing (run_id, tick, t, loop_period_s, status) VALUES (1, 0, 0.5, NULL, NULL);"),
+        SQLITE_OK);
     auto reader = RunReader::open(path);
     QVERIFY(reader);
     auto samples = reader.value().samples(1);

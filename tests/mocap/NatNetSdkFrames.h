@@ -23,6 +23,8 @@
 
 namespace swarm::mocap::test {
 
+// The byte tables keep one field per line with its offset and meaning: not reformatted.
+// clang-format off
 /// A NatNet 3.0 frame (Motive 2.x): one marker set, one legacy marker, one rigid body, one
 /// skeleton with one bone, two labeled markers, one force plate, one device. 282 bytes.
 inline constexpr std::array<std::uint8_t, 282> kSdkFrame30 = {
@@ -171,5 +173,6 @@ inline constexpr std::array<std::uint8_t, 440> kSdkFrame41 = {
     /* 434 */ 0x03, 0x00, // frame params = 0x0003 (recording, tracked models changed)
     /* 436 */ 0x00, 0x00, 0x00, 0x00, // end-of-data tag = 0
 };
+// clang-format on
 
 } // namespace swarm::mocap::test

@@ -32,7 +32,7 @@ public:
         DataRate rate = DataRate::Rate2M;
         int retries = 0;
         bool dropAcks = false;
-        QByteArray ackPayload = QByteArray::fromHex("F3"); // the nRF's empty ack (nrf esb.c)
+        QByteArray ackPayload = QByteArray::fromHex("F3");  // the nRF's empty ack (nrf esb.c)
         std::vector<QByteArray> received;                   // every radio packet it heard
         /// A Crazyflie behind the emulation (e.g. sim::SimulatedCrazyflie): given each unicast
         /// packet it acks, returns that ack's payload instead of `ackPayload`. Called on the

@@ -403,15 +403,18 @@ private slots:
         reply(LogControlReply{.command = 0x06, .blockId = 1}); // CREATE_BLOCK_V2
         reply(LogControlReply{.command = 0x03, .blockId = 1}); // START
         QVERIFY2(client.isStreaming(), qPrintable(client.lastError().toString()));
-        client.handleReply(encode(LogData{.blockId = 1, .timestampMs = 0x3210, .values = {0x00, 0x9A, 0x2B, 0x99, 0x79}, .size = 5}), 0.1);
+        client.handleReply(
+            encode(LogData{.blockId = 1, .timestampMs = 0x3210, .values = {0x00, 0x9A, 0x2B, 0x99, 0x79}, .size = 5}),
+            0.1);
 
         const Telemetry &t = client.telemetry();
         QCOMPARE(t.updates, std::uint64_t{1});
         QVERIFY(t.supervisorRejected);
         QCOMPARE(t.supervisorState, std::uint16_t{0});
         QCOMPARE(int(t.supervisorBits), 0);
-        QVERIFY2(t.problem.contains(QLatin1String("supervisor.info: float 9.941322e+34 in LogData of block 1 is not a 16-bit integer")),
-            qPrintable(t.problem));
+        QVERIFY2(t.problem.contains(QLatin1String(
+                     "supervisor.info: float 9.941322e+34 in LogData of block 1 is not a 16-bit integer")),
+                 qPrintable(t.problem));
         QVERIFY(client.isStreaming());
     }
 };

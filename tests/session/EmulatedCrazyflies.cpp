@@ -13,7 +13,8 @@ EmulatedCrazyflies::EmulatedCrazyflies(const mission::Mission &mission, std::vec
       m_dongle(radio::test::EmulatedCrazyradio::create())
 {
     for (std::size_t i = 0; i < setups.size(); ++i) {
-        m_drones.push_back(std::make_unique<sim::SimulatedCrazyflie>(setups[i], simulationSettings(mission.simulation).sensors, 1000 + i));
+        m_drones.push_back(std::make_unique<sim::SimulatedCrazyflie>(
+            setups[i], simulationSettings(mission.simulation).sensors, 1000 + i));
         m_maxDuty.push_back(0.0);
         radio::test::EmulatedCrazyradio::Drone d;
         const radio::RadioUri &uri = mission.drones[i].uri;

@@ -13,8 +13,8 @@
 #include "FlyCommand.h"
 
 #include "mission/Mission.h"
-#include "session/WorldSetup.h"
 #include "radio/CrtpMessages.h"
+#include "session/WorldSetup.h"
 
 #include <QFile>
 #include <QJsonDocument>

@@ -131,7 +131,7 @@ void TestMissionFlight::defaultMissionLandsAndMeetsTheClosedLoopNumbers()
     QVERIFY2(truth->timeToFormation, "the true positions never were all within the formation threshold");
     const double radius = mission.controller.problem.collisionRadius;
     qInfo("true: T_f %.2f s, mean deviation %.1f mm over %d ticks, min distance %.3f m (R_r %.2f m)",
-        *truth->timeToFormation, truth->meanDeviation() * 1e3, truth->deviationTicks, truth->minDistance, radius);
+          *truth->timeToFormation, truth->meanDeviation() * 1e3, truth->deviationTicks, truth->minDistance, radius);
     QVERIFY(truth->deviationTicks > 100);
     QVERIFY(*truth->timeToFormation <= 6.0);     // issue 3: time to formation <= 6 s
     QVERIFY(truth->meanDeviation() < 0.02);      // mean deviation after formation < 2 cm

@@ -78,13 +78,17 @@ void TestPreflight::failedDroneStaysOnTheGround_data()
     QTest::addColumn<mission::FaultEntry>("fault");
     QTest::addColumn<QString>("reason"); // what the refusal must say
     // 90 % of the charge gone before the take-off: the cell rests below 3.8 V.
-    QTest::newRow("low battery") << fault(mission::FaultEntry::Kind::BatteryDrop, 0.05, 0.05, 0.9) << QStringLiteral("battery: 3.");
+    QTest::newRow("low battery") << fault(mission::FaultEntry::Kind::BatteryDrop, 0.05, 0.05, 0.9)
+                                 << QStringLiteral("battery: 3.");
     // Connected and tracked at 0.3 s, then out of the cameras' view before the take-off at 1.3 s.
-    QTest::newRow("not tracked") << fault(mission::FaultEntry::Kind::MocapLoss, 0.6, 1000.0, 0.0) << QStringLiteral("tracking: no pose for");
+    QTest::newRow("not tracked") << fault(mission::FaultEntry::Kind::MocapLoss, 0.6, 1000.0, 0.0)
+                                 << QStringLiteral("tracking: no pose for");
     // Put down 5 m further along x than the mission says, beyond the geofence's face.
-    QTest::newRow("outside the geofence") << fault(mission::FaultEntry::Kind::Displaced, 0.05, 0.05, 5.0) << QStringLiteral("geofence: at (4.75,");
+    QTest::newRow("outside the geofence")
+        << fault(mission::FaultEntry::Kind::Displaced, 0.05, 0.05, 5.0) << QStringLiteral("geofence: at (4.75,");
     // Knocked over on the floor: its firmware's supervisor finds it tumbled after 1 s on its side.
-    QTest::newRow("tumbled") << fault(mission::FaultEntry::Kind::TipOver, 0.05, 1000.0, 0.0) << QStringLiteral("supervisor: tumbled");
+    QTest::newRow("tumbled") << fault(mission::FaultEntry::Kind::TipOver, 0.05, 1000.0, 0.0)
+                             << QStringLiteral("supervisor: tumbled");
 }
 
 void TestPreflight::failedDroneStaysOnTheGround()

@@ -61,7 +61,11 @@ public:
             const Eigen::Vector3d p = m_world.drone(i).state().body.position;
             if (!m_box.contains(p))
                 firstEscape = QStringLiteral("drone %1 at (%2, %3, %4) m at %5 s, outside the hard geofence")
-                                  .arg(i).arg(p.x()).arg(p.y()).arg(p.z()).arg(m_world.time());
+                                  .arg(i)
+                                  .arg(p.x())
+                                  .arg(p.y())
+                                  .arg(p.z())
+                                  .arg(m_world.time());
         }
     }
     void eventRaised(const engine::EngineEvent &) override {}
@@ -90,25 +94,30 @@ void TestSafetyRules::ruleFiresAndTheSwarmEndsDown_data()
     const engine::SafetySettings defaults;
     using K = mission::FaultEntry::Kind;
 
-    QTest::newRow("mocap loss") << std::vector<mission::FaultEntry>{fault(K::MocapLoss, 1, kFaultTime, kFaultTime + 4.0)}
-                                << defaults << 0 << QStringLiteral("safety.mocap_lost") << 1 << QStringLiteral("crashed")
-                                << QStringLiteral("formation.reassigned");
-    QTest::newRow("low battery") << std::vector<mission::FaultEntry>{fault(K::BatteryDrop, 2, kFaultTime, kFaultTime, 0.97)}
-                                 << defaults << 0 << QStringLiteral("safety.low_battery") << 2 << QStringLiteral("landed")
-                                 << QStringLiteral("formation.reassigned");
+    QTest::newRow("mocap loss") << std::vector<mission::FaultEntry>{fault(K::MocapLoss, 1, kFaultTime,
+                                                                          kFaultTime + 4.0)}
+                                << defaults << 0 << QStringLiteral("safety.mocap_lost") << 1
+                                << QStringLiteral("crashed") << QStringLiteral("formation.reassigned");
+    QTest::newRow("low battery") << std::vector<mission::FaultEntry>{fault(K::BatteryDrop, 2, kFaultTime, kFaultTime,
+                                                                           0.97)}
+                                 << defaults << 0 << QStringLiteral("safety.low_battery") << 2
+                                 << QStringLiteral("landed") << QStringLiteral("formation.reassigned");
     engine::SafetySettings fence = defaults;
     fence.geofence.max().x() = 0.9; // the figure-eight is 2 m wide: the swarm's +x side crosses x = 0.9
-    QTest::newRow("geofence") << std::vector<mission::FaultEntry>{} << fence << 0 << QStringLiteral("safety.geofence") << -1
-                              << QStringLiteral("landed") << QStringLiteral("state.landing");
-    QTest::newRow("radio blackout") << std::vector<mission::FaultEntry>{fault(K::RadioBlackout, 0, kFaultTime, kFaultTime + 5.0)}
-                                    << defaults << 0 << QStringLiteral("safety.radio_lost") << -1 << QStringLiteral("crashed") << QString();
-    QTest::newRow("forced controller failure") << std::vector<mission::FaultEntry>{} << defaults << 200
-                                               << QStringLiteral("safety.controller_failure") << -1 << QStringLiteral("landed")
-                                               << QStringLiteral("state.landing");
+    QTest::newRow("geofence") << std::vector<mission::FaultEntry>{} << fence << 0 << QStringLiteral("safety.geofence")
+                              << -1 << QStringLiteral("landed") << QStringLiteral("state.landing");
+    QTest::newRow("radio blackout") << std::vector<mission::FaultEntry>{fault(K::RadioBlackout, 0, kFaultTime,
+                                                                              kFaultTime + 5.0)}
+                                    << defaults << 0 << QStringLiteral("safety.radio_lost") << -1
+                                    << QStringLiteral("crashed") << QString();
+    QTest::newRow("forced controller failure")
+        << std::vector<mission::FaultEntry>{} << defaults << 200 << QStringLiteral("safety.controller_failure") << -1
+        << QStringLiteral("landed") << QStringLiteral("state.landing");
     engine::SafetySettings close = defaults;
     close.minDistance = 0.45; // the default mission's closest approach is ~0.41 m
-    QTest::newRow("minimum distance") << std::vector<mission::FaultEntry>{} << close << 0 << QStringLiteral("safety.min_distance") << -1
-                                      << QStringLiteral("emergency") << QStringLiteral("state.emergency");
+    QTest::newRow("minimum distance") << std::vector<mission::FaultEntry>{} << close << 0
+                                      << QStringLiteral("safety.min_distance") << -1 << QStringLiteral("emergency")
+                                      << QStringLiteral("state.emergency");
 }
 
 void TestSafetyRules::ruleFiresAndTheSwarmEndsDown()

@@ -74,12 +74,14 @@ inline StepFigures linearCascadeRollStep(const vehicle::VehicleParameters &p, do
 
     // Hover: each motor carries m g / 4; the command c0 solving a2 c^2 + a1 c + a0 = m g / 4.
     const double hoverThrust = p.mass * vehicle::kStandardGravity / 4.0;
-    const double c0 = (-p.thrustA1 + std::sqrt(p.thrustA1 * p.thrustA1 - 4.0 * p.thrustA2 * (p.thrustA0 - hoverThrust))) / (2.0 * p.thrustA2);
+    const double c0 = (-p.thrustA1 + std::sqrt(p.thrustA1 * p.thrustA1 - 4.0 * p.thrustA2 * (p.thrustA0 - hoverThrust)))
+        / (2.0 * p.thrustA2);
     const double thrustSlope = 2.0 * p.thrustA2 * c0 + p.thrustA1; // N per command unit
     // Four motors at +-roll/2 each, lever arm L / sqrt(2): torque = sqrt(2) L k roll.
-    const double rollAcceleration = std::numbers::sqrt2 * p.armLength * thrustSlope / p.inertia(0, 0) * kRadToDeg; // deg/s^2 per unit
+    const double rollAcceleration =
+        std::numbers::sqrt2 * p.armLength * thrustSlope / p.inertia(0, 0) * kRadToDeg; // deg/s^2 per unit
 
-    double roll = 0.0, rate = 0.0;       // deg, deg/s
+    double roll = 0.0, rate = 0.0;         // deg, deg/s
     double command = 0.0, effective = 0.0; // int16 roll command, and what the lagging motors deliver
     double angleIntegral = 0.0, rateIntegral = 0.0, previousRate = 0.0;
     bool first = true;

@@ -32,7 +32,9 @@ private slots:
         loop.controller.setRollOverride(0, kStepDeg);
         constexpr double kRadToDeg = 180.0 / M_PI;
         StepMeter meter(kStepDeg);
-        loop.runUntil(stepTime + 1.5, [&](double t) { meter.add(t - stepTime, loop.world.drone(0).state().body.euler.x() * kRadToDeg); });
+        loop.runUntil(stepTime + 1.5, [&](double t) {
+            meter.add(t - stepTime, loop.world.drone(0).state().body.euler.x() * kRadToDeg);
+        });
         m_simulated = meter.figures();
         qInfo("simulated roll step: settling %.3f s (1 deg band), overshoot %.1f %%, steady error %.3f deg",
               m_simulated.settlingTime, m_simulated.overshootPercent, m_simulated.steadyError);
@@ -54,11 +56,17 @@ private slots:
         // radio latency and loss, the 10 ms sampling of the measurement, the nonlinear body, the
         // position loop's thrust) was worth 0.012 s, 0.1 points and 0.02 deg (seed 1).
         QVERIFY2(std::abs(m_simulated.settlingTime - model.settlingTime) < 0.03,
-                 qPrintable(QStringLiteral("settling: simulated %1 s, model %2 s").arg(m_simulated.settlingTime).arg(model.settlingTime)));
+                 qPrintable(QStringLiteral("settling: simulated %1 s, model %2 s")
+                                .arg(m_simulated.settlingTime)
+                                .arg(model.settlingTime)));
         QVERIFY2(std::abs(m_simulated.overshootPercent - model.overshootPercent) < 1.0,
-                 qPrintable(QStringLiteral("overshoot: simulated %1 %, model %2 %").arg(m_simulated.overshootPercent).arg(model.overshootPercent)));
+                 qPrintable(QStringLiteral("overshoot: simulated %1 %, model %2 %")
+                                .arg(m_simulated.overshootPercent)
+                                .arg(model.overshootPercent)));
         QVERIFY2(std::abs(m_simulated.steadyError - model.steadyError) < 0.12,
-                 qPrintable(QStringLiteral("steady error: simulated %1 deg, model %2 deg").arg(m_simulated.steadyError).arg(model.steadyError)));
+                 qPrintable(QStringLiteral("steady error: simulated %1 deg, model %2 deg")
+                                .arg(m_simulated.steadyError)
+                                .arg(model.steadyError)));
     }
 
     void rollStepRegressionGuard()
@@ -69,7 +77,8 @@ private slots:
         const StepFigures &s = m_simulated;
         QVERIFY(s.settlingTime > 0.0);
         QVERIFY2(s.settlingTime > 0.20 && s.settlingTime < 0.40, qPrintable(QString::number(s.settlingTime)));
-        QVERIFY2(s.overshootPercent > 2.0 && s.overshootPercent < 10.0, qPrintable(QString::number(s.overshootPercent)));
+        QVERIFY2(s.overshootPercent > 2.0 && s.overshootPercent < 10.0,
+                 qPrintable(QString::number(s.overshootPercent)));
         QVERIFY2(std::abs(s.steadyError) < 0.8, qPrintable(QString::number(s.steadyError)));
     }
 };

@@ -35,13 +35,12 @@ public:
     static constexpr double kMaxTilt = 20.0 * 3.14159265358979323846 / 180.0; ///< firmware velocity-loop limit
 
     HoverStation(std::vector<int> rigidBodyIds, const vehicle::VehicleParameters &vehicle,
-        vehicle::FirmwareVersion firmware)
+                 vehicle::FirmwareVersion firmware)
         : m_tracker(std::move(rigidBodyIds)), m_thrustMap(vehicle, firmware), m_targets(m_tracker.droneCount()),
           m_rollOverride(m_tracker.droneCount(), std::numeric_limits<double>::quiet_NaN()),
           m_controllers(m_tracker.droneCount(), control::HoverPidController(vehicle.mass)),
           m_unlocked(m_tracker.droneCount(), false)
-    {
-    }
+    {}
 
     void setTarget(std::size_t drone, const Target &target) { m_targets.at(drone) = target; }
     /// Replaces the roll the position controller asks for by a fixed on-wire roll [deg]; NaN

@@ -7,10 +7,10 @@
 #include "SyntheticRun.h"
 
 #include "log/FormationMetrics.h"
+#include "log/RunDeleter.h"
 #include "log/RunReader.h"
 #include "log/RunStore.h"
 #include "log/SqliteConnection.h"
-#include "log/RunDeleter.h"
 #include "runs/RunMetricsSummary.h"
 #include "runs/RunsBrowser.h"
 #include "session/RunStoreLocation.h"

@@ -290,7 +290,8 @@ void TestLivePlots::graphsHoldEveryTick()
         QCOMPARE(ref != nullptr, info.hasReference);
         if (ref) {
             QCOMPARE(ref->data()->size(), 300);
-            checkEveryPoint(ref, [series, i](const engine::EngineSnapshot &s) { return plottedReference(series, s, i); });
+            checkEveryPoint(ref,
+                            [series, i](const engine::EngineSnapshot &s) { return plottedReference(series, s, i); });
             if (QTest::currentTestFailed())
                 return;
             QCOMPARE(ref->pen().style(), Qt::DashLine);

@@ -7,9 +7,9 @@
 
 #include "SyntheticSwarm.h"
 
-#include "style/DroneStyle.h"
 #include "scene/SceneNavigator.h"
 #include "scene/SceneView.h"
+#include "style/DroneStyle.h"
 
 #include <QDir>
 #include <QScrollArea>

@@ -491,10 +491,8 @@ Result<QStringList> RunsBrowser::exportRun(qint64 runId, const QString &director
     for (const log::ExportedFile &file : exported.value())
         written << QDir(directory).filePath(file.fileName);
     written << QDir(directory).filePath(log::RunCsvExporter::fileNames().constLast()); // README.txt
-    m_status->setText(tr("Exported run %1 to %2 (%3 files)")
-                          .arg(runId)
-                          .arg(QDir::toNativeSeparators(directory))
-                          .arg(written.size()));
+    m_status->setText(
+        tr("Exported run %1 to %2 (%3 files)").arg(runId).arg(QDir::toNativeSeparators(directory)).arg(written.size()));
     qCInfo(lcRuns) << "exported run" << runId << "to" << directory;
     return written;
 }

@@ -1,7 +1,7 @@
 #include "scene/SceneLabels.h"
 
-#include "style/DroneStyle.h"
 #include "scene/LabelPlacer.h"
+#include "style/DroneStyle.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 #include "scene/SceneLegend.h"
 
-#include "style/DroneStyle.h"
 #include "scene/SceneModel.h"
+#include "style/DroneStyle.h"
 
 #include <set>
 

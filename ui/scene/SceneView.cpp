@@ -75,7 +75,8 @@ SceneView::SceneView(QWidget *parent) : QWidget(parent), m_plot(new QCustomPlot(
     connect(fitFenceKey, &QShortcut::activated, this, &SceneView::fitGeofence);
 
     // Real-time drawing (QCustomPlot's "Performance improvement" page): no antialiasing on
-    // plottables, cached tick labels, fast polylines. Zoom and pan are SceneNavigator's, not QCustomPlot's interactions.
+    // plottables, cached tick labels, fast polylines. Zoom and pan are SceneNavigator's, not QCustomPlot's
+    // interactions.
     m_plot->setNotAntialiasedElements(QCP::aePlottables);
     m_plot->setPlottingHints(QCP::phFastPolylines | QCP::phCacheLabels);
     m_plot->setAutoAddPlottableToLegend(false);

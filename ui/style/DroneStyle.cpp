@@ -36,7 +36,10 @@ QString flightStateLabel(engine::FlightState state)
     return QString::fromLatin1(engine::toString(state)).replace(QLatin1Char('_'), QLatin1Char(' '));
 }
 
-QString fallbackDroneName(int index) { return QStringLiteral("drone %1").arg(index); }
+QString fallbackDroneName(int index)
+{
+    return QStringLiteral("drone %1").arg(index);
+}
 
 QFont pixelFont(int pixels, bool bold)
 {
@@ -47,8 +50,17 @@ QFont pixelFont(int pixels, bool bold)
     return f;
 }
 
-QFont tickFont() { return pixelFont(11); }
-QFont labelFont() { return pixelFont(12); }
-QFont titleFont() { return pixelFont(13, true); }
+QFont tickFont()
+{
+    return pixelFont(11);
+}
+QFont labelFont()
+{
+    return pixelFont(12);
+}
+QFont titleFont()
+{
+    return pixelFont(13, true);
+}
 
 } // namespace swarm::ui
