@@ -12,10 +12,13 @@ add_library(swarm_control STATIC
     UpdateBenchmark.h UpdateBenchmark.cpp
     ForceToAttitude.h ForceToAttitude.cpp
     HoverPidController.h HoverPidController.cpp
+    ControllerKind.h ControllerKind.cpp
     FormationController.h
+    HoverPidFormation.h HoverPidFormation.cpp
     DecentralizedMpcSettings.h
     FormationProblemSettings.h FormationProblemSettings.cpp
-    FormationProblem.h FormationProblem.cpp)
+    FormationProblem.h FormationProblem.cpp
+    CentralizedMpc.h CentralizedMpc.cpp)
 add_library(swarm::control ALIAS swarm_control)
 swarm_include_root(swarm_control control)
 target_link_libraries(swarm_control

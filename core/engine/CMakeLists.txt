@@ -6,6 +6,7 @@ add_library(swarm_engine STATIC
     ForceBiasEstimator.h ForceBiasEstimator.cpp
     ControlStep.h
     FormationLoop.h FormationLoop.cpp
+    FormationControllerFactory.h FormationControllerFactory.cpp
     FlightState.h FlightState.cpp
     DroneFlight.h DroneFlight.cpp
     EngineCommand.h CommandQueue.h CommandQueue.cpp

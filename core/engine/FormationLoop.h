@@ -1,7 +1,10 @@
 #pragma once
 
-#include "control/CgmresSolver.h"
-#include "control/FormationProblem.h"
+#include "control/CgmresSettings.h"
+#include "control/ControllerKind.h"
+#include "control/DecentralizedMpcSettings.h"
+#include "control/FormationController.h"
+#include "control/FormationProblemSettings.h"
 #include "control/HoverPidController.h"
 #include "engine/DroneStateEstimator.h"
 #include "engine/ForceBiasEstimator.h"
@@ -19,43 +22,47 @@ namespace swarm::engine {
 struct FormationTick
 {
     control::CgmresReport report;
-    bool fallback = false; ///< the solver's step was rejected: per-drone PID this tick
+    bool fallback = false; ///< some drone's command was rejected: it flew the per-drone PID this tick
     double solveMicroseconds = 0.0;
     int shareMessages = 0; ///< decentralized MPC: control::ControllerTick::shareMessages
     int sharesLost = 0;    ///< decentralized MPC: control::ControllerTick::sharesLost
 };
 
-/// The centralized formation controller of the engine's tick (thesis §4.2, §4.4, §5.2): the
-/// members' estimates (SwarmEngine tracks every drone once) -> formation references (taxonomy) ->
-/// one C/GMRES update for the whole swarm -> forces -> one RPYT setpoint per drone, which the
-/// engine sends. The drones must already fly (they take off on their DronePilot). A slow
-/// per-drone integral (ForceBiasEstimator) makes the tracking offset-free. When the solver
-/// rejects a step, that tick falls back to a per-drone PID towards each reference and the solver
-/// is re-initialised from the measured state.
+/// The formation loop of the engine's tick (thesis §4.2, §5.2; docs/controller.md, "In the loop"):
+/// the members' estimates (SwarmEngine tracks every drone once) -> formation references
+/// (taxonomy) -> one step of the formation controller (control::FormationController, built by
+/// engine::makeFormationController for Settings::kind) -> one force per drone -> one RPYT
+/// setpoint per drone, which the engine sends. The drones must already fly (they take off on their
+/// DronePilot). A slow per-drone integral (ForceBiasEstimator) makes the model-based controllers
+/// offset-free. A drone whose command is not valid this tick (a rejected solver step, an injected
+/// rejection) flies a per-drone PID towards its reference instead.
 class FormationLoop
 {
 public:
     struct Settings
     {
+        /// Which controller flies the formation (controller.kind in docs/missions.md).
+        control::ControllerKind kind = control::ControllerKind::CentralizedMpc;
+        /// The centralized MPC's problem; its maxTilt bounds every controller's setpoints and its
+        /// collisionRadius is the mission's one R_r (docs/missions.md).
         control::FormationProblemSettings problem;
-        control::CgmresSettings solver;
-        /// ForceBiasEstimator gains [1/s^3] per axis and radius [m]; zero gains turn it off.
-        Eigen::Vector3d biasGain = Eigen::Vector3d(0.0, 0.0, 6.0);
-        double biasRadius = 0.05;
-        /// false: every drone flies its slot reference with its own PID (no coupling, no solver),
-        /// the mission's "hover_pid" controller and a baseline for comparisons.
-        bool useMpc = true;
+        control::CgmresSettings solver; ///< the MPCs' C/GMRES settings
+        control::DecentralizedMpcSettings decentralized;
+        /// ForceBiasEstimator gains [1/s^3] per axis and radius [m]; zero gains turn it off. The
+        /// hover PID integrates its own error and flies without it.
         // z only by default: the simulated drones hover 1 cm low under the MPC (thrust-map
         // quantisation and battery-compensation lag); an x-y integral winds up on the approach and
         // overshoots (measured: 1.8 cm). Real drones with roll/pitch trim may want 0.2-0.5 there.
-
+        Eigen::Vector3d biasGain = Eigen::Vector3d(0.0, 0.0, 6.0);
+        double biasRadius = 0.05;
     };
 
-    /// The loop keeps references into itself (the solver into the problem), hence a unique_ptr.
+    /// `controller` flies the formation's droneCount drones (engine::makeFormationController).
     static Result<std::unique_ptr<FormationLoop>> create(std::size_t droneCount,
                                                          const vehicle::VehicleParameters &vehicle,
                                                          vehicle::FirmwareVersion firmware, const Settings &settings,
-                                                         std::unique_ptr<formation::ReferenceGenerator> formation);
+                                                         std::unique_ptr<formation::ReferenceGenerator> formation,
+                                                         std::unique_ptr<control::FormationController> controller);
 
     void setMission(const formation::MissionReference &mission) { m_mission = mission; }
 
@@ -63,7 +70,8 @@ public:
     /// on the members' estimates: estimates[i] is drone i of this loop. The setpoints are in
     /// lastSetpoint(); nothing is sent.
     const FormationTick &step(double t, double dt, std::span<const DroneEstimate> estimates);
-    /// Consecutive rejected steps up to the last one (0 after an accepted step).
+    /// Consecutive ticks with a rejected command (any drone on the fallback) up to the last one
+    /// (0 after a tick on which every drone flew the controller).
     int consecutiveRejections() const { return m_consecutiveRejections; }
     /// Forces the next `count` steps to be rejected (tests and fault drills of the supervisor).
     void injectRejections(int count) { m_injectedRejections = count; }
@@ -73,27 +81,33 @@ public:
 
 private:
     FormationLoop(std::size_t droneCount, const vehicle::VehicleParameters &vehicle, vehicle::FirmwareVersion firmware,
-                  const Settings &settings, control::FormationProblem problem,
-                  std::unique_ptr<formation::ReferenceGenerator> formation);
+                  const Settings &settings, std::unique_ptr<formation::ReferenceGenerator> formation,
+                  std::unique_ptr<control::FormationController> controller);
 
+    /// Estimates -> the taxonomy's references -> the controller's inputs.
     void measure();
-    void compute(double t, double dt);
+    /// The controller's step, timed, and the injected rejections.
+    void runController(double t, double dt);
+    /// Invalid commands -> the per-drone PID; valid ones get the offset-free bias.
+    void fallBack(double dt);
+    /// The commands as flown -> one RPYT setpoint per drone (the only place that makes them).
+    void writeSetpoints();
 
     vehicle::ThrustMap m_thrustMap;
-    control::FormationProblem m_problem;
-    std::unique_ptr<control::CgmresSolver> m_solver;
+    double m_maxTilt;
+    bool m_biasOn;
     std::unique_ptr<formation::ReferenceGenerator> m_formation;
+    std::unique_ptr<control::FormationController> m_controller;
     formation::MissionReference m_mission;
     std::vector<formation::DroneState> m_swarm;
     std::vector<formation::SlotReference> m_references;
+    std::vector<control::ControlledDrone> m_inputs;
+    std::vector<control::ControlCommand> m_commands;
     std::vector<control::HoverPidController> m_fallback;
     std::vector<ForceBiasEstimator> m_bias;
     std::vector<crtp::RpytSetpoint> m_last;
     std::span<const DroneEstimate> m_estimates;
-    Eigen::VectorXd m_state;
     FormationTick m_tick;
-    bool m_initialised = false;
-    bool m_useMpc = true;
     int m_consecutiveRejections = 0;
     int m_injectedRejections = 0;
 };

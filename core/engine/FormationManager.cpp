@@ -1,5 +1,6 @@
 #include "engine/FormationManager.h"
 
+#include "engine/FormationControllerFactory.h"
 #include "formation/MemberSpec.h"
 #include "formation/ReferenceGeneratorFactory.h"
 #include "formation/SlotAssigner.h"
@@ -74,8 +75,12 @@ Status FormationManager::assign(std::vector<int> members, std::span<const DroneE
     if (!generator)
         return generator.error();
 
-    Result<std::unique_ptr<FormationLoop>> loop =
-        FormationLoop::create(members.size(), m_vehicle, m_firmware, m_settings, std::move(generator).value());
+    Result<std::unique_ptr<control::FormationController>> controller =
+        makeFormationController(m_settings, flown, n, m_vehicle);
+    if (!controller)
+        return controller.error();
+    Result<std::unique_ptr<FormationLoop>> loop = FormationLoop::create(
+        members.size(), m_vehicle, m_firmware, m_settings, std::move(generator).value(), std::move(controller).value());
     if (!loop)
         return loop.error();
     m_loop = std::move(loop).value();

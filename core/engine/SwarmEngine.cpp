@@ -366,7 +366,7 @@ void SwarmEngine::computeSetpoints(double t, double dt)
         m_timing.controllerTime = tick.solveMicroseconds * 1e-6;
         m_timing.residual = tick.report.optimalityResidual;
         m_timing.solverStatus = tick.fallback ? "rejected" : control::toString(tick.report.status);
-        if (!m_formation.settings().useMpc)
+        if (m_formation.settings().kind == control::ControllerKind::HoverPid)
             m_timing.solverStatus = "pid";
         const std::vector<int> &members = m_formation.members();
         for (std::size_t k = 0; k < members.size(); ++k) {

@@ -207,14 +207,43 @@ void SwarmEngine::handle(const ChangeFormationCommand &c, const EngineCommand &c
     }
 }
 
+namespace {
+
+/// The set_controller event's text: the kind and the settings it flies with.
+QString controllerSummary(const FormationLoop::Settings &s)
+{
+    const control::CgmresSettings &solver = s.solver;
+    const control::FormationProblemSettings &p = s.problem;
+    switch (s.kind) {
+    case control::ControllerKind::CentralizedMpc:
+        return QStringLiteral("centralized MPC: N %1, T_f %2 s, alpha %3, zeta %4, R_r %5 m, speed reference %6")
+            .arg(solver.horizonSteps)
+            .arg(solver.finalHorizon)
+            .arg(solver.horizonGrowthRate)
+            .arg(solver.zeta)
+            .arg(p.collisionRadius)
+            .arg(p.speedReference ? QStringLiteral("on") : QStringLiteral("off"));
+    case control::ControllerKind::HoverPid: return QStringLiteral("per-drone PID to the slot references");
+    case control::ControllerKind::DecentralizedMpc:
+        return QStringLiteral(
+                   "decentralized MPC: N %1, T_f %2 s, R_r %3 m, sensing radius %4 m, share delay %5, share loss %6")
+            .arg(solver.horizonSteps)
+            .arg(solver.finalHorizon)
+            .arg(p.collisionRadius)
+            .arg(s.decentralized.sensingRadius)
+            .arg(s.decentralized.shareDelay)
+            .arg(s.decentralized.shareLoss);
+    case control::ControllerKind::PotentialField:
+    case control::ControllerKind::Consensus: break;
+    }
+    return control::controllerKindName(s.kind);
+}
+
+} // namespace
+
 void SwarmEngine::handle(const SetControllerCommand &c, const EngineCommand &command, double t)
 {
-    const control::FormationProblemSettings &p = c.settings.problem;
-    const QString summary = c.settings.useMpc
-        ? QStringLiteral("centralized MPC: N %1, T_f %2 s, alpha %3, zeta %4, R_r %5 m, speed reference %6")
-              .arg(c.settings.solver.horizonSteps).arg(c.settings.solver.finalHorizon).arg(c.settings.solver.horizonGrowthRate)
-              .arg(c.settings.solver.zeta).arg(p.collisionRadius).arg(p.speedReference ? QStringLiteral("on") : QStringLiteral("off"))
-        : QStringLiteral("per-drone PID to the slot references");
+    const QString summary = controllerSummary(c.settings);
     const FormationLoop::Settings previous = m_formation.settings();
     m_formation.setSettings(c.settings);
     if (!m_formation.flying()) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "control/CgmresSettings.h"
+#include "control/ControllerKind.h"
 #include "control/DecentralizedMpcSettings.h"
 #include "control/FormationProblemSettings.h"
 
@@ -8,13 +9,9 @@
 
 namespace swarm::mission {
 
-enum class ControllerKind {
-    CentralizedMpc,   ///< one C/GMRES formation MPC for the whole swarm (thesis §4.4), the default
-    HoverPid,         ///< per-drone position PID towards each slot, no coupling (fallback, tests)
-    DecentralizedMpc, ///< one C/GMRES MPC per drone, local perception and shared predictions (§4.2)
-    PotentialField,   ///< attraction to the slot with the dead zone of figure 8b, repulsion (§4.3)
-    Consensus,        ///< Laplacian feedback on the interaction graph (§4.3)
-};
+/// The controllers a mission can name (controller.kind); one enumeration for the engine and the
+/// mission layer.
+using ControllerKind = control::ControllerKind;
 
 /// The formation controller of a mission and its parameters ("controller" in docs/missions.md).
 /// The fields mirror engine::FormationLoop::Settings; the mission layer does not depend on the

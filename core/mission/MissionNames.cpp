@@ -45,13 +45,6 @@ constexpr std::array<std::pair<TrajectoryKind, const char *>, 3> kTrajectories{{
     {TrajectoryKind::Line, "line"}, {TrajectoryKind::Circle, "circle"},
     {TrajectoryKind::FigureEight, "figure_eight"}}};
 
-constexpr std::array<std::pair<ControllerKind, const char *>, 5> kControllers{
-    {{ControllerKind::CentralizedMpc, "centralized_mpc"},
-     {ControllerKind::HoverPid, "hover_pid"},
-     {ControllerKind::DecentralizedMpc, "decentralized_mpc"},
-     {ControllerKind::PotentialField, "potential_field"},
-     {ControllerKind::Consensus, "consensus"}}};
-
 using FK = FaultEntry::Kind;
 constexpr std::array<std::pair<FK, const char *>, 6> kFaults{{{FK::MocapLoss, "mocap_loss"},
     {FK::RadioBlackout, "radio_blackout"}, {FK::MotorFailure, "motor_failure"},
@@ -71,10 +64,6 @@ QStringList phaseKindNames() { return namesOf(kPhases); }
 QString trajectoryKindName(TrajectoryKind kind) { return nameOf(kTrajectories, kind); }
 std::optional<TrajectoryKind> trajectoryKindFromName(const QString &name) { return valueOf(kTrajectories, name); }
 QStringList trajectoryKindNames() { return namesOf(kTrajectories); }
-
-QString controllerKindName(ControllerKind kind) { return nameOf(kControllers, kind); }
-std::optional<ControllerKind> controllerKindFromName(const QString &name) { return valueOf(kControllers, name); }
-QStringList controllerKindNames() { return namesOf(kControllers); }
 
 using SR = engine::SafetyResponse;
 constexpr std::array<std::pair<SR, const char *>, 4> kResponses{{{SR::Land, "land"}, {SR::LandAll, "land_all"},

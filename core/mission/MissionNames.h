@@ -23,9 +23,10 @@ QString trajectoryKindName(TrajectoryKind kind);
 std::optional<TrajectoryKind> trajectoryKindFromName(const QString &name);
 QStringList trajectoryKindNames();
 
-QString controllerKindName(ControllerKind kind);
-std::optional<ControllerKind> controllerKindFromName(const QString &name);
-QStringList controllerKindNames();
+// controller.kind: the names are the control layer's (control/ControllerKind.h).
+using control::controllerKindFromName;
+using control::controllerKindName;
+using control::controllerKindNames;
 
 QString faultKindName(FaultEntry::Kind kind);
 std::optional<FaultEntry::Kind> faultKindFromName(const QString &name);

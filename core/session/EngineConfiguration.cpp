@@ -21,7 +21,8 @@ engine::FormationLoop::Settings formationLoopSettingsFor(const mission::Controll
     s.solver = controller.cgmres;
     s.biasGain = controller.biasGain;
     s.biasRadius = controller.biasRadius;
-    s.useMpc = controller.kind == mission::ControllerKind::CentralizedMpc;
+    s.kind = controller.kind;
+    s.decentralized = controller.decentralized;
     return s;
 }
 

@@ -323,7 +323,7 @@ void TestSwarmEngine::changeControllerOnTheGroundAndInFlight()
 
     // In formation: live, the drones stay in their slots while the controller changes under them.
     engine::FormationLoop::Settings pid = shorter;
-    pid.useMpc = false;
+    pid.kind = control::ControllerKind::HoverPid;
     rig.engine->commands().push(engine::SetControllerCommand{pid});
     double worst = 0.0;
     rig.runUntil([&] {
@@ -344,7 +344,7 @@ void TestSwarmEngine::changeControllerOnTheGroundAndInFlight()
     const engine::EngineEvent *refused = rig.log.last(QStringLiteral("command.refused"));
     QVERIFY(refused);
     QVERIFY2(refused->message.startsWith(QStringLiteral("set_controller: ")), qPrintable(refused->message));
-    QVERIFY(!rig.engine->formation().settings().useMpc);
+    QCOMPARE(rig.engine->formation().settings().kind, control::ControllerKind::HoverPid);
     QCOMPARE(rig.log.solverStatus, QStringLiteral("pid"));
     QVERIFY(rig.all(FlightState::InFormation));
 }
