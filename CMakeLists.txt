@@ -17,6 +17,7 @@ option(SWARM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Network Test Widgets PrintSupport)
 find_package(QCustomPlotQt6 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED) # the decentralized MPC's worker pool (core/control/WorkerPool)
 qt_standard_project_setup()
 
 include(cmake/SwarmCompileOptions.cmake)

@@ -13,13 +13,18 @@ add_library(swarm_control STATIC
     ForceToAttitude.h ForceToAttitude.cpp
     HoverPidController.h HoverPidController.cpp
     FormationController.h
-    DecentralizedMpcSettings.h
     FormationProblemSettings.h FormationProblemSettings.cpp
-    FormationProblem.h FormationProblem.cpp)
+    FormationProblem.h FormationProblem.cpp
+    DecentralizedMpcSettings.h DecentralizedMpcSettings.cpp
+    PredictedTrajectory.h
+    TrajectoryShareStore.h TrajectoryShareStore.cpp
+    DroneFormationProblem.h DroneFormationProblem.cpp
+    WorkerPool.h WorkerPool.cpp
+    DecentralizedMpcController.h DecentralizedMpcController.cpp)
 add_library(swarm::control ALIAS swarm_control)
 swarm_include_root(swarm_control control)
 target_link_libraries(swarm_control
-    PUBLIC swarm::util swarm::vehicle Eigen3::Eigen Qt6::Core
+    PUBLIC swarm::util swarm::vehicle Eigen3::Eigen Qt6::Core Threads::Threads
     PRIVATE swarm::compile_options)
 
 # Ipopt (Debian coinor-libipopt-dev) as the peer NLP solver of the formation OCP: the reference

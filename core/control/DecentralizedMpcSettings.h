@@ -11,6 +11,10 @@ namespace swarm::control {
 /// of the neighbours it senses, on the trajectories they predicted and shared.
 struct DecentralizedMpcSettings
 {
+    /// [ticks] upper bound of shareDelay: 1 s at 100 Hz, as long as the horizon the shares cover.
+    static constexpr int kMaxShareDelay = 100;
+    static constexpr int kMaxWorkers = 256; ///< upper bound of workers
+
     /// [m] a drone's collision terms use only the drones measured closer than this (local
     /// perception). 1e4 is effectively unlimited.
     double sensingRadius = 2.0;
@@ -18,8 +22,9 @@ struct DecentralizedMpcSettings
     /// (the problems of one tick are solved independently, so the freshest shares are those of the
     /// previous tick); 0: the previous tick's.
     int shareDelay = 0;
-    /// Probability that one share (one drone's predicted trajectory to one neighbour) is lost;
-    /// a lost share is extrapolated from the last one received.
+    /// Probability in [0, 1] that one share (one drone's predicted trajectory to one neighbour)
+    /// is lost; a lost share is extrapolated from the last one received (1: no shares at all,
+    /// every drone sees its neighbours only as measured).
     double shareLoss = 0.0;
     std::uint64_t shareLossSeed = 1; ///< seed of the share-loss draws (same seed, same bits)
     /// Worker threads solving the drones' problems within a tick; 0: one per core of the machine.
