@@ -21,3 +21,7 @@ swarm_add_test(NAME tst_formationproblem
     SOURCES tst_formationproblem.cpp
     LIBRARIES swarm::control
     LABELS unit)
+# The decentralized MPC (docs/controller.md, "Decentralized MPC").
+swarm_add_test(NAME tst_droneformationproblem SOURCES tst_droneformationproblem.cpp LIBRARIES swarm::control LABELS unit)
+swarm_add_test(NAME tst_trajectorysharestore SOURCES tst_trajectorysharestore.cpp LIBRARIES swarm::control LABELS unit)
+swarm_add_test(NAME tst_decentralizedmpc SOURCES tst_decentralizedmpc.cpp LIBRARIES swarm::control LABELS unit)
