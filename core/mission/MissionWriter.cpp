@@ -97,8 +97,13 @@ QJsonObject writeController(const ControllerSettings &c)
         {QStringLiteral("speedReference"), p.speedReference}, {QStringLiteral("neighbourCulling"), p.neighbourCulling},
         {QStringLiteral("maxSpeed"), p.maxSpeed}, {QStringLiteral("cullingHorizon"), p.cullingHorizon},
         {QStringLiteral("neighbourSlack"), p.neighbourSlack}};
+    const control::DecentralizedMpcSettings &d = c.decentralized;
+    const QJsonObject decentralized{{QStringLiteral("sensingRadius"), d.sensingRadius},
+        {QStringLiteral("shareDelay"), d.shareDelay}, {QStringLiteral("shareLoss"), d.shareLoss},
+        {QStringLiteral("shareLossSeed"), static_cast<qint64>(d.shareLossSeed)}, {QStringLiteral("workers"), d.workers}};
     return {{QStringLiteral("kind"), controllerKindName(c.kind)}, {QStringLiteral("cgmres"), cgmres},
-        {QStringLiteral("problem"), problem}, {QStringLiteral("biasGain"), array3(c.biasGain)},
+        {QStringLiteral("problem"), problem}, {QStringLiteral("decentralized"), decentralized},
+        {QStringLiteral("biasGain"), array3(c.biasGain)},
         {QStringLiteral("biasRadius"), c.biasRadius}};
 }
 
