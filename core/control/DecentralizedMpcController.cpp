@@ -41,6 +41,7 @@ Result<std::unique_ptr<DecentralizedMpcController>> DecentralizedMpcController::
     controller->m_horizonSteps = solver.horizonSteps;
     for (int i = 0; i < drones; ++i) {
         auto drone = std::make_unique<Drone>(prototype.value());
+        drone->sensed.reserve(static_cast<std::size_t>(drones - 1));
         drone->hover = drone->problem.hoverInput();
         Result<CgmresSolver> created = CgmresSolver::create(drone->problem, solver);
         if (!created)
@@ -120,17 +121,25 @@ void DecentralizedMpcController::solve(int i)
     DroneFormationProblem::packState(me.position, me.velocity, me.yaw, d.state);
     d.problem.setReference(me.referencePosition, me.referenceVelocity, me.referenceYaw, t, me.yaw);
 
-    // Local perception (thesis §4.2): only the drones measured within the sensing radius are
-    // neighbours; of those, pair culling keeps the ones that can come within R_r over the horizon.
+    // Local perception (thesis §4.2): only the drones measured within the sensing radius (the
+    // nearest maxNeighbours of them, if set) are neighbours; of those, pair culling keeps the ones
+    // that can come within R_r over the horizon for the collision terms.
+    d.sensed.clear(); // keeps the capacity reserved in create()
+    for (int j = 0; j < droneCount(); ++j) {
+        const double distance2 = (m_inputs[static_cast<std::size_t>(j)].position - me.position).squaredNorm();
+        if (j != i && distance2 < m_sensing2)
+            d.sensed.emplace_back(distance2, j);
+    }
+    const std::size_t limit = static_cast<std::size_t>(m_settings.maxNeighbours);
+    if (limit > 0 && d.sensed.size() > limit) {
+        // Pairs compare by distance, then index: the same set whatever the order found.
+        std::nth_element(d.sensed.begin(), d.sensed.begin() + static_cast<std::ptrdiff_t>(limit), d.sensed.end());
+        d.sensed.resize(limit);
+    }
     d.problem.clearNeighbours();
     d.delivered = 0;
     d.lost = 0;
-    for (int j = 0; j < droneCount(); ++j) {
-        if (j == i)
-            continue;
-        const double distance2 = (m_inputs[static_cast<std::size_t>(j)].position - me.position).squaredNorm();
-        if (!(distance2 < m_sensing2))
-            continue;
+    for (const auto &[distance2, j] : d.sensed) {
         const TrajectoryShareStore::Delivery delivery = m_shares.receive(i, j, m_tick);
         d.delivered += delivery.delivered ? 1 : 0;
         d.lost += delivery.lost ? 1 : 0;

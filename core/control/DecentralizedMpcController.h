@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace swarm::control {
@@ -63,6 +64,9 @@ private:
         bool initialised = false;
         CgmresReport report;
         ControlCommand command;
+        /// Candidates of this tick: (squared distance, drone) of the drones within the sensing
+        /// radius; capacity n - 1.
+        std::vector<std::pair<double, int>> sensed;
         int delivered = 0;
         int lost = 0;
         double micros = 0.0;

@@ -17,6 +17,8 @@ Status DecentralizedMpcSettings::validate() const
 {
     if (!(std::isfinite(sensingRadius) && sensingRadius > 0.0))
         return fieldError("sensingRadius", QStringLiteral("expected a positive, finite radius in m"));
+    if (maxNeighbours < 0)
+        return fieldError("maxNeighbours", QStringLiteral("expected 0 (every drone sensed) or a positive count"));
     if (shareDelay < 0 || shareDelay > kMaxShareDelay)
         return fieldError("shareDelay", QStringLiteral("expected 0-%1 ticks").arg(kMaxShareDelay));
     if (!(std::isfinite(shareLoss) && shareLoss >= 0.0 && shareLoss <= 1.0))

@@ -18,6 +18,9 @@ struct DecentralizedMpcSettings
     /// [m] a drone's collision terms use only the drones measured closer than this (local
     /// perception). 1e4 is effectively unlimited.
     double sensingRadius = 2.0;
+    /// Of the drones within the sensing radius, only the nearest this many are neighbours (a
+    /// perception that tracks a bounded number of others; ties by drone order); 0: all of them.
+    int maxNeighbours = 0;
     /// [ticks] age of the predicted trajectories a drone uses beyond the one tick every share has
     /// (the problems of one tick are solved independently, so the freshest shares are those of the
     /// previous tick); 0: the previous tick's.

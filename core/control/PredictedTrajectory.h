@@ -28,6 +28,7 @@ public:
     {
         m_stamp = t0;
         m_step = 0.0;
+        m_inverseStep = 0.0;
         m_points = 1;
         m_positions.col(0) = position;
         m_endVelocity = velocity;
@@ -38,6 +39,7 @@ public:
     {
         m_stamp = stamp;
         m_step = step > 0.0 ? step : 0.0;
+        m_inverseStep = m_step > 0.0 ? 1.0 / m_step : 0.0;
         m_points = (points < 1 ? 1 : (points > capacity() ? capacity() : points));
         if (m_step == 0.0)
             m_points = 1; // a zero-length horizon predicts nothing beyond its start
@@ -54,7 +56,8 @@ public:
     void position(double t, double *out) const
     {
         const double *p = m_positions.data();
-        const double s = m_step > 0.0 ? (t - m_stamp) / m_step : 0.0;
+        // A multiplication: this runs per neighbour and grid point of every residual evaluation.
+        const double s = (t - m_stamp) * m_inverseStep;
         const int last = m_points - 1;
         if (s >= static_cast<double>(last)) {
             const double beyond = t - (m_stamp + m_step * last);
@@ -87,6 +90,7 @@ private:
     Eigen::Vector3d m_endVelocity = Eigen::Vector3d::Zero();
     double m_stamp = 0.0;
     double m_step = 0.0;
+    double m_inverseStep = 0.0; ///< 1 / step, 0 for a single point
     int m_points = 1;
 };
 

@@ -303,9 +303,10 @@ void readProblem(JsonContext &ctx, const QJsonValue &value, const QString &path,
 void readDecentralized(JsonContext &ctx, const QJsonValue &value, const QString &path, control::DecentralizedMpcSettings &d)
 {
     JsonObjectReader r(ctx, value, path);
-    r.allowOnly({QStringLiteral("sensingRadius"), QStringLiteral("shareDelay"), QStringLiteral("shareLoss"),
+    r.allowOnly({QStringLiteral("sensingRadius"), QStringLiteral("maxNeighbours"), QStringLiteral("shareDelay"), QStringLiteral("shareLoss"),
         QStringLiteral("shareLossSeed"), QStringLiteral("workers")});
     d.sensingRadius = r.number(QStringLiteral("sensingRadius"), d.sensingRadius);
+    d.maxNeighbours = static_cast<int>(r.integer(QStringLiteral("maxNeighbours"), d.maxNeighbours, 0, 4095));
     d.shareDelay = static_cast<int>(r.integer(QStringLiteral("shareDelay"), d.shareDelay, 0, control::DecentralizedMpcSettings::kMaxShareDelay));
     d.shareLoss = r.number(QStringLiteral("shareLoss"), d.shareLoss);
     d.shareLossSeed = static_cast<std::uint64_t>(

@@ -99,6 +99,7 @@ QJsonObject writeController(const ControllerSettings &c)
         {QStringLiteral("neighbourSlack"), p.neighbourSlack}};
     const control::DecentralizedMpcSettings &d = c.decentralized;
     const QJsonObject decentralized{{QStringLiteral("sensingRadius"), d.sensingRadius},
+        {QStringLiteral("maxNeighbours"), d.maxNeighbours},
         {QStringLiteral("shareDelay"), d.shareDelay}, {QStringLiteral("shareLoss"), d.shareLoss},
         {QStringLiteral("shareLossSeed"), static_cast<qint64>(d.shareLossSeed)}, {QStringLiteral("workers"), d.workers}};
     return {{QStringLiteral("kind"), controllerKindName(c.kind)}, {QStringLiteral("cgmres"), cgmres},

@@ -14,6 +14,9 @@ struct MpcBenchmarkOptions
     int updates = 1000;             ///< control ticks at 100 Hz
     QString solver = QStringLiteral("cgmres"); ///< "cgmres" or "ipopt"
     bool speedReference = false;    ///< thesis §6.9 variant: the ramp's velocity is tracked too
+    /// mission::ControllerKind name of the controller flown: centralized_mpc (runMpcBenchmark) or
+    /// decentralized_mpc (runDecentralizedMpcBenchmark); main.cpp dispatches on it.
+    QString controller = QStringLiteral("centralized_mpc");
 };
 
 /**

@@ -1,6 +1,7 @@
 # swarmstation-bench: benchmarks with JSON output (docs/benchmarks.md). Its timings judge nothing in ctest;
 # the smoke runs below (label bench) only check that each benchmark still produces its JSON.
-add_executable(swarmstation-bench main.cpp BenchSim.h BenchSim.cpp BenchMpc.h BenchMpc.cpp BenchEngine.h BenchEngine.cpp
+add_executable(swarmstation-bench main.cpp BenchSim.h BenchSim.cpp BenchMpc.h BenchMpc.cpp
+    BenchDecentralizedMpc.h BenchDecentralizedMpc.cpp BenchEngine.h BenchEngine.cpp
     BenchConnect.h BenchConnect.cpp BenchSoak.h BenchSoak.cpp BenchLog.h BenchLog.cpp)
 target_link_libraries(swarmstation-bench PRIVATE swarm::sim swarm::engine swarm::control swarm::log swarm::session
     Qt6::Core swarm::compile_options)
@@ -10,6 +11,8 @@ add_test(NAME bench_sim_smoke COMMAND swarmstation-bench sim --drones 2 --second
 set_tests_properties(bench_sim_smoke PROPERTIES LABELS bench PASS_REGULAR_EXPRESSION "\"realtime_factor\":")
 add_test(NAME bench_mpc_smoke COMMAND swarmstation-bench mpc --drones 4 --horizon 10 --kmax 3 --updates 50 --json)
 set_tests_properties(bench_mpc_smoke PROPERTIES LABELS bench PASS_REGULAR_EXPRESSION "\"median_us\":")
+add_test(NAME bench_decentralized_mpc_smoke COMMAND swarmstation-bench mpc --controller decentralized_mpc --horizon 10 --kmax 3 --updates 20 --json)
+set_tests_properties(bench_decentralized_mpc_smoke PROPERTIES LABELS bench PASS_REGULAR_EXPRESSION "\"tick_median_us_50_drones\":")
 add_test(NAME bench_log_smoke COMMAND swarmstation-bench log --rows 20000 --db ${CMAKE_CURRENT_BINARY_DIR}/bench-log.db --json)
 set_tests_properties(bench_log_smoke PROPERTIES LABELS bench PASS_REGULAR_EXPRESSION "\"rows_per_second\":")
 add_test(NAME bench_store_smoke COMMAND swarmstation-bench store --repeats 2 --json)

@@ -1,7 +1,7 @@
 // swarmstation-bench: timing goals live here, never in pass/fail tests (machines are noisy).
 //   swarmstation-bench sim --drones N --seconds S [--seed N] [--json]
 //   swarmstation-bench mpc --drones N --horizon N_grid --kmax k [--solver cgmres|ipopt] [--updates U]
-//                          [--speed-reference] [--json]
+//                          [--speed-reference] [--controller centralized_mpc|decentralized_mpc] [--json]
 //   swarmstation-bench log [--rows N] [--db FILE] [--json]
 //   swarmstation-bench store [--repeats N] [--json]
 //   swarmstation-bench engine [--realtime] [--seconds S] [--seed N] [--json]
@@ -9,6 +9,7 @@
 //   swarmstation-bench soak [--minutes M] [--seed N] [--json]
 
 #include "BenchConnect.h"
+#include "BenchDecentralizedMpc.h"
 #include "BenchEngine.h"
 #include "BenchLog.h"
 #include "BenchMpc.h"
@@ -24,6 +25,7 @@
 #include <QTextStream>
 
 #include <cstdio>
+#include <utility>
 
 namespace {
 
@@ -85,8 +87,11 @@ int runMpc(const QStringList &arguments)
     const QCommandLineOption solver(QStringLiteral("solver"), QStringLiteral("cgmres or ipopt."), QStringLiteral("name"), QStringLiteral("cgmres"));
     const QCommandLineOption updates(QStringLiteral("updates"), QStringLiteral("Control ticks (>= 1)."), QStringLiteral("U"), QStringLiteral("1000"));
     const QCommandLineOption speed(QStringLiteral("speed-reference"), QStringLiteral("Track a drifting grid (thesis 6.9 variant)."));
+    const QCommandLineOption controller(QStringLiteral("controller"),
+        QStringLiteral("Controller kind: centralized_mpc (--drones, --solver apply) or decentralized_mpc (4 and 50 drones, pools 1 and 2)."),
+        QStringLiteral("K"), QStringLiteral("centralized_mpc"));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print one JSON object."));
-    parser.addOptions({drones, horizon, kmax, solver, updates, speed, json});
+    parser.addOptions({drones, horizon, kmax, solver, updates, speed, controller, json});
     parser.process(arguments);
 
     swarm::bench::MpcBenchmarkOptions o;
@@ -107,8 +112,24 @@ int runMpc(const QStringList &arguments)
     if (o.solver != QLatin1String("cgmres") && o.solver != QLatin1String("ipopt"))
         return fail(QStringLiteral("--solver: expected cgmres or ipopt, got \"%1\"").arg(o.solver));
     o.speedReference = parser.isSet(speed);
+    o.controller = parser.value(controller);
+    // One benchmark per controller kind; a kind without one is refused by name.
+    using Benchmark = QJsonObject (*)(const swarm::bench::MpcBenchmarkOptions &, QString *);
+    const std::pair<const char *, Benchmark> benchmarks[] = {
+        {"centralized_mpc", &swarm::bench::runMpcBenchmark},
+        {"decentralized_mpc", &swarm::bench::runDecentralizedMpcBenchmark},
+    };
+    Benchmark run = nullptr;
+    QStringList known;
+    for (const auto &[name, benchmark] : benchmarks) {
+        known << QLatin1String(name);
+        if (o.controller == QLatin1String(name))
+            run = benchmark;
+    }
+    if (run == nullptr)
+        return fail(QStringLiteral("--controller: expected one of %1, got \"%2\"").arg(known.join(QStringLiteral(", ")), o.controller));
     QString error;
-    const QJsonObject result = swarm::bench::runMpcBenchmark(o, &error);
+    const QJsonObject result = run(o, &error);
     if (!error.isEmpty())
         return fail(error);
     print(result, parser.isSet(json));

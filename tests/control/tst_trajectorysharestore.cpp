@@ -208,6 +208,7 @@ private slots:
         s = {}; s.shareLoss = 1.5; cases.push_back({"shareLoss", s});
         s = {}; s.shareLoss = std::nan(""); cases.push_back({"shareLoss", s});
         s = {}; s.workers = -1; cases.push_back({"workers", s});
+        s = {}; s.maxNeighbours = -1; cases.push_back({"maxNeighbours", s});
         for (const Case &c : cases) {
             const Status v = c.settings.validate();
             QVERIFY(!v.ok());

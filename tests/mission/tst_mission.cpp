@@ -291,7 +291,7 @@ void TstMission::decentralizedSettingsRoundTrip()
 {
     const QByteArray json = edited("{ \"kind\": \"centralized_mpc\" }",
         "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"sensingRadius\": 1.5, \"shareDelay\": 2, "
-        "\"shareLoss\": 0.25, \"shareLossSeed\": 77, \"workers\": 2 } }");
+        "\"shareLoss\": 0.25, \"shareLossSeed\": 77, \"workers\": 2, \"maxNeighbours\": 6 } }");
     const auto mission = Mission::fromJson(json, defaultPath());
     QVERIFY2(mission.ok(), mission.ok() ? "" : qPrintable(mission.error().toString()));
     const swarm::control::DecentralizedMpcSettings &d = mission->controller.decentralized;
@@ -301,6 +301,7 @@ void TstMission::decentralizedSettingsRoundTrip()
     QCOMPARE(d.shareLoss, 0.25);
     QCOMPARE(d.shareLossSeed, std::uint64_t{77});
     QCOMPARE(d.workers, 2);
+    QCOMPARE(d.maxNeighbours, 6);
     const auto reread = Mission::fromJson(mission->toJson(), defaultPath());
     QVERIFY(reread.ok());
     QCOMPARE(reread->controller.decentralized.shareLoss, 0.25);
