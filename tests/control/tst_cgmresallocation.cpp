@@ -4,6 +4,7 @@
 // Eigen's aligned_malloc end in it, so this sees every heap allocation the solver could make.
 
 #include "control/CgmresSolver.h"
+#include "control/DecentralizedMpcController.h"
 #include "control/FormationProblem.h"
 
 #include "TestProblems.h"
@@ -122,6 +123,8 @@ private slots:
     void rejectionPathsDoNotAllocate();
     void formationProblemDoesNotAllocate_data();
     void formationProblemDoesNotAllocate();
+    void decentralizedStepDoesNotAllocate_data();
+    void decentralizedStepDoesNotAllocate();
 };
 
 void TestCgmresAllocation::init()
@@ -267,6 +270,57 @@ void TestCgmresAllocation::formationProblemDoesNotAllocate()
     QCOMPARE(allocations, 0L);
     QCOMPARE(accepted, 201);
     QVERIFY(problem.neighbourPairCount() < problem.totalPairCount());
+}
+
+void TestCgmresAllocation::decentralizedStepDoesNotAllocate_data()
+{
+    QTest::addColumn<int>("workers");
+    QTest::newRow("pool of 1") << 1;
+    QTest::newRow("pool of 2") << 2;
+}
+
+void TestCgmresAllocation::decentralizedStepDoesNotAllocate()
+{
+    // Nine drones on a line 0.25 m apart flying to a grid (collision terms active), with share
+    // loss and delay and a neighbour limit, so every path of step() runs: sensing, the nearest-K
+    // selection, deliveries, losses, held shares, the solves, the publishing; and the pool's
+    // threads (created in create(), before the counter is armed).
+    QFETCH(int, workers);
+    DecentralizedMpcSettings settings;
+    settings.shareLoss = 0.3;
+    settings.shareDelay = 2;
+    settings.maxNeighbours = 3;
+    settings.workers = workers;
+    auto created = DecentralizedMpcController::create(9, FormationProblemSettings{}, CgmresSettings{}, settings);
+    QVERIFY(created.ok());
+    DecentralizedMpcController &controller = *created.value();
+    std::vector<ControlledDrone> drones(9);
+    std::vector<ControlCommand> commands(9);
+    for (int i = 0; i < 9; ++i) {
+        drones[static_cast<std::size_t>(i)].position = Eigen::Vector3d(0.25 * i, 0.0, 1.0);
+        drones[static_cast<std::size_t>(i)].referencePosition = Eigen::Vector3d(i % 3, i / 3, 1.0);
+    }
+    long allocations = 0;
+    int messages = 0, lost = 0;
+    {
+        AllocationCounter counter;
+        for (int k = 0; k < 100; ++k) {
+            const ControllerTick tick = controller.step(0.01 * k, 0.01, drones, commands);
+            messages += tick.shareMessages;
+            lost += tick.sharesLost;
+            for (std::size_t i = 0; i < drones.size(); ++i) {
+                const Eigen::Vector3d a = commands[i].force / 0.029 - Eigen::Vector3d(0.0, 0.0, 9.81);
+                drones[i].position += 0.01 * drones[i].velocity;
+                drones[i].velocity += 0.01 * a;
+            }
+        }
+        controller.reset();
+        controller.step(1.0, 0.01, drones, commands);
+        allocations = counter.count();
+    }
+    QCOMPARE(allocations, 0L);
+    QVERIFY(messages > 0 && lost > 0);
+    QCOMPARE(controller.poolSize(), workers);
 }
 
 QTEST_GUILESS_MAIN(TestCgmresAllocation)
