@@ -10,6 +10,7 @@
 #include "RunStoreArguments.h"
 
 #include "mission/Mission.h"
+#include "mission/MissionNames.h"
 #include "session/SimulatedSession.h"
 
 #include <QElapsedTimer>
@@ -166,11 +167,12 @@ private:
 
 QStringList headline(const mission::Mission &mission, const session::SessionResult &r, std::uint64_t seed, bool realTime)
 {
-    return {QStringLiteral("Mission \"%1\": %2 drones, %3, seed %4")
+    return {QStringLiteral("Mission \"%1\": %2 drones, %3, seed %4, controller %5")
                 .arg(mission.name)
                 .arg(mission.drones.size())
                 .arg(realTime ? QStringLiteral("real time") : QStringLiteral("virtual time"))
-                .arg(seed),
+                .arg(seed)
+                .arg(mission::controllerKindName(mission.controller.kind)),
             QStringLiteral("Simulated %1 s in %2 s of wall time (%3x); %4 records written, %5 dropped")
                 .arg(r.runSeconds, 0, 'f', 2)
                 .arg(r.wallSeconds, 0, 'f', 2)
@@ -187,8 +189,22 @@ struct SimulateRequest
     session::SessionOptions options;
 };
 
+/// --controller KIND: the mission flies that controller instead of its controller.kind, checked
+/// against the mission's formations as the file's own kind is (docs/missions.md, "Controller").
+Status overrideController(mission::Mission &mission, const QString &kindName, const QString &source)
+{
+    const std::optional<control::ControllerKind> kind = mission::controllerKindFromName(kindName);
+    if (!kind)
+        return makeError(QStringLiteral("--controller"),
+                         QStringLiteral("expected one of %1, got \"%2\"")
+                             .arg(mission::controllerKindNames().join(QStringLiteral(", ")), kindName));
+    mission.controller.kind = *kind;
+    return mission.validate(QStringLiteral("%1 with --controller %2").arg(source, kindName));
+}
+
 Result<SimulateRequest> readRequest(const QCommandLineParser &parser, const QCommandLineOption &missionOption,
-                                    const QCommandLineOption &dbOption, const QCommandLineOption &seedOption)
+                                    const QCommandLineOption &dbOption, const QCommandLineOption &seedOption,
+                                    const QCommandLineOption &controllerOption)
 {
     SimulateRequest request;
     if (parser.isSet(missionOption)) {
@@ -198,6 +214,13 @@ Result<SimulateRequest> readRequest(const QCommandLineParser &parser, const QCom
         request.mission = std::move(loaded).value();
     } else {
         request.mission = mission::Mission::builtInDefault();
+    }
+    if (parser.isSet(controllerOption)) {
+        const QString source =
+            parser.isSet(missionOption) ? parser.value(missionOption) : QStringLiteral("the default mission");
+        if (Status overridden = overrideController(request.mission, parser.value(controllerOption), source);
+            !overridden)
+            return overridden.error();
     }
     if (parser.isSet(seedOption)) {
         bool ok = false;
@@ -234,14 +257,20 @@ int runSimulate(const QStringList &arguments)
         QStringLiteral("FILE"), defaultRunStorePath());
     const QCommandLineOption realTimeOption(QStringLiteral("realtime"), QStringLiteral("Pace the flight with the wall clock (the engine's own thread)."));
     const QCommandLineOption seedOption(QStringLiteral("seed"), QStringLiteral("Simulation seed; default: the mission's (simulation.seed)."), QStringLiteral("N"));
+    const QCommandLineOption controllerOption(
+        QStringLiteral("controller"),
+        QStringLiteral("Formation controller to fly instead of the mission's controller.kind: %1 (docs/controller.md).")
+            .arg(mission::controllerKindNames().join(QStringLiteral(", "))),
+        QStringLiteral("KIND"));
     const QCommandLineOption jsonOption(QStringLiteral("json"),
         QStringLiteral("Print one JSON object {\"session\", \"metrics\", \"db\"}; no progress bar."));
     const QCommandLineOption noPacketsOption(QStringLiteral("no-packets"), QStringLiteral("Do not record the radio packets (a smaller run store)."));
-    parser.addOptions({missionOption, dbOption, realTimeOption, seedOption, jsonOption, noPacketsOption});
+    parser.addOptions(
+        {missionOption, dbOption, realTimeOption, seedOption, controllerOption, jsonOption, noPacketsOption});
     if (auto exit = parseArguments(parser, help, arguments))
         return *exit;
 
-    Result<SimulateRequest> request = readRequest(parser, missionOption, dbOption, seedOption);
+    Result<SimulateRequest> request = readRequest(parser, missionOption, dbOption, seedOption, controllerOption);
     if (!request)
         return fail(request.error().toString());
     const mission::Mission &mission = request.value().mission;

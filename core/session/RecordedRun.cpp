@@ -4,6 +4,24 @@
 
 namespace swarm::session {
 
+namespace {
+
+/// The runs table's `controller` (docs/run-store.md): the two controllers older stores hold keep
+/// their names ('cgmres-mpc', 'hover-pid'), the others are named as in mission files.
+QString recordedControllerName(control::ControllerKind kind)
+{
+    switch (kind) {
+    case control::ControllerKind::CentralizedMpc: return QStringLiteral("cgmres-mpc");
+    case control::ControllerKind::HoverPid: return QStringLiteral("hover-pid");
+    case control::ControllerKind::DecentralizedMpc:
+    case control::ControllerKind::PotentialField:
+    case control::ControllerKind::Consensus: break;
+    }
+    return control::controllerKindName(kind);
+}
+
+} // namespace
+
 RecordedRun::~RecordedRun()
 {
     m_store.close();
@@ -27,8 +45,7 @@ Status RecordedRun::begin(const QString &databasePath, const mission::Mission &m
     log::RunInfo info;
     info.missionName = mission.name;
     info.missionJson = QString::fromUtf8(mission.toJson());
-    info.controller = mission.controller.kind == mission::ControllerKind::CentralizedMpc ? QStringLiteral("cgmres-mpc")
-                                                                                         : QStringLiteral("hover-pid");
+    info.controller = recordedControllerName(mission.controller.kind);
     info.parametersJson = QString::fromUtf8(QJsonDocument(parameters).toJson(QJsonDocument::Compact));
     info.softwareVersion = QStringLiteral(SWARM_VERSION);
     std::vector<log::DroneInfo> drones;

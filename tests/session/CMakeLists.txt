@@ -12,7 +12,7 @@ swarm_add_test(NAME tst_faultmatrix SOURCES tst_faultmatrix.cpp LIBRARIES swarm:
 # the default store, Ctrl-C; and a real-time run killed with SIGKILL, reopened.
 swarm_add_test(NAME tst_cli_simulate SOURCES tst_cli_simulate.cpp LIBRARIES swarm::log LABELS integration TIMEOUT 300)
 target_compile_definitions(tst_cli_simulate PRIVATE SWARM_CLI="$<TARGET_FILE:swarmstation-cli>"
-    SWARM_SESSION_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+    SWARM_SESSION_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" SWARM_TEST_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
 add_dependencies(tst_cli_simulate swarmstation-cli)
 swarm_add_test(NAME tst_realtimecrash SOURCES tst_realtimecrash.cpp LIBRARIES swarm::log LABELS integration TIMEOUT 120)
 target_compile_definitions(tst_realtimecrash PRIVATE SWARM_CLI="$<TARGET_FILE:swarmstation-cli>")

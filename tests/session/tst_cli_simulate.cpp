@@ -42,6 +42,8 @@ private slots:
     void helpListsTheOptions();
     void jsonHasSessionMetricsAndStore();
     void summaryIntoTheDefaultStore();
+    /// --controller flies that kind instead of the mission's: judged on the setpoints sent.
+    void controllerOptionOverridesTheMission();
     void interruptLandsEveryDrone();
     void secondInterruptStopsTheMotors();
     /// 0 finished, 1 flew but did not finish, 2 nothing flew; the JSON and the store agree.
@@ -131,6 +133,15 @@ void TestCliSimulate::rejectsBadInput_data()
                               << QStringList{QStringLiteral("--seed"), QStringLiteral("minus-one")};
     QTest::newRow("unknown option") << QStringList{QStringLiteral("--drones"), QStringLiteral("4")}
                                     << QStringList{QStringLiteral("drones")};
+    QTest::newRow("unknown controller")
+        << QStringList{QStringLiteral("--controller"), QStringLiteral("pid")}
+        << QStringList{QStringLiteral("--controller"), QStringLiteral("\"pid\""),
+                       QStringLiteral("centralized_mpc, hover_pid, decentralized_mpc, potential_field, consensus")};
+    QTest::newRow("controller the formation does not fit")
+        << QStringList{QStringLiteral("--mission"), dataFile("leader-diamond.json"), QStringLiteral("--controller"),
+                       QStringLiteral("consensus")}
+        << QStringList{QStringLiteral("leader-diamond.json with --controller consensus"),
+                       QStringLiteral("controller.kind"), QStringLiteral("leader-referenced")};
     QTest::newRow("stray argument") << QStringList{QStringLiteral("default.json")}
                                     << QStringList{QStringLiteral("unexpected argument"), QStringLiteral("default.json")};
 }
@@ -155,7 +166,7 @@ void TestCliSimulate::helpListsTheOptions()
     const CliResult r = cli({QStringLiteral("--help")});
     QCOMPARE(r.exitCode, 0);
     QVERIFY(r.out.contains(QStringLiteral("swarmstation-cli simulate")));
-    for (const char *option : {"--mission", "--db", "--realtime", "--seed", "--json", "--no-packets"})
+    for (const char *option : {"--mission", "--db", "--realtime", "--seed", "--controller", "--json", "--no-packets"})
         QVERIFY2(r.out.contains(QLatin1String(option)), option);
 }
 
@@ -224,6 +235,46 @@ void TestCliSimulate::summaryIntoTheDefaultStore()
     auto packets = reader.value().radioPackets(m.captured(1).toLongLong());
     QVERIFY(packets);
     QVERIFY(packets.value().empty()); // --no-packets
+}
+
+void TestCliSimulate::controllerOptionOverridesTheMission()
+{
+    // default.json names centralized_mpc; the same file flown twice, the second time as hover_pid.
+    const QString db = path(QStringLiteral("override.db"));
+    const QString mission = QStringLiteral(SWARM_TEST_RESOURCE_DIR "/missions/default.json");
+    QCOMPARE(cli({QStringLiteral("--mission"), mission, QStringLiteral("--db"), db, QStringLiteral("--no-packets")})
+                 .exitCode,
+             0);
+    const CliResult r = cli({QStringLiteral("--mission"), mission, QStringLiteral("--controller"),
+                             QStringLiteral("hover_pid"), QStringLiteral("--db"), db, QStringLiteral("--no-packets")});
+    QCOMPARE(r.exitCode, 0);
+
+    auto reader = log::RunReader::open(db);
+    QVERIFY(reader);
+    auto runs = reader.value().listRuns();
+    QVERIFY(runs);
+    QCOMPARE(runs.value().size(), std::size_t{2});
+    // In formation the MPC commands a yaw rate on every tick (it regulates the heading); the
+    // hover PID commands none.
+    for (std::size_t k = 0; k < 2; ++k) {
+        auto samples = reader.value().samples(runs.value()[k].id);
+        QVERIFY(samples);
+        int inFormation = 0, turning = 0;
+        for (const log::SampleRecord &s : samples.value()) {
+            if (s.flightState != engine::FlightState::InFormation)
+                continue;
+            ++inFormation;
+            turning += s.yawRateDegPerS != 0.0 ? 1 : 0;
+        }
+        QVERIFY2(inFormation > 1000, qPrintable(QString::number(inFormation)));
+        if (k == 0)
+            QVERIFY2(turning > inFormation / 2, qPrintable(QStringLiteral("%1 of %2").arg(turning).arg(inFormation)));
+        else
+            QCOMPARE(turning, 0);
+    }
+    QCOMPARE(runs.value()[0].info.controller, QStringLiteral("cgmres-mpc"));
+    QCOMPARE(runs.value()[1].info.controller, QStringLiteral("hover-pid"));
+    QVERIFY2(r.out.contains(QStringLiteral("controller hover_pid")), qPrintable(r.out));
 }
 
 void TestCliSimulate::interruptLandsEveryDrone()
