@@ -169,6 +169,77 @@ private slots:
         QVERIFY(ok()->isEnabled());
     }
 
+    void offersEveryKindWithItsFieldsOnly()
+    {
+        auto *kind = child<QComboBox>(QStringLiteral("controllerKind"));
+        QCOMPARE(kind->count(), 5);
+        struct Expected
+        {
+            mission::ControllerKind kind;
+            const char *label;
+            QStringList shown, hidden;
+        };
+        const QStringList mpc{QStringLiteral("zeta"), QStringLiteral("positionWeight"), QStringLiteral("mass")};
+        const std::vector<Expected> expected{
+            {mission::ControllerKind::CentralizedMpc,
+             "§4.4",
+             mpc + QStringList{QStringLiteral("biasRadius")},
+             {QStringLiteral("sensingRadius")}},
+            {mission::ControllerKind::HoverPid,
+             "PID",
+             {QStringLiteral("collisionRadius"), QStringLiteral("maxTilt")},
+             mpc + QStringList{QStringLiteral("sensingRadius"), QStringLiteral("biasRadius")}},
+            {mission::ControllerKind::DecentralizedMpc,
+             "§4.2",
+             mpc
+                 + QStringList{QStringLiteral("sensingRadius"), QStringLiteral("shareDelay"),
+                               QStringLiteral("shareLoss")},
+             {}},
+            {mission::ControllerKind::PotentialField,
+             "§4.3",
+             {QStringLiteral("collisionRadius"), QStringLiteral("biasRadius")},
+             mpc + QStringList{QStringLiteral("sensingRadius")}},
+            {mission::ControllerKind::Consensus,
+             "§4.3",
+             {QStringLiteral("collisionRadius"), QStringLiteral("biasRadius")},
+             mpc + QStringList{QStringLiteral("sensingRadius")}},
+        };
+        for (const Expected &e : expected) {
+            const int index = kind->findData(static_cast<int>(e.kind));
+            QVERIFY(index >= 0);
+            QVERIFY2(kind->itemText(index).contains(QString::fromUtf8(e.label)), qPrintable(kind->itemText(index)));
+            kind->setCurrentIndex(index);
+            for (const QString &name : e.shown)
+                QVERIFY2(child<QLineEdit>(name)->isVisible(),
+                         qPrintable(kind->itemText(index) + QStringLiteral(": ") + name));
+            for (const QString &name : e.hidden)
+                QVERIFY2(!child<QLineEdit>(name)->isVisible(),
+                         qPrintable(kind->itemText(index) + QStringLiteral(": ") + name));
+        }
+    }
+
+    void decentralizedSettingsRoundTripAndAreChecked()
+    {
+        auto *kind = child<QComboBox>(QStringLiteral("controllerKind"));
+        kind->setCurrentIndex(kind->findData(static_cast<int>(mission::ControllerKind::DecentralizedMpc)));
+        typeInto(QStringLiteral("shareLoss"), QStringLiteral("1.5"));
+        QVERIFY2(m_dialog->errorText().contains(QStringLiteral("expected a probability in [0, 1]")),
+                 qPrintable(m_dialog->errorText()));
+        QVERIFY(!ok()->isEnabled());
+
+        typeInto(QStringLiteral("shareLoss"), QStringLiteral("0.25"));
+        typeInto(QStringLiteral("sensingRadius"), QStringLiteral("1.5"));
+        typeInto(QStringLiteral("shareDelay"), QStringLiteral("2"));
+        QVERIFY2(ok()->isEnabled(), qPrintable(m_dialog->errorText()));
+        QTest::mouseClick(ok(), Qt::LeftButton);
+        mission::ControllerSettings expected;
+        expected.kind = mission::ControllerKind::DecentralizedMpc;
+        expected.decentralized.shareLoss = 0.25;
+        expected.decentralized.sensingRadius = 1.5;
+        expected.decentralized.shareDelay = 2;
+        QCOMPARE(controllerJson(m_dialog->settings()), controllerJson(expected));
+    }
+
     void restoreDefaultsGivesTheMissionDefaults()
     {
         mission::ControllerSettings s;

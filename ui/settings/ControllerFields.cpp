@@ -139,6 +139,41 @@ std::vector<ControllerField> makeFields()
     f.push_back(number(Group::Model, "biasRadius", "biasRadius", tr("Force-bias radius"), tr("m"), tr("0 < · ≤ 1"),
                        tr("Deviation within which the force-bias estimator integrates."),
                        [](auto &s) -> auto & { return s.biasRadius; }));
+
+    // Decentralized MPC (control/DecentralizedMpcSettings.h; thesis §4.2, local perception).
+    f.push_back(number(
+        Group::Decentralized, "decentralized.sensingRadius", "sensingRadius", tr("Sensing radius"), tr("m"),
+        tr("> 0, ≥ the closest slot spacing"),
+        tr("A drone's collision terms use only the drones measured closer than this (local perception)."),
+        [](auto &s) -> auto & { return s.decentralized.sensingRadius; }));
+    f.push_back(integer(
+        Group::Decentralized, "decentralized.shareDelay", "shareDelay", tr("Share delay"),
+        tr("0 … %1 ticks").arg(control::DecentralizedMpcSettings::kMaxShareDelay),
+        tr("Age of the neighbours' shared predictions beyond the one tick every share has."),
+        [](auto &s) -> auto & { return s.decentralized.shareDelay; }));
+    f.push_back(number(
+        Group::Decentralized, "decentralized.shareLoss", "shareLoss", tr("Share loss"), QString(), tr("0 … 1"),
+        tr("Probability that one shared prediction is lost; a lost share is extrapolated from the last one."),
+        [](auto &s) -> auto & { return s.decentralized.shareLoss; }));
+
+    // Which controllers use each field: the C/GMRES and the problem's settings are the MPCs';
+    // R_r (the mission's one collision radius) and α_max (the bound of every setpoint) are
+    // everyone's; the force bias is every model-based controller's (the hover PID integrates
+    // itself, engine::FormationLoop).
+    using Kind = mission::ControllerKind;
+    const std::vector<Kind> mpcs{Kind::CentralizedMpc, Kind::DecentralizedMpc};
+    const std::vector<Kind> all{Kind::CentralizedMpc, Kind::HoverPid, Kind::DecentralizedMpc, Kind::PotentialField,
+                                Kind::Consensus};
+    for (ControllerField &field : f) {
+        if (field.group == Group::Decentralized)
+            field.kinds = {Kind::DecentralizedMpc};
+        else if (field.key == QLatin1String("problem.collisionRadius") || field.key == QLatin1String("problem.maxTilt"))
+            field.kinds = all;
+        else if (field.key == QLatin1String("biasGain") || field.key == QLatin1String("biasRadius"))
+            field.kinds = {Kind::CentralizedMpc, Kind::DecentralizedMpc, Kind::PotentialField, Kind::Consensus};
+        else
+            field.kinds = mpcs;
+    }
     return f;
 }
 
@@ -159,6 +194,7 @@ QString groupTitle(ControllerField::Group group)
     case Group::Constraints: return tr("Collision and tilt (§4.4, Constraints)");
     case Group::Culling: return tr("Pair culling");
     case Group::Model: return tr("Model and force bias");
+    case Group::Decentralized: return tr("Decentralized MPC (§4.2, local perception)");
     }
     return {};
 }

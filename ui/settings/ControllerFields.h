@@ -4,6 +4,7 @@
 
 #include <QString>
 
+#include <algorithm>
 #include <functional>
 #include <vector>
 
@@ -13,7 +14,17 @@ namespace swarm::ui {
 /// symbol, unit, range and what it does, and how to read and write it in ControllerSettings.
 struct ControllerField
 {
-    enum class Group { Horizon, Initialisation, Weights, Constraints, Culling, Model };
+    /// A controller's own parameters get a group of their own (as Decentralized), shown for that
+    /// kind only: the potential field's and the consensus's settings plug in the same way.
+    enum class Group {
+        Horizon,
+        Initialisation,
+        Weights,
+        Constraints,
+        Culling,
+        Model,
+        Decentralized
+    };
 
     Group group;
     /// The field's path under "controller." as the mission validator names it ("cgmres.zeta");
@@ -29,6 +40,13 @@ struct ControllerField
     bool integer = false;
     double displayScale = 1.0; ///< displayed = SI * scale (degrees for the tilt bound)
     bool continuesRow = false; ///< shown beside the previous field (the y and z bias gains)
+    /// The controllers that use it; the dialog shows the field for these kinds only.
+    std::vector<mission::ControllerKind> kinds;
+
+    bool usedBy(mission::ControllerKind kind) const
+    {
+        return std::find(kinds.begin(), kinds.end(), kind) != kinds.end();
+    }
 };
 
 /// Every numeric parameter of mission::ControllerSettings, in display order.

@@ -17,6 +17,7 @@
 #include <QScrollArea>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -108,9 +109,14 @@ QWidget *ControllerSettingsDialog::buildGroups()
 {
     m_kind = new QComboBox;
     m_kind->setObjectName(QStringLiteral("controllerKind"));
-    m_kind->addItem(tr("Centralized MPC (C/GMRES, §4.4)"), static_cast<int>(mission::ControllerKind::CentralizedMpc));
-    m_kind->addItem(tr("Hover PID (per drone, no coupling)"), static_cast<int>(mission::ControllerKind::HoverPid));
-    m_kind->setToolTip(tr("The formation controller. The parameters below belong to the MPC; the PID fallback ignores them."));
+    using Kind = mission::ControllerKind;
+    m_kind->addItem(tr("Centralized MPC (C/GMRES, §4.4)"), static_cast<int>(Kind::CentralizedMpc));
+    m_kind->addItem(tr("Hover PID (per drone, no coupling)"), static_cast<int>(Kind::HoverPid));
+    m_kind->addItem(tr("Decentralized MPC (one per drone, local perception, §4.2)"),
+                    static_cast<int>(Kind::DecentralizedMpc));
+    m_kind->addItem(tr("Potential field (attraction and repulsion, §4.3)"), static_cast<int>(Kind::PotentialField));
+    m_kind->addItem(tr("Laplacian consensus (interaction graph, §4.3)"), static_cast<int>(Kind::Consensus));
+    m_kind->setToolTip(tr("The formation controller (docs/controller.md). Only the parameters it uses are shown."));
     m_taxonomy = new QComboBox;
     m_taxonomy->setObjectName(QStringLiteral("taxonomyCombo"));
     for (const Taxonomy t : kTaxonomies)
@@ -131,28 +137,36 @@ QWidget *ControllerSettingsDialog::buildGroups()
 
     std::map<Group, QGridLayout *> grids;
     std::map<Group, QGroupBox *> boxes;
-    for (const Group g : {Group::Horizon, Group::Initialisation, Group::Weights, Group::Constraints, Group::Culling, Group::Model}) {
+    for (const Group g : {Group::Horizon, Group::Initialisation, Group::Weights, Group::Constraints, Group::Culling,
+                          Group::Model, Group::Decentralized}) {
         boxes[g] = new QGroupBox(groupTitle(g));
         grids[g] = new QGridLayout(boxes[g]);
         grids[g]->setColumnStretch(0, 1);
         grids[g]->setVerticalSpacing(3);
     }
     // Columns: name, value(s), unit, accepted range (grey).
-    auto addRow = [&](Group g, QWidget *label, QWidget *field, const QString &unit, const QString &range) {
+    // Every row remembers its widgets and the kinds that use it (updateShownFields).
+    using Kind = mission::ControllerKind;
+    const std::vector<Kind> mpcs{Kind::CentralizedMpc, Kind::DecentralizedMpc};
+    auto addRow = [&](Group g, QWidget *label, QWidget *field, const QString &unit, const QString &range,
+                      const std::vector<Kind> &kinds) {
         QGridLayout *grid = grids[g];
         const int row = grid->rowCount();
         if (!label) {
             grid->addWidget(field, row, 0, 1, 4);
+            m_rows.push_back({g, kinds, {field}});
             return;
         }
-        grid->addWidget(label, row, 0);
-        grid->addWidget(field, row, 1);
-        grid->addWidget(new QLabel(unit), row, 2);
+        auto *unitLabel = new QLabel(unit);
         auto *rangeLabel = new QLabel(range);
         rangeLabel->setStyleSheet(QStringLiteral("color: #5a6470;"));
+        grid->addWidget(label, row, 0);
+        grid->addWidget(field, row, 1);
+        grid->addWidget(unitLabel, row, 2);
         grid->addWidget(rangeLabel, row, 3);
+        m_rows.push_back({g, kinds, {label, field, unitLabel, rangeLabel}});
     };
-    addRow(Group::Horizon, new QLabel(tr("Warm start")), m_warmStart, {}, {});
+    addRow(Group::Horizon, new QLabel(tr("Warm start")), m_warmStart, {}, {}, mpcs);
     QHBoxLayout *holder = nullptr; // the value cell of the current row
     for (const ControllerField &field : controllerFields()) {
         auto *edit = new QLineEdit;
@@ -173,13 +187,16 @@ QWidget *ControllerSettingsDialog::buildGroups()
         auto *label = new QLabel(field.label);
         label->setToolTip(edit->toolTip());
         label->setBuddy(edit);
-        addRow(field.group, label, cell, field.unit, field.range);
+        addRow(field.group, label, cell, field.unit, field.range, field.kinds);
     }
-    addRow(Group::Culling, nullptr, m_culling, {}, {});
+    addRow(Group::Culling, nullptr, m_culling, {}, {}, mpcs);
     connect(m_speedReference, &QCheckBox::toggled, this, [this] { revalidate(); });
     connect(m_culling, &QCheckBox::toggled, this, [this] { revalidate(); });
     connect(m_warmStart, &QComboBox::currentIndexChanged, this, [this] { revalidate(); });
-    connect(m_kind, &QComboBox::currentIndexChanged, this, [this] { revalidate(); });
+    connect(m_kind, &QComboBox::currentIndexChanged, this, [this] {
+        updateShownFields();
+        revalidate();
+    });
 
     auto *controllerBox = new QGroupBox(tr("Controller"));
     auto *controllerGrid = new QGridLayout(controllerBox);
@@ -190,11 +207,13 @@ QWidget *ControllerSettingsDialog::buildGroups()
     controllerGrid->addWidget(m_speedReference, 2, 0, 1, 2);
     controllerGrid->setColumnStretch(0, 1);
 
+    m_groups = boxes;
     auto *left = new QVBoxLayout;
     left->addWidget(controllerBox);
     left->addWidget(boxes[Group::Horizon]);
     left->addWidget(boxes[Group::Initialisation]);
     left->addWidget(boxes[Group::Culling]);
+    left->addWidget(boxes[Group::Decentralized]);
     left->addStretch(1);
     auto *right = new QVBoxLayout;
     right->addWidget(boxes[Group::Weights]);
@@ -228,7 +247,25 @@ void ControllerSettingsDialog::fill(const mission::ControllerSettings &settings)
     m_speedReference->setChecked(settings.problem.speedReference);
     m_culling->setChecked(settings.problem.neighbourCulling);
     m_warmStart->setCurrentText(mission::warmStartName(settings.cgmres.warmStart));
+    updateShownFields();
     revalidate();
+}
+
+void ControllerSettingsDialog::updateShownFields()
+{
+    const auto kind = static_cast<mission::ControllerKind>(m_kind->currentData().toInt());
+    std::map<Group, bool> groupShown;
+    for (const Row &row : m_rows) {
+        const bool shown = std::find(row.kinds.begin(), row.kinds.end(), kind) != row.kinds.end();
+        for (QWidget *w : row.widgets)
+            w->setVisible(shown);
+        groupShown[row.group] = groupShown[row.group] || shown;
+    }
+    for (const auto &[group, box] : m_groups)
+        box->setVisible(groupShown[group]);
+    // The speed reference is a term of the MPCs' problem (§6.9).
+    m_speedReference->setVisible(kind == mission::ControllerKind::CentralizedMpc
+                                 || kind == mission::ControllerKind::DecentralizedMpc);
 }
 
 void ControllerSettingsDialog::setTaxonomy(Taxonomy taxonomy)
@@ -246,6 +283,10 @@ Status ControllerSettingsDialog::validate(const mission::ControllerSettings &set
     // The built-in mission is valid, so whatever Mission::validate refuses is the controller.
     mission::Mission probe = mission::Mission::builtInDefault();
     probe.controller = settings;
+    // The built-in formation is not the one these settings will fly: whether the kind fits the
+    // formations (docs/missions.md, Controller) is checked where those are known, at mission load.
+    // Every field, of every kind, is still checked.
+    probe.controller.kind = mission::ControllerKind::CentralizedMpc;
     Status status = probe.validate(kValidatorSource);
     if (status)
         return status;

@@ -2,16 +2,19 @@
 
 #include "formation/Taxonomy.h"
 #include "mission/ControllerSettings.h"
+#include "settings/ControllerFields.h"
 #include "util/Result.h"
 
 #include <QDialog>
 #include <QStringList>
 
+#include <map>
 #include <vector>
 
 class QCheckBox;
 class QComboBox;
 class QDialogButtonBox;
+class QGroupBox;
 class QLabel;
 class QLineEdit;
 
@@ -55,6 +58,16 @@ private:
     /// the highlighted field and the OK button. True when accepted.
     bool revalidate();
     void markFields(const QStringList &objectNames);
+    /// Shows the rows and groups of the selected kind only.
+    void updateShownFields();
+
+    /// One row of a group: its widgets and the controllers that use it.
+    struct Row
+    {
+        ControllerField::Group group;
+        std::vector<mission::ControllerKind> kinds;
+        std::vector<QWidget *> widgets;
+    };
 
     mission::ControllerSettings m_settings;  ///< set, or accepted with OK
     mission::ControllerSettings m_candidate; ///< the fields as parsed, valid when m_error is empty
@@ -67,6 +80,8 @@ private:
     QComboBox *m_warmStart = nullptr;
     QCheckBox *m_speedReference = nullptr;
     QCheckBox *m_culling = nullptr;
+    std::vector<Row> m_rows;
+    std::map<ControllerField::Group, QGroupBox *> m_groups;
     QLabel *m_errorLabel = nullptr;
     QDialogButtonBox *m_buttons = nullptr;
 };
