@@ -5,6 +5,7 @@ swarm_add_test(NAME tst_swarmengine SOURCES tst_swarmengine.cpp EngineRig.h Upli
 swarm_add_test(NAME tst_safetysupervisor SOURCES tst_safetysupervisor.cpp LIBRARIES swarm::engine LABELS unit)
 swarm_add_test(NAME tst_droneflight SOURCES tst_droneflight.cpp LIBRARIES swarm::engine LABELS unit)
 swarm_add_test(NAME tst_formationmotion SOURCES tst_formationmotion.cpp LIBRARIES swarm::engine LABELS unit)
+swarm_add_test(NAME tst_formationloop SOURCES tst_formationloop.cpp LIBRARIES swarm::engine LABELS unit)
 swarm_add_test(NAME tst_preflightcheck SOURCES tst_preflightcheck.cpp LIBRARIES swarm::engine LABELS unit)
 swarm_add_test(NAME tst_firmwaresupervisor SOURCES tst_firmwaresupervisor.cpp EngineRig.h
     LIBRARIES swarm::engine swarm::sim swarm::vehicle LABELS integration TIMEOUT 300)
