@@ -10,6 +10,12 @@ namespace swarm::control {
 
 namespace {
 
+/// [m] How far this tick's residual evaluations can move the plan: they all use the current U
+/// perturbed by h = 1e-6 along unit or U-dot directions, i.e. micrometres to millimetres. A
+/// neighbour farther than R_r + this from the plan at every grid point has a collision term of
+/// exactly zero in every evaluation of the update, so leaving it out changes no bit.
+constexpr double kPlanMargin = 0.05;
+
 /// The worse of two reports: by status (Ok < Untrusted < every rejection), then by residual.
 bool worse(const CgmresReport &a, const CgmresReport &b)
 {
@@ -42,6 +48,7 @@ Result<std::unique_ptr<DecentralizedMpcController>> DecentralizedMpcController::
     for (int i = 0; i < drones; ++i) {
         auto drone = std::make_unique<Drone>(prototype.value());
         drone->sensed.reserve(static_cast<std::size_t>(drones - 1));
+        drone->plan = Eigen::Matrix3Xd::Zero(3, solver.horizonSteps + 1);
         drone->hover = drone->problem.hoverInput();
         Result<CgmresSolver> created = CgmresSolver::create(drone->problem, solver);
         if (!created)
@@ -55,16 +62,15 @@ Result<std::unique_ptr<DecentralizedMpcController>> DecentralizedMpcController::
 DecentralizedMpcController::DecentralizedMpcController(int drones, const FormationProblemSettings &problem,
                                                        const DecentralizedMpcSettings &settings,
                                                        TrajectoryShareStore shares)
-    : m_settings(settings),
-      m_sensing2(settings.sensingRadius * settings.sensingRadius),
+    : m_settings(settings), m_sensing2(settings.sensingRadius * settings.sensingRadius),
       m_culling2(problem.neighbourCulling ? problem.neighbourRadius() * problem.neighbourRadius()
                                           : std::numeric_limits<double>::infinity()),
-      m_perceived(static_cast<std::size_t>(drones), PredictedTrajectory(1)),
-      m_shares(std::move(shares)),
+      m_reach2((problem.collisionRadius + kPlanMargin) * (problem.collisionRadius + kPlanMargin)),
+      m_perceived(static_cast<std::size_t>(drones), PredictedTrajectory(1)), m_shares(std::move(shares)),
       // More threads than drones would only wait at the barriers.
-      m_pool(std::min(drones, settings.workers > 0
-                                  ? settings.workers
-                                  : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))))
+      m_pool(std::min(drones,
+                      settings.workers > 0 ? settings.workers
+                                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))))
 {
     m_drones.reserve(static_cast<std::size_t>(drones));
 }
@@ -136,6 +142,14 @@ void DecentralizedMpcController::solve(int i)
         std::nth_element(d.sensed.begin(), d.sensed.begin() + static_cast<std::ptrdiff_t>(limit), d.sensed.end());
         d.sensed.resize(limit);
     }
+    if (!d.initialised) {
+        d.report = d.solver->initializeZeroHorizon(t, d.state, d.hover);
+        d.initialised = d.report.accepted();
+    }
+    // The plan this update's evaluations start from: the current U from the measured state.
+    const double dtau = d.solver->horizonLength(t) / m_horizonSteps;
+    rollout(d, dtau);
+
     d.problem.clearNeighbours();
     d.delivered = 0;
     d.lost = 0;
@@ -143,14 +157,12 @@ void DecentralizedMpcController::solve(int i)
         const TrajectoryShareStore::Delivery delivery = m_shares.receive(i, j, m_tick);
         d.delivered += delivery.delivered ? 1 : 0;
         d.lost += delivery.lost ? 1 : 0;
-        if (distance2 < m_culling2)
-            d.problem.addNeighbour(delivery.share ? *delivery.share : m_perceived[static_cast<std::size_t>(j)]);
+        const PredictedTrajectory &neighbour =
+            delivery.share ? *delivery.share : m_perceived[static_cast<std::size_t>(j)];
+        if (distance2 < m_culling2 && reaches(d, neighbour, t, dtau))
+            d.problem.addNeighbour(neighbour);
     }
 
-    if (!d.initialised) {
-        d.report = d.solver->initializeZeroHorizon(t, d.state, d.hover);
-        d.initialised = d.report.accepted();
-    }
     if (d.initialised)
         d.report = d.solver->update(t, d.state);
     const bool valid = d.initialised && d.report.accepted();
@@ -175,22 +187,21 @@ void DecentralizedMpcController::solve(int i)
         share.setConstantVelocity(t, me.position, me.velocity);
 }
 
-// The plan from the measured state under the new input sequence, on the solver's own grid
-// (forward Euler, dtau = T(t) / N, as SingleShootingResidual predicts it): what the drone will fly
-// from now, since input() is applied right away.
-void DecentralizedMpcController::publish(const Drone &d, double t, PredictedTrajectory &share) const
+// The plan from the measured state under the solver's U, on the solver's own grid (forward Euler,
+// dtau = T(t) / N, as SingleShootingResidual predicts it).
+void DecentralizedMpcController::rollout(Drone &d, double dtau) const
 {
     const double g = d.problem.settings().gravity;
-    const int n = m_horizonSteps;
-    const double dtau = d.solver->horizonLength(t) / n;
-    share.beginGrid(t, dtau, n + 1);
     double x[6];
     for (int k = 0; k < 6; ++k)
         x[k] = d.state(k);
     const double *U = d.solver->solution().data();
-    for (int k = 0; k <= n; ++k) {
-        share.setPoint(k, x);
-        if (k == n)
+    double *plan = d.plan.data();
+    for (int k = 0; k <= m_horizonSteps; ++k) {
+        plan[3 * k] = x[0];
+        plan[3 * k + 1] = x[1];
+        plan[3 * k + 2] = x[2];
+        if (k == m_horizonSteps)
             break;
         const double *u = U + DroneFormationProblem::kInputs * k;
         for (int a = 0; a < 3; ++a)
@@ -199,7 +210,32 @@ void DecentralizedMpcController::publish(const Drone &d, double t, PredictedTraj
         x[4] += dtau * u[1];
         x[5] += dtau * (u[2] - g);
     }
-    share.setEndVelocity(x + 3);
+    d.planEndVelocity = Eigen::Vector3d(x[3], x[4], x[5]);
+}
+
+bool DecentralizedMpcController::reaches(const Drone &d, const PredictedTrajectory &neighbour, double t,
+                                         double dtau) const
+{
+    const double *plan = d.plan.data();
+    for (int k = 0; k <= m_horizonSteps; ++k) {
+        double p[3];
+        neighbour.position(t + dtau * k, p);
+        const double dx = plan[3 * k] - p[0], dy = plan[3 * k + 1] - p[1], dz = plan[3 * k + 2] - p[2];
+        if (dx * dx + dy * dy + dz * dz < m_reach2)
+            return true;
+    }
+    return false;
+}
+
+// What the drone will fly from now (input() is applied right away): the new U's plan.
+void DecentralizedMpcController::publish(Drone &d, double t, PredictedTrajectory &share) const
+{
+    const double dtau = d.solver->horizonLength(t) / m_horizonSteps;
+    rollout(d, dtau);
+    share.beginGrid(t, dtau, m_horizonSteps + 1);
+    for (int k = 0; k <= m_horizonSteps; ++k)
+        share.setPoint(k, d.plan.data() + 3 * k);
+    share.setEndVelocity(d.planEndVelocity.data());
 }
 
 } // namespace swarm::control

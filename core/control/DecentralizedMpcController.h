@@ -48,10 +48,18 @@ public:
 
     int poolSize() const { return m_pool.size(); }
     /// Of the last step, per drone: its wall time [us] (sense, receive, solve, publish), its
-    /// solver's report, and how many neighbours its collision terms covered.
+    /// solver's report, the neighbours it sensed, and how many of them its collision terms
+    /// covered (those whose share comes near its plan).
     double droneMicroseconds(int drone) const { return m_drones.at(static_cast<std::size_t>(drone))->micros; }
     const CgmresReport &droneReport(int drone) const { return m_drones.at(static_cast<std::size_t>(drone))->report; }
-    int droneNeighbours(int drone) const { return m_drones.at(static_cast<std::size_t>(drone))->problem.neighbourCount(); }
+    int droneNeighbours(int drone) const
+    {
+        return static_cast<int>(m_drones.at(static_cast<std::size_t>(drone))->sensed.size());
+    }
+    int droneCollisionTerms(int drone) const
+    {
+        return m_drones.at(static_cast<std::size_t>(drone))->problem.neighbourCount();
+    }
 
 private:
     struct Drone
@@ -67,6 +75,9 @@ private:
         /// Candidates of this tick: (squared distance, drone) of the drones within the sensing
         /// radius; capacity n - 1.
         std::vector<std::pair<double, int>> sensed;
+        /// Positions of the plan rolled out on the solver's grid (3 x (N + 1)) and its end velocity.
+        Eigen::Matrix3Xd plan;
+        Eigen::Vector3d planEndVelocity = Eigen::Vector3d::Zero();
         int delivered = 0;
         int lost = 0;
         double micros = 0.0;
@@ -77,11 +88,15 @@ private:
 
     void run(int drone) override; // PoolJob: drone's whole tick
     void solve(int drone);
-    void publish(const Drone &d, double t, PredictedTrajectory &share) const;
+    void rollout(Drone &d, double dtau) const;
+    /// Whether neighbour's share comes within R_r + kPlanMargin of d's plan at a grid point.
+    bool reaches(const Drone &d, const PredictedTrajectory &neighbour, double t, double dtau) const;
+    void publish(Drone &d, double t, PredictedTrajectory &share) const;
 
     DecentralizedMpcSettings m_settings;
     double m_sensing2;  ///< sensingRadius^2
     double m_culling2;  ///< neighbourRadius()^2, or +inf without culling
+    double m_reach2;    ///< (R_r + kPlanMargin)^2
     int m_horizonSteps = 0;
     std::vector<std::unique_ptr<Drone>> m_drones;
     std::vector<PredictedTrajectory> m_perceived; ///< per drone: its measured state, constant velocity

@@ -66,7 +66,7 @@ QJsonObject runCase(const Case &c, const MpcBenchmarkOptions &options, QString *
     std::vector<double> droneMicros, tickMicros;
     droneMicros.reserve(static_cast<std::size_t>(options.updates) * static_cast<std::size_t>(n));
     tickMicros.reserve(static_cast<std::size_t>(options.updates));
-    double minDistance = std::numeric_limits<double>::infinity(), neighbourSum = 0.0;
+    double minDistance = std::numeric_limits<double>::infinity(), neighbourSum = 0.0, termSum = 0.0;
     int maxNeighbours = 0, rejected = 0, untrusted = 0;
     long long messages = 0, lost = 0;
     for (int k = 0; k < options.updates; ++k) {
@@ -88,6 +88,7 @@ QJsonObject runCase(const Case &c, const MpcBenchmarkOptions &options, QString *
             const int neighbours = controller.droneNeighbours(i);
             maxNeighbours = std::max(maxNeighbours, neighbours);
             neighbourSum += neighbours;
+            termSum += controller.droneCollisionTerms(i);
             const control::CgmresStatus status = controller.droneReport(i).status;
             rejected += controller.droneReport(i).accepted() ? 0 : 1;
             untrusted += status == control::CgmresStatus::Untrusted ? 1 : 0;
@@ -122,6 +123,7 @@ QJsonObject runCase(const Case &c, const MpcBenchmarkOptions &options, QString *
     result[QStringLiteral("tick_p99_us")] = quantileOf(tickMicros, 0.99);
     result[QStringLiteral("max_neighbours")] = maxNeighbours;
     result[QStringLiteral("mean_neighbours")] = neighbourSum / (ticks * n);
+    result[QStringLiteral("mean_collision_terms")] = termSum / (ticks * n);
     result[QStringLiteral("share_messages_per_tick")] = static_cast<double>(messages) / ticks;
     result[QStringLiteral("shares_lost_per_tick")] = static_cast<double>(lost) / ticks;
     result[QStringLiteral("rejected_drone_steps")] = rejected;
