@@ -26,8 +26,9 @@ bool worse(const CgmresReport &a, const CgmresReport &b)
 
 } // namespace
 
-Result<std::unique_ptr<DecentralizedMpcController>> DecentralizedMpcController::create(int drones,
-    const FormationProblemSettings &problem, const CgmresSettings &solver, const DecentralizedMpcSettings &settings)
+Result<std::unique_ptr<DecentralizedMpcController>> DecentralizedMpcController::create(
+    int drones, const FormationProblemSettings &problem, const CgmresSettings &solver,
+    const DecentralizedMpcSettings &settings)
 {
     if (drones < 1 || drones > 1024)
         return makeError(QStringLiteral("DecentralizedMpcController.drones"),

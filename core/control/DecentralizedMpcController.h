@@ -37,8 +37,9 @@ class DecentralizedMpcController final : public FormationController, private Poo
 public:
     /// Validates every setting (the error names the field) and sizes every buffer.
     static Result<std::unique_ptr<DecentralizedMpcController>> create(int drones,
-        const FormationProblemSettings &problem, const CgmresSettings &solver,
-        const DecentralizedMpcSettings &settings);
+                                                                      const FormationProblemSettings &problem,
+                                                                      const CgmresSettings &solver,
+                                                                      const DecentralizedMpcSettings &settings);
     ~DecentralizedMpcController() override;
 
     int droneCount() const override { return static_cast<int>(m_drones.size()); }
@@ -94,9 +95,9 @@ private:
     void publish(Drone &d, double t, PredictedTrajectory &share) const;
 
     DecentralizedMpcSettings m_settings;
-    double m_sensing2;  ///< sensingRadius^2
-    double m_culling2;  ///< neighbourRadius()^2, or +inf without culling
-    double m_reach2;    ///< (R_r + kPlanMargin)^2
+    double m_sensing2; ///< sensingRadius^2
+    double m_culling2; ///< neighbourRadius()^2, or +inf without culling
+    double m_reach2;   ///< (R_r + kPlanMargin)^2
     int m_horizonSteps = 0;
     std::vector<std::unique_ptr<Drone>> m_drones;
     std::vector<PredictedTrajectory> m_perceived; ///< per drone: its measured state, constant velocity

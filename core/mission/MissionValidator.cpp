@@ -135,8 +135,8 @@ void checkFormation(Checker &c, const formation::FormationSpec &spec, int droneC
         c.fail(generator.error());
 }
 
-/// CgmresSettings, FormationProblemSettings and DecentralizedMpcSettings name their fields "<Type>.<field>"; re-home them
-/// under the mission path.
+/// CgmresSettings, FormationProblemSettings and DecentralizedMpcSettings name their fields "<Type>.<field>"; re-home
+/// them under the mission path.
 Error rehome(const Error &error, const QString &typePrefix, const QString &where)
 {
     QString field = error.where;
@@ -152,7 +152,8 @@ void checkController(Checker &c, const ControllerSettings &s)
     if (Status v = s.problem.validate(); !v)
         c.fail(rehome(v.error(), QStringLiteral("FormationProblemSettings."), c.where(QStringLiteral("controller.problem"))));
     if (Status v = s.decentralized.validate(); !v)
-        c.fail(rehome(v.error(), QStringLiteral("DecentralizedMpcSettings."), c.where(QStringLiteral("controller.decentralized"))));
+        c.fail(rehome(v.error(), QStringLiteral("DecentralizedMpcSettings."),
+                      c.where(QStringLiteral("controller.decentralized"))));
     c.finite(QStringLiteral("controller.biasGain"), s.biasGain, QStringLiteral("gains"));
     if (!c.failed() && (s.biasGain.array() < 0.0).any())
         c.fail(QStringLiteral("controller.biasGain"), QStringLiteral("expected gains >= 0 [1/s^3]"));

@@ -99,13 +99,17 @@ QJsonObject writeController(const ControllerSettings &c)
         {QStringLiteral("neighbourSlack"), p.neighbourSlack}};
     const control::DecentralizedMpcSettings &d = c.decentralized;
     const QJsonObject decentralized{{QStringLiteral("sensingRadius"), d.sensingRadius},
-        {QStringLiteral("maxNeighbours"), d.maxNeighbours},
-        {QStringLiteral("shareDelay"), d.shareDelay}, {QStringLiteral("shareLoss"), d.shareLoss},
-        {QStringLiteral("shareLossSeed"), static_cast<qint64>(d.shareLossSeed)}, {QStringLiteral("workers"), d.workers}};
-    return {{QStringLiteral("kind"), controllerKindName(c.kind)}, {QStringLiteral("cgmres"), cgmres},
-        {QStringLiteral("problem"), problem}, {QStringLiteral("decentralized"), decentralized},
-        {QStringLiteral("biasGain"), array3(c.biasGain)},
-        {QStringLiteral("biasRadius"), c.biasRadius}};
+                                    {QStringLiteral("maxNeighbours"), d.maxNeighbours},
+                                    {QStringLiteral("shareDelay"), d.shareDelay},
+                                    {QStringLiteral("shareLoss"), d.shareLoss},
+                                    {QStringLiteral("shareLossSeed"), static_cast<qint64>(d.shareLossSeed)},
+                                    {QStringLiteral("workers"), d.workers}};
+    return {{QStringLiteral("kind"), controllerKindName(c.kind)},
+            {QStringLiteral("cgmres"), cgmres},
+            {QStringLiteral("problem"), problem},
+            {QStringLiteral("decentralized"), decentralized},
+            {QStringLiteral("biasGain"), array3(c.biasGain)},
+            {QStringLiteral("biasRadius"), c.biasRadius}};
 }
 
 QJsonObject writeTrajectory(const formation::Trajectory &t)

@@ -93,12 +93,30 @@ void TstMission::rejectsMistakes_data()
     QTest::newRow("out of range: initial z") << edited("[0.25, 0.0, 0.0]", "[0.25, 0.0, -1.0]") << QStringLiteral("swarm.drones[2].initialPosition[2]");
     QTest::newRow("controller setting rejected by CgmresSettings") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"centralized_mpc\", \"cgmres\": { \"zeta\": 300 } }") << QStringLiteral("controller.cgmres.zeta");
     QTest::newRow("controller setting rejected by FormationProblemSettings") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"centralized_mpc\", \"problem\": { \"maxTilt\": 2.0 } }") << QStringLiteral("controller.problem.maxTilt");
-    QTest::newRow("decentralized: sensing radius") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"sensingRadius\": -1 } }") << QStringLiteral("controller.decentralized.sensingRadius");
-    QTest::newRow("decentralized: share delay") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"shareDelay\": 500 } }") << QStringLiteral("controller.decentralized.shareDelay");
-    QTest::newRow("decentralized: share loss") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"shareLoss\": 1.5 } }") << QStringLiteral("controller.decentralized.shareLoss");
-    QTest::newRow("decentralized: seed") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"shareLossSeed\": -3 } }") << QStringLiteral("controller.decentralized.shareLossSeed");
-    QTest::newRow("decentralized: workers") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"workers\": 1.5 } }") << QStringLiteral("controller.decentralized.workers");
-    QTest::newRow("decentralized: unknown field") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"sensingRadus\": 2 } }") << QStringLiteral("controller.decentralized.sensingRadus");
+    QTest::newRow("decentralized: sensing radius")
+        << edited("{ \"kind\": \"centralized_mpc\" }",
+                  "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"sensingRadius\": -1 } }")
+        << QStringLiteral("controller.decentralized.sensingRadius");
+    QTest::newRow("decentralized: share delay")
+        << edited("{ \"kind\": \"centralized_mpc\" }",
+                  "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"shareDelay\": 500 } }")
+        << QStringLiteral("controller.decentralized.shareDelay");
+    QTest::newRow("decentralized: share loss")
+        << edited("{ \"kind\": \"centralized_mpc\" }",
+                  "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"shareLoss\": 1.5 } }")
+        << QStringLiteral("controller.decentralized.shareLoss");
+    QTest::newRow("decentralized: seed") << edited(
+        "{ \"kind\": \"centralized_mpc\" }",
+        "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"shareLossSeed\": -3 } }")
+                                         << QStringLiteral("controller.decentralized.shareLossSeed");
+    QTest::newRow("decentralized: workers")
+        << edited("{ \"kind\": \"centralized_mpc\" }",
+                  "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"workers\": 1.5 } }")
+        << QStringLiteral("controller.decentralized.workers");
+    QTest::newRow("decentralized: unknown field")
+        << edited("{ \"kind\": \"centralized_mpc\" }",
+                  "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"sensingRadus\": 2 } }")
+        << QStringLiteral("controller.decentralized.sensingRadus");
     QTest::newRow("unknown controller") << edited("\"centralized_mpc\"", "\"decentralized\"") << QStringLiteral("controller.kind");
     QTest::newRow("unknown warm start") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"centralized_mpc\", \"cgmres\": { \"warmStart\": \"hot\" } }") << QStringLiteral("controller.cgmres.warmStart");
     QTest::newRow("bad URI: data rate") << edited("radio://0/80/2M/E7E7E7E703", "radio://0/80/3M/E7E7E7E703") << QStringLiteral("swarm.drones[2].uri");
@@ -289,9 +307,10 @@ void TstMission::roundTrips()
 
 void TstMission::decentralizedSettingsRoundTrip()
 {
-    const QByteArray json = edited("{ \"kind\": \"centralized_mpc\" }",
-        "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"sensingRadius\": 1.5, \"shareDelay\": 2, "
-        "\"shareLoss\": 0.25, \"shareLossSeed\": 77, \"workers\": 2, \"maxNeighbours\": 6 } }");
+    const QByteArray json =
+        edited("{ \"kind\": \"centralized_mpc\" }",
+               "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"sensingRadius\": 1.5, \"shareDelay\": 2, "
+               "\"shareLoss\": 0.25, \"shareLossSeed\": 77, \"workers\": 2, \"maxNeighbours\": 6 } }");
     const auto mission = Mission::fromJson(json, defaultPath());
     QVERIFY2(mission.ok(), mission.ok() ? "" : qPrintable(mission.error().toString()));
     const swarm::control::DecentralizedMpcSettings &d = mission->controller.decentralized;
