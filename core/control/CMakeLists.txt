@@ -12,9 +12,12 @@ add_library(swarm_control STATIC
     UpdateBenchmark.h UpdateBenchmark.cpp
     ForceToAttitude.h ForceToAttitude.cpp
     HoverPidController.h HoverPidController.cpp
+    ControllerKind.h ControllerKind.cpp
     FormationController.h
+    HoverPidFormation.h HoverPidFormation.cpp
     FormationProblemSettings.h FormationProblemSettings.cpp
     FormationProblem.h FormationProblem.cpp
+    CentralizedMpc.h CentralizedMpc.cpp
     DecentralizedMpcSettings.h DecentralizedMpcSettings.cpp
     PredictedTrajectory.h
     TrajectoryShareStore.h TrajectoryShareStore.cpp
