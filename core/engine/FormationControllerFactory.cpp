@@ -1,6 +1,7 @@
 #include "engine/FormationControllerFactory.h"
 
 #include "control/CentralizedMpc.h"
+#include "control/DecentralizedMpcController.h"
 #include "control/HoverPidFormation.h"
 
 namespace swarm::engine {
@@ -22,7 +23,15 @@ Result<std::unique_ptr<control::FormationController>> makeFormationController(co
     case Kind::HoverPid:
         return std::unique_ptr<control::FormationController>(
             std::make_unique<control::HoverPidFormation>(drones, vehicle.mass));
-    case Kind::DecentralizedMpc:
+    case Kind::DecentralizedMpc: {
+        // The references come from the flown formation's taxonomy (FormationLoop), as for every
+        // controller; the decentralized MPC needs nothing more of `flown`.
+        Result<std::unique_ptr<control::DecentralizedMpcController>> mpc = control::DecentralizedMpcController::create(
+            drones, settings.problem, settings.solver, settings.decentralized);
+        if (!mpc)
+            return mpc.error();
+        return std::unique_ptr<control::FormationController>(std::move(mpc).value());
+    }
     case Kind::PotentialField:
     case Kind::Consensus: break;
     }

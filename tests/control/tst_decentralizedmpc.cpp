@@ -192,6 +192,54 @@ private slots:
         qInfo("crossing rows, loss 0.3, delay 1: min distance %.3f m", minDistance);
     }
 
+    void shareModelOnCrossingRows_data()
+    {
+        // The figures of docs/controller.md ("Decentralized MPC", the share model's effect): min
+        // distance at least / below, and the slot error after 5 s at most. Ten ticks of delay is
+        // reported, not judged: the stale plans let two drones meet (0.004 m measured).
+        QTest::addColumn<int>("delay"); // -1: sensing radius 1 mm (blind)
+        QTest::addColumn<double>("loss");
+        QTest::addColumn<double>("minDistanceAtLeast");
+        QTest::addColumn<double>("minDistanceBelow");
+        QTest::addColumn<double>("slotErrorAtMost");
+        QTest::newRow("fresh shares") << 0 << 0.0 << 0.18 << 1.0 << 0.05;
+        QTest::newRow("loss 0.5") << 0 << 0.5 << 0.17 << 1.0 << 0.1;
+        QTest::newRow("delay 10") << 10 << 0.0 << 0.0 << 1.0 << 0.05;
+        QTest::newRow("no shares (loss 1)") << 0 << 1.0 << 0.26 << 1.0 << 0.5;
+        QTest::newRow("blind") << -1 << 0.0 << 0.0 << 0.05 << 0.05;
+    }
+
+    void shareModelOnCrossingRows()
+    {
+        QFETCH(int, delay);
+        QFETCH(double, loss);
+        QFETCH(double, minDistanceAtLeast);
+        QFETCH(double, minDistanceBelow);
+        QFETCH(double, slotErrorAtMost);
+        std::vector<Eigen::Vector3d> start, goals;
+        crossingRows(start, goals);
+        DecentralizedMpcSettings settings;
+        settings.shareLoss = loss;
+        settings.shareDelay = std::max(0, delay);
+        if (delay < 0)
+            settings.sensingRadius = 1e-3;
+        settings.workers = 1;
+        auto controller = makeController(6, settings);
+        Swarm swarm(start, goals);
+        double minDistance = 1e9, worstSlot = 0.0;
+        for (int k = 0; k < 500; ++k) {
+            controller->step(kDt * k, kDt, swarm.drones, swarm.commands);
+            swarm.advance(0.029);
+            minDistance = std::min(minDistance, swarm.minDistance());
+        }
+        for (std::size_t i = 0; i < 6; ++i)
+            worstSlot = std::max(worstSlot, (swarm.drones[i].position - goals[i]).norm());
+        qInfo("crossing rows: min distance %.3f m, worst slot error after 5 s %.3f m", minDistance, worstSlot);
+        QVERIFY(minDistance >= minDistanceAtLeast);
+        QVERIFY(minDistance < minDistanceBelow);
+        QVERIFY(worstSlot <= slotErrorAtMost);
+    }
+
     void sensingRadiusDecidesWhomADroneAvoids_data()
     {
         QTest::addColumn<double>("sensingRadius");

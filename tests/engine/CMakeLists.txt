@@ -1,6 +1,8 @@
 swarm_add_test(NAME tst_dronestateestimator SOURCES tst_dronestateestimator.cpp LIBRARIES swarm::engine LABELS unit)
 swarm_add_test(NAME tst_formationflight SOURCES tst_formationflight.cpp FormationFlight.h EngineRig.h
     LIBRARIES swarm::engine swarm::sim LABELS integration TIMEOUT 600)
+swarm_add_test(NAME tst_decentralizedflight SOURCES tst_decentralizedflight.cpp EngineRig.h UplinkTap.h
+    LIBRARIES swarm::engine swarm::sim LABELS integration TIMEOUT 300)
 swarm_add_test(NAME tst_swarmengine SOURCES tst_swarmengine.cpp EngineRig.h UplinkTap.h LIBRARIES swarm::engine swarm::sim LABELS integration TIMEOUT 300)
 swarm_add_test(NAME tst_safetysupervisor SOURCES tst_safetysupervisor.cpp LIBRARIES swarm::engine LABELS unit)
 swarm_add_test(NAME tst_droneflight SOURCES tst_droneflight.cpp LIBRARIES swarm::engine LABELS unit)
