@@ -48,13 +48,13 @@ public:
 /// Four drones on a line 0.5 m apart into the 1 m diamond around (0.75, 0, 1) (the flight of
 /// tst_formationflight lineIntoDiamond), `seconds` in formation, then land if asked.
 Flown flyLineIntoDiamond(const std::function<void(engine::FormationLoop::Settings &)> &controller, double seconds,
-                         bool land)
+                         bool land, double diamondSize = 1.0)
 {
     std::vector<sim::DroneSetup> setups = sim::droneGrid({4, 4, 0.5, 4});
     for (std::size_t i = 0; i < setups.size(); ++i)
         setups[i].initialPosition = Eigen::Vector3d(0.5 * static_cast<double>(i), 0.0, 0.0);
     testing::Rig rig(std::move(setups), [&](engine::EngineSettings &s) {
-        s.formation.shape = formation::Shape::builtIn(formation::ShapeKind::Diamond, 1.0);
+        s.formation.shape = formation::Shape::builtIn(formation::ShapeKind::Diamond, diamondSize);
         s.formation.shape.centre = Eigen::Vector2d(0.75, 0.0);
         s.formation.shape.altitude = 1.0;
         s.controller = engine::FormationLoop::Settings{};
@@ -151,11 +151,14 @@ private slots:
 
     void sameBytesForPoolSizesOneAndTwo()
     {
-        // With share loss and delay, so the loss draws and held shares are exercised too.
+        // With share loss and delay, so the loss draws and held shares are exercised too, into a
+        // diamond tight enough (0.4 m: neighbours 0.28 m apart) that the collision terms act.
         const Flown one = flyLineIntoDiamond(
-            [](engine::FormationLoop::Settings &s) { decentralized(s, 1.2, 2, 0.3, 1); }, 5.0, false);
+            [](engine::FormationLoop::Settings &s) { decentralized(s, 1.2, 2, 0.3, 1); }, 5.0, false, 0.4);
         const Flown two = flyLineIntoDiamond(
-            [](engine::FormationLoop::Settings &s) { decentralized(s, 1.2, 2, 0.3, 2); }, 5.0, false);
+            [](engine::FormationLoop::Settings &s) { decentralized(s, 1.2, 2, 0.3, 2); }, 5.0, false, 0.4);
+        qInfo("0.4 m diamond: min distance %.3f m", one.minDistance);
+        QVERIFY(one.minDistance < kCollisionRadius); // the collision terms were active
         QVERIFY2(one.failure.isEmpty(), qPrintable(one.failure));
         QCOMPARE(two.sent.size(), one.sent.size());
         QVERIFY(one.sent.size() > 1000);
