@@ -95,7 +95,7 @@ void crossingRows(std::vector<Eigen::Vector3d> &start, std::vector<Eigen::Vector
 bool sameBits(const ControlCommand &a, const ControlCommand &b)
 {
     return std::memcmp(a.force.data(), b.force.data(), sizeof(double) * 3) == 0
-           && std::memcmp(&a.yawRate, &b.yawRate, sizeof(double)) == 0 && a.valid == b.valid;
+        && std::memcmp(&a.yawRate, &b.yawRate, sizeof(double)) == 0 && a.valid == b.valid;
 }
 
 } // namespace
@@ -146,13 +146,16 @@ private slots:
             local.advance(problemSettings.mass);
             central.advance(problemSettings.mass);
             for (int i = 0; i < 4; ++i)
-                worst = std::max(worst, (local.drones[static_cast<std::size_t>(i)].position
-                                         - central.drones[static_cast<std::size_t>(i)].position).norm());
+                worst = std::max(worst,
+                                 (local.drones[static_cast<std::size_t>(i)].position
+                                  - central.drones[static_cast<std::size_t>(i)].position)
+                                     .norm());
         }
         qInfo("largest distance between the two flights' drones: %.3g mm", worst * 1e3);
         QVERIFY2(worst < 0.005, qPrintable(QString::number(worst)));
         for (int i = 0; i < 4; ++i)
-            QVERIFY((local.drones[static_cast<std::size_t>(i)].position - goals[static_cast<std::size_t>(i)]).norm() < 0.05);
+            QVERIFY((local.drones[static_cast<std::size_t>(i)].position - goals[static_cast<std::size_t>(i)]).norm()
+                    < 0.05);
     }
 
     void sameBitsForPoolSizesOneAndTwo()
@@ -179,13 +182,62 @@ private slots:
             QCOMPARE(ta.sharesLost, tb.sharesLost);
             lost += ta.sharesLost;
             for (std::size_t i = 0; i < 6; ++i)
-                QVERIFY2(sameBits(a.commands[i], b.commands[i]), qPrintable(QStringLiteral("tick %1 drone %2").arg(k).arg(i)));
+                QVERIFY2(sameBits(a.commands[i], b.commands[i]),
+                         qPrintable(QStringLiteral("tick %1 drone %2").arg(k).arg(i)));
             a.advance(0.029);
             b.advance(0.029);
             minDistance = std::min(minDistance, a.minDistance());
         }
         QVERIFY(lost > 100);
         qInfo("crossing rows, loss 0.3, delay 1: min distance %.3f m", minDistance);
+    }
+
+    void shareModelOnCrossingRows_data()
+    {
+        // The figures of docs/controller.md ("Decentralized MPC", the share model's effect): min
+        // distance at least / below, and the slot error after 5 s at most. Ten ticks of delay is
+        // reported, not judged: the stale plans let two drones meet (0.004 m measured).
+        QTest::addColumn<int>("delay"); // -1: sensing radius 1 mm (blind)
+        QTest::addColumn<double>("loss");
+        QTest::addColumn<double>("minDistanceAtLeast");
+        QTest::addColumn<double>("minDistanceBelow");
+        QTest::addColumn<double>("slotErrorAtMost");
+        QTest::newRow("fresh shares") << 0 << 0.0 << 0.18 << 1.0 << 0.05;
+        QTest::newRow("loss 0.5") << 0 << 0.5 << 0.17 << 1.0 << 0.1;
+        QTest::newRow("delay 10") << 10 << 0.0 << 0.0 << 1.0 << 0.05;
+        QTest::newRow("no shares (loss 1)") << 0 << 1.0 << 0.26 << 1.0 << 0.5;
+        QTest::newRow("blind") << -1 << 0.0 << 0.0 << 0.05 << 0.05;
+    }
+
+    void shareModelOnCrossingRows()
+    {
+        QFETCH(int, delay);
+        QFETCH(double, loss);
+        QFETCH(double, minDistanceAtLeast);
+        QFETCH(double, minDistanceBelow);
+        QFETCH(double, slotErrorAtMost);
+        std::vector<Eigen::Vector3d> start, goals;
+        crossingRows(start, goals);
+        DecentralizedMpcSettings settings;
+        settings.shareLoss = loss;
+        settings.shareDelay = std::max(0, delay);
+        if (delay < 0)
+            settings.sensingRadius = 1e-3;
+        settings.workers = 1;
+        auto controller = makeController(6, settings);
+        Swarm swarm(start, goals);
+        double minDistance = 1e9, worstSlot = 0.0;
+        for (int k = 0; k < 500; ++k) {
+            controller->step(kDt * k, kDt, swarm.drones, swarm.commands);
+            swarm.advance(0.029);
+            minDistance = std::min(minDistance, swarm.minDistance());
+        }
+        for (std::size_t i = 0; i < 6; ++i)
+            worstSlot = std::max(worstSlot, (swarm.drones[i].position - goals[i]).norm());
+        qInfo("crossing rows: min distance %.3f m, worst slot error after 5 s %.3f m", minDistance, worstSlot);
+        QVERIFY(minDistance >= minDistanceAtLeast);
+        QVERIFY(minDistance < minDistanceBelow);
+        QVERIFY(worstSlot <= slotErrorAtMost);
     }
 
     void sensingRadiusDecidesWhomADroneAvoids_data()
