@@ -14,6 +14,12 @@ add_library(swarm_control STATIC
     HoverPidController.h HoverPidController.cpp
     FormationController.h
     DecentralizedMpcSettings.h
+    AccelerationCommand.h AccelerationCommand.cpp
+    NeighbourGrid.h NeighbourGrid.cpp
+    PotentialFieldSettings.h PotentialFieldSettings.cpp
+    PotentialFieldController.h PotentialFieldController.cpp
+    ConsensusSettings.h ConsensusSettings.cpp
+    ConsensusController.h ConsensusController.cpp
     FormationProblemSettings.h FormationProblemSettings.cpp
     FormationProblem.h FormationProblem.cpp)
 add_library(swarm::control ALIAS swarm_control)

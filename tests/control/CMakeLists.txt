@@ -21,3 +21,5 @@ swarm_add_test(NAME tst_formationproblem
     SOURCES tst_formationproblem.cpp
     LIBRARIES swarm::control
     LABELS unit)
+swarm_add_test(NAME tst_potentialfield SOURCES tst_potentialfield.cpp PointMassSwarm.h LIBRARIES swarm::control LABELS unit)
+swarm_add_test(NAME tst_consensus SOURCES tst_consensus.cpp PointMassSwarm.h LIBRARIES swarm::control LABELS unit)
