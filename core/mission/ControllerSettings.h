@@ -1,8 +1,10 @@
 #pragma once
 
 #include "control/CgmresSettings.h"
+#include "control/ConsensusSettings.h"
 #include "control/DecentralizedMpcSettings.h"
 #include "control/FormationProblemSettings.h"
+#include "control/PotentialFieldSettings.h"
 
 #include <Eigen/Core>
 
@@ -31,6 +33,8 @@ struct ControllerSettings
     ControllerKind kind = ControllerKind::CentralizedMpc;
     control::CgmresSettings cgmres;
     control::DecentralizedMpcSettings decentralized;
+    control::PotentialFieldSettings potentialField; ///< kind potential_field (thesis §4.3)
+    control::ConsensusSettings consensus;           ///< kind consensus (thesis §4.3)
     /// Missions fly with the speed reference on (thesis §6.9: the trajectory's velocity is part
     /// of the reference); the problem's own default stays off, the §6.8 variant.
     control::FormationProblemSettings problem = withSpeedReference();

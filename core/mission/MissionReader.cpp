@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <limits>
+#include <span>
 
 namespace swarm::mission {
 
@@ -300,12 +301,65 @@ void readProblem(JsonContext &ctx, const QJsonValue &value, const QString &path,
     p.neighbourCulling = r.boolean(QStringLiteral("neighbourCulling"), p.neighbourCulling);
 }
 
+/// The number fields of an object, each read over its default; any other key is refused.
+struct SettingNumber
+{
+    const char *key;
+    double *target;
+};
+
+void readNumbers(JsonObjectReader &r, std::span<const SettingNumber> numbers, QStringList allowed = {})
+{
+    for (const SettingNumber &n : numbers)
+        allowed << QLatin1String(n.key);
+    r.allowOnly(allowed);
+    for (const SettingNumber &n : numbers)
+        *n.target = r.number(QLatin1String(n.key), *n.target);
+}
+
+void readPotentialField(JsonContext &ctx, const QJsonValue &value, const QString &path,
+                        control::PotentialFieldSettings &p)
+{
+    JsonObjectReader r(ctx, value, path);
+    const SettingNumber numbers[] = {{"deadZone", &p.deadZone},
+                                     {"linearZone", &p.linearZone},
+                                     {"attractionGain", &p.attractionGain},
+                                     {"quadraticGain", &p.quadraticGain},
+                                     {"maxApproachSpeed", &p.maxApproachSpeed},
+                                     {"velocityGain", &p.velocityGain},
+                                     {"repulsionMargin", &p.repulsionMargin},
+                                     {"repulsionGain", &p.repulsionGain},
+                                     {"yawGain", &p.yawGain}};
+    readNumbers(r, numbers);
+}
+
+void readConsensus(JsonContext &ctx, const QJsonValue &value, const QString &path, control::ConsensusSettings &c)
+{
+    JsonObjectReader r(ctx, value, path);
+    const SettingNumber numbers[] = {{"positionGain", &c.positionGain},
+                                     {"velocityGain", &c.velocityGain},
+                                     {"referenceWeight", &c.referenceWeight},
+                                     {"discreteRate", &c.discreteRate},
+                                     {"yawGain", &c.yawGain}};
+    readNumbers(r, numbers, {QStringLiteral("form")});
+    if (!r.has(QStringLiteral("form")))
+        return;
+    const QString name = r.string(QStringLiteral("form"), {});
+    if (const auto form = control::consensusFormFromName(name))
+        c.form = *form;
+    else if (!ctx.failed())
+        ctx.fail(r.path(QStringLiteral("form")),
+                 QStringLiteral("unknown consensus form '%1'; expected one of %2")
+                     .arg(name, quotedList(control::consensusFormNames())));
+}
+
 ControllerSettings readController(JsonContext &ctx, const QJsonValue &value, const QString &path)
 {
     ControllerSettings c;
     JsonObjectReader r(ctx, value, path);
     r.allowOnly({QStringLiteral("kind"), QStringLiteral("cgmres"), QStringLiteral("problem"),
-        QStringLiteral("biasGain"), QStringLiteral("biasRadius")});
+                 QStringLiteral("potentialField"), QStringLiteral("consensus"), QStringLiteral("biasGain"),
+                 QStringLiteral("biasRadius")});
     const QString kind = r.string(QStringLiteral("kind"), controllerKindName(c.kind));
     if (const auto parsed = controllerKindFromName(kind))
         c.kind = *parsed;
@@ -315,6 +369,12 @@ ControllerSettings readController(JsonContext &ctx, const QJsonValue &value, con
         readCgmres(ctx, value.toObject().value(QStringLiteral("cgmres")), r.path(QStringLiteral("cgmres")), c.cgmres);
     if (r.has(QStringLiteral("problem")))
         readProblem(ctx, value.toObject().value(QStringLiteral("problem")), r.path(QStringLiteral("problem")), c.problem);
+    if (r.has(QStringLiteral("potentialField")))
+        readPotentialField(ctx, value.toObject().value(QStringLiteral("potentialField")),
+                           r.path(QStringLiteral("potentialField")), c.potentialField);
+    if (r.has(QStringLiteral("consensus")))
+        readConsensus(ctx, value.toObject().value(QStringLiteral("consensus")), r.path(QStringLiteral("consensus")),
+                      c.consensus);
     c.biasGain = r.vector3(QStringLiteral("biasGain"), c.biasGain);
     c.biasRadius = r.number(QStringLiteral("biasRadius"), c.biasRadius);
     return c;

@@ -151,6 +151,12 @@ void checkController(Checker &c, const ControllerSettings &s)
         c.fail(rehome(v.error(), QStringLiteral("CgmresSettings."), c.where(QStringLiteral("controller.cgmres"))));
     if (Status v = s.problem.validate(); !v)
         c.fail(rehome(v.error(), QStringLiteral("FormationProblemSettings."), c.where(QStringLiteral("controller.problem"))));
+    if (Status v = s.potentialField.validate(); !v)
+        c.fail(rehome(v.error(), QStringLiteral("PotentialFieldSettings."),
+                      c.where(QStringLiteral("controller.potentialField"))));
+    if (Status v = s.consensus.validate(); !v)
+        c.fail(
+            rehome(v.error(), QStringLiteral("ConsensusSettings."), c.where(QStringLiteral("controller.consensus"))));
     c.finite(QStringLiteral("controller.biasGain"), s.biasGain, QStringLiteral("gains"));
     if (!c.failed() && (s.biasGain.array() < 0.0).any())
         c.fail(QStringLiteral("controller.biasGain"), QStringLiteral("expected gains >= 0 [1/s^3]"));

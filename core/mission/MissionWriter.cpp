@@ -97,9 +97,30 @@ QJsonObject writeController(const ControllerSettings &c)
         {QStringLiteral("speedReference"), p.speedReference}, {QStringLiteral("neighbourCulling"), p.neighbourCulling},
         {QStringLiteral("maxSpeed"), p.maxSpeed}, {QStringLiteral("cullingHorizon"), p.cullingHorizon},
         {QStringLiteral("neighbourSlack"), p.neighbourSlack}};
-    return {{QStringLiteral("kind"), controllerKindName(c.kind)}, {QStringLiteral("cgmres"), cgmres},
-        {QStringLiteral("problem"), problem}, {QStringLiteral("biasGain"), array3(c.biasGain)},
-        {QStringLiteral("biasRadius"), c.biasRadius}};
+    const control::PotentialFieldSettings &f = c.potentialField;
+    const QJsonObject potentialField{{QStringLiteral("deadZone"), f.deadZone},
+                                     {QStringLiteral("linearZone"), f.linearZone},
+                                     {QStringLiteral("attractionGain"), f.attractionGain},
+                                     {QStringLiteral("quadraticGain"), f.quadraticGain},
+                                     {QStringLiteral("maxApproachSpeed"), f.maxApproachSpeed},
+                                     {QStringLiteral("velocityGain"), f.velocityGain},
+                                     {QStringLiteral("repulsionMargin"), f.repulsionMargin},
+                                     {QStringLiteral("repulsionGain"), f.repulsionGain},
+                                     {QStringLiteral("yawGain"), f.yawGain}};
+    const control::ConsensusSettings &g = c.consensus;
+    const QJsonObject consensus{{QStringLiteral("form"), control::consensusFormName(g.form)},
+                                {QStringLiteral("positionGain"), g.positionGain},
+                                {QStringLiteral("velocityGain"), g.velocityGain},
+                                {QStringLiteral("referenceWeight"), g.referenceWeight},
+                                {QStringLiteral("discreteRate"), g.discreteRate},
+                                {QStringLiteral("yawGain"), g.yawGain}};
+    return {{QStringLiteral("kind"), controllerKindName(c.kind)},
+            {QStringLiteral("cgmres"), cgmres},
+            {QStringLiteral("problem"), problem},
+            {QStringLiteral("potentialField"), potentialField},
+            {QStringLiteral("consensus"), consensus},
+            {QStringLiteral("biasGain"), array3(c.biasGain)},
+            {QStringLiteral("biasRadius"), c.biasRadius}};
 }
 
 QJsonObject writeTrajectory(const formation::Trajectory &t)

@@ -61,6 +61,7 @@ private slots:
     void examplesLoad();
     void roundTrips_data();
     void roundTrips();
+    void classicalControllerSettingsRoundTrip();
     void builtInDefaultEqualsDefaultFile();
     void builtInDefaultIsValid();
     void droneEntriesCarryTheSwarm();
@@ -93,6 +94,21 @@ void TstMission::rejectsMistakes_data()
     QTest::newRow("controller setting rejected by CgmresSettings") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"centralized_mpc\", \"cgmres\": { \"zeta\": 300 } }") << QStringLiteral("controller.cgmres.zeta");
     QTest::newRow("controller setting rejected by FormationProblemSettings") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"centralized_mpc\", \"problem\": { \"maxTilt\": 2.0 } }") << QStringLiteral("controller.problem.maxTilt");
     QTest::newRow("unknown controller") << edited("\"centralized_mpc\"", "\"decentralized\"") << QStringLiteral("controller.kind");
+    QTest::newRow("potential field setting rejected by its validate()")
+        << edited("{ \"kind\": \"centralized_mpc\" }",
+                  "{ \"kind\": \"potential_field\", \"potentialField\": { \"linearZone\": 0.005 } }")
+        << QStringLiteral("controller.potentialField.linearZone");
+    QTest::newRow("unknown potential field key")
+        << edited("{ \"kind\": \"centralized_mpc\" }",
+                  "{ \"kind\": \"potential_field\", \"potentialField\": { \"deadzone\": 0.02 } }")
+        << QStringLiteral("controller.potentialField.deadzone");
+    QTest::newRow("consensus setting rejected by its validate()")
+        << edited("{ \"kind\": \"centralized_mpc\" }",
+                  "{ \"kind\": \"consensus\", \"consensus\": { \"discreteRate\": 0 } }")
+        << QStringLiteral("controller.consensus.discreteRate");
+    QTest::newRow("unknown consensus form") << edited(
+        "{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"consensus\", \"consensus\": { \"form\": \"stochastic\" } }")
+                                            << QStringLiteral("controller.consensus.form");
     QTest::newRow("unknown warm start") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"centralized_mpc\", \"cgmres\": { \"warmStart\": \"hot\" } }") << QStringLiteral("controller.cgmres.warmStart");
     QTest::newRow("bad URI: data rate") << edited("radio://0/80/2M/E7E7E7E703", "radio://0/80/3M/E7E7E7E703") << QStringLiteral("swarm.drones[2].uri");
     QTest::newRow("bad URI: scheme") << edited("radio://0/80/2M/E7E7E7E703", "usb://0") << QStringLiteral("swarm.drones[2].uri");
@@ -278,6 +294,29 @@ void TstMission::roundTrips()
         QVERIFY(reread->drones[i].firmware == original->drones[i].firmware);
     }
     QCOMPARE(reread->faults.size(), original->faults.size());
+}
+
+void TstMission::classicalControllerSettingsRoundTrip()
+{
+    const QByteArray json =
+        edited("{ \"kind\": \"centralized_mpc\" }",
+               R"({ "kind": "consensus", "potentialField": { "deadZone": 0.02, "repulsionGain": 0.5 },
+             "consensus": { "form": "discrete", "positionGain": 5.0, "discreteRate": 2.5 } })");
+    const auto mission = Mission::fromJson(json, QStringLiteral("default.json"));
+    QVERIFY2(mission.ok(), mission.ok() ? "" : qPrintable(mission.error().toString()));
+    const swarm::mission::ControllerSettings &c = mission->controller;
+    QCOMPARE(c.kind, swarm::mission::ControllerKind::Consensus);
+    QCOMPARE(c.potentialField.deadZone, 0.02);
+    QCOMPARE(c.potentialField.repulsionGain, 0.5);
+    QCOMPARE(c.potentialField.linearZone, swarm::control::PotentialFieldSettings{}.linearZone); // untouched default
+    QCOMPARE(c.consensus.form, swarm::control::ConsensusForm::Discrete);
+    QCOMPARE(c.consensus.positionGain, 5.0);
+    QCOMPARE(c.consensus.discreteRate, 2.5);
+    const auto reread = Mission::fromJson(mission->toJson(), QStringLiteral("default.json"));
+    QVERIFY2(reread.ok(), reread.ok() ? "" : qPrintable(reread.error().toString()));
+    QCOMPARE(reread->controller.consensus.form, swarm::control::ConsensusForm::Discrete);
+    QCOMPARE(reread->controller.potentialField.deadZone, 0.02);
+    QVERIFY(reread.value() == mission.value());
 }
 
 void TstMission::builtInDefaultEqualsDefaultFile()
