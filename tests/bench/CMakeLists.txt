@@ -1,7 +1,8 @@
 # swarmstation-bench: benchmarks with JSON output (docs/benchmarks.md). Its timings judge nothing in ctest;
 # the smoke runs below (label bench) only check that each benchmark still produces its JSON.
 add_executable(swarmstation-bench main.cpp BenchSim.h BenchSim.cpp BenchMpc.h BenchMpc.cpp BenchEngine.h BenchEngine.cpp
-    BenchConnect.h BenchConnect.cpp BenchSoak.h BenchSoak.cpp BenchLog.h BenchLog.cpp)
+    BenchConnect.h BenchConnect.cpp BenchSoak.h BenchSoak.cpp BenchLog.h BenchLog.cpp
+    BenchFormationControllers.h BenchFormationControllers.cpp)
 target_link_libraries(swarmstation-bench PRIVATE swarm::sim swarm::engine swarm::control swarm::log swarm::session
     Qt6::Core swarm::compile_options)
 
