@@ -301,6 +301,20 @@ void readProblem(JsonContext &ctx, const QJsonValue &value, const QString &path,
     p.neighbourCulling = r.boolean(QStringLiteral("neighbourCulling"), p.neighbourCulling);
 }
 
+void readDecentralized(JsonContext &ctx, const QJsonValue &value, const QString &path, control::DecentralizedMpcSettings &d)
+{
+    JsonObjectReader r(ctx, value, path);
+    r.allowOnly({QStringLiteral("sensingRadius"), QStringLiteral("maxNeighbours"), QStringLiteral("shareDelay"), QStringLiteral("shareLoss"),
+        QStringLiteral("shareLossSeed"), QStringLiteral("workers")});
+    d.sensingRadius = r.number(QStringLiteral("sensingRadius"), d.sensingRadius);
+    d.maxNeighbours = static_cast<int>(r.integer(QStringLiteral("maxNeighbours"), d.maxNeighbours, 0, 4095));
+    d.shareDelay = static_cast<int>(r.integer(QStringLiteral("shareDelay"), d.shareDelay, 0, control::DecentralizedMpcSettings::kMaxShareDelay));
+    d.shareLoss = r.number(QStringLiteral("shareLoss"), d.shareLoss);
+    d.shareLossSeed = static_cast<std::uint64_t>(
+        r.integer(QStringLiteral("shareLossSeed"), static_cast<qint64>(d.shareLossSeed), 0, kMaxExactInteger));
+    d.workers = static_cast<int>(r.integer(QStringLiteral("workers"), d.workers, 0, control::DecentralizedMpcSettings::kMaxWorkers));
+}
+
 /// The number fields of an object, each read over its default; any other key is refused.
 struct SettingNumber
 {
@@ -358,8 +372,8 @@ ControllerSettings readController(JsonContext &ctx, const QJsonValue &value, con
     ControllerSettings c;
     JsonObjectReader r(ctx, value, path);
     r.allowOnly({QStringLiteral("kind"), QStringLiteral("cgmres"), QStringLiteral("problem"),
-                 QStringLiteral("potentialField"), QStringLiteral("consensus"), QStringLiteral("biasGain"),
-                 QStringLiteral("biasRadius")});
+                 QStringLiteral("decentralized"), QStringLiteral("potentialField"), QStringLiteral("consensus"),
+                 QStringLiteral("biasGain"), QStringLiteral("biasRadius")});
     const QString kind = r.string(QStringLiteral("kind"), controllerKindName(c.kind));
     if (const auto parsed = controllerKindFromName(kind))
         c.kind = *parsed;
@@ -369,6 +383,9 @@ ControllerSettings readController(JsonContext &ctx, const QJsonValue &value, con
         readCgmres(ctx, value.toObject().value(QStringLiteral("cgmres")), r.path(QStringLiteral("cgmres")), c.cgmres);
     if (r.has(QStringLiteral("problem")))
         readProblem(ctx, value.toObject().value(QStringLiteral("problem")), r.path(QStringLiteral("problem")), c.problem);
+    if (r.has(QStringLiteral("decentralized")))
+        readDecentralized(ctx, value.toObject().value(QStringLiteral("decentralized")), r.path(QStringLiteral("decentralized")),
+            c.decentralized);
     if (r.has(QStringLiteral("potentialField")))
         readPotentialField(ctx, value.toObject().value(QStringLiteral("potentialField")),
                            r.path(QStringLiteral("potentialField")), c.potentialField);

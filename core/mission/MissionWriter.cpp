@@ -97,6 +97,11 @@ QJsonObject writeController(const ControllerSettings &c)
         {QStringLiteral("speedReference"), p.speedReference}, {QStringLiteral("neighbourCulling"), p.neighbourCulling},
         {QStringLiteral("maxSpeed"), p.maxSpeed}, {QStringLiteral("cullingHorizon"), p.cullingHorizon},
         {QStringLiteral("neighbourSlack"), p.neighbourSlack}};
+    const control::DecentralizedMpcSettings &d = c.decentralized;
+    const QJsonObject decentralized{{QStringLiteral("sensingRadius"), d.sensingRadius},
+        {QStringLiteral("maxNeighbours"), d.maxNeighbours},
+        {QStringLiteral("shareDelay"), d.shareDelay}, {QStringLiteral("shareLoss"), d.shareLoss},
+        {QStringLiteral("shareLossSeed"), static_cast<qint64>(d.shareLossSeed)}, {QStringLiteral("workers"), d.workers}};
     const control::PotentialFieldSettings &f = c.potentialField;
     const QJsonObject potentialField{{QStringLiteral("deadZone"), f.deadZone},
                                      {QStringLiteral("linearZone"), f.linearZone},
@@ -117,6 +122,7 @@ QJsonObject writeController(const ControllerSettings &c)
     return {{QStringLiteral("kind"), controllerKindName(c.kind)},
             {QStringLiteral("cgmres"), cgmres},
             {QStringLiteral("problem"), problem},
+            {QStringLiteral("decentralized"), decentralized},
             {QStringLiteral("potentialField"), potentialField},
             {QStringLiteral("consensus"), consensus},
             {QStringLiteral("biasGain"), array3(c.biasGain)},

@@ -3,6 +3,7 @@
 #include "../control/PointMassSwarm.h"
 
 #include "control/ConsensusController.h"
+#include "control/FormationProblemSettings.h"
 #include "control/PotentialFieldController.h"
 
 #include <QJsonArray>

@@ -21,5 +21,9 @@ swarm_add_test(NAME tst_formationproblem
     SOURCES tst_formationproblem.cpp
     LIBRARIES swarm::control
     LABELS unit)
+# The decentralized MPC (docs/controller.md, "Decentralized MPC").
+swarm_add_test(NAME tst_droneformationproblem SOURCES tst_droneformationproblem.cpp LIBRARIES swarm::control LABELS unit)
+swarm_add_test(NAME tst_trajectorysharestore SOURCES tst_trajectorysharestore.cpp LIBRARIES swarm::control LABELS unit)
+swarm_add_test(NAME tst_decentralizedmpc SOURCES tst_decentralizedmpc.cpp LIBRARIES swarm::control LABELS unit)
 swarm_add_test(NAME tst_potentialfield SOURCES tst_potentialfield.cpp PointMassSwarm.h LIBRARIES swarm::control LABELS unit)
 swarm_add_test(NAME tst_consensus SOURCES tst_consensus.cpp PointMassSwarm.h LIBRARIES swarm::control LABELS unit)
