@@ -7,6 +7,7 @@ add_library(swarm_engine STATIC
     ControlStep.h
     FormationLoop.h FormationLoop.cpp
     FormationControllerFactory.h FormationControllerFactory.cpp
+    ConsensusGraph.h ConsensusGraph.cpp
     FlightState.h FlightState.cpp
     DroneFlight.h DroneFlight.cpp
     EngineCommand.h CommandQueue.h CommandQueue.cpp

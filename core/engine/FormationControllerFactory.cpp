@@ -1,12 +1,15 @@
 #include "engine/FormationControllerFactory.h"
 
 #include "control/CentralizedMpc.h"
+#include "control/ConsensusController.h"
 #include "control/HoverPidFormation.h"
+#include "control/PotentialFieldController.h"
+#include "engine/ConsensusGraph.h"
 
 namespace swarm::engine {
 
 Result<std::unique_ptr<control::FormationController>> makeFormationController(const FormationLoop::Settings &settings,
-                                                                              const formation::FormationSpec &,
+                                                                              const formation::FormationSpec &flown,
                                                                               int drones,
                                                                               const vehicle::VehicleParameters &vehicle)
 {
@@ -22,9 +25,27 @@ Result<std::unique_ptr<control::FormationController>> makeFormationController(co
     case Kind::HoverPid:
         return std::unique_ptr<control::FormationController>(
             std::make_unique<control::HoverPidFormation>(drones, vehicle.mass));
-    case Kind::DecentralizedMpc:
-    case Kind::PotentialField:
-    case Kind::Consensus: break;
+    case Kind::PotentialField: {
+        // The mission's one alpha_max and R_r (FormationProblemSettings), the vehicle's mass.
+        const control::AccelerationCommand limits{vehicle.mass, settings.problem.gravity, settings.problem.maxTilt};
+        Result<std::unique_ptr<control::PotentialFieldController>> field = control::PotentialFieldController::create(
+            drones, settings.potentialField, limits, settings.problem.collisionRadius);
+        if (!field)
+            return field.error();
+        return std::unique_ptr<control::FormationController>(std::move(field).value());
+    }
+    case Kind::Consensus: {
+        Result<ConsensusGraph> graph = consensusGraphFor(flown, drones, settings.consensus.referenceWeight);
+        if (!graph)
+            return graph.error();
+        const control::AccelerationCommand limits{vehicle.mass, settings.problem.gravity, settings.problem.maxTilt};
+        Result<std::unique_ptr<control::ConsensusController>> consensus =
+            control::ConsensusController::create(graph->adjacency, graph->referenceWeights, settings.consensus, limits);
+        if (!consensus)
+            return consensus.error();
+        return std::unique_ptr<control::FormationController>(std::move(consensus).value());
+    }
+    case Kind::DecentralizedMpc: break;
     }
     return makeError(
         QStringLiteral("controller.kind"),

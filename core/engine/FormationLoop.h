@@ -1,11 +1,13 @@
 #pragma once
 
 #include "control/CgmresSettings.h"
+#include "control/ConsensusSettings.h"
 #include "control/ControllerKind.h"
 #include "control/DecentralizedMpcSettings.h"
 #include "control/FormationController.h"
 #include "control/FormationProblemSettings.h"
 #include "control/HoverPidController.h"
+#include "control/PotentialFieldSettings.h"
 #include "engine/DroneStateEstimator.h"
 #include "engine/ForceBiasEstimator.h"
 #include "formation/ReferenceGenerator.h"
@@ -48,6 +50,8 @@ public:
         control::FormationProblemSettings problem;
         control::CgmresSettings solver; ///< the MPCs' C/GMRES settings
         control::DecentralizedMpcSettings decentralized;
+        control::PotentialFieldSettings potentialField; ///< kind potential_field
+        control::ConsensusSettings consensus;           ///< kind consensus
         /// ForceBiasEstimator gains [1/s^3] per axis and radius [m]; zero gains turn it off. The
         /// hover PID integrates its own error and flies without it.
         // z only by default: the simulated drones hover 1 cm low under the MPC (thrust-map

@@ -234,7 +234,18 @@ QString controllerSummary(const FormationLoop::Settings &s)
             .arg(s.decentralized.shareDelay)
             .arg(s.decentralized.shareLoss);
     case control::ControllerKind::PotentialField:
-    case control::ControllerKind::Consensus: break;
+        return QStringLiteral("potential field: d1 %1 m, d2 %2 m, alpha %3 /s, repulsion within %4 m, alpha_max %5 rad")
+            .arg(s.potentialField.deadZone)
+            .arg(s.potentialField.linearZone)
+            .arg(s.potentialField.attractionGain)
+            .arg(p.collisionRadius + s.potentialField.repulsionMargin)
+            .arg(p.maxTilt);
+    case control::ControllerKind::Consensus:
+        return QStringLiteral("consensus (%1): k_p %2, k_v %3, reference weight %4")
+            .arg(control::consensusFormName(s.consensus.form))
+            .arg(s.consensus.positionGain)
+            .arg(s.consensus.velocityGain)
+            .arg(s.consensus.referenceWeight);
     }
     return control::controllerKindName(s.kind);
 }

@@ -23,6 +23,8 @@ engine::FormationLoop::Settings formationLoopSettingsFor(const mission::Controll
     s.biasRadius = controller.biasRadius;
     s.kind = controller.kind;
     s.decentralized = controller.decentralized;
+    s.potentialField = controller.potentialField;
+    s.consensus = controller.consensus;
     return s;
 }
 

@@ -1,7 +1,8 @@
 // swarmstation-bench: timing goals live here, never in pass/fail tests (machines are noisy).
 //   swarmstation-bench sim --drones N --seconds S [--seed N] [--json]
 //   swarmstation-bench mpc --drones N --horizon N_grid --kmax k [--solver cgmres|ipopt] [--updates U]
-//                          [--speed-reference] [--controller centralized_mpc|decentralized_mpc] [--json]
+//                          [--speed-reference] [--json]
+//                          [--controller centralized_mpc|decentralized_mpc|potential_field|consensus]
 //   swarmstation-bench log [--rows N] [--db FILE] [--json]
 //   swarmstation-bench store [--repeats N] [--json]
 //   swarmstation-bench engine [--realtime] [--seconds S] [--seed N] [--json]
@@ -11,6 +12,7 @@
 #include "BenchConnect.h"
 #include "BenchDecentralizedMpc.h"
 #include "BenchEngine.h"
+#include "BenchFormationControllers.h"
 #include "BenchLog.h"
 #include "BenchMpc.h"
 #include "BenchSim.h"
@@ -87,8 +89,10 @@ int runMpc(const QStringList &arguments)
     const QCommandLineOption solver(QStringLiteral("solver"), QStringLiteral("cgmres or ipopt."), QStringLiteral("name"), QStringLiteral("cgmres"));
     const QCommandLineOption updates(QStringLiteral("updates"), QStringLiteral("Control ticks (>= 1)."), QStringLiteral("U"), QStringLiteral("1000"));
     const QCommandLineOption speed(QStringLiteral("speed-reference"), QStringLiteral("Track a drifting grid (thesis 6.9 variant)."));
-    const QCommandLineOption controller(QStringLiteral("controller"),
-        QStringLiteral("Controller kind: centralized_mpc (--drones, --solver apply) or decentralized_mpc (4 and 50 drones, pools 1 and 2)."),
+    const QCommandLineOption controller(
+        QStringLiteral("controller"),
+        QStringLiteral("Controller kind: centralized_mpc (--drones, --solver apply) or decentralized_mpc (4 and 50 "
+                       "drones, pools 1 and 2), potential_field or consensus (4, 16, 50 drones)."),
         QStringLiteral("K"), QStringLiteral("centralized_mpc"));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print one JSON object."));
     parser.addOptions({drones, horizon, kmax, solver, updates, speed, controller, json});
@@ -118,6 +122,8 @@ int runMpc(const QStringList &arguments)
     const std::pair<const char *, Benchmark> benchmarks[] = {
         {"centralized_mpc", &swarm::bench::runMpcBenchmark},
         {"decentralized_mpc", &swarm::bench::runDecentralizedMpcBenchmark},
+        {"potential_field", &swarm::bench::runPotentialFieldBenchmark},
+        {"consensus", &swarm::bench::runConsensusBenchmark},
     };
     Benchmark run = nullptr;
     QStringList known;

@@ -11,3 +11,6 @@ swarm_add_test(NAME tst_firmwaresupervisor SOURCES tst_firmwaresupervisor.cpp En
 swarm_add_test(NAME tst_batterygauge SOURCES tst_batterygauge.cpp EngineRig.h
     LIBRARIES swarm::engine swarm::sim swarm::vehicle LABELS integration TIMEOUT 120)
 swarm_add_test(NAME tst_formationjog SOURCES tst_formationjog.cpp EngineRig.h LIBRARIES swarm::engine swarm::sim LABELS integration TIMEOUT 120)
+# The potential field and the consensus (thesis §4.3) in closed loop (docs/controller.md).
+swarm_add_test(NAME tst_classicalflight SOURCES tst_classicalflight.cpp EngineRig.h UplinkTap.h
+    LIBRARIES swarm::engine swarm::sim LABELS integration TIMEOUT 300)
