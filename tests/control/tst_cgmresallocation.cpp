@@ -4,8 +4,10 @@
 // Eigen's aligned_malloc end in it, so this sees every heap allocation the solver could make.
 
 #include "control/CgmresSolver.h"
+#include "control/ConsensusController.h"
 #include "control/DecentralizedMpcController.h"
 #include "control/FormationProblem.h"
+#include "control/PotentialFieldController.h"
 
 #include "TestProblems.h"
 
@@ -125,6 +127,7 @@ private slots:
     void formationProblemDoesNotAllocate();
     void decentralizedStepDoesNotAllocate_data();
     void decentralizedStepDoesNotAllocate();
+    void classicalControllersDoNotAllocate();
 };
 
 void TestCgmresAllocation::init()
@@ -321,6 +324,44 @@ void TestCgmresAllocation::decentralizedStepDoesNotAllocate()
     QCOMPARE(allocations, 0L);
     QVERIFY(messages > 0 && lost > 0);
     QCOMPARE(controller.poolSize(), workers);
+}
+
+void TestCgmresAllocation::classicalControllersDoNotAllocate()
+{
+    // The potential field (neighbour grid rebuilt every step, pairs within the repulsion range)
+    // and the consensus in both forms (the discrete one started and reset), 16 drones packed
+    // 0.35 m apart on a line flying to a grid.
+    const AccelerationCommand vehicle{0.029, 9.81, 0.35};
+    std::vector<std::unique_ptr<FormationController>> controllers;
+    controllers.push_back(PotentialFieldController::create(16, PotentialFieldSettings{}, vehicle, 0.3).value());
+    Eigen::MatrixXd chain = Eigen::MatrixXd::Zero(16, 16);
+    for (int i = 1; i < 16; ++i)
+        chain(i, i - 1) = 1.0;
+    Eigen::VectorXd leader = Eigen::VectorXd::Zero(16);
+    leader(0) = 2.0;
+    for (const ConsensusForm form : {ConsensusForm::Continuous, ConsensusForm::Discrete}) {
+        ConsensusSettings settings;
+        settings.form = form;
+        controllers.push_back(ConsensusController::create(chain, leader, settings, vehicle).value());
+    }
+    std::vector<ControlledDrone> drones(16);
+    std::vector<ControlCommand> commands(16);
+    for (int i = 0; i < 16; ++i) {
+        drones[static_cast<std::size_t>(i)].position = Eigen::Vector3d(0.35 * i, 0.0, 1.0);
+        drones[static_cast<std::size_t>(i)].referencePosition = Eigen::Vector3d(i % 4, i / 4, 1.0);
+    }
+    long allocations = 0;
+    {
+        AllocationCounter counter;
+        for (const std::unique_ptr<FormationController> &controller : controllers) {
+            for (int k = 0; k < 50; ++k)
+                controller->step(0.01 * k, 0.01, drones, commands);
+            controller->reset();
+            controller->step(0.5, 0.01, drones, commands);
+        }
+        allocations = counter.count();
+    }
+    QCOMPARE(allocations, 0L);
 }
 
 QTEST_GUILESS_MAIN(TestCgmresAllocation)
