@@ -14,6 +14,12 @@ add_library(swarm_control STATIC
     HoverPidController.h HoverPidController.cpp
     ControllerKind.h ControllerKind.cpp
     FormationController.h
+    AccelerationCommand.h AccelerationCommand.cpp
+    NeighbourGrid.h NeighbourGrid.cpp
+    PotentialFieldSettings.h PotentialFieldSettings.cpp
+    PotentialFieldController.h PotentialFieldController.cpp
+    ConsensusSettings.h ConsensusSettings.cpp
+    ConsensusController.h ConsensusController.cpp
     HoverPidFormation.h HoverPidFormation.cpp
     FormationProblemSettings.h FormationProblemSettings.cpp
     FormationProblem.h FormationProblem.cpp

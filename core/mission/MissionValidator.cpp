@@ -154,6 +154,12 @@ void checkController(Checker &c, const ControllerSettings &s)
     if (Status v = s.decentralized.validate(); !v)
         c.fail(rehome(v.error(), QStringLiteral("DecentralizedMpcSettings."),
                       c.where(QStringLiteral("controller.decentralized"))));
+    if (Status v = s.potentialField.validate(); !v)
+        c.fail(rehome(v.error(), QStringLiteral("PotentialFieldSettings."),
+                      c.where(QStringLiteral("controller.potentialField"))));
+    if (Status v = s.consensus.validate(); !v)
+        c.fail(
+            rehome(v.error(), QStringLiteral("ConsensusSettings."), c.where(QStringLiteral("controller.consensus"))));
     c.finite(QStringLiteral("controller.biasGain"), s.biasGain, QStringLiteral("gains"));
     if (!c.failed() && (s.biasGain.array() < 0.0).any())
         c.fail(QStringLiteral("controller.biasGain"), QStringLiteral("expected gains >= 0 [1/s^3]"));
