@@ -18,7 +18,8 @@ add_library(swarm_log STATIC
     MetricsTicks.h MetricsTicks.cpp
     FormationEpisodes.h FormationEpisodes.cpp
     TimingSummary.h TimingSummary.cpp
-    FormationMetrics.h FormationMetrics.cpp FormationMetricsJson.cpp)
+    FormationMetrics.h FormationMetrics.cpp FormationMetricsJson.cpp
+    StudyStore.h StudyStore.cpp)
 add_library(swarm::log ALIAS swarm_log)
 swarm_include_root(swarm_log log)
 target_link_libraries(swarm_log

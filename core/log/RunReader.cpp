@@ -235,8 +235,11 @@ Result<std::vector<TimingRecord>> RunReader::timing(qint64 runId)
 Status RunReader::forEachTiming(qint64 runId, const std::function<void(const TimingRecord &)> &visit)
 {
     const QString what = QStringLiteral("reading the timing of run %1").arg(runId);
-    auto query = m_db.prepare("SELECT tick, t, loop_period_s, controller_s, latency_s, residual, status FROM timing "
-                              "WHERE run_id = ?1 ORDER BY t, tick",
+    // The share columns came with schema version 5; an older file has none (read as not recorded).
+    auto query = m_db.prepare(m_version >= 5 ? "SELECT tick, t, loop_period_s, controller_s, latency_s, residual, status, "
+                                               "share_messages, shares_lost FROM timing WHERE run_id = ?1 ORDER BY t, tick"
+                                             : "SELECT tick, t, loop_period_s, controller_s, latency_s, residual, status, "
+                                               "NULL, NULL FROM timing WHERE run_id = ?1 ORDER BY t, tick",
                               what);
     if (!query)
         return query.error();
@@ -252,6 +255,8 @@ Status RunReader::forEachTiming(qint64 runId, const std::function<void(const Tim
         r.latencyS = realOrNaN(st, 4);
         r.residual = realOrNaN(st, 5);
         r.status = st.columnText(6); // a null QString for NULL
+        r.shareMessages = st.columnIsNull(7) ? -1 : static_cast<int>(st.columnInt(7));
+        r.sharesLost = st.columnIsNull(8) ? -1 : static_cast<int>(st.columnInt(8));
         visit(r);
     }
     if (rc != SQLITE_DONE)

@@ -91,6 +91,11 @@ struct TimingRecord
     double latencyS = 0.0;     ///< mocap frame age when the setpoints left, s
     double residual = 0.0;     ///< solver optimality residual (C/GMRES ||F||), dimensionless
     QString status;            ///< solver status, e.g. "ok"; pass QStringLiteral (no allocation)
+    /// State shares the drones sent to their neighbours this tick (the decentralized MPC; 0 for a
+    /// controller that shares nothing) and how many of them were lost (schema v5). RunReader
+    /// reads a NULL (a row written before v5) as -1: not recorded.
+    int shareMessages = 0;
+    int sharesLost = 0;
 };
 
 struct EventRecord

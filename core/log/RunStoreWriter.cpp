@@ -92,7 +92,7 @@ Status RunStoreWriter::prepareStatements()
                     "flight_state) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, "
                     "?16, ?17, ?18, ?19, ?20, ?21)"},
         {&m_timing, "INSERT INTO timing (run_id, tick, t, loop_period_s, controller_s, latency_s, residual, "
-                    "status) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)"},
+                    "status, share_messages, shares_lost) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)"},
         {&m_event, "INSERT INTO events (run_id, t, drone, kind, message) VALUES (?1, ?2, ?3, ?4, ?5)"},
         {&m_packet, "INSERT INTO radio_packets (run_id, t, drone, direction, bytes) VALUES (?1, ?2, ?3, ?4, ?5)"},
         {&m_telemetry, "INSERT INTO telemetry (run_id, drone, t, battery_v, link_quality_pct, supervisor_state, supervisor_known) "
@@ -193,6 +193,8 @@ Status RunStoreWriter::insert(const QueuedRecord &record)
                 st.bind(6, r.latencyS);
                 st.bind(7, r.residual);
                 st.bind(8, r.status);
+                st.bind(9, r.shareMessages);
+                st.bind(10, r.sharesLost);
                 return stepDone(st, QStringLiteral("writing a timing row"));
             },
             [&](const EventRecord &e) { return insertEvent(run, e); },

@@ -52,7 +52,7 @@ constexpr std::array<RunColumn, 21> samplesColumns{{
     {"flight_state", K::Integer, "code, see the flight state codes below"},
 }};
 
-constexpr std::array<RunColumn, 8> timingColumns{{
+constexpr std::array<RunColumn, 10> timingColumns{{
     {"run_id", K::Integer, ""},
     {"tick", K::Integer, "tick number from 0"},
     {"t", K::Real, "s since run start"},
@@ -61,6 +61,8 @@ constexpr std::array<RunColumn, 8> timingColumns{{
     {"latency_s", K::Real, "age of the mocap frame when the setpoints left, s"},
     {"residual", K::Real, "solver optimality residual, dimensionless"},
     {"status", K::Text, "solver status, e.g. ok"},
+    {"share_messages", K::Integer, "state shares the drones sent this tick (decentralized MPC; 0 for the others)", 5},
+    {"shares_lost", K::Integer, "of them not delivered this tick", 5},
 }};
 
 constexpr std::array<RunColumn, 6> eventsColumns{{
@@ -90,7 +92,17 @@ constexpr std::array<RunColumn, 7> telemetryColumns{{
     {"supervisor_known", K::Integer, "the bits of supervisor_state the drone reported; empty when unknown", 4},
 }};
 
-constexpr std::array<RunTable, 7> tables{{
+constexpr std::array<RunColumn, 7> studyRunsColumns{{
+    {"study_id", K::Integer, "the study (table studies) that flew the run", 5},
+    {"run_id", K::Integer, "", 5},
+    {"mission", K::Text, "the mission's name", 5},
+    {"controller", K::Text, "controller kind, e.g. decentralized_mpc", 5},
+    {"drones", K::Integer, "drone count of the cell", 5},
+    {"seed", K::Integer, "the cell's seed", 5},
+    {"faults", K::Integer, "1 with the study's faults, 0 without", 5},
+}};
+
+constexpr std::array<RunTable, 8> tables{{
     {"runs", "id", "id", "the run itself (one row)", runsColumns},
     {"drones", "run_id", "drone", "the drones of the run", dronesColumns},
     {"samples", "run_id", "t, drone", "one row per drone per control tick", samplesColumns},
@@ -98,6 +110,7 @@ constexpr std::array<RunTable, 7> tables{{
     {"events", "run_id", "t, id", "what happened, as it happened", eventsColumns},
     {"radio_packets", "run_id", "t, rowid", "raw radio packets", radioPacketsColumns},
     {"telemetry", "run_id", "t, drone", "onboard telemetry per drone", telemetryColumns, 2},
+    {"study_runs", "run_id", "run_id", "the comparison-study cell the run flew (none outside a study)", studyRunsColumns, 5},
 }};
 
 } // namespace

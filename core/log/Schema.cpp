@@ -121,11 +121,40 @@ constexpr const char *schemaV4 = R"sql(
 ALTER TABLE telemetry ADD COLUMN supervisor_known INTEGER; -- mask of the reported bits; NULL when unknown
 )sql";
 
-constexpr std::array<Migration, 4> migrations{{
+// v5: the controller comparison study (docs/study.md): which runs a study flew and the cell each
+// one is, and the decentralized controller's share messages per tick. Older timing rows keep
+// NULL there (not recorded); a controller that exchanges nothing writes 0.
+constexpr const char *schemaV5 = R"sql(
+CREATE TABLE studies (
+    id         INTEGER PRIMARY KEY,
+    name       TEXT NOT NULL,
+    started_at TEXT NOT NULL,                -- ISO-8601 UTC
+    command    TEXT,                         -- the command line that ran it
+    status     TEXT NOT NULL DEFAULT 'running'
+               CHECK (status IN ('running', 'finished', 'aborted'))
+);
+
+CREATE TABLE study_runs (
+    study_id   INTEGER NOT NULL REFERENCES studies(id),
+    run_id     INTEGER NOT NULL UNIQUE REFERENCES runs(id),  -- a run flies one cell of one study
+    mission    TEXT NOT NULL,                -- the mission's name
+    controller TEXT NOT NULL,                -- controller kind, e.g. 'decentralized_mpc'
+    drones     INTEGER NOT NULL CHECK (drones > 0),
+    seed       INTEGER NOT NULL,             -- the cell's seed (a uint64 stored as its int64 bits)
+    faults     INTEGER NOT NULL CHECK (faults IN (0, 1))   -- 1: with the study's faults
+);
+CREATE INDEX study_runs_study ON study_runs (study_id);
+
+ALTER TABLE timing ADD COLUMN share_messages INTEGER; -- state shares sent this tick; NULL when not recorded
+ALTER TABLE timing ADD COLUMN shares_lost INTEGER;    -- of them lost this tick; NULL when not recorded
+)sql";
+
+constexpr std::array<Migration, 5> migrations{{
     {1, "initial run store schema", schemaV1},
     {2, "engine flight states and onboard telemetry", schemaV2},
     {3, "the crashed flight state", schemaV3},
     {4, "the reported bits of supervisor.info", schemaV4},
+    {5, "comparison studies and the share messages per tick", schemaV5},
 }};
 
 constexpr const char *createVersionTable =
@@ -176,6 +205,18 @@ Status migrate(SqliteConnection &db, std::span<const Migration> steps)
         // IMMEDIATE takes the write lock first, so two processes cannot both migrate.
         if (auto begun = db.exec("BEGIN IMMEDIATE", what); !begun)
             return begun;
+        // Another connection may have migrated between the version read above and the lock (the
+        // parallel cells of a study open one fresh file at once): read it again under the lock.
+        auto locked = schemaVersion(db);
+        if (!locked) {
+            (void)db.exec("ROLLBACK", what);
+            return locked.error();
+        }
+        if (locked.value() >= step.toVersion) {
+            if (auto committed = db.exec("COMMIT", what); !committed)
+                return committed;
+            continue;
+        }
         Status applied = db.exec(createVersionTable, what);
         if (applied)
             applied = db.exec(step.sql, what);

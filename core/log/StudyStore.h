@@ -62,9 +62,19 @@ public:
     /// In the order they were added.
     Result<std::vector<StudyRun>> runs(qint64 studyId);
 
+    const QString &path() const { return m_db.path(); }
+
+    /// How long a write waits for another connection's lock (a RunStore's batch, another cell).
+    static constexpr int busyTimeoutMs = 5000;
+
 private:
-    explicit StudyStore(SqliteConnection db) : m_db(std::move(db)) {}
+    StudyStore(SqliteConnection db, int version) : m_db(std::move(db)), m_version(version) {}
+    bool hasStudyTables() const;
+    Result<std::vector<StudyInfo>> queryStudies(const char *sql, qint64 studyId, const QString &what);
+    Status requireStudy(qint64 studyId, const QString &what);
+
     SqliteConnection m_db;
+    int m_version = 0; ///< the file's schema version at open
 };
 
 } // namespace swarm::log

@@ -229,7 +229,7 @@ void TestCliData::exportWritesOneCsvPerTable()
     QCOMPARE(r.exitCode, 0);
     QVERIFY2(r.err.isEmpty(), qPrintable(r.err));
     const QJsonArray files = QJsonDocument::fromJson(r.out.toUtf8()).object()[QStringLiteral("files")].toArray();
-    QCOMPARE(files.size(), 7);
+    QCOMPARE(files.size(), 8);
 
     const auto readLines = [&](const char *name) {
         QFile f(QDir(dir).filePath(QLatin1String(name)));
@@ -250,10 +250,12 @@ void TestCliData::exportWritesOneCsvPerTable()
         {"samples.csv", kTicks * kDrones,
          "run_id,drone,t,x,y,z,vx,vy,vz,yaw,ref_x,ref_y,ref_z,ref_vx,ref_vy,ref_vz,cmd_roll_deg,cmd_pitch_deg,"
          "cmd_yaw_rate_dps,cmd_thrust,flight_state"},
-        {"timing.csv", kTicks, "run_id,tick,t,loop_period_s,controller_s,latency_s,residual,status"},
+        {"timing.csv", kTicks,
+         "run_id,tick,t,loop_period_s,controller_s,latency_s,residual,status,share_messages,shares_lost"},
         {"events.csv", 2, "id,run_id,t,drone,kind,message"},
         {"radio_packets.csv", 1, "run_id,t,drone,direction,bytes"},
         {"telemetry.csv", 2, "run_id,drone,t,battery_v,link_quality_pct,supervisor_state,supervisor_known"},
+        {"study_runs.csv", 0, "study_id,run_id,mission,controller,drones,seed,faults"}, // not a study's run
     };
     for (const Expected &e : expected) {
         const QStringList lines = readLines(e.file);

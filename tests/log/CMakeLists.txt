@@ -20,3 +20,5 @@ swarm_add_test(NAME tst_formationmetrics SOURCES tst_formationmetrics.cpp RunSto
     LIBRARIES swarm::log SQLite::SQLite3 LABELS unit)
 swarm_add_test(NAME tst_runstorereadonly SOURCES tst_runstorereadonly.cpp ReadOnlyFolder.h RunStoreTestSupport.h
     LIBRARIES swarm::log SQLite::SQLite3 LABELS unit)
+swarm_add_test(NAME tst_studystore SOURCES tst_studystore.cpp RunStoreTestSupport.h
+    LIBRARIES swarm::log SQLite::SQLite3 LABELS unit)

@@ -9,6 +9,7 @@
 #include "log/RunStore.h"
 #include "log/Schema.h"
 #include "log/SqliteConnection.h"
+#include "log/StudyStore.h"
 
 #include <QDir>
 #include <QFile>
@@ -29,7 +30,7 @@ constexpr int kDrones = 2;
 /// The tables of a run and the column naming the run in each (docs/run-store.md).
 const char *const kTables[][2] = {{"runs", "id"},         {"drones", "run_id"}, {"samples", "run_id"},
                                   {"timing", "run_id"},   {"events", "run_id"}, {"radio_packets", "run_id"},
-                                  {"telemetry", "run_id"}};
+                                  {"telemetry", "run_id"},    {"study_runs", "run_id"}};
 
 qint64 rowsOf(RawDb &raw, const char *table, const char *runColumn, qint64 run)
 {
@@ -103,6 +104,13 @@ void TestRunExport::initTestCase()
     m_second = writeRun(store, QStringLiteral("second"), 2);
     QVERIFY(m_first > 0 && m_second > 0);
     store.close();
+    // Both runs are cells of a study: its rows are the run's rows too (docs/run-store.md).
+    auto studies = StudyStore::open(m_db);
+    QVERIFY(studies);
+    auto study = studies.value().createStudy(QStringLiteral("export"), QStringLiteral("swarmstation-cli study"));
+    QVERIFY(study);
+    QVERIFY(studies.value().addRun(study.value(), m_first, {QStringLiteral("first"), QStringLiteral("consensus"), 2, 7, true}));
+    QVERIFY(studies.value().addRun(study.value(), m_second, {QStringLiteral("second"), QStringLiteral("consensus"), 2, 8, false}));
 }
 
 void TestRunExport::exportWritesEveryColumnOfTheRun()
@@ -111,17 +119,18 @@ void TestRunExport::exportWritesEveryColumnOfTheRun()
     auto exported = RunCsvExporter::exportRun(m_db, m_first, dir);
     QVERIFY2(exported, qPrintable(exported ? QString() : exported.error().toString()));
 
-    // Every column of docs/run-store.md (schema version 4), in the schema's order.
+    // Every column of docs/run-store.md (schema version 5), in the schema's order.
     const char *const headers[][2] = {
         {"runs", "id,started_at,mission_name,mission_json,controller,parameters_json,software_version,status,ended_at"},
         {"drones", "run_id,drone,name,uri,rigid_body_id"},
         {"samples",
          "run_id,drone,t,x,y,z,vx,vy,vz,yaw,ref_x,ref_y,ref_z,ref_vx,ref_vy,ref_vz,cmd_roll_deg,"
          "cmd_pitch_deg,cmd_yaw_rate_dps,cmd_thrust,flight_state"},
-        {"timing", "run_id,tick,t,loop_period_s,controller_s,latency_s,residual,status"},
+        {"timing", "run_id,tick,t,loop_period_s,controller_s,latency_s,residual,status,share_messages,shares_lost"},
         {"events", "id,run_id,t,drone,kind,message"},
         {"radio_packets", "run_id,t,drone,direction,bytes"},
         {"telemetry", "run_id,drone,t,battery_v,link_quality_pct,supervisor_state,supervisor_known"},
+        {"study_runs", "study_id,run_id,mission,controller,drones,seed,faults"},
     };
     RawDb raw(m_db);
     QCOMPARE(exported.value().size(), std::size(headers));
@@ -156,6 +165,8 @@ void TestRunExport::exportWritesEveryColumnOfTheRun()
     QVERIFY(linesOf(QDir(dir).filePath(QStringLiteral("radio_packets.csv")))
                 .at(1)
                 .endsWith(QStringLiteral(",0.01,1,up,3000ff01")));
+    QCOMPARE(linesOf(QDir(dir).filePath(QStringLiteral("study_runs.csv"))).at(1),
+             QStringLiteral("1,%1,first,consensus,2,7,1").arg(m_first));
 
     // README.txt names every column with its unit, and the flight state codes.
     const QString readme = linesOf(QDir(dir).filePath(QStringLiteral("README.txt"))).join(QLatin1Char('\n'));

@@ -44,15 +44,17 @@ void TestRunSchema::freshFileIsCurrentVersion()
         RunStore store;
         QVERIFY(store.open(path));
     }
-    QCOMPARE(currentSchemaVersion(), 4);
+    QCOMPARE(currentSchemaVersion(), 5);
     RawDb raw(path);
-    QCOMPARE(raw.scalar("SELECT MAX(version) FROM schema_version"), qint64{4});
-    QCOMPARE(raw.scalar("PRAGMA user_version"), qint64{4});
-    for (const char *table : {"runs", "drones", "samples", "timing", "events", "radio_packets", "flight_states", "telemetry"}) {
+    QCOMPARE(raw.scalar("SELECT MAX(version) FROM schema_version"), qint64{5});
+    QCOMPARE(raw.scalar("PRAGMA user_version"), qint64{5});
+    for (const char *table : {"runs", "drones", "samples", "timing", "events", "radio_packets", "flight_states", "telemetry",
+                              "studies", "study_runs"}) {
         const QByteArray sql = QByteArray("SELECT COUNT(*) FROM sqlite_master WHERE type='table' AND name='") + table + "'";
         QVERIFY2(raw.scalar(sql.constData()) == 1, table);
     }
-    for (const char *index : {"samples_run_t", "timing_run_t", "events_run_t", "radio_packets_run_t", "telemetry_run_t"}) {
+    for (const char *index : {"samples_run_t", "timing_run_t", "events_run_t", "radio_packets_run_t", "telemetry_run_t",
+                              "study_runs_study"}) {
         const QByteArray sql = QByteArray("SELECT COUNT(*) FROM sqlite_master WHERE type='index' AND name='") + index + "'";
         QVERIFY2(raw.scalar(sql.constData()) == 1, index);
     }
@@ -67,7 +69,7 @@ void TestRunSchema::freshFileIsCurrentVersion()
              QString::fromLatin1(flightStateName(FlightState::InFormation)));
     auto reader = RunReader::open(path);
     QVERIFY(reader);
-    QCOMPARE(reader.value().schemaVersion().value(), 4);
+    QCOMPARE(reader.value().schemaVersion().value(), 5);
 }
 
 void TestRunSchema::reopenDoesNotMigrateAgain()

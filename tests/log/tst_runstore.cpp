@@ -60,7 +60,8 @@ void TestRunStore::roundTripEveryTable()
                 written.push_back(s);
             }
             QVERIFY(store.record(TimingRecord{k, 0.01 * k, 0.0100 + 1e-5 * k, 0.0031, 0.012, 1e-4 * k,
-                                              k == 7 ? QStringLiteral("max_iter") : QStringLiteral("ok")}));
+                                              k == 7 ? QStringLiteral("max_iter") : QStringLiteral("ok"), 12 + k,
+                                              k % 3}));
         }
         QVERIFY(store.record(EventRecord{0.05, std::nullopt, QStringLiteral("mission.start"), QStringLiteral("takeoff all")}));
         QVERIFY(store.record(EventRecord{0.25, 1, QStringLiteral("safety.geofence"), QStringLiteral("cf1 at 2.1 m from centre")}));
@@ -137,6 +138,10 @@ void TestRunStore::roundTripEveryTable()
     QCOMPARE(timing.value()[20].controllerS, 0.0031);
     QCOMPARE(timing.value()[20].latencyS, 0.012);
     QCOMPARE(timing.value()[20].residual, 1e-4 * 20);
+    QCOMPARE(timing.value()[20].shareMessages, 32);
+    QCOMPARE(timing.value()[20].sharesLost, 2);
+    QCOMPARE(RawDb(path).scalar("SELECT SUM(share_messages) FROM timing"), qint64{50 * 12 + 49 * 50 / 2});
+    QCOMPARE(RawDb(path).scalar("SELECT SUM(shares_lost) FROM timing"), qint64{49}); // 17 ones and 16 twos
 
     auto events = r.events(runId);
     QVERIFY(events);
