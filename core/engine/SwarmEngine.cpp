@@ -361,10 +361,14 @@ void SwarmEngine::computeSetpoints(double t, double dt)
     m_timing.controllerTime = 0.0;
     m_timing.residual = 0.0;
     m_timing.solverStatus = "idle";
+    m_timing.shareMessages = 0;
+    m_timing.sharesLost = 0;
     if (m_formation.flying()) {
         const FormationTick &tick = m_formation.step(t, dt, m_tracker.estimates());
         m_timing.controllerTime = tick.solveMicroseconds * 1e-6;
         m_timing.residual = tick.report.optimalityResidual;
+        m_timing.shareMessages = tick.shareMessages;
+        m_timing.sharesLost = tick.sharesLost;
         m_timing.solverStatus = tick.fallback ? "rejected" : control::toString(tick.report.status);
         if (!m_formation.settings().useMpc)
             m_timing.solverStatus = "pid";

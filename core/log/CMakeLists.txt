@@ -19,7 +19,9 @@ add_library(swarm_log STATIC
     FormationEpisodes.h FormationEpisodes.cpp
     TimingSummary.h TimingSummary.cpp
     FormationMetrics.h FormationMetrics.cpp FormationMetricsJson.cpp
-    StudyStore.h StudyStore.cpp)
+    StudyStore.h StudyStore.cpp
+    StudyRunMetrics.h StudyRunMetrics.cpp
+    StudySummary.h StudySummary.cpp)
 add_library(swarm::log ALIAS swarm_log)
 swarm_include_root(swarm_log log)
 target_link_libraries(swarm_log

@@ -29,6 +29,8 @@ void RunRecorder::tickCompleted(const engine::TickTiming &timing, std::span<cons
     m_timing.controllerS = timing.controllerTime;
     m_timing.latencyS = timing.latency;
     m_timing.residual = timing.residual;
+    m_timing.shareMessages = timing.shareMessages;
+    m_timing.sharesLost = timing.sharesLost;
     // The status is a string literal that rarely changes: convert it only when it does, the
     // record then shares the QString (no allocation per tick).
     if (timing.solverStatus != m_statusLiteral) {

@@ -22,3 +22,5 @@ swarm_add_test(NAME tst_runstorereadonly SOURCES tst_runstorereadonly.cpp ReadOn
     LIBRARIES swarm::log SQLite::SQLite3 LABELS unit)
 swarm_add_test(NAME tst_studystore SOURCES tst_studystore.cpp RunStoreTestSupport.h
     LIBRARIES swarm::log SQLite::SQLite3 LABELS unit)
+swarm_add_test(NAME tst_studymetrics SOURCES tst_studymetrics.cpp RunStoreTestSupport.h
+    LIBRARIES swarm::log SQLite::SQLite3 LABELS unit)

@@ -1,4 +1,5 @@
 # Flight sessions: missions flown by the engine on the simulated world, recorded in the run store.
+swarm_add_test(NAME tst_runrecorder SOURCES tst_runrecorder.cpp LIBRARIES swarm::session LABELS unit)
 swarm_add_test(NAME tst_missionflight SOURCES tst_missionflight.cpp LIBRARIES swarm::session LABELS integration TIMEOUT 300)
 target_compile_definitions(tst_missionflight PRIVATE SWARM_TEST_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
 swarm_add_test(NAME tst_safetyrules SOURCES tst_safetyrules.cpp LIBRARIES swarm::session LABELS integration TIMEOUT 300)
