@@ -10,3 +10,6 @@ swarm_add_test(NAME tst_runsbrowser SOURCES tst_runsbrowser.cpp WorkspaceHost.h
     LIBRARIES swarm::ui_runs swarm::log swarm::session SQLite::SQLite3 Qt6::Widgets LABELS gui)
 # The synthetic flights of the report tests: written through the real RunStore.
 target_include_directories(tst_runsbrowser PRIVATE ${PROJECT_SOURCE_DIR}/tests/report)
+swarm_add_test(NAME tst_studybrowser SOURCES tst_studybrowser.cpp
+    LIBRARIES swarm::ui_runs swarm::log Qt6::Widgets LABELS gui)
+target_include_directories(tst_studybrowser PRIVATE ${PROJECT_SOURCE_DIR}/tests/report)

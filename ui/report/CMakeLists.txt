@@ -1,4 +1,4 @@
-# Run reports (docs/reports.md): one run or a comparison, HTML or PDF, figures drawn offscreen
+# Run reports (docs/reports.md): one run, a comparison or a study, HTML or PDF, figures drawn offscreen
 # with QCustomPlot. Qt Widgets lives here, never in core/.
 add_library(swarm_report STATIC
     Report.h Report.cpp
@@ -26,6 +26,9 @@ add_library(swarm_report STATIC
     TimingSection.cpp
     OperationsSection.cpp
     CompareSections.cpp
+    StudyReport.h StudyReport.cpp
+    StudySections.h StudySections.cpp
+    StudyFigures.cpp
     ReportDocument.h ReportDocument.cpp
     ReportWriter.h ReportWriter.cpp)
 add_library(swarm::report ALIAS swarm_report)

@@ -3,12 +3,14 @@
 #include "log/RunCsvExporter.h"
 #include "log/RunDeleter.h"
 #include "report/Report.h"
+#include "report/StudyReport.h"
 #include "runs/ColumnFit.h"
 #include "runs/RunMetricsSummary.h"
 #include "runs/RunsLogging.h"
 #include "session/RunStoreLocation.h"
 
 #include <QApplication>
+#include <QComboBox>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -34,7 +36,23 @@ namespace swarm::ui {
 
 namespace {
 
-enum Column { RunId, Started, Mission, Status, Duration, Drones, TimeToFormation, MeanDeviation, MinDistance, ColumnCount };
+enum Column {
+    RunId,
+    Started,
+    Mission,
+    Status,
+    Duration,
+    Drones,
+    TimeToFormation,
+    MeanDeviation,
+    MinDistance,
+    // The cell of a study's run (docs/study.md), shown while a study is listed.
+    Controller,
+    Seed,
+    Faults,
+    ColumnCount
+};
+constexpr int kRunColumns = Controller; ///< the columns of every run; the metrics end here
 constexpr int kRunIdRole = Qt::UserRole + 1;
 constexpr int kSortRole = Qt::UserRole + 2;
 // The metric columns repeat what the metrics pane beside the table shows for the selected runs:
@@ -81,18 +99,8 @@ RunsBrowser::RunsBrowser(QWidget *parent) : QWidget(parent)
     m_status->setObjectName(QStringLiteral("storeStatus"));
     m_status->setWordWrap(true);
 
-    m_model = new QStandardItemModel(0, ColumnCount, this);
-    const QStringList headers{tr("Run"), tr("Started (UTC)"), tr("Mission"), tr("Status"), tr("Duration [s]"),
-                              tr("Drones"), tr("T_f [s]"), tr("Mean dev. [cm]"), tr("Min distance [m]")};
-    const QStringList tips{tr("Run id in the store"), tr("Wall-clock start, UTC"), tr("Mission name"),
-                           tr("running, finished or aborted"), tr("Time of the last sample (docs/metrics.md)"),
-                           tr("Drones of the run"),
-                           tr("Time to formation of the worst formation episode: every drone within 5 cm; – if never"),
-                           tr("Mean deviation from the slot over the 10 s after T_f, worst episode"),
-                           tr("Closest approach of two airborne drones")};
-    m_model->setHorizontalHeaderLabels(headers);
-    for (int c = 0; c < ColumnCount; ++c)
-        m_model->setHeaderData(c, Qt::Horizontal, tips[c], Qt::ToolTipRole);
+    m_model = new QStandardItemModel(0, kRunColumns, this);
+    setColumns();
     m_sorted = new QSortFilterProxyModel(this);
     m_sorted->setSourceModel(m_model);
     m_sorted->setSortRole(kSortRole);
@@ -153,6 +161,31 @@ RunsBrowser::RunsBrowser(QWidget *parent) : QWidget(parent)
     m_clock->setInterval(1000);
     connect(m_clock, &QTimer::timeout, this, &RunsBrowser::showLiveDurations);
     updateSelection();
+}
+
+void RunsBrowser::setColumns()
+{
+    m_model->setColumnCount(m_study != 0 ? ColumnCount : kRunColumns);
+    const QStringList headers{tr("Run"),        tr("Started (UTC)"),  tr("Mission"),
+                              tr("Status"),     tr("Duration [s]"),   tr("Drones"),
+                              tr("T_f [s]"),    tr("Mean dev. [cm]"), tr("Min distance [m]"),
+                              tr("Controller"), tr("Seed"),           tr("Faults")};
+    const QStringList tips{tr("Run id in the store"),
+                           tr("Wall-clock start, UTC"),
+                           tr("Mission name"),
+                           tr("running, finished or aborted"),
+                           tr("Time of the last sample (docs/metrics.md)"),
+                           tr("Drones of the run"),
+                           tr("Time to formation of the worst formation episode: every drone within 5 cm; – if never"),
+                           tr("Mean deviation from the slot over the 10 s after T_f, worst episode"),
+                           tr("Closest approach of two airborne drones"),
+                           tr("The controller of the study's cell"),
+                           tr("The seed of the study's cell"),
+                           tr("Whether the cell flew with the study's faults")};
+    for (int c = 0; c < m_model->columnCount(); ++c) {
+        m_model->setHeaderData(c, Qt::Horizontal, headers[c], Qt::DisplayRole);
+        m_model->setHeaderData(c, Qt::Horizontal, tips[c], Qt::ToolTipRole);
+    }
 }
 
 void RunsBrowser::resizeEvent(QResizeEvent *event)
@@ -220,6 +253,15 @@ QWidget *RunsBrowser::buildButtons()
     auto *refreshButton = new QPushButton(tr("Refresh"));
     refreshButton->setObjectName(QStringLiteral("refreshButton"));
     connect(refreshButton, &QPushButton::clicked, this, &RunsBrowser::refresh);
+    m_studySelector = new QComboBox;
+    m_studySelector->setObjectName(QStringLiteral("studySelector"));
+    m_studySelector->setToolTip(tr("Every run, or only the runs of one comparison study with their cells"));
+    m_studySelector->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    connect(m_studySelector, &QComboBox::activated, this,
+            [this](int index) { showStudy(m_studySelector->itemData(index).toLongLong()); });
+    m_studyReport = new QPushButton(tr("Study report"));
+    m_studyReport->setObjectName(QStringLiteral("studyReportButton"));
+    connect(m_studyReport, &QPushButton::clicked, this, &RunsBrowser::onStudyReport);
     m_report = new QPushButton(tr("Open report"));
     m_report->setObjectName(QStringLiteral("reportButton"));
     connect(m_report, &QPushButton::clicked, this, &RunsBrowser::onReport);
@@ -233,6 +275,8 @@ QWidget *RunsBrowser::buildButtons()
     m_delete->setObjectName(QStringLiteral("deleteButton"));
     connect(m_delete, &QPushButton::clicked, this, &RunsBrowser::onDelete);
     layout->addWidget(refreshButton);
+    layout->addWidget(m_studySelector);
+    layout->addWidget(m_studyReport);
     layout->addSpacing(12);
     layout->addWidget(m_report);
     layout->addWidget(m_compareReport);
@@ -247,7 +291,61 @@ void RunsBrowser::setDatabase(const QString &path)
     m_path = path;
     m_reader.reset();
     m_cache.clear();
+    m_study = 0;
     refresh();
+}
+
+void RunsBrowser::showStudy(qint64 studyId)
+{
+    if (studyId == m_study)
+        return;
+    m_study = studyId;
+    refresh();
+}
+
+void RunsBrowser::readStudies()
+{
+    m_studies.clear();
+    m_cells.clear();
+    if (!m_path.isEmpty() && QFileInfo::exists(m_path)) {
+        // Its own read-only connection: a store older than schema 5 has no studies and says so.
+        auto store = log::StudyStore::openReadOnly(m_path);
+        auto studies = store ? store.value().studies() : Result<std::vector<log::StudyInfo>>(store.error());
+        if (studies)
+            m_studies = std::move(studies).value();
+        else
+            qCWarning(lcRuns) << studies.error().toString();
+        const bool known = std::any_of(m_studies.begin(), m_studies.end(),
+                                       [this](const log::StudyInfo &s) { return s.id == m_study; });
+        if (!known)
+            m_study = 0;
+        if (m_study != 0) {
+            if (auto runs = store.value().runs(m_study); runs) {
+                for (const log::StudyRun &run : runs.value())
+                    m_cells.emplace(run.runId, run.cell);
+            } else {
+                qCWarning(lcRuns) << runs.error().toString();
+            }
+        }
+    } else {
+        m_study = 0;
+    }
+    const QSignalBlocker quiet(m_studySelector);
+    m_studySelector->clear();
+    m_studySelector->addItem(tr("All runs"), qint64{0});
+    for (const log::StudyInfo &study : m_studies) {
+        m_studySelector->addItem(
+            tr("Study %1: %2 (%3 runs, %4)").arg(study.id).arg(study.name).arg(study.runCount).arg(study.status),
+            study.id);
+        if (study.id == m_study)
+            m_studySelector->setCurrentIndex(m_studySelector->count() - 1);
+    }
+    m_studySelector->setEnabled(!m_studies.empty());
+    m_studyReport->setEnabled(m_study != 0);
+    m_studyReport->setToolTip(m_study != 0 ? tr("Write the study's report (HTML: a table per mission, the compute "
+                                                "scaling, deviations and distances) and open it")
+                                           : tr("Choose a study first"));
+    setColumns();
 }
 
 void RunsBrowser::refresh()
@@ -256,6 +354,7 @@ void RunsBrowser::refresh()
     m_model->removeRows(0, m_model->rowCount());
     m_runs.clear();
     m_pending.clear();
+    readStudies();
     if (m_path.isEmpty()) {
         m_status->setText(tr("No run store open."));
         updateSelection();
@@ -284,6 +383,8 @@ void RunsBrowser::refresh()
         return;
     }
     m_runs = std::move(runs).value();
+    if (m_study != 0)
+        std::erase_if(m_runs, [this](const log::RunSummary &run) { return !m_cells.contains(run.id); });
 
     // A run being recorded changes: never serve its metrics from the cache. Deleted runs go.
     std::erase_if(m_cache, [this](const auto &entry) {
@@ -305,8 +406,11 @@ void RunsBrowser::refresh()
     std::sort(m_pending.begin(), m_pending.end(), std::greater<>());
     m_table->setSortingEnabled(true);
     showLiveDurations();
-    m_status->setText((m_runs.size() == 1 ? tr("1 run in %1") : tr("%1 runs in %2").arg(m_runs.size()))
-                          .arg(QDir::toNativeSeparators(m_path)));
+    const QString store = QDir::toNativeSeparators(m_path);
+    if (m_study != 0)
+        m_status->setText(tr("%1 runs of study %2 in %3").arg(m_runs.size()).arg(m_study).arg(store));
+    else
+        m_status->setText((m_runs.size() == 1 ? tr("1 run in %1") : tr("%1 runs in %2").arg(m_runs.size())).arg(store));
     selectRuns(selected);
     updateSelection();
     fitRunColumns();
@@ -332,7 +436,15 @@ void RunsBrowser::fillRow(int row, const log::RunSummary &run)
     else if (run.status == log::RunStatus::Aborted)
         status->setForeground(QColor(192, 86, 33));
     m_model->setItem(row, Status, status);
-    for (int c = Duration; c < ColumnCount; ++c) {
+    if (const auto found = m_cells.find(run.id); m_study != 0 && found != m_cells.end()) {
+        const log::StudyCell &c = found->second;
+        m_model->setItem(row, Controller, cell(c.controller, c.controller));
+        auto *seed = cell(QString::number(c.seed), QVariant::fromValue<qulonglong>(c.seed));
+        seed->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+        m_model->setItem(row, Seed, seed);
+        m_model->setItem(row, Faults, cell(c.faults ? tr("with") : tr("without"), c.faults));
+    }
+    for (int c = Duration; c < kRunColumns; ++c) {
         auto *pending = cell(QStringLiteral("…"), -1.0);
         pending->setToolTip(tr("Computing the metrics…"));
         m_model->setItem(row, c, pending);
@@ -358,7 +470,7 @@ void RunsBrowser::showMetrics(qint64 runId)
     const log::RunSummary *run = summary(runId);
     const bool running = run && run->status == log::RunStatus::Running; // its duration ticks instead
     if (!cached.metrics) {
-        for (int c = running ? Drones : Duration; c < ColumnCount; ++c) {
+        for (int c = running ? Drones : Duration; c < kRunColumns; ++c) {
             auto *none = cell(QStringLiteral("–"), -1.0);
             none->setToolTip(cached.error);
             m_model->setItem(row, c, none);
@@ -510,6 +622,22 @@ Result<QString> RunsBrowser::writeReport(qint64 runId, const std::vector<qint64>
     }
     const BusyCursor busy;
     return report::writeReport(m_path, runId, compare, QDir(directory).filePath(name + QStringLiteral(".html")));
+}
+
+Result<QString> RunsBrowser::writeStudyReport(qint64 studyId)
+{
+    const QString directory = reportDirectory();
+    if (!QDir().mkpath(directory))
+        return makeError(directory, QStringLiteral("cannot create the report directory"));
+    const BusyCursor busy;
+    return report::writeStudyReport(m_path, studyId,
+                                    QDir(directory).filePath(QStringLiteral("study-%1.html").arg(studyId)));
+}
+
+void RunsBrowser::onStudyReport()
+{
+    if (m_study != 0)
+        openReport(writeStudyReport(m_study));
 }
 
 void RunsBrowser::openReport(const Result<QString> &written)

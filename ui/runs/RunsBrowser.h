@@ -2,6 +2,7 @@
 
 #include "log/FormationMetrics.h"
 #include "log/RunReader.h"
+#include "log/StudyStore.h"
 #include "runs/ReportLine.h"
 #include "runs/RunComparison.h"
 #include "util/Result.h"
@@ -13,6 +14,7 @@
 #include <optional>
 #include <vector>
 
+class QComboBox;
 class QLabel;
 class QPushButton;
 class QSortFilterProxyModel;
@@ -34,6 +36,11 @@ namespace swarm::ui {
  * the metrics pane as tall as its rows (never scrolled); the table's columns fit its width. A run
  * being recorded shows its duration so far, ticking once a second. Reports go to the "reports"
  * folder beside the store (session::reportDirectoryFor) and their path stays on the report line.
+ *
+ * Studies (docs/study.md): the study selector above the table lists the store's comparison
+ * studies; choosing one lists only its runs, with the cell each flew (controller, seed, faults;
+ * mission and drones are the run's own columns), compared like any runs, and its study report
+ * (ui/report/StudyReport.h) opens from the Study report button.
  */
 class RunsBrowser : public QWidget
 {
@@ -54,6 +61,14 @@ public:
     void setUrlOpener(ReportLine::UrlOpener opener) { m_reportLine->setUrlOpener(std::move(opener)); }
     /// Asks for the CSV export directory (default: a directory dialog); empty cancels.
     void setExportDirectoryChooser(std::function<QString()> chooser) { m_chooseExportDirectory = std::move(chooser); }
+
+    /// The studies of the open store, newest first (none for a store older than schema 5).
+    const std::vector<log::StudyInfo> &studies() const { return m_studies; }
+    /// Lists only the runs of study `studyId`, with their cells; 0 lists every run again.
+    void showStudy(qint64 studyId);
+    qint64 currentStudy() const { return m_study; }
+    /// Writes the report of study `studyId` beside the store and returns its path.
+    Result<QString> writeStudyReport(qint64 studyId);
 
     std::vector<qint64> selectedRuns() const;
     void selectRuns(const std::vector<qint64> &runIds);
@@ -88,6 +103,10 @@ private:
     void updateSelection();
     const log::RunSummary *summary(qint64 runId) const;
     void onReport();
+    void onStudyReport();
+    /// Reads the studies and the cells of the current one; the selector follows.
+    void readStudies();
+    void setColumns();
     void onCompareReport();
     void onExport();
     void onDelete();
@@ -101,11 +120,16 @@ private:
     QString m_path;
     std::optional<log::RunReader> m_reader;
     std::vector<log::RunSummary> m_runs;
+    std::vector<log::StudyInfo> m_studies;
+    qint64 m_study = 0;                       ///< the study listed; 0 for every run
+    std::map<qint64, log::StudyCell> m_cells; ///< run id -> its cell, for the study listed
     std::map<qint64, CachedMetrics> m_cache;
     std::vector<qint64> m_pending; ///< runs waiting for their metrics, in table order
     std::function<QString()> m_chooseExportDirectory;
 
     QLabel *m_status = nullptr;
+    QComboBox *m_studySelector = nullptr;
+    QPushButton *m_studyReport = nullptr;
     QStandardItemModel *m_model = nullptr;
     QSortFilterProxyModel *m_sorted = nullptr;
     QTableView *m_table = nullptr;
