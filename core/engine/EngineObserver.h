@@ -46,8 +46,8 @@ struct TickTiming
     double latency = 0.0;     ///< s from the newest mocap frame's arrival to the setpoints' send
     double residual = 0.0;    ///< C/GMRES optimality residual (0 when not flying)
     const char *solverStatus = "idle"; ///< static string: "ok", "rejected", "idle", ...
-    int shareMessages = 0;    ///< state shares sent between drones this tick (FormationTick; 0 when not flying)
-    int sharesLost = 0;       ///< of them lost this tick
+    int shareMessages = 0; ///< state shares sent between drones this tick (FormationTick; 0 when not flying)
+    int sharesLost = 0;    ///< of them lost this tick
 };
 
 /// Onboard telemetry of one drone (log subsystem + link statistics).

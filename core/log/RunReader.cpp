@@ -236,11 +236,12 @@ Status RunReader::forEachTiming(qint64 runId, const std::function<void(const Tim
 {
     const QString what = QStringLiteral("reading the timing of run %1").arg(runId);
     // The share columns came with schema version 5; an older file has none (read as not recorded).
-    auto query = m_db.prepare(m_version >= 5 ? "SELECT tick, t, loop_period_s, controller_s, latency_s, residual, status, "
-                                               "share_messages, shares_lost FROM timing WHERE run_id = ?1 ORDER BY t, tick"
-                                             : "SELECT tick, t, loop_period_s, controller_s, latency_s, residual, status, "
-                                               "NULL, NULL FROM timing WHERE run_id = ?1 ORDER BY t, tick",
-                              what);
+    auto query =
+        m_db.prepare(m_version >= 5 ? "SELECT tick, t, loop_period_s, controller_s, latency_s, residual, status, "
+                                      "share_messages, shares_lost FROM timing WHERE run_id = ?1 ORDER BY t, tick"
+                                    : "SELECT tick, t, loop_period_s, controller_s, latency_s, residual, status, "
+                                      "NULL, NULL FROM timing WHERE run_id = ?1 ORDER BY t, tick",
+                     what);
     if (!query)
         return query.error();
     SqliteStatement &st = query.value();

@@ -87,18 +87,22 @@ Status RunStoreWriter::prepareStatements()
         {&m_begin, "BEGIN IMMEDIATE"},
         {&m_commit, "COMMIT"},
         {&m_rollback, "ROLLBACK"},
-        {&m_sample, "INSERT INTO samples (run_id, drone, t, x, y, z, vx, vy, vz, yaw, ref_x, ref_y, ref_z, "
-                    "ref_vx, ref_vy, ref_vz, cmd_roll_deg, cmd_pitch_deg, cmd_yaw_rate_dps, cmd_thrust, "
-                    "flight_state) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, "
-                    "?16, ?17, ?18, ?19, ?20, ?21)"},
-        {&m_timing, "INSERT INTO timing (run_id, tick, t, loop_period_s, controller_s, latency_s, residual, "
-                    "status, share_messages, shares_lost) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)"},
+        {&m_sample,
+         "INSERT INTO samples (run_id, drone, t, x, y, z, vx, vy, vz, yaw, ref_x, ref_y, ref_z, "
+         "ref_vx, ref_vy, ref_vz, cmd_roll_deg, cmd_pitch_deg, cmd_yaw_rate_dps, cmd_thrust, "
+         "flight_state) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, "
+         "?16, ?17, ?18, ?19, ?20, ?21)"},
+        {&m_timing,
+         "INSERT INTO timing (run_id, tick, t, loop_period_s, controller_s, latency_s, residual, "
+         "status, share_messages, shares_lost) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)"},
         {&m_event, "INSERT INTO events (run_id, t, drone, kind, message) VALUES (?1, ?2, ?3, ?4, ?5)"},
         {&m_packet, "INSERT INTO radio_packets (run_id, t, drone, direction, bytes) VALUES (?1, ?2, ?3, ?4, ?5)"},
-        {&m_telemetry, "INSERT INTO telemetry (run_id, drone, t, battery_v, link_quality_pct, supervisor_state, supervisor_known) "
-                       "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)"},
-        {&m_run, "INSERT INTO runs (started_at, mission_name, mission_json, controller, parameters_json, "
-                 "software_version, status) VALUES (?1, ?2, ?3, ?4, ?5, ?6, 'running')"},
+        {&m_telemetry,
+         "INSERT INTO telemetry (run_id, drone, t, battery_v, link_quality_pct, supervisor_state, supervisor_known) "
+         "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)"},
+        {&m_run,
+         "INSERT INTO runs (started_at, mission_name, mission_json, controller, parameters_json, "
+         "software_version, status) VALUES (?1, ?2, ?3, ?4, ?5, ?6, 'running')"},
         {&m_drone, "INSERT INTO drones (run_id, drone, name, uri, rigid_body_id) VALUES (?1, ?2, ?3, ?4, ?5)"},
         {&m_endRun, "UPDATE runs SET status = ?2, ended_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ?1"},
     };

@@ -110,7 +110,8 @@ constexpr std::array<RunTable, 8> tables{{
     {"events", "run_id", "t, id", "what happened, as it happened", eventsColumns},
     {"radio_packets", "run_id", "t, rowid", "raw radio packets", radioPacketsColumns},
     {"telemetry", "run_id", "t, drone", "onboard telemetry per drone", telemetryColumns, 2},
-    {"study_runs", "run_id", "run_id", "the comparison-study cell the run flew (none outside a study)", studyRunsColumns, 5},
+    {"study_runs", "run_id", "run_id", "the comparison-study cell the run flew (none outside a study)",
+     studyRunsColumns, 5},
 }};
 
 } // namespace

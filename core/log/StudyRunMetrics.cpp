@@ -34,16 +34,22 @@ Result<double> collisionRadiusOf(const QString &path, const RunSummary &run)
     QJsonParseError parseError{};
     const QJsonDocument document = QJsonDocument::fromJson(run.info.missionJson.toUtf8(), &parseError);
     if (!document.isObject())
-        return makeError(path, where + QStringLiteral(": expected the mission as a JSON object (%1)")
-                                           .arg(run.info.missionJson.isNull() ? QStringLiteral("none stored")
-                                                                              : parseError.errorString()));
-    const QJsonValue radius =
-        document.object().value(QStringLiteral("controller")).toObject().value(QStringLiteral("problem")).toObject().value(
-            QStringLiteral("collisionRadius"));
+        return makeError(
+            path,
+            where
+                + QStringLiteral(": expected the mission as a JSON object (%1)")
+                      .arg(run.info.missionJson.isNull() ? QStringLiteral("none stored") : parseError.errorString()));
+    const QJsonValue radius = document.object()
+                                  .value(QStringLiteral("controller"))
+                                  .toObject()
+                                  .value(QStringLiteral("problem"))
+                                  .toObject()
+                                  .value(QStringLiteral("collisionRadius"));
     if (radius.isUndefined())
         return control::FormationProblemSettings{}.collisionRadius;
     if (!radius.isDouble() || !(radius.toDouble() > 0.0))
-        return makeError(path, where + QStringLiteral(": controller.problem.collisionRadius: expected a distance > 0 m"));
+        return makeError(path,
+                         where + QStringLiteral(": controller.problem.collisionRadius: expected a distance > 0 m"));
     return radius.toDouble();
 }
 
@@ -154,8 +160,8 @@ private:
     int m_formationCount = 0;
     double m_deviationSum = 0.0;
     int m_deviationTerms = 0;
-    std::map<int, double> m_lastThrust;     ///< drone -> commanded thrust at its previous formation tick
-    std::set<std::pair<int, int>> m_close;  ///< pairs closer than the contact distance at the last tick
+    std::map<int, double> m_lastThrust;    ///< drone -> commanded thrust at its previous formation tick
+    std::set<std::pair<int, int>> m_close; ///< pairs closer than the contact distance at the last tick
     std::vector<std::pair<double, int>> m_formationCounts;
 };
 
@@ -193,7 +199,8 @@ double StudyRunMetrics::shareLossPercent() const
     return shareMessages > 0 ? 100.0 * static_cast<double>(sharesLost) / static_cast<double>(shareMessages) : nan;
 }
 
-Result<StudyRunMetrics> computeStudyRunMetrics(RunReader &reader, const StudyRun &run, const StudyMetricsOptions &options)
+Result<StudyRunMetrics> computeStudyRunMetrics(RunReader &reader, const StudyRun &run,
+                                               const StudyMetricsOptions &options)
 {
     auto formation = computeRunMetrics(reader, run.runId, options.formation);
     if (!formation)
@@ -234,8 +241,8 @@ Result<StudyRunMetrics> computeStudyRunMetrics(RunReader &reader, const StudyRun
         }
         while (next < counts.size() && counts[next].first < r.t - sameTick)
             ++next;
-        if (next < counts.size() && std::abs(counts[next].first - r.t) <= sameTick && counts[next].second > 0 &&
-            std::isfinite(r.controllerS))
+        if (next < counts.size() && std::abs(counts[next].first - r.t) <= sameTick && counts[next].second > 0
+            && std::isfinite(r.controllerS))
             perDrone.push_back(r.controllerS / counts[next].second);
     });
     if (!timing)

@@ -13,9 +13,8 @@ namespace {
 /// The schema version that added the tables `studies` and `study_runs` (core/log/Schema.cpp).
 constexpr int studyTablesVersion = 5;
 
-constexpr const char *studyColumns =
-    "SELECT id, name, started_at, command, status, "
-    "(SELECT COUNT(*) FROM study_runs WHERE study_id = studies.id) FROM studies ";
+constexpr const char *studyColumns = "SELECT id, name, started_at, command, status, "
+                                     "(SELECT COUNT(*) FROM study_runs WHERE study_id = studies.id) FROM studies ";
 
 /// The cell's fields as docs/study.md names them; the error says which one and what was expected.
 Status validateCell(const QString &path, const StudyCell &cell)
@@ -23,8 +22,9 @@ Status validateCell(const QString &path, const StudyCell &cell)
     if (cell.mission.trimmed().isEmpty())
         return makeError(path, QStringLiteral("study cell: mission: empty (expected the mission's name)"));
     if (cell.controller.trimmed().isEmpty())
-        return makeError(path, QStringLiteral("study cell: controller: empty (expected a controller kind, "
-                                              "e.g. decentralized_mpc)"));
+        return makeError(path,
+                         QStringLiteral("study cell: controller: empty (expected a controller kind, "
+                                        "e.g. decentralized_mpc)"));
     if (cell.drones < 1)
         return makeError(path, QStringLiteral("study cell: drones: %1 (expected at least 1)").arg(cell.drones));
     return Done{};
@@ -72,14 +72,18 @@ Result<StudyStore> StudyStore::openReadOnly(const QString &path)
     if (version.value() < 1)
         return makeError(path, QStringLiteral("not a run store (no schema_version table)"));
     if (version.value() > currentSchemaVersion()) {
-        return makeError(path, QStringLiteral("schema version %1 is newer than this build knows (%2)")
-                                   .arg(version.value())
-                                   .arg(currentSchemaVersion()));
+        return makeError(path,
+                         QStringLiteral("schema version %1 is newer than this build knows (%2)")
+                             .arg(version.value())
+                             .arg(currentSchemaVersion()));
     }
     return StudyStore(std::move(connection), version.value());
 }
 
-bool StudyStore::hasStudyTables() const { return m_version >= studyTablesVersion; }
+bool StudyStore::hasStudyTables() const
+{
+    return m_version >= studyTablesVersion;
+}
 
 Result<qint64> StudyStore::createStudy(const QString &name, const QString &command)
 {
@@ -101,10 +105,12 @@ Result<qint64> StudyStore::createStudy(const QString &name, const QString &comma
 Status StudyStore::requireStudy(qint64 studyId, const QString &what)
 {
     if (!hasStudyTables())
-        return makeError(m_db.path(), what + QStringLiteral(": no study %1 in this store (schema version %2 has no "
-                                                            "studies)")
-                                                 .arg(studyId)
-                                                 .arg(m_version));
+        return makeError(m_db.path(),
+                         what
+                             + QStringLiteral(": no study %1 in this store (schema version %2 has no "
+                                              "studies)")
+                                   .arg(studyId)
+                                   .arg(m_version));
     auto query = m_db.prepare("SELECT 1 FROM studies WHERE id = ?1", what);
     if (!query)
         return query.error();
@@ -139,15 +145,18 @@ Status StudyStore::addRun(qint64 studyId, qint64 runId, const StudyCell &cell)
             else if (run.value().columnInt(0) == 0)
                 done = makeError(m_db.path(), what + QStringLiteral(": no run %1 in this store").arg(runId));
             else if (!run.value().columnIsNull(1))
-                done = makeError(m_db.path(), what + QStringLiteral(": run %1 already belongs to study %2")
-                                                         .arg(runId)
-                                                         .arg(run.value().columnInt(1)));
+                done = makeError(m_db.path(),
+                                 what
+                                     + QStringLiteral(": run %1 already belongs to study %2")
+                                           .arg(runId)
+                                           .arg(run.value().columnInt(1)));
         }
     }
     if (done) {
-        auto insert = m_db.prepare("INSERT INTO study_runs (study_id, run_id, mission, controller, drones, seed, faults) "
-                                   "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)",
-                                   what);
+        auto insert =
+            m_db.prepare("INSERT INTO study_runs (study_id, run_id, mission, controller, drones, seed, faults) "
+                         "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)",
+                         what);
         if (!insert) {
             done = insert.error();
         } else {

@@ -20,7 +20,10 @@ MeanStd over(const std::vector<const StudyRunMetrics *> &runs, const Field &fiel
     return MeanStd::of(values);
 }
 
-double orNan(const std::optional<double> &value) { return value.value_or(StudyRunMetrics::nan); }
+double orNan(const std::optional<double> &value)
+{
+    return value.value_or(StudyRunMetrics::nan);
+}
 
 /// A timing statistic over no values is not a zero time.
 double statistic(const TimingStatistics &s, double TimingStatistics::*which)
@@ -55,8 +58,8 @@ std::vector<StudyCellSummary> summarizeCells(const std::vector<StudyRunMetrics> 
         std::size_t i = 0;
         for (; i < cells.size(); ++i) {
             const StudyCellSummary &c = cells[i];
-            if (c.mission == run.cell.mission && c.controller == run.cell.controller && c.drones == run.cell.drones &&
-                c.faults == run.cell.faults)
+            if (c.mission == run.cell.mission && c.controller == run.cell.controller && c.drones == run.cell.drones
+                && c.faults == run.cell.faults)
                 break;
         }
         if (i == cells.size()) {
@@ -83,10 +86,14 @@ std::vector<StudyCellSummary> summarizeCells(const std::vector<StudyRunMetrics> 
         c.minInterDroneDistance = over(m, [](const StudyRunMetrics &r) { return orNan(r.minInterDroneDistance); });
         c.collisions = over(m, [](const StudyRunMetrics &r) { return static_cast<double>(r.collisions); });
         c.controlEffort = over(m, [](const StudyRunMetrics &r) { return r.controlEffort; });
-        c.computePerDroneMedian = over(m, [](const StudyRunMetrics &r) { return statistic(r.computePerDrone, &TimingStatistics::median); });
-        c.computePerDroneP99 = over(m, [](const StudyRunMetrics &r) { return statistic(r.computePerDrone, &TimingStatistics::p99); });
-        c.computePerTickMedian = over(m, [](const StudyRunMetrics &r) { return statistic(r.computePerTick, &TimingStatistics::median); });
-        c.computePerTickP99 = over(m, [](const StudyRunMetrics &r) { return statistic(r.computePerTick, &TimingStatistics::p99); });
+        c.computePerDroneMedian =
+            over(m, [](const StudyRunMetrics &r) { return statistic(r.computePerDrone, &TimingStatistics::median); });
+        c.computePerDroneP99 =
+            over(m, [](const StudyRunMetrics &r) { return statistic(r.computePerDrone, &TimingStatistics::p99); });
+        c.computePerTickMedian =
+            over(m, [](const StudyRunMetrics &r) { return statistic(r.computePerTick, &TimingStatistics::median); });
+        c.computePerTickP99 =
+            over(m, [](const StudyRunMetrics &r) { return statistic(r.computePerTick, &TimingStatistics::p99); });
         c.shareMessagesPerTick = over(m, [](const StudyRunMetrics &r) { return r.shareMessagesPerTick; });
         c.shareLossPercent = over(m, [](const StudyRunMetrics &r) { return r.shareLossPercent(); });
     }

@@ -52,6 +52,7 @@ struct StudyMetrics
 /// Opens `dbPath` read-only, reads study `studyId` and computes the metrics of each of its runs.
 /// Errors name the file and the study (no such file, no such study); a run whose metrics cannot be
 /// computed is listed in `skipped`, not an error.
-Result<StudyMetrics> computeStudyMetrics(const QString &dbPath, qint64 studyId, const StudyMetricsOptions &options = {});
+Result<StudyMetrics> computeStudyMetrics(const QString &dbPath, qint64 studyId,
+                                         const StudyMetricsOptions &options = {});
 
 } // namespace swarm::log

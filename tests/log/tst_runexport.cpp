@@ -28,9 +28,9 @@ constexpr int kTicks = 40;
 constexpr int kDrones = 2;
 
 /// The tables of a run and the column naming the run in each (docs/run-store.md).
-const char *const kTables[][2] = {{"runs", "id"},         {"drones", "run_id"}, {"samples", "run_id"},
-                                  {"timing", "run_id"},   {"events", "run_id"}, {"radio_packets", "run_id"},
-                                  {"telemetry", "run_id"},    {"study_runs", "run_id"}};
+const char *const kTables[][2] = {{"runs", "id"},          {"drones", "run_id"},    {"samples", "run_id"},
+                                  {"timing", "run_id"},    {"events", "run_id"},    {"radio_packets", "run_id"},
+                                  {"telemetry", "run_id"}, {"study_runs", "run_id"}};
 
 qint64 rowsOf(RawDb &raw, const char *table, const char *runColumn, qint64 run)
 {
@@ -109,8 +109,10 @@ void TestRunExport::initTestCase()
     QVERIFY(studies);
     auto study = studies.value().createStudy(QStringLiteral("export"), QStringLiteral("swarmstation-cli study"));
     QVERIFY(study);
-    QVERIFY(studies.value().addRun(study.value(), m_first, {QStringLiteral("first"), QStringLiteral("consensus"), 2, 7, true}));
-    QVERIFY(studies.value().addRun(study.value(), m_second, {QStringLiteral("second"), QStringLiteral("consensus"), 2, 8, false}));
+    QVERIFY(studies.value().addRun(study.value(), m_first,
+                                   {QStringLiteral("first"), QStringLiteral("consensus"), 2, 7, true}));
+    QVERIFY(studies.value().addRun(study.value(), m_second,
+                                   {QStringLiteral("second"), QStringLiteral("consensus"), 2, 8, false}));
 }
 
 void TestRunExport::exportWritesEveryColumnOfTheRun()

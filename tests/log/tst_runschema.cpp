@@ -48,8 +48,8 @@ void TestRunSchema::freshFileIsCurrentVersion()
     RawDb raw(path);
     QCOMPARE(raw.scalar("SELECT MAX(version) FROM schema_version"), qint64{5});
     QCOMPARE(raw.scalar("PRAGMA user_version"), qint64{5});
-    for (const char *table : {"runs", "drones", "samples", "timing", "events", "radio_packets", "flight_states", "telemetry",
-                              "studies", "study_runs"}) {
+    for (const char *table : {"runs", "drones", "samples", "timing", "events", "radio_packets", "flight_states",
+                              "telemetry", "studies", "study_runs"}) {
         const QByteArray sql = QByteArray("SELECT COUNT(*) FROM sqlite_master WHERE type='table' AND name='") + table + "'";
         QVERIFY2(raw.scalar(sql.constData()) == 1, table);
     }

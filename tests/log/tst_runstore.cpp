@@ -59,9 +59,9 @@ void TestRunStore::roundTripEveryTable()
                 QVERIFY(store.record(s));
                 written.push_back(s);
             }
-            QVERIFY(store.record(TimingRecord{k, 0.01 * k, 0.0100 + 1e-5 * k, 0.0031, 0.012, 1e-4 * k,
-                                              k == 7 ? QStringLiteral("max_iter") : QStringLiteral("ok"), 12 + k,
-                                              k % 3}));
+            QVERIFY(
+                store.record(TimingRecord{k, 0.01 * k, 0.0100 + 1e-5 * k, 0.0031, 0.012, 1e-4 * k,
+                                          k == 7 ? QStringLiteral("max_iter") : QStringLiteral("ok"), 12 + k, k % 3}));
         }
         QVERIFY(store.record(EventRecord{0.05, std::nullopt, QStringLiteral("mission.start"), QStringLiteral("takeoff all")}));
         QVERIFY(store.record(EventRecord{0.25, 1, QStringLiteral("safety.geofence"), QStringLiteral("cf1 at 2.1 m from centre")}));

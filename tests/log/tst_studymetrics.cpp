@@ -21,9 +21,9 @@ using namespace swarm::log::test;
 namespace {
 
 constexpr double kPeriod = 0.01;
-constexpr int kHoverTicks = 10;     ///< hovering first: no controller, not in the effort
+constexpr int kHoverTicks = 10; ///< hovering first: no controller, not in the effort
 constexpr int kFormationTicks = 100;
-constexpr double kRadius = 0.5;     ///< R_r of the mission: collisions below 0.45 m
+constexpr double kRadius = 0.5; ///< R_r of the mission: collisions below 0.45 m
 
 struct Flight
 {
@@ -58,7 +58,12 @@ qint64 writeFlight(RunStore &store, const Flight &flight)
             s.flightState = formation ? FlightState::InFormation : FlightState::Hovering;
             store.record(s);
         }
-        TimingRecord timing{k, t, kPeriod, formation ? 0.002 : 0.0, 0.004, 0.0,
+        TimingRecord timing{k,
+                            t,
+                            kPeriod,
+                            formation ? 0.002 : 0.0,
+                            0.004,
+                            0.0,
                             formation ? QStringLiteral("ok") : QStringLiteral("idle")};
         timing.shareMessages = formation ? flight.sharesPerTick : 0;
         timing.sharesLost = formation && k % 4 == 0 ? 1 : 0;
@@ -70,7 +75,10 @@ qint64 writeFlight(RunStore &store, const Flight &flight)
 }
 
 /// Drone 1 comes within 0.4 m twice: formation ticks 30-39 and 60-64.
-double twoApproaches(int k) { return (k >= 30 && k < 40) || (k >= 60 && k < 65) ? 0.4 : 1.0; }
+double twoApproaches(int k)
+{
+    return (k >= 30 && k < 40) || (k >= 60 && k < 65) ? 0.4 : 1.0;
+}
 
 } // namespace
 
@@ -175,7 +183,8 @@ void TestStudyMetrics::cellsAggregateTheirSeeds()
     QCOMPARE(s.study.name, QStringLiteral("aggregate"));
     QCOMPARE(s.runs.size(), std::size_t{3});
     QCOMPARE(s.skipped.size(), std::size_t{1}); // the run without samples
-    QVERIFY2(s.skipped.front().what.contains(QStringLiteral("run %1").arg(empty)), qPrintable(s.skipped.front().toString()));
+    QVERIFY2(s.skipped.front().what.contains(QStringLiteral("run %1").arg(empty)),
+             qPrintable(s.skipped.front().toString()));
     QCOMPARE(s.cells.size(), std::size_t{2});
     const StudyCellSummary &d = s.cells[0];
     QCOMPARE(d.controller, dmpc);
@@ -200,7 +209,8 @@ void TestStudyMetrics::cellsAggregateTheirSeeds()
 
     auto unknown = computeStudyMetrics(path, study + 10);
     QVERIFY(!unknown);
-    QVERIFY2(unknown.error().what.contains(QStringLiteral("no study %1").arg(study + 10)), qPrintable(unknown.error().toString()));
+    QVERIFY2(unknown.error().what.contains(QStringLiteral("no study %1").arg(study + 10)),
+             qPrintable(unknown.error().toString()));
 }
 
 void TestStudyMetrics::badCollisionRadiusIsNamed()
@@ -220,8 +230,9 @@ void TestStudyMetrics::badCollisionRadiusIsNamed()
     const StudyCell cell{QStringLiteral("pair"), QStringLiteral("consensus"), 2, 1, false};
     auto bad = computeStudyRunMetrics(reader.value(), StudyRun{run, cell});
     QVERIFY(!bad);
-    QVERIFY2(bad.error().what.contains(QStringLiteral("run %1: mission_json: controller.problem.collisionRadius").arg(run)),
-             qPrintable(bad.error().toString()));
+    QVERIFY2(
+        bad.error().what.contains(QStringLiteral("run %1: mission_json: controller.problem.collisionRadius").arg(run)),
+        qPrintable(bad.error().toString()));
     // Without the key: the mission format's default, 0.3 m (docs/missions.md).
     auto fallback = computeStudyRunMetrics(reader.value(), StudyRun{plain, cell});
     QVERIFY(fallback);

@@ -35,10 +35,11 @@ void writeVersion4File(const QString &path)
         const std::vector<Migration> v4(builtInMigrations().begin(), builtInMigrations().begin() + 4);
         QVERIFY(migrate(db.value(), v4));
     }
-    QCOMPARE(RawDb(path).exec("INSERT INTO runs (started_at, mission_name, controller, status) "
-                              "VALUES ('2026-11-01T10:00:00Z', 'old-square', 'cgmres-mpc', 'finished');"
-                              "INSERT INTO drones (run_id, drone, name) VALUES (1, 0, 'cf0');"
-                              "INSERT INTO timing (run_id, tick, t, controller_s, status) VALUES (1, 0, 0.01, 0.002, 'ok');"),
+    QCOMPARE(RawDb(path).exec(
+                 "INSERT INTO runs (started_at, mission_name, controller, status) "
+                 "VALUES ('2026-11-01T10:00:00Z', 'old-square', 'cgmres-mpc', 'finished');"
+                 "INSERT INTO drones (run_id, drone, name) VALUES (1, 0, 'cf0');"
+                 "INSERT INTO timing (run_id, tick, t, controller_s, status) VALUES (1, 0, 0.01, 0.002, 'ok');"),
              SQLITE_OK);
 }
 
@@ -50,7 +51,10 @@ qint64 startFinishedRun(RunStore &store, const QString &mission)
     return run.value();
 }
 
-QString errorText(const Status &status) { return status ? QString() : status.error().toString(); }
+QString errorText(const Status &status)
+{
+    return status ? QString() : status.error().toString();
+}
 
 } // namespace
 
@@ -130,7 +134,8 @@ void TestStudyStore::studiesAndTheirRunsAreStoredAndRead()
              QStringLiteral("aborted"));
     QCOMPARE(raw.text(("SELECT controller FROM study_runs WHERE run_id = " + QByteArray::number(a)).constData()),
              QStringLiteral("decentralized_mpc"));
-    QCOMPARE(raw.scalar(("SELECT faults FROM study_runs WHERE run_id = " + QByteArray::number(a)).constData()), qint64{1});
+    QCOMPARE(raw.scalar(("SELECT faults FROM study_runs WHERE run_id = " + QByteArray::number(a)).constData()),
+             qint64{1});
     QVERIFY(raw.text("SELECT started_at FROM studies WHERE name = 'first'").endsWith(QLatin1Char('Z')));
 
     // Read back by a read-only store: newest first, runs in the order added.

@@ -29,8 +29,9 @@ void TestRunRecorder::timingRowCarriesTheSharesOfTheTick()
     {
         log::RunStore store;
         QVERIFY(store.open(path));
-        auto started = store.startRun(log::RunInfo{{}, QStringLiteral("shares"), {}, QStringLiteral("decentralized_mpc"), {}, {}},
-                                      {log::DroneInfo{0, QStringLiteral("cf0"), {}, -1}});
+        auto started =
+            store.startRun(log::RunInfo{{}, QStringLiteral("shares"), {}, QStringLiteral("decentralized_mpc"), {}, {}},
+                           {log::DroneInfo{0, QStringLiteral("cf0"), {}, -1}});
         QVERIFY(started);
         run = started.value();
         session::RunRecorder recorder(store);
