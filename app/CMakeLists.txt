@@ -14,7 +14,9 @@ target_link_libraries(swarm_cli_flight PUBLIC swarm::session swarm::engine swarm
     PRIVATE swarm::compile_options)
 
 add_executable(swarmstation-cli cli/main.cpp
+    cli/ProgressReporter.h cli/ProgressReporter.cpp
     cli/SimulateCommand.h cli/SimulateCommand.cpp
+    cli/StudyCommand.h cli/StudyCommand.cpp
     cli/RunsCommand.h cli/RunsCommand.cpp
     cli/RadiosCommand.h cli/RadiosCommand.cpp
     cli/MetricsCommand.h cli/MetricsCommand.cpp
@@ -29,6 +31,7 @@ target_link_libraries(swarmstation-cli PRIVATE swarm::mocap) # mocap listen: the
 target_link_libraries(swarmstation-cli PRIVATE swarm::report Qt6::Widgets)
 target_link_libraries(swarmstation-cli PRIVATE swarm::crazyradio) # radios: the libusb driver
 target_link_libraries(swarmstation-cli PRIVATE swarm::mission) # import-crazyswarm
+target_link_libraries(swarmstation-cli PRIVATE swarm::study)
 install(TARGETS swarmstation-cli RUNTIME DESTINATION bin)
 
 if(SWARM_BUILD_TESTS)

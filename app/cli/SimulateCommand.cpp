@@ -7,21 +7,17 @@
 #include "CliSupport.h"
 #include "FlightReport.h"
 #include "Interrupts.h"
+#include "ProgressReporter.h"
 #include "RunStoreArguments.h"
 
 #include "mission/Mission.h"
 #include "session/SimulatedSession.h"
 
-#include <QElapsedTimer>
 #include <QLoggingCategory>
 #include <QTextStream>
 
-#include <atomic>
 #include <cmath>
-#include <condition_variable>
-#include <mutex>
 #include <optional>
-#include <thread>
 
 #include <unistd.h>
 
@@ -69,97 +65,6 @@ private:
 
     int m_handled = 0;
     int m_sinceLand = 0;
-};
-
-// --- Progress on stderr --------------------------------------------------------------------------
-
-/// Draws the progress bar (when stderr is a terminal) and the interrupt notices from its own
-/// thread: in real time the progress callback runs on the engine thread, which must never wait
-/// on a terminal (docs/architecture.md, Threads). The callback only stores an atomic.
-class ProgressReporter
-{
-public:
-    ProgressReporter(bool bar, bool realTime) : m_bar(bar), m_realTime(realTime)
-    {
-        m_clock.start();
-        m_thread = std::thread([this] { loop(); });
-    }
-    ~ProgressReporter() { finish(); }
-    ProgressReporter(const ProgressReporter &) = delete;
-    ProgressReporter &operator=(const ProgressReporter &) = delete;
-
-    void set(double fraction) { m_permille.store(static_cast<int>(std::lround(std::clamp(fraction, 0.0, 1.0) * 1000.0)), std::memory_order_relaxed); }
-
-    void finish()
-    {
-        if (!m_thread.joinable())
-            return;
-        {
-            const std::lock_guard lock(m_mutex);
-            m_stop = true;
-        }
-        m_wake.notify_all();
-        m_thread.join();
-    }
-
-private:
-    void loop()
-    {
-        std::unique_lock lock(m_mutex);
-        for (;;) {
-            const bool stopping = m_stop;
-            lock.unlock();
-            report(stopping);
-            lock.lock();
-            if (stopping)
-                return;
-            m_wake.wait_for(lock, std::chrono::milliseconds(100), [this] { return m_stop; });
-        }
-    }
-
-    void report(bool last)
-    {
-        QTextStream err(stderr);
-        const int interrupts = interruptCount();
-        if (interrupts > m_noticed) {
-            if (m_drawn)
-                err << '\n';
-            m_drawn = false;
-            err << (interrupts == 1 ? "swarmstation-cli: interrupted: landing every drone (Ctrl-C again stops the motors)\n"
-                                    : "swarmstation-cli: interrupted again: emergency stop\n");
-            m_noticed = interrupts;
-        }
-        if (!m_bar)
-            return;
-        const int permille = m_permille.load(std::memory_order_relaxed);
-        if (permille / 10 != m_shown / 10 || !m_drawn || last) {
-            constexpr int width = 30;
-            const int filled = permille * width / 1000;
-            err << QStringLiteral("\r[%1%2] %3 %")
-                       .arg(QString(filled, QLatin1Char('#')), QString(width - filled, QLatin1Char(' ')))
-                       .arg(permille / 10, 3);
-            if (m_realTime)
-                err << QStringLiteral("  %1 s").arg(static_cast<double>(m_clock.elapsed()) / 1000.0, 5, 'f', 1);
-            err.flush();
-            m_shown = permille;
-            m_drawn = true;
-        }
-        if (last && m_drawn)
-            err << '\n';
-    }
-
-    const bool m_bar;
-    const bool m_realTime;
-    QElapsedTimer m_clock;
-    std::atomic<int> m_permille{0};
-    std::mutex m_mutex;
-    std::condition_variable m_wake;
-    bool m_stop = false;
-    std::thread m_thread;
-    // Reporter-thread state.
-    int m_shown = -1;
-    int m_noticed = 0;
-    bool m_drawn = false;
 };
 
 // --- The summary's first lines (FlightReport.h prints the rest) ---------------------------------

@@ -11,6 +11,7 @@
 #include "ReportCommand.h"
 #include "RunsCommand.h"
 #include "SimulateCommand.h"
+#include "StudyCommand.h"
 
 #include <QCoreApplication>
 #include <QTextStream>
@@ -29,6 +30,7 @@ struct Command
 
 const Command kCommands[] = {
     {"simulate", "fly the built-in simulated swarm headless", swarm::cli::runSimulate},
+    {"study", "controller comparison: missions x controllers x sizes x seeds (docs/study.md)", swarm::cli::runStudy},
     {"fly", "pre-flight, authorise and fly a mission on Crazyflies (or --simulate)", [](const QStringList &a) { return swarm::cli::runFly(a); }},
     {"runs", "list the runs of a run store", swarm::cli::runRuns},
     {"metrics", "formation metrics of one run (docs/metrics.md)", swarm::cli::runMetrics},

@@ -10,6 +10,7 @@ add_library(swarm_mission STATIC
     MissionValidator.h MissionValidator.cpp
     MissionWriter.h MissionWriter.cpp
     CrazyswarmImport.h CrazyswarmImport.cpp
+    StudyScaling.h
     Mission.h Mission.cpp)
 add_library(swarm::mission ALIAS swarm_mission)
 swarm_include_root(swarm_mission mission)

@@ -8,12 +8,14 @@
 #include "mission/FaultEntry.h"
 #include "mission/Phase.h"
 #include "mission/SimulationEntry.h"
+#include "mission/StudyScaling.h"
 #include "util/Result.h"
 
 #include <QByteArray>
 #include <QJsonObject>
 #include <QString>
 
+#include <optional>
 #include <vector>
 
 namespace swarm::mission {
@@ -40,6 +42,8 @@ struct Mission
     std::vector<Phase> phases;
     SimulationEntry simulation;     ///< the world asked for when simulated (core/session builds it)
     std::vector<FaultEntry> faults; ///< targets are drone indices (dongle index for blackouts)
+    /// How a comparison study resizes the mission ("study"); none: it flies only at its own size.
+    std::optional<StudyScaling> study;
 
     /// Reads and validates a mission file; Error.where starts with `path`.
     static Result<Mission> fromJsonFile(const QString &path);

@@ -565,6 +565,30 @@ FaultEntry readFault(JsonContext &ctx, const QJsonValue &value, const QString &p
     return f;
 }
 
+StudyScaling readStudy(JsonContext &ctx, const QJsonValue &value, const QString &path)
+{
+    StudyScaling study;
+    JsonObjectReader r(ctx, value, path);
+    r.allowOnly({QStringLiteral("start")});
+    JsonObjectReader start(ctx, r.requiredValue(QStringLiteral("start"), QStringLiteral("an object {\"shape\", \"spacing\", \"rotation\", \"centre\"}")),
+                           r.path(QStringLiteral("start")));
+    start.allowOnly({QStringLiteral("shape"), QStringLiteral("spacing"), QStringLiteral("rotation"), QStringLiteral("centre")});
+    const QString shapeName = start.requiredString(QStringLiteral("shape"));
+    const std::optional<formation::ShapeKind> kind = formation::shapeKindFromName(shapeName);
+    // The start layout is made for any count, so it must be a built-in shape, not a slot list.
+    if (!ctx.failed() && (!kind || *kind == formation::ShapeKind::Custom))
+        ctx.fail(start.path(QStringLiteral("shape")),
+            QStringLiteral("unknown start shape '%1'; expected one of: line, column, diamond, square, wedge, v, circle, grid").arg(shapeName));
+    if (ctx.failed())
+        return study;
+    study.start.kind = *kind;
+    study.start.spacing = start.number(QStringLiteral("spacing"), study.start.spacing);
+    study.start.rotation = start.number(QStringLiteral("rotation"), 0.0);
+    study.start.centre = start.vector2(QStringLiteral("centre"), Eigen::Vector2d::Zero());
+    study.start.altitude = 0.0; // on the floor
+    return study;
+}
+
 } // namespace
 
 Result<Mission> MissionReader::read(const QByteArray &json, const QString &sourceName)
@@ -582,7 +606,8 @@ Result<Mission> MissionReader::read(const QByteArray &json, const QString &sourc
     JsonObjectReader r(ctx, root, QString());
     r.allowOnly({QStringLiteral("name"), QStringLiteral("description"), QStringLiteral("swarm"),
         QStringLiteral("formation"), QStringLiteral("controller"), QStringLiteral("phases"),
-        QStringLiteral("safety"), QStringLiteral("preflight"), QStringLiteral("simulation"), QStringLiteral("faults")});
+        QStringLiteral("safety"), QStringLiteral("preflight"), QStringLiteral("simulation"), QStringLiteral("faults"),
+        QStringLiteral("study")});
 
     Mission mission;
     mission.name = r.requiredString(QStringLiteral("name"));
@@ -614,6 +639,8 @@ Result<Mission> MissionReader::read(const QByteArray &json, const QString &sourc
     const QJsonArray faults = r.array(QStringLiteral("faults"), false);
     for (qsizetype i = 0; i < faults.size() && !ctx.failed(); ++i)
         mission.faults.push_back(readFault(ctx, faults.at(i), elementPath(QStringLiteral("faults"), i), names));
+    if (r.has(QStringLiteral("study")) && !ctx.failed())
+        mission.study = readStudy(ctx, root.value(QStringLiteral("study")), QStringLiteral("study"));
 
     if (ctx.failed())
         return ctx.error();

@@ -1,6 +1,7 @@
 #include "mission/MissionValidator.h"
 
 #include "formation/ReferenceGeneratorFactory.h"
+#include "formation/Taxonomy.h"
 #include "mission/JsonReader.h"
 #include "mission/MissionNames.h"
 
@@ -324,6 +325,36 @@ void checkFaults(Checker &c, const Mission &m)
     }
 }
 
+/// The study block (docs/missions.md, "Study"): a start layout any count can be made from, and
+/// formations that scale with the count. A graph or a slot list names its drones one by one, so
+/// a mission with either cannot be resized.
+void checkStudy(Checker &c, const Mission &m)
+{
+    if (!m.study)
+        return;
+    const formation::Shape &start = m.study->start;
+    if (start.kind == formation::ShapeKind::Custom)
+        c.fail(QStringLiteral("study.start.shape"), QStringLiteral("expected a built-in shape, not custom slots"));
+    c.range(QStringLiteral("study.start.spacing"), start.spacing, kMinDroneDistance, 10.0, QStringLiteral("m"));
+    c.range(QStringLiteral("study.start.rotation"), start.rotation, -2.0 * std::numbers::pi, 2.0 * std::numbers::pi, QStringLiteral("rad"));
+    c.finite(QStringLiteral("study.start.centre"), start.centre, QStringLiteral("[x, y] in metres"));
+    c.range(QStringLiteral("study.start.centre[0]"), start.centre.x(), -kMaxExtent, kMaxExtent, QStringLiteral("m"));
+    c.range(QStringLiteral("study.start.centre[1]"), start.centre.y(), -kMaxExtent, kMaxExtent, QStringLiteral("m"));
+    const auto checkScalable = [&c](const formation::FormationSpec &f, const QString &path) {
+        if (f.shape.kind == formation::ShapeKind::Custom)
+            c.fail(path + QStringLiteral(".shape"), QStringLiteral("custom slots do not scale with the drone count; expected a built-in shape in a mission with a study block"));
+        else if (f.taxonomy == formation::Taxonomy::NeighbourReferenced || f.taxonomy == formation::Taxonomy::FormationLeader)
+            c.fail(path + QStringLiteral(".taxonomy"), QStringLiteral("a %1 formation's graph names its drones, so it does not scale with the drone count; "
+                                                                      "expected leader-referenced, unit-centred or virtual-structure in a mission with a study block")
+                                                          .arg(formation::taxonomyName(f.taxonomy)));
+    };
+    checkScalable(m.formation, QStringLiteral("formation"));
+    for (std::size_t i = 0; i < m.phases.size() && !c.failed(); ++i) {
+        if (m.phases[i].kind == Phase::Kind::ChangeFormation)
+            checkScalable(m.phases[i].formation, elementPath(QStringLiteral("phases"), static_cast<qsizetype>(i)) + QStringLiteral(".formation"));
+    }
+}
+
 } // namespace
 
 Status MissionValidator::validate(const Mission &mission, const QString &source)
@@ -352,6 +383,8 @@ Status MissionValidator::validate(const Mission &mission, const QString &source)
     checkSimulation(c, mission.simulation);
     if (!c.failed())
         checkFaults(c, mission);
+    if (!c.failed())
+        checkStudy(c, mission);
     if (c.failed())
         return c.error();
     return Done{};

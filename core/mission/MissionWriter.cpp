@@ -225,6 +225,12 @@ QJsonObject MissionWriter::write(const Mission &m)
         {QStringLiteral("simulation"), writeSimulation(m.simulation)}, {QStringLiteral("faults"), faults}};
     if (!m.description.isEmpty())
         o.insert(QStringLiteral("description"), m.description);
+    if (m.study) {
+        const formation::Shape &start = m.study->start;
+        o.insert(QStringLiteral("study"), QJsonObject{{QStringLiteral("start"),
+            QJsonObject{{QStringLiteral("shape"), formation::shapeKindName(start.kind)}, {QStringLiteral("spacing"), start.spacing},
+                {QStringLiteral("rotation"), start.rotation}, {QStringLiteral("centre"), array2(start.centre)}}}});
+    }
     return o;
 }
 

@@ -6,18 +6,29 @@ namespace swarm::session {
 
 RecordedRun::~RecordedRun()
 {
-    m_store.close();
+    if (!m_shared)
+        m_store->close();
+}
+
+void RecordedRun::shareStore(std::shared_ptr<log::RunStore> store)
+{
+    Q_ASSERT(store && store->isOpen() && !m_runId);
+    m_store = std::move(store);
+    m_shared = true;
 }
 
 Status RecordedRun::begin(const QString &databasePath, const mission::Mission &mission, engine::SwarmEngine &engine,
                           const QString &backend, bool realTime, QJsonObject parameters)
 {
-    Q_ASSERT(!m_store.isOpen());
+    Q_ASSERT(m_shared || !m_store->isOpen());
     m_droneNames.clear();
     for (const mission::DroneEntry &d : mission.drones)
         m_droneNames << d.name;
-    if (Status opened = m_store.open(databasePath); !opened)
-        return opened.error();
+    if (!m_shared) {
+        if (Status opened = m_store->open(databasePath); !opened)
+            return opened.error();
+    }
+    m_statsAtBegin = m_store->stats();
     const QJsonObject missionJson = mission.toJsonObject();
     parameters.insert(QStringLiteral("controller"), missionJson.value(QStringLiteral("controller")));
     parameters.insert(QStringLiteral("safety"), missionJson.value(QStringLiteral("safety")));
@@ -36,11 +47,11 @@ Status RecordedRun::begin(const QString &databasePath, const mission::Mission &m
         const mission::DroneEntry &d = mission.drones[i];
         drones.push_back({static_cast<int>(i), d.name, d.uri.toString(), d.rigidBodyId});
     }
-    Result<qint64> run = m_store.startRun(info, drones);
+    Result<qint64> run = m_store->startRun(info, drones);
     if (!run)
         return run.error();
     m_runId = run.value();
-    m_recorder = std::make_unique<RunRecorder>(m_store);
+    m_recorder = std::make_unique<RunRecorder>(*m_store);
     engine.addObserver(m_recorder.get());
     return Done{};
 }
@@ -87,13 +98,17 @@ void RecordedRun::conclude(engine::SwarmEngine &engine, double t, const QString 
 
 void RecordedRun::end(engine::SwarmEngine &engine, double t, const std::optional<QString> &abortedBecause, SessionResult &result)
 {
-    if (!m_store.isOpen() || m_ended)
+    if (!m_store->isOpen() || m_ended)
         return;
     m_ended = true;
     if (abortedBecause)
         engine.recordEvent(t, -1, QStringLiteral("run.aborted"), *abortedBecause);
-    (void)m_store.finishRun(abortedBecause ? log::RunStatus::Aborted : log::RunStatus::Finished);
-    result.storeStats = m_store.stats();
+    (void)m_store->finishRun(abortedBecause ? log::RunStatus::Aborted : log::RunStatus::Finished);
+    // This run's own counts: a shared store has recorded earlier runs too.
+    const log::RunStoreStats now = m_store->stats();
+    result.storeStats = {now.accepted - m_statsAtBegin.accepted, now.written - m_statsAtBegin.written,
+                         now.dropped - m_statsAtBegin.dropped, now.lost - m_statsAtBegin.lost,
+                         now.writeErrors - m_statsAtBegin.writeErrors, now.batches - m_statsAtBegin.batches};
 }
 
 } // namespace swarm::session

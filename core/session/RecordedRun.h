@@ -32,8 +32,13 @@ public:
     /// backend adds (the simulation's seed).
     Status begin(const QString &databasePath, const mission::Mission &mission, engine::SwarmEngine &engine,
                  const QString &backend, bool realTime, QJsonObject parameters = {});
-    bool recording() const { return m_store.isOpen(); }
-    log::RunStore &store() { return m_store; }
+    /// Records into `store`, already open, instead of opening databasePath in begin(); the store
+    /// stays open after the run. A study's worker records its cells one after the other into one
+    /// store it opened before any cell flew: RunStore::open marks every run then 'running' in the
+    /// file as aborted, so a cell must not open the file while another cell's run is live.
+    void shareStore(std::shared_ptr<log::RunStore> store);
+    bool recording() const { return m_store->isOpen(); }
+    log::RunStore &store() { return *m_store; }
     qint64 runId() const { return m_runId; }
 
     /// The outcome of a flight at its end, into `result` (whose completed and failure the session
@@ -49,7 +54,9 @@ private:
     /// event, "run.aborted" at run time t, before the status is written. Fills result.storeStats.
     void end(engine::SwarmEngine &engine, double t, const std::optional<QString> &abortedBecause, SessionResult &result);
 
-    log::RunStore m_store;
+    std::shared_ptr<log::RunStore> m_store = std::make_shared<log::RunStore>();
+    bool m_shared = false;
+    log::RunStoreStats m_statsAtBegin; ///< a shared store's counts before this run
     std::unique_ptr<RunRecorder> m_recorder;
     qint64 m_runId = 0;
     QStringList m_droneNames;

@@ -43,7 +43,9 @@ Result<std::unique_ptr<SimulatedSession>> SimulatedSession::create(const mission
         return engine.error();
     s->m_engine = std::move(engine).value();
 
-    if (!options.databasePath.isEmpty()) {
+    if (options.store)
+        s->m_record.shareStore(options.store);
+    if (!options.databasePath.isEmpty() || options.store) {
         const QJsonObject simulation{{QStringLiteral("seed"), static_cast<double>(world.seed)}};
         if (Status recording = s->m_record.begin(options.databasePath, mission, *s->m_engine, QStringLiteral("simulation"),
                                                  options.realTime, simulation);

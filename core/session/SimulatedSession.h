@@ -19,6 +19,8 @@ namespace swarm::session {
 struct SessionOptions
 {
     QString databasePath;         ///< run store file; empty: nothing is recorded
+    /// An open run store to record into instead of opening databasePath (RecordedRun::shareStore).
+    std::shared_ptr<log::RunStore> store;
     bool realTime = false;        ///< pace the simulation with the wall clock (engine thread)
     std::optional<std::uint64_t> seed; ///< overrides the mission's simulation seed
     std::optional<engine::SafetySettings> safety; ///< overrides the mission's safety rules
