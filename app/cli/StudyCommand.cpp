@@ -155,7 +155,7 @@ int runStudy(const QStringList &arguments)
         "Runs a controller comparison study (docs/study.md): every mission x controller x drone count x seed "
         "(and, with --faults, each also with a mocap loss and a radio blackout), flown in virtual time on parallel "
         "worker threads, each cell a run in the run store tagged with the study. Prints one line per cell "
-        "(skipped cells with the reason), the study id, and with --out writes the comparison report. "
+        "(skipped cells with the reason) and the study id. "
         "Exit code 0 when every cell that could fly finished, 1 when some did not, 2 on bad input."));
     const QCommandLineOption help = parser.addHelpOption();
     const QCommandLineOption missionsOption(QStringLiteral("missions"),
@@ -169,11 +169,12 @@ int runStudy(const QStringList &arguments)
     const QCommandLineOption dbOption(QStringLiteral("db"),
         QStringLiteral("Run store file to record into, created if missing. Default: %1.").arg(defaultRunStorePath()), QStringLiteral("FILE"),
         defaultRunStorePath());
-    const QCommandLineOption outOption(QStringLiteral("out"), QStringLiteral("Write the study's comparison report (HTML) to FILE."), QStringLiteral("FILE"));
     const QCommandLineOption threadsOption(QStringLiteral("threads"),
         QStringLiteral("Cells flown at once; default: the machine's hardware threads."), QStringLiteral("N"));
+    const QCommandLineOption nameOption(QStringLiteral("name"), QStringLiteral("The study's name in the run store. Default: \"study\"."),
+        QStringLiteral("NAME"), QStringLiteral("study"));
     const QCommandLineOption jsonOption(QStringLiteral("json"), QStringLiteral("Print one JSON object {\"study\", \"db\", \"cells\"}; no progress bar."));
-    parser.addOptions({missionsOption, controllersOption, dronesOption, seedsOption, faultsOption, dbOption, outOption, threadsOption, jsonOption});
+    parser.addOptions({missionsOption, controllersOption, dronesOption, seedsOption, faultsOption, dbOption, threadsOption, nameOption, jsonOption});
     if (auto exit = parseArguments(parser, help, arguments))
         return *exit;
 
@@ -202,6 +203,8 @@ int runStudy(const QStringList &arguments)
     if (!db)
         return fail(db.error().toString());
     options.databasePath = db.value();
+    options.name = parser.value(nameOption);
+    options.command = arguments.join(QLatin1Char(' '));
     const bool json = parser.isSet(jsonOption);
 
     // The engines' debug lines go into the run store anyway (as in simulate).
@@ -213,7 +216,7 @@ int runStudy(const QStringList &arguments)
     TimeLeft left(total);
     QElapsedTimer wall;
     wall.start();
-    Result<std::vector<study::CellOutcome>> ran = [&] {
+    Result<study::StudyRunResult> ran = [&] {
         ProgressReporter reporter(!json && isatty(STDERR_FILENO), false);
         QString flying;
         auto result = runner.run(
@@ -231,7 +234,8 @@ int runStudy(const QStringList &arguments)
     }();
     if (!ran)
         return fail(ran.error().toString());
-    const std::vector<study::CellOutcome> &outcomes = ran.value();
+    const std::vector<study::CellOutcome> &outcomes = ran.value().outcomes;
+    const qint64 studyId = ran.value().studyId;
     const Summary summary = summarise(outcomes);
     const double wallSeconds = static_cast<double>(wall.elapsed()) / 1000.0;
 
@@ -240,13 +244,15 @@ int runStudy(const QStringList &arguments)
         QJsonArray cells;
         for (std::size_t i = 0; i < outcomes.size(); ++i)
             cells.append(cellJson(plan.cells()[i].cell, outcomes[i]));
-        out << QJsonDocument(QJsonObject{{QStringLiteral("db"), options.databasePath}, {QStringLiteral("cells"), cells},
+        out << QJsonDocument(QJsonObject{{QStringLiteral("study"), static_cast<double>(studyId)},
+                                         {QStringLiteral("db"), options.databasePath}, {QStringLiteral("cells"), cells},
                                          {QStringLiteral("threads"), runner.threads()}, {QStringLiteral("wall_s"), wallSeconds}})
                    .toJson(QJsonDocument::Compact)
             << '\n';
     } else {
         printTable(out, plan, outcomes);
-        out << QStringLiteral("%1 cells: %2 finished, %3 did not finish, %4 skipped; %5 of wall time on %6 threads; run store %7\n")
+        out << QStringLiteral("Study %1: %2 cells: %3 finished, %4 did not finish, %5 skipped; %6 of wall time on %7 threads; run store %8\n")
+                   .arg(studyId)
                    .arg(outcomes.size())
                    .arg(summary.finished)
                    .arg(summary.notFinished)

@@ -1,6 +1,7 @@
 #include "study/StudyRunner.h"
 
 #include "log/RunReader.h"
+#include "log/StudyStore.h"
 #include "session/MissionScript.h"
 #include "session/SimulatedSession.h"
 
@@ -73,8 +74,15 @@ double StudyRunner::cost(const PlannedCell &cell)
     return cell.cell.drones * session::MissionScript(*cell.mission).plannedDuration();
 }
 
-Result<std::vector<CellOutcome>> StudyRunner::run(const CellStarted &started, const CellDone &done)
+Result<StudyRunResult> StudyRunner::run(const CellStarted &started, const CellDone &done)
 {
+    // First: the study store migrates the file to the schema with the study tables.
+    Result<log::StudyStore> tags = log::StudyStore::open(m_options.databasePath);
+    if (!tags)
+        return tags.error();
+    Result<qint64> studyId = tags.value().createStudy(m_options.name, m_options.command);
+    if (!studyId)
+        return studyId.error();
     const std::vector<PlannedCell> &cells = m_plan.cells();
     std::vector<CellOutcome> outcomes(cells.size());
     // The largest cells first, so the last ones to finish are short and both workers stay busy.
@@ -120,7 +128,12 @@ Result<std::vector<CellOutcome>> StudyRunner::run(const CellStarted &started, co
                 started(i);
             }
             CellOutcome outcome = flyCell(mission, options);
-            const std::lock_guard lock(report);
+            const std::lock_guard lock(report); // also serialises the study store's one connection
+            if (outcome.runId) {
+                if (Status tagged = tags.value().addRun(studyId.value(), outcome.runId, cells[i].cell); !tagged)
+                    outcome.reason += (outcome.reason.isEmpty() ? QString() : QStringLiteral("; ")) +
+                                      QStringLiteral("run not tagged with the study: %1").arg(tagged.error().toString());
+            }
             outcomes[i] = outcome;
             if (done)
                 done(i, outcome);
@@ -135,7 +148,10 @@ Result<std::vector<CellOutcome>> StudyRunner::run(const CellStarted &started, co
         t.join();
     for (const auto &store : stores)
         store->close();
-    return outcomes;
+    // Every cell that could fly has flown: the study is complete, whatever each cell's outcome.
+    if (Status finished = tags.value().finishStudy(studyId.value(), true); !finished)
+        return finished.error();
+    return StudyRunResult{studyId.value(), std::move(outcomes)};
 }
 
 } // namespace swarm::study

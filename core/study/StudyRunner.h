@@ -22,7 +22,7 @@ struct CellOutcome
         Failed,   ///< could not fly: the session refused the mission (reason)
     };
     Kind kind = Kind::Skipped;
-    QString reason;
+    QString reason; ///< why skipped, aborted or failed; or why the run could not be tagged
     qint64 runId = 0;
     double simulatedSeconds = 0.0;
     double wallSeconds = 0.0;
@@ -30,6 +30,13 @@ struct CellOutcome
 };
 
 QString cellOutcomeName(CellOutcome::Kind kind); ///< "skipped", "finished", "aborted", "failed"
+
+/// A study as flown: its id in the run store and every cell's outcome, in plan order.
+struct StudyRunResult
+{
+    qint64 studyId = 0;
+    std::vector<CellOutcome> outcomes;
+};
 
 /**
  * Flies a study's cells in virtual time, in parallel: one session::SimulatedSession per cell on a
@@ -45,6 +52,8 @@ public:
     struct Options
     {
         QString databasePath;
+        QString name;    ///< the study's name in the store (table studies)
+        QString command; ///< the command line that ran it
         int threads = 0;            ///< 0: std::thread::hardware_concurrency()
         bool recordPackets = false; ///< the radio packets table grows ~30x with them
     };
@@ -59,9 +68,10 @@ public:
     /// A cell's expected share of the work, for the time left: drones x planned seconds.
     static double cost(const PlannedCell &cell);
 
-    /// Flies every runnable cell; returns the outcome of every cell in plan order. Fails only
-    /// when the run store cannot be opened (nothing flew then).
-    Result<std::vector<CellOutcome>> run(const CellStarted &started, const CellDone &done);
+    /// Creates the study in the store, flies every runnable cell, tags each cell's run with the
+    /// study (log::StudyStore) and finishes the study. Fails only when the run store cannot be
+    /// opened or the study not created (nothing flew then).
+    Result<StudyRunResult> run(const CellStarted &started, const CellDone &done);
 
 private:
     const StudyPlan &m_plan;
