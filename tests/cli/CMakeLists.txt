@@ -27,3 +27,10 @@ swarm_add_test(NAME tst_cli_fly SOURCES tst_cli_fly.cpp LIBRARIES swarm::log LAB
 target_compile_definitions(tst_cli_fly PRIVATE SWARM_CLI="$<TARGET_FILE:swarmstation-cli>"
     SWARM_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
 add_dependencies(tst_cli_fly swarmstation-cli)
+
+# study: 2 controllers x 1 mission x 2 sizes x 1 seed (and a size the mission's diamond refuses),
+# judged on the study_runs tags and the runs' samples; bad options refused, naming the option.
+swarm_add_test(NAME tst_cli_study SOURCES tst_cli_study.cpp LIBRARIES SQLite::SQLite3 LABELS integration TIMEOUT 120)
+target_compile_definitions(tst_cli_study PRIVATE SWARM_CLI="$<TARGET_FILE:swarmstation-cli>"
+    SWARM_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
+add_dependencies(tst_cli_study swarmstation-cli)
