@@ -151,6 +151,12 @@ void TestCliStudy::studyRecordsEveryCellAsATaggedRun()
                            "ON s.drone = l.drone AND s.t = l.t WHERE s.run_id = ?1"),
             cell.runId);
         QVERIFY2(highestEnd >= 0.0 && highestEnd < 0.1, qPrintable(what + QStringLiteral(": a drone ended at %1 m").arg(highestEnd)));
+        // The cell's controller flew it: the MPC leaves its solver's non-zero residual on its ticks, the PID none.
+        const double solved = scalar(raw, QStringLiteral("SELECT COUNT(*) FROM timing WHERE run_id = ?1 AND residual > 0"), cell.runId);
+        if (std::get<0>(key) == QStringLiteral("centralized_mpc"))
+            QVERIFY2(solved > 100, qPrintable(what + QStringLiteral(": %1 ticks with a residual").arg(solved)));
+        else
+            QVERIFY2(solved == 0, qPrintable(what + QStringLiteral(": %1 ticks with a residual").arg(solved)));
     }
 }
 
