@@ -93,7 +93,7 @@ void TestCliStudy::studyRecordsEveryCellAsATaggedRun()
         QStringLiteral("--controllers"), QStringLiteral("centralized_mpc,hover_pid"), QStringLiteral("--drones"), QStringLiteral("4,9,10"),
         QStringLiteral("--seeds"), QStringLiteral("1"), QStringLiteral("--db"), db, QStringLiteral("--threads"), QStringLiteral("2"),
         QStringLiteral("--json")});
-    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err + r.out));
     const QJsonObject json = QJsonDocument::fromJson(r.out.toUtf8()).object();
     const qint64 studyId = static_cast<qint64>(json.value(QStringLiteral("study")).toDouble());
     QVERIFY(studyId > 0);
@@ -187,7 +187,7 @@ void TestCliStudy::badOptionsNameTheOption()
     QFETCH(QStringList, options);
     QFETCH(QString, named);
     QVERIFY(m_dir.isValid());
-    const QString db = m_dir.filePath(QStringLiteral("bad.db"));
+    const QString db = m_dir.filePath(QString::fromLatin1(QTest::currentDataTag()).replace(QLatin1Char(' '), QLatin1Char('-')) + QStringLiteral(".db"));
     const CliResult r = cli(QStringList{QStringLiteral("study")} + options + QStringList{QStringLiteral("--db"), db});
     QCOMPARE(r.exitCode, 2);
     QVERIFY2(r.err.startsWith(QStringLiteral("swarmstation-cli: ") + named), qPrintable(r.err));
