@@ -55,7 +55,11 @@ Status FormationManager::assign(std::vector<int> members, std::span<const DroneE
         positions.push_back(all[static_cast<std::size_t>(drone)].position);
     for (const Eigen::Vector3d &o : offsets.value())
         slotPositions.push_back(point.position + o);
-    Result<std::vector<int>> slotOfMember = formation::SlotAssigner::assign(positions, slotPositions);
+    // as_listed: drone d of the mission flies slot d, whoever else flies (docs/missions.md);
+    // the shape has a slot for every drone of the swarm (m_formationSize above).
+    Result<std::vector<int>> slotOfMember = m_spec.slotAssignment == formation::SlotAssignment::AsListed
+        ? Result<std::vector<int>>(members)
+        : formation::SlotAssigner::assign(positions, slotPositions);
     if (!slotOfMember)
         return slotOfMember.error();
     // The members' slots as a custom shape of exactly n slots (already turned: rotation 0).

@@ -12,7 +12,8 @@ namespace swarm::engine {
 /// The drones flying in formation and the controller that flies them. Membership changes (a
 /// drone joins, lands on low battery, is lost) re-assign the slots among the members by least
 /// total travel (formation::SlotAssigner) and rebuild the formation controller for that many
-/// drones; a change of formation in flight re-assigns the same way. Rebuilding allocates, so it
+/// drones; a change of formation in flight re-assigns the same way. With the spec's
+/// SlotAssignment::AsListed every member flies the slot of its own mission index instead. Rebuilding allocates, so it
 /// happens on events, never on every tick.
 class FormationManager
 {

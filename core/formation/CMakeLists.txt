@@ -19,6 +19,7 @@ add_library(swarm_formation STATIC
     InteractionGraph.h InteractionGraph.cpp
     AssignmentSolver.h AssignmentSolver.cpp
     SlotAssigner.h SlotAssigner.cpp
+    SlotAssignment.h SlotAssignment.cpp
     MemberSpec.h MemberSpec.cpp
     FormationValidator.h FormationValidator.cpp
     FormationSpec.h

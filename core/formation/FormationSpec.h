@@ -2,6 +2,7 @@
 
 #include "formation/InteractionGraph.h"
 #include "formation/Shape.h"
+#include "formation/SlotAssignment.h"
 #include "formation/Taxonomy.h"
 #include "formation/UnitCentred.h"
 
@@ -23,6 +24,7 @@ struct FormationSpec
     /// 0.3 m is R_r's default (control::FormationProblemSettings).
     double collisionRadius = 0.3;
     double maxLead = UnitCentred::kDefaultMaxLead; ///< [m] UnitCentred
+    SlotAssignment slotAssignment = SlotAssignment::LeastTravel;
 };
 
 } // namespace swarm::formation
