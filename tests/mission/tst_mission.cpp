@@ -165,6 +165,23 @@ void TstMission::rejectsMistakes_data()
     QTest::newRow("bad fault motor") << edited("\"phases\": [", R"("faults": [{"kind": "motor_failure", "drone": "cf1", "motor": 5, "start": 1, "value": 0.5}], "phases": [)") << QStringLiteral("faults[0].motor");
     QTest::newRow("fault ends before it starts") << edited("\"phases\": [", R"("faults": [{"kind": "mocap_loss", "drone": "cf1", "start": 3, "end": 2}], "phases": [)") << QStringLiteral("faults[0].end");
     QTest::newRow("field of another fault kind") << edited("\"phases\": [", R"("faults": [{"kind": "battery_drop", "drone": "cf1", "start": 3, "end": 4, "value": 0.1}], "phases": [)") << QStringLiteral("faults[0].end");
+    // The study block (docs/missions.md, "Study"): a start layout any count can be made from.
+    QTest::newRow("study without start") << edited("\"phases\": [", R"("study": {}, "phases": [)")
+                                         << QStringLiteral("study.start");
+    QTest::newRow("study start custom") << edited("\"phases\": [",
+                                                  R"("study": {"start": {"shape": "custom"}}, "phases": [)")
+                                        << QStringLiteral("study.start.shape");
+    QTest::newRow("study start spacing too small")
+        << edited("\"phases\": [", R"("study": {"start": {"shape": "line", "spacing": 0.05}}, "phases": [)")
+        << QStringLiteral("study.start.spacing");
+    QTest::newRow("study start unknown field")
+        << edited("\"phases\": [", R"("study": {"start": {"shape": "line", "altitude": 1}}, "phases": [)")
+        << QStringLiteral("study.start.altitude");
+    QTest::newRow("study with a custom formation")
+        << edited("\"shape\": \"diamond\",\n    \"spacing\": 0.5,",
+                  R"("shape": "custom", "slots": [[0,0,0],[1,0,0],[0,1,0],[1,1,0]],)")
+               .replace("\"phases\": [", R"("study": {"start": {"shape": "line"}}, "phases": [)")
+        << QStringLiteral("formation.shape");
 }
 
 void TstMission::rejectsMistakes()
