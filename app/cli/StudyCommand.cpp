@@ -37,7 +37,8 @@ QString cellName(const log::StudyCell &c)
 QString duration(double seconds)
 {
     const int s = static_cast<int>(std::lround(seconds));
-    return s >= 60 ? QStringLiteral("%1 min %2 s").arg(s / 60).arg(s % 60, 2, 10, QLatin1Char('0')) : QStringLiteral("%1 s").arg(s);
+    return s >= 60 ? QStringLiteral("%1 min %2 s").arg(s / 60).arg(s % 60, 2, 10, QLatin1Char('0'))
+                   : QStringLiteral("%1 s").arg(s);
 }
 
 QString secondsOrDash(const std::optional<double> &s)
@@ -117,12 +118,16 @@ void printTable(QTextStream &out, const study::StudyPlan &plan, const std::vecto
 
 QJsonObject cellJson(const log::StudyCell &c, const study::CellOutcome &o)
 {
-    QJsonObject j{{QStringLiteral("mission"), c.mission}, {QStringLiteral("controller"), c.controller},
-        {QStringLiteral("drones"), c.drones}, {QStringLiteral("seed"), static_cast<double>(c.seed)},
-        {QStringLiteral("faults"), c.faults}, {QStringLiteral("status"), study::cellOutcomeName(o.kind)},
-        {QStringLiteral("reason"), o.reason.isEmpty() ? QJsonValue() : QJsonValue(o.reason)},
-        {QStringLiteral("run_id"), o.runId ? QJsonValue(static_cast<double>(o.runId)) : QJsonValue()},
-        {QStringLiteral("simulated_s"), o.simulatedSeconds}, {QStringLiteral("wall_s"), o.wallSeconds}};
+    QJsonObject j{{QStringLiteral("mission"), c.mission},
+                  {QStringLiteral("controller"), c.controller},
+                  {QStringLiteral("drones"), c.drones},
+                  {QStringLiteral("seed"), static_cast<double>(c.seed)},
+                  {QStringLiteral("faults"), c.faults},
+                  {QStringLiteral("status"), study::cellOutcomeName(o.kind)},
+                  {QStringLiteral("reason"), o.reason.isEmpty() ? QJsonValue() : QJsonValue(o.reason)},
+                  {QStringLiteral("run_id"), o.runId ? QJsonValue(static_cast<double>(o.runId)) : QJsonValue()},
+                  {QStringLiteral("simulated_s"), o.simulatedSeconds},
+                  {QStringLiteral("wall_s"), o.wallSeconds}};
     j.insert(QStringLiteral("metrics"), o.metrics ? QJsonValue(o.metrics->toJson()) : QJsonValue());
     return j;
 }
@@ -158,23 +163,39 @@ int runStudy(const QStringList &arguments)
         "(skipped cells with the reason) and the study id. "
         "Exit code 0 when every cell that could fly finished, 1 when some did not, 2 on bad input."));
     const QCommandLineOption help = parser.addHelpOption();
-    const QCommandLineOption missionsOption(QStringLiteral("missions"),
-        QStringLiteral("Mission files with a study block (docs/missions.md, \"Study\"), separated by commas; may be repeated."), QStringLiteral("F,..."));
-    const QCommandLineOption controllersOption(QStringLiteral("controllers"),
-        QStringLiteral("Controller kinds (controller.kind: centralized_mpc, hover_pid, decentralized_mpc, potential_field, consensus), separated by commas."),
+    const QCommandLineOption missionsOption(
+        QStringLiteral("missions"),
+        QStringLiteral(
+            "Mission files with a study block (docs/missions.md, \"Study\"), separated by commas; may be repeated."),
+        QStringLiteral("F,..."));
+    const QCommandLineOption controllersOption(
+        QStringLiteral("controllers"),
+        QStringLiteral("Controller kinds (controller.kind: centralized_mpc, hover_pid, decentralized_mpc, "
+                       "potential_field, consensus), separated by commas."),
         QStringLiteral("K,..."));
-    const QCommandLineOption dronesOption(QStringLiteral("drones"), QStringLiteral("Drone counts, e.g. 4,9,16,25,50."), QStringLiteral("N,..."));
-    const QCommandLineOption seedsOption(QStringLiteral("seeds"), QStringLiteral("Number of seeds: each cell flies with seeds 1..N."), QStringLiteral("N"));
-    const QCommandLineOption faultsOption(QStringLiteral("faults"), QStringLiteral("Every cell also with the study's faults (docs/study.md, \"Faults\")."));
-    const QCommandLineOption dbOption(QStringLiteral("db"),
-        QStringLiteral("Run store file to record into, created if missing. Default: %1.").arg(defaultRunStorePath()), QStringLiteral("FILE"),
-        defaultRunStorePath());
-    const QCommandLineOption threadsOption(QStringLiteral("threads"),
-        QStringLiteral("Cells flown at once; default: the machine's hardware threads."), QStringLiteral("N"));
-    const QCommandLineOption nameOption(QStringLiteral("name"), QStringLiteral("The study's name in the run store. Default: \"study\"."),
-        QStringLiteral("NAME"), QStringLiteral("study"));
-    const QCommandLineOption jsonOption(QStringLiteral("json"), QStringLiteral("Print one JSON object {\"study\", \"db\", \"cells\"}; no progress bar."));
-    parser.addOptions({missionsOption, controllersOption, dronesOption, seedsOption, faultsOption, dbOption, threadsOption, nameOption, jsonOption});
+    const QCommandLineOption dronesOption(QStringLiteral("drones"), QStringLiteral("Drone counts, e.g. 4,9,16,25,50."),
+                                          QStringLiteral("N,..."));
+    const QCommandLineOption seedsOption(QStringLiteral("seeds"),
+                                         QStringLiteral("Number of seeds: each cell flies with seeds 1..N."),
+                                         QStringLiteral("N"));
+    const QCommandLineOption faultsOption(
+        QStringLiteral("faults"),
+        QStringLiteral("Every cell also with the study's faults (docs/study.md, \"Faults\")."));
+    const QCommandLineOption dbOption(
+        QStringLiteral("db"),
+        QStringLiteral("Run store file to record into, created if missing. Default: %1.").arg(defaultRunStorePath()),
+        QStringLiteral("FILE"), defaultRunStorePath());
+    const QCommandLineOption threadsOption(
+        QStringLiteral("threads"), QStringLiteral("Cells flown at once; default: the machine's hardware threads."),
+        QStringLiteral("N"));
+    const QCommandLineOption nameOption(QStringLiteral("name"),
+                                        QStringLiteral("The study's name in the run store. Default: \"study\"."),
+                                        QStringLiteral("NAME"), QStringLiteral("study"));
+    const QCommandLineOption jsonOption(
+        QStringLiteral("json"),
+        QStringLiteral("Print one JSON object {\"study\", \"db\", \"cells\"}; no progress bar."));
+    parser.addOptions({missionsOption, controllersOption, dronesOption, seedsOption, faultsOption, dbOption,
+                       threadsOption, nameOption, jsonOption});
     if (auto exit = parseArguments(parser, help, arguments))
         return *exit;
 
@@ -193,7 +214,8 @@ int runStudy(const QStringList &arguments)
         bool ok = false;
         options.threads = parser.value(threadsOption).toInt(&ok);
         if (!ok || options.threads < 1 || options.threads > 256)
-            return fail(QStringLiteral("--threads: expected a whole number in [1, 256], got \"%1\"").arg(parser.value(threadsOption)));
+            return fail(QStringLiteral("--threads: expected a whole number in [1, 256], got \"%1\"")
+                            .arg(parser.value(threadsOption)));
     }
     Result<study::StudyPlan> planned = study::StudyPlan::fromRequest(request);
     if (!planned)
@@ -245,13 +267,16 @@ int runStudy(const QStringList &arguments)
         for (std::size_t i = 0; i < outcomes.size(); ++i)
             cells.append(cellJson(plan.cells()[i].cell, outcomes[i]));
         out << QJsonDocument(QJsonObject{{QStringLiteral("study"), static_cast<double>(studyId)},
-                                         {QStringLiteral("db"), options.databasePath}, {QStringLiteral("cells"), cells},
-                                         {QStringLiteral("threads"), runner.threads()}, {QStringLiteral("wall_s"), wallSeconds}})
+                                         {QStringLiteral("db"), options.databasePath},
+                                         {QStringLiteral("cells"), cells},
+                                         {QStringLiteral("threads"), runner.threads()},
+                                         {QStringLiteral("wall_s"), wallSeconds}})
                    .toJson(QJsonDocument::Compact)
             << '\n';
     } else {
         printTable(out, plan, outcomes);
-        out << QStringLiteral("Study %1: %2 cells: %3 finished, %4 did not finish, %5 skipped; %6 of wall time on %7 threads; run store %8\n")
+        out << QStringLiteral("Study %1: %2 cells: %3 finished, %4 did not finish, %5 skipped; %6 of wall time on %7 "
+                              "threads; run store %8\n")
                    .arg(studyId)
                    .arg(outcomes.size())
                    .arg(summary.finished)

@@ -31,14 +31,16 @@ struct Command
 const Command kCommands[] = {
     {"simulate", "fly the built-in simulated swarm headless", swarm::cli::runSimulate},
     {"study", "controller comparison: missions x controllers x sizes x seeds (docs/study.md)", swarm::cli::runStudy},
-    {"fly", "pre-flight, authorise and fly a mission on Crazyflies (or --simulate)", [](const QStringList &a) { return swarm::cli::runFly(a); }},
+    {"fly", "pre-flight, authorise and fly a mission on Crazyflies (or --simulate)",
+     [](const QStringList &a) { return swarm::cli::runFly(a); }},
     {"runs", "list the runs of a run store", swarm::cli::runRuns},
     {"metrics", "formation metrics of one run (docs/metrics.md)", swarm::cli::runMetrics},
     {"export", "export one run as CSV files, one per table", swarm::cli::runExport},
     {"report", "HTML or PDF report of a run or a comparison of runs", swarm::cli::runReport},
     {"mocap", "listen to an OptiTrack Motive server (docs/mocap.md)", swarm::cli::runMocap},
     {"radios", "list the Crazyradio dongles on this machine (docs/radio.md)", swarm::cli::runRadios},
-    {"import-crazyswarm", "a Crazyswarm2 crazyflies.yaml into a mission file (docs/missions.md)", swarm::cli::runImportCrazyswarm},
+    {"import-crazyswarm", "a Crazyswarm2 crazyflies.yaml into a mission file (docs/missions.md)",
+     swarm::cli::runImportCrazyswarm},
 };
 
 QString usage()

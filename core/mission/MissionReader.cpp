@@ -311,7 +311,7 @@ ControllerSettings readController(JsonContext &ctx, const QJsonValue &value, con
     ControllerSettings c;
     JsonObjectReader r(ctx, value, path);
     r.allowOnly({QStringLiteral("kind"), QStringLiteral("cgmres"), QStringLiteral("problem"),
-        QStringLiteral("biasGain"), QStringLiteral("biasRadius")});
+                 QStringLiteral("biasGain"), QStringLiteral("biasRadius")});
     const QString kind = r.string(QStringLiteral("kind"), controllerKindName(c.kind));
     if (const auto parsed = controllerKindFromName(kind))
         c.kind = *parsed;
@@ -576,15 +576,21 @@ StudyScaling readStudy(JsonContext &ctx, const QJsonValue &value, const QString 
     StudyScaling study;
     JsonObjectReader r(ctx, value, path);
     r.allowOnly({QStringLiteral("start")});
-    JsonObjectReader start(ctx, r.requiredValue(QStringLiteral("start"), QStringLiteral("an object {\"shape\", \"spacing\", \"rotation\", \"centre\"}")),
-                           r.path(QStringLiteral("start")));
-    start.allowOnly({QStringLiteral("shape"), QStringLiteral("spacing"), QStringLiteral("rotation"), QStringLiteral("centre")});
+    JsonObjectReader start(
+        ctx,
+        r.requiredValue(QStringLiteral("start"),
+                        QStringLiteral("an object {\"shape\", \"spacing\", \"rotation\", \"centre\"}")),
+        r.path(QStringLiteral("start")));
+    start.allowOnly(
+        {QStringLiteral("shape"), QStringLiteral("spacing"), QStringLiteral("rotation"), QStringLiteral("centre")});
     const QString shapeName = start.requiredString(QStringLiteral("shape"));
     const std::optional<formation::ShapeKind> kind = formation::shapeKindFromName(shapeName);
     // The start layout is made for any count, so it must be a built-in shape, not a slot list.
     if (!ctx.failed() && (!kind || *kind == formation::ShapeKind::Custom))
         ctx.fail(start.path(QStringLiteral("shape")),
-            QStringLiteral("unknown start shape '%1'; expected one of: line, column, diamond, square, wedge, v, circle, grid").arg(shapeName));
+                 QStringLiteral(
+                     "unknown start shape '%1'; expected one of: line, column, diamond, square, wedge, v, circle, grid")
+                     .arg(shapeName));
     if (ctx.failed())
         return study;
     study.start.kind = *kind;
@@ -611,9 +617,9 @@ Result<Mission> MissionReader::read(const QByteArray &json, const QString &sourc
     const QJsonObject root = document.object();
     JsonObjectReader r(ctx, root, QString());
     r.allowOnly({QStringLiteral("name"), QStringLiteral("description"), QStringLiteral("swarm"),
-        QStringLiteral("formation"), QStringLiteral("controller"), QStringLiteral("phases"),
-        QStringLiteral("safety"), QStringLiteral("preflight"), QStringLiteral("simulation"), QStringLiteral("faults"),
-        QStringLiteral("study")});
+                 QStringLiteral("formation"), QStringLiteral("controller"), QStringLiteral("phases"),
+                 QStringLiteral("safety"), QStringLiteral("preflight"), QStringLiteral("simulation"),
+                 QStringLiteral("faults"), QStringLiteral("study")});
 
     Mission mission;
     mission.name = r.requiredString(QStringLiteral("name"));

@@ -336,22 +336,30 @@ void checkStudy(Checker &c, const Mission &m)
     if (start.kind == formation::ShapeKind::Custom)
         c.fail(QStringLiteral("study.start.shape"), QStringLiteral("expected a built-in shape, not custom slots"));
     c.range(QStringLiteral("study.start.spacing"), start.spacing, kMinDroneDistance, 10.0, QStringLiteral("m"));
-    c.range(QStringLiteral("study.start.rotation"), start.rotation, -2.0 * std::numbers::pi, 2.0 * std::numbers::pi, QStringLiteral("rad"));
+    c.range(QStringLiteral("study.start.rotation"), start.rotation, -2.0 * std::numbers::pi, 2.0 * std::numbers::pi,
+            QStringLiteral("rad"));
     c.finite(QStringLiteral("study.start.centre"), start.centre, QStringLiteral("[x, y] in metres"));
     c.range(QStringLiteral("study.start.centre[0]"), start.centre.x(), -kMaxExtent, kMaxExtent, QStringLiteral("m"));
     c.range(QStringLiteral("study.start.centre[1]"), start.centre.y(), -kMaxExtent, kMaxExtent, QStringLiteral("m"));
     const auto checkScalable = [&c](const formation::FormationSpec &f, const QString &path) {
         if (f.shape.kind == formation::ShapeKind::Custom)
-            c.fail(path + QStringLiteral(".shape"), QStringLiteral("custom slots do not scale with the drone count; expected a built-in shape in a mission with a study block"));
-        else if (f.taxonomy == formation::Taxonomy::NeighbourReferenced || f.taxonomy == formation::Taxonomy::FormationLeader)
-            c.fail(path + QStringLiteral(".taxonomy"), QStringLiteral("a %1 formation's graph names its drones, so it does not scale with the drone count; "
-                                                                      "expected leader-referenced, unit-centred or virtual-structure in a mission with a study block")
-                                                          .arg(formation::taxonomyName(f.taxonomy)));
+            c.fail(path + QStringLiteral(".shape"),
+                   QStringLiteral("custom slots do not scale with the drone count; expected a built-in shape in a "
+                                  "mission with a study block"));
+        else if (f.taxonomy == formation::Taxonomy::NeighbourReferenced
+                 || f.taxonomy == formation::Taxonomy::FormationLeader)
+            c.fail(path + QStringLiteral(".taxonomy"),
+                   QStringLiteral(
+                       "a %1 formation's graph names its drones, so it does not scale with the drone count; "
+                       "expected leader-referenced, unit-centred or virtual-structure in a mission with a study block")
+                       .arg(formation::taxonomyName(f.taxonomy)));
     };
     checkScalable(m.formation, QStringLiteral("formation"));
     for (std::size_t i = 0; i < m.phases.size() && !c.failed(); ++i) {
         if (m.phases[i].kind == Phase::Kind::ChangeFormation)
-            checkScalable(m.phases[i].formation, elementPath(QStringLiteral("phases"), static_cast<qsizetype>(i)) + QStringLiteral(".formation"));
+            checkScalable(m.phases[i].formation,
+                          elementPath(QStringLiteral("phases"), static_cast<qsizetype>(i))
+                              + QStringLiteral(".formation"));
     }
 }
 

@@ -98,9 +98,11 @@ QJsonObject writeController(const ControllerSettings &c)
         {QStringLiteral("speedReference"), p.speedReference}, {QStringLiteral("neighbourCulling"), p.neighbourCulling},
         {QStringLiteral("maxSpeed"), p.maxSpeed}, {QStringLiteral("cullingHorizon"), p.cullingHorizon},
         {QStringLiteral("neighbourSlack"), p.neighbourSlack}};
-    return {{QStringLiteral("kind"), controllerKindName(c.kind)}, {QStringLiteral("cgmres"), cgmres},
-        {QStringLiteral("problem"), problem}, {QStringLiteral("biasGain"), array3(c.biasGain)},
-        {QStringLiteral("biasRadius"), c.biasRadius}};
+    return {{QStringLiteral("kind"), controllerKindName(c.kind)},
+            {QStringLiteral("cgmres"), cgmres},
+            {QStringLiteral("problem"), problem},
+            {QStringLiteral("biasGain"), array3(c.biasGain)},
+            {QStringLiteral("biasRadius"), c.biasRadius}};
 }
 
 QJsonObject writeTrajectory(const formation::Trajectory &t)
@@ -228,9 +230,12 @@ QJsonObject MissionWriter::write(const Mission &m)
         o.insert(QStringLiteral("description"), m.description);
     if (m.study) {
         const formation::Shape &start = m.study->start;
-        o.insert(QStringLiteral("study"), QJsonObject{{QStringLiteral("start"),
-            QJsonObject{{QStringLiteral("shape"), formation::shapeKindName(start.kind)}, {QStringLiteral("spacing"), start.spacing},
-                {QStringLiteral("rotation"), start.rotation}, {QStringLiteral("centre"), array2(start.centre)}}}});
+        o.insert(QStringLiteral("study"),
+                 QJsonObject{{QStringLiteral("start"),
+                              QJsonObject{{QStringLiteral("shape"), formation::shapeKindName(start.kind)},
+                                          {QStringLiteral("spacing"), start.spacing},
+                                          {QStringLiteral("rotation"), start.rotation},
+                                          {QStringLiteral("centre"), array2(start.centre)}}}});
     }
     return o;
 }

@@ -106,8 +106,8 @@ void RecordedRun::end(engine::SwarmEngine &engine, double t, const std::optional
     (void)m_store->finishRun(abortedBecause ? log::RunStatus::Aborted : log::RunStatus::Finished);
     // This run's own counts: a shared store has recorded earlier runs too.
     const log::RunStoreStats now = m_store->stats();
-    result.storeStats = {now.accepted - m_statsAtBegin.accepted, now.written - m_statsAtBegin.written,
-                         now.dropped - m_statsAtBegin.dropped, now.lost - m_statsAtBegin.lost,
+    result.storeStats = {now.accepted - m_statsAtBegin.accepted,       now.written - m_statsAtBegin.written,
+                         now.dropped - m_statsAtBegin.dropped,         now.lost - m_statsAtBegin.lost,
                          now.writeErrors - m_statsAtBegin.writeErrors, now.batches - m_statsAtBegin.batches};
 }
 

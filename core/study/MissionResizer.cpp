@@ -28,7 +28,8 @@ std::optional<QString> refusal(const formation::Shape &shape, int drones, const 
 std::vector<mission::DroneEntry> makeDrones(const Mission &m, int drones)
 {
     const mission::DroneEntry &model = m.drones.front();
-    const std::vector<Eigen::Vector3d> starts = m.study->start.slotPositions(drones, QStringLiteral("study.start")).value();
+    const std::vector<Eigen::Vector3d> starts =
+        m.study->start.slotPositions(drones, QStringLiteral("study.start")).value();
     std::vector<mission::DroneEntry> made;
     for (int i = 0; i < drones; ++i) {
         mission::DroneEntry d = model;
@@ -69,7 +70,8 @@ void growGeofence(Mission &m, int drones)
 {
     Eigen::AlignedBox3d needed;
     for (const mission::DroneEntry &d : m.drones) {
-        needed.extend(d.initialPosition - Eigen::Vector3d(MissionResizer::kFenceMargin, MissionResizer::kFenceMargin, 0.1));
+        needed.extend(d.initialPosition
+                      - Eigen::Vector3d(MissionResizer::kFenceMargin, MissionResizer::kFenceMargin, 0.1));
         needed.extend(d.initialPosition + Eigen::Vector3d::Constant(MissionResizer::kFenceMargin));
     }
     Eigen::AlignedBox2d path;
@@ -88,8 +90,9 @@ void growGeofence(Mission &m, int drones)
                 path.extend(Eigen::Vector2d(t.end.head<2>()));
                 top = std::max(top, t.end.z());
             } else {
-                const Eigen::Vector2d half = t.kind == formation::TrajectoryKind::Circle ? Eigen::Vector2d::Constant(t.radius)
-                                                                                         : Eigen::Vector2d(t.width / 2.0, t.depth / 2.0);
+                const Eigen::Vector2d half = t.kind == formation::TrajectoryKind::Circle
+                    ? Eigen::Vector2d::Constant(t.radius)
+                    : Eigen::Vector2d(t.width / 2.0, t.depth / 2.0);
                 path.extend(Eigen::Vector2d(t.centre - half));
                 path.extend(Eigen::Vector2d(t.centre + half));
             }
@@ -115,7 +118,8 @@ ResizedMission MissionResizer::resize(const Mission &m, int drones)
     if (!m.study) {
         if (drones == own)
             return {m, {}};
-        return {std::nullopt, QStringLiteral("the mission has no study block, so it flies only with its own %1 drones").arg(own)};
+        return {std::nullopt,
+                QStringLiteral("the mission has no study block, so it flies only with its own %1 drones").arg(own)};
     }
     if (std::optional<QString> no = refusal(m.study->start, drones, QStringLiteral("study.start.shape")))
         return {std::nullopt, *no};
@@ -125,18 +129,26 @@ ResizedMission MissionResizer::resize(const Mission &m, int drones)
         const Phase &p = m.phases[i];
         if (p.kind != Phase::Kind::ChangeFormation)
             continue;
-        if (std::optional<QString> no = refusal(p.formation.shape, drones, QStringLiteral("phases[%1].formation.shape").arg(i)))
+        if (std::optional<QString> no =
+                refusal(p.formation.shape, drones, QStringLiteral("phases[%1].formation.shape").arg(i)))
             return {std::nullopt, *no};
     }
     if (m.formation.leader >= drones)
-        return {std::nullopt, QStringLiteral("formation.leader is drone %1, not among %2 drones").arg(m.formation.leader + 1).arg(drones)};
+        return {std::nullopt,
+                QStringLiteral("formation.leader is drone %1, not among %2 drones")
+                    .arg(m.formation.leader + 1)
+                    .arg(drones)};
     for (std::size_t i = 0; i < m.faults.size(); ++i) {
         const mission::FaultEntry &f = m.faults[i];
         if (f.kind != mission::FaultEntry::Kind::RadioBlackout && f.target >= drones)
-            return {std::nullopt, QStringLiteral("faults[%1] names drone %2, not among %3 drones").arg(i).arg(f.target + 1).arg(drones)};
+            return {
+                std::nullopt,
+                QStringLiteral("faults[%1] names drone %2, not among %3 drones").arg(i).arg(f.target + 1).arg(drones)};
     }
     if (m.preflight.minDrones > drones)
-        return {std::nullopt, QStringLiteral("preflight.minDrones is %1, more than %2 drones").arg(m.preflight.minDrones).arg(drones)};
+        return {
+            std::nullopt,
+            QStringLiteral("preflight.minDrones is %1, more than %2 drones").arg(m.preflight.minDrones).arg(drones)};
 
     Mission resized = m;
     resized.drones = makeDrones(m, drones);

@@ -19,7 +19,8 @@ Result<QStringList> splitList(const QStringList &values, const QString &option, 
     for (const QString &value : values) {
         for (const QString &item : value.split(QLatin1Char(','))) {
             if (item.trimmed().isEmpty())
-                return makeError(option, QStringLiteral("expected %1 separated by commas, got \"%2\"").arg(expected, value));
+                return makeError(option,
+                                 QStringLiteral("expected %1 separated by commas, got \"%2\"").arg(expected, value));
             items << item.trimmed();
         }
     }
@@ -38,7 +39,9 @@ Result<std::vector<mission::Mission>> readMissions(const QStringList &files)
             return makeError(QStringLiteral("--missions"), loaded.error().toString());
         // The study's cells name their mission by its name (log::StudyCell::mission).
         if (!names.insert(loaded.value().name).second)
-            return makeError(QStringLiteral("--missions"), QStringLiteral("%1: a second mission named \"%2\"; expected distinct mission names").arg(file, loaded.value().name));
+            return makeError(QStringLiteral("--missions"),
+                             QStringLiteral("%1: a second mission named \"%2\"; expected distinct mission names")
+                                 .arg(file, loaded.value().name));
         missions.push_back(std::move(loaded).value());
     }
     return missions;
@@ -50,8 +53,9 @@ Result<std::vector<mission::ControllerKind>> readControllers(const QStringList &
     for (const QString &name : names) {
         const std::optional<mission::ControllerKind> kind = mission::controllerKindFromName(name);
         if (!kind)
-            return makeError(QStringLiteral("--controllers"), QStringLiteral("unknown controller \"%1\"; expected one of %2")
-                                                                  .arg(name, mission::controllerKindNames().join(QStringLiteral(", "))));
+            return makeError(QStringLiteral("--controllers"),
+                             QStringLiteral("unknown controller \"%1\"; expected one of %2")
+                                 .arg(name, mission::controllerKindNames().join(QStringLiteral(", "))));
         if (std::find(kinds.begin(), kinds.end(), *kind) != kinds.end())
             return makeError(QStringLiteral("--controllers"), QStringLiteral("\"%1\" given twice").arg(name));
         kinds.push_back(*kind);
@@ -66,7 +70,10 @@ Result<std::vector<int>> readDrones(const QStringList &items)
         bool ok = false;
         const int n = item.toInt(&ok);
         if (!ok || n < 1 || n > kMaxDrones)
-            return makeError(QStringLiteral("--drones"), QStringLiteral("expected whole numbers in [1, %1] separated by commas, got \"%2\"").arg(kMaxDrones).arg(item));
+            return makeError(QStringLiteral("--drones"),
+                             QStringLiteral("expected whole numbers in [1, %1] separated by commas, got \"%2\"")
+                                 .arg(kMaxDrones)
+                                 .arg(item));
         if (std::find(counts.begin(), counts.end(), n) != counts.end())
             return makeError(QStringLiteral("--drones"), QStringLiteral("%1 given twice").arg(n));
         counts.push_back(n);
@@ -78,19 +85,25 @@ Result<std::vector<int>> readDrones(const QStringList &items)
 
 Result<StudyPlan> StudyPlan::fromRequest(const StudyRequest &request)
 {
-    Result<QStringList> files = splitList(request.missions, QStringLiteral("--missions"), QStringLiteral("mission files"));
+    Result<QStringList> files =
+        splitList(request.missions, QStringLiteral("--missions"), QStringLiteral("mission files"));
     if (!files)
         return files.error();
-    Result<QStringList> controllerNames = splitList(request.controllers, QStringLiteral("--controllers"), QStringLiteral("controller kinds"));
+    Result<QStringList> controllerNames =
+        splitList(request.controllers, QStringLiteral("--controllers"), QStringLiteral("controller kinds"));
     if (!controllerNames)
         return controllerNames.error();
-    Result<QStringList> droneItems = splitList(request.drones, QStringLiteral("--drones"), QStringLiteral("drone counts"));
+    Result<QStringList> droneItems =
+        splitList(request.drones, QStringLiteral("--drones"), QStringLiteral("drone counts"));
     if (!droneItems)
         return droneItems.error();
     bool ok = false;
     const int seeds = request.seeds.toInt(&ok);
     if (!ok || seeds < 1 || seeds > kMaxSeeds)
-        return makeError(QStringLiteral("--seeds"), QStringLiteral("expected the number of seeds, a whole number in [1, %1], got \"%2\"").arg(kMaxSeeds).arg(request.seeds));
+        return makeError(QStringLiteral("--seeds"),
+                         QStringLiteral("expected the number of seeds, a whole number in [1, %1], got \"%2\"")
+                             .arg(kMaxSeeds)
+                             .arg(request.seeds));
     Result<std::vector<mission::Mission>> missions = readMissions(files.value());
     if (!missions)
         return missions.error();
@@ -111,7 +124,8 @@ Result<StudyPlan> StudyPlan::fromRequest(const StudyRequest &request)
                 for (int seed = 1; seed <= seeds; ++seed) {
                     for (const bool faults : faultVariants) {
                         PlannedCell c;
-                        c.cell = {source.name, mission::controllerKindName(kind), n, static_cast<std::uint64_t>(seed), faults};
+                        c.cell = {source.name, mission::controllerKindName(kind), n, static_cast<std::uint64_t>(seed),
+                                  faults};
                         c.missionFile = files.value()[static_cast<qsizetype>(m)];
                         c.skipped = resized.skipped;
                         if (resized.mission) {
@@ -138,7 +152,8 @@ Result<StudyPlan> StudyPlan::fromRequest(const StudyRequest &request)
 
 std::size_t StudyPlan::runnableCount() const
 {
-    return static_cast<std::size_t>(std::count_if(m_cells.begin(), m_cells.end(), [](const PlannedCell &c) { return c.mission.has_value(); }));
+    return static_cast<std::size_t>(
+        std::count_if(m_cells.begin(), m_cells.end(), [](const PlannedCell &c) { return c.mission.has_value(); }));
 }
 
 } // namespace swarm::study

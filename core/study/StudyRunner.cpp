@@ -63,7 +63,8 @@ StudyRunner::StudyRunner(const StudyPlan &plan, Options options) : m_plan(plan),
 
 int StudyRunner::threads() const
 {
-    const int wanted = m_options.threads > 0 ? m_options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int wanted =
+        m_options.threads > 0 ? m_options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     return std::max(1, std::min(wanted, static_cast<int>(m_plan.runnableCount())));
 }
 
@@ -93,7 +94,8 @@ Result<StudyRunResult> StudyRunner::run(const CellStarted &started, const CellDo
         else
             outcomes[i].reason = cells[i].skipped;
     }
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost(cells[a]) > cost(cells[b]); });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return cost(cells[a]) > cost(cells[b]); });
 
     const int workers = threads();
     std::vector<std::shared_ptr<log::RunStore>> stores;
@@ -131,8 +133,8 @@ Result<StudyRunResult> StudyRunner::run(const CellStarted &started, const CellDo
             const std::lock_guard lock(report); // also serialises the study store's one connection
             if (outcome.runId) {
                 if (Status tagged = tags.value().addRun(studyId.value(), outcome.runId, cells[i].cell); !tagged)
-                    outcome.reason += (outcome.reason.isEmpty() ? QString() : QStringLiteral("; ")) +
-                                      QStringLiteral("run not tagged with the study: %1").arg(tagged.error().toString());
+                    outcome.reason += (outcome.reason.isEmpty() ? QString() : QStringLiteral("; "))
+                        + QStringLiteral("run not tagged with the study: %1").arg(tagged.error().toString());
             }
             outcomes[i] = outcome;
             if (done)

@@ -52,8 +52,8 @@ public:
     struct Options
     {
         QString databasePath;
-        QString name;    ///< the study's name in the store (table studies)
-        QString command; ///< the command line that ran it
+        QString name;               ///< the study's name in the store (table studies)
+        QString command;            ///< the command line that ran it
         int threads = 0;            ///< 0: std::thread::hardware_concurrency()
         bool recordPackets = false; ///< the radio packets table grows ~30x with them
     };

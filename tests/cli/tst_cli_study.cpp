@@ -27,15 +27,18 @@ struct CliResult
     QString err;
 };
 
-QString missionFile(const QString &name) { return QDir(QStringLiteral(SWARM_RESOURCE_DIR)).filePath(QStringLiteral("missions/") + name); }
+QString missionFile(const QString &name)
+{
+    return QDir(QStringLiteral(SWARM_RESOURCE_DIR)).filePath(QStringLiteral("missions/") + name);
+}
 
 /// One row per (controller, drones): the run tagged with that cell, and what its samples show.
 struct StoredCell
 {
     qint64 runId = 0;
     QString status;
-    int dronesSampled = 0;  ///< distinct drones with samples
-    double highest = 0.0;   ///< m, the highest recorded z
+    int dronesSampled = 0;    ///< distinct drones with samples
+    double highest = 0.0;     ///< m, the highest recorded z
     double lastHighest = 0.0; ///< m, the highest z of each drone's last sample
 };
 
@@ -89,10 +92,12 @@ void TestCliStudy::studyRecordsEveryCellAsATaggedRun()
     QVERIFY(m_dir.isValid());
     const QString db = m_dir.filePath(QStringLiteral("study.db"));
     // 2 controllers x 1 mission x 2 sizes x 1 seed, and a size the diamond does not admit.
-    const CliResult r = cli({QStringLiteral("study"), QStringLiteral("--missions"), missionFile(QStringLiteral("study-line-to-diamond.json")),
-        QStringLiteral("--controllers"), QStringLiteral("centralized_mpc,hover_pid"), QStringLiteral("--drones"), QStringLiteral("4,9,10"),
-        QStringLiteral("--seeds"), QStringLiteral("1"), QStringLiteral("--db"), db, QStringLiteral("--threads"), QStringLiteral("2"),
-        QStringLiteral("--json")});
+    const CliResult r =
+        cli({QStringLiteral("study"), QStringLiteral("--missions"),
+             missionFile(QStringLiteral("study-line-to-diamond.json")), QStringLiteral("--controllers"),
+             QStringLiteral("centralized_mpc,hover_pid"), QStringLiteral("--drones"), QStringLiteral("4,9,10"),
+             QStringLiteral("--seeds"), QStringLiteral("1"), QStringLiteral("--db"), db, QStringLiteral("--threads"),
+             QStringLiteral("2"), QStringLiteral("--json")});
     QVERIFY2(r.exitCode == 0, qPrintable(r.err + r.out));
     const QJsonObject json = QJsonDocument::fromJson(r.out.toUtf8()).object();
     const qint64 studyId = static_cast<qint64>(json.value(QStringLiteral("study")).toDouble());
@@ -105,7 +110,8 @@ void TestCliStudy::studyRecordsEveryCellAsATaggedRun()
         if (cell.value(QStringLiteral("drones")).toInt() == 10) {
             ++skipped;
             QCOMPARE(cell.value(QStringLiteral("status")).toString(), QStringLiteral("skipped"));
-            QVERIFY2(cell.value(QStringLiteral("reason")).toString().contains(QStringLiteral("diamond")), qPrintable(cell.value(QStringLiteral("reason")).toString()));
+            QVERIFY2(cell.value(QStringLiteral("reason")).toString().contains(QStringLiteral("diamond")),
+                     qPrintable(cell.value(QStringLiteral("reason")).toString()));
         }
     }
     QCOMPARE(skipped, 2);
@@ -116,9 +122,10 @@ void TestCliStudy::studyRecordsEveryCellAsATaggedRun()
     const Sqlite handle(raw, &sqlite3_close);
     sqlite3_stmt *st = nullptr;
     QCOMPARE(sqlite3_prepare_v2(raw,
-                 "SELECT s.run_id, s.controller, s.drones, s.seed, s.faults, r.status FROM study_runs s JOIN runs r ON r.id = s.run_id "
-                 "WHERE s.study_id = ?1",
-                 -1, &st, nullptr),
+                                "SELECT s.run_id, s.controller, s.drones, s.seed, s.faults, r.status FROM study_runs s "
+                                "JOIN runs r ON r.id = s.run_id "
+                                "WHERE s.study_id = ?1",
+                                -1, &st, nullptr),
              SQLITE_OK);
     sqlite3_bind_int64(st, 1, studyId);
     std::map<std::tuple<QString, int>, StoredCell> stored;
@@ -133,8 +140,10 @@ void TestCliStudy::studyRecordsEveryCellAsATaggedRun()
         stored[{controller, drones}] = cell;
     }
     sqlite3_finalize(st);
-    const std::set<std::tuple<QString, int>> expected{{QStringLiteral("centralized_mpc"), 4}, {QStringLiteral("centralized_mpc"), 9},
-        {QStringLiteral("hover_pid"), 4}, {QStringLiteral("hover_pid"), 9}};
+    const std::set<std::tuple<QString, int>> expected{{QStringLiteral("centralized_mpc"), 4},
+                                                      {QStringLiteral("centralized_mpc"), 9},
+                                                      {QStringLiteral("hover_pid"), 4},
+                                                      {QStringLiteral("hover_pid"), 9}};
     std::set<std::tuple<QString, int>> found;
     for (const auto &[key, cell] : stored)
         found.insert(key);
@@ -142,17 +151,26 @@ void TestCliStudy::studyRecordsEveryCellAsATaggedRun()
     for (auto &[key, cell] : stored) {
         const QString what = QStringLiteral("%1 with %2 drones").arg(std::get<0>(key)).arg(std::get<1>(key));
         QVERIFY2(cell.status == QStringLiteral("finished"), qPrintable(what + QStringLiteral(": ") + cell.status));
-        QCOMPARE(static_cast<int>(scalar(raw, QStringLiteral("SELECT COUNT(DISTINCT drone) FROM samples WHERE run_id = ?1"), cell.runId)), std::get<1>(key));
+        QCOMPARE(static_cast<int>(scalar(
+                     raw, QStringLiteral("SELECT COUNT(DISTINCT drone) FROM samples WHERE run_id = ?1"), cell.runId)),
+                 std::get<1>(key));
         // Flown: every drone went up to about the mission's 1 m; landed: each ends on the floor.
-        const double lowestPeak = scalar(raw, QStringLiteral("SELECT MIN(peak) FROM (SELECT MAX(z) AS peak FROM samples WHERE run_id = ?1 GROUP BY drone)"), cell.runId);
+        const double lowestPeak =
+            scalar(raw,
+                   QStringLiteral(
+                       "SELECT MIN(peak) FROM (SELECT MAX(z) AS peak FROM samples WHERE run_id = ?1 GROUP BY drone)"),
+                   cell.runId);
         QVERIFY2(lowestPeak > 0.8, qPrintable(what + QStringLiteral(": a drone peaked at %1 m").arg(lowestPeak)));
         const double highestEnd = scalar(raw,
-            QStringLiteral("SELECT MAX(s.z) FROM samples s JOIN (SELECT drone, MAX(t) AS t FROM samples WHERE run_id = ?1 GROUP BY drone) l "
-                           "ON s.drone = l.drone AND s.t = l.t WHERE s.run_id = ?1"),
-            cell.runId);
-        QVERIFY2(highestEnd >= 0.0 && highestEnd < 0.1, qPrintable(what + QStringLiteral(": a drone ended at %1 m").arg(highestEnd)));
+                                         QStringLiteral("SELECT MAX(s.z) FROM samples s JOIN (SELECT drone, MAX(t) AS "
+                                                        "t FROM samples WHERE run_id = ?1 GROUP BY drone) l "
+                                                        "ON s.drone = l.drone AND s.t = l.t WHERE s.run_id = ?1"),
+                                         cell.runId);
+        QVERIFY2(highestEnd >= 0.0 && highestEnd < 0.1,
+                 qPrintable(what + QStringLiteral(": a drone ended at %1 m").arg(highestEnd)));
         // The cell's controller flew it: the MPC leaves its solver's non-zero residual on its ticks, the PID none.
-        const double solved = scalar(raw, QStringLiteral("SELECT COUNT(*) FROM timing WHERE run_id = ?1 AND residual > 0"), cell.runId);
+        const double solved =
+            scalar(raw, QStringLiteral("SELECT COUNT(*) FROM timing WHERE run_id = ?1 AND residual > 0"), cell.runId);
         if (std::get<0>(key) == QStringLiteral("centralized_mpc"))
             QVERIFY2(solved > 100, qPrintable(what + QStringLiteral(": %1 ticks with a residual").arg(solved)));
         else
@@ -165,21 +183,29 @@ void TestCliStudy::badOptionsNameTheOption_data()
     QTest::addColumn<QStringList>("options");
     QTest::addColumn<QString>("named");
     const QString mission = missionFile(QStringLiteral("study-line-to-diamond.json"));
-    const QStringList good{QStringLiteral("--missions"), mission, QStringLiteral("--controllers"), QStringLiteral("hover_pid"),
-        QStringLiteral("--drones"), QStringLiteral("4"), QStringLiteral("--seeds"), QStringLiteral("1")};
+    const QStringList good{QStringLiteral("--missions"),    mission,
+                           QStringLiteral("--controllers"), QStringLiteral("hover_pid"),
+                           QStringLiteral("--drones"),      QStringLiteral("4"),
+                           QStringLiteral("--seeds"),       QStringLiteral("1")};
     const auto with = [&](const QString &option, const QString &value) {
         QStringList o = good;
         o[o.indexOf(option) + 1] = value;
         return o;
     };
-    QTest::newRow("drone count 0") << with(QStringLiteral("--drones"), QStringLiteral("4,0")) << QStringLiteral("--drones");
-    QTest::newRow("drone count not a number") << with(QStringLiteral("--drones"), QStringLiteral("four")) << QStringLiteral("--drones");
-    QTest::newRow("drone count 65") << with(QStringLiteral("--drones"), QStringLiteral("65")) << QStringLiteral("--drones");
-    QTest::newRow("unknown controller") << with(QStringLiteral("--controllers"), QStringLiteral("hover_pid,warp")) << QStringLiteral("--controllers");
+    QTest::newRow("drone count 0") << with(QStringLiteral("--drones"), QStringLiteral("4,0"))
+                                   << QStringLiteral("--drones");
+    QTest::newRow("drone count not a number")
+        << with(QStringLiteral("--drones"), QStringLiteral("four")) << QStringLiteral("--drones");
+    QTest::newRow("drone count 65") << with(QStringLiteral("--drones"), QStringLiteral("65"))
+                                    << QStringLiteral("--drones");
+    QTest::newRow("unknown controller") << with(QStringLiteral("--controllers"), QStringLiteral("hover_pid,warp"))
+                                        << QStringLiteral("--controllers");
     QTest::newRow("seeds 0") << with(QStringLiteral("--seeds"), QStringLiteral("0")) << QStringLiteral("--seeds");
-    QTest::newRow("missing mission file") << with(QStringLiteral("--missions"), QStringLiteral("/nonexistent/m.json")) << QStringLiteral("--missions");
+    QTest::newRow("missing mission file")
+        << with(QStringLiteral("--missions"), QStringLiteral("/nonexistent/m.json")) << QStringLiteral("--missions");
     QTest::newRow("no seeds") << good.mid(0, 6) << QStringLiteral("--seeds");
-    QTest::newRow("threads 0") << (good + QStringList{QStringLiteral("--threads"), QStringLiteral("0")}) << QStringLiteral("--threads");
+    QTest::newRow("threads 0") << (good + QStringList{QStringLiteral("--threads"), QStringLiteral("0")})
+                               << QStringLiteral("--threads");
 }
 
 void TestCliStudy::badOptionsNameTheOption()
@@ -187,7 +213,9 @@ void TestCliStudy::badOptionsNameTheOption()
     QFETCH(QStringList, options);
     QFETCH(QString, named);
     QVERIFY(m_dir.isValid());
-    const QString db = m_dir.filePath(QString::fromLatin1(QTest::currentDataTag()).replace(QLatin1Char(' '), QLatin1Char('-')) + QStringLiteral(".db"));
+    const QString db =
+        m_dir.filePath(QString::fromLatin1(QTest::currentDataTag()).replace(QLatin1Char(' '), QLatin1Char('-'))
+                       + QStringLiteral(".db"));
     const CliResult r = cli(QStringList{QStringLiteral("study")} + options + QStringList{QStringLiteral("--db"), db});
     QCOMPARE(r.exitCode, 2);
     QVERIFY2(r.err.startsWith(QStringLiteral("swarmstation-cli: ") + named), qPrintable(r.err));
