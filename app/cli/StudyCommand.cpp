@@ -8,6 +8,8 @@
 #include "ProgressReporter.h"
 #include "RunStoreArguments.h"
 
+#include "report/Report.h"
+#include "report/StudyReport.h"
 #include "study/StudyRunner.h"
 
 #include <QElapsedTimer>
@@ -160,7 +162,7 @@ int runStudy(const QStringList &arguments)
         "Runs a controller comparison study (docs/study.md): every mission x controller x drone count x seed "
         "(and, with --faults, each also with a mocap loss and a radio blackout), flown in virtual time on parallel "
         "worker threads, each cell a run in the run store tagged with the study. Prints one line per cell "
-        "(skipped cells with the reason) and the study id. "
+        "(skipped cells with the reason), the study id, and with --out writes the comparison report. "
         "Exit code 0 when every cell that could fly finished, 1 when some did not, 2 on bad input."));
     const QCommandLineOption help = parser.addHelpOption();
     const QCommandLineOption missionsOption(
@@ -185,6 +187,10 @@ int runStudy(const QStringList &arguments)
         QStringLiteral("db"),
         QStringLiteral("Run store file to record into, created if missing. Default: %1.").arg(defaultRunStorePath()),
         QStringLiteral("FILE"), defaultRunStorePath());
+    const QCommandLineOption outOption(
+        QStringLiteral("out"),
+        QStringLiteral("Write the study's comparison report to FILE: .html or .pdf (docs/reports.md, Study reports)."),
+        QStringLiteral("FILE"));
     const QCommandLineOption threadsOption(
         QStringLiteral("threads"), QStringLiteral("Cells flown at once; default: the machine's hardware threads."),
         QStringLiteral("N"));
@@ -194,7 +200,7 @@ int runStudy(const QStringList &arguments)
     const QCommandLineOption jsonOption(
         QStringLiteral("json"),
         QStringLiteral("Print one JSON object {\"study\", \"db\", \"cells\"}; no progress bar."));
-    parser.addOptions({missionsOption, controllersOption, dronesOption, seedsOption, faultsOption, dbOption,
+    parser.addOptions({missionsOption, controllersOption, dronesOption, seedsOption, faultsOption, dbOption, outOption,
                        threadsOption, nameOption, jsonOption});
     if (auto exit = parseArguments(parser, help, arguments))
         return *exit;
@@ -216,6 +222,14 @@ int runStudy(const QStringList &arguments)
         if (!ok || options.threads < 1 || options.threads > 256)
             return fail(QStringLiteral("--threads: expected a whole number in [1, 256], got \"%1\"")
                             .arg(parser.value(threadsOption)));
+    }
+    // A report that cannot be written is bad input, found before the cells fly, not after.
+    const QString outPath = parser.value(outOption);
+    if (!outPath.isEmpty()) {
+        if (auto format = report::formatForPath(outPath); !format)
+            return fail(QStringLiteral("--out: ") + format.error().toString());
+        if (Status writable = report::checkReportWritable(outPath); !writable)
+            return fail(QStringLiteral("--out: ") + writable.error().toString());
     }
     Result<study::StudyPlan> planned = study::StudyPlan::fromRequest(request);
     if (!planned)
@@ -285,6 +299,13 @@ int runStudy(const QStringList &arguments)
                    .arg(duration(wallSeconds))
                    .arg(runner.threads())
                    .arg(options.databasePath);
+    }
+    if (!outPath.isEmpty()) {
+        Result<QString> written = report::writeStudyReport(options.databasePath, studyId, outPath);
+        if (!written)
+            return fail(written.error().toString());
+        if (!json)
+            out << QStringLiteral("Report: %1\n").arg(written.value());
     }
     return summary.notFinished > 0 ? 1 : 0;
 }

@@ -55,9 +55,11 @@ QString usage()
 
 int main(int argc, char *argv[])
 {
-    // Only the report draws (QCustomPlot widgets, offscreen): only it gets a QApplication.
-    const auto app = argc > 1 && qstrcmp(argv[1], "report") == 0 ? swarm::cli::makeReportApplication(argc, argv)
-                                                                  : std::make_unique<QCoreApplication>(argc, argv);
+    // Only the reports draw (QCustomPlot widgets, offscreen): only report and study (--out) get a
+    // QApplication.
+    const bool draws = argc > 1 && (qstrcmp(argv[1], "report") == 0 || qstrcmp(argv[1], "study") == 0);
+    const auto app =
+        draws ? swarm::cli::makeReportApplication(argc, argv) : std::make_unique<QCoreApplication>(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("swarmstation-cli"));
     QCoreApplication::setApplicationVersion(QStringLiteral(SWARM_VERSION));
     QStringList arguments = QCoreApplication::arguments();

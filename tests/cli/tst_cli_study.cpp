@@ -91,13 +91,14 @@ void TestCliStudy::studyRecordsEveryCellAsATaggedRun()
 {
     QVERIFY(m_dir.isValid());
     const QString db = m_dir.filePath(QStringLiteral("study.db"));
+    const QString report = m_dir.filePath(QStringLiteral("study.html"));
     // 2 controllers x 1 mission x 2 sizes x 1 seed, and a size the diamond does not admit.
     const CliResult r =
         cli({QStringLiteral("study"), QStringLiteral("--missions"),
              missionFile(QStringLiteral("study-line-to-diamond.json")), QStringLiteral("--controllers"),
              QStringLiteral("centralized_mpc,hover_pid"), QStringLiteral("--drones"), QStringLiteral("4,9,10"),
              QStringLiteral("--seeds"), QStringLiteral("1"), QStringLiteral("--db"), db, QStringLiteral("--threads"),
-             QStringLiteral("2"), QStringLiteral("--json")});
+             QStringLiteral("2"), QStringLiteral("--out"), report, QStringLiteral("--json")});
     QVERIFY2(r.exitCode == 0, qPrintable(r.err + r.out));
     const QJsonObject json = QJsonDocument::fromJson(r.out.toUtf8()).object();
     const qint64 studyId = static_cast<qint64>(json.value(QStringLiteral("study")).toDouble());
@@ -176,6 +177,26 @@ void TestCliStudy::studyRecordsEveryCellAsATaggedRun()
         else
             QVERIFY2(solved == 0, qPrintable(what + QStringLiteral(": %1 ticks with a residual").arg(solved)));
     }
+
+    // The report's table of the mission: one row per flown (controller, drones), seeds 1, formed.
+    QFile file(report);
+    QVERIFY2(file.open(QIODevice::ReadOnly), qPrintable(report));
+    const QString html = QString::fromUtf8(file.readAll());
+    const qsizetype start = html.indexOf(QStringLiteral("<h2 id=\"mission-"));
+    QVERIFY2(start >= 0 && html.indexOf(QStringLiteral("study-line-to-diamond"), start) > start, "no mission section");
+    const qsizetype tableStart = html.indexOf(QStringLiteral("<table"), start);
+    const QString table = html.mid(tableStart, html.indexOf(QStringLiteral("</table>"), tableStart) - tableStart);
+    QStringList rows = table.split(QStringLiteral("<tr"), Qt::SkipEmptyParts).mid(2); // the opening, the header
+    std::set<std::tuple<QString, int>> reported;
+    for (const QString &row : rows) {
+        for (const auto &[controller, drones] : expected) {
+            if (row.contains(
+                    QStringLiteral("<td>%1</td><td>%2</td><td>1</td><td>1 of 1</td>").arg(controller).arg(drones)))
+                reported.insert({controller, drones});
+        }
+    }
+    QCOMPARE(rows.size(), 4);
+    QCOMPARE(reported, expected);
 }
 
 void TestCliStudy::badOptionsNameTheOption_data()
@@ -204,6 +225,8 @@ void TestCliStudy::badOptionsNameTheOption_data()
     QTest::newRow("missing mission file")
         << with(QStringLiteral("--missions"), QStringLiteral("/nonexistent/m.json")) << QStringLiteral("--missions");
     QTest::newRow("no seeds") << good.mid(0, 6) << QStringLiteral("--seeds");
+    QTest::newRow("report of an unknown format")
+        << (good + QStringList{QStringLiteral("--out"), QStringLiteral("report.txt")}) << QStringLiteral("--out");
     QTest::newRow("threads 0") << (good + QStringList{QStringLiteral("--threads"), QStringLiteral("0")})
                                << QStringLiteral("--threads");
 }
