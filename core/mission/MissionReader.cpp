@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <limits>
+#include <span>
 
 namespace swarm::mission {
 
@@ -306,11 +307,78 @@ void readProblem(JsonContext &ctx, const QJsonValue &value, const QString &path,
     p.neighbourCulling = r.boolean(QStringLiteral("neighbourCulling"), p.neighbourCulling);
 }
 
+void readDecentralized(JsonContext &ctx, const QJsonValue &value, const QString &path, control::DecentralizedMpcSettings &d)
+{
+    JsonObjectReader r(ctx, value, path);
+    r.allowOnly({QStringLiteral("sensingRadius"), QStringLiteral("maxNeighbours"), QStringLiteral("shareDelay"), QStringLiteral("shareLoss"),
+        QStringLiteral("shareLossSeed"), QStringLiteral("workers")});
+    d.sensingRadius = r.number(QStringLiteral("sensingRadius"), d.sensingRadius);
+    d.maxNeighbours = static_cast<int>(r.integer(QStringLiteral("maxNeighbours"), d.maxNeighbours, 0, 4095));
+    d.shareDelay = static_cast<int>(r.integer(QStringLiteral("shareDelay"), d.shareDelay, 0, control::DecentralizedMpcSettings::kMaxShareDelay));
+    d.shareLoss = r.number(QStringLiteral("shareLoss"), d.shareLoss);
+    d.shareLossSeed = static_cast<std::uint64_t>(
+        r.integer(QStringLiteral("shareLossSeed"), static_cast<qint64>(d.shareLossSeed), 0, kMaxExactInteger));
+    d.workers = static_cast<int>(r.integer(QStringLiteral("workers"), d.workers, 0, control::DecentralizedMpcSettings::kMaxWorkers));
+}
+
+/// The number fields of an object, each read over its default; any other key is refused.
+struct SettingNumber
+{
+    const char *key;
+    double *target;
+};
+
+void readNumbers(JsonObjectReader &r, std::span<const SettingNumber> numbers, QStringList allowed = {})
+{
+    for (const SettingNumber &n : numbers)
+        allowed << QLatin1String(n.key);
+    r.allowOnly(allowed);
+    for (const SettingNumber &n : numbers)
+        *n.target = r.number(QLatin1String(n.key), *n.target);
+}
+
+void readPotentialField(JsonContext &ctx, const QJsonValue &value, const QString &path,
+                        control::PotentialFieldSettings &p)
+{
+    JsonObjectReader r(ctx, value, path);
+    const SettingNumber numbers[] = {{"deadZone", &p.deadZone},
+                                     {"linearZone", &p.linearZone},
+                                     {"attractionGain", &p.attractionGain},
+                                     {"quadraticGain", &p.quadraticGain},
+                                     {"maxApproachSpeed", &p.maxApproachSpeed},
+                                     {"velocityGain", &p.velocityGain},
+                                     {"repulsionMargin", &p.repulsionMargin},
+                                     {"repulsionGain", &p.repulsionGain},
+                                     {"yawGain", &p.yawGain}};
+    readNumbers(r, numbers);
+}
+
+void readConsensus(JsonContext &ctx, const QJsonValue &value, const QString &path, control::ConsensusSettings &c)
+{
+    JsonObjectReader r(ctx, value, path);
+    const SettingNumber numbers[] = {{"positionGain", &c.positionGain},
+                                     {"velocityGain", &c.velocityGain},
+                                     {"referenceWeight", &c.referenceWeight},
+                                     {"discreteRate", &c.discreteRate},
+                                     {"yawGain", &c.yawGain}};
+    readNumbers(r, numbers, {QStringLiteral("form")});
+    if (!r.has(QStringLiteral("form")))
+        return;
+    const QString name = r.string(QStringLiteral("form"), {});
+    if (const auto form = control::consensusFormFromName(name))
+        c.form = *form;
+    else if (!ctx.failed())
+        ctx.fail(r.path(QStringLiteral("form")),
+                 QStringLiteral("unknown consensus form '%1'; expected one of %2")
+                     .arg(name, quotedList(control::consensusFormNames())));
+}
+
 ControllerSettings readController(JsonContext &ctx, const QJsonValue &value, const QString &path)
 {
     ControllerSettings c;
     JsonObjectReader r(ctx, value, path);
     r.allowOnly({QStringLiteral("kind"), QStringLiteral("cgmres"), QStringLiteral("problem"),
+                 QStringLiteral("decentralized"), QStringLiteral("potentialField"), QStringLiteral("consensus"),
                  QStringLiteral("biasGain"), QStringLiteral("biasRadius")});
     const QString kind = r.string(QStringLiteral("kind"), controllerKindName(c.kind));
     if (const auto parsed = controllerKindFromName(kind))
@@ -321,6 +389,15 @@ ControllerSettings readController(JsonContext &ctx, const QJsonValue &value, con
         readCgmres(ctx, value.toObject().value(QStringLiteral("cgmres")), r.path(QStringLiteral("cgmres")), c.cgmres);
     if (r.has(QStringLiteral("problem")))
         readProblem(ctx, value.toObject().value(QStringLiteral("problem")), r.path(QStringLiteral("problem")), c.problem);
+    if (r.has(QStringLiteral("decentralized")))
+        readDecentralized(ctx, value.toObject().value(QStringLiteral("decentralized")), r.path(QStringLiteral("decentralized")),
+            c.decentralized);
+    if (r.has(QStringLiteral("potentialField")))
+        readPotentialField(ctx, value.toObject().value(QStringLiteral("potentialField")),
+                           r.path(QStringLiteral("potentialField")), c.potentialField);
+    if (r.has(QStringLiteral("consensus")))
+        readConsensus(ctx, value.toObject().value(QStringLiteral("consensus")), r.path(QStringLiteral("consensus")),
+                      c.consensus);
     c.biasGain = r.vector3(QStringLiteral("biasGain"), c.biasGain);
     c.biasRadius = r.number(QStringLiteral("biasRadius"), c.biasRadius);
     return c;

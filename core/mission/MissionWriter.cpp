@@ -98,9 +98,34 @@ QJsonObject writeController(const ControllerSettings &c)
         {QStringLiteral("speedReference"), p.speedReference}, {QStringLiteral("neighbourCulling"), p.neighbourCulling},
         {QStringLiteral("maxSpeed"), p.maxSpeed}, {QStringLiteral("cullingHorizon"), p.cullingHorizon},
         {QStringLiteral("neighbourSlack"), p.neighbourSlack}};
+    const control::DecentralizedMpcSettings &d = c.decentralized;
+    const QJsonObject decentralized{{QStringLiteral("sensingRadius"), d.sensingRadius},
+        {QStringLiteral("maxNeighbours"), d.maxNeighbours},
+        {QStringLiteral("shareDelay"), d.shareDelay}, {QStringLiteral("shareLoss"), d.shareLoss},
+        {QStringLiteral("shareLossSeed"), static_cast<qint64>(d.shareLossSeed)}, {QStringLiteral("workers"), d.workers}};
+    const control::PotentialFieldSettings &f = c.potentialField;
+    const QJsonObject potentialField{{QStringLiteral("deadZone"), f.deadZone},
+                                     {QStringLiteral("linearZone"), f.linearZone},
+                                     {QStringLiteral("attractionGain"), f.attractionGain},
+                                     {QStringLiteral("quadraticGain"), f.quadraticGain},
+                                     {QStringLiteral("maxApproachSpeed"), f.maxApproachSpeed},
+                                     {QStringLiteral("velocityGain"), f.velocityGain},
+                                     {QStringLiteral("repulsionMargin"), f.repulsionMargin},
+                                     {QStringLiteral("repulsionGain"), f.repulsionGain},
+                                     {QStringLiteral("yawGain"), f.yawGain}};
+    const control::ConsensusSettings &g = c.consensus;
+    const QJsonObject consensus{{QStringLiteral("form"), control::consensusFormName(g.form)},
+                                {QStringLiteral("positionGain"), g.positionGain},
+                                {QStringLiteral("velocityGain"), g.velocityGain},
+                                {QStringLiteral("referenceWeight"), g.referenceWeight},
+                                {QStringLiteral("discreteRate"), g.discreteRate},
+                                {QStringLiteral("yawGain"), g.yawGain}};
     return {{QStringLiteral("kind"), controllerKindName(c.kind)},
             {QStringLiteral("cgmres"), cgmres},
             {QStringLiteral("problem"), problem},
+            {QStringLiteral("decentralized"), decentralized},
+            {QStringLiteral("potentialField"), potentialField},
+            {QStringLiteral("consensus"), consensus},
             {QStringLiteral("biasGain"), array3(c.biasGain)},
             {QStringLiteral("biasRadius"), c.biasRadius}};
 }
