@@ -1,6 +1,8 @@
 #include "study/StudyPlan.h"
 
+#include "engine/FormationControllerFactory.h"
 #include "mission/MissionNames.h"
+#include "session/EngineConfiguration.h"
 #include "study/MissionResizer.h"
 #include "study/StudyFaults.h"
 
@@ -81,6 +83,17 @@ Result<std::vector<int>> readDrones(const QStringList &items)
     return counts;
 }
 
+/// Whether this build makes the mission's controller: a kind it lacks would leave the swarm
+/// hovering with go_to_formation refused, a run that "finishes" without a formation.
+Status controllerBuilds(const mission::Mission &m)
+{
+    auto made = engine::makeFormationController(session::formationLoopSettingsFor(m.controller), m.formation,
+                                                static_cast<int>(m.drones.size()), m.drones.front().vehicleParameters);
+    if (!made)
+        return makeError(m.name, made.error().toString());
+    return Done{};
+}
+
 } // namespace
 
 Result<StudyPlan> StudyPlan::fromRequest(const StudyRequest &request)
@@ -138,6 +151,8 @@ Result<StudyPlan> StudyPlan::fromRequest(const StudyRequest &request)
                             // skips the cell with the reason rather than the whole study.
                             if (Status valid = flown.validate(source.name); !valid)
                                 c.skipped = valid.error().toString();
+                            else if (Status built = controllerBuilds(flown); !built)
+                                c.skipped = built.error().toString();
                             else
                                 c.mission = std::move(flown);
                         }
