@@ -11,6 +11,7 @@
 #include "ReportCommand.h"
 #include "RunsCommand.h"
 #include "SimulateCommand.h"
+#include "StudyCommand.h"
 
 #include <QCoreApplication>
 #include <QTextStream>
@@ -29,14 +30,17 @@ struct Command
 
 const Command kCommands[] = {
     {"simulate", "fly the built-in simulated swarm headless", swarm::cli::runSimulate},
-    {"fly", "pre-flight, authorise and fly a mission on Crazyflies (or --simulate)", [](const QStringList &a) { return swarm::cli::runFly(a); }},
+    {"study", "controller comparison: missions x controllers x sizes x seeds (docs/study.md)", swarm::cli::runStudy},
+    {"fly", "pre-flight, authorise and fly a mission on Crazyflies (or --simulate)",
+     [](const QStringList &a) { return swarm::cli::runFly(a); }},
     {"runs", "list the runs of a run store", swarm::cli::runRuns},
     {"metrics", "formation metrics of one run (docs/metrics.md)", swarm::cli::runMetrics},
     {"export", "export one run as CSV files, one per table", swarm::cli::runExport},
     {"report", "HTML or PDF report of a run or a comparison of runs", swarm::cli::runReport},
     {"mocap", "listen to an OptiTrack Motive server (docs/mocap.md)", swarm::cli::runMocap},
     {"radios", "list the Crazyradio dongles on this machine (docs/radio.md)", swarm::cli::runRadios},
-    {"import-crazyswarm", "a Crazyswarm2 crazyflies.yaml into a mission file (docs/missions.md)", swarm::cli::runImportCrazyswarm},
+    {"import-crazyswarm", "a Crazyswarm2 crazyflies.yaml into a mission file (docs/missions.md)",
+     swarm::cli::runImportCrazyswarm},
 };
 
 QString usage()
@@ -51,9 +55,11 @@ QString usage()
 
 int main(int argc, char *argv[])
 {
-    // Only the report draws (QCustomPlot widgets, offscreen): only it gets a QApplication.
-    const auto app = argc > 1 && qstrcmp(argv[1], "report") == 0 ? swarm::cli::makeReportApplication(argc, argv)
-                                                                  : std::make_unique<QCoreApplication>(argc, argv);
+    // Only the reports draw (QCustomPlot widgets, offscreen): only report and study (--out) get a
+    // QApplication.
+    const bool draws = argc > 1 && (qstrcmp(argv[1], "report") == 0 || qstrcmp(argv[1], "study") == 0);
+    const auto app =
+        draws ? swarm::cli::makeReportApplication(argc, argv) : std::make_unique<QCoreApplication>(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("swarmstation-cli"));
     QCoreApplication::setApplicationVersion(QStringLiteral(SWARM_VERSION));
     QStringList arguments = QCoreApplication::arguments();

@@ -180,7 +180,7 @@ formation::FormationSpec readFormation(JsonContext &ctx, const QJsonValue &value
     spec.shape.kind = *kind;
 
     QStringList allowed{QStringLiteral("shape"), QStringLiteral("rotation"), QStringLiteral("altitude"),
-        QStringLiteral("centre"), QStringLiteral("taxonomy")};
+        QStringLiteral("centre"), QStringLiteral("taxonomy"), QStringLiteral("slotAssignment")};
     allowed << (*kind == formation::ShapeKind::Custom ? QStringLiteral("slots") : QStringLiteral("spacing"));
     const bool hasLeader = spec.taxonomy == Taxonomy::LeaderReferenced || spec.taxonomy == Taxonomy::FormationLeader;
     const bool hasGraph = spec.taxonomy == Taxonomy::NeighbourReferenced || spec.taxonomy == Taxonomy::FormationLeader;
@@ -205,6 +205,12 @@ formation::FormationSpec readFormation(JsonContext &ctx, const QJsonValue &value
     spec.shape.altitude = r.number(QStringLiteral("altitude"), spec.shape.altitude);
     spec.shape.centre = r.vector2(QStringLiteral("centre"), Eigen::Vector2d::Zero());
     spec.maxLead = r.number(QStringLiteral("maxLead"), spec.maxLead);
+    const QString assignment = r.string(QStringLiteral("slotAssignment"), formation::slotAssignmentName(spec.slotAssignment));
+    if (const auto parsed = formation::slotAssignmentFromName(assignment))
+        spec.slotAssignment = *parsed;
+    else if (!ctx.failed())
+        ctx.fail(r.path(QStringLiteral("slotAssignment")),
+            QStringLiteral("unknown slot assignment '%1'; expected \"least_travel\" or \"as_listed\"").arg(assignment));
     if (*kind == formation::ShapeKind::Custom) {
         const QJsonArray slotArray = r.array(QStringLiteral("slots"), true);
         for (qsizetype i = 0; i < slotArray.size() && !ctx.failed(); ++i) {
@@ -645,6 +651,36 @@ FaultEntry readFault(JsonContext &ctx, const QJsonValue &value, const QString &p
     return f;
 }
 
+StudyScaling readStudy(JsonContext &ctx, const QJsonValue &value, const QString &path)
+{
+    StudyScaling study;
+    JsonObjectReader r(ctx, value, path);
+    r.allowOnly({QStringLiteral("start")});
+    JsonObjectReader start(
+        ctx,
+        r.requiredValue(QStringLiteral("start"),
+                        QStringLiteral("an object {\"shape\", \"spacing\", \"rotation\", \"centre\"}")),
+        r.path(QStringLiteral("start")));
+    start.allowOnly(
+        {QStringLiteral("shape"), QStringLiteral("spacing"), QStringLiteral("rotation"), QStringLiteral("centre")});
+    const QString shapeName = start.requiredString(QStringLiteral("shape"));
+    const std::optional<formation::ShapeKind> kind = formation::shapeKindFromName(shapeName);
+    // The start layout is made for any count, so it must be a built-in shape, not a slot list.
+    if (!ctx.failed() && (!kind || *kind == formation::ShapeKind::Custom))
+        ctx.fail(start.path(QStringLiteral("shape")),
+                 QStringLiteral(
+                     "unknown start shape '%1'; expected one of: line, column, diamond, square, wedge, v, circle, grid")
+                     .arg(shapeName));
+    if (ctx.failed())
+        return study;
+    study.start.kind = *kind;
+    study.start.spacing = start.number(QStringLiteral("spacing"), study.start.spacing);
+    study.start.rotation = start.number(QStringLiteral("rotation"), 0.0);
+    study.start.centre = start.vector2(QStringLiteral("centre"), Eigen::Vector2d::Zero());
+    study.start.altitude = 0.0; // on the floor
+    return study;
+}
+
 } // namespace
 
 Result<Mission> MissionReader::read(const QByteArray &json, const QString &sourceName)
@@ -661,8 +697,9 @@ Result<Mission> MissionReader::read(const QByteArray &json, const QString &sourc
     const QJsonObject root = document.object();
     JsonObjectReader r(ctx, root, QString());
     r.allowOnly({QStringLiteral("name"), QStringLiteral("description"), QStringLiteral("swarm"),
-        QStringLiteral("formation"), QStringLiteral("controller"), QStringLiteral("phases"),
-        QStringLiteral("safety"), QStringLiteral("preflight"), QStringLiteral("simulation"), QStringLiteral("faults")});
+                 QStringLiteral("formation"), QStringLiteral("controller"), QStringLiteral("phases"),
+                 QStringLiteral("safety"), QStringLiteral("preflight"), QStringLiteral("simulation"),
+                 QStringLiteral("faults"), QStringLiteral("study")});
 
     Mission mission;
     mission.name = r.requiredString(QStringLiteral("name"));
@@ -694,6 +731,8 @@ Result<Mission> MissionReader::read(const QByteArray &json, const QString &sourc
     const QJsonArray faults = r.array(QStringLiteral("faults"), false);
     for (qsizetype i = 0; i < faults.size() && !ctx.failed(); ++i)
         mission.faults.push_back(readFault(ctx, faults.at(i), elementPath(QStringLiteral("faults"), i), names));
+    if (r.has(QStringLiteral("study")) && !ctx.failed())
+        mission.study = readStudy(ctx, root.value(QStringLiteral("study")), QStringLiteral("study"));
 
     if (ctx.failed())
         return ctx.error();

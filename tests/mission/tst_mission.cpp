@@ -98,6 +98,7 @@ private slots:
     void builtInDefaultIsValid();
     void droneEntriesCarryTheSwarm();
     void missingFileNamesTheFile();
+    void readsAndWritesSlotAssignment();
 };
 
 void TstMission::rejectsMistakes_data()
@@ -190,6 +191,8 @@ void TstMission::rejectsMistakes_data()
     QTest::newRow("a formation's radius of its own")
         << edited("\"spacing\": 0.5", "\"spacing\": 0.5, \"collisionRadius\": 0.25")
         << QStringLiteral("formation.collisionRadius: a mission has one collision radius, controller.problem.collisionRadius");
+    QTest::newRow("unknown slot assignment") << edited("\"taxonomy\": \"virtual-structure\"", "\"taxonomy\": \"virtual-structure\", \"slotAssignment\": \"nearest\"") << QStringLiteral("formation.slotAssignment: unknown slot assignment 'nearest'");
+    QTest::newRow("slot assignment not a string") << edited("\"taxonomy\": \"virtual-structure\"", "\"taxonomy\": \"virtual-structure\", \"slotAssignment\": 1") << QStringLiteral("formation.slotAssignment");
     QTest::newRow("unknown taxonomy") << edited("\"virtual-structure\"", "\"swarm-intelligence\"") << QStringLiteral("formation.taxonomy");
     QTest::newRow("unknown leader") << edited("\"taxonomy\": \"virtual-structure\"", "\"taxonomy\": \"leader-referenced\", \"leader\": \"cf9\"") << QStringLiteral("formation.leader");
     QTest::newRow("missing leader") << edited("\"taxonomy\": \"virtual-structure\"", "\"taxonomy\": \"leader-referenced\"") << QStringLiteral("formation.leader");
@@ -234,6 +237,23 @@ void TstMission::rejectsMistakes_data()
     QTest::newRow("bad fault motor") << edited("\"phases\": [", R"("faults": [{"kind": "motor_failure", "drone": "cf1", "motor": 5, "start": 1, "value": 0.5}], "phases": [)") << QStringLiteral("faults[0].motor");
     QTest::newRow("fault ends before it starts") << edited("\"phases\": [", R"("faults": [{"kind": "mocap_loss", "drone": "cf1", "start": 3, "end": 2}], "phases": [)") << QStringLiteral("faults[0].end");
     QTest::newRow("field of another fault kind") << edited("\"phases\": [", R"("faults": [{"kind": "battery_drop", "drone": "cf1", "start": 3, "end": 4, "value": 0.1}], "phases": [)") << QStringLiteral("faults[0].end");
+    // The study block (docs/missions.md, "Study"): a start layout any count can be made from.
+    QTest::newRow("study without start") << edited("\"phases\": [", R"("study": {}, "phases": [)")
+                                         << QStringLiteral("study.start");
+    QTest::newRow("study start custom") << edited("\"phases\": [",
+                                                  R"("study": {"start": {"shape": "custom"}}, "phases": [)")
+                                        << QStringLiteral("study.start.shape");
+    QTest::newRow("study start spacing too small")
+        << edited("\"phases\": [", R"("study": {"start": {"shape": "line", "spacing": 0.05}}, "phases": [)")
+        << QStringLiteral("study.start.spacing");
+    QTest::newRow("study start unknown field")
+        << edited("\"phases\": [", R"("study": {"start": {"shape": "line", "altitude": 1}}, "phases": [)")
+        << QStringLiteral("study.start.altitude");
+    QTest::newRow("study with a custom formation")
+        << edited("\"shape\": \"diamond\",\n    \"spacing\": 0.5,",
+                  R"("shape": "custom", "slots": [[0,0,0],[1,0,0],[0,1,0],[1,1,0]],)")
+               .replace("\"phases\": [", R"("study": {"start": {"shape": "line"}}, "phases": [)")
+        << QStringLiteral("formation.shape");
 }
 
 void TstMission::rejectsMistakes()
@@ -497,6 +517,25 @@ void TstMission::missingFileNamesTheFile()
     const auto mission = Mission::fromJsonFile(QStringLiteral("/nonexistent/mission.json"));
     QVERIFY(!mission.ok());
     QVERIFY(mission.error().toString().startsWith(QStringLiteral("/nonexistent/mission.json")));
+}
+
+void TstMission::readsAndWritesSlotAssignment()
+{
+    // Absent: least travel. as_listed in the formation and in a change_formation phase, kept
+    // through the canonical form.
+    const auto byDefault = Mission::fromJson(defaultJson(), QStringLiteral("default.json"));
+    QVERIFY(byDefault.ok());
+    QVERIFY(byDefault->formation.slotAssignment == swarm::formation::SlotAssignment::LeastTravel);
+    const auto crossing = Mission::fromJsonFile(QDir(resourceDir()).filePath(QStringLiteral("missions/square-diamond-crossing.json")));
+    QVERIFY2(crossing.ok(), crossing.ok() ? "" : qPrintable(crossing.error().toString()));
+    QVERIFY(crossing->formation.slotAssignment == swarm::formation::SlotAssignment::AsListed);
+    QCOMPARE(crossing->phases[2].kind, Phase::Kind::ChangeFormation);
+    QVERIFY(crossing->phases[2].formation.slotAssignment == swarm::formation::SlotAssignment::AsListed);
+    const QByteArray written = crossing->toJson();
+    QVERIFY(written.contains("\"slotAssignment\": \"as_listed\""));
+    const auto reread = Mission::fromJson(written, QStringLiteral("written.json"));
+    QVERIFY2(reread.ok(), reread.ok() ? "" : qPrintable(reread.error().toString()));
+    QVERIFY(reread->phases[2].formation.slotAssignment == swarm::formation::SlotAssignment::AsListed);
 }
 
 QTEST_GUILESS_MAIN(TstMission)
