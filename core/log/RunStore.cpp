@@ -67,8 +67,21 @@ void RunStore::threadMain(QString path, std::function<void(Status)> reportOpen)
             break;
 
         if (!m_inBatch) {
-            if (m_queue.size() == 0 && m_dropped.load() == m_droppedLogged) {
+            const std::size_t queued = m_queue.size();
+            if (queued == 0 && m_dropped.load() == m_droppedLogged) {
+                m_pendingSince.reset();
                 waitForWork(std::chrono::milliseconds(5));
+                continue;
+            }
+            if (!m_pendingSince)
+                m_pendingSince = now;
+            // The write lock is taken only once the batch is due and held only while it is
+            // written: several stores writing one file (a study's parallel cells, docs/study.md)
+            // would otherwise wait on each other's idle open transactions.
+            const bool due = queued >= m_options.maxBatchRows || now - *m_pendingSince >= m_options.maxBatchLatency
+                || m_flushWaiters.load() > 0 || stopping;
+            if (!due) {
+                waitForWork(std::chrono::milliseconds(2));
                 continue;
             }
             if (Status begun = writer->begin(); !begun) {
@@ -80,7 +93,6 @@ void RunStore::threadMain(QString path, std::function<void(Status)> reportOpen)
             }
             m_inBatch = true;
             m_batchRows = 0;
-            m_batchStart = now;
         }
 
         std::size_t popped = 0;
@@ -100,13 +112,13 @@ void RunStore::threadMain(QString path, std::function<void(Status)> reportOpen)
         }
         if (!m_inBatch)
             continue;
-        const bool due = m_batchRows >= m_options.maxBatchRows ||
-                         std::chrono::steady_clock::now() - m_batchStart >= m_options.maxBatchLatency ||
-                         (popped == 0 && (m_flushWaiters.load() > 0 || stopping));
-        if (due)
+        // Commit as soon as the queue is drained or the batch is full: no transaction stays open
+        // waiting for records.
+        if (m_batchRows >= m_options.maxBatchRows || popped < popChunk) {
             commitBatch(*writer);
-        else if (popped == 0)
-            waitForWork(std::chrono::milliseconds(2));
+            if (!m_inBatch)
+                m_pendingSince.reset();
+        }
     }
     if (m_inBatch)
         commitBatch(*writer);

@@ -120,7 +120,8 @@ private:
     // Logger-thread state.
     std::size_t m_batchRows = 0;
     bool m_inBatch = false;
-    std::chrono::steady_clock::time_point m_batchStart;
+    /// When the oldest record not yet in a batch was first seen queued; none while the queue is empty.
+    std::optional<std::chrono::steady_clock::time_point> m_pendingSince;
     quint64 m_droppedLogged = 0;
     double m_lastT = 0.0;
 };

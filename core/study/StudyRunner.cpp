@@ -27,7 +27,6 @@ QString cellOutcomeName(CellOutcome::Kind kind)
 namespace {
 
 constexpr std::chrono::milliseconds kBusyTimeout{1000};
-constexpr std::chrono::milliseconds kBatchLatency{20};
 constexpr std::size_t kQueueCapacity = std::size_t{1} << 19;
 
 CellOutcome flyCell(const mission::Mission &mission, const session::SessionOptions &options)
@@ -100,12 +99,11 @@ Result<StudyRunResult> StudyRunner::run(const CellStarted &started, const CellDo
     const int workers = threads();
     std::vector<std::shared_ptr<log::RunStore>> stores;
     for (int w = 0; w < workers && !order.empty(); ++w) {
-        // The workers' stores share the file, and a store's logger holds the write lock for a
-        // whole batch: short batches let the neighbour in, a long busy wait rides out the rest,
-        // and a deep queue holds the records of a 50-drone cell while its logger waits.
+        // The workers' stores share the file and take turns at its write lock, one batch at a
+        // time (RunStore holds it only while a batch is written): a long busy wait rides out the
+        // neighbour's batch, and a deep queue holds a 50-drone cell's records meanwhile.
         log::RunStoreOptions storeOptions;
         storeOptions.busyTimeout = kBusyTimeout;
-        storeOptions.maxBatchLatency = kBatchLatency;
         storeOptions.queueCapacity = kQueueCapacity;
         auto store = std::make_shared<log::RunStore>(storeOptions);
         if (Status opened = store->open(m_options.databasePath); !opened)
