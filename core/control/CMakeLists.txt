@@ -13,6 +13,8 @@ add_library(swarm_control STATIC
     ForceToAttitude.h ForceToAttitude.cpp
     HoverPidController.h HoverPidController.cpp
     FormationController.h
+    CollisionSafetySettings.h CollisionSafetySettings.cpp
+    CollisionSafetyFilter.h CollisionSafetyFilter.cpp
     DecentralizedMpcSettings.h
     FormationProblemSettings.h FormationProblemSettings.cpp
     FormationProblem.h FormationProblem.cpp)

@@ -25,6 +25,12 @@ Result<std::unique_ptr<FormationLoop>> FormationLoop::create(std::size_t droneCo
     if (!solver)
         return solver.error();
     loop->m_solver = std::make_unique<control::CgmresSolver>(std::move(solver).value());
+    Result<control::CollisionSafetyFilter> safety = control::CollisionSafetyFilter::create(
+        drones, settings.safetyFilter, settings.problem.collisionRadius, settings.problem.mass,
+        settings.problem.gravity, settings.problem.maxTilt);
+    if (!safety)
+        return safety.error();
+    loop->m_safety = std::make_unique<control::CollisionSafetyFilter>(std::move(safety).value());
     return loop;
 }
 
@@ -37,7 +43,8 @@ FormationLoop::FormationLoop(std::size_t droneCount, const vehicle::VehicleParam
       m_bias(
           droneCount,
           ForceBiasEstimator(vehicle.mass, settings.biasGain, ForceBiasEstimator::kDefaultLimit, settings.biasRadius)),
-      m_last(droneCount), m_state(m_problem.nx()), m_useMpc(settings.useMpc)
+      m_last(droneCount), m_measured(droneCount), m_commands(droneCount), m_state(m_problem.nx()),
+      m_useMpc(settings.useMpc)
 {
 }
 
@@ -70,11 +77,13 @@ void FormationLoop::compute(double t, double dt)
     if (!m_useMpc) {
         for (std::size_t i = 0; i < m_references.size(); ++i) {
             const DroneEstimate &e = m_estimates[i];
-            const Eigen::Vector3d force = m_fallback[i].update(e.position, e.velocity, m_references[i].position, m_references[i].velocity, dt);
-            m_last[i] = rpytForForce(force, e.yaw, 0.0, m_problem.settings().maxTilt, m_thrustMap);
+            m_commands[i] = {
+                m_fallback[i].update(e.position, e.velocity, m_references[i].position, m_references[i].velocity, dt),
+                0.0, true};
         }
         m_tick.fallback = false;
         m_tick.solveMicroseconds = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+        output();
         return;
     }
     if (!m_initialised) {
@@ -108,8 +117,23 @@ void FormationLoop::compute(double t, double dt)
             force = m_problem.force(u, drone) + m_bias[i].update(m_references[i].position - e.position, m_references[i].velocity - e.velocity, dt);
             yawRate = m_problem.yawRate(u, drone);
         }
-        m_last[i] = rpytForForce(force, e.yaw, yawRate, m_problem.settings().maxTilt, m_thrustMap);
+        m_commands[i] = {force, yawRate, true};
     }
+    output();
+}
+
+void FormationLoop::output()
+{
+    for (std::size_t i = 0; i < m_commands.size(); ++i) {
+        const DroneEstimate &e = m_estimates[i];
+        m_measured[i].position = e.position;
+        m_measured[i].velocity = e.velocity;
+        m_measured[i].yaw = e.yaw;
+    }
+    m_safety->apply(m_measured, m_commands);
+    for (std::size_t i = 0; i < m_commands.size(); ++i)
+        m_last[i] = rpytForForce(m_commands[i].force, m_estimates[i].yaw, m_commands[i].yawRate,
+                                 m_problem.settings().maxTilt, m_thrustMap);
 }
 
 } // namespace swarm::engine

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "control/CgmresSolver.h"
+#include "control/CollisionSafetyFilter.h"
 #include "control/FormationProblem.h"
 #include "control/HoverPidController.h"
 #include "engine/DroneStateEstimator.h"
@@ -45,6 +46,8 @@ public:
         /// false: every drone flies its slot reference with its own PID (no coupling, no solver),
         /// the mission's "hover_pid" controller and a baseline for comparisons.
         bool useMpc = true;
+        /// Every command passes through it before it becomes RPYT (docs/controller.md, "Collision safety").
+        control::CollisionSafetySettings safetyFilter;
         // z only by default: the simulated drones hover 1 cm low under the MPC (thrust-map
         // quantisation and battery-compensation lag); an x-y integral winds up on the approach and
         // overshoots (measured: 1.8 cm). Real drones with roll/pitch trim may want 0.2-0.5 there.
@@ -78,6 +81,8 @@ private:
 
     void measure();
     void compute(double t, double dt);
+    /// m_commands through the collision safety filter, then to RPYT setpoints.
+    void output();
 
     vehicle::ThrustMap m_thrustMap;
     control::FormationProblem m_problem;
@@ -89,6 +94,9 @@ private:
     std::vector<control::HoverPidController> m_fallback;
     std::vector<ForceBiasEstimator> m_bias;
     std::vector<crtp::RpytSetpoint> m_last;
+    std::unique_ptr<control::CollisionSafetyFilter> m_safety;
+    std::vector<control::ControlledDrone> m_measured;
+    std::vector<control::ControlCommand> m_commands;
     std::span<const DroneEstimate> m_estimates;
     Eigen::VectorXd m_state;
     FormationTick m_tick;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "control/CgmresSettings.h"
+#include "control/CollisionSafetySettings.h"
 #include "control/DecentralizedMpcSettings.h"
 #include "control/FormationProblemSettings.h"
 
@@ -36,6 +37,8 @@ struct ControllerSettings
     control::FormationProblemSettings problem = withSpeedReference();
     Eigen::Vector3d biasGain = Eigen::Vector3d(0.0, 0.0, 6.0); ///< [1/s^3] ForceBiasEstimator per axis
     double biasRadius = 0.05;                                   ///< [m]
+    /// The collision safety filter every controller's output passes through ("safetyFilter").
+    control::CollisionSafetySettings safetyFilter;
 };
 
 } // namespace swarm::mission

@@ -306,12 +306,25 @@ void readProblem(JsonContext &ctx, const QJsonValue &value, const QString &path,
     p.neighbourCulling = r.boolean(QStringLiteral("neighbourCulling"), p.neighbourCulling);
 }
 
+void readSafetyFilter(JsonContext &ctx, const QJsonValue &value, const QString &path,
+                      control::CollisionSafetySettings &s)
+{
+    JsonObjectReader r(ctx, value, path);
+    r.allowOnly({QStringLiteral("enabled"), QStringLiteral("radiusFactor"), QStringLiteral("barrierRate"),
+                 QStringLiteral("sideStepGain"), QStringLiteral("cullDistance")});
+    s.enabled = r.boolean(QStringLiteral("enabled"), s.enabled);
+    s.radiusFactor = r.number(QStringLiteral("radiusFactor"), s.radiusFactor);
+    s.barrierRate = r.number(QStringLiteral("barrierRate"), s.barrierRate);
+    s.sideStepGain = r.number(QStringLiteral("sideStepGain"), s.sideStepGain);
+    s.cullDistance = r.number(QStringLiteral("cullDistance"), s.cullDistance);
+}
+
 ControllerSettings readController(JsonContext &ctx, const QJsonValue &value, const QString &path)
 {
     ControllerSettings c;
     JsonObjectReader r(ctx, value, path);
     r.allowOnly({QStringLiteral("kind"), QStringLiteral("cgmres"), QStringLiteral("problem"),
-        QStringLiteral("biasGain"), QStringLiteral("biasRadius")});
+                 QStringLiteral("biasGain"), QStringLiteral("biasRadius"), QStringLiteral("safetyFilter")});
     const QString kind = r.string(QStringLiteral("kind"), controllerKindName(c.kind));
     if (const auto parsed = controllerKindFromName(kind))
         c.kind = *parsed;
@@ -323,6 +336,9 @@ ControllerSettings readController(JsonContext &ctx, const QJsonValue &value, con
         readProblem(ctx, value.toObject().value(QStringLiteral("problem")), r.path(QStringLiteral("problem")), c.problem);
     c.biasGain = r.vector3(QStringLiteral("biasGain"), c.biasGain);
     c.biasRadius = r.number(QStringLiteral("biasRadius"), c.biasRadius);
+    if (r.has(QStringLiteral("safetyFilter")))
+        readSafetyFilter(ctx, value.toObject().value(QStringLiteral("safetyFilter")),
+                         r.path(QStringLiteral("safetyFilter")), c.safetyFilter);
     return c;
 }
 

@@ -155,6 +155,15 @@ void checkController(Checker &c, const ControllerSettings &s)
     if (!c.failed() && (s.biasGain.array() < 0.0).any())
         c.fail(QStringLiteral("controller.biasGain"), QStringLiteral("expected gains >= 0 [1/s^3]"));
     c.range(QStringLiteral("controller.biasRadius"), s.biasRadius, 0.0, 1.0, QStringLiteral("m"), true);
+    if (Status v = control::validate(s.safetyFilter); !v)
+        c.fail(rehome(v.error(), QStringLiteral("CollisionSafetySettings."),
+                      c.where(QStringLiteral("controller.safetyFilter"))));
+    else if (const double barrier = s.safetyFilter.radiusFactor * s.problem.collisionRadius;
+             s.safetyFilter.cullDistance <= barrier)
+        c.fail(QStringLiteral("controller.safetyFilter.cullDistance"),
+               QStringLiteral("%1 m; expected more than the barrier distance radiusFactor * collisionRadius = %2 m")
+                   .arg(s.safetyFilter.cullDistance)
+                   .arg(barrier));
 }
 
 void checkSafety(Checker &c, const engine::SafetySettings &s)

@@ -98,9 +98,17 @@ QJsonObject writeController(const ControllerSettings &c)
         {QStringLiteral("speedReference"), p.speedReference}, {QStringLiteral("neighbourCulling"), p.neighbourCulling},
         {QStringLiteral("maxSpeed"), p.maxSpeed}, {QStringLiteral("cullingHorizon"), p.cullingHorizon},
         {QStringLiteral("neighbourSlack"), p.neighbourSlack}};
-    return {{QStringLiteral("kind"), controllerKindName(c.kind)}, {QStringLiteral("cgmres"), cgmres},
-        {QStringLiteral("problem"), problem}, {QStringLiteral("biasGain"), array3(c.biasGain)},
-        {QStringLiteral("biasRadius"), c.biasRadius}};
+    return {{QStringLiteral("kind"), controllerKindName(c.kind)},
+            {QStringLiteral("cgmres"), cgmres},
+            {QStringLiteral("problem"), problem},
+            {QStringLiteral("biasGain"), array3(c.biasGain)},
+            {QStringLiteral("biasRadius"), c.biasRadius},
+            {QStringLiteral("safetyFilter"),
+             QJsonObject{{QStringLiteral("enabled"), c.safetyFilter.enabled},
+                         {QStringLiteral("radiusFactor"), c.safetyFilter.radiusFactor},
+                         {QStringLiteral("barrierRate"), c.safetyFilter.barrierRate},
+                         {QStringLiteral("sideStepGain"), c.safetyFilter.sideStepGain},
+                         {QStringLiteral("cullDistance"), c.safetyFilter.cullDistance}}}};
 }
 
 QJsonObject writeTrajectory(const formation::Trajectory &t)

@@ -21,6 +21,7 @@ engine::FormationLoop::Settings formationLoopSettingsFor(const mission::Controll
     s.solver = controller.cgmres;
     s.biasGain = controller.biasGain;
     s.biasRadius = controller.biasRadius;
+    s.safetyFilter = controller.safetyFilter;
     s.useMpc = controller.kind == mission::ControllerKind::CentralizedMpc;
     return s;
 }

@@ -94,6 +94,20 @@ void TstMission::rejectsMistakes_data()
     QTest::newRow("controller setting rejected by CgmresSettings") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"centralized_mpc\", \"cgmres\": { \"zeta\": 300 } }") << QStringLiteral("controller.cgmres.zeta");
     QTest::newRow("controller setting rejected by FormationProblemSettings") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"centralized_mpc\", \"problem\": { \"maxTilt\": 2.0 } }") << QStringLiteral("controller.problem.maxTilt");
     QTest::newRow("unknown controller") << edited("\"centralized_mpc\"", "\"decentralized\"") << QStringLiteral("controller.kind");
+    QTest::newRow("safety filter: unknown field") << edited(
+        "{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"centralized_mpc\", \"safetyFilter\": { \"rate\": 4 } }")
+                                                  << QStringLiteral("controller.safetyFilter.rate");
+    QTest::newRow("safety filter: barrier rate out of range")
+        << edited("{ \"kind\": \"centralized_mpc\" }",
+                  "{ \"kind\": \"centralized_mpc\", \"safetyFilter\": { \"barrierRate\": 0 } }")
+        << QStringLiteral("controller.safetyFilter.barrierRate: expected a rate in (0, 50] 1/s");
+    QTest::newRow("safety filter: enabled not a boolean") << edited(
+        "{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"centralized_mpc\", \"safetyFilter\": { \"enabled\": 1 } }")
+                                                          << QStringLiteral("controller.safetyFilter.enabled");
+    QTest::newRow("safety filter: cull inside the barrier")
+        << edited("{ \"kind\": \"centralized_mpc\" }",
+                  "{ \"kind\": \"centralized_mpc\", \"safetyFilter\": { \"cullDistance\": 0.2 } }")
+        << QStringLiteral("controller.safetyFilter.cullDistance: 0.2 m; expected more than the barrier distance");
     QTest::newRow("unknown warm start") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"centralized_mpc\", \"cgmres\": { \"warmStart\": \"hot\" } }") << QStringLiteral("controller.cgmres.warmStart");
     QTest::newRow("bad URI: data rate") << edited("radio://0/80/2M/E7E7E7E703", "radio://0/80/3M/E7E7E7E703") << QStringLiteral("swarm.drones[2].uri");
     QTest::newRow("bad URI: scheme") << edited("radio://0/80/2M/E7E7E7E703", "usb://0") << QStringLiteral("swarm.drones[2].uri");

@@ -1,6 +1,10 @@
 # Flight sessions: missions flown by the engine on the simulated world, recorded in the run store.
 swarm_add_test(NAME tst_missionflight SOURCES tst_missionflight.cpp LIBRARIES swarm::session LABELS integration TIMEOUT 300)
 target_compile_definitions(tst_missionflight PRIVATE SWARM_TEST_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
+# The collision cases (head-on swap, square -> diamond crossing, through the centre) for every
+# controller, on the simulator's true positions (docs/controller.md, "Collision safety").
+swarm_add_test(NAME tst_collisioncases SOURCES tst_collisioncases.cpp LIBRARIES swarm::session LABELS integration TIMEOUT 300)
+target_compile_definitions(tst_collisioncases PRIVATE SWARM_TEST_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
 swarm_add_test(NAME tst_safetyrules SOURCES tst_safetyrules.cpp LIBRARIES swarm::session LABELS integration TIMEOUT 300)
 # Every fault, in hover and in formation, on the default and the thesis vehicle set, judged on the
 # simulator's true positions and motor commands (docs/engine.md, "Faults").
