@@ -1,5 +1,6 @@
 #include "control/CgmresSettings.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace swarm::control {
@@ -18,6 +19,14 @@ bool positiveFinite(double value)
 }
 
 } // namespace
+
+CgmresSettings formationSolverSettings(const CgmresSettings &settings, int drones)
+{
+    CgmresSettings s = settings;
+    s.trustedResidual =
+        std::min(s.maxResidual, s.trustedResidual * std::sqrt(static_cast<double>(std::max(drones, 1))));
+    return s;
+}
 
 Status validate(const CgmresSettings &s)
 {

@@ -33,7 +33,9 @@ struct CgmresSettings
     WarmStart warmStart = WarmStart::Previous;
 
     double maxResidual = 1e6;         ///< ||F|| above this rejects the update (divergence)
-    double trustedResidual = 1.0;     ///< ||F|| above this marks an accepted update Untrusted
+    /// ||F|| above this marks an accepted update Untrusted. For a formation problem it is per
+    /// drone: formationSolverSettings() turns it into trustedResidual * sqrt(drones).
+    double trustedResidual = 0.5;
 
     int initMaxIterations = 50;       ///< Newton iterations of the initialisations (0: keep the guess)
     double initTolerance = 1e-6;      ///< Newton stops when ||F|| <= this
@@ -43,5 +45,11 @@ struct CgmresSettings
 
 /// Checks the settings; the Error names the field and the expected range.
 Status validate(const CgmresSettings &settings);
+
+/// The solver settings of a formation problem of `drones` drones: F stacks N * 4 entries per
+/// drone, so drones with residuals of the same size give ||F|| ~ sqrt(drones); the per-drone
+/// trustedResidual becomes the absolute bound trustedResidual * sqrt(drones), at most maxResidual
+/// (docs/controller.md, 3. Parameters that work). At 4 drones the default 0.5 is the former 1.0.
+CgmresSettings formationSolverSettings(const CgmresSettings &settings, int drones);
 
 } // namespace swarm::control

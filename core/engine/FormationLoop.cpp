@@ -21,7 +21,8 @@ Result<std::unique_ptr<FormationLoop>> FormationLoop::create(std::size_t droneCo
         return problem.error();
     std::unique_ptr<FormationLoop> loop(
         new FormationLoop(droneCount, vehicle, firmware, settings, std::move(problem).value(), std::move(formation)));
-    Result<control::CgmresSolver> solver = control::CgmresSolver::create(loop->m_problem, settings.solver);
+    Result<control::CgmresSolver> solver =
+        control::CgmresSolver::create(loop->m_problem, control::formationSolverSettings(settings.solver, drones));
     if (!solver)
         return solver.error();
     loop->m_solver = std::make_unique<control::CgmresSolver>(std::move(solver).value());

@@ -97,7 +97,8 @@ QJsonObject runMpcBenchmark(const MpcBenchmarkOptions &options, QString *error)
     control::CgmresSettings cgmresSettings;
     cgmresSettings.horizonSteps = options.horizonSteps;
     cgmresSettings.kmax = options.kmax;
-    Result<control::CgmresSolver> createdSolver = control::CgmresSolver::create(problem, cgmresSettings);
+    Result<control::CgmresSolver> createdSolver =
+        control::CgmresSolver::create(problem, control::formationSolverSettings(cgmresSettings, n));
     if (!createdSolver) {
         *error = createdSolver.error().toString();
         return {};

@@ -122,6 +122,10 @@ private slots:
         QVERIFY(f.meanDeviationAfter < 0.02);
         QVERIFY(f.minPairDistance >= 0.9 * kCollisionRadius);
         QCOMPARE(f.rejected, 0u);
+        // trustedResidual is per drone (control::formationSolverSettings): 16 drones are held to
+        // the bound 4 drones are, not to one four times tighter (321 of 1200 untrusted before).
+        QVERIFY2(f.untrusted * 100 <= f.formationTicks,
+                 qPrintable(QStringLiteral("%1 of %2 steps untrusted").arg(f.untrusted).arg(f.formationTicks)));
     }
 
     void followsAMovingReference()
