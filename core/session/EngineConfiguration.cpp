@@ -22,7 +22,8 @@ engine::FormationLoop::Settings formationLoopSettingsFor(const mission::Controll
     s.biasGain = controller.biasGain;
     s.biasRadius = controller.biasRadius;
     s.safetyFilter = controller.safetyFilter;
-    s.useMpc = controller.kind == mission::ControllerKind::CentralizedMpc;
+    s.kind = controller.kind;
+    s.decentralized = controller.decentralized;
     return s;
 }
 
