@@ -20,9 +20,8 @@ bool worse(const CgmresReport &a, const CgmresReport &b)
 
 } // namespace
 
-Result<std::unique_ptr<DecentralizedMpcController>> DecentralizedMpcController::create(
-    int drones, const FormationProblemSettings &problem, const CgmresSettings &solver,
-    const DecentralizedMpcSettings &settings)
+Result<std::unique_ptr<DecentralizedMpcController>> DecentralizedMpcController::create(int drones,
+    const FormationProblemSettings &problem, const CgmresSettings &solver, const DecentralizedMpcSettings &settings)
 {
     if (drones < 1 || drones > 1024)
         return makeError(QStringLiteral("DecentralizedMpcController.drones"),
@@ -56,14 +55,16 @@ Result<std::unique_ptr<DecentralizedMpcController>> DecentralizedMpcController::
 DecentralizedMpcController::DecentralizedMpcController(int drones, const FormationProblemSettings &problem,
                                                        const DecentralizedMpcSettings &settings,
                                                        TrajectoryShareStore shares)
-    : m_settings(settings), m_sensing2(settings.sensingRadius * settings.sensingRadius),
+    : m_settings(settings),
+      m_sensing2(settings.sensingRadius * settings.sensingRadius),
       m_culling2(problem.neighbourCulling ? problem.neighbourRadius() * problem.neighbourRadius()
                                           : std::numeric_limits<double>::infinity()),
-      m_perceived(static_cast<std::size_t>(drones), PredictedTrajectory(1)), m_shares(std::move(shares)),
+      m_perceived(static_cast<std::size_t>(drones), PredictedTrajectory(1)),
+      m_shares(std::move(shares)),
       // More threads than drones would only wait at the barriers.
-      m_pool(std::min(drones,
-                      settings.workers > 0 ? settings.workers
-                                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))))
+      m_pool(std::min(drones, settings.workers > 0
+                                  ? settings.workers
+                                  : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))))
 {
     m_drones.reserve(static_cast<std::size_t>(drones));
 }

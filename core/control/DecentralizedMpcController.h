@@ -37,9 +37,8 @@ class DecentralizedMpcController final : public FormationController, private Poo
 public:
     /// Validates every setting (the error names the field) and sizes every buffer.
     static Result<std::unique_ptr<DecentralizedMpcController>> create(int drones,
-                                                                      const FormationProblemSettings &problem,
-                                                                      const CgmresSettings &solver,
-                                                                      const DecentralizedMpcSettings &settings);
+        const FormationProblemSettings &problem, const CgmresSettings &solver,
+        const DecentralizedMpcSettings &settings);
     ~DecentralizedMpcController() override;
 
     int droneCount() const override { return static_cast<int>(m_drones.size()); }
@@ -52,10 +51,7 @@ public:
     /// solver's report, and how many neighbours its collision terms covered.
     double droneMicroseconds(int drone) const { return m_drones.at(static_cast<std::size_t>(drone))->micros; }
     const CgmresReport &droneReport(int drone) const { return m_drones.at(static_cast<std::size_t>(drone))->report; }
-    int droneNeighbours(int drone) const
-    {
-        return m_drones.at(static_cast<std::size_t>(drone))->problem.neighbourCount();
-    }
+    int droneNeighbours(int drone) const { return m_drones.at(static_cast<std::size_t>(drone))->problem.neighbourCount(); }
 
 private:
     struct Drone
@@ -84,8 +80,8 @@ private:
     void publish(const Drone &d, double t, PredictedTrajectory &share) const;
 
     DecentralizedMpcSettings m_settings;
-    double m_sensing2; ///< sensingRadius^2
-    double m_culling2; ///< neighbourRadius()^2, or +inf without culling
+    double m_sensing2;  ///< sensingRadius^2
+    double m_culling2;  ///< neighbourRadius()^2, or +inf without culling
     int m_horizonSteps = 0;
     std::vector<std::unique_ptr<Drone>> m_drones;
     std::vector<PredictedTrajectory> m_perceived; ///< per drone: its measured state, constant velocity

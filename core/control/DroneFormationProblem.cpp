@@ -8,14 +8,12 @@ namespace swarm::control {
 
 namespace {
 
-inline double excessOver(double v)
-{
-    return v > 0.0 ? v : 0.0;
-}
+inline double excessOver(double v) { return v > 0.0 ? v : 0.0; }
 
 } // namespace
 
-Result<DroneFormationProblem> DroneFormationProblem::create(int maxNeighbours, const FormationProblemSettings &settings)
+Result<DroneFormationProblem> DroneFormationProblem::create(int maxNeighbours,
+                                                            const FormationProblemSettings &settings)
 {
     if (maxNeighbours < 0 || maxNeighbours > 4095)
         return makeError(QStringLiteral("DroneFormationProblem.maxNeighbours"),
@@ -26,13 +24,15 @@ Result<DroneFormationProblem> DroneFormationProblem::create(int maxNeighbours, c
 }
 
 DroneFormationProblem::DroneFormationProblem(int maxNeighbours, const FormationProblemSettings &settings)
-    : m_settings(settings), m_tiltBound2(std::pow(settings.gravity * settings.maxTilt, 2)),
+    : m_settings(settings),
+      m_tiltBound2(std::pow(settings.gravity * settings.maxTilt, 2)),
       m_radius2(settings.collisionRadius * settings.collisionRadius),
       m_neighbours(static_cast<std::size_t>(maxNeighbours), nullptr)
-{}
+{
+}
 
-void DroneFormationProblem::setReference(const Eigen::Vector3d &position, const Eigen::Vector3d &velocity, double yaw,
-                                         double t0, double measuredYaw)
+void DroneFormationProblem::setReference(const Eigen::Vector3d &position, const Eigen::Vector3d &velocity,
+                                         double yaw, double t0, double measuredYaw)
 {
     for (int k = 0; k < 3; ++k) {
         m_reference[k] = position(k);
@@ -95,7 +95,7 @@ double DroneFormationProblem::stageCost(double t, const ConstVectorRef &x, const
     const double epsi = xi[6] - ref[6];
     const double az = ui[2] - s.gravity;
     cost += s.yawWeight * epsi * epsi + s.accelerationWeight * (ui[0] * ui[0] + ui[1] * ui[1] + az * az)
-        + s.yawRateWeight * ui[3] * ui[3];
+            + s.yawRateWeight * ui[3] * ui[3];
     const double tilt = excessOver(ui[0] * ui[0] + ui[1] * ui[1] - m_tiltBound2);
     cost += s.tiltWeight * tilt * tilt;
     for (int j = 0; j < m_count; ++j) {

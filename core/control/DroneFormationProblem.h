@@ -68,12 +68,12 @@ public:
     double stageCost(double t, const ConstVectorRef &x, const ConstVectorRef &u) const override;
     double terminalCost(double t, const ConstVectorRef &x) const override;
     void terminalGradient(double t, const ConstVectorRef &x, VectorRef phix) const override;
-    void hamiltonianGradientX(double t, const ConstVectorRef &x, const ConstVectorRef &u, const ConstVectorRef &lambda,
-                              VectorRef hx) const override;
-    void hamiltonianGradientU(double t, const ConstVectorRef &x, const ConstVectorRef &u, const ConstVectorRef &lambda,
-                              VectorRef hu) const override;
-    void hamiltonianGradients(double t, const ConstVectorRef &x, const ConstVectorRef &u, const ConstVectorRef &lambda,
-                              VectorRef hx, VectorRef hu) const override;
+    void hamiltonianGradientX(double t, const ConstVectorRef &x, const ConstVectorRef &u,
+                              const ConstVectorRef &lambda, VectorRef hx) const override;
+    void hamiltonianGradientU(double t, const ConstVectorRef &x, const ConstVectorRef &u,
+                              const ConstVectorRef &lambda, VectorRef hu) const override;
+    void hamiltonianGradients(double t, const ConstVectorRef &x, const ConstVectorRef &u,
+                              const ConstVectorRef &lambda, VectorRef hx, VectorRef hu) const override;
 
 private:
     DroneFormationProblem(int maxNeighbours, const FormationProblemSettings &settings);
@@ -83,9 +83,9 @@ private:
     void inputGradient(const double *u, const double *lambda, double *hu) const;
 
     FormationProblemSettings m_settings;
-    double m_tiltBound2;                                   ///< (g alpha_max)^2
-    double m_radius2;                                      ///< R_r^2
-    double m_reference[8] = {};                            ///< p_ref (3) at t0, v_ref (3), psi_ref (unwrapped), t0
+    double m_tiltBound2; ///< (g alpha_max)^2
+    double m_radius2;    ///< R_r^2
+    double m_reference[8] = {}; ///< p_ref (3) at t0, v_ref (3), psi_ref (unwrapped), t0
     std::vector<const PredictedTrajectory *> m_neighbours; ///< capacity slots, the first m_count used
     int m_count = 0;
 };

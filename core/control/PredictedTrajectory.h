@@ -49,10 +49,7 @@ public:
         if (k < m_points)
             m_positions.col(k) = Eigen::Vector3d(position[0], position[1], position[2]);
     }
-    void setEndVelocity(const double *velocity)
-    {
-        m_endVelocity = Eigen::Vector3d(velocity[0], velocity[1], velocity[2]);
-    }
+    void setEndVelocity(const double *velocity) { m_endVelocity = Eigen::Vector3d(velocity[0], velocity[1], velocity[2]); }
 
     /// The predicted position at time t into out[0..2] (hot path: no Eigen temporaries). Before
     /// the stamp: the first point (a share is never read before it was made).

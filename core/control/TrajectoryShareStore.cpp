@@ -33,12 +33,16 @@ Result<TrajectoryShareStore> TrajectoryShareStore::create(int drones, int points
 }
 
 TrajectoryShareStore::TrajectoryShareStore(int drones, int points, const DecentralizedMpcSettings &settings)
-    : m_drones(drones), m_delay(settings.shareDelay), m_loss(settings.shareLoss), m_seed(settings.shareLossSeed),
+    : m_drones(drones),
+      m_delay(settings.shareDelay),
+      m_loss(settings.shareLoss),
+      m_seed(settings.shareLossSeed),
       m_depth(settings.shareDelay + 2 + kExtrapolatedTicks),
       m_ring(static_cast<std::size_t>(drones) * static_cast<std::size_t>(m_depth), PredictedTrajectory(points)),
       m_ringTick(m_ring.size(), -1),
       m_lastReceived(static_cast<std::size_t>(drones) * static_cast<std::size_t>(drones), -1)
-{}
+{
+}
 
 void TrajectoryShareStore::reset(std::int64_t tick)
 {
@@ -50,7 +54,7 @@ void TrajectoryShareStore::reset(std::int64_t tick)
 std::size_t TrajectoryShareStore::slot(int sender, std::int64_t tick) const
 {
     return static_cast<std::size_t>(sender) * static_cast<std::size_t>(m_depth)
-        + static_cast<std::size_t>(tick % m_depth);
+           + static_cast<std::size_t>(tick % m_depth);
 }
 
 PredictedTrajectory &TrajectoryShareStore::outbox(int sender, std::int64_t tick)

@@ -67,9 +67,9 @@ private:
     std::uint64_t m_seed;
     int m_depth; ///< ring slots per sender: delay + 2 + kExtrapolatedTicks
     std::int64_t m_firstTick = 0;
-    std::vector<PredictedTrajectory> m_ring;  ///< sender-major, m_depth per sender
-    std::vector<std::int64_t> m_ringTick;     ///< tick each ring slot was published at, -1 none
-    std::vector<std::int64_t> m_lastReceived; ///< receiver-major n x n, -1 none
+    std::vector<PredictedTrajectory> m_ring;    ///< sender-major, m_depth per sender
+    std::vector<std::int64_t> m_ringTick;       ///< tick each ring slot was published at, -1 none
+    std::vector<std::int64_t> m_lastReceived;   ///< receiver-major n x n, -1 none
 };
 
 } // namespace swarm::control

@@ -319,21 +319,18 @@ void readSafetyFilter(JsonContext &ctx, const QJsonValue &value, const QString &
     s.cullDistance = r.number(QStringLiteral("cullDistance"), s.cullDistance);
 }
 
-void readDecentralized(JsonContext &ctx, const QJsonValue &value, const QString &path,
-                       control::DecentralizedMpcSettings &d)
+void readDecentralized(JsonContext &ctx, const QJsonValue &value, const QString &path, control::DecentralizedMpcSettings &d)
 {
     JsonObjectReader r(ctx, value, path);
-    r.allowOnly({QStringLiteral("sensingRadius"), QStringLiteral("maxNeighbours"), QStringLiteral("shareDelay"),
-                 QStringLiteral("shareLoss"), QStringLiteral("shareLossSeed"), QStringLiteral("workers")});
+    r.allowOnly({QStringLiteral("sensingRadius"), QStringLiteral("maxNeighbours"), QStringLiteral("shareDelay"), QStringLiteral("shareLoss"),
+        QStringLiteral("shareLossSeed"), QStringLiteral("workers")});
     d.sensingRadius = r.number(QStringLiteral("sensingRadius"), d.sensingRadius);
     d.maxNeighbours = static_cast<int>(r.integer(QStringLiteral("maxNeighbours"), d.maxNeighbours, 0, 4095));
-    d.shareDelay = static_cast<int>(
-        r.integer(QStringLiteral("shareDelay"), d.shareDelay, 0, control::DecentralizedMpcSettings::kMaxShareDelay));
+    d.shareDelay = static_cast<int>(r.integer(QStringLiteral("shareDelay"), d.shareDelay, 0, control::DecentralizedMpcSettings::kMaxShareDelay));
     d.shareLoss = r.number(QStringLiteral("shareLoss"), d.shareLoss);
     d.shareLossSeed = static_cast<std::uint64_t>(
         r.integer(QStringLiteral("shareLossSeed"), static_cast<qint64>(d.shareLossSeed), 0, kMaxExactInteger));
-    d.workers = static_cast<int>(
-        r.integer(QStringLiteral("workers"), d.workers, 0, control::DecentralizedMpcSettings::kMaxWorkers));
+    d.workers = static_cast<int>(r.integer(QStringLiteral("workers"), d.workers, 0, control::DecentralizedMpcSettings::kMaxWorkers));
 }
 
 ControllerSettings readController(JsonContext &ctx, const QJsonValue &value, const QString &path)
@@ -341,8 +338,8 @@ ControllerSettings readController(JsonContext &ctx, const QJsonValue &value, con
     ControllerSettings c;
     JsonObjectReader r(ctx, value, path);
     r.allowOnly({QStringLiteral("kind"), QStringLiteral("cgmres"), QStringLiteral("problem"),
-                 QStringLiteral("decentralized"), QStringLiteral("biasGain"), QStringLiteral("biasRadius"),
-                 QStringLiteral("safetyFilter")});
+        QStringLiteral("decentralized"), QStringLiteral("biasGain"), QStringLiteral("biasRadius"),
+        QStringLiteral("safetyFilter")});
     const QString kind = r.string(QStringLiteral("kind"), controllerKindName(c.kind));
     if (const auto parsed = controllerKindFromName(kind))
         c.kind = *parsed;
@@ -353,8 +350,8 @@ ControllerSettings readController(JsonContext &ctx, const QJsonValue &value, con
     if (r.has(QStringLiteral("problem")))
         readProblem(ctx, value.toObject().value(QStringLiteral("problem")), r.path(QStringLiteral("problem")), c.problem);
     if (r.has(QStringLiteral("decentralized")))
-        readDecentralized(ctx, value.toObject().value(QStringLiteral("decentralized")),
-                          r.path(QStringLiteral("decentralized")), c.decentralized);
+        readDecentralized(ctx, value.toObject().value(QStringLiteral("decentralized")), r.path(QStringLiteral("decentralized")),
+            c.decentralized);
     c.biasGain = r.vector3(QStringLiteral("biasGain"), c.biasGain);
     c.biasRadius = r.number(QStringLiteral("biasRadius"), c.biasRadius);
     if (r.has(QStringLiteral("safetyFilter")))

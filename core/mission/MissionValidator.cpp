@@ -135,8 +135,8 @@ void checkFormation(Checker &c, const formation::FormationSpec &spec, int droneC
         c.fail(generator.error());
 }
 
-/// CgmresSettings, FormationProblemSettings and DecentralizedMpcSettings name their fields "<Type>.<field>"; re-home
-/// them under the mission path.
+/// CgmresSettings, FormationProblemSettings and DecentralizedMpcSettings name their fields "<Type>.<field>"; re-home them
+/// under the mission path.
 Error rehome(const Error &error, const QString &typePrefix, const QString &where)
 {
     QString field = error.where;
@@ -152,8 +152,7 @@ void checkController(Checker &c, const ControllerSettings &s)
     if (Status v = s.problem.validate(); !v)
         c.fail(rehome(v.error(), QStringLiteral("FormationProblemSettings."), c.where(QStringLiteral("controller.problem"))));
     if (Status v = s.decentralized.validate(); !v)
-        c.fail(rehome(v.error(), QStringLiteral("DecentralizedMpcSettings."),
-                      c.where(QStringLiteral("controller.decentralized"))));
+        c.fail(rehome(v.error(), QStringLiteral("DecentralizedMpcSettings."), c.where(QStringLiteral("controller.decentralized"))));
     c.finite(QStringLiteral("controller.biasGain"), s.biasGain, QStringLiteral("gains"));
     if (!c.failed() && (s.biasGain.array() < 0.0).any())
         c.fail(QStringLiteral("controller.biasGain"), QStringLiteral("expected gains >= 0 [1/s^3]"));
@@ -167,6 +166,62 @@ void checkController(Checker &c, const ControllerSettings &s)
                QStringLiteral("%1 m; expected more than the barrier distance radiusFactor * collisionRadius = %2 m")
                    .arg(s.safetyFilter.cullDistance)
                    .arg(barrier));
+}
+
+/// The smallest distance between two slots of `spec` for `drones` drones; +inf for one drone.
+double smallestSlotSpacing(const formation::FormationSpec &spec, int drones)
+{
+    double smallest = std::numeric_limits<double>::infinity();
+    Result<std::vector<Eigen::Vector3d>> offsets = spec.shape.slotOffsets(drones);
+    if (!offsets)
+        return smallest; // checkFormation has reported it
+    const std::vector<Eigen::Vector3d> &o = offsets.value();
+    for (std::size_t i = 0; i < o.size(); ++i)
+        for (std::size_t j = i + 1; j < o.size(); ++j)
+            smallest = std::min(smallest, (o[i] - o[j]).norm());
+    return smallest;
+}
+
+/// The controller against every formation the mission flies (docs/missions.md, "Controller"):
+/// the Laplacian consensus needs an interaction graph, which a leader-referenced formation does
+/// not have (every follower references the leader alone, thesis §4.1); the decentralized MPC must
+/// sense the drones of the neighbouring slots, or its collision terms miss the nearest drones.
+void checkControllerFitsFormations(Checker &c, const Mission &m)
+{
+    const ControllerKind kind = m.controller.kind;
+    if (kind != ControllerKind::Consensus && kind != ControllerKind::DecentralizedMpc)
+        return;
+    std::vector<std::pair<QString, const formation::FormationSpec *>> formations{
+        {QStringLiteral("formation"), &m.formation}};
+    for (std::size_t i = 0; i < m.phases.size(); ++i) {
+        if (m.phases[i].kind == Phase::Kind::ChangeFormation)
+            formations.emplace_back(elementPath(QStringLiteral("phases"), static_cast<int>(i))
+                                        + QStringLiteral(".formation"),
+                                    &m.phases[i].formation);
+    }
+    const int drones = static_cast<int>(m.drones.size());
+    for (const auto &[path, spec] : formations) {
+        if (c.failed())
+            return;
+        if (kind == ControllerKind::Consensus && spec->taxonomy == formation::Taxonomy::LeaderReferenced) {
+            c.fail(QStringLiteral("controller.kind"),
+                   QStringLiteral("consensus needs the formation's interaction graph, and %1 is leader-referenced, "
+                                  "which has none; expected a virtual-structure, unit-centred, neighbour-referenced "
+                                  "or formation-leader formation (the last two with %1.graph)")
+                       .arg(path));
+        }
+        // The slot offsets carry rounding (a diamond's come from sines and cosines): a radius
+        // written as the spacing is the spacing.
+        const double spacing = smallestSlotSpacing(*spec, drones) * (1.0 - 1e-9);
+        if (kind == ControllerKind::DecentralizedMpc && m.controller.decentralized.sensingRadius < spacing) {
+            c.fail(QStringLiteral("controller.decentralized.sensingRadius"),
+                   QStringLiteral("%1 m is below the %2 m between the closest slots of %3; expected at least %2 m, so "
+                                  "that each drone senses the drones of its neighbouring slots")
+                       .arg(m.controller.decentralized.sensingRadius)
+                       .arg(spacing)
+                       .arg(path));
+        }
+    }
 }
 
 void checkSafety(Checker &c, const engine::SafetySettings &s)
@@ -361,6 +416,8 @@ Status MissionValidator::validate(const Mission &mission, const QString &source)
         checkStartsInsideGeofence(c, mission);
     if (!c.failed())
         checkPhases(c, mission);
+    if (!c.failed())
+        checkControllerFitsFormations(c, mission);
     checkSimulation(c, mission.simulation);
     if (!c.failed())
         checkFaults(c, mission);

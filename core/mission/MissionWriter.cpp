@@ -100,23 +100,19 @@ QJsonObject writeController(const ControllerSettings &c)
         {QStringLiteral("neighbourSlack"), p.neighbourSlack}};
     const control::DecentralizedMpcSettings &d = c.decentralized;
     const QJsonObject decentralized{{QStringLiteral("sensingRadius"), d.sensingRadius},
-                                    {QStringLiteral("maxNeighbours"), d.maxNeighbours},
-                                    {QStringLiteral("shareDelay"), d.shareDelay},
-                                    {QStringLiteral("shareLoss"), d.shareLoss},
-                                    {QStringLiteral("shareLossSeed"), static_cast<qint64>(d.shareLossSeed)},
-                                    {QStringLiteral("workers"), d.workers}};
-    return {{QStringLiteral("kind"), controllerKindName(c.kind)},
-            {QStringLiteral("cgmres"), cgmres},
-            {QStringLiteral("problem"), problem},
-            {QStringLiteral("decentralized"), decentralized},
-            {QStringLiteral("biasGain"), array3(c.biasGain)},
-            {QStringLiteral("biasRadius"), c.biasRadius},
-            {QStringLiteral("safetyFilter"),
-             QJsonObject{{QStringLiteral("enabled"), c.safetyFilter.enabled},
-                         {QStringLiteral("radiusFactor"), c.safetyFilter.radiusFactor},
-                         {QStringLiteral("barrierRate"), c.safetyFilter.barrierRate},
-                         {QStringLiteral("sideStepGain"), c.safetyFilter.sideStepGain},
-                         {QStringLiteral("cullDistance"), c.safetyFilter.cullDistance}}}};
+        {QStringLiteral("maxNeighbours"), d.maxNeighbours},
+        {QStringLiteral("shareDelay"), d.shareDelay}, {QStringLiteral("shareLoss"), d.shareLoss},
+        {QStringLiteral("shareLossSeed"), static_cast<qint64>(d.shareLossSeed)}, {QStringLiteral("workers"), d.workers}};
+    return {{QStringLiteral("kind"), controllerKindName(c.kind)}, {QStringLiteral("cgmres"), cgmres},
+        {QStringLiteral("problem"), problem}, {QStringLiteral("decentralized"), decentralized},
+        {QStringLiteral("biasGain"), array3(c.biasGain)},
+        {QStringLiteral("biasRadius"), c.biasRadius},
+        {QStringLiteral("safetyFilter"),
+            QJsonObject{{QStringLiteral("enabled"), c.safetyFilter.enabled},
+                {QStringLiteral("radiusFactor"), c.safetyFilter.radiusFactor},
+                {QStringLiteral("barrierRate"), c.safetyFilter.barrierRate},
+                {QStringLiteral("sideStepGain"), c.safetyFilter.sideStepGain},
+                {QStringLiteral("cullDistance"), c.safetyFilter.cullDistance}}}};
 }
 
 QJsonObject writeTrajectory(const formation::Trajectory &t)

@@ -75,15 +75,12 @@ QJsonObject runCase(const Case &c, const MpcBenchmarkOptions &options, QString *
             control::ControlledDrone &d = drones[static_cast<std::size_t>(i)];
             const Eigen::Vector3d path = goals[i] - starts[i];
             const double length = path.norm(), travelled = kRamp * t;
-            d.referencePosition =
-                travelled >= length ? goals[i] : Eigen::Vector3d(starts[i] + travelled / length * path);
-            d.referenceVelocity =
-                travelled >= length ? Eigen::Vector3d::Zero() : Eigen::Vector3d(kRamp / length * path);
+            d.referencePosition = travelled >= length ? goals[i] : Eigen::Vector3d(starts[i] + travelled / length * path);
+            d.referenceVelocity = travelled >= length ? Eigen::Vector3d::Zero() : Eigen::Vector3d(kRamp / length * path);
         }
         const auto start = std::chrono::steady_clock::now();
         const control::ControllerTick tick = controller.step(t, dt, drones, commands);
-        tickMicros.push_back(
-            std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+        tickMicros.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
         messages += tick.shareMessages;
         lost += tick.sharesLost;
         for (int i = 0; i < n; ++i) {
@@ -99,17 +96,15 @@ QJsonObject runCase(const Case &c, const MpcBenchmarkOptions &options, QString *
             control::ControlledDrone &d = drones[static_cast<std::size_t>(i)];
             const control::ControlCommand &u = commands[static_cast<std::size_t>(i)];
             const Eigen::Vector3d a = (u.valid ? Eigen::Vector3d(u.force / problem.mass) : Eigen::Vector3d(0, 0, g))
-                - Eigen::Vector3d(0.0, 0.0, g);
+                                      - Eigen::Vector3d(0.0, 0.0, g);
             d.position += d.velocity * dt + 0.5 * a * dt * dt;
             d.velocity += a * dt;
             d.yaw += u.valid ? u.yawRate * dt : 0.0;
         }
         for (int i = 0; i < n; ++i)
             for (int j = i + 1; j < n; ++j)
-                minDistance = std::min(
-                    minDistance,
-                    (drones[static_cast<std::size_t>(i)].position - drones[static_cast<std::size_t>(j)].position)
-                        .norm());
+                minDistance = std::min(minDistance, (drones[static_cast<std::size_t>(i)].position
+                                                     - drones[static_cast<std::size_t>(j)].position).norm());
     }
     double slotError = 0.0;
     for (int i = 0; i < n; ++i)
@@ -159,10 +154,8 @@ QJsonObject runDecentralizedMpcBenchmark(const MpcBenchmarkOptions &options, QSt
     result[QStringLiteral("speed_reference")] = options.speedReference;
     result[QStringLiteral("cases")] = results;
     // The two goals, from the pool-of-one cases.
-    result[QStringLiteral("drone_update_median_us_4_drones")] =
-        results.at(0).toObject().value(QStringLiteral("drone_update_median_us"));
-    result[QStringLiteral("tick_median_us_50_drones")] =
-        results.at(2).toObject().value(QStringLiteral("tick_median_us"));
+    result[QStringLiteral("drone_update_median_us_4_drones")] = results.at(0).toObject().value(QStringLiteral("drone_update_median_us"));
+    result[QStringLiteral("tick_median_us_50_drones")] = results.at(2).toObject().value(QStringLiteral("tick_median_us"));
     return result;
 }
 

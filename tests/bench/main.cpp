@@ -88,9 +88,8 @@ int runMpc(const QStringList &arguments)
     const QCommandLineOption updates(QStringLiteral("updates"), QStringLiteral("Control ticks (>= 1)."), QStringLiteral("U"), QStringLiteral("1000"));
     const QCommandLineOption speed(QStringLiteral("speed-reference"), QStringLiteral("Track a drifting grid (thesis 6.9 variant)."));
     const QCommandLineOption controller(QStringLiteral("controller"),
-                                        QStringLiteral("Controller kind: centralized_mpc (--drones, --solver apply) or "
-                                                       "decentralized_mpc (4 and 50 drones, pools 1 and 2)."),
-                                        QStringLiteral("K"), QStringLiteral("centralized_mpc"));
+        QStringLiteral("Controller kind: centralized_mpc (--drones, --solver apply) or decentralized_mpc (4 and 50 drones, pools 1 and 2)."),
+        QStringLiteral("K"), QStringLiteral("centralized_mpc"));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print one JSON object."));
     parser.addOptions({drones, horizon, kmax, solver, updates, speed, controller, json});
     parser.process(arguments);
@@ -128,8 +127,7 @@ int runMpc(const QStringList &arguments)
             run = benchmark;
     }
     if (run == nullptr)
-        return fail(QStringLiteral("--controller: expected one of %1, got \"%2\"")
-                        .arg(known.join(QStringLiteral(", ")), o.controller));
+        return fail(QStringLiteral("--controller: expected one of %1, got \"%2\"").arg(known.join(QStringLiteral(", ")), o.controller));
     QString error;
     const QJsonObject result = run(o, &error);
     if (!error.isEmpty())

@@ -95,7 +95,7 @@ void crossingRows(std::vector<Eigen::Vector3d> &start, std::vector<Eigen::Vector
 bool sameBits(const ControlCommand &a, const ControlCommand &b)
 {
     return std::memcmp(a.force.data(), b.force.data(), sizeof(double) * 3) == 0
-        && std::memcmp(&a.yawRate, &b.yawRate, sizeof(double)) == 0 && a.valid == b.valid;
+           && std::memcmp(&a.yawRate, &b.yawRate, sizeof(double)) == 0 && a.valid == b.valid;
 }
 
 } // namespace
@@ -146,16 +146,13 @@ private slots:
             local.advance(problemSettings.mass);
             central.advance(problemSettings.mass);
             for (int i = 0; i < 4; ++i)
-                worst = std::max(worst,
-                                 (local.drones[static_cast<std::size_t>(i)].position
-                                  - central.drones[static_cast<std::size_t>(i)].position)
-                                     .norm());
+                worst = std::max(worst, (local.drones[static_cast<std::size_t>(i)].position
+                                         - central.drones[static_cast<std::size_t>(i)].position).norm());
         }
         qInfo("largest distance between the two flights' drones: %.3g mm", worst * 1e3);
         QVERIFY2(worst < 0.005, qPrintable(QString::number(worst)));
         for (int i = 0; i < 4; ++i)
-            QVERIFY((local.drones[static_cast<std::size_t>(i)].position - goals[static_cast<std::size_t>(i)]).norm()
-                    < 0.05);
+            QVERIFY((local.drones[static_cast<std::size_t>(i)].position - goals[static_cast<std::size_t>(i)]).norm() < 0.05);
     }
 
     void sameBitsForPoolSizesOneAndTwo()
@@ -182,8 +179,7 @@ private slots:
             QCOMPARE(ta.sharesLost, tb.sharesLost);
             lost += ta.sharesLost;
             for (std::size_t i = 0; i < 6; ++i)
-                QVERIFY2(sameBits(a.commands[i], b.commands[i]),
-                         qPrintable(QStringLiteral("tick %1 drone %2").arg(k).arg(i)));
+                QVERIFY2(sameBits(a.commands[i], b.commands[i]), qPrintable(QStringLiteral("tick %1 drone %2").arg(k).arg(i)));
             a.advance(0.029);
             b.advance(0.029);
             minDistance = std::min(minDistance, a.minDistance());

@@ -142,8 +142,7 @@ private slots:
         bad.accelerationWeight = 0.0;
         Result<DroneFormationProblem> refused = DroneFormationProblem::create(2, bad);
         QVERIFY(!refused.ok());
-        QVERIFY2(refused.error().where.contains(QLatin1String("accelerationWeight")),
-                 qPrintable(refused.error().toString()));
+        QVERIFY2(refused.error().where.contains(QLatin1String("accelerationWeight")), qPrintable(refused.error().toString()));
         Result<DroneFormationProblem> tooMany = DroneFormationProblem::create(-1, FormationProblemSettings{});
         QVERIFY(!tooMany.ok());
         QVERIFY(tooMany.error().where.contains(QLatin1String("maxNeighbours")));

@@ -199,36 +199,16 @@ private slots:
     {
         DecentralizedMpcSettings s;
         QVERIFY(s.validate().ok());
-        struct Case
-        {
-            const char *field;
-            DecentralizedMpcSettings settings;
-        };
+        struct Case { const char *field; DecentralizedMpcSettings settings; };
         std::vector<Case> cases;
-        s = {};
-        s.sensingRadius = 0.0;
-        cases.push_back({"sensingRadius", s});
-        s = {};
-        s.sensingRadius = std::numeric_limits<double>::infinity();
-        cases.push_back({"sensingRadius", s});
-        s = {};
-        s.shareDelay = -1;
-        cases.push_back({"shareDelay", s});
-        s = {};
-        s.shareDelay = DecentralizedMpcSettings::kMaxShareDelay + 1;
-        cases.push_back({"shareDelay", s});
-        s = {};
-        s.shareLoss = 1.5;
-        cases.push_back({"shareLoss", s});
-        s = {};
-        s.shareLoss = std::nan("");
-        cases.push_back({"shareLoss", s});
-        s = {};
-        s.workers = -1;
-        cases.push_back({"workers", s});
-        s = {};
-        s.maxNeighbours = -1;
-        cases.push_back({"maxNeighbours", s});
+        s = {}; s.sensingRadius = 0.0; cases.push_back({"sensingRadius", s});
+        s = {}; s.sensingRadius = std::numeric_limits<double>::infinity(); cases.push_back({"sensingRadius", s});
+        s = {}; s.shareDelay = -1; cases.push_back({"shareDelay", s});
+        s = {}; s.shareDelay = DecentralizedMpcSettings::kMaxShareDelay + 1; cases.push_back({"shareDelay", s});
+        s = {}; s.shareLoss = 1.5; cases.push_back({"shareLoss", s});
+        s = {}; s.shareLoss = std::nan(""); cases.push_back({"shareLoss", s});
+        s = {}; s.workers = -1; cases.push_back({"workers", s});
+        s = {}; s.maxNeighbours = -1; cases.push_back({"maxNeighbours", s});
         for (const Case &c : cases) {
             const Status v = c.settings.validate();
             QVERIFY(!v.ok());

@@ -8,7 +8,9 @@
 #include <QTest>
 
 #include <cmath>
+#include <initializer_list>
 #include <limits>
+#include <utility>
 
 using swarm::mission::Mission;
 using swarm::mission::Phase;
@@ -44,6 +46,31 @@ QByteArray edited(const char *from, const char *to)
     return json;
 }
 
+/// default.json with several textual edits, each as edited() does it.
+QByteArray editedAll(std::initializer_list<std::pair<const char *, const char *>> edits)
+{
+    QByteArray json = defaultJson();
+    for (const auto &[from, to] : edits) {
+        if (!json.contains(from))
+            qFatal("test fixture: '%s' not in default.json", from);
+        json.replace(json.indexOf(from), qstrlen(from), to);
+    }
+    return json;
+}
+
+// The controller and the formations it must fly (docs/missions.md, "Controller").
+constexpr const char *kKind = "\"kind\": \"centralized_mpc\" }";
+constexpr const char *kTaxonomy = "\"taxonomy\": \"virtual-structure\"";
+constexpr const char *kHold = "{ \"kind\": \"hold\", \"duration\": 10.0 }";
+constexpr const char *kConsensus = "\"kind\": \"consensus\" }";
+constexpr const char *kLedBy1 = R"("taxonomy": "leader-referenced", "leader": "cf1")";
+constexpr const char *kNeighbourChain = R"("taxonomy": "neighbour-referenced", "anchors": ["cf1"],
+    "graph": {"edges": [{"from": "cf2", "to": "cf1"}, {"from": "cf3", "to": "cf2"}, {"from": "cf4", "to": "cf3"}]})";
+constexpr const char *kChangeToLedLine = R"({ "kind": "change_formation", "duration": 10.0,
+    "formation": { "shape": "line", "spacing": 0.5, "altitude": 1.0, "taxonomy": "leader-referenced", "leader": "cf2" } })";
+constexpr const char *kChangeToWideLine = R"({ "kind": "change_formation", "duration": 10.0,
+    "formation": { "shape": "line", "spacing": 0.8, "altitude": 1.0 } })";
+
 } // namespace
 
 class TstMission : public QObject
@@ -62,6 +89,10 @@ private slots:
     void roundTrips_data();
     void roundTrips();
     void decentralizedSettingsRoundTrip();
+    void refusesAControllerTheFormationsDoNotFit_data();
+    void refusesAControllerTheFormationsDoNotFit();
+    void acceptsAControllerTheFormationsFit_data();
+    void acceptsAControllerTheFormationsFit();
     void builtInDefaultEqualsDefaultFile();
     void builtInDefaultIsValid();
     void droneEntriesCarryTheSwarm();
@@ -94,30 +125,12 @@ void TstMission::rejectsMistakes_data()
     QTest::newRow("out of range: initial z") << edited("[0.25, 0.0, 0.0]", "[0.25, 0.0, -1.0]") << QStringLiteral("swarm.drones[2].initialPosition[2]");
     QTest::newRow("controller setting rejected by CgmresSettings") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"centralized_mpc\", \"cgmres\": { \"zeta\": 300 } }") << QStringLiteral("controller.cgmres.zeta");
     QTest::newRow("controller setting rejected by FormationProblemSettings") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"centralized_mpc\", \"problem\": { \"maxTilt\": 2.0 } }") << QStringLiteral("controller.problem.maxTilt");
-    QTest::newRow("decentralized: sensing radius")
-        << edited("{ \"kind\": \"centralized_mpc\" }",
-                  "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"sensingRadius\": -1 } }")
-        << QStringLiteral("controller.decentralized.sensingRadius");
-    QTest::newRow("decentralized: share delay")
-        << edited("{ \"kind\": \"centralized_mpc\" }",
-                  "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"shareDelay\": 500 } }")
-        << QStringLiteral("controller.decentralized.shareDelay");
-    QTest::newRow("decentralized: share loss")
-        << edited("{ \"kind\": \"centralized_mpc\" }",
-                  "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"shareLoss\": 1.5 } }")
-        << QStringLiteral("controller.decentralized.shareLoss");
-    QTest::newRow("decentralized: seed") << edited(
-        "{ \"kind\": \"centralized_mpc\" }",
-        "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"shareLossSeed\": -3 } }")
-                                         << QStringLiteral("controller.decentralized.shareLossSeed");
-    QTest::newRow("decentralized: workers")
-        << edited("{ \"kind\": \"centralized_mpc\" }",
-                  "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"workers\": 1.5 } }")
-        << QStringLiteral("controller.decentralized.workers");
-    QTest::newRow("decentralized: unknown field")
-        << edited("{ \"kind\": \"centralized_mpc\" }",
-                  "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"sensingRadus\": 2 } }")
-        << QStringLiteral("controller.decentralized.sensingRadus");
+    QTest::newRow("decentralized: sensing radius") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"sensingRadius\": -1 } }") << QStringLiteral("controller.decentralized.sensingRadius");
+    QTest::newRow("decentralized: share delay") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"shareDelay\": 500 } }") << QStringLiteral("controller.decentralized.shareDelay");
+    QTest::newRow("decentralized: share loss") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"shareLoss\": 1.5 } }") << QStringLiteral("controller.decentralized.shareLoss");
+    QTest::newRow("decentralized: seed") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"shareLossSeed\": -3 } }") << QStringLiteral("controller.decentralized.shareLossSeed");
+    QTest::newRow("decentralized: workers") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"workers\": 1.5 } }") << QStringLiteral("controller.decentralized.workers");
+    QTest::newRow("decentralized: unknown field") << edited("{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"sensingRadus\": 2 } }") << QStringLiteral("controller.decentralized.sensingRadus");
     QTest::newRow("unknown controller") << edited("\"centralized_mpc\"", "\"decentralized\"") << QStringLiteral("controller.kind");
     QTest::newRow("safety filter: unknown field") << edited(
         "{ \"kind\": \"centralized_mpc\" }", "{ \"kind\": \"centralized_mpc\", \"safetyFilter\": { \"rate\": 4 } }")
@@ -322,12 +335,64 @@ void TstMission::roundTrips()
     QCOMPARE(reread->faults.size(), original->faults.size());
 }
 
+void TstMission::refusesAControllerTheFormationsDoNotFit_data()
+{
+    QTest::addColumn<QByteArray>("json");
+    QTest::addColumn<QString>("where");
+    const QString consensus = QStringLiteral("default.json: controller.kind: consensus needs the formation's "
+                                             "interaction graph, and %1 is leader-referenced");
+    const QString sensing = QStringLiteral("default.json: controller.decentralized.sensingRadius: %1 m is below the "
+                                           "%2 m between the closest slots of %3");
+    QTest::newRow("consensus, leader-referenced formation")
+        << editedAll({{kKind, kConsensus}, {kTaxonomy, kLedBy1}}) << consensus.arg(QStringLiteral("formation"));
+    QTest::newRow("consensus, leader-referenced change_formation")
+        << editedAll({{kKind, kConsensus}, {kHold, kChangeToLedLine}})
+        << consensus.arg(QStringLiteral("phases[3].formation"));
+    QTest::newRow("decentralized, sensing radius below the slot spacing")
+        << editedAll({{kKind, R"("kind": "decentralized_mpc", "decentralized": { "sensingRadius": 0.45 } })"}})
+        << sensing.arg(QStringLiteral("0.45"), QStringLiteral("0.5"), QStringLiteral("formation"));
+    QTest::newRow("decentralized, sensing radius below a change_formation's spacing")
+        << editedAll({{kKind, R"("kind": "decentralized_mpc", "decentralized": { "sensingRadius": 0.6 } })"},
+                      {kHold, kChangeToWideLine}})
+        << sensing.arg(QStringLiteral("0.6"), QStringLiteral("0.8"), QStringLiteral("phases[3].formation"));
+}
+
+void TstMission::refusesAControllerTheFormationsDoNotFit()
+{
+    QFETCH(QByteArray, json);
+    QFETCH(QString, where);
+    const auto mission = Mission::fromJson(json, QStringLiteral("default.json"));
+    QVERIFY2(!mission.ok(), "the controller was accepted");
+    const QString message = mission.error().toString();
+    QVERIFY2(message.startsWith(where), qPrintable(message));
+}
+
+void TstMission::acceptsAControllerTheFormationsFit_data()
+{
+    QTest::addColumn<QByteArray>("json");
+    QTest::newRow("consensus, virtual structure") << editedAll({{kKind, kConsensus}});
+    QTest::newRow("consensus, neighbour-referenced with its graph")
+        << editedAll({{kKind, kConsensus}, {kTaxonomy, kNeighbourChain}});
+    QTest::newRow("centralized MPC, leader-referenced") << editedAll({{kTaxonomy, kLedBy1}});
+    QTest::newRow("decentralized, sensing radius at the slot spacing")
+        << editedAll({{kKind, R"("kind": "decentralized_mpc", "decentralized": { "sensingRadius": 0.5 } })"}});
+    QTest::newRow("decentralized, sensing radius covering the change_formation")
+        << editedAll({{kKind, R"("kind": "decentralized_mpc", "decentralized": { "sensingRadius": 0.8 } })"},
+                      {kHold, kChangeToWideLine}});
+}
+
+void TstMission::acceptsAControllerTheFormationsFit()
+{
+    QFETCH(QByteArray, json);
+    const auto mission = Mission::fromJson(json, QStringLiteral("default.json"));
+    QVERIFY2(mission.ok(), mission.ok() ? "" : qPrintable(mission.error().toString()));
+}
+
 void TstMission::decentralizedSettingsRoundTrip()
 {
-    const QByteArray json =
-        edited("{ \"kind\": \"centralized_mpc\" }",
-               "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"sensingRadius\": 1.5, \"shareDelay\": 2, "
-               "\"shareLoss\": 0.25, \"shareLossSeed\": 77, \"workers\": 2, \"maxNeighbours\": 6 } }");
+    const QByteArray json = edited("{ \"kind\": \"centralized_mpc\" }",
+        "{ \"kind\": \"decentralized_mpc\", \"decentralized\": { \"sensingRadius\": 1.5, \"shareDelay\": 2, "
+        "\"shareLoss\": 0.25, \"shareLossSeed\": 77, \"workers\": 2, \"maxNeighbours\": 6 } }");
     const auto mission = Mission::fromJson(json, defaultPath());
     QVERIFY2(mission.ok(), mission.ok() ? "" : qPrintable(mission.error().toString()));
     const swarm::control::DecentralizedMpcSettings &d = mission->controller.decentralized;
