@@ -20,6 +20,8 @@ add_library(swarm_control STATIC
     PotentialFieldController.h PotentialFieldController.cpp
     ConsensusSettings.h ConsensusSettings.cpp
     ConsensusController.h ConsensusController.cpp
+    CollisionSafetySettings.h CollisionSafetySettings.cpp
+    CollisionSafetyFilter.h CollisionSafetyFilter.cpp
     HoverPidFormation.h HoverPidFormation.cpp
     FormationProblemSettings.h FormationProblemSettings.cpp
     FormationProblem.h FormationProblem.cpp

@@ -11,7 +11,8 @@ Result<std::unique_ptr<CentralizedMpc>> CentralizedMpc::create(int drones, const
     if (!created)
         return created.error();
     std::unique_ptr<CentralizedMpc> mpc(new CentralizedMpc(std::move(created).value()));
-    Result<CgmresSolver> cgmres = CgmresSolver::create(mpc->m_problem, solver);
+    // trustedResidual is per drone (docs/controller.md, 3. Parameters that work).
+    Result<CgmresSolver> cgmres = CgmresSolver::create(mpc->m_problem, formationSolverSettings(solver, drones));
     if (!cgmres)
         return cgmres.error();
     mpc->m_solver = std::make_unique<CgmresSolver>(std::move(cgmres).value());

@@ -20,19 +20,26 @@ Result<std::unique_ptr<FormationLoop>> FormationLoop::create(std::size_t droneCo
     if (!controller || controller->droneCount() != drones)
         return makeError(QStringLiteral("controller"),
                          QStringLiteral("expected a formation controller for %1 drones").arg(drones));
-    return std::unique_ptr<FormationLoop>(
-        new FormationLoop(droneCount, vehicle, firmware, settings, std::move(formation), std::move(controller)));
+    Result<control::CollisionSafetyFilter> safety = control::CollisionSafetyFilter::create(
+        drones, settings.safetyFilter, settings.problem.collisionRadius, settings.problem.mass,
+        settings.problem.gravity, settings.problem.maxTilt);
+    if (!safety)
+        return safety.error();
+    return std::unique_ptr<FormationLoop>(new FormationLoop(droneCount, vehicle, firmware, settings,
+                                                            std::move(formation), std::move(controller),
+                                                            std::move(safety).value()));
 }
 
 FormationLoop::FormationLoop(std::size_t droneCount, const vehicle::VehicleParameters &vehicle,
                              vehicle::FirmwareVersion firmware, const Settings &settings,
                              std::unique_ptr<formation::ReferenceGenerator> formation,
-                             std::unique_ptr<control::FormationController> controller)
+                             std::unique_ptr<control::FormationController> controller,
+                             control::CollisionSafetyFilter safety)
     : m_thrustMap(vehicle, firmware), m_maxTilt(settings.problem.maxTilt),
       // The hover PID has an integral of its own; the bias would integrate the same error twice.
       m_biasOn(settings.kind != control::ControllerKind::HoverPid), m_formation(std::move(formation)),
-      m_controller(std::move(controller)), m_swarm(droneCount), m_references(droneCount), m_inputs(droneCount),
-      m_commands(droneCount), m_fallback(droneCount, control::HoverPidController(vehicle.mass)),
+      m_controller(std::move(controller)), m_safety(std::move(safety)), m_swarm(droneCount), m_references(droneCount),
+      m_inputs(droneCount), m_commands(droneCount), m_fallback(droneCount, control::HoverPidController(vehicle.mass)),
       m_bias(
           droneCount,
           ForceBiasEstimator(vehicle.mass, settings.biasGain, ForceBiasEstimator::kDefaultLimit, settings.biasRadius)),
@@ -104,6 +111,7 @@ void FormationLoop::fallBack(double dt)
 
 void FormationLoop::writeSetpoints()
 {
+    m_safety.apply(m_inputs, m_commands);
     for (std::size_t i = 0; i < m_commands.size(); ++i)
         m_last[i] = rpytForForce(m_commands[i].force, m_inputs[i].yaw, m_commands[i].yawRate, m_maxTilt, m_thrustMap);
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "control/CgmresSettings.h"
+#include "control/CollisionSafetyFilter.h"
 #include "control/ConsensusSettings.h"
 #include "control/ControllerKind.h"
 #include "control/DecentralizedMpcSettings.h"
@@ -59,6 +60,8 @@ public:
         // overshoots (measured: 1.8 cm). Real drones with roll/pitch trim may want 0.2-0.5 there.
         Eigen::Vector3d biasGain = Eigen::Vector3d(0.0, 0.0, 6.0);
         double biasRadius = 0.05;
+        /// Every command passes through it before it becomes RPYT (docs/controller.md, "Collision safety").
+        control::CollisionSafetySettings safetyFilter;
     };
 
     /// `controller` flies the formation's droneCount drones (engine::makeFormationController).
@@ -86,7 +89,7 @@ public:
 private:
     FormationLoop(std::size_t droneCount, const vehicle::VehicleParameters &vehicle, vehicle::FirmwareVersion firmware,
                   const Settings &settings, std::unique_ptr<formation::ReferenceGenerator> formation,
-                  std::unique_ptr<control::FormationController> controller);
+                  std::unique_ptr<control::FormationController> controller, control::CollisionSafetyFilter safety);
 
     /// Estimates -> the taxonomy's references -> the controller's inputs.
     void measure();
@@ -94,7 +97,8 @@ private:
     void runController(double t, double dt);
     /// Invalid commands -> the per-drone PID; valid ones get the offset-free bias.
     void fallBack(double dt);
-    /// The commands as flown -> one RPYT setpoint per drone (the only place that makes them).
+    /// The commands through the collision safety filter, as flown -> one RPYT setpoint per drone
+    /// (the only place that makes them).
     void writeSetpoints();
 
     vehicle::ThrustMap m_thrustMap;
@@ -102,6 +106,7 @@ private:
     bool m_biasOn;
     std::unique_ptr<formation::ReferenceGenerator> m_formation;
     std::unique_ptr<control::FormationController> m_controller;
+    control::CollisionSafetyFilter m_safety;
     formation::MissionReference m_mission;
     std::vector<formation::DroneState> m_swarm;
     std::vector<formation::SlotReference> m_references;

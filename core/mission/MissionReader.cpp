@@ -307,6 +307,19 @@ void readProblem(JsonContext &ctx, const QJsonValue &value, const QString &path,
     p.neighbourCulling = r.boolean(QStringLiteral("neighbourCulling"), p.neighbourCulling);
 }
 
+void readSafetyFilter(JsonContext &ctx, const QJsonValue &value, const QString &path,
+                      control::CollisionSafetySettings &s)
+{
+    JsonObjectReader r(ctx, value, path);
+    r.allowOnly({QStringLiteral("enabled"), QStringLiteral("radiusFactor"), QStringLiteral("barrierRate"),
+                 QStringLiteral("sideStepGain"), QStringLiteral("cullDistance")});
+    s.enabled = r.boolean(QStringLiteral("enabled"), s.enabled);
+    s.radiusFactor = r.number(QStringLiteral("radiusFactor"), s.radiusFactor);
+    s.barrierRate = r.number(QStringLiteral("barrierRate"), s.barrierRate);
+    s.sideStepGain = r.number(QStringLiteral("sideStepGain"), s.sideStepGain);
+    s.cullDistance = r.number(QStringLiteral("cullDistance"), s.cullDistance);
+}
+
 void readDecentralized(JsonContext &ctx, const QJsonValue &value, const QString &path,
                        control::DecentralizedMpcSettings &d)
 {
@@ -382,7 +395,7 @@ ControllerSettings readController(JsonContext &ctx, const QJsonValue &value, con
     JsonObjectReader r(ctx, value, path);
     r.allowOnly({QStringLiteral("kind"), QStringLiteral("cgmres"), QStringLiteral("problem"),
                  QStringLiteral("decentralized"), QStringLiteral("potentialField"), QStringLiteral("consensus"),
-                 QStringLiteral("biasGain"), QStringLiteral("biasRadius")});
+                 QStringLiteral("safetyFilter"), QStringLiteral("biasGain"), QStringLiteral("biasRadius")});
     const QString kind = r.string(QStringLiteral("kind"), controllerKindName(c.kind));
     if (const auto parsed = controllerKindFromName(kind))
         c.kind = *parsed;
@@ -403,6 +416,9 @@ ControllerSettings readController(JsonContext &ctx, const QJsonValue &value, con
                       c.consensus);
     c.biasGain = r.vector3(QStringLiteral("biasGain"), c.biasGain);
     c.biasRadius = r.number(QStringLiteral("biasRadius"), c.biasRadius);
+    if (r.has(QStringLiteral("safetyFilter")))
+        readSafetyFilter(ctx, value.toObject().value(QStringLiteral("safetyFilter")),
+                         r.path(QStringLiteral("safetyFilter")), c.safetyFilter);
     return c;
 }
 

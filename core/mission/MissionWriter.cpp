@@ -122,6 +122,12 @@ QJsonObject writeController(const ControllerSettings &c)
                                 {QStringLiteral("referenceWeight"), g.referenceWeight},
                                 {QStringLiteral("discreteRate"), g.discreteRate},
                                 {QStringLiteral("yawGain"), g.yawGain}};
+    const control::CollisionSafetySettings &h = c.safetyFilter;
+    const QJsonObject safetyFilter{{QStringLiteral("enabled"), h.enabled},
+                                   {QStringLiteral("radiusFactor"), h.radiusFactor},
+                                   {QStringLiteral("barrierRate"), h.barrierRate},
+                                   {QStringLiteral("sideStepGain"), h.sideStepGain},
+                                   {QStringLiteral("cullDistance"), h.cullDistance}};
     return {{QStringLiteral("kind"), controllerKindName(c.kind)},
             {QStringLiteral("cgmres"), cgmres},
             {QStringLiteral("problem"), problem},
@@ -129,7 +135,8 @@ QJsonObject writeController(const ControllerSettings &c)
             {QStringLiteral("potentialField"), potentialField},
             {QStringLiteral("consensus"), consensus},
             {QStringLiteral("biasGain"), array3(c.biasGain)},
-            {QStringLiteral("biasRadius"), c.biasRadius}};
+            {QStringLiteral("biasRadius"), c.biasRadius},
+            {QStringLiteral("safetyFilter"), safetyFilter}};
 }
 
 QJsonObject writeTrajectory(const formation::Trajectory &t)

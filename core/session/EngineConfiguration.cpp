@@ -21,6 +21,7 @@ engine::FormationLoop::Settings formationLoopSettingsFor(const mission::Controll
     s.solver = controller.cgmres;
     s.biasGain = controller.biasGain;
     s.biasRadius = controller.biasRadius;
+    s.safetyFilter = controller.safetyFilter;
     s.kind = controller.kind;
     s.decentralized = controller.decentralized;
     s.potentialField = controller.potentialField;
