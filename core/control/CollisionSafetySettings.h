@@ -8,10 +8,9 @@ namespace swarm::control {
 /// docs/missions.md; the equations and the measured choice: docs/controller.md, "Collision safety").
 struct CollisionSafetySettings
 {
-    /// Off by default for now: the filter sees only the formation's members, and a drone that
-    /// rejoins next to a member closing at 1 m/s (tst_faultmatrix shippedFaultMissionFliesItsScript)
-    /// comes in already inside the barrier; the collision cases switch it on.
-    bool enabled = false;
+    /// On by default: the issue asks that every controller's output pass through it. Off, the
+    /// controllers fly unfiltered (their own collision terms only).
+    bool enabled = true;
     /// The barrier distance D as a multiple of the mission's collision radius R_r: the filter
     /// keeps the measured centres at least D = radiusFactor * R_r apart. Below 1 so that slots
     /// exactly R_r apart (the closest a formation may have) leave the barrier inactive; above 0.9

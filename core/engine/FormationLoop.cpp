@@ -6,7 +6,7 @@
 
 namespace swarm::engine {
 
-Result<std::unique_ptr<FormationLoop>> FormationLoop::create(std::size_t droneCount,
+Result<std::unique_ptr<FormationLoop>> FormationLoop::create(std::size_t droneCount, std::size_t maxObstacles,
                                                              const vehicle::VehicleParameters &vehicle,
                                                              vehicle::FirmwareVersion firmware,
                                                              const Settings &settings,
@@ -21,8 +21,8 @@ Result<std::unique_ptr<FormationLoop>> FormationLoop::create(std::size_t droneCo
         return makeError(QStringLiteral("controller"),
                          QStringLiteral("expected a formation controller for %1 drones").arg(drones));
     Result<control::CollisionSafetyFilter> safety = control::CollisionSafetyFilter::create(
-        drones, settings.safetyFilter, settings.problem.collisionRadius, settings.problem.mass,
-        settings.problem.gravity, settings.problem.maxTilt);
+        drones, static_cast<int>(maxObstacles), settings.safetyFilter, settings.problem.collisionRadius,
+        settings.problem.mass, settings.problem.gravity, settings.problem.maxTilt);
     if (!safety)
         return safety.error();
     return std::unique_ptr<FormationLoop>(new FormationLoop(droneCount, vehicle, firmware, settings,
@@ -47,14 +47,15 @@ FormationLoop::FormationLoop(std::size_t droneCount, const vehicle::VehicleParam
 {
 }
 
-const FormationTick &FormationLoop::step(double t, double dt, std::span<const DroneEstimate> estimates)
+const FormationTick &FormationLoop::step(double t, double dt, std::span<const DroneEstimate> estimates,
+                                         std::span<const control::SafetyObstacle> obstacles)
 {
     Q_ASSERT(estimates.size() == m_last.size());
     m_estimates = estimates;
     measure();
     runController(t, dt);
     fallBack(dt);
-    writeSetpoints();
+    writeSetpoints(obstacles);
     return m_tick;
 }
 
@@ -109,9 +110,9 @@ void FormationLoop::fallBack(double dt)
     }
 }
 
-void FormationLoop::writeSetpoints()
+void FormationLoop::writeSetpoints(std::span<const control::SafetyObstacle> obstacles)
 {
-    m_safety.apply(m_inputs, m_commands);
+    m_safety.apply(m_inputs, m_commands, obstacles);
     for (std::size_t i = 0; i < m_commands.size(); ++i)
         m_last[i] = rpytForForce(m_commands[i].force, m_inputs[i].yaw, m_commands[i].yawRate, m_maxTilt, m_thrustMap);
 }

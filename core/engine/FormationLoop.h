@@ -64,8 +64,9 @@ public:
         control::CollisionSafetySettings safetyFilter;
     };
 
-    /// `controller` flies the formation's droneCount drones (engine::makeFormationController).
-    static Result<std::unique_ptr<FormationLoop>> create(std::size_t droneCount,
+    /// `controller` flies the formation's droneCount drones (engine::makeFormationController);
+    /// step() is given at most maxObstacles obstacles.
+    static Result<std::unique_ptr<FormationLoop>> create(std::size_t droneCount, std::size_t maxObstacles,
                                                          const vehicle::VehicleParameters &vehicle,
                                                          vehicle::FirmwareVersion firmware, const Settings &settings,
                                                          std::unique_ptr<formation::ReferenceGenerator> formation,
@@ -74,9 +75,11 @@ public:
     void setMission(const formation::MissionReference &mission) { m_mission = mission; }
 
     /// One control step at run time t over dt seconds (the engine's controlStep, ControlStep.h)
-    /// on the members' estimates: estimates[i] is drone i of this loop. The setpoints are in
+    /// on the members' estimates: estimates[i] is drone i of this loop. `obstacles` are the other
+    /// airborne drones, which the safety filter keeps the members clear of. The setpoints are in
     /// lastSetpoint(); nothing is sent.
-    const FormationTick &step(double t, double dt, std::span<const DroneEstimate> estimates);
+    const FormationTick &step(double t, double dt, std::span<const DroneEstimate> estimates,
+                              std::span<const control::SafetyObstacle> obstacles);
     /// Consecutive ticks with a rejected command (any drone on the fallback) up to the last one
     /// (0 after a tick on which every drone flew the controller).
     int consecutiveRejections() const { return m_consecutiveRejections; }
@@ -99,7 +102,7 @@ private:
     void fallBack(double dt);
     /// The commands through the collision safety filter, as flown -> one RPYT setpoint per drone
     /// (the only place that makes them).
-    void writeSetpoints();
+    void writeSetpoints(std::span<const control::SafetyObstacle> obstacles);
 
     vehicle::ThrustMap m_thrustMap;
     double m_maxTilt;

@@ -83,8 +83,9 @@ Status FormationManager::assign(std::vector<int> members, std::span<const DroneE
         makeFormationController(m_settings, flown, n, m_vehicle);
     if (!controller)
         return controller.error();
-    Result<std::unique_ptr<FormationLoop>> loop = FormationLoop::create(
-        members.size(), m_vehicle, m_firmware, m_settings, std::move(generator).value(), std::move(controller).value());
+    Result<std::unique_ptr<FormationLoop>> loop =
+        FormationLoop::create(members.size(), m_rigidBodyIds.size() - members.size(), m_vehicle, m_firmware, m_settings,
+                              std::move(generator).value(), std::move(controller).value());
     if (!loop)
         return loop.error();
     m_loop = std::move(loop).value();
@@ -114,13 +115,14 @@ void FormationManager::injectRejections(int count)
         m_loop->injectRejections(count);
 }
 
-const FormationTick &FormationManager::step(double t, double dt, std::span<const DroneEstimate> all)
+const FormationTick &FormationManager::step(double t, double dt, std::span<const DroneEstimate> all,
+                                            std::span<const control::SafetyObstacle> obstacles)
 {
     Q_ASSERT(m_loop);
     for (std::size_t k = 0; k < m_members.size(); ++k)
         m_memberEstimates[k] = all[static_cast<std::size_t>(m_members[k])];
     m_loop->setMission(m_motion.at(t));
-    return m_loop->step(t, dt, m_memberEstimates);
+    return m_loop->step(t, dt, m_memberEstimates, obstacles);
 }
 
 } // namespace swarm::engine

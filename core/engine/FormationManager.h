@@ -46,7 +46,10 @@ public:
     void clear();
 
     /// One step over dt [s] for the members; setpoint(k)/reference(k) are then valid for members()[k].
-    const FormationTick &step(double t, double dt, std::span<const DroneEstimate> all);
+    /// `obstacles`: the airborne drones that are not members (at most the swarm's other drones),
+    /// which the members' safety filter keeps clear of.
+    const FormationTick &step(double t, double dt, std::span<const DroneEstimate> all,
+                              std::span<const control::SafetyObstacle> obstacles);
 
     const std::vector<int> &members() const { return m_members; }
     /// The drone that leads the formation as flown (leader-referenced, formation leader); -1 for

@@ -4,6 +4,7 @@
 
 #include <QLoggingCategory>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -68,6 +69,7 @@ SwarmEngine::SwarmEngine(EngineSettings settings, radio::RadioLink &radio, mocap
       m_safetyInputs(m_settings.drones.size())
 {
     m_formation.setSpec(m_settings.formation);
+    m_obstacles.reserve(m_settings.drones.size());
     m_drones.reserve(m_settings.drones.size());
     const radio::TelemetrySettings telemetry = telemetrySettingsOf(m_settings);
     const FlightTimeouts timeouts = flightTimeoutsOf(m_settings);
@@ -356,6 +358,23 @@ void SwarmEngine::refreshFormation(double t, const QString &why)
             QStringLiteral("drone %1 left the formation; drone %2 leads it now").arg(leaderBefore).arg(m_formation.leaderDrone()));
 }
 
+void SwarmEngine::collectObstacles()
+{
+    // The formation's safety filter steers only the members; the rest of the swarm in the air
+    // (taking off, hovering, landing, or lost and still coming down) it keeps them clear of, at
+    // the last estimate (docs/controller.md, "Collision safety").
+    m_obstacles.clear();
+    const std::vector<int> &members = m_formation.members();
+    for (std::size_t i = 0; i < m_drones.size(); ++i) {
+        const FlightState state = m_drones[i].flight.state();
+        const DroneEstimate &e = m_tracker.estimate(i);
+        if ((!isAirborne(state) && state != FlightState::Lost) || !e.valid
+            || std::find(members.begin(), members.end(), static_cast<int>(i)) != members.end())
+            continue;
+        m_obstacles.push_back({e.position, e.velocity});
+    }
+}
+
 void SwarmEngine::computeSetpoints(double t, double dt)
 {
     m_timing.controllerTime = 0.0;
@@ -364,7 +383,8 @@ void SwarmEngine::computeSetpoints(double t, double dt)
     m_timing.shareMessages = 0;
     m_timing.sharesLost = 0;
     if (m_formation.flying()) {
-        const FormationTick &tick = m_formation.step(t, dt, m_tracker.estimates());
+        collectObstacles();
+        const FormationTick &tick = m_formation.step(t, dt, m_tracker.estimates(), m_obstacles);
         m_timing.controllerTime = tick.solveMicroseconds * 1e-6;
         m_timing.residual = tick.report.optimalityResidual;
         m_timing.shareMessages = tick.shareMessages;

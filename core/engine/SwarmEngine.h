@@ -193,6 +193,8 @@ private:
     /// Rebuilds the formation without the drones that left it; lands the rest if it fails.
     void refreshFormation(double t, const QString &why);
     void raise(double t, int drone, const QString &kind, const QString &message);
+    /// m_obstacles: every airborne drone outside the formation, for the members' safety filter.
+    void collectObstacles();
     std::vector<std::size_t> selected(const DroneSelection &selection) const;
 
     EngineSettings m_settings;
@@ -209,6 +211,7 @@ private:
     std::vector<Drone> m_drones;
     std::vector<DroneSample> m_samples;
     std::vector<DroneSafetyInput> m_safetyInputs;
+    std::vector<control::SafetyObstacle> m_obstacles; ///< reserved for every drone: no allocation per tick
     std::vector<SafetyAction> m_actions;
     std::vector<DroneReadiness> m_readiness;
     double m_lastReadiness = -1.0;

@@ -360,52 +360,55 @@ void TestCgmresAllocation::classicalControllersDoNotAllocate()
                 controller->step(0.01 * k, 0.01, drones, commands);
             controller->reset();
             controller->step(0.5, 0.01, drones, commands);
-            void TestCgmresAllocation::safetyFilterDoesNotAllocate()
-            {
-                // 16 point masses on two rows 0.4 m apart, each row driven at the other (every drone towards
-                // its mirror image), so many barriers act at once; then apply() 200 times, the masses flying
-                // the filtered forces.
-                const int n = 16;
-                const double mass = 0.029, g = 9.81;
-                Result<CollisionSafetyFilter> created =
-                    CollisionSafetyFilter::create(n, CollisionSafetySettings{}, 0.3, mass, g, 0.35);
-                QVERIFY(created);
-                CollisionSafetyFilter filter = std::move(created).value();
-                std::vector<ControlledDrone> drones(n);
-                std::vector<ControlCommand> commands(n);
-                for (int i = 0; i < n; ++i)
-                    drones[static_cast<std::size_t>(i)].position =
-                        Eigen::Vector3d(0.5 * (i % 8), i < 8 ? 0.0 : 0.4, 1.0);
-                long allocations = 0;
-                int constrained = 0;
-                double closest = 10.0;
-                {
-                    AllocationCounter counter;
-                    for (int k = 0; k < 200; ++k) {
-                        for (std::size_t i = 0; i < drones.size(); ++i) {
-                            const double goalY = i < 8 ? 0.4 : 0.0;
-                            const Eigen::Vector3d toGoal(0.0, goalY - drones[i].position.y(), 0.0);
-                            commands[i].force =
-                                mass * (Eigen::Vector3d(0.0, 0.0, g) + 6.0 * toGoal - 4.0 * drones[i].velocity);
-                        }
-                        constrained += filter.apply(drones, commands);
-                        for (std::size_t i = 0; i < drones.size(); ++i) {
-                            const Eigen::Vector3d a = commands[i].force / mass - Eigen::Vector3d(0.0, 0.0, g);
-                            drones[i].position += 0.01 * drones[i].velocity;
-                            drones[i].velocity += 0.01 * a;
-                        }
-                        for (std::size_t i = 0; i < drones.size(); ++i)
-                            for (std::size_t j = i + 1; j < drones.size(); ++j)
-                                closest = std::min(closest, (drones[i].position - drones[j].position).norm());
-                    }
-                    allocations = counter.count();
-                }
-                QCOMPARE(allocations, 0L);
-                QVERIFY2(constrained > 100, qPrintable(QStringLiteral("%1 constrained pairs").arg(constrained)));
-                // The point masses fly exactly what the filter commands: the barrier holds up to the Euler step.
-                QVERIFY2(closest > 0.99 * filter.barrierDistance(),
-                         qPrintable(QStringLiteral("closest %1 m").arg(closest)));
+        }
+        allocations = counter.count();
+    }
+    QCOMPARE(allocations, 0L);
+}
+
+void TestCgmresAllocation::safetyFilterDoesNotAllocate()
+{
+    // 16 point masses on two rows 0.4 m apart, each row driven at the other (every drone towards
+    // its mirror image), so many barriers act at once; then apply() 200 times, the masses flying
+    // the filtered forces.
+    const int n = 16;
+    const double mass = 0.029, g = 9.81;
+    Result<CollisionSafetyFilter> created =
+        CollisionSafetyFilter::create(n, 0, CollisionSafetySettings{}, 0.3, mass, g, 0.35);
+    QVERIFY(created);
+    CollisionSafetyFilter filter = std::move(created).value();
+    std::vector<ControlledDrone> drones(n);
+    std::vector<ControlCommand> commands(n);
+    for (int i = 0; i < n; ++i)
+        drones[static_cast<std::size_t>(i)].position = Eigen::Vector3d(0.5 * (i % 8), i < 8 ? 0.0 : 0.4, 1.0);
+    long allocations = 0;
+    int constrained = 0;
+    double closest = 10.0;
+    {
+        AllocationCounter counter;
+        for (int k = 0; k < 200; ++k) {
+            for (std::size_t i = 0; i < drones.size(); ++i) {
+                const double goalY = i < 8 ? 0.4 : 0.0;
+                const Eigen::Vector3d toGoal(0.0, goalY - drones[i].position.y(), 0.0);
+                commands[i].force = mass * (Eigen::Vector3d(0.0, 0.0, g) + 6.0 * toGoal - 4.0 * drones[i].velocity);
             }
+            constrained += filter.apply(drones, commands);
+            for (std::size_t i = 0; i < drones.size(); ++i) {
+                const Eigen::Vector3d a = commands[i].force / mass - Eigen::Vector3d(0.0, 0.0, g);
+                drones[i].position += 0.01 * drones[i].velocity;
+                drones[i].velocity += 0.01 * a;
+            }
+            for (std::size_t i = 0; i < drones.size(); ++i)
+                for (std::size_t j = i + 1; j < drones.size(); ++j)
+                    closest = std::min(closest, (drones[i].position - drones[j].position).norm());
+        }
+        allocations = counter.count();
+    }
+    QCOMPARE(allocations, 0L);
+    QVERIFY2(constrained > 100, qPrintable(QStringLiteral("%1 constrained pairs").arg(constrained)));
+    // The point masses fly exactly what the filter commands: the barrier holds up to the Euler step.
+    QVERIFY2(closest > 0.99 * filter.barrierDistance(), qPrintable(QStringLiteral("closest %1 m").arg(closest)));
+}
 
 QTEST_GUILESS_MAIN(TestCgmresAllocation)
 #include "tst_cgmresallocation.moc"

@@ -62,7 +62,7 @@ private slots:
         auto controller = std::make_unique<ScriptedController>(2, vehicle.mass);
         ScriptedController *scripted = controller.get();
         scripted->invalid = {1};
-        auto created = engine::FormationLoop::create(2, vehicle, vehicle::kDefaultFirmwareVersion,
+        auto created = engine::FormationLoop::create(2, 0, vehicle, vehicle::kDefaultFirmwareVersion,
                                                      engine::FormationLoop::Settings{}, std::move(generator).value(),
                                                      std::move(controller));
         QVERIFY(created);
@@ -71,7 +71,7 @@ private slots:
 
         // Drone 0 on its slot, drone 1 0.3 m beside its own (+x): its PID pulls it back.
         std::vector<engine::DroneEstimate> drones(2);
-        loop.step(0.0, 0.01, drones);
+        loop.step(0.0, 0.01, drones, {});
         for (std::size_t i = 0; i < 2; ++i) {
             drones[i].position = loop.reference(i).position;
             drones[i].valid = true;
@@ -79,7 +79,7 @@ private slots:
         drones[1].position.x() += 0.3;
 
         for (int tick = 1; tick <= 3; ++tick) {
-            const engine::FormationTick &t = loop.step(0.01 * tick, 0.01, drones);
+            const engine::FormationTick &t = loop.step(0.01 * tick, 0.01, drones, {});
             QVERIFY(t.fallback);
             QCOMPARE(loop.consecutiveRejections(), tick + 1);
             const crtp::RpytSetpoint &flown = loop.lastSetpoint(0);
@@ -94,18 +94,18 @@ private slots:
 
         // Every command valid: accepted, the count restarts.
         scripted->invalid.clear();
-        QVERIFY(!loop.step(0.04, 0.01, drones).fallback);
+        QVERIFY(!loop.step(0.04, 0.01, drones, {}).fallback);
         QCOMPARE(loop.consecutiveRejections(), 0);
         QVERIFY(std::abs(loop.lastSetpoint(1).yawRate) > 10.0f);
 
         // An injected rejection: every drone on the fallback, the controller starts again.
         loop.injectRejections(1);
-        QVERIFY(loop.step(0.05, 0.01, drones).fallback);
+        QVERIFY(loop.step(0.05, 0.01, drones, {}).fallback);
         QCOMPARE(loop.consecutiveRejections(), 1);
         QCOMPARE(scripted->resets, 1);
         QCOMPARE(loop.lastSetpoint(0).yawRate, 0.0f);
         QCOMPARE(loop.lastSetpoint(1).yawRate, 0.0f);
-        QVERIFY(!loop.step(0.06, 0.01, drones).fallback);
+        QVERIFY(!loop.step(0.06, 0.01, drones, {}).fallback);
         QVERIFY(std::abs(loop.lastSetpoint(0).yawRate) > 10.0f);
     }
 
@@ -116,7 +116,7 @@ private slots:
         spec.shape = formation::Shape::builtIn(formation::ShapeKind::Line, 0.5);
         auto generator = formation::ReferenceGeneratorFactory::create(spec, 2);
         QVERIFY(generator);
-        auto created = engine::FormationLoop::create(2, vehicle, vehicle::kDefaultFirmwareVersion,
+        auto created = engine::FormationLoop::create(2, 0, vehicle, vehicle::kDefaultFirmwareVersion,
                                                      engine::FormationLoop::Settings{}, std::move(generator).value(),
                                                      std::make_unique<ScriptedController>(3, vehicle.mass));
         QVERIFY(!created);
