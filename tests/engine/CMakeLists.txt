@@ -17,3 +17,6 @@ swarm_add_test(NAME tst_formationjog SOURCES tst_formationjog.cpp EngineRig.h LI
 # The potential field and the consensus (thesis §4.3) in closed loop (docs/controller.md).
 swarm_add_test(NAME tst_classicalflight SOURCES tst_classicalflight.cpp EngineRig.h UplinkTap.h
     LIBRARIES swarm::engine swarm::sim LABELS integration TIMEOUT 300)
+# The collision safety filter keeps the formation clear of airborne drones outside it (docs/controller.md).
+swarm_add_test(NAME tst_collisionobstacles SOURCES tst_collisionobstacles.cpp EngineRig.h UplinkTap.h
+    LIBRARIES swarm::engine swarm::sim LABELS integration TIMEOUT 120)
