@@ -16,6 +16,7 @@
 
 #include <QTest>
 
+#include <array>
 #include <atomic>
 #include <cstddef>
 #include <cstdlib>
@@ -369,12 +370,16 @@ void TestCgmresAllocation::classicalControllersDoNotAllocate()
 void TestCgmresAllocation::safetyFilterDoesNotAllocate()
 {
     // 16 point masses on two rows 0.4 m apart, each row driven at the other (every drone towards
-    // its mirror image), so many barriers act at once; then apply() 200 times, the masses flying
-    // the filtered forces.
+    // its mirror image), so many barriers act at once, and two obstacles (drones outside the
+    // formation, which do not give way): one hovering between the rows, one flying at 0.4 m/s
+    // across both; then apply() 200 times, the masses flying the filtered forces.
     const int n = 16;
     const double mass = 0.029, g = 9.81;
-    Result<CollisionSafetyFilter> created =
-        CollisionSafetyFilter::create(n, 0, CollisionSafetySettings{}, 0.3, mass, g, 0.35);
+    std::array<SafetyObstacle, 2> obstacles{
+        SafetyObstacle{Eigen::Vector3d(0.25, 0.2, 1.0), Eigen::Vector3d::Zero()},
+        SafetyObstacle{Eigen::Vector3d(1.75, -0.6, 1.0), Eigen::Vector3d(0.0, 0.4, 0.0)}};
+    Result<CollisionSafetyFilter> created = CollisionSafetyFilter::create(
+        n, static_cast<int>(obstacles.size()), CollisionSafetySettings{}, 0.3, mass, g, 0.35);
     QVERIFY(created);
     CollisionSafetyFilter filter = std::move(created).value();
     std::vector<ControlledDrone> drones(n);
@@ -383,7 +388,7 @@ void TestCgmresAllocation::safetyFilterDoesNotAllocate()
         drones[static_cast<std::size_t>(i)].position = Eigen::Vector3d(0.5 * (i % 8), i < 8 ? 0.0 : 0.4, 1.0);
     long allocations = 0;
     int constrained = 0;
-    double closest = 10.0;
+    double closest = 10.0, closestToObstacle = 10.0;
     {
         AllocationCounter counter;
         for (int k = 0; k < 200; ++k) {
@@ -392,15 +397,20 @@ void TestCgmresAllocation::safetyFilterDoesNotAllocate()
                 const Eigen::Vector3d toGoal(0.0, goalY - drones[i].position.y(), 0.0);
                 commands[i].force = mass * (Eigen::Vector3d(0.0, 0.0, g) + 6.0 * toGoal - 4.0 * drones[i].velocity);
             }
-            constrained += filter.apply(drones, commands);
+            constrained += filter.apply(drones, commands, obstacles);
             for (std::size_t i = 0; i < drones.size(); ++i) {
                 const Eigen::Vector3d a = commands[i].force / mass - Eigen::Vector3d(0.0, 0.0, g);
                 drones[i].position += 0.01 * drones[i].velocity;
                 drones[i].velocity += 0.01 * a;
             }
-            for (std::size_t i = 0; i < drones.size(); ++i)
+            for (SafetyObstacle &o : obstacles)
+                o.position += 0.01 * o.velocity;
+            for (std::size_t i = 0; i < drones.size(); ++i) {
                 for (std::size_t j = i + 1; j < drones.size(); ++j)
                     closest = std::min(closest, (drones[i].position - drones[j].position).norm());
+                for (const SafetyObstacle &o : obstacles)
+                    closestToObstacle = std::min(closestToObstacle, (drones[i].position - o.position).norm());
+            }
         }
         allocations = counter.count();
     }
@@ -408,6 +418,8 @@ void TestCgmresAllocation::safetyFilterDoesNotAllocate()
     QVERIFY2(constrained > 100, qPrintable(QStringLiteral("%1 constrained pairs").arg(constrained)));
     // The point masses fly exactly what the filter commands: the barrier holds up to the Euler step.
     QVERIFY2(closest > 0.99 * filter.barrierDistance(), qPrintable(QStringLiteral("closest %1 m").arg(closest)));
+    QVERIFY2(closestToObstacle > 0.99 * filter.barrierDistance(),
+             qPrintable(QStringLiteral("closest to an obstacle %1 m").arg(closestToObstacle)));
 }
 
 QTEST_GUILESS_MAIN(TestCgmresAllocation)
