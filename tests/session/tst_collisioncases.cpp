@@ -42,8 +42,9 @@ constexpr CollisionCase kCases[] = {
 
 /// The controllers every case is flown by: one line per controller kind.
 constexpr mission::ControllerKind kControllers[] = {
-    mission::ControllerKind::CentralizedMpc,
-    mission::ControllerKind::HoverPid,
+    mission::ControllerKind::CentralizedMpc,   mission::ControllerKind::HoverPid,
+    mission::ControllerKind::DecentralizedMpc, mission::ControllerKind::PotentialField,
+    mission::ControllerKind::Consensus,
 };
 
 /// After every tick, on the ticking thread: the closest true approach of two airborne drones,
