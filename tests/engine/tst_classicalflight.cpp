@@ -1,8 +1,8 @@
 // The classical controllers of thesis §4.3 (potential field, Laplacian consensus in both forms)
-// flown through the engine's tick on the simulated world (firmware model, mocap noise and
-// latency, radio latency and loss): connect, take off, line -> diamond, for the consensus a move
-// along a line (the reference input moves the formation), land. Judged on the simulator's true
-// states against the formation's slots; the figures are those of docs/controller.md.
+// and the per-drone hover PID (no thesis section: the MPC's fallback, also a controller kind) flown through the
+// engine's tick on the simulated world (firmware model, mocap noise and latency, radio latency and loss): connect, take
+// off, line -> diamond, for the consensus a move along a line (the reference input moves the formation), land. Judged
+// on the simulator's true states against the formation's slots; the figures are those of docs/controller.md.
 
 #include "EngineRig.h"
 
@@ -90,6 +90,7 @@ private slots:
         const auto consensus = control::ControllerKind::Consensus;
         const auto continuous = control::ConsensusForm::Continuous;
         const auto discrete = control::ConsensusForm::Discrete;
+        QTest::newRow("hover PID") << control::ControllerKind::HoverPid << continuous << false;
         QTest::newRow("potential field") << potential << continuous << false;
         QTest::newRow("consensus continuous, moved") << consensus << continuous << true;
         QTest::newRow("consensus discrete, moved") << consensus << discrete << true;
