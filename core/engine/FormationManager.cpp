@@ -5,6 +5,7 @@
 #include "formation/ReferenceGeneratorFactory.h"
 #include "formation/SlotAssigner.h"
 #include "formation/Taxonomy.h"
+#include "formation/Yaw.h"
 
 #include <algorithm>
 
@@ -36,18 +37,16 @@ Status FormationManager::assign(std::vector<int> members, std::span<const DroneE
         formation::specForMembers(m_spec, members, static_cast<int>(m_rigidBodyIds.size()), promoteLeader);
     if (!forMembers)
         return forMembers.error();
+    int promoted = -1; // the member index of a new leader
     if (const bool led = m_spec.taxonomy == formation::Taxonomy::LeaderReferenced || m_spec.taxonomy == formation::Taxonomy::FormationLeader;
         led && m_loop) {
         const int leader = members[static_cast<std::size_t>(forMembers.value().leader)];
         if (leader != m_spec.leader) {
-            // A promoted leader takes the formation's reference point: the point moves to where
-            // the new leader is, so nobody jumps a slot (into a drone that just left, perhaps),
-            // and the new leader keeps leading when the old one comes back as a follower.
-            m_motion.shift(all[static_cast<std::size_t>(leader)].position - m_motion.at(t).position);
+            promoted = forMembers.value().leader;
             m_spec.leader = leader;
         }
     }
-    const formation::MissionReference &point = m_motion.at(t);
+    const formation::MissionReference point = m_motion.at(t);
     Result<std::vector<Eigen::Vector3d>> offsets = m_spec.shape.slotOffsets(m_formationSize);
     if (!offsets)
         return offsets.error();
@@ -63,6 +62,16 @@ Status FormationManager::assign(std::vector<int> members, std::span<const DroneE
         : formation::SlotAssigner::assign(positions, slotPositions);
     if (!slotOfMember)
         return slotOfMember.error();
+    if (promoted >= 0) {
+        // A promoted leader flies its slot around the reference point (LeaderReferenced.h): the
+        // point moves so that slot is where the new leader is, so nobody jumps a slot (into a drone
+        // that just left, perhaps), and the new leader keeps leading when the old one comes back as
+        // a follower.
+        const std::size_t k = static_cast<std::size_t>(promoted);
+        const Eigen::Vector3d slot =
+            formation::YawRotation(point.yaw).apply(offsets.value()[static_cast<std::size_t>(slotOfMember.value()[k])]);
+        m_motion.shift(all[static_cast<std::size_t>(members[k])].position - (point.position + slot));
+    }
     // The members' slots as a custom shape of exactly n slots (already turned: rotation 0).
     formation::FormationSpec flown = std::move(forMembers).value();
     // One collision radius per mission (docs/missions.md): the slots are checked against the R_r

@@ -22,11 +22,8 @@ Result<FormationLeader> FormationLeader::create(std::vector<Eigen::Vector3d> off
                              .arg(count));
     }
 
-    // The leader's slot is the formation reference point.
-    const Eigen::Vector3d leaderSlot = offsets[static_cast<std::size_t>(leader)];
-    for (Eigen::Vector3d &offset : offsets)
-        offset -= leaderSlot;
-
+    // The offsets stay relative to the formation's reference point: the leader, the one anchor,
+    // tracks its own slot around the mission point (see LeaderReferenced.h for why).
     // Follow edges with the leader's own removed: it has no leader in the formation.
     std::vector<GraphEdge> follow;
     for (const GraphEdge &edge : graph.edges()) {

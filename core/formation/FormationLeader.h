@@ -13,11 +13,11 @@
 namespace swarm::formation {
 
 /// Neighbour-referenced formation with a formation leader (thesis §4.1, fig. 6c, after [12]): the
-/// leader "has no leader in the formation". It alone tracks the mission reference, and its slot is
-/// the formation reference point (p_L = p_m, v_L = v_m); every other drone follows its neighbours
-/// through the interaction graph exactly as in NeighbourReferenced, and the graph must lead every
-/// drone's chain of neighbours to the leader. Edges out of the leader are ignored, so an undirected
-/// graph may be given: the leader's neighbours follow it, it follows nobody.
+/// leader "has no leader in the formation". It alone tracks the mission reference, flying its own
+/// slot around the mission point (p_L = p_m + R(psi) o_L, as in LeaderReferenced); every other drone follows its
+/// neighbours through the interaction graph exactly as in NeighbourReferenced, and the graph must lead every drone's
+/// chain of neighbours to the leader. Edges out of the leader are ignored, so an undirected graph may be given: the
+/// leader's neighbours follow it, it follows nobody.
 ///
 /// How it differs from LeaderReferenced (fig. 6a): there the leader is the one reference of the
 /// whole group, every follower tracks the leader's measured state directly (a star graph). Here
@@ -27,7 +27,7 @@ namespace swarm::formation {
 class FormationLeader final : public ReferenceGenerator
 {
 public:
-    /// offsets: one per drone, any common origin (re-based on the leader's slot).
+    /// offsets: one per drone, relative to the formation's reference point.
     static Result<FormationLeader> create(std::vector<Eigen::Vector3d> offsets,
                                           const InteractionGraph &graph, int leader,
                                           const QString &context = QStringLiteral("formation"));

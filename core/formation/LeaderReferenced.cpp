@@ -21,11 +21,10 @@ Result<LeaderReferenced> LeaderReferenced::create(std::vector<Eigen::Vector3d> o
 }
 
 LeaderReferenced::LeaderReferenced(std::vector<Eigen::Vector3d> offsets, int leader)
-    : m_offsets(std::move(offsets)), m_leader(leader)
+    : m_offsets(std::move(offsets)), m_leaderSlot(m_offsets[static_cast<std::size_t>(leader)]), m_leader(leader)
 {
-    const Eigen::Vector3d leaderSlot = m_offsets[static_cast<std::size_t>(leader)];
     for (Eigen::Vector3d &offset : m_offsets)
-        offset -= leaderSlot;
+        offset -= m_leaderSlot;
 }
 
 void LeaderReferenced::references(SwarmState swarm, const MissionReference &mission,
@@ -36,7 +35,8 @@ void LeaderReferenced::references(SwarmState swarm, const MissionReference &miss
     const YawRotation heading(mission.yaw);
     for (std::size_t i = 0; i < m_offsets.size(); ++i) {
         if (static_cast<int>(i) == m_leader) {
-            out[i] = {mission.position, mission.velocity};
+            const Eigen::Vector3d slot = heading.apply(m_leaderSlot);
+            out[i] = {mission.position + slot, mission.velocity + YawRotation::turnVelocity(mission.yawRate, slot)};
             continue;
         }
         const Eigen::Vector3d offset = heading.apply(m_offsets[i]);

@@ -6,7 +6,9 @@
 
 #include "EngineRig.h"
 
+#include "formation/InteractionGraph.h"
 #include "formation/Shape.h"
+#include "formation/Taxonomy.h"
 
 #include <QtTest>
 
@@ -19,6 +21,7 @@ using namespace swarm::testing;
 
 Q_DECLARE_METATYPE(swarm::control::ControllerKind)
 Q_DECLARE_METATYPE(swarm::control::ConsensusForm)
+Q_DECLARE_METATYPE(swarm::formation::Taxonomy)
 
 namespace {
 
@@ -86,14 +89,26 @@ private slots:
         QTest::addColumn<control::ControllerKind>("kind");
         QTest::addColumn<control::ConsensusForm>("form");
         QTest::addColumn<bool>("move");
+        QTest::addColumn<formation::Taxonomy>("taxonomy");
         const auto potential = control::ControllerKind::PotentialField;
         const auto consensus = control::ControllerKind::Consensus;
+        const auto pid = control::ControllerKind::HoverPid;
         const auto continuous = control::ConsensusForm::Continuous;
         const auto discrete = control::ConsensusForm::Discrete;
-        QTest::newRow("hover PID") << control::ControllerKind::HoverPid << continuous << false;
-        QTest::newRow("potential field") << potential << continuous << false;
-        QTest::newRow("consensus continuous, moved") << consensus << continuous << true;
-        QTest::newRow("consensus discrete, moved") << consensus << discrete << true;
+        const auto structure = formation::Taxonomy::VirtualStructure;
+        QTest::newRow("hover PID") << pid << continuous << false << structure;
+        QTest::newRow("potential field") << potential << continuous << false << structure;
+        QTest::newRow("consensus continuous, moved") << consensus << continuous << true << structure;
+        QTest::newRow("consensus discrete, moved") << consensus << discrete << true << structure;
+        // Led by cf1 (drone 0, the left end of the line, the diamond's rear vertex): the leader
+        // flies its own slot, not the mission point, so the diamond is where its slots were
+        // assigned (it used to land 0.5 m ahead, the leader crossing the line to get there).
+        QTest::newRow("centralized MPC, leader-referenced")
+            << control::ControllerKind::CentralizedMpc << continuous << false << formation::Taxonomy::LeaderReferenced;
+        QTest::newRow("hover PID, leader-referenced")
+            << pid << continuous << false << formation::Taxonomy::LeaderReferenced;
+        QTest::newRow("centralized MPC, formation leader, chain")
+            << control::ControllerKind::CentralizedMpc << continuous << false << formation::Taxonomy::FormationLeader;
     }
 
     void linesUpInTheDiamondAndLands()
@@ -101,8 +116,13 @@ private slots:
         QFETCH(control::ControllerKind, kind);
         QFETCH(control::ConsensusForm, form);
         QFETCH(bool, move);
+        QFETCH(formation::Taxonomy, taxonomy);
         Rig rig(lineOfFour(), [&](engine::EngineSettings &s) {
             s.formation.shape = diamondAt(kCentre);
+            s.formation.taxonomy = taxonomy;
+            s.formation.leader = 0;
+            if (taxonomy == formation::Taxonomy::FormationLeader)
+                s.formation.graph = formation::InteractionGraph::chain(4); // drone i follows drone i - 1
             s.controller = engine::FormationLoop::Settings{};
             s.controller.kind = kind;
             s.controller.consensus.form = form;

@@ -83,8 +83,9 @@ void TestFormationTaxonomy::leaderReferenced()
     QVERIFY(generator.ok());
     QCOMPARE(generator->taxonomy(), Taxonomy::LeaderReferenced);
     const auto out = run(*generator, mission());
-    // The leader follows the mission; followers: leader's measured x0 = (1.1, 0, 1) + (o_i - o_0).
-    FORMATION_COMPARE_VEC(out[0].position, Eigen::Vector3d(0.5, 0, 1), kTol);
+    // The leader flies its slot around the mission point, p_m + o_0 (the slots were assigned
+    // there); followers: leader's measured x0 = (1.1, 0, 1) + (o_i - o_0).
+    FORMATION_COMPARE_VEC(out[0].position, Eigen::Vector3d(1.5, 0, 1), kTol);
     FORMATION_COMPARE_VEC(out[0].velocity, Eigen::Vector3d(0.2, 0, 0), kTol);
     FORMATION_COMPARE_VEC(out[1].position, Eigen::Vector3d(0.1, 1, 1), kTol);
     FORMATION_COMPARE_VEC(out[2].position, Eigen::Vector3d(-0.9, 0, 1), kTol);
@@ -105,7 +106,9 @@ void TestFormationTaxonomy::leaderReferencedTurnsWithMissionHeading()
     // o_2 - o_0 = (-2, 0, 0) turned by 90 deg: (0, -2, 0); 0.5 e_z x (0, -2, 0) = (1, 0, 0).
     FORMATION_COMPARE_VEC(out[2].position, Eigen::Vector3d(1.1, -2, 1), kTol);
     FORMATION_COMPARE_VEC(out[2].velocity, Eigen::Vector3d(1.1, 0, 0), kTol);
-    FORMATION_COMPARE_VEC(out[0].position, Eigen::Vector3d(0.5, 0, 1), kTol);
+    // The leader's slot o_0 = (1, 0, 0) turned too: p_m + (0, 1, 0), v_m + 0.5 e_z x (0, 1, 0).
+    FORMATION_COMPARE_VEC(out[0].position, Eigen::Vector3d(0.5, 1, 1), kTol);
+    FORMATION_COMPARE_VEC(out[0].velocity, Eigen::Vector3d(-0.3, 0, 0), kTol);
 }
 
 void TestFormationTaxonomy::neighbourReferenced()
@@ -150,7 +153,7 @@ void TestFormationTaxonomy::formationLeader()
     QVERIFY2(generator.ok(), qPrintable(generator.ok() ? QString() : generator.error().toString()));
     QCOMPARE(generator->taxonomy(), Taxonomy::FormationLeader);
     const auto out = run(*generator, mission());
-    FORMATION_COMPARE_VEC(out[0].position, Eigen::Vector3d(0.5, 0, 1), kTol); // its slot = p_m
+    FORMATION_COMPARE_VEC(out[0].position, Eigen::Vector3d(1.5, 0, 1), kTol); // its slot, p_m + o_0
     FORMATION_COMPARE_VEC(out[0].velocity, Eigen::Vector3d(0.2, 0, 0), kTol);
     // 1: mean of x0 + o1 - o0 = (0.1, 1, 1) and x2 + o1 - o2 = (0.1, 1.1, 0.9)
     FORMATION_COMPARE_VEC(out[1].position, Eigen::Vector3d(0.1, 1.05, 0.95), kTol);
