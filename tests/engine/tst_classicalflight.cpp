@@ -109,6 +109,10 @@ private slots:
             << pid << continuous << false << formation::Taxonomy::LeaderReferenced;
         QTest::newRow("centralized MPC, formation leader, chain")
             << control::ControllerKind::CentralizedMpc << continuous << false << formation::Taxonomy::FormationLeader;
+        QTest::newRow("consensus continuous, formation leader, chain")
+            << consensus << continuous << false << formation::Taxonomy::FormationLeader;
+        QTest::newRow("consensus discrete, formation leader, chain")
+            << consensus << discrete << false << formation::Taxonomy::FormationLeader;
     }
 
     void linesUpInTheDiamondAndLands()
