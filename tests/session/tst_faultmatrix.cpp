@@ -45,7 +45,10 @@ namespace {
 constexpr double kHoverFault = 6.3;     // s
 constexpr double kFormationFault = 12.0; // s
 constexpr int kTarget = 1;              // cf2, alone on dongle 1
-constexpr double kHeightTolerance = 0.02; // m: noise and one tick of reaction while blind
+// m: noise, and the mocapTimeout (0.25 s) before the loss is detected, in which the controller
+// still flies the frozen estimate; measured up to 2.1 cm (clang sanitizer build, filter on). A blind
+// descent that climbs (thrust ratio 1.15) rises over a metre.
+constexpr double kHeightTolerance = 0.03;
 
 QJsonObject object(std::initializer_list<QPair<QString, QJsonValue>> fields)
 {
