@@ -6,9 +6,15 @@
 
 #include <sqlite3.h>
 
+#include <chrono>
+#include <thread>
+
 namespace swarm::log {
 
 namespace {
+
+/// [ms] between two attempts of the WAL switch while another connection holds the file.
+constexpr int kModeRetryMs = 10;
 
 /// The schema version that added the tables `studies` and `study_runs` (core/log/Schema.cpp).
 constexpr int studyTablesVersion = 5;
@@ -43,12 +49,19 @@ Result<StudyStore> StudyStore::open(const QString &path)
     sqlite3_busy_timeout(connection.get(), busyTimeoutMs);
     // WAL as the RunStore writes (docs/run-store.md): the parallel cells of a study and their
     // study rows share one file, readers never block them.
-    {
+    // Connections opening one fresh file at once can get SQLITE_BUSY from the mode switch without
+    // the busy handler being called (SQLite returns it at once where waiting could deadlock), so
+    // the switch is retried within the busy timeout.
+    for (int waited = 0;; waited += kModeRetryMs) {
         auto mode = connection.prepare("PRAGMA journal_mode = WAL", QStringLiteral("switching to WAL mode"));
         if (!mode)
             return mode.error();
-        if (mode.value().step() != SQLITE_ROW || mode.value().columnText(0) != QStringLiteral("wal"))
+        const int stepped = mode.value().step();
+        if (stepped == SQLITE_ROW && mode.value().columnText(0) == QStringLiteral("wal"))
+            break;
+        if (stepped != SQLITE_BUSY || waited >= busyTimeoutMs)
             return connection.lastError(QStringLiteral("switching to WAL mode"));
+        std::this_thread::sleep_for(std::chrono::milliseconds(kModeRetryMs));
     }
     if (auto keys = connection.exec("PRAGMA foreign_keys = ON", QStringLiteral("enabling foreign keys")); !keys)
         return keys.error();
