@@ -41,7 +41,8 @@ Result<FlyRequest> readRequest(const QCommandLineParser &parser)
 {
     FlyRequest r;
     if (!parser.isSet(QStringLiteral("mission")))
-        return makeError(QStringLiteral("--mission"), QStringLiteral("missing; give the mission file to fly (docs/missions.md)"));
+        return makeError(QStringLiteral("--mission"),
+                         QStringLiteral("missing; give the mission file to fly (docs/missions.md)"));
     Result<mission::Mission> loaded = mission::Mission::fromJsonFile(parser.value(QStringLiteral("mission")));
     if (!loaded)
         return loaded.error();
@@ -64,7 +65,8 @@ Result<FlyRequest> readRequest(const QCommandLineParser &parser)
     return r;
 }
 
-Result<std::unique_ptr<session::FlightSession>> openSession(const FlyRequest &r, std::shared_ptr<session::TakeOffGate> gate,
+Result<std::unique_ptr<session::FlightSession>> openSession(const FlyRequest &r,
+                                                            std::shared_ptr<session::TakeOffGate> gate,
                                                             const FlyEnvironment &environment)
 {
     if (!r.motive) {
@@ -90,8 +92,9 @@ Result<std::unique_ptr<session::FlightSession>> openSession(const FlyRequest &r,
 
 QStringList headline(const FlyRequest &r, const session::SessionResult &result)
 {
-    const QString where = r.motive ? QStringLiteral("Crazyradios and Motive at %1:%2").arg(r.motive->serverAddress).arg(r.motive->commandPort)
-                                   : QStringLiteral("the simulated world in real time, seed %1").arg(r.mission.simulation.seed);
+    const QString where = r.motive
+        ? QStringLiteral("Crazyradios and Motive at %1:%2").arg(r.motive->serverAddress).arg(r.motive->commandPort)
+        : QStringLiteral("the simulated world in real time, seed %1").arg(r.mission.simulation.seed);
     return {QStringLiteral("Mission \"%1\": %2 drones, %3").arg(r.mission.name).arg(r.mission.drones.size()).arg(where),
             QStringLiteral("Flew %1 s of run time in %2 s of wall time; %3 records written, %4 dropped")
                 .arg(result.runSeconds, 0, 'f', 2)
@@ -111,7 +114,10 @@ QString hardwareTrouble(session::HardwareSession &hardware, const FlyRequest &r)
     for (std::size_t d = 0; d < radio.dongleCount(); ++d) {
         const int dongle = static_cast<int>(d);
         if (const std::uint64_t errors = radio.usbErrors(dongle); errors > 0)
-            trouble << QStringLiteral("dongle %1: %2 USB transfers failed, the last: %3").arg(dongle).arg(errors).arg(radio.lastUsbError(dongle));
+            trouble << QStringLiteral("dongle %1: %2 USB transfers failed, the last: %3")
+                           .arg(dongle)
+                           .arg(errors)
+                           .arg(radio.lastUsbError(dongle));
     }
     const mocap::NatNetStatistics motive = hardware.mocap().statistics();
     const double now = std::chrono::duration<double>(std::chrono::steady_clock::now() - hardware.epoch()).count();
@@ -119,7 +125,10 @@ QString hardwareTrouble(session::HardwareSession &hardware, const FlyRequest &r)
     if (motive.framesReceived == 0)
         trouble << QStringLiteral("%1: no frame received").arg(server);
     else if (now - motive.lastArrival > hardware.engine().settings().safety.mocapTimeout)
-        trouble << QStringLiteral("%1: no frame for %2 s (after %3 frames)").arg(server).arg(now - motive.lastArrival, 0, 'f', 2).arg(motive.framesReceived);
+        trouble << QStringLiteral("%1: no frame for %2 s (after %3 frames)")
+                       .arg(server)
+                       .arg(now - motive.lastArrival, 0, 'f', 2)
+                       .arg(motive.framesReceived);
     return trouble.join(QStringLiteral("; "));
 }
 
@@ -142,12 +151,20 @@ int runFly(const QStringList &arguments, const FlyEnvironment &environment)
         "finish, 2 when nothing took off (the failed checks are named) or on bad input."));
     const QCommandLineOption help = parser.addHelpOption();
     parser.addOptions({
-        {QStringLiteral("mission"), QStringLiteral("Mission file (docs/missions.md): the drones, their URIs and rigid bodies."), QStringLiteral("FILE")},
-        {QStringLiteral("db"), QStringLiteral("Run store file to record into, created (with its folder) if missing. Default: %1.").arg(defaultRunStorePath()),
+        {QStringLiteral("mission"),
+         QStringLiteral("Mission file (docs/missions.md): the drones, their URIs and rigid bodies."),
+         QStringLiteral("FILE")},
+        {QStringLiteral("db"),
+         QStringLiteral("Run store file to record into, created (with its folder) if missing. Default: %1.")
+             .arg(defaultRunStorePath()),
          QStringLiteral("FILE"), defaultRunStorePath()},
-        {QStringLiteral("yes"), QStringLiteral("Authorise the drones that passed the pre-flight check without asking.")},
-        {QStringLiteral("json"), QStringLiteral("Print one JSON object {\"preflight\", \"session\", \"metrics\", \"db\"}; the checklist and notices go to stderr.")},
-        {QStringLiteral("simulate"), QStringLiteral("Fly the simulated world of the mission instead of the hardware (no --server).")},
+        {QStringLiteral("yes"),
+         QStringLiteral("Authorise the drones that passed the pre-flight check without asking.")},
+        {QStringLiteral("json"),
+         QStringLiteral("Print one JSON object {\"preflight\", \"session\", \"metrics\", \"db\"}; the checklist and "
+                        "notices go to stderr.")},
+        {QStringLiteral("simulate"),
+         QStringLiteral("Fly the simulated world of the mission instead of the hardware (no --server).")},
     });
     parser.addOptions(natNetOptions());
     if (auto exit = parseArguments(parser, help, arguments))
@@ -182,7 +199,8 @@ int runFly(const QStringList &arguments, const FlyEnvironment &environment)
         session->start(true);
         console->run();
         // The link and the client still run until finish(): what they saw is still there.
-        if (auto *hardware = dynamic_cast<session::HardwareSession *>(session.get()); hardware && !console->refusal().isEmpty())
+        if (auto *hardware = dynamic_cast<session::HardwareSession *>(session.get());
+            hardware && !console->refusal().isEmpty())
             console->addTrouble(hardwareTrouble(*hardware, r));
         result = session->finish();
     }

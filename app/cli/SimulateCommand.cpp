@@ -58,7 +58,8 @@ private:
     {
         for (std::size_t i = 0; i < engine.droneCount(); ++i) {
             const engine::FlightState s = engine.state(i);
-            if (s == engine::FlightState::TakingOff || s == engine::FlightState::Hovering || s == engine::FlightState::InFormation)
+            if (s == engine::FlightState::TakingOff || s == engine::FlightState::Hovering
+                || s == engine::FlightState::InFormation)
                 return true;
         }
         return false;
@@ -70,7 +71,8 @@ private:
 
 // --- The summary's first lines (FlightReport.h prints the rest) ---------------------------------
 
-QStringList headline(const mission::Mission &mission, const session::SessionResult &r, std::uint64_t seed, bool realTime)
+QStringList headline(const mission::Mission &mission, const session::SessionResult &r, std::uint64_t seed,
+                     bool realTime)
 {
     return {QStringLiteral("Mission \"%1\": %2 drones, %3, seed %4, controller %5")
                 .arg(mission.name)
@@ -131,7 +133,8 @@ Result<SimulateRequest> readRequest(const QCommandLineParser &parser, const QCom
         bool ok = false;
         request.options.seed = parser.value(seedOption).toULongLong(&ok);
         if (!ok)
-            return makeError(QStringLiteral("--seed"), QStringLiteral("expected a whole number >= 0, got \"%1\"").arg(parser.value(seedOption)));
+            return makeError(QStringLiteral("--seed"),
+                             QStringLiteral("expected a whole number >= 0, got \"%1\"").arg(parser.value(seedOption)));
     }
     Result<QString> db = runStoreToRecordInto(parser.value(dbOption));
     if (!db)
@@ -145,31 +148,41 @@ Result<SimulateRequest> readRequest(const QCommandLineParser &parser, const QCom
 int runSimulate(const QStringList &arguments)
 {
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral(
-        "Flies a mission on the simulated swarm with the controller engine, records the run in the "
-        "run store, and prints the final states and the run's formation metrics (docs/metrics.md). "
-        "Exit code 0 when the run finished (the mission's script played to its end and every drone "
-        "landed), 1 when it flew but did not finish (the run is stored aborted, with the reason), "
-        "2 when nothing flew or on bad input. In real time, Ctrl-C lands every drone; a second Ctrl-C stops the motors. "
-        "The engine's events are in the run store (events table); QT_LOGGING_RULES=\"swarm.*=true\" also prints them."));
+    parser.setApplicationDescription(
+        QStringLiteral("Flies a mission on the simulated swarm with the controller engine, records the run in the "
+                       "run store, and prints the final states and the run's formation metrics (docs/metrics.md). "
+                       "Exit code 0 when the run finished (the mission's script played to its end and every drone "
+                       "landed), 1 when it flew but did not finish (the run is stored aborted, with the reason), "
+                       "2 when nothing flew or on bad input. In real time, Ctrl-C lands every drone; a second Ctrl-C "
+                       "stops the motors. "
+                       "The engine's events are in the run store (events table); QT_LOGGING_RULES=\"swarm.*=true\" "
+                       "also prints them."));
     const QCommandLineOption help = parser.addHelpOption();
     const QCommandLineOption missionOption(QStringLiteral("mission"),
-        QStringLiteral("Mission file (docs/missions.md). Default: the built-in default mission (resources/missions/default.json)."),
-        QStringLiteral("FILE"));
-    const QCommandLineOption dbOption(QStringLiteral("db"),
-        QStringLiteral("Run store file to record into, created (with its folder) if missing. Default: %1 (shared with the GUI; $XDG_DATA_HOME moves it).")
+                                           QStringLiteral("Mission file (docs/missions.md). Default: the built-in "
+                                                          "default mission (resources/missions/default.json)."),
+                                           QStringLiteral("FILE"));
+    const QCommandLineOption dbOption(
+        QStringLiteral("db"),
+        QStringLiteral("Run store file to record into, created (with its folder) if missing. Default: %1 (shared with "
+                       "the GUI; $XDG_DATA_HOME moves it).")
             .arg(defaultRunStorePath()),
         QStringLiteral("FILE"), defaultRunStorePath());
-    const QCommandLineOption realTimeOption(QStringLiteral("realtime"), QStringLiteral("Pace the flight with the wall clock (the engine's own thread)."));
-    const QCommandLineOption seedOption(QStringLiteral("seed"), QStringLiteral("Simulation seed; default: the mission's (simulation.seed)."), QStringLiteral("N"));
+    const QCommandLineOption realTimeOption(
+        QStringLiteral("realtime"), QStringLiteral("Pace the flight with the wall clock (the engine's own thread)."));
+    const QCommandLineOption seedOption(QStringLiteral("seed"),
+                                        QStringLiteral("Simulation seed; default: the mission's (simulation.seed)."),
+                                        QStringLiteral("N"));
     const QCommandLineOption controllerOption(
         QStringLiteral("controller"),
         QStringLiteral("Formation controller to fly instead of the mission's controller.kind: %1 (docs/controller.md).")
             .arg(mission::controllerKindNames().join(QStringLiteral(", "))),
         QStringLiteral("KIND"));
-    const QCommandLineOption jsonOption(QStringLiteral("json"),
+    const QCommandLineOption jsonOption(
+        QStringLiteral("json"),
         QStringLiteral("Print one JSON object {\"session\", \"metrics\", \"db\"}; no progress bar."));
-    const QCommandLineOption noPacketsOption(QStringLiteral("no-packets"), QStringLiteral("Do not record the radio packets (a smaller run store)."));
+    const QCommandLineOption noPacketsOption(QStringLiteral("no-packets"),
+                                             QStringLiteral("Do not record the radio packets (a smaller run store)."));
     parser.addOptions(
         {missionOption, dbOption, realTimeOption, seedOption, controllerOption, jsonOption, noPacketsOption});
     if (auto exit = parseArguments(parser, help, arguments))

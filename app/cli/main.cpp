@@ -63,7 +63,8 @@ int main(int argc, char *argv[])
     QCoreApplication::setApplicationName(QStringLiteral("swarmstation-cli"));
     QCoreApplication::setApplicationVersion(QStringLiteral(SWARM_VERSION));
     QStringList arguments = QCoreApplication::arguments();
-    if (arguments.size() < 2 || arguments.at(1) == QStringLiteral("--help") || arguments.at(1) == QStringLiteral("-h")) {
+    if (arguments.size() < 2 || arguments.at(1) == QStringLiteral("--help")
+        || arguments.at(1) == QStringLiteral("-h")) {
         QTextStream(arguments.size() < 2 ? stderr : stdout) << usage();
         return arguments.size() < 2 ? swarm::cli::kExitFailure : 0;
     }

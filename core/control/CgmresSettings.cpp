@@ -9,8 +9,7 @@ namespace {
 
 Error settingError(const char *field, const char *expected)
 {
-    return makeError(QStringLiteral("CgmresSettings.") + QLatin1String(field),
-                     QLatin1String(expected));
+    return makeError(QStringLiteral("CgmresSettings.") + QLatin1String(field), QLatin1String(expected));
 }
 
 bool positiveFinite(double value)

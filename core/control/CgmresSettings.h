@@ -22,25 +22,25 @@ enum class WarmStart {
 /// autogenu-jupyter issue #15); docs/controller.md, 3. Parameters that work.
 struct CgmresSettings
 {
-    int horizonSteps = 20;            ///< N, grid points of the horizon
-    double finalHorizon = 1.0;        ///< Tf [s]
-    double horizonGrowthRate = 1.0;   ///< alpha [1/s] in T(t) = Tf (1 - exp(-alpha t)); <= 0: fixed Tf
-    double samplingTime = 0.01;       ///< dt_s [s], the Euler step of U (the control period)
-    double zeta = 100.0;              ///< continuation gain, dF/dt = -zeta F; needs 0 < zeta dt_s < 2
+    int horizonSteps = 20;              ///< N, grid points of the horizon
+    double finalHorizon = 1.0;          ///< Tf [s]
+    double horizonGrowthRate = 1.0;     ///< alpha [1/s] in T(t) = Tf (1 - exp(-alpha t)); <= 0: fixed Tf
+    double samplingTime = 0.01;         ///< dt_s [s], the Euler step of U (the control period)
+    double zeta = 100.0;                ///< continuation gain, dF/dt = -zeta F; needs 0 < zeta dt_s < 2
     double finiteDifferenceStep = 1e-6; ///< h of the forward differences; 1e-6 beat the 1e-8 default
                                         ///< by 100x on this problem shape (docs/controller.md)
-    int kmax = 5;                     ///< GMRES iterations per update
+    int kmax = 5;                       ///< GMRES iterations per update
     WarmStart warmStart = WarmStart::Previous;
 
-    double maxResidual = 1e6;         ///< ||F|| above this rejects the update (divergence)
+    double maxResidual = 1e6; ///< ||F|| above this rejects the update (divergence)
     /// ||F|| above this marks an accepted update Untrusted. For a formation problem it is per
     /// drone: formationSolverSettings() turns it into trustedResidual * sqrt(drones).
     double trustedResidual = 0.5;
 
-    int initMaxIterations = 50;       ///< Newton iterations of the initialisations (0: keep the guess)
-    double initTolerance = 1e-6;      ///< Newton stops when ||F|| <= this
-    int zeroHorizonKmax = 0;          ///< GMRES iterations per zero-horizon Newton step; 0: min(nu, 32)
-    int newtonKmax = 0;               ///< GMRES iterations per full-horizon Newton step; 0: kmax
+    int initMaxIterations = 50;  ///< Newton iterations of the initialisations (0: keep the guess)
+    double initTolerance = 1e-6; ///< Newton stops when ||F|| <= this
+    int zeroHorizonKmax = 0;     ///< GMRES iterations per zero-horizon Newton step; 0: min(nu, 32)
+    int newtonKmax = 0;          ///< GMRES iterations per full-horizon Newton step; 0: kmax
 };
 
 /// Checks the settings; the Error names the field and the expected range.

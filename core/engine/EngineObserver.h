@@ -32,7 +32,7 @@ struct DroneSample
     Eigen::Vector3d referenceVelocity = Eigen::Vector3d::Zero();
     crtp::RpytSetpoint setpoint; ///< what was sent (zero thrust when the motors are off)
     FlightState state = FlightState::Idle;
-    bool tracked = false;        ///< a tracked pose within the mocap timeout
+    bool tracked = false; ///< a tracked pose within the mocap timeout
 };
 
 /// The engine's own timing at one tick (docs/architecture.md, Data flow of one control tick: every
@@ -41,10 +41,10 @@ struct TickTiming
 {
     std::int64_t tick = 0;
     double t = 0.0;
-    double loopPeriod = 0.0;  ///< s since the previous tick started
-    double controllerTime = 0.0; ///< s of wall time in the formation controller (0 when not flying)
-    double latency = 0.0;     ///< s from the newest mocap frame's arrival to the setpoints' send
-    double residual = 0.0;    ///< C/GMRES optimality residual (0 when not flying)
+    double loopPeriod = 0.0;           ///< s since the previous tick started
+    double controllerTime = 0.0;       ///< s of wall time in the formation controller (0 when not flying)
+    double latency = 0.0;              ///< s from the newest mocap frame's arrival to the setpoints' send
+    double residual = 0.0;             ///< C/GMRES optimality residual (0 when not flying)
     const char *solverStatus = "idle"; ///< static string: "ok", "rejected", "idle", ...
     int shareMessages = 0; ///< state shares sent between drones this tick (FormationTick; 0 when not flying)
     int sharesLost = 0;    ///< of them lost this tick
@@ -53,12 +53,12 @@ struct TickTiming
 /// Onboard telemetry of one drone (log subsystem + link statistics).
 struct DroneTelemetry
 {
-    double batteryVoltage = 0.0; ///< V, NaN until the log block streams
-    double linkQuality = 0.0;    ///< %, cflib's link quality of recent acked packets (LinkStatistics)
-    int supervisorState = -1;    ///< supervisor.info, -1 when unknown
-    int supervisorKnown = 0;     ///< the bits of supervisor.info the drone reports (SupervisorInfo::knownBits)
-    double ackRate = 1.0;        ///< share of the last 100 exchanges acked: 1 - the recent packet loss
-    double meanRetries = 0.0;    ///< retransmissions per acked packet, over the last 100 acked
+    double batteryVoltage = 0.0;   ///< V, NaN until the log block streams
+    double linkQuality = 0.0;      ///< %, cflib's link quality of recent acked packets (LinkStatistics)
+    int supervisorState = -1;      ///< supervisor.info, -1 when unknown
+    int supervisorKnown = 0;       ///< the bits of supervisor.info the drone reports (SupervisorInfo::knownBits)
+    double ackRate = 1.0;          ///< share of the last 100 exchanges acked: 1 - the recent packet loss
+    double meanRetries = 0.0;      ///< retransmissions per acked packet, over the last 100 acked
     std::uint64_t packetsSent = 0; ///< exchanges since the session started ...
     std::uint64_t packetsLost = 0; ///< ... and those never acked
 };

@@ -15,8 +15,7 @@ Result<std::unique_ptr<FormationLoop>> FormationLoop::create(std::size_t droneCo
 {
     const int drones = static_cast<int>(droneCount);
     if (!formation || formation->droneCount() != drones)
-        return makeError(QStringLiteral("formation"),
-            QStringLiteral("expected a formation for %1 drones").arg(drones));
+        return makeError(QStringLiteral("formation"), QStringLiteral("expected a formation for %1 drones").arg(drones));
     if (!controller || controller->droneCount() != drones)
         return makeError(QStringLiteral("controller"),
                          QStringLiteral("expected a formation controller for %1 drones").arg(drones));
@@ -44,8 +43,7 @@ FormationLoop::FormationLoop(std::size_t droneCount, const vehicle::VehicleParam
           droneCount,
           ForceBiasEstimator(vehicle.mass, settings.biasGain, ForceBiasEstimator::kDefaultLimit, settings.biasRadius)),
       m_last(droneCount)
-{
-}
+{}
 
 const FormationTick &FormationLoop::step(double t, double dt, std::span<const DroneEstimate> estimates,
                                          std::span<const control::SafetyObstacle> obstacles)
@@ -77,7 +75,8 @@ void FormationLoop::runController(double t, double dt)
 {
     const auto start = std::chrono::steady_clock::now();
     const control::ControllerTick tick = m_controller->step(t, dt, m_inputs, m_commands);
-    m_tick.solveMicroseconds = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+    m_tick.solveMicroseconds =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
     m_tick.report = tick.report;
     m_tick.shareMessages = tick.shareMessages;
     m_tick.sharesLost = tick.sharesLost;

@@ -12,12 +12,12 @@
 namespace swarm::engine {
 
 FormationManager::FormationManager(FormationLoop::Settings settings, const vehicle::VehicleParameters &vehicle,
-    vehicle::FirmwareVersion firmware, std::vector<int> rigidBodyIds)
+                                   vehicle::FirmwareVersion firmware, std::vector<int> rigidBodyIds)
     : m_settings(std::move(settings)), m_vehicle(vehicle), m_firmware(firmware), m_rigidBodyIds(std::move(rigidBodyIds))
-{
-}
+{}
 
-Status FormationManager::assign(std::vector<int> members, std::span<const DroneEstimate> all, double t, bool promoteLeader)
+Status FormationManager::assign(std::vector<int> members, std::span<const DroneEstimate> all, double t,
+                                bool promoteLeader)
 {
     if (members.empty()) {
         clear();
@@ -38,7 +38,8 @@ Status FormationManager::assign(std::vector<int> members, std::span<const DroneE
     if (!forMembers)
         return forMembers.error();
     int promoted = -1; // the member index of a new leader
-    if (const bool led = m_spec.taxonomy == formation::Taxonomy::LeaderReferenced || m_spec.taxonomy == formation::Taxonomy::FormationLeader;
+    if (const bool led = m_spec.taxonomy == formation::Taxonomy::LeaderReferenced
+            || m_spec.taxonomy == formation::Taxonomy::FormationLeader;
         led && m_loop) {
         const int leader = members[static_cast<std::size_t>(forMembers.value().leader)];
         if (leader != m_spec.leader) {
@@ -78,7 +79,8 @@ Status FormationManager::assign(std::vector<int> members, std::span<const DroneE
     // the controller flies with, also after Controller settings changed it.
     flown.collisionRadius = m_settings.problem.collisionRadius;
     if (shrunk) {
-        flown.shape = formation::Shape::custom(formation::SlotAssigner::slotsForDrones(offsets.value(), slotOfMember.value()));
+        flown.shape =
+            formation::Shape::custom(formation::SlotAssigner::slotsForDrones(offsets.value(), slotOfMember.value()));
         flown.shape.altitude = m_spec.shape.altitude;
         flown.shape.centre = m_spec.shape.centre;
     }
@@ -100,7 +102,8 @@ Status FormationManager::assign(std::vector<int> members, std::span<const DroneE
     m_loop = std::move(loop).value();
     m_loop->injectRejections(m_pendingRejections);
     m_pendingRejections = 0;
-    const bool led = flown.taxonomy == formation::Taxonomy::LeaderReferenced || flown.taxonomy == formation::Taxonomy::FormationLeader;
+    const bool led = flown.taxonomy == formation::Taxonomy::LeaderReferenced
+        || flown.taxonomy == formation::Taxonomy::FormationLeader;
     m_leaderDrone = led ? members[static_cast<std::size_t>(flown.leader)] : -1;
     m_members = std::move(members);
     m_slotOfMember = std::move(slotOfMember).value();

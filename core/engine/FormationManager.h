@@ -19,7 +19,7 @@ class FormationManager
 {
 public:
     FormationManager(FormationLoop::Settings settings, const vehicle::VehicleParameters &vehicle,
-        vehicle::FirmwareVersion firmware, std::vector<int> rigidBodyIds);
+                     vehicle::FirmwareVersion firmware, std::vector<int> rigidBodyIds);
 
     /// Sets the formation flown from the next (re)assignment; the shape's reference point is
     /// where go-to-formation takes the swarm.

@@ -48,13 +48,15 @@ FlightTimeouts flightTimeoutsOf(const EngineSettings &settings)
 } // namespace
 
 Result<std::unique_ptr<SwarmEngine>> SwarmEngine::create(EngineSettings settings, radio::RadioLink &radio,
-    mocap::MocapSource &mocap)
+                                                         mocap::MocapSource &mocap)
 {
     if (Status valid = settings.validate(); !valid)
         return valid.error();
     if (radio.droneCount() != settings.drones.size())
         return makeError(QStringLiteral("engine.drones"),
-            QStringLiteral("the radio link serves %1 drones, the engine was given %2").arg(radio.droneCount()).arg(settings.drones.size()));
+                         QStringLiteral("the radio link serves %1 drones, the engine was given %2")
+                             .arg(radio.droneCount())
+                             .arg(settings.drones.size()));
     if (Status shape = settings.formation.shape.check(static_cast<int>(settings.drones.size())); !shape)
         return shape.error();
     return std::unique_ptr<SwarmEngine>(new SwarmEngine(std::move(settings), radio, mocap));
@@ -63,10 +65,9 @@ Result<std::unique_ptr<SwarmEngine>> SwarmEngine::create(EngineSettings settings
 SwarmEngine::SwarmEngine(EngineSettings settings, radio::RadioLink &radio, mocap::MocapSource &mocap)
     : m_settings(std::move(settings)), m_radio(radio), m_mocap(mocap), m_tracker(rigidBodiesOf(m_settings)),
       m_formation(m_settings.controller, m_settings.drones.front().vehicle, m_settings.drones.front().firmware,
-          rigidBodiesOf(m_settings)),
+                  rigidBodiesOf(m_settings)),
       m_supervisor(m_settings.safety, m_settings.drones.size()), m_preflight(m_settings.preflight, m_settings.safety),
-      m_samples(m_settings.drones.size()),
-      m_safetyInputs(m_settings.drones.size())
+      m_samples(m_settings.drones.size()), m_safetyInputs(m_settings.drones.size())
 {
     m_formation.setSpec(m_settings.formation);
     m_obstacles.reserve(m_settings.drones.size());
@@ -103,8 +104,10 @@ void SwarmEngine::tick(double t)
     const double controlDt = controlStep(m_lastTick, t, m_settings.controlPeriod);
     m_lastTick = t;
     if (m_timing.loopPeriod > kLoopStall * m_settings.controlPeriod && !allDown()) {
-        raise(t, -1, QStringLiteral("engine.loop_stall"), QStringLiteral("no control tick for %1 ms (period %2 ms) while drones fly")
-            .arg(1000.0 * m_timing.loopPeriod, 0, 'f', 0).arg(1000.0 * m_settings.controlPeriod, 0, 'f', 0));
+        raise(t, -1, QStringLiteral("engine.loop_stall"),
+              QStringLiteral("no control tick for %1 ms (period %2 ms) while drones fly")
+                  .arg(1000.0 * m_timing.loopPeriod, 0, 'f', 0)
+                  .arg(1000.0 * m_settings.controlPeriod, 0, 'f', 0));
     }
 
     m_tracker.refresh(m_mocap);
@@ -238,7 +241,7 @@ void SwarmEngine::transition(std::size_t drone, FlightState to, double t, const 
     if (!isAirborne(to))
         d.failures.reset();
     raise(t, static_cast<int>(drone), QStringLiteral("state.%1").arg(QLatin1String(toString(to))),
-        QStringLiteral("%1 -> %2: %3").arg(QLatin1String(toString(from)), QLatin1String(toString(to)), reason));
+          QStringLiteral("%1 -> %2: %3").arg(QLatin1String(toString(from)), QLatin1String(toString(to)), reason));
 }
 
 void SwarmEngine::emergencyStop(std::size_t drone, double t, const QString &reason)
@@ -272,18 +275,21 @@ void SwarmEngine::advanceStates(double t)
             if (d.telemetryClient.isStreaming() && tracked && trackedLongEnough(i, t)) {
                 transition(i, FlightState::Ready, t, QStringLiteral("link up, telemetry streaming, tracked by mocap"));
             } else if (d.telemetryClient.isFailed()) {
-                transition(i, FlightState::Idle, t, QStringLiteral("connect failed: %1").arg(d.telemetryClient.lastError().toString()));
+                transition(i, FlightState::Idle, t,
+                           QStringLiteral("connect failed: %1").arg(d.telemetryClient.lastError().toString()));
             } else if (d.flight.connectTimedOut(t)) {
-                transition(i, FlightState::Idle, t, QStringLiteral("connect timed out after %1 s (telemetry %2, %3)")
-                    .arg(m_settings.connectTimeout)
-                    .arg(QLatin1String(radio::toString(d.telemetryClient.state())),
-                        tracked ? QStringLiteral("tracked") : QStringLiteral("not tracked by mocap")));
+                transition(i, FlightState::Idle, t,
+                           QStringLiteral("connect timed out after %1 s (telemetry %2, %3)")
+                               .arg(m_settings.connectTimeout)
+                               .arg(QLatin1String(radio::toString(d.telemetryClient.state())),
+                                    tracked ? QStringLiteral("tracked") : QStringLiteral("not tracked by mocap")));
             }
             break;
         case FlightState::TakingOff:
             if (d.pilot.climbFinished(e, m_settings.arrivalTolerance)) {
                 d.pilot.hold(Eigen::Vector3d(d.pilot.target().x(), d.pilot.target().y(), d.pilot.target().z()));
-                transition(i, FlightState::Hovering, t, QStringLiteral("reached %1 m").arg(d.pilot.target().z(), 0, 'f', 2));
+                transition(i, FlightState::Hovering, t,
+                           QStringLiteral("reached %1 m").arg(d.pilot.target().z(), 0, 'f', 2));
             }
             break;
         case FlightState::Landing:
@@ -291,8 +297,7 @@ void SwarmEngine::advanceStates(double t)
             if (d.pilot.motorsOff() && d.flight.touchdownStreamed(t))
                 transition(i, FlightState::Landed, t, QStringLiteral("touched down, motors off"));
             break;
-        default:
-            break;
+        default: break;
         }
     }
     finishRecoveries(t);
@@ -312,8 +317,11 @@ void SwarmEngine::joinFormation(double t)
         raise(t, -1, QStringLiteral("command.refused"), QStringLiteral("go_to_formation: no drone is hovering"));
         return;
     }
-    if (Status assigned = m_formation.assign(members, m_tracker.estimates(), t, m_settings.safety.leaderLoss == LeaderLoss::Promote); !assigned) {
-        raise(t, -1, QStringLiteral("command.refused"), QStringLiteral("go_to_formation: %1").arg(assigned.error().toString()));
+    if (Status assigned =
+            m_formation.assign(members, m_tracker.estimates(), t, m_settings.safety.leaderLoss == LeaderLoss::Promote);
+        !assigned) {
+        raise(t, -1, QStringLiteral("command.refused"),
+              QStringLiteral("go_to_formation: %1").arg(assigned.error().toString()));
         return;
     }
     for (int drone : members)
@@ -344,7 +352,8 @@ void SwarmEngine::refreshFormation(double t, const QString &why)
         const bool leaderless = !promote && assigned.error().where.startsWith(QStringLiteral("formation.leader"));
         for (int drone : members) {
             const auto i = static_cast<std::size_t>(drone);
-            const QString reason = QStringLiteral("%1; the formation cannot be re-assigned: %2").arg(why, assigned.error().toString());
+            const QString reason =
+                QStringLiteral("%1; the formation cannot be re-assigned: %2").arg(why, assigned.error().toString());
             m_drones[i].pilot.hold(m_tracker.estimate(i).position);
             transition(i, FlightState::Hovering, t, reason);
             if (leaderless)
@@ -352,10 +361,13 @@ void SwarmEngine::refreshFormation(double t, const QString &why)
         }
         return;
     }
-    raise(t, -1, QStringLiteral("formation.reassigned"), QStringLiteral("%1; %2 drones re-assigned to the slots").arg(why).arg(members.size()));
+    raise(t, -1, QStringLiteral("formation.reassigned"),
+          QStringLiteral("%1; %2 drones re-assigned to the slots").arg(why).arg(members.size()));
     if (leaderBefore >= 0 && m_formation.leaderDrone() != leaderBefore)
         raise(t, m_formation.leaderDrone(), QStringLiteral("formation.leader_promoted"),
-            QStringLiteral("drone %1 left the formation; drone %2 leads it now").arg(leaderBefore).arg(m_formation.leaderDrone()));
+              QStringLiteral("drone %1 left the formation; drone %2 leads it now")
+                  .arg(leaderBefore)
+                  .arg(m_formation.leaderDrone()));
 }
 
 void SwarmEngine::collectObstacles()
@@ -422,8 +434,7 @@ void SwarmEngine::send(double t)
         const int index = static_cast<int>(i);
         crtp::Packet packet;
         switch (d.flight.state()) {
-        case FlightState::Idle:
-            continue;
+        case FlightState::Idle: continue;
         case FlightState::Connecting:
         case FlightState::Ready:
         case FlightState::Landed:

@@ -38,7 +38,7 @@ class SwarmEngine
 {
 public:
     static Result<std::unique_ptr<SwarmEngine>> create(EngineSettings settings, radio::RadioLink &radio,
-        mocap::MocapSource &mocap);
+                                                       mocap::MocapSource &mocap);
 
     CommandQueue &commands() { return m_commands; }
     /// Stops every drone's motors before the next output, whatever is queued (atomic flag).
@@ -65,7 +65,10 @@ public:
     /// Some drone has taken off in this engine's life (a run in which nothing flew is not a flight).
     bool anyFlew() const { return m_anyFlew; }
     /// An event from outside the engine (the mission script), on the engine thread.
-    void recordEvent(double t, int drone, const QString &kind, const QString &message) { raise(t, drone, kind, message); }
+    void recordEvent(double t, int drone, const QString &kind, const QString &message)
+    {
+        raise(t, drone, kind, message);
+    }
     /// A tick this many control periods after the previous one, with drones in the air, is a
     /// loop stall (event "engine.loop_stall"): their setpoints were that old.
     static constexpr double kLoopStall = 5.0;
@@ -80,8 +83,7 @@ private:
               const SafetySettings &safety, const FlightTimeouts &timeouts)
             : flight(timeouts), pilot(d.vehicle, d.firmware, maxTilt), thrustMap(d.vehicle, d.firmware),
               telemetryClient(index, telemetrySettings), failures(safety)
-        {
-        }
+        {}
         DroneFlight flight; ///< its state, the legal transitions and their timers
         DronePilot pilot;
         vehicle::ThrustMap thrustMap; ///< what its firmware makes of a thrust command
@@ -92,7 +94,7 @@ private:
         DroneTelemetry telemetry;
         double lastAck = 0.0;
         double lastTelemetryRecord = -1.0;
-        std::uint16_t intendedThrust = 0; ///< of this tick's setpoint, before battery compensation
+        std::uint16_t intendedThrust = 0;    ///< of this tick's setpoint, before battery compensation
         std::uint64_t rejectedTelemetry = 0; ///< telemetry samples with a rejected value, seen so far
         double takeOffHeight = 1.0;
         double takeOffFromZ = 0.0; ///< m, its height when the take-off began
@@ -108,8 +110,8 @@ private:
         /// zeroes the motors on the next 1 kHz step for a zero setpoint, while the supervisor's
         /// lock gates them only at its next 25 Hz tick (stabilizer.c, supervisor.c).
         bool cutThrustFirst = false;
-        double landingFromZ = 0.0;        ///< m, its height when the landing began
-        bool landingOverdue = false;      ///< reported once per landing
+        double landingFromZ = 0.0;   ///< m, its height when the landing began
+        bool landingOverdue = false; ///< reported once per landing
         /// Firmware before 2023.06 re-arms the RPYT thrust lock after 0.5 s without setpoints:
         /// the first setpoint after such a gap must carry zero thrust (commander.c).
         bool gapRearmsThrustLock = false;

@@ -7,10 +7,10 @@
 
 namespace swarm::engine {
 
-
 void SwarmEngine::refuse(double t, int drone, const EngineCommand &command, const QString &why)
 {
-    raise(t, drone, QStringLiteral("command.refused"), QStringLiteral("%1: %2").arg(QLatin1String(commandName(command)), why));
+    raise(t, drone, QStringLiteral("command.refused"),
+          QStringLiteral("%1: %2").arg(QLatin1String(commandName(command)), why));
 }
 
 bool SwarmEngine::refusedInTheAir(double t, std::size_t i, const EngineCommand &command)
@@ -59,7 +59,6 @@ void SwarmEngine::handle(const DisconnectCommand &c, const EngineCommand &comman
         d.pilot.off();
         d.armConfirmed = false;
         transition(i, FlightState::Idle, t, QStringLiteral("disconnected by the operator")); // unauthorised too
-
     }
 }
 
@@ -75,10 +74,12 @@ void SwarmEngine::connect(std::size_t drone, double t, const QString &reason)
 
 void SwarmEngine::handle(const TakeOffCommand &c, const EngineCommand &command, double t)
 {
-    raise(t, -1, QStringLiteral("command.take_off"), QStringLiteral("%1 to %2 m").arg(selectionText(c.drones)).arg(c.height));
+    raise(t, -1, QStringLiteral("command.take_off"),
+          QStringLiteral("%1 to %2 m").arg(selectionText(c.drones)).arg(c.height));
     const double ceiling = m_settings.safety.geofence.max().z() - 0.1;
     if (!(c.height >= 0.2 && c.height <= ceiling)) {
-        refuse(t, -1, command, QStringLiteral("height %1 m outside 0.2 m .. %2 m (geofence top - 0.1 m)").arg(c.height).arg(ceiling));
+        refuse(t, -1, command,
+               QStringLiteral("height %1 m outside 0.2 m .. %2 m (geofence top - 0.1 m)").arg(c.height).arg(ceiling));
         return;
     }
     // The pre-flight check of every drone asked to fly: those that fail stay on the ground with
@@ -107,8 +108,11 @@ void SwarmEngine::handle(const TakeOffCommand &c, const EngineCommand &command, 
     const int needed = std::max(1, m_settings.preflight.minDrones);
     if (static_cast<int>(cleared.size()) < needed) {
         if (!cleared.empty())
-            refuse(t, -1, command, QStringLiteral("only %1 of %2 drones passed the pre-flight check, %3 needed (preflight.minDrones)")
-                                       .arg(cleared.size()).arg(asked.size()).arg(needed));
+            refuse(t, -1, command,
+                   QStringLiteral("only %1 of %2 drones passed the pre-flight check, %3 needed (preflight.minDrones)")
+                       .arg(cleared.size())
+                       .arg(asked.size())
+                       .arg(needed));
         return;
     }
     for (std::size_t i : cleared) {
@@ -122,7 +126,8 @@ void SwarmEngine::handle(const TakeOffCommand &c, const EngineCommand &command, 
         // Its firmware spins no motor before it is armed: arm, and climb once it says so.
         sendArmingRequest(i, true, t);
         d.flight.awaitArming(t);
-        raise(t, static_cast<int>(i), QStringLiteral("command.take_off"), QStringLiteral("arming first: its firmware does not arm by itself"));
+        raise(t, static_cast<int>(i), QStringLiteral("command.take_off"),
+              QStringLiteral("arming first: its firmware does not arm by itself"));
     }
 }
 
@@ -154,16 +159,23 @@ void SwarmEngine::handle(const MoveFormationCommand &c, const EngineCommand &com
         // supervisor would land the drones that follow it there).
         for (const Eigen::Vector3d &w : c.waypoints) {
             if (m_settings.safety.geofenceEnabled && !m_settings.safety.geofence.contains(w)) {
-                refuse(t, -1, command, QStringLiteral("waypoint (%1, %2, %3) m is outside the geofence").arg(w.x()).arg(w.y()).arg(w.z()));
+                refuse(
+                    t, -1, command,
+                    QStringLiteral("waypoint (%1, %2, %3) m is outside the geofence").arg(w.x()).arg(w.y()).arg(w.z()));
                 return;
             }
         }
-        raise(t, -1, QStringLiteral("command.move_formation"), QStringLiteral("%1 waypoints at %2 m/s").arg(c.waypoints.size()).arg(c.speed));
+        raise(t, -1, QStringLiteral("command.move_formation"),
+              QStringLiteral("%1 waypoints at %2 m/s").arg(c.waypoints.size()).arg(c.speed));
         motion.throughWaypoints(c.waypoints, c.speed, t);
         break;
     case MoveFormationCommand::Kind::Velocity:
         raise(t, -1, QStringLiteral("command.move_formation"),
-            QStringLiteral("velocity (%1, %2, %3) m/s for %4 s").arg(c.velocity.x()).arg(c.velocity.y()).arg(c.velocity.z()).arg(c.duration));
+              QStringLiteral("velocity (%1, %2, %3) m/s for %4 s")
+                  .arg(c.velocity.x())
+                  .arg(c.velocity.y())
+                  .arg(c.velocity.z())
+                  .arg(c.duration));
         motion.atVelocity(c.velocity, c.duration, t);
         break;
     case MoveFormationCommand::Kind::Trajectory:
@@ -175,13 +187,21 @@ void SwarmEngine::handle(const MoveFormationCommand &c, const EngineCommand &com
         const bool held = c.kind == MoveFormationCommand::Kind::Held;
         const Eigen::Vector3d target = held ? motion.heldTarget(c.step, t) : motion.stepTarget(c.step, t);
         if (m_settings.safety.geofenceEnabled && !m_settings.safety.geofence.contains(target)) {
-            refuse(t, -1, command, QStringLiteral("jog target (%1, %2, %3) m is outside the geofence").arg(target.x()).arg(target.y()).arg(target.z()));
+            refuse(t, -1, command,
+                   QStringLiteral("jog target (%1, %2, %3) m is outside the geofence")
+                       .arg(target.x())
+                       .arg(target.y())
+                       .arg(target.z()));
             return;
         }
         // A held key repeats some 30 times a second: its event is raised once, when it starts.
         if (!held || !motion.jogHeld())
             raise(t, -1, QStringLiteral("command.move_formation"),
-                QStringLiteral("%1 (%2, %3, %4) m").arg(held ? QStringLiteral("jog held") : QStringLiteral("step")).arg(c.step.x()).arg(c.step.y()).arg(c.step.z()));
+                  QStringLiteral("%1 (%2, %3, %4) m")
+                      .arg(held ? QStringLiteral("jog held") : QStringLiteral("step"))
+                      .arg(c.step.x())
+                      .arg(c.step.y())
+                      .arg(c.step.z()));
         motion.jogTo(target, held, t);
         break;
     }
@@ -196,7 +216,9 @@ void SwarmEngine::handle(const MoveFormationCommand &c, const EngineCommand &com
 void SwarmEngine::handle(const ChangeFormationCommand &c, const EngineCommand &command, double t)
 {
     raise(t, -1, QStringLiteral("command.change_formation"),
-        QStringLiteral("%1 shape, spacing %2 m").arg(formation::shapeKindName(c.formation.shape.kind)).arg(c.formation.shape.spacing));
+          QStringLiteral("%1 shape, spacing %2 m")
+              .arg(formation::shapeKindName(c.formation.shape.kind))
+              .arg(c.formation.shape.spacing));
     const formation::FormationSpec previous = m_formation.spec();
     m_formation.setSpec(c.formation);
     if (!m_formation.flying())
@@ -258,7 +280,8 @@ void SwarmEngine::handle(const SetControllerCommand &c, const EngineCommand &com
     const FormationLoop::Settings previous = m_formation.settings();
     m_formation.setSettings(c.settings);
     if (!m_formation.flying()) {
-        raise(t, -1, QStringLiteral("command.set_controller"), summary + QStringLiteral("; from the next go-to-formation"));
+        raise(t, -1, QStringLiteral("command.set_controller"),
+              summary + QStringLiteral("; from the next go-to-formation"));
         return;
     }
     // Live: the same rebuild as a change of membership, from where the drones are now.
@@ -267,14 +290,16 @@ void SwarmEngine::handle(const SetControllerCommand &c, const EngineCommand &com
         refuse(t, -1, command, rebuilt.error().toString());
         return;
     }
-    raise(t, -1, QStringLiteral("command.set_controller"), summary + QStringLiteral("; live, the formation controller restarted"));
+    raise(t, -1, QStringLiteral("command.set_controller"),
+          summary + QStringLiteral("; live, the formation controller restarted"));
 }
 
 void SwarmEngine::handle(const HoldCommand &c, const EngineCommand &, double t)
 {
     const bool everyone = c.drones.empty();
-    raise(t, -1, QStringLiteral("command.hold"), everyone ? QStringLiteral("the formation holds where it is")
-                                                          : QStringLiteral("%1 hover where they are").arg(selectionText(c.drones)));
+    raise(t, -1, QStringLiteral("command.hold"),
+          everyone ? QStringLiteral("the formation holds where it is")
+                   : QStringLiteral("%1 hover where they are").arg(selectionText(c.drones)));
     if (everyone && m_formation.flying())
         m_formation.motion().hold(t);
     for (std::size_t i : selected(c.drones)) {

@@ -179,8 +179,8 @@ formation::FormationSpec readFormation(JsonContext &ctx, const QJsonValue &value
     spec.taxonomy = *taxonomy;
     spec.shape.kind = *kind;
 
-    QStringList allowed{QStringLiteral("shape"), QStringLiteral("rotation"), QStringLiteral("altitude"),
-        QStringLiteral("centre"), QStringLiteral("taxonomy"), QStringLiteral("slotAssignment")};
+    QStringList allowed{QStringLiteral("shape"),  QStringLiteral("rotation"), QStringLiteral("altitude"),
+                        QStringLiteral("centre"), QStringLiteral("taxonomy"), QStringLiteral("slotAssignment")};
     allowed << (*kind == formation::ShapeKind::Custom ? QStringLiteral("slots") : QStringLiteral("spacing"));
     const bool hasLeader = spec.taxonomy == Taxonomy::LeaderReferenced || spec.taxonomy == Taxonomy::FormationLeader;
     const bool hasGraph = spec.taxonomy == Taxonomy::NeighbourReferenced || spec.taxonomy == Taxonomy::FormationLeader;
@@ -205,11 +205,13 @@ formation::FormationSpec readFormation(JsonContext &ctx, const QJsonValue &value
     spec.shape.altitude = r.number(QStringLiteral("altitude"), spec.shape.altitude);
     spec.shape.centre = r.vector2(QStringLiteral("centre"), Eigen::Vector2d::Zero());
     spec.maxLead = r.number(QStringLiteral("maxLead"), spec.maxLead);
-    const QString assignment = r.string(QStringLiteral("slotAssignment"), formation::slotAssignmentName(spec.slotAssignment));
+    const QString assignment =
+        r.string(QStringLiteral("slotAssignment"), formation::slotAssignmentName(spec.slotAssignment));
     if (const auto parsed = formation::slotAssignmentFromName(assignment))
         spec.slotAssignment = *parsed;
     else if (!ctx.failed())
-        ctx.fail(r.path(QStringLiteral("slotAssignment")),
+        ctx.fail(
+            r.path(QStringLiteral("slotAssignment")),
             QStringLiteral("unknown slot assignment '%1'; expected \"least_travel\" or \"as_listed\"").arg(assignment));
     if (*kind == formation::ShapeKind::Custom) {
         const QJsonArray slotArray = r.array(QStringLiteral("slots"), true);

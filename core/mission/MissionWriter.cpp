@@ -41,10 +41,11 @@ QJsonObject writeDrone(const DroneEntry &d)
 QJsonObject writeFormation(const formation::FormationSpec &f, const std::vector<QString> &names)
 {
     QJsonObject o{{QStringLiteral("shape"), formation::shapeKindName(f.shape.kind)},
-        {QStringLiteral("rotation"), f.shape.rotation}, {QStringLiteral("altitude"), f.shape.altitude},
-        {QStringLiteral("centre"), array2(f.shape.centre)},
-        {QStringLiteral("taxonomy"), formation::taxonomyName(f.taxonomy)},
-        {QStringLiteral("slotAssignment"), formation::slotAssignmentName(f.slotAssignment)}};
+                  {QStringLiteral("rotation"), f.shape.rotation},
+                  {QStringLiteral("altitude"), f.shape.altitude},
+                  {QStringLiteral("centre"), array2(f.shape.centre)},
+                  {QStringLiteral("taxonomy"), formation::taxonomyName(f.taxonomy)},
+                  {QStringLiteral("slotAssignment"), formation::slotAssignmentName(f.slotAssignment)}};
     if (f.shape.kind == formation::ShapeKind::Custom) {
         QJsonArray slotArray;
         for (const Eigen::Vector3d &slot : f.shape.customSlots)

@@ -205,8 +205,13 @@ void TstMission::rejectsMistakes_data()
     QTest::newRow("a formation's radius of its own")
         << edited("\"spacing\": 0.5", "\"spacing\": 0.5, \"collisionRadius\": 0.25")
         << QStringLiteral("formation.collisionRadius: a mission has one collision radius, controller.problem.collisionRadius");
-    QTest::newRow("unknown slot assignment") << edited("\"taxonomy\": \"virtual-structure\"", "\"taxonomy\": \"virtual-structure\", \"slotAssignment\": \"nearest\"") << QStringLiteral("formation.slotAssignment: unknown slot assignment 'nearest'");
-    QTest::newRow("slot assignment not a string") << edited("\"taxonomy\": \"virtual-structure\"", "\"taxonomy\": \"virtual-structure\", \"slotAssignment\": 1") << QStringLiteral("formation.slotAssignment");
+    QTest::newRow("unknown slot assignment")
+        << edited("\"taxonomy\": \"virtual-structure\"",
+                  "\"taxonomy\": \"virtual-structure\", \"slotAssignment\": \"nearest\"")
+        << QStringLiteral("formation.slotAssignment: unknown slot assignment 'nearest'");
+    QTest::newRow("slot assignment not a string")
+        << edited("\"taxonomy\": \"virtual-structure\"", "\"taxonomy\": \"virtual-structure\", \"slotAssignment\": 1")
+        << QStringLiteral("formation.slotAssignment");
     QTest::newRow("unknown taxonomy") << edited("\"virtual-structure\"", "\"swarm-intelligence\"") << QStringLiteral("formation.taxonomy");
     QTest::newRow("unknown leader") << edited("\"taxonomy\": \"virtual-structure\"", "\"taxonomy\": \"leader-referenced\", \"leader\": \"cf9\"") << QStringLiteral("formation.leader");
     QTest::newRow("missing leader") << edited("\"taxonomy\": \"virtual-structure\"", "\"taxonomy\": \"leader-referenced\"") << QStringLiteral("formation.leader");
@@ -540,7 +545,8 @@ void TstMission::readsAndWritesSlotAssignment()
     const auto byDefault = Mission::fromJson(defaultJson(), QStringLiteral("default.json"));
     QVERIFY(byDefault.ok());
     QVERIFY(byDefault->formation.slotAssignment == swarm::formation::SlotAssignment::LeastTravel);
-    const auto crossing = Mission::fromJsonFile(QDir(resourceDir()).filePath(QStringLiteral("missions/square-diamond-crossing.json")));
+    const auto crossing =
+        Mission::fromJsonFile(QDir(resourceDir()).filePath(QStringLiteral("missions/square-diamond-crossing.json")));
     QVERIFY2(crossing.ok(), crossing.ok() ? "" : qPrintable(crossing.error().toString()));
     QVERIFY(crossing->formation.slotAssignment == swarm::formation::SlotAssignment::AsListed);
     QCOMPARE(crossing->phases[2].kind, Phase::Kind::ChangeFormation);
