@@ -2,14 +2,14 @@
 # binary through QProcess, on a store written by the real RunStore.
 find_package(SQLite3 REQUIRED)
 
-swarm_add_test(NAME tst_cli_data SOURCES tst_cli_data.cpp ../log/RunStoreTestSupport.h
+swarm_add_test(NAME tst_cli_data SOURCES tst_cli_data.cpp CliProcess.h ../log/RunStoreTestSupport.h
     LIBRARIES swarm::log SQLite::SQLite3 LABELS integration)
 target_include_directories(tst_cli_data PRIVATE ${PROJECT_SOURCE_DIR}/tests/log)
 target_compile_definitions(tst_cli_data PRIVATE SWARM_CLI="$<TARGET_FILE:swarmstation-cli>")
 add_dependencies(tst_cli_data swarmstation-cli)
 
 # The readers (runs, metrics, export, report) on a read-only archive, and report's --out check.
-swarm_add_test(NAME tst_cli_readonly SOURCES tst_cli_readonly.cpp ../log/ReadOnlyFolder.h ../log/RunStoreTestSupport.h
+swarm_add_test(NAME tst_cli_readonly SOURCES tst_cli_readonly.cpp CliProcess.h ../log/ReadOnlyFolder.h ../log/RunStoreTestSupport.h
     LIBRARIES swarm::log SQLite::SQLite3 LABELS integration)
 target_include_directories(tst_cli_readonly PRIVATE ${PROJECT_SOURCE_DIR}/tests/log)
 target_compile_definitions(tst_cli_readonly PRIVATE SWARM_CLI="$<TARGET_FILE:swarmstation-cli>")
@@ -30,7 +30,7 @@ add_dependencies(tst_cli_fly swarmstation-cli)
 
 # study: 2 controllers x 1 mission x 2 sizes x 1 seed (and a size the mission's diamond refuses),
 # judged on the study_runs tags and the runs' samples; bad options refused, naming the option.
-swarm_add_test(NAME tst_cli_study SOURCES tst_cli_study.cpp LIBRARIES SQLite::SQLite3 LABELS integration TIMEOUT 120)
+swarm_add_test(NAME tst_cli_study SOURCES tst_cli_study.cpp CliProcess.h LIBRARIES SQLite::SQLite3 LABELS integration TIMEOUT 120)
 target_compile_definitions(tst_cli_study PRIVATE SWARM_CLI="$<TARGET_FILE:swarmstation-cli>"
     SWARM_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
 add_dependencies(tst_cli_study swarmstation-cli)

@@ -2,6 +2,7 @@
 // QProcess on a store written by the real RunStore (docs/architecture.md, Contracts: --help, --json, exit
 // code 0 or non-zero with one line on stderr).
 
+#include "CliProcess.h"
 #include "RunStoreTestSupport.h"
 
 #include "log/FormationMetrics.h"
@@ -13,7 +14,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
@@ -26,13 +26,6 @@ using namespace swarm::log;
 using namespace swarm::log::test;
 
 namespace {
-
-struct CliResult
-{
-    int exitCode = -1;
-    QString out;
-    QString err;
-};
 
 constexpr int kTicks = 300; // 3 s at 100 Hz, 4 drones
 constexpr int kDrones = 4;
@@ -60,7 +53,7 @@ private slots:
     void helpOnEverySubcommand();
 
 private:
-    CliResult cli(const QStringList &arguments) const;
+    swarm::test::CliResult cli(const QStringList &arguments) const;
     QString path(const QString &name) const { return m_dir.filePath(name); }
 
     QTemporaryDir m_dir;
@@ -69,21 +62,9 @@ private:
     QString m_startedAt;
 };
 
-CliResult TestCliData::cli(const QStringList &arguments) const
+swarm::test::CliResult TestCliData::cli(const QStringList &arguments) const
 {
-    QProcess process;
-    // The default --db lives under XDG_DATA_HOME: keep it inside the test's directory.
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert(QStringLiteral("XDG_DATA_HOME"), path(QStringLiteral("xdg")));
-    process.setProcessEnvironment(env);
-    process.start(QStringLiteral(SWARM_CLI), arguments);
-    CliResult result;
-    if (!process.waitForFinished(60000) || process.exitStatus() != QProcess::NormalExit)
-        return result;
-    result.exitCode = process.exitCode();
-    result.out = QString::fromUtf8(process.readAllStandardOutput());
-    result.err = QString::fromUtf8(process.readAllStandardError());
-    return result;
+    return swarm::test::runCli(QStringLiteral(SWARM_CLI), arguments, path(QStringLiteral("xdg")), 60000);
 }
 
 void TestCliData::initTestCase()
@@ -129,7 +110,8 @@ void TestCliData::initTestCase()
 
 void TestCliData::runsListsTheRuns()
 {
-    const CliResult r = cli({QStringLiteral("runs"), QStringLiteral("--db"), m_db, QStringLiteral("--json")});
+    const swarm::test::CliResult r =
+        cli({QStringLiteral("runs"), QStringLiteral("--db"), m_db, QStringLiteral("--json")});
     QCOMPARE(r.exitCode, 0);
     QVERIFY2(r.err.isEmpty(), qPrintable(r.err));
     const QJsonObject json = QJsonDocument::fromJson(r.out.toUtf8()).object();
@@ -151,7 +133,7 @@ void TestCliData::runsListsTheRuns()
     QVERIFY(second[QStringLiteral("duration_s")].isNull());
 
     // The table: a header and one line per run.
-    const CliResult table = cli({QStringLiteral("runs"), QStringLiteral("--db"), m_db});
+    const swarm::test::CliResult table = cli({QStringLiteral("runs"), QStringLiteral("--db"), m_db});
     QCOMPARE(table.exitCode, 0);
     const QStringList lines = table.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
     QCOMPARE(lines.size(), 3);
@@ -181,9 +163,10 @@ void TestCliData::metricsJsonEqualsTheLibrary()
     QFETCH(double, threshold);
     QFETCH(double, window);
 
-    const CliResult r = cli(QStringList{QStringLiteral("metrics"), QStringLiteral("--db"), m_db, QStringLiteral("--run"),
-                                        QString::number(m_run), QStringLiteral("--json")}
-                            + options);
+    const swarm::test::CliResult r =
+        cli(QStringList{QStringLiteral("metrics"), QStringLiteral("--db"), m_db, QStringLiteral("--run"),
+                        QString::number(m_run), QStringLiteral("--json")}
+            + options);
     QCOMPARE(r.exitCode, 0);
     QVERIFY2(r.err.isEmpty(), qPrintable(r.err));
     QJsonParseError parseError;
@@ -212,7 +195,8 @@ void TestCliData::metricsJsonEqualsTheLibrary()
 
 void TestCliData::metricsReadable()
 {
-    const CliResult r = cli({QStringLiteral("metrics"), QStringLiteral("--db"), m_db, QStringLiteral("--run"), QString::number(m_run)});
+    const swarm::test::CliResult r =
+        cli({QStringLiteral("metrics"), QStringLiteral("--db"), m_db, QStringLiteral("--run"), QString::number(m_run)});
     QCOMPARE(r.exitCode, 0);
     QVERIFY2(r.out.contains(QStringLiteral("Formation episode 1: t = 0.50 s to 2.49 s")), qPrintable(r.out));
     QVERIFY2(r.out.contains(QStringLiteral("cli-square")), qPrintable(r.out));
@@ -224,8 +208,9 @@ void TestCliData::metricsReadable()
 void TestCliData::exportWritesOneCsvPerTable()
 {
     const QString dir = path(QStringLiteral("export/nested"));
-    const CliResult r = cli({QStringLiteral("export"), QStringLiteral("--db"), m_db, QStringLiteral("--run"),
-                             QString::number(m_run), QStringLiteral("--csv"), dir, QStringLiteral("--json")});
+    const swarm::test::CliResult r =
+        cli({QStringLiteral("export"), QStringLiteral("--db"), m_db, QStringLiteral("--run"), QString::number(m_run),
+             QStringLiteral("--csv"), dir, QStringLiteral("--json")});
     QCOMPARE(r.exitCode, 0);
     QVERIFY2(r.err.isEmpty(), qPrintable(r.err));
     const QJsonArray files = QJsonDocument::fromJson(r.out.toUtf8()).object()[QStringLiteral("files")].toArray();
@@ -310,12 +295,12 @@ void TestCliData::exportRefusesToOverwriteWithoutForce()
     QFile marker(QDir(dir).filePath(QStringLiteral("timing.csv")));
     const qint64 size = marker.size();
 
-    const CliResult refused = cli(args);
+    const swarm::test::CliResult refused = cli(args);
     QVERIFY(refused.exitCode != 0);
     QCOMPARE(refused.err, QStringLiteral("swarmstation-cli: %1: exists; use --force to overwrite\n").arg(QDir(dir).filePath(QStringLiteral("runs.csv"))));
     QCOMPARE(marker.size(), size);
 
-    const CliResult forced = cli(args + QStringList{QStringLiteral("--force")});
+    const swarm::test::CliResult forced = cli(args + QStringList{QStringLiteral("--force")});
     QCOMPARE(forced.exitCode, 0);
     QVERIFY2(forced.out.contains(QStringLiteral("samples.csv")), qPrintable(forced.out));
 }
@@ -399,7 +384,7 @@ void TestCliData::errors()
     }
     for (QString &a : arguments)
         a = substitute(a);
-    const CliResult r = cli(arguments);
+    const swarm::test::CliResult r = cli(arguments);
     QVERIFY2(r.exitCode > 0, qPrintable(QStringLiteral("exit %1, stdout %2").arg(r.exitCode).arg(r.out)));
     QVERIFY2(r.out.isEmpty(), qPrintable(r.out));
     // One line: "swarmstation-cli: <reason>".
@@ -430,7 +415,7 @@ void TestCliData::helpOnEverySubcommand()
     QFETCH(QString, command);
     QFETCH(QStringList, mentions);
 
-    const CliResult r = cli({command, QStringLiteral("--help")});
+    const swarm::test::CliResult r = cli({command, QStringLiteral("--help")});
     QCOMPARE(r.exitCode, 0);
     QVERIFY2(r.out.startsWith(QStringLiteral("Usage: ") + QStringLiteral(SWARM_CLI) + QLatin1Char(' ') + command + QStringLiteral(" [options]")),
              qPrintable(r.out));

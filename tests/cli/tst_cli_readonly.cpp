@@ -5,6 +5,7 @@
 // where permission bits do not stop writes: the listing comparison is what catches a reader that
 // wrote anyway.
 
+#include "CliProcess.h"
 #include "ReadOnlyFolder.h"
 #include "RunStoreTestSupport.h"
 
@@ -14,7 +15,6 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -25,13 +25,6 @@ using namespace swarm::log;
 using namespace swarm::log::test;
 
 namespace {
-
-struct ReadOnlyCliResult
-{
-    int exitCode = -1;
-    QString out;
-    QString err;
-};
 
 
 } // namespace
@@ -48,7 +41,7 @@ private slots:
     void reportRefusesAnUnwritableOutBeforeRendering();
 
 private:
-    ReadOnlyCliResult cli(const QStringList &arguments) const;
+    swarm::test::CliResult cli(const QStringList &arguments) const;
     QString path(const QString &name) const { return m_dir.filePath(name); }
 
     QTemporaryDir m_dir;
@@ -57,20 +50,9 @@ private:
     qint64 m_run = 0;
 };
 
-ReadOnlyCliResult TestCliReadOnly::cli(const QStringList &arguments) const
+swarm::test::CliResult TestCliReadOnly::cli(const QStringList &arguments) const
 {
-    QProcess process;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert(QStringLiteral("XDG_DATA_HOME"), path(QStringLiteral("xdg")));
-    process.setProcessEnvironment(env);
-    process.start(QStringLiteral(SWARM_CLI), arguments);
-    ReadOnlyCliResult result;
-    if (!process.waitForFinished(120000) || process.exitStatus() != QProcess::NormalExit)
-        return result;
-    result.exitCode = process.exitCode();
-    result.out = QString::fromUtf8(process.readAllStandardOutput());
-    result.err = QString::fromUtf8(process.readAllStandardError());
-    return result;
+    return swarm::test::runCli(QStringLiteral(SWARM_CLI), arguments, path(QStringLiteral("xdg")));
 }
 
 void TestCliReadOnly::initTestCase()
@@ -148,7 +130,7 @@ void TestCliReadOnly::readersLeaveTheFolderAsItWas()
     const QStringList before = folderListing(m_archive);
     QCOMPARE(before.size(), 1);
 
-    const ReadOnlyCliResult r = cli(arguments);
+    const swarm::test::CliResult r = cli(arguments);
     QVERIFY2(r.exitCode == 0, qPrintable(QStringLiteral("exit %1: %2").arg(r.exitCode).arg(r.err)));
     QVERIFY2(r.err.isEmpty(), qPrintable(r.err));
     QVERIFY2(r.out.contains(stdoutHas), qPrintable(r.out));
@@ -187,8 +169,9 @@ void TestCliReadOnly::reportRefusesAnUnwritableOutBeforeRendering()
     QVERIFY(archived.ok());
     const QStringList before = folderListing(m_archive);
 
-    const ReadOnlyCliResult r = cli({QStringLiteral("report"), QStringLiteral("--db"), m_db, QStringLiteral("--run"),
-                                     QString::number(m_run), QStringLiteral("--out"), substitute(out)});
+    const swarm::test::CliResult r =
+        cli({QStringLiteral("report"), QStringLiteral("--db"), m_db, QStringLiteral("--run"), QString::number(m_run),
+             QStringLiteral("--out"), substitute(out)});
     QCOMPARE(r.exitCode, 2);
     QVERIFY2(r.out.isEmpty(), qPrintable(r.out));
     QCOMPARE(r.err, QStringLiteral("swarmstation-cli: ") + substitute(message) + QLatin1Char('\n'));

@@ -2,12 +2,13 @@
 // runs judged on what the store holds (the study_runs tags, each run's drones, their recorded
 // heights), and bad options refused with a message naming the option (docs/study.md).
 
+#include "CliProcess.h"
+
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -19,13 +20,6 @@
 #include <tuple>
 
 namespace {
-
-struct CliResult
-{
-    int exitCode = -1;
-    QString out;
-    QString err;
-};
 
 QString missionFile(const QString &name)
 {
@@ -67,24 +61,13 @@ private slots:
     void badOptionsNameTheOption();
 
 private:
-    CliResult cli(const QStringList &arguments) const;
+    swarm::test::CliResult cli(const QStringList &arguments) const;
     QTemporaryDir m_dir;
 };
 
-CliResult TestCliStudy::cli(const QStringList &arguments) const
+swarm::test::CliResult TestCliStudy::cli(const QStringList &arguments) const
 {
-    QProcess process;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert(QStringLiteral("XDG_DATA_HOME"), m_dir.filePath(QStringLiteral("xdg")));
-    process.setProcessEnvironment(env);
-    process.start(QStringLiteral(SWARM_CLI), arguments);
-    CliResult result;
-    if (!process.waitForFinished(120000) || process.exitStatus() != QProcess::NormalExit)
-        return result;
-    result.exitCode = process.exitCode();
-    result.out = QString::fromUtf8(process.readAllStandardOutput());
-    result.err = QString::fromUtf8(process.readAllStandardError());
-    return result;
+    return swarm::test::runCli(QStringLiteral(SWARM_CLI), arguments, m_dir.filePath(QStringLiteral("xdg")));
 }
 
 void TestCliStudy::studyRecordsEveryCellAsATaggedRun()
@@ -93,7 +76,7 @@ void TestCliStudy::studyRecordsEveryCellAsATaggedRun()
     const QString db = m_dir.filePath(QStringLiteral("study.db"));
     const QString report = m_dir.filePath(QStringLiteral("study.html"));
     // 2 controllers x 1 mission x 2 sizes x 1 seed, and a size the diamond does not admit.
-    const CliResult r =
+    const swarm::test::CliResult r =
         cli({QStringLiteral("study"), QStringLiteral("--missions"),
              missionFile(QStringLiteral("study-line-to-diamond.json")), QStringLiteral("--controllers"),
              QStringLiteral("centralized_mpc,hover_pid"), QStringLiteral("--drones"), QStringLiteral("4,9,10"),
@@ -239,7 +222,8 @@ void TestCliStudy::badOptionsNameTheOption()
     const QString db =
         m_dir.filePath(QString::fromLatin1(QTest::currentDataTag()).replace(QLatin1Char(' '), QLatin1Char('-'))
                        + QStringLiteral(".db"));
-    const CliResult r = cli(QStringList{QStringLiteral("study")} + options + QStringList{QStringLiteral("--db"), db});
+    const swarm::test::CliResult r =
+        cli(QStringList{QStringLiteral("study")} + options + QStringList{QStringLiteral("--db"), db});
     QCOMPARE(r.exitCode, 2);
     QVERIFY2(r.err.startsWith(QStringLiteral("swarmstation-cli: ") + named), qPrintable(r.err));
     QCOMPARE(r.err.count(QLatin1Char('\n')), 1);

@@ -6,10 +6,10 @@ target_compile_definitions(tst_formationeditor PRIVATE SWARM_RESOURCE_DIR="${PRO
 swarm_add_test(NAME tst_controllersettings SOURCES tst_controllersettings.cpp
     LIBRARIES swarm::ui_settings swarm::mission Qt6::Widgets LABELS gui)
 find_package(SQLite3 REQUIRED)
-swarm_add_test(NAME tst_runsbrowser SOURCES tst_runsbrowser.cpp WorkspaceHost.h
+swarm_add_test(NAME tst_runsbrowser SOURCES tst_runsbrowser.cpp RunsTable.h WorkspaceHost.h
     LIBRARIES swarm::ui_runs swarm::log swarm::session SQLite::SQLite3 Qt6::Widgets LABELS gui)
 # The synthetic flights of the report tests: written through the real RunStore.
 target_include_directories(tst_runsbrowser PRIVATE ${PROJECT_SOURCE_DIR}/tests/report)
-swarm_add_test(NAME tst_studybrowser SOURCES tst_studybrowser.cpp
+swarm_add_test(NAME tst_studybrowser SOURCES tst_studybrowser.cpp RunsTable.h
     LIBRARIES swarm::ui_runs swarm::log Qt6::Widgets LABELS gui)
 target_include_directories(tst_studybrowser PRIVATE ${PROJECT_SOURCE_DIR}/tests/report)

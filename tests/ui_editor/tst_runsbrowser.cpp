@@ -4,6 +4,7 @@
 // that cannot be deleted and whose duration ticks, the newest run's metrics first, the layout at
 // the target sizes of docs/gui.md, and deleting exactly one run after the confirmation.
 
+#include "RunsTable.h"
 #include "SyntheticRun.h"
 
 #include "log/FormationMetrics.h"
@@ -43,8 +44,6 @@ using namespace swarm;
 using namespace swarm::ui;
 
 namespace {
-
-enum Column { RunId, Started, Mission, StatusColumn, Duration, Drones, TimeToFormation, MeanDeviation, MinDistance };
 
 qint64 count(const QString &db, const QString &sql)
 {
@@ -86,26 +85,14 @@ private:
     template <typename T>
     T *child(const char *name)
     {
-        T *widget = m_browser->findChild<T *>(QLatin1String(name));
-        if (!widget)
-            qFatal("no child %s", name);
-        return widget;
+        return swarm::ui::test::childNamed<T>(*m_browser, name);
     }
-    QTableView *table() { return child<QTableView>("runsTable"); }
-    int rowOf(qint64 id)
-    {
-        QAbstractItemModel *model = table()->model();
-        for (int row = 0; row < model->rowCount(); ++row) {
-            if (model->index(row, RunId).data().toLongLong() == id)
-                return row;
-        }
-        return -1;
-    }
-    QString text(qint64 id, int column) { return table()->model()->index(rowOf(id), column).data().toString(); }
+    QTableView *table() { return swarm::ui::test::runsTable(*m_browser); }
+    int rowOf(qint64 id) { return swarm::ui::test::rowOfRun(*m_browser, id); }
+    QString text(qint64 id, int column) { return swarm::ui::test::runCell(*m_browser, id, column); }
     void clickRun(qint64 id, Qt::KeyboardModifiers modifiers = {})
     {
-        const QRect rect = table()->visualRect(table()->model()->index(rowOf(id), Mission));
-        QTest::mouseClick(table()->viewport(), Qt::LeftButton, modifiers, rect.center());
+        swarm::ui::test::clickRun(*m_browser, id, modifiers);
     }
     /// Once the modal message box `boxName` is up, lets `answer` click one of its buttons.
     void answerNextMessageBox(const char *boxName, std::function<void(QMessageBox *)> answer)
@@ -188,21 +175,22 @@ private slots:
             const qint64 id = m_ids[i];
             const log::RunMetrics m = expectedMetrics(id);
             const RunMetricsSummary s = RunMetricsSummary::of(m);
-            QCOMPARE(text(id, Mission), missions[static_cast<int>(i)]);
-            QCOMPARE(text(id, StatusColumn), statuses[static_cast<int>(i)]);
-            QCOMPARE(text(id, Started), QStringLiteral("2026-12-14 18:00:00"));
-            QCOMPARE(text(id, Duration), QString::number(m.duration, 'f', 1));
-            QCOMPARE(text(id, Drones), QString::number(m.droneCount));
-            QCOMPARE(text(id, TimeToFormation), runtext::number(s.timeToFormation, 2));
-            QCOMPARE(text(id, MeanDeviation), runtext::number(*s.meanDeviation * 100.0, 2));
-            QCOMPARE(text(id, MinDistance), runtext::number(m.minInterDroneDistance, 3));
+            QCOMPARE(text(id, RunsColumn::Mission), missions[static_cast<int>(i)]);
+            QCOMPARE(text(id, RunsColumn::Status), statuses[static_cast<int>(i)]);
+            QCOMPARE(text(id, RunsColumn::Started), QStringLiteral("2026-12-14 18:00:00"));
+            QCOMPARE(text(id, RunsColumn::Duration), QString::number(m.duration, 'f', 1));
+            QCOMPARE(text(id, RunsColumn::Drones), QString::number(m.droneCount));
+            QCOMPARE(text(id, RunsColumn::TimeToFormation), runtext::number(s.timeToFormation, 2));
+            QCOMPARE(text(id, RunsColumn::MeanDeviation), runtext::number(*s.meanDeviation * 100.0, 2));
+            QCOMPARE(text(id, RunsColumn::MinDistance), runtext::number(m.minInterDroneDistance, 3));
             QVERIFY(m_browser->metrics(id).has_value());
         }
         // The synthetic flights form: every row has a T_f, a deviation of a few cm, a distance.
-        QCOMPARE(text(m_ids[1], Drones), QStringLiteral("3"));
-        QCOMPARE(text(m_ids[2], Duration), QStringLiteral("12.0"));
-        QVERIFY(text(m_ids[0], TimeToFormation) != QStringLiteral("–"));
-        QVERIFY(text(m_ids[1], MeanDeviation).toDouble() > text(m_ids[0], MeanDeviation).toDouble()); // the slow lag
+        QCOMPARE(text(m_ids[1], RunsColumn::Drones), QStringLiteral("3"));
+        QCOMPARE(text(m_ids[2], RunsColumn::Duration), QStringLiteral("12.0"));
+        QVERIFY(text(m_ids[0], RunsColumn::TimeToFormation) != QStringLiteral("–"));
+        QVERIFY(text(m_ids[1], RunsColumn::MeanDeviation).toDouble()
+                > text(m_ids[0], RunsColumn::MeanDeviation).toDouble()); // the slow lag
     }
 
     void metricsAreCachedPerRun()
@@ -345,8 +333,8 @@ private slots:
         auto expected = log::computeRunMetrics(reader.value(), newest);
         QVERIFY(expected.ok());
         const RunMetricsSummary s = RunMetricsSummary::of(expected.value());
-        QCOMPARE(text(newest, MeanDeviation), runtext::number(*s.meanDeviation * 100.0, 2));
-        QCOMPARE(text(newest, Duration), runtext::number(expected.value().duration, 1));
+        QCOMPARE(text(newest, RunsColumn::MeanDeviation), runtext::number(*s.meanDeviation * 100.0, 2));
+        QCOMPARE(text(newest, RunsColumn::Duration), runtext::number(expected.value().duration, 1));
     }
 
     /// A run being recorded shows how long it has been going, and the number goes on.
@@ -368,11 +356,11 @@ private slots:
         QVERIFY(reader.ok());
         const QDateTime started = reader.value().run(running.value()).value().info.startedAt;
         const auto elapsed = [&] { return static_cast<double>(started.msecsTo(QDateTime::currentDateTimeUtc())) / 1000.0; };
-        const double first = text(running.value(), Duration).toDouble();
-        QVERIFY2(std::abs(first - elapsed()) <= 1.5, qPrintable(text(running.value(), Duration)));
-        QTRY_VERIFY_WITH_TIMEOUT(text(running.value(), Duration).toDouble() > first, 3000);
-        QVERIFY2(std::abs(text(running.value(), Duration).toDouble() - elapsed()) <= 1.5,
-                 qPrintable(text(running.value(), Duration)));
+        const double first = text(running.value(), RunsColumn::Duration).toDouble();
+        QVERIFY2(std::abs(first - elapsed()) <= 1.5, qPrintable(text(running.value(), RunsColumn::Duration)));
+        QTRY_VERIFY_WITH_TIMEOUT(text(running.value(), RunsColumn::Duration).toDouble() > first, 3000);
+        QVERIFY2(std::abs(text(running.value(), RunsColumn::Duration).toDouble() - elapsed()) <= 1.5,
+                 qPrintable(text(running.value(), RunsColumn::Duration)));
         QVERIFY(writer.finishRun(log::RunStatus::Finished).ok());
         writer.close();
     }
@@ -419,10 +407,11 @@ private slots:
         for (int c = 0; c < runs->model()->columnCount(); ++c)
             columns += runs->isColumnHidden(c) ? 0 : runs->columnWidth(c);
         QVERIFY2(columns <= runs->viewport()->width(), qPrintable(QStringLiteral("%1 > %2").arg(columns).arg(runs->viewport()->width())));
-        for (const int c : {RunId, Started, Mission, StatusColumn, Duration})
+        for (const int c :
+             {RunsColumn::RunId, RunsColumn::Started, RunsColumn::Mission, RunsColumn::Status, RunsColumn::Duration})
             QVERIFY2(!runs->isColumnHidden(c) && runs->columnWidth(c) > 0, qPrintable(QString::number(c)));
         for (int row = 0; row < runs->model()->rowCount(); ++row) {
-            const QModelIndex mission = runs->model()->index(row, Mission);
+            const QModelIndex mission = runs->model()->index(row, RunsColumn::Mission);
             QCOMPARE(mission.data(Qt::ToolTipRole).toString(), mission.data().toString());
         }
         // The metrics pane shows every row without scrolling.
@@ -446,7 +435,7 @@ private slots:
         QVERIFY(store.flush().ok());
         QTest::mouseClick(child<QPushButton>("refreshButton"), Qt::LeftButton);
         QCOMPARE(table()->model()->rowCount(), 4);
-        QCOMPARE(text(running.value(), StatusColumn), QStringLiteral("running"));
+        QCOMPARE(text(running.value(), RunsColumn::Status), QStringLiteral("running"));
         clickRun(running.value());
         QVERIFY(!child<QPushButton>("deleteButton")->isEnabled());
         QVERIFY(child<QPushButton>("deleteButton")->toolTip().contains(QStringLiteral("still being recorded")));

@@ -3,6 +3,7 @@
 // StudyStore). Choosing the study lists its runs with their cells, they compare side by side, the
 // study report is written beside the store; a store older than schema 5 has no studies.
 
+#include "RunsTable.h"
 #include "SyntheticRun.h"
 
 #include "log/RunStore.h"
@@ -26,25 +27,6 @@
 using namespace swarm;
 using namespace swarm::ui;
 
-namespace {
-
-enum Column {
-    RunId,
-    Started,
-    Mission,
-    StatusColumn,
-    Duration,
-    Drones,
-    TimeToFormation,
-    MeanDeviation,
-    MinDistance,
-    Controller,
-    Seed,
-    Faults
-};
-
-} // namespace
-
 class TestStudyBrowser : public QObject
 {
     Q_OBJECT
@@ -60,26 +42,14 @@ private:
     template <typename T>
     T *child(const char *name)
     {
-        T *widget = m_browser->findChild<T *>(QLatin1String(name));
-        if (!widget)
-            qFatal("no child %s", name);
-        return widget;
+        return swarm::ui::test::childNamed<T>(*m_browser, name);
     }
-    QTableView *table() { return child<QTableView>("runsTable"); }
-    int rowOf(qint64 id)
-    {
-        QAbstractItemModel *model = table()->model();
-        for (int row = 0; row < model->rowCount(); ++row) {
-            if (model->index(row, RunId).data().toLongLong() == id)
-                return row;
-        }
-        return -1;
-    }
-    QString text(qint64 id, int column) { return table()->model()->index(rowOf(id), column).data().toString(); }
+    QTableView *table() { return swarm::ui::test::runsTable(*m_browser); }
+    int rowOf(qint64 id) { return swarm::ui::test::rowOfRun(*m_browser, id); }
+    QString text(qint64 id, int column) { return swarm::ui::test::runCell(*m_browser, id, column); }
     void clickRun(qint64 id, Qt::KeyboardModifiers modifiers = {})
     {
-        const QRect rect = table()->visualRect(table()->model()->index(rowOf(id), Mission));
-        QTest::mouseClick(table()->viewport(), Qt::LeftButton, modifiers, rect.center());
+        swarm::ui::test::clickRun(*m_browser, id, modifiers);
     }
     /// Chooses the study with the keyboard, as a user would: the selector lists "All runs" first.
     void chooseStudy()
@@ -146,7 +116,7 @@ private slots:
         QVERIFY2(selector->itemText(1).contains(QStringLiteral("gui study")), qPrintable(selector->itemText(1)));
         QVERIFY(selector->itemText(1).contains(QStringLiteral("2 runs")));
         QCOMPARE(table()->model()->rowCount(), 3); // every run until a study is chosen
-        QCOMPARE(table()->model()->columnCount(), Controller);
+        QCOMPARE(table()->model()->columnCount(), RunsColumn::Controller);
         QVERIFY(!child<QPushButton>("studyReportButton")->isEnabled());
     }
 
@@ -158,13 +128,13 @@ private slots:
         QCOMPARE(rowOf(m_ids[1]), -1);
         QVERIFY2(child<QLabel>("storeStatus")->text().startsWith(QStringLiteral("2 runs of study %1").arg(m_study)),
                  qPrintable(child<QLabel>("storeStatus")->text()));
-        QCOMPARE(text(m_ids[0], Controller), QStringLiteral("consensus"));
-        QCOMPARE(text(m_ids[0], Seed), QStringLiteral("3"));
-        QCOMPARE(text(m_ids[0], Faults), QStringLiteral("without"));
-        QCOMPARE(text(m_ids[2], Controller), QStringLiteral("potential_field"));
-        QCOMPARE(text(m_ids[2], Seed), QStringLiteral("5"));
-        QCOMPARE(text(m_ids[2], Faults), QStringLiteral("with"));
-        QCOMPARE(text(m_ids[2], Drones), QStringLiteral("2"));
+        QCOMPARE(text(m_ids[0], RunsColumn::Controller), QStringLiteral("consensus"));
+        QCOMPARE(text(m_ids[0], RunsColumn::Seed), QStringLiteral("3"));
+        QCOMPARE(text(m_ids[0], RunsColumn::Faults), QStringLiteral("without"));
+        QCOMPARE(text(m_ids[2], RunsColumn::Controller), QStringLiteral("potential_field"));
+        QCOMPARE(text(m_ids[2], RunsColumn::Seed), QStringLiteral("5"));
+        QCOMPARE(text(m_ids[2], RunsColumn::Faults), QStringLiteral("with"));
+        QCOMPARE(text(m_ids[2], RunsColumn::Drones), QStringLiteral("2"));
 
         // Compared side by side like any runs.
         clickRun(m_ids[0]);
@@ -177,7 +147,7 @@ private slots:
         QTest::keyClick(selector, Qt::Key_Up);
         QCOMPARE(m_browser->currentStudy(), qint64{0});
         QCOMPARE(table()->model()->rowCount(), 3);
-        QCOMPARE(table()->model()->columnCount(), Controller);
+        QCOMPARE(table()->model()->columnCount(), RunsColumn::Controller);
     }
 
     void theStudyReportIsWrittenBesideTheStore()

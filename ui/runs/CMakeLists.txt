@@ -6,7 +6,7 @@ add_library(swarm_ui_runs STATIC
     RunComparison.h RunComparison.cpp
     ReportLine.h ReportLine.cpp
     ColumnFit.h ColumnFit.cpp
-    RunsBrowser.h RunsBrowser.cpp)
+    RunsBrowser.h RunsBrowser.cpp RunsColumn.h)
 add_library(swarm::ui_runs ALIAS swarm_ui_runs)
 swarm_include_root(swarm_ui_runs runs)
 target_link_libraries(swarm_ui_runs

@@ -6,6 +6,7 @@
 #include "report/StudyReport.h"
 #include "runs/ColumnFit.h"
 #include "runs/RunMetricsSummary.h"
+#include "runs/RunsColumn.h"
 #include "runs/RunsLogging.h"
 #include "session/RunStoreLocation.h"
 
@@ -36,29 +37,13 @@ namespace swarm::ui {
 
 namespace {
 
-enum Column {
-    RunId,
-    Started,
-    Mission,
-    Status,
-    Duration,
-    Drones,
-    TimeToFormation,
-    MeanDeviation,
-    MinDistance,
-    // The cell of a study's run (docs/study.md), shown while a study is listed.
-    Controller,
-    Seed,
-    Faults,
-    ColumnCount
-};
-constexpr int kRunColumns = Controller; ///< the columns of every run; the metrics end here
 constexpr int kRunIdRole = Qt::UserRole + 1;
 constexpr int kSortRole = Qt::UserRole + 2;
 // The metric columns repeat what the metrics pane beside the table shows for the selected runs:
 // a narrow table hides them (the last first) before it elides the mission and start time.
-constexpr std::array<int, 4> kMetricColumns{Drones, TimeToFormation, MeanDeviation, MinDistance};
-constexpr std::array<int, 2> kElidedColumns{Mission, Started};
+constexpr std::array<int, 4> kMetricColumns{RunsColumn::Drones, RunsColumn::TimeToFormation, RunsColumn::MeanDeviation,
+                                            RunsColumn::MinDistance};
+constexpr std::array<int, 2> kElidedColumns{RunsColumn::Mission, RunsColumn::Started};
 
 QStandardItem *cell(const QString &text, const QVariant &sortValue)
 {
@@ -99,7 +84,7 @@ RunsBrowser::RunsBrowser(QWidget *parent) : QWidget(parent)
     m_status->setObjectName(QStringLiteral("storeStatus"));
     m_status->setWordWrap(true);
 
-    m_model = new QStandardItemModel(0, kRunColumns, this);
+    m_model = new QStandardItemModel(0, RunsColumn::kRunColumns, this);
     setColumns();
     m_sorted = new QSortFilterProxyModel(this);
     m_sorted->setSourceModel(m_model);
@@ -111,7 +96,7 @@ RunsBrowser::RunsBrowser(QWidget *parent) : QWidget(parent)
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_table->setSelectionMode(QAbstractItemView::ExtendedSelection);
     m_table->setSortingEnabled(true);
-    m_table->sortByColumn(RunId, Qt::DescendingOrder); // newest first
+    m_table->sortByColumn(RunsColumn::RunId, Qt::DescendingOrder); // newest first
     m_table->verticalHeader()->hide();
     m_table->setAlternatingRowColors(true);
     m_table->horizontalHeader()->setStretchLastSection(false);
@@ -165,7 +150,7 @@ RunsBrowser::RunsBrowser(QWidget *parent) : QWidget(parent)
 
 void RunsBrowser::setColumns()
 {
-    m_model->setColumnCount(m_study != 0 ? ColumnCount : kRunColumns);
+    m_model->setColumnCount(m_study != 0 ? RunsColumn::Count : RunsColumn::kRunColumns);
     const QStringList headers{tr("Run"),        tr("Started (UTC)"),  tr("Mission"),
                               tr("Status"),     tr("Duration [s]"),   tr("Drones"),
                               tr("T_f [s]"),    tr("Mean dev. [cm]"), tr("Min distance [m]"),
@@ -204,7 +189,7 @@ bool RunsBrowser::eventFilter(QObject *watched, QEvent *event)
 void RunsBrowser::fitRunColumns()
 {
     ColumnFitRules rules;
-    rules.stretch = Mission;
+    rules.stretch = RunsColumn::Mission;
     rules.optional = kMetricColumns;
     rules.elastic = kElidedColumns;
     rules.elasticMinimum = m_table->fontMetrics().horizontalAdvance(QStringLiteral("Mission…")) + 12;
@@ -237,7 +222,7 @@ void RunsBrowser::showLiveDurations()
         auto *duration = numberCell(elapsed, 0);
         duration->setToolTip(tr("Being recorded: %1 since it started (wall clock); the last sample's time once it "
                                 "ends").arg(runtext::duration(elapsed)));
-        m_model->setItem(row, Duration, duration);
+        m_model->setItem(row, RunsColumn::Duration, duration);
     }
     if (anyRunning && !m_clock->isActive())
         m_clock->start();
@@ -423,10 +408,10 @@ void RunsBrowser::fillRow(int row, const log::RunSummary &run)
     auto *id = cell(QString::number(run.id), run.id);
     id->setData(run.id, kRunIdRole);
     id->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-    m_model->setItem(row, RunId, id);
+    m_model->setItem(row, RunsColumn::RunId, id);
     const QDateTime started = run.info.startedAt.toUTC();
-    m_model->setItem(row, Started, cell(started.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")), started));
-    m_model->setItem(row, Mission, cell(run.info.missionName, run.info.missionName));
+    m_model->setItem(row, RunsColumn::Started, cell(started.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")), started));
+    m_model->setItem(row, RunsColumn::Mission, cell(run.info.missionName, run.info.missionName));
     auto *status = cell(QString::fromLatin1(log::runStatusName(run.status)), static_cast<int>(run.status));
     if (run.status == log::RunStatus::Running) {
         status->setForeground(QColor(43, 108, 176));
@@ -435,16 +420,16 @@ void RunsBrowser::fillRow(int row, const log::RunSummary &run)
     }
     else if (run.status == log::RunStatus::Aborted)
         status->setForeground(QColor(192, 86, 33));
-    m_model->setItem(row, Status, status);
+    m_model->setItem(row, RunsColumn::Status, status);
     if (const auto found = m_cells.find(run.id); m_study != 0 && found != m_cells.end()) {
         const log::StudyCell &c = found->second;
-        m_model->setItem(row, Controller, cell(c.controller, c.controller));
+        m_model->setItem(row, RunsColumn::Controller, cell(c.controller, c.controller));
         auto *seed = cell(QString::number(c.seed), QVariant::fromValue<qulonglong>(c.seed));
         seed->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-        m_model->setItem(row, Seed, seed);
-        m_model->setItem(row, Faults, cell(c.faults ? tr("with") : tr("without"), c.faults));
+        m_model->setItem(row, RunsColumn::Seed, seed);
+        m_model->setItem(row, RunsColumn::Faults, cell(c.faults ? tr("with") : tr("without"), c.faults));
     }
-    for (int c = Duration; c < kRunColumns; ++c) {
+    for (int c = RunsColumn::Duration; c < RunsColumn::kRunColumns; ++c) {
         auto *pending = cell(QStringLiteral("…"), -1.0);
         pending->setToolTip(tr("Computing the metrics…"));
         m_model->setItem(row, c, pending);
@@ -454,7 +439,7 @@ void RunsBrowser::fillRow(int row, const log::RunSummary &run)
 int RunsBrowser::rowOf(qint64 runId) const
 {
     for (int row = 0; row < m_model->rowCount(); ++row) {
-        if (m_model->item(row, RunId)->data(kRunIdRole).toLongLong() == runId)
+        if (m_model->item(row, RunsColumn::RunId)->data(kRunIdRole).toLongLong() == runId)
             return row;
     }
     return -1;
@@ -470,7 +455,7 @@ void RunsBrowser::showMetrics(qint64 runId)
     const log::RunSummary *run = summary(runId);
     const bool running = run && run->status == log::RunStatus::Running; // its duration ticks instead
     if (!cached.metrics) {
-        for (int c = running ? Drones : Duration; c < kRunColumns; ++c) {
+        for (int c = running ? RunsColumn::Drones : RunsColumn::Duration; c < RunsColumn::kRunColumns; ++c) {
             auto *none = cell(QStringLiteral("–"), -1.0);
             none->setToolTip(cached.error);
             m_model->setItem(row, c, none);
@@ -482,9 +467,9 @@ void RunsBrowser::showMetrics(qint64 runId)
     if (!running) {
         auto *duration = numberCell(m.duration, 1);
         duration->setToolTip(runtext::duration(m.duration));
-        m_model->setItem(row, Duration, duration);
+        m_model->setItem(row, RunsColumn::Duration, duration);
     }
-    m_model->setItem(row, Drones, numberCell(static_cast<double>(m.droneCount), 0));
+    m_model->setItem(row, RunsColumn::Drones, numberCell(static_cast<double>(m.droneCount), 0));
     auto *tf = numberCell(s.timeToFormation, 2);
     if (s.episodes == 0)
         tf->setToolTip(tr("No formation episode in this run"));
@@ -492,12 +477,12 @@ void RunsBrowser::showMetrics(qint64 runId)
         tf->setToolTip(tr("An episode never had every drone within %1 cm").arg(m.settings.formationThreshold * 100.0));
     else
         tf->setToolTip(s.episodes == 1 ? tr("1 formation episode") : tr("%1 formation episodes").arg(s.episodes));
-    m_model->setItem(row, TimeToFormation, tf);
-    m_model->setItem(row, MeanDeviation, numberCell(s.meanDeviation, 2, 100.0));
+    m_model->setItem(row, RunsColumn::TimeToFormation, tf);
+    m_model->setItem(row, RunsColumn::MeanDeviation, numberCell(s.meanDeviation, 2, 100.0));
     auto *closest = numberCell(s.minDistance, 3);
     if (m.minInterDroneDistance)
         closest->setToolTip(tr("Drones %1 and %2 at t = %3 s").arg(m.closestPairA).arg(m.closestPairB).arg(m.closestPairTime, 0, 'f', 2));
-    m_model->setItem(row, MinDistance, closest);
+    m_model->setItem(row, RunsColumn::MinDistance, closest);
 }
 
 void RunsBrowser::computeNext()
@@ -542,7 +527,7 @@ const log::RunSummary *RunsBrowser::summary(qint64 runId) const
 std::vector<qint64> RunsBrowser::selectedRuns() const
 {
     std::vector<qint64> ids;
-    for (const QModelIndex &index : m_table->selectionModel()->selectedRows(RunId))
+    for (const QModelIndex &index : m_table->selectionModel()->selectedRows(RunsColumn::RunId))
         ids.push_back(m_sorted->data(index, kRunIdRole).toLongLong());
     std::sort(ids.begin(), ids.end());
     return ids;
@@ -555,7 +540,7 @@ void RunsBrowser::selectRuns(const std::vector<qint64> &runIds)
         const int row = rowOf(id);
         if (row < 0)
             continue;
-        const QModelIndex index = m_sorted->mapFromSource(m_model->index(row, RunId));
+        const QModelIndex index = m_sorted->mapFromSource(m_model->index(row, RunsColumn::RunId));
         selection.select(index, index);
     }
     m_table->selectionModel()->select(selection, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
