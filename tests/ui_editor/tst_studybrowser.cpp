@@ -135,6 +135,14 @@ private slots:
         QCOMPARE(text(m_ids[2], RunsColumn::Seed), QStringLiteral("5"));
         QCOMPARE(text(m_ids[2], RunsColumn::Faults), QStringLiteral("with"));
         QCOMPARE(text(m_ids[2], RunsColumn::Drones), QStringLiteral("2"));
+        // ... under the headers a user reads them by.
+        const auto header = [this](int column) {
+            return table()->model()->headerData(column, Qt::Horizontal).toString();
+        };
+        QCOMPARE(header(RunsColumn::Controller), QStringLiteral("Controller"));
+        QCOMPARE(header(RunsColumn::Seed), QStringLiteral("Seed"));
+        QCOMPARE(header(RunsColumn::Faults), QStringLiteral("Faults"));
+        QCOMPARE(header(RunsColumn::Drones), QStringLiteral("Drones"));
 
         // Compared side by side like any runs.
         clickRun(m_ids[0]);
