@@ -13,6 +13,19 @@ inline double excessOver(double v)
     return v > 0.0 ? v : 0.0;
 }
 
+/// Q_p |p - p_ref|^2 + Q_v |v - v_ref|^2 + Q_psi (psi - psi_ref)^2 of one drone's state x = [p, v, psi]:
+/// the tracking part of the stage cost (Q weights) and the terminal cost (S weights).
+double trackingCost(const double *x, const double *ref, double positionWeight, double velocityWeight, double yawWeight)
+{
+    double cost = 0.0;
+    for (int k = 0; k < 3; ++k) {
+        const double ep = x[k] - ref[k], ev = x[3 + k] - ref[3 + k];
+        cost += positionWeight * ep * ep + velocityWeight * ev * ev;
+    }
+    const double epsi = x[6] - ref[6];
+    return cost + yawWeight * epsi * epsi;
+}
+
 } // namespace
 
 Result<DroneFormationProblem> DroneFormationProblem::create(int maxNeighbours, const FormationProblemSettings &settings)
@@ -87,15 +100,9 @@ double DroneFormationProblem::stageCost(double t, const ConstVectorRef &x, const
     const double *xi = x.data(), *ui = u.data();
     double ref[kStates];
     referenceState(t, ref);
-    double cost = 0.0;
-    for (int k = 0; k < 3; ++k) {
-        const double ep = xi[k] - ref[k], ev = xi[3 + k] - ref[3 + k];
-        cost += s.positionWeight * ep * ep + s.velocityWeight * ev * ev;
-    }
-    const double epsi = xi[6] - ref[6];
     const double az = ui[2] - s.gravity;
-    cost += s.yawWeight * epsi * epsi + s.accelerationWeight * (ui[0] * ui[0] + ui[1] * ui[1] + az * az)
-        + s.yawRateWeight * ui[3] * ui[3];
+    double cost = trackingCost(xi, ref, s.positionWeight, s.velocityWeight, s.yawWeight)
+        + s.accelerationWeight * (ui[0] * ui[0] + ui[1] * ui[1] + az * az) + s.yawRateWeight * ui[3] * ui[3];
     const double tilt = excessOver(ui[0] * ui[0] + ui[1] * ui[1] - m_tiltBound2);
     cost += s.tiltWeight * tilt * tilt;
     for (int j = 0; j < m_count; ++j) {
@@ -114,13 +121,7 @@ double DroneFormationProblem::terminalCost(double t, const ConstVectorRef &x) co
     const double *xi = x.data();
     double ref[kStates];
     referenceState(t, ref);
-    double cost = 0.0;
-    for (int k = 0; k < 3; ++k) {
-        const double ep = xi[k] - ref[k], ev = xi[3 + k] - ref[3 + k];
-        cost += s.terminalPositionWeight * ep * ep + s.terminalVelocityWeight * ev * ev;
-    }
-    const double epsi = xi[6] - ref[6];
-    return cost + s.terminalYawWeight * epsi * epsi;
+    return trackingCost(xi, ref, s.terminalPositionWeight, s.terminalVelocityWeight, s.terminalYawWeight);
 }
 
 void DroneFormationProblem::terminalGradient(double t, const ConstVectorRef &x, VectorRef phix) const
